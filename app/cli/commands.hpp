@@ -1,0 +1,12 @@
+#pragma once
+// Each command of `lfview` registers itself on the root CLI11 app. A command's
+// callback throws lf::InputError for bad input; main() turns it into one line
+// on stderr and exit status 2.
+#include <CLI/CLI.hpp>
+
+namespace lfapp {
+
+void register_info(CLI::App& app);
+void register_render(CLI::App& app);
+
+}  // namespace lfapp

@@ -1,0 +1,38 @@
+// lfview: render, inspect and test focused-plenoptic (plenoptic 2.0) light fields.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <new>
+
+#include "cli/commands.hpp"
+#include "lfview/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
+               "Give FILE as 'demo' to use the embedded demo light field."};
+  app.set_help_all_flag("--help-all", "Print the help of every command.");
+  app.require_subcommand(1);
+  lfapp::register_info(app);
+  lfapp::register_render(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "lfview: %s (see --help)\n", e.what());
+    return 2;
+  } catch (const lf::InputError& e) {
+    std::fprintf(stderr, "lfview: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "lfview: out of memory (lower the image size or --max-pixels)\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lfview: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,18 @@
+#pragma once
+// Slow, straightforward, double-precision reference implementations: the
+// spec's definitions written out literally, one output pixel at a time.
+// They exist to be obviously correct; the tests compare every fast path
+// with them. Never call them on a hot path.
+#include "lfview/render.hpp"
+
+namespace lf::reference {
+
+ImageF render_av(const LightField& lf, const AvParams& p);
+ImageF render_ssp(const LightField& lf, const SspParams& p);
+ImageF render_sspb(const LightField& lf, const SspbParams& p);
+
+// MI pixel (r, c) of block offset (u, v) in an n x n block at (r0, c0),
+// with the 180-degree flip of spec section 1 applied when asked.
+inline int flip_offset(int offset, int n, bool flip) { return flip ? n - 1 - offset : offset; }
+
+}  // namespace lf::reference

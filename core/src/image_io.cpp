@@ -1,0 +1,144 @@
+#include "lfview/image_io.hpp"
+
+#include <spng.h>
+#include <stb/stb_image.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include "lfview/error.hpp"
+
+namespace lf {
+namespace {
+
+std::vector<unsigned char> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open '" + path + "': " + std::strerror(errno));
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), {});
+  if (bytes.empty()) throw InputError("'" + path + "' is empty: expected a PNG, JPEG, BMP or TGA image");
+  return bytes;
+}
+
+bool is_jpeg(const std::vector<unsigned char>& b) { return b.size() > 3 && b[0] == 0xFF && b[1] == 0xD8; }
+bool is_png(const std::vector<unsigned char>& b) { return b.size() > 8 && b[0] == 0x89 && b[1] == 'P'; }
+
+// stb_image decodes a truncated JPEG without complaint (it pads the missing
+// scan with grey); a complete JPEG ends with the EOI marker FF D9.
+bool jpeg_is_complete(const std::vector<unsigned char>& b) {
+  size_t end = b.size();
+  while (end > 2 && b[end - 1] == 0) --end;  // tolerate zero padding
+  return end >= 4 && b[end - 2] == 0xFF && b[end - 1] == 0xD9;
+}
+
+// stb_image does not check PNG chunk CRCs or the trailing IEND; libspng does,
+// so PNGs are validated by a full decode with spng before being trusted.
+void check_png_integrity(const std::string& path, const std::vector<unsigned char>& b) {
+  std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx(spng_ctx_new(0), spng_ctx_free);
+  spng_set_png_buffer(ctx.get(), b.data(), b.size());
+  size_t size = 0;
+  int err = spng_decoded_image_size(ctx.get(), SPNG_FMT_PNG, &size);
+  std::vector<unsigned char> scratch;
+  if (!err) {
+    scratch.resize(size);
+    err = spng_decode_image(ctx.get(), scratch.data(), size, SPNG_FMT_PNG, 0);
+  }
+  if (err) throw InputError("'" + path + "' is not a valid PNG (" + spng_strerror(err) + ")");
+}
+
+}  // namespace
+
+Image load_image(const std::string& path, const LoadOptions& options) {
+  std::vector<unsigned char> bytes = read_file(path);
+  int w = 0, h = 0, n = 0;
+  if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))
+    throw InputError("'" + path + "' is not a readable image (" + stbi_failure_reason() +
+                     "): expected PNG, JPEG, BMP or TGA");
+  if (uint64_t(w) * uint64_t(h) > options.max_pixels)
+    throw InputError("'" + path + "' has " + std::to_string(w) + "x" + std::to_string(h) +
+                     " pixels, more than the limit of " + std::to_string(options.max_pixels) +
+                     " (--max-pixels)");
+  if (n < 1 || n > 4)
+    throw InputError("'" + path + "' has " + std::to_string(n) + " channels; 1 to 4 are supported");
+  if (is_jpeg(bytes) && !jpeg_is_complete(bytes))
+    throw InputError("'" + path + "' is a truncated JPEG (no end-of-image marker)");
+  if (is_png(bytes)) check_png_integrity(path, bytes);
+
+  const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), int(bytes.size()));
+  Image image(w, h, n, sixteen ? 16 : 8);
+  void* pixels = sixteen ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 0))
+                         : static_cast<void*>(stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 0));
+  if (!pixels) throw InputError("'" + path + "' is corrupt (" + stbi_failure_reason() + ")");
+  if (sixteen)
+    std::memcpy(image.data16(), pixels, image.byte_size());
+  else
+    std::memcpy(image.data8(), pixels, image.byte_size());
+  stbi_image_free(pixels);
+  return image;
+}
+
+namespace {
+
+// A temporary file beside the target, renamed over it on success.
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path) : path_(path), tmp_(path + ".tmp-" + std::to_string(getpid())) {
+    file_ = std::fopen(tmp_.c_str(), "wb");
+    if (!file_) throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  ~AtomicFile() {
+    if (file_) std::fclose(file_);
+    if (!committed_) std::remove(tmp_.c_str());
+  }
+  FILE* get() { return file_; }
+  void commit() {
+    bool ok = std::fflush(file_) == 0 && fsync(fileno(file_)) == 0;
+    ok = (std::fclose(file_) == 0) && ok;
+    file_ = nullptr;
+    if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0)
+      throw InputError("cannot write '" + path_ + "': " + std::strerror(errno));
+    committed_ = true;
+  }
+
+ private:
+  std::string path_, tmp_;
+  FILE* file_ = nullptr;
+  bool committed_ = false;
+};
+
+}  // namespace
+
+void save_png(const std::string& path, const Image& image) {
+  if (image.empty()) throw InputError("cannot write '" + path + "': the image is empty");
+  AtomicFile file(path);
+  std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
+  spng_set_png_file(ctx.get(), file.get());
+  static const uint8_t kColorType[5] = {0, SPNG_COLOR_TYPE_GRAYSCALE, SPNG_COLOR_TYPE_GRAYSCALE_ALPHA,
+                                        SPNG_COLOR_TYPE_TRUECOLOR, SPNG_COLOR_TYPE_TRUECOLOR_ALPHA};
+  spng_ihdr ihdr{};
+  ihdr.width = uint32_t(image.width());
+  ihdr.height = uint32_t(image.height());
+  ihdr.bit_depth = uint8_t(image.bits());
+  ihdr.color_type = kColorType[image.channels()];
+  spng_set_ihdr(ctx.get(), &ihdr);
+  // SPNG_FMT_PNG takes 16-bit samples in host byte order; spng swaps them.
+  const void* data = image.bits() == 16 ? static_cast<const void*>(image.data16())
+                                        : static_cast<const void*>(image.data8());
+  int err = spng_encode_image(ctx.get(), data, image.byte_size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE);
+  if (err) throw InputError("cannot encode '" + path + "': " + spng_strerror(err));
+  file.commit();
+}
+
+void save_text_atomically(const std::string& path, const std::string& text) {
+  AtomicFile file(path);
+  if (std::fwrite(text.data(), 1, text.size(), file.get()) != text.size())
+    throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  file.commit();
+}
+
+}  // namespace lf

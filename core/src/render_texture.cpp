@@ -1,0 +1,169 @@
+// Fast AV, SSP and SSPB. Same functions as src/reference/, computed with
+// precomputed offsets, separable blending weights and parallel rows.
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+#include "lfview/render.hpp"
+#include "sample_access.hpp"
+
+namespace lf {
+namespace {
+
+using detail::kUnit;
+using detail::with_channels;
+using detail::with_samples;
+
+template <class Body>
+void parallel_rows(int rows, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y) body(y);
+  });
+}
+
+}  // namespace
+
+ImageF render_av(const LightField& lf, const AvParams& p) {
+  validate(lf.grid, p);
+  const LensletGrid& g = lf.grid;
+  const int C = lf.image.channels(), stride = lf.image.width() * C;
+  const int r = g.center_row() + p.view.pov_row, c = g.center_col() + p.view.pov_col;
+  ImageF out(g.cols(), g.rows(), C);
+  std::vector<size_t> col_offset(g.cols());
+  for (int j = 0; j < g.cols(); ++j) col_offset[j] = size_t(g.mi_left(j) + c) * C;
+  with_samples(lf.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    parallel_rows(g.rows(), [&](int i) {
+      const auto* row = samples + size_t(g.mi_top(i) + r) * stride;
+      float* dst = &out.at(0, i, 0);
+      for (int j = 0; j < g.cols(); ++j)
+        for (int ch = 0; ch < C; ++ch) dst[j * C + ch] = row[col_offset[j] + ch] * kUnit<T>;
+    });
+  });
+  return out;
+}
+
+ImageF render_ssp(const LightField& lf, const SspParams& p) {
+  validate(lf.grid, p);
+  const LensletGrid& g = lf.grid;
+  const int P = p.patch, stride = lf.image.width() * lf.image.channels();
+  const BlockOrigin o = block_origin(g, p.view, P);
+  ImageF out(g.cols() * P, g.rows() * P, lf.image.channels());
+  with_samples(lf.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    with_channels(lf.image.channels(), [&](auto channels) {
+      constexpr int C = decltype(channels)::value;
+      parallel_rows(out.height, [&](int y) {
+        const int i = y / P, u = y % P;
+        const int r = o.row + (p.view.flip ? P - 1 - u : u);
+        const T* row = samples + size_t(g.mi_top(i) + r) * stride;
+        float* dst = &out.at(0, y, 0);
+        for (int j = 0; j < g.cols(); ++j, dst += P * C) {
+          const T* src = row + size_t(g.mi_left(j) + o.col) * C;
+          if (!p.view.flip) {
+            for (int k = 0; k < P * C; ++k) dst[k] = src[k] * kUnit<T>;
+          } else {
+            for (int v = 0; v < P; ++v)
+              for (int ch = 0; ch < C; ++ch) dst[v * C + ch] = src[(P - 1 - v) * C + ch] * kUnit<T>;
+          }
+        }
+      });
+    });
+  });
+  return out;
+}
+
+namespace {
+
+// The windows that reach each output coordinate along one axis. SSPB's weight
+// is separable (eq. 10) and the set of windows reaching an output pixel is a
+// product (rows of windows x columns of windows), so the normalised weight of
+// each contribution is the product of two normalised 1-D weights.
+struct AxisTaps {
+  int taps = 0;              // slots per output coordinate
+  std::vector<int> src;      // source pixel coordinate in the lenslet image
+  std::vector<float> weight; // normalised; 0 for unused slots
+};
+
+template <class MiStart>
+AxisTaps axis_taps(int cells, int P, int W, int origin, bool flip, double sigma, MiStart mi_start) {
+  const int m = (W - 1) / 2;
+  const int reach = m / P + 1;  // windows this many cells away can still reach
+  AxisTaps t;
+  t.taps = 2 * reach + 1;
+  const int n = cells * P;
+  t.src.assign(size_t(n) * t.taps, 0);
+  t.weight.assign(size_t(n) * t.taps, 0.f);
+  std::vector<double> lw(t.taps);
+  for (int x = 0; x < n; ++x) {
+    const int cell = x / P;
+    int used = 0;
+    double best = -INFINITY;
+    int first_src = 0;
+    for (int k = cell - reach; k <= cell + reach; ++k) {
+      const int u = x - (k * P + (P - 1) / 2 - m);
+      if (k < 0 || k >= cells || u < 0 || u >= W) continue;
+      const double d = double(u - m) / sigma;
+      lw[used] = -0.5 * d * d;
+      best = std::max(best, lw[used]);
+      t.src[size_t(x) * t.taps + used] = mi_start(k) + origin + (flip ? W - 1 - u : u);
+      if (used == 0) first_src = t.src[size_t(x) * t.taps];
+      ++used;
+    }
+    // Renormalise against the largest weight: sigma -> 0 tends to SSP, never 0/0.
+    double total = 0;
+    for (int s = 0; s < used; ++s) total += (lw[s] = std::exp(lw[s] - best));
+    for (int s = 0; s < t.taps; ++s) {
+      size_t k = size_t(x) * t.taps + s;
+      if (s < used) {
+        t.weight[k] = float(lw[s] / total);
+      } else {
+        t.src[k] = first_src;  // a valid address with weight 0
+      }
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+ImageF render_sspb(const LightField& lf, const SspbParams& params) {
+  const SspbParams p = resolve(lf.grid, params);
+  const LensletGrid& g = lf.grid;
+  const int P = p.patch, W = p.window, Cn = lf.image.channels(), stride = lf.image.width() * Cn;
+  const BlockOrigin o = block_origin(g, p.view, W);
+  const AxisTaps ty = axis_taps(g.rows(), P, W, o.row, p.view.flip, p.sigma_y, [&](int i) { return g.mi_top(i); });
+  AxisTaps tx = axis_taps(g.cols(), P, W, o.col, p.view.flip, p.sigma_x, [&](int j) { return g.mi_left(j); });
+  for (int& s : tx.src) s *= Cn;  // to sample offsets within a row
+  ImageF out(g.cols() * P, g.rows() * P, Cn);
+  with_samples(lf.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    with_channels(Cn, [&](auto channels) {
+      constexpr int C = decltype(channels)::value;
+      parallel_rows(out.height, [&](int y) {
+        float* dst = &out.at(0, y, 0);
+        for (int a = 0; a < ty.taps; ++a) {
+          const float wy = ty.weight[size_t(y) * ty.taps + a] * kUnit<T>;
+          if (wy == 0.f) continue;  // an unused slot, or a weight too small to matter
+          const T* row = samples + size_t(ty.src[size_t(y) * ty.taps + a]) * stride;
+          const int* src = tx.src.data();
+          const float* wx = tx.weight.data();
+          for (int x = 0; x < out.width; ++x, src += tx.taps, wx += tx.taps) {
+            float acc[C] = {};
+            for (int b = 0; b < tx.taps; ++b) {
+              const T* px = row + src[b];
+              for (int ch = 0; ch < C; ++ch) acc[ch] += wx[b] * px[ch];
+            }
+            for (int ch = 0; ch < C; ++ch) dst[x * C + ch] += wy * acc[ch];
+          }
+        }
+      });
+    });
+  });
+  return out;
+}
+
+}  // namespace lf

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package lfview needs to build, test and run.
+# Idempotent and fast when everything is present (no apt-get update then).
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config git ca-certificates
+  libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev libglm-dev doctest-dev
+  libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
+  xvfb xauth
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

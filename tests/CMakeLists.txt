@@ -1,0 +1,14 @@
+# Unit and end-to-end tests (doctest), each test case registered with CTest.
+include(${doctest_DIR}/doctest.cmake)
+file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support/run_command.cpp)
+target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lfview_tests PRIVATE lfview_core doctest::doctest)
+add_dependencies(lfview_tests lfview)
+# Paths the tests need: the binary under test, the shared data, a scratch dir.
+target_compile_definitions(lfview_tests PRIVATE
+  LFVIEW_BINARY="$<TARGET_FILE:lfview>"
+  LFVIEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  LFVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LFVIEW_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+doctest_discover_tests(lfview_tests)
