@@ -3,8 +3,9 @@ include(${doctest_DIR}/doctest.cmake)
 file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support/run_command.cpp)
 target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lfview_tests PRIVATE lfview_core doctest::doctest)
+target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest)
 add_dependencies(lfview_tests lfview)
+set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 # Paths the tests need: the binary under test, the shared data, a scratch dir.
 target_compile_definitions(lfview_tests PRIVATE
   LFVIEW_BINARY="$<TARGET_FILE:lfview>"

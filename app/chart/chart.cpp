@@ -1,0 +1,140 @@
+#include "chart/chart.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "lfview/error.hpp"
+
+namespace lfapp::chart {
+namespace {
+
+// A string as a gnuplot double-quoted literal.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "NaN";  // gnuplot skips NaN points
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+void preamble(std::ostringstream& s, const std::string& path, int w, int h, const std::string& title) {
+  s << "set terminal pngcairo size " << w << "," << h << " enhanced font 'sans,11' background '#ffffff'\n";
+  s << "set output " << quoted(path) << "\n";
+  s << "set encoding utf8\n";
+  if (!title.empty()) s << "set title " << quoted(title) << "\n";
+  s << "set grid lc rgb '#dddddd'\nset key outside right top box opaque\n";
+}
+
+void run_gnuplot(const std::string& script, const std::string& path) {
+  const std::string tmp = path + ".tmp-" + std::to_string(getpid()) + ".png";
+  std::string body = script;
+  // Draw into a temporary file, renamed on success: never a partial chart.
+  const std::string marker = "set output " + quoted(path);
+  body.replace(body.find(marker), marker.size(), "set output " + quoted(tmp));
+  FILE* pipe = popen("gnuplot 2>&1", "w");
+  if (!pipe) throw lf::InputError("cannot run gnuplot to draw '" + path + "' (install gnuplot-nox: scripts/setup.sh)");
+  std::fwrite(body.data(), 1, body.size(), pipe);
+  const int status = pclose(pipe);
+  std::error_code ec;
+  if (status != 0 || !std::filesystem::exists(tmp) || std::filesystem::file_size(tmp, ec) == 0) {
+    std::filesystem::remove(tmp, ec);
+    throw lf::InputError("gnuplot failed to draw '" + path + "' (is gnuplot-nox installed? scripts/setup.sh)");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw lf::InputError("cannot write '" + path + "': " + ec.message());
+}
+
+}  // namespace
+
+std::string gnuplot_script(const XYChart& c, const std::string& path, int w, int h) {
+  std::ostringstream s;
+  preamble(s, path, w, h, c.title);
+  s << "set xlabel " << quoted(c.x_label) << "\nset ylabel " << quoted(c.y_label) << "\n";
+  if (c.log_x) s << "set logscale x\n";
+  if (c.log_y) s << "set logscale y\n";
+  if (!c.x_tick_labels.empty()) {
+    s << "set xtics (";
+    for (size_t i = 0; i < c.x_tick_labels.size(); ++i)
+      s << (i ? ", " : "") << quoted(c.x_tick_labels[i]) << " " << i;
+    s << ") rotate by -30\nset xrange [-0.5:" << c.x_tick_labels.size() - 0.5 << "]\n";
+  }
+  // Inline data blocks, one per series: x y low high "label".
+  for (size_t k = 0; k < c.series.size(); ++k) {
+    const Series& sr = c.series[k];
+    s << "$d" << k << " << EOD\n";
+    for (size_t i = 0; i < sr.x.size(); ++i) {
+      double lo = sr.y[i], hi = sr.y[i];
+      if (i < sr.y_error.size()) lo = sr.y[i] - sr.y_error[i], hi = sr.y[i] + sr.y_error[i];
+      if (i < sr.y_low.size()) lo = sr.y_low[i];
+      if (i < sr.y_high.size()) hi = sr.y_high[i];
+      s << number(sr.x[i]) << " " << number(sr.y[i]) << " " << number(lo) << " " << number(hi) << " "
+        << quoted(i < sr.labels.size() ? sr.labels[i] : "") << "\n";
+    }
+    s << "EOD\n";
+  }
+  s << "plot ";
+  bool first = true;
+  for (size_t k = 0; k < c.series.size(); ++k) {
+    const Series& sr = c.series[k];
+    const std::string title = sr.name.empty() ? "notitle" : "title " + quoted(sr.name);
+    const std::string data = "$d" + std::to_string(k);
+    s << (first ? "" : ", \\\n     ");
+    first = false;
+    switch (sr.style) {
+      case Style::Points: s << data << " using 1:2 with points pt 7 ps 1.3 " << title; break;
+      case Style::Lines: s << data << " using 1:2 with lines lw 2 " << title; break;
+      case Style::LinesPoints: s << data << " using 1:2 with linespoints pt 7 lw 2 " << title; break;
+      case Style::ErrorBars: s << data << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lw 1.5 " << title; break;
+    }
+    if (!sr.labels.empty())
+      s << ", \\\n     " << data << " using 1:2:5 with labels offset 0.8,0.6 left font 'sans,8' notitle";
+  }
+  s << "\n";
+  return s.str();
+}
+
+std::string gnuplot_script(const BarChart& c, const std::string& path, int w, int h) {
+  std::ostringstream s;
+  preamble(s, path, w, h, c.title);
+  s << "set ylabel " << quoted(c.y_label) << "\n";
+  s << "set style data histogram\nset style histogram clustered gap 1\nset style fill solid 0.85 border -1\n";
+  s << "set boxwidth 0.9\nset yrange [0:*]\nset xtics rotate by -30\n";
+  s << "$bars << EOD\n";
+  for (size_t i = 0; i < c.categories.size(); ++i) {
+    s << quoted(c.categories[i]);
+    for (const auto& v : c.values) s << " " << number(i < v.size() ? v[i] : NAN);
+    s << "\n";
+  }
+  s << "EOD\nplot ";
+  for (size_t k = 0; k < c.values.size(); ++k)
+    s << (k ? ", " : "") << "$bars using " << k + 2 << (k == 0 ? ":xtic(1)" : "") << " title "
+      << quoted(k < c.series_names.size() ? c.series_names[k] : "");
+  s << "\n";
+  return s.str();
+}
+
+void save_png(const XYChart& chart, const std::string& path, int width, int height) {
+  run_gnuplot(gnuplot_script(chart, path, width, height), path);
+}
+
+void save_png(const BarChart& chart, const std::string& path, int width, int height) {
+  run_gnuplot(gnuplot_script(chart, path, width, height), path);
+}
+
+}  // namespace lfapp::chart
