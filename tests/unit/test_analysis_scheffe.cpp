@@ -1,0 +1,108 @@
+// Scheffe's paired-comparison ANOVA: outside checks on Marui's worked
+// examples (Ura and Nakaya variations) and the guards of the design.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "lfview/analysis/scheffe.hpp"
+#include "lfview/error.hpp"
+#include "pc_datasets.hpp"
+
+using namespace lf::analysis;
+
+namespace {
+
+// scheffe_graded_examples.csv: example, subject, first, second, score
+// (positive: the first stimulus was better; stimuli and subjects 1-based).
+std::vector<GradedComparison> example(const std::string& name, int* subjects) {
+  std::vector<GradedComparison> out;
+  *subjects = 0;
+  for (const auto& r : pctest::records("scheffe_graded_examples.csv")) {
+    if (r.fields.at(0) != name) continue;
+    GradedComparison g;
+    g.subject = std::stoi(r.fields.at(1)) - 1;
+    g.first = std::stoi(r.fields.at(2)) - 1;
+    g.second = std::stoi(r.fields.at(3)) - 1;
+    g.score = std::stod(r.fields.at(4));
+    *subjects = std::max(*subjects, g.subject + 1);
+    out.push_back(g);
+  }
+  return out;
+}
+
+void check_term(const ScheffeResult& r, const std::string& name, double ss, int df) {
+  CAPTURE(name);
+  CHECK(r.term(name).ss == doctest::Approx(ss).epsilon(1e-4));
+  CHECK(r.term(name).df == df);
+}
+
+}  // namespace
+
+TEST_CASE("scheffe: outside check, Ura's variation on Marui's example") {
+  int n = 0;
+  const auto data = example("ura", &n);
+  REQUIRE(n == 3);
+  const ScheffeResult r = scheffe_ura(3, n, data);
+  CHECK(r.main_effects[0] == doctest::Approx(-0.9444).epsilon(1e-4));
+  CHECK(r.main_effects[1] == doctest::Approx(1.3333).epsilon(1e-4));
+  CHECK(r.main_effects[2] == doctest::Approx(-0.3889).epsilon(1e-4));
+  check_term(r, "main effect", 50.7778, 2);
+  check_term(r, "main x subject", 1.2222, 4);
+  check_term(r, "combination", 0.0556, 1);
+  check_term(r, "order effect", 0.0556, 1);
+  check_term(r, "order x subject", 5.4444, 2);
+  check_term(r, "error", 7.4444, 8);
+  check_term(r, "total", 65.0, 18);
+  CHECK(r.term("main effect").f == doctest::Approx(27.2836).epsilon(1e-4));
+  CHECK(r.term("main effect").p == doctest::Approx(0.0003).epsilon(0.2));
+  CHECK(r.term("main effect").p < 0.0005);
+  CHECK(r.yardstick_05 == doctest::Approx(0.9188).epsilon(1e-4));
+  CHECK(r.yardstick_01 == doctest::Approx(1.2813).epsilon(1e-4));
+  // 2 differs from 1 and 3 at 5%; 1 and 3 do not differ (|-0.94 + 0.39| < 0.92).
+  CHECK(r.differs(0, 1));
+  CHECK(r.differs(1, 2));
+  CHECK_FALSE(r.differs(0, 2));
+  CHECK(std::isnan(r.term("error").f));
+}
+
+TEST_CASE("scheffe: outside check, Nakaya's variation on Marui's example") {
+  int n = 0;
+  const auto data = example("nakaya", &n);
+  REQUIRE(n == 6);
+  const ScheffeResult r = scheffe_nakaya(3, n, data);
+  CHECK(r.main_effects[0] == doctest::Approx(-0.9444).epsilon(1e-4));
+  CHECK(r.main_effects[1] == doctest::Approx(1.3333).epsilon(1e-4));
+  CHECK(r.main_effects[2] == doctest::Approx(-0.3889).epsilon(1e-4));
+  check_term(r, "main effect", 50.7778, 2);
+  check_term(r, "main x subject", 11.2222, 10);
+  check_term(r, "combination", 0.0556, 1);
+  check_term(r, "error", 2.9444, 5);
+  check_term(r, "total", 65.0, 18);
+  CHECK(r.term("main effect").f == doctest::Approx(43.1132).epsilon(1e-4));
+  CHECK(r.yardstick_05 == doctest::Approx(0.8323).epsilon(1e-4));
+  CHECK(r.yardstick_01 == doctest::Approx(1.2617).epsilon(1e-4));
+}
+
+TEST_CASE("scheffe: Ura by hand, two stimuli, one subject with an order bias") {
+  // Subject sees (1 first, 2 second) and scores +1, (2 first, 1 second) and
+  // scores +3: favours the first shown (delta = (1 + 3) / 2 = 2) and prefers
+  // 2 by (3 - 1) / 2 / 2 = 0.5 on the alpha scale.
+  const ScheffeResult r = scheffe_ura(2, 1, {{0, 0, 1, 1}, {0, 1, 0, 3}});
+  CHECK(r.main_effects[0] == doctest::Approx(-0.5));
+  CHECK(r.main_effects[1] == doctest::Approx(0.5));
+  CHECK(r.order_effect == doctest::Approx(2));
+  CHECK(r.term("main effect").ss == doctest::Approx(2.0));  // 2 stimuli x (1 - 3)^2 / (2 t n)
+  CHECK(r.term("order effect").ss == doctest::Approx(8.0));  // 16 / 2
+  CHECK(r.term("total").ss == doctest::Approx(10.0));
+  CHECK(r.term("error").df == 0);
+  CHECK(std::isnan(r.yardstick_05));
+}
+
+TEST_CASE("scheffe: incomplete or repeated designs are refused with a reason") {
+  CHECK_THROWS_WITH_AS(scheffe_ura(2, 1, {{0, 0, 1, 1}}), doctest::Contains("did not judge pair 1-0"),
+                       lf::InputError);
+  CHECK_THROWS_WITH_AS(scheffe_ura(2, 1, {{0, 0, 1, 1}, {0, 0, 1, 2}, {0, 1, 0, 1}}),
+                       doctest::Contains("more than once"), lf::InputError);
+  CHECK_THROWS_AS(scheffe_nakaya(1, 1, {}), lf::InputError);
+  CHECK_THROWS_AS(scheffe_ura(2, 1, {{0, 0, 0, 1}}), lf::InputError);
+}
