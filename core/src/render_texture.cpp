@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -97,25 +98,29 @@ AxisTaps axis_taps(int cells, int P, int W, int origin, bool flip, double sigma,
   const int n = cells * P;
   t.src.assign(size_t(n) * t.taps, 0);
   t.weight.assign(size_t(n) * t.taps, 0.f);
+  std::vector<long> q(t.taps);
   std::vector<double> lw(t.taps);
   for (int x = 0; x < n; ++x) {
     const int cell = x / P;
     int used = 0;
-    double best = -INFINITY;
+    long q_min = std::numeric_limits<long>::max();
     int first_src = 0;
     for (int k = cell - reach; k <= cell + reach; ++k) {
       const int u = x - (k * P + (P - 1) / 2 - m);
       if (k < 0 || k >= cells || u < 0 || u >= W) continue;
-      const double d = double(u - m) / sigma;
-      lw[used] = -0.5 * d * d;
-      best = std::max(best, lw[used]);
+      q[used] = long(u - m) * (u - m);
+      q_min = std::min(q_min, q[used]);
       t.src[size_t(x) * t.taps + used] = mi_start(k) + origin + (flip ? W - 1 - u : u);
       if (used == 0) first_src = t.src[size_t(x) * t.taps];
       ++used;
     }
-    // Renormalise against the largest weight: sigma -> 0 tends to SSP, never 0/0.
+    // Weights relative to the largest one (the nearest window centre), with
+    // the squared offsets compared as integers: sigma -> 0 tends to SSP and no
+    // sigma gives 0/0 (spec section 4).
+    for (int s = 0; s < used; ++s)
+      lw[s] = q[s] == q_min ? 0.0 : -double(q[s] - q_min) / (2 * sigma * sigma);
     double total = 0;
-    for (int s = 0; s < used; ++s) total += (lw[s] = std::exp(lw[s] - best));
+    for (int s = 0; s < used; ++s) total += (lw[s] = std::exp(lw[s]));
     for (int s = 0; s < t.taps; ++s) {
       size_t k = size_t(x) * t.taps + s;
       if (s < used) {

@@ -1,4 +1,5 @@
 // Reference AV, SSP and SSPB: the spec's formulas, literally, in double.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -13,12 +14,11 @@ double mi_pixel(const LightField& lf, int i, int j, int r, int c, int ch) {
   return lf.image.get(lf.grid.mi_left(j) + c, lf.grid.mi_top(i) + r, ch);
 }
 
-// Log of the Gaussian weight of eq. 10 for an offset d from the window centre,
-// written as -(d/s)^2/2 so that tiny sigmas give -inf, never 0/0.
-double log_gauss(double d, double sigma) {
-  double t = d / sigma;
-  return -0.5 * t * t;
-}
+// Log of the Gaussian weight of eq. 10 relative to the largest weight, for a
+// squared offset dq = (u-m)^2 - (u*-m)^2 >= 0 beyond the nearest one. Written
+// so that no sigma gives 0/0 or inf - inf: dq == 0 is exactly 0, a tiny sigma
+// gives -inf (weight 0), a huge one -0 (weight 1).
+double relative_log_gauss(long dq, double sigma) { return dq == 0 ? 0.0 : -double(dq) / (2 * sigma * sigma); }
 
 }  // namespace
 
@@ -57,9 +57,12 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
   const int out_w = g.cols() * P, out_h = g.rows() * P, C = lf.image.channels();
   const BlockOrigin o = block_origin(g, p.view, W);
 
-  // Pass 1: the largest log-weight reaching every output pixel, so that the
-  // weights can be renormalised against it (spec section 4, numerical limits).
-  std::vector<double> max_lw(size_t(out_w) * out_h, -std::numeric_limits<double>::infinity());
+  // Pass 1: the nearest window centre reaching every output pixel, per axis
+  // (the set of contributions is rows x columns of windows, so the largest
+  // weight has the smallest squared offset in each axis). Weights are then
+  // taken relative to it (spec section 4, numerical limits).
+  const long kFar = std::numeric_limits<long>::max();
+  std::vector<long> min_qy(size_t(out_w) * out_h, kFar), min_qx(size_t(out_w) * out_h, kFar);
   auto for_each_contribution = [&](auto&& visit) {
     for (int i = 0; i < g.rows(); ++i)
       for (int j = 0; j < g.cols(); ++j)
@@ -67,20 +70,21 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
           for (int v = 0; v < W; ++v) {
             const int y = i * P + (P - 1) / 2 - m + u, x = j * P + (P - 1) / 2 - m + v;
             if (y < 0 || y >= out_h || x < 0 || x >= out_w) continue;  // dropped (fig. 28)
-            const double lw = log_gauss(u - m, p.sigma_y) + log_gauss(v - m, p.sigma_x);
-            visit(i, j, u, v, x, y, lw);
+            visit(i, j, u, v, x, y, long(u - m) * (u - m), long(v - m) * (v - m));
           }
   };
-  for_each_contribution([&](int, int, int, int, int x, int y, double lw) {
-    double& best = max_lw[size_t(y) * out_w + x];
-    if (lw > best) best = lw;
+  for_each_contribution([&](int, int, int, int, int x, int y, long qy, long qx) {
+    const size_t k = size_t(y) * out_w + x;
+    min_qy[k] = std::min(min_qy[k], qy);
+    min_qx[k] = std::min(min_qx[k], qx);
   });
 
-  // Pass 2: weighted mean of eq. 11 with weights exp(lw - max).
+  // Pass 2: the weighted mean of eq. 11.
   std::vector<double> sum(size_t(out_w) * out_h * C, 0.0), wsum(size_t(out_w) * out_h, 0.0);
-  for_each_contribution([&](int i, int j, int u, int v, int x, int y, double lw) {
+  for_each_contribution([&](int i, int j, int u, int v, int x, int y, long qy, long qx) {
     const size_t k = size_t(y) * out_w + x;
-    const double w = std::exp(lw - max_lw[k]);
+    const double w =
+        std::exp(relative_log_gauss(qy - min_qy[k], p.sigma_y) + relative_log_gauss(qx - min_qx[k], p.sigma_x));
     const int r = o.row + flip_offset(u, W, p.view.flip), c = o.col + flip_offset(v, W, p.view.flip);
     for (int ch = 0; ch < C; ++ch) sum[k * C + ch] += w * mi_pixel(lf, i, j, r, c, ch);
     wsum[k] += w;
