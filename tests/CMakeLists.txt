@@ -3,7 +3,7 @@ include(${doctest_DIR}/doctest.cmake)
 file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support/run_command.cpp support/light_fields.cpp)
 target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest)
+target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest PkgConfig::STB)
 add_dependencies(lfview_tests lfview)
 set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 # Paths the tests need: the binary under test, the shared data, a scratch dir.

@@ -29,9 +29,9 @@ void register_render(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render a light field to a 2D image with one of the thesis's algorithms.");
   add_light_field_options(cmd, o->lf);
   cmd->add_option("--algo", o->algo, "Algorithm: av, ssp, sspb, dm or db. Default sspb.")->capture_default_str();
-  cmd->add_option("--ps", o->patch,
+  CLI::Option* ps = cmd->add_option("--ps", o->patch,
                   "Patch size PS (SSP: 1..MI size; SSPB: odd). Default the largest odd size <= MI/5.");
-  cmd->add_option("--ws", o->window,
+  CLI::Option* ws = cmd->add_option("--ws", o->window,
                   "SSPB window size WS, odd, PS..MI size. Default PS x 1.5 rounded down to odd (eq. 31).");
   cmd->add_option("--sigma", o->sigma, "Gaussian sigma of the blending window, both axes. Default 8.");
   cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma).");
@@ -40,7 +40,7 @@ void register_render(CLI::App& app) {
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
   cmd->add_option("-o,--output", o->output, "Output PNG file.")->required();
-  cmd->callback([o] {
+  cmd->callback([o, ps, ws] {
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     const lf::LightField lf = open_light_field(o->lf);
@@ -49,8 +49,11 @@ void register_render(CLI::App& app) {
     s.window = o->window;
     s.sigma_x = o->sigma_x != 0 ? o->sigma_x : o->sigma;
     s.sigma_y = o->sigma_y != 0 ? o->sigma_y : o->sigma;
-    if (o->patch < 0) throw lf::InputError("--ps " + std::to_string(o->patch) + ": the patch size must be >= 1");
-    if (o->window < 0) throw lf::InputError("--ws " + std::to_string(o->window) + ": the window size must be >= 1");
+    // 0 means "default" inside RenderSettings; a 0 the user typed is an error.
+    if (ps->count() && o->patch < 1)
+      throw lf::InputError("--ps " + std::to_string(o->patch) + ": the patch size must be >= 1, at most the MI size");
+    if (ws->count() && o->window < 1)
+      throw lf::InputError("--ws " + std::to_string(o->window) + ": the window size must be >= 1, at most the MI size");
     const auto t0 = std::chrono::steady_clock::now();
     const lf::ImageF out =
         lf::render(lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast);
