@@ -36,25 +36,49 @@ bool jpeg_is_complete(const std::vector<unsigned char>& b) {
   return end >= 4 && b[end - 2] == 0xFF && b[end - 1] == 0xD9;
 }
 
-// stb_image does not check PNG chunk CRCs or the trailing IEND; libspng does,
-// so PNGs are validated by a full decode with spng before being trusted.
-void check_png_integrity(const std::string& path, const std::vector<unsigned char>& b) {
+// PNGs are decoded by libspng straight into the image's own buffer: it
+// checks chunk CRCs and truncation (stb_image does not) and keeps 16-bit
+// samples in host byte order.
+Image decode_png(const std::string& path, const std::vector<unsigned char>& b, const LoadOptions& options) {
   std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx(spng_ctx_new(0), spng_ctx_free);
+  spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_ERROR);
   spng_set_png_buffer(ctx.get(), b.data(), b.size());
-  size_t size = 0;
-  int err = spng_decoded_image_size(ctx.get(), SPNG_FMT_PNG, &size);
-  std::vector<unsigned char> scratch;
-  if (!err) {
-    scratch.resize(size);
-    err = spng_decode_image(ctx.get(), scratch.data(), size, SPNG_FMT_PNG, 0);
+  auto fail = [&](int err) { return InputError("'" + path + "' is not a valid PNG (" + spng_strerror(err) + ")"); };
+  spng_ihdr ihdr{};
+  if (int err = spng_get_ihdr(ctx.get(), &ihdr)) throw fail(err);
+  if (uint64_t(ihdr.width) * ihdr.height > options.max_pixels)
+    throw InputError("'" + path + "' has " + std::to_string(ihdr.width) + "x" + std::to_string(ihdr.height) +
+                     " pixels, more than the limit of " + std::to_string(options.max_pixels) + " (--max-pixels)");
+  // Palette images expand to RGB(A); gray below 8 bits to 8-bit gray.
+  spng_trns trns{};
+  const bool has_trns = spng_get_trns(ctx.get(), &trns) == 0;
+  int channels = 0, fmt = SPNG_FMT_PNG;
+  switch (ihdr.color_type) {
+    case SPNG_COLOR_TYPE_GRAYSCALE: channels = 1; if (ihdr.bit_depth < 8) fmt = SPNG_FMT_G8; break;
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA: channels = 2; break;
+    case SPNG_COLOR_TYPE_TRUECOLOR: channels = 3; break;
+    case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA: channels = 4; break;
+    case SPNG_COLOR_TYPE_INDEXED:
+      channels = has_trns ? 4 : 3;
+      fmt = has_trns ? SPNG_FMT_RGBA8 : SPNG_FMT_RGB8;
+      break;
+    default: throw fail(SPNG_ECOLOR_TYPE);
   }
-  if (err) throw InputError("'" + path + "' is not a valid PNG (" + spng_strerror(err) + ")");
+  const int bits = ihdr.bit_depth == 16 ? 16 : 8;
+  Image image(int(ihdr.width), int(ihdr.height), channels, bits);
+  size_t size = 0;
+  if (int err = spng_decoded_image_size(ctx.get(), fmt, &size)) throw fail(err);
+  if (size != image.byte_size()) throw fail(SPNG_EINTERNAL);
+  void* dst = bits == 16 ? static_cast<void*>(image.data16()) : static_cast<void*>(image.data8());
+  if (int err = spng_decode_image(ctx.get(), dst, size, fmt, 0)) throw fail(err);
+  return image;
 }
 
 }  // namespace
 
 Image load_image(const std::string& path, const LoadOptions& options) {
   std::vector<unsigned char> bytes = read_file(path);
+  if (is_png(bytes)) return decode_png(path, bytes, options);
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))
     throw InputError("'" + path + "' is not a readable image (" + stbi_failure_reason() +
@@ -67,7 +91,6 @@ Image load_image(const std::string& path, const LoadOptions& options) {
     throw InputError("'" + path + "' has " + std::to_string(n) + " channels; 1 to 4 are supported");
   if (is_jpeg(bytes) && !jpeg_is_complete(bytes))
     throw InputError("'" + path + "' is a truncated JPEG (no end-of-image marker)");
-  if (is_png(bytes)) check_png_integrity(path, bytes);
 
   const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), int(bytes.size()));
   Image image(w, h, n, sixteen ? 16 : 8);

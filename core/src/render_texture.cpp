@@ -18,8 +18,14 @@ using detail::kUnit;
 using detail::with_channels;
 using detail::with_samples;
 
+// Rows in parallel; small outputs (AV's one pixel per MI) stay on this thread,
+// where starting workers would cost more than the work.
 template <class Body>
-void parallel_rows(int rows, Body&& body) {
+void parallel_rows(int rows, Body&& body, size_t samples_per_row = 1 << 16) {
+  if (size_t(rows) * samples_per_row < (size_t(1) << 12)) {
+    for (int y = 0; y < rows; ++y) body(y);
+    return;
+  }
   tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), [&](const tbb::blocked_range<int>& r) {
     for (int y = r.begin(); y != r.end(); ++y) body(y);
   });
@@ -42,7 +48,7 @@ ImageF render_av(const LightField& lf, const AvParams& p) {
       float* dst = &out.at(0, i, 0);
       for (int j = 0; j < g.cols(); ++j)
         for (int ch = 0; ch < C; ++ch) dst[j * C + ch] = row[col_offset[j] + ch] * kUnit<T>;
-    });
+    }, size_t(g.cols()) * C);
   });
   return out;
 }
@@ -57,19 +63,19 @@ ImageF render_ssp(const LightField& lf, const SspParams& p) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(lf.image.channels(), [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      parallel_rows(out.height, [&](int y) {
-        const int i = y / P, u = y % P;
-        const int r = o.row + (p.view.flip ? P - 1 - u : u);
-        const T* row = samples + size_t(g.mi_top(i) + r) * stride;
-        float* dst = &out.at(0, y, 0);
+      // Iterate over source rows in ascending order (the flip mirrors the
+      // destination row instead), which keeps the hardware prefetcher on track.
+      parallel_rows(out.height, [&](int y_src) {
+        const int i = y_src / P, u = y_src % P;
+        const int y = p.view.flip ? i * P + P - 1 - u : y_src;
+        const T* row = samples + size_t(g.mi_top(i) + o.row + u) * stride;
+        float* __restrict dst = &out.at(0, y, 0);  // 8-bit samples could alias floats otherwise
         for (int j = 0; j < g.cols(); ++j, dst += P * C) {
-          const T* src = row + size_t(g.mi_left(j) + o.col) * C;
-          if (!p.view.flip) {
-            for (int k = 0; k < P * C; ++k) dst[k] = src[k] * kUnit<T>;
-          } else {
-            for (int v = 0; v < P; ++v)
-              for (int ch = 0; ch < C; ++ch) dst[v * C + ch] = src[(P - 1 - v) * C + ch] * kUnit<T>;
-          }
+          const T* __restrict src = row + size_t(g.mi_left(j) + o.col) * C;
+          for (int k = 0; k < P * C; ++k) dst[k] = src[k] * kUnit<T>;  // vectorises
+          if (p.view.flip)  // then mirror the patch row in place (cheap: it is in L1)
+            for (int a = 0, b = P - 1; a < b; ++a, --b)
+              for (int ch = 0; ch < C; ++ch) std::swap(dst[a * C + ch], dst[b * C + ch]);
         }
       });
     });

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "lfview/huge_page_allocator.hpp"
+
 namespace lf {
 
 // A decoded image kept in 8- or 16-bit samples: a 7104x5328 RGB light field
@@ -34,14 +36,14 @@ class Image {
 
  private:
   int width_ = 0, height_ = 0, channels_ = 0, bits_ = 8;
-  std::vector<uint8_t> u8_;
-  std::vector<uint16_t> u16_;
+  PixelVector<uint8_t> u8_;
+  PixelVector<uint16_t> u16_;
 };
 
 // A float image, interleaved, values nominally in [0, 1].
 struct ImageF {
   int width = 0, height = 0, channels = 0;
-  std::vector<float> pixels;
+  PixelVector<float> pixels;
 
   ImageF() = default;
   ImageF(int w, int h, int c) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.f) {}

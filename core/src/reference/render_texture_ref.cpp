@@ -62,7 +62,7 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
   // weight has the smallest squared offset in each axis). Weights are then
   // taken relative to it (spec section 4, numerical limits).
   const long kFar = std::numeric_limits<long>::max();
-  std::vector<long> min_qy(size_t(out_w) * out_h, kFar), min_qx(size_t(out_w) * out_h, kFar);
+  PixelVector<long> min_qy(size_t(out_w) * out_h, kFar), min_qx(size_t(out_w) * out_h, kFar);
   auto for_each_contribution = [&](auto&& visit) {
     for (int i = 0; i < g.rows(); ++i)
       for (int j = 0; j < g.cols(); ++j)
@@ -80,7 +80,7 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
   });
 
   // Pass 2: the weighted mean of eq. 11.
-  std::vector<double> sum(size_t(out_w) * out_h * C, 0.0), wsum(size_t(out_w) * out_h, 0.0);
+  PixelVector<double> sum(size_t(out_w) * out_h * C, 0.0), wsum(size_t(out_w) * out_h, 0.0);
   for_each_contribution([&](int i, int j, int u, int v, int x, int y, long qy, long qx) {
     const size_t k = size_t(y) * out_w + x;
     const double w =
