@@ -34,21 +34,21 @@ void register_render(CLI::App& app) {
   CLI::Option* ws = cmd->add_option("--ws", o->window,
                   "SSPB window size WS, odd, PS..MI size. Default PS x 1.5 rounded down to odd (eq. 31).");
   cmd->add_option("--sigma", o->sigma, "Gaussian sigma of the blending window, both axes. Default 8.");
-  cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma).");
-  cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma).");
+  CLI::Option* sx = cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma).");
+  CLI::Option* sy = cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma).");
   cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")->check(CLI::IsMember({8, 16}));
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
   cmd->add_option("-o,--output", o->output, "Output PNG file.")->required();
-  cmd->callback([o, ps, ws] {
+  cmd->callback([o, ps, ws, sx, sy] {
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     const lf::LightField lf = open_light_field(o->lf);
     s.view = view_params(o->lf);
     s.patch = o->patch;
     s.window = o->window;
-    s.sigma_x = o->sigma_x != 0 ? o->sigma_x : o->sigma;
-    s.sigma_y = o->sigma_y != 0 ? o->sigma_y : o->sigma;
+    s.sigma_x = sx->count() ? o->sigma_x : o->sigma;
+    s.sigma_y = sy->count() ? o->sigma_y : o->sigma;
     // 0 means "default" inside RenderSettings; a 0 the user typed is an error.
     if (ps->count() && o->patch < 1)
       throw lf::InputError("--ps " + std::to_string(o->patch) + ": the patch size must be >= 1, at most the MI size");

@@ -48,6 +48,7 @@ TEST_CASE("render: invalid parameters are one-line errors with exit status 2") {
       {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "39", "-o", out}, {"--ws 39"}},
       {{"render", "demo", "--algo", "sspb", "--sigma", "0", "-o", out}, {"--sigma-x 0", "> 0"}},
       {{"render", "demo", "--algo", "sspb", "--sigma-y", "-2", "-o", out}, {"--sigma-y -2", "> 0"}},
+      {{"render", "demo", "--algo", "sspb", "--sigma-x", "0", "-o", out}, {"--sigma-x 0", "> 0"}},
       {{"render", "demo", "--algo", "sspb", "--sigma", "nan", "-o", out}, {"--sigma", "nan"}},
       {{"render", "demo", "--algo", "ssp", "--ps", "7", "--pov", "16,0", "-o", out},
        {"--pov 16,0", "leaves the micro image", "valid rows -15..15"}},
