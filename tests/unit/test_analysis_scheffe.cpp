@@ -95,7 +95,26 @@ TEST_CASE("scheffe: Ura by hand, two stimuli, one subject with an order bias") {
   CHECK(r.term("order effect").ss == doctest::Approx(8.0));  // 16 / 2
   CHECK(r.term("total").ss == doctest::Approx(10.0));
   CHECK(r.term("error").df == 0);
+  // One subject: no interaction df either, nothing can be tested.
+  CHECK(r.tested_against == "nothing");
   CHECK(std::isnan(r.yardstick_05));
+}
+
+TEST_CASE("scheffe: two stimuli test the main effect against main x subject (a paired t-test)") {
+  // Preferences of 2 over 1 per subject: d_l = (x_21 - x_12) / 2 with
+  // x_12 = -1, 0, -2, 1 and x_21 = 2, 1, 1, 0: d = 1.5, 0.5, 1.5, -0.5.
+  const double x12[] = {-1, 0, -2, 1}, x21[] = {2, 1, 1, 0};
+  std::vector<GradedComparison> data;
+  for (int l = 0; l < 4; ++l) data.push_back({l, 0, 1, x12[l]}), data.push_back({l, 1, 0, x21[l]});
+  const ScheffeResult r = scheffe_ura(2, 4, data);
+  CHECK(r.tested_against == "subject interactions");
+  // Paired t of d: mean 0.75, sd (n-1) = 0.9574, t = 0.75 / (0.9574 / 2) = 1.5667, F = t^2.
+  const double mean = 0.75, sd = std::sqrt((0.5625 + 0.0625 + 0.5625 + 1.5625) / 3);
+  const double t = mean / (sd / 2);
+  CHECK(r.term("main effect").f == doctest::Approx(t * t).epsilon(1e-10));
+  CHECK(r.term("main effect").p > 0.05);
+  CHECK(r.main_effects[1] == doctest::Approx(mean / 2));
+  CHECK(std::isfinite(r.yardstick_05));
 }
 
 TEST_CASE("scheffe: incomplete or repeated designs are refused with a reason") {

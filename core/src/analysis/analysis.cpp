@@ -144,15 +144,17 @@ std::vector<Unit> analysis_units(const Dataset& d, int test) {
     }
     return units;
   }
-  for (int c : info.contents) {
+  // Images in the order and with the labels of the per-content tables
+  // (the parameters that vary, sorted by value).
+  const TestTables tables = test_tables(d, test);
+  for (const ContentTables& ct : tables.contents) {
+    const int c = ct.content;
     std::vector<int> stimuli;
+    std::vector<std::string> labels;
+    for (const ImageWins& iw : ct.images) stimuli.push_back(iw.stimulus), labels.push_back(iw.label);
     std::vector<std::pair<int, int>> edges;
     for (int p : info.pairs)
-      if (d.pairs[p].content == c) {
-        for (int s : {d.pairs[p].a, d.pairs[p].b})
-          if (std::find(stimuli.begin(), stimuli.end(), s) == stimuli.end()) stimuli.push_back(s);
-        edges.push_back({d.pairs[p].a, d.pairs[p].b});
-      }
+      if (d.pairs[p].content == c) edges.push_back({d.pairs[p].a, d.pairs[p].b});
     // Connected parts: images never compared, even indirectly, have no
     // common scale.
     std::map<int, int> part;
@@ -175,8 +177,8 @@ std::vector<Unit> analysis_units(const Dataset& d, int test) {
       Unit u;
       u.test = test, u.content = c;
       u.name = d.contents[c] + (parts > 1 ? " (part " + std::to_string(k + 1) + ")" : "");
-      for (int s : stimuli)
-        if (part[s] == k) u.stimuli.push_back(s), u.conditions.push_back(d.stimuli[s].label);
+      for (size_t i = 0; i < stimuli.size(); ++i)
+        if (part[stimuli[i]] == k) u.stimuli.push_back(stimuli[i]), u.conditions.push_back(labels[i]);
       units.push_back(u);
     }
   }

@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <tuple>
 #include <stdexcept>
 
 namespace lf::analysis {
@@ -56,15 +59,39 @@ double integrate(F&& f, double a, double b, int panels) {
   return sum * 0.5 * h;
 }
 
-// P(range of k standard normals < w).
+// Nodes of the integral over the smallest of the k normals, with phi and
+// Phi there (computed once: only Phi(z + w) depends on the range w).
+struct RangeNodes {
+  std::vector<double> z, weight_pdf, cdf;
+  RangeNodes() {
+    const GaussLegendre& gl = gauss_legendre();
+    const int panels = 24;
+    const double a = -8.5, b = 8.5, h = (b - a) / panels;
+    for (int p = 0; p < panels; ++p)
+      for (int i = 0; i < GaussLegendre::kOrder; ++i) {
+        const double x = a + (p + 0.5) * h + 0.5 * h * gl.x[i];
+        z.push_back(x);
+        weight_pdf.push_back(0.5 * h * gl.w[i] * normal_pdf(x));
+        cdf.push_back(normal_cdf(x));
+      }
+  }
+};
+
+double int_power(double x, int n) {
+  double r = 1;
+  for (; n > 0; --n) r *= x;
+  return r;
+}
+
+// P(range of k standard normals < w) = k * integral of phi(z) (Phi(z + w) - Phi(z))^(k-1).
 double range_cdf(double w, int k) {
   if (w <= 0) return 0;
-  const double v = integrate(
-      [&](double z) {
-        const double d = normal_cdf(z + w) - normal_cdf(z);
-        return normal_pdf(z) * std::pow(std::max(d, 0.0), k - 1);
-      },
-      -8.5, 8.5, 24);
+  static const RangeNodes nodes;
+  double v = 0;
+  for (size_t i = 0; i < nodes.z.size(); ++i) {
+    const double d = std::max(0.0, normal_cdf(nodes.z[i] + w) - nodes.cdf[i]);
+    v += nodes.weight_pdf[i] * (k <= 64 ? int_power(d, k - 1) : std::pow(d, k - 1));
+  }
   return std::min(1.0, k * v);
 }
 
@@ -189,8 +216,28 @@ double ptukey(double q, int k, double df) {
   return std::min(1.0, std::max(0.0, v));
 }
 
+namespace {
+double qtukey_uncached(double p, int k, double df);
+}
+
 double qtukey(double p, int k, double df) {
   if (!(p > 0 && p < 1)) throw std::domain_error("qtukey: p must be in (0, 1)");
+  // Reports ask for the same few (p, k, df) many times.
+  static std::mutex mutex;
+  static std::map<std::tuple<double, int, double>, double> cache;
+  const auto key = std::make_tuple(p, k, df);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  const double q = qtukey_uncached(p, k, df);
+  std::lock_guard<std::mutex> lock(mutex);
+  return cache[key] = q;
+}
+
+namespace {
+double qtukey_uncached(double p, int k, double df) {
   double lo = 0, hi = 2, flo = -p, fhi = ptukey(hi, k, df) - p;
   while (fhi < 0) {
     lo = hi, flo = fhi;
@@ -216,6 +263,7 @@ double qtukey(double p, int k, double df) {
   }
   return 0.5 * (lo + hi);
 }
+}  // namespace
 
 double quantile_matlab(std::vector<double> v, double p) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();

@@ -51,16 +51,21 @@ double cubic_step(double a, double fa, double da, double b, double fb, double db
 }
 
 // Strong Wolfe line search (Nocedal & Wright, algorithms 3.5 and 3.6).
-// Returns the accepted step, or 0 when none was found.
+// Returns the accepted step, or 0 when none was found. Near the minimum the
+// decrease falls below the rounding of f; as in Hager & Zhang's approximate
+// Wolfe conditions, a value within rounding of f0 then counts as a
+// sufficient decrease and the slope decides.
 double wolfe_search(LineFunction& phi, double f0, double g0, double t1, double* f_out) {
   const double c1 = 1e-4, c2 = 0.9;
+  const double slack = 1e-13 * std::abs(f0);
+  auto too_high = [&](double t, double fv) { return fv > f0 + c1 * t * g0 + slack; };
   double t_prev = 0, f_prev = f0, g_prev = g0, t = t1;
   auto zoom = [&](double lo, double flo, double glo, double hi, double fhi, double ghi) {
-    for (int it = 0; it < 60; ++it) {
+    for (int it = 0; it < 30; ++it) {
       const double tj = cubic_step(lo, flo, glo, hi, fhi, ghi);
       double gj;
       const double fj = phi(tj, &gj);
-      if (!std::isfinite(fj) || fj > f0 + c1 * tj * g0 || fj >= flo) {
+      if (!std::isfinite(fj) || too_high(tj, fj) || fj > flo + slack) {
         hi = tj, fhi = std::isfinite(fj) ? fj : std::numeric_limits<double>::max(), ghi = std::isfinite(gj) ? gj : 0;
       } else {
         if (std::abs(gj) <= -c2 * g0) {
@@ -73,7 +78,7 @@ double wolfe_search(LineFunction& phi, double f0, double g0, double t1, double* 
       if (std::abs(hi - lo) < 1e-16 * std::max(1.0, std::abs(lo))) break;
     }
     // No Wolfe point: accept lo when it at least decreased the objective.
-    if (lo > 0 && flo < f0) {
+    if (lo > 0 && flo <= f0 + slack) {
       *f_out = flo;
       return lo;
     }
@@ -82,7 +87,7 @@ double wolfe_search(LineFunction& phi, double f0, double g0, double t1, double* 
   for (int it = 0; it < 40; ++it) {
     double g;
     const double fv = phi(t, &g);
-    if (!std::isfinite(fv) || fv > f0 + c1 * t * g0 || (it > 0 && fv >= f_prev))
+    if (!std::isfinite(fv) || too_high(t, fv) || (it > 0 && fv > f_prev + slack))
       return zoom(t_prev, f_prev, g_prev, t, std::isfinite(fv) ? fv : std::numeric_limits<double>::max(),
                   std::isfinite(g) ? g : 0);
     if (std::abs(g) <= -c2 * g0) {

@@ -55,23 +55,48 @@ ScheffeTerm make_term(const std::string& name, double ss, int df) {
   return t;
 }
 
-// F tests of every effect against the error term, and the yardsticks.
+const ScheffeTerm* find_term(const std::vector<ScheffeTerm>& terms, const std::string& name) {
+  for (const auto& t : terms)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+// F tests of every effect against the error term, and the yardsticks. With
+// no error degrees of freedom (two stimuli: the model is saturated) the
+// main and order effects are tested against their interaction with the
+// subjects instead, as for random subjects (for two stimuli this is the
+// paired t-test of the preferences).
 void finish(ScheffeResult& r, double yard_divisor) {
-  const ScheffeTerm& err = r.terms[r.terms.size() - 2];
+  const ScheffeTerm& err = *find_term(r.terms, "error");
   r.error_ms = err.ms;
   r.error_df = err.df;
-  const bool testable = err.df > 0 && err.ms > 0;
-  for (size_t k = 0; k + 2 < r.terms.size(); ++k) {
-    ScheffeTerm& t = r.terms[k];
-    if (!testable || t.df <= 0) continue;
-    t.f = t.ms / err.ms;
-    t.p = f_survival(t.f, t.df, err.df);
-  }
-  if (testable) {
-    const double se = std::sqrt(err.ms / yard_divisor);
-    r.yardstick_05 = qtukey(0.95, r.stimuli, err.df) * se;
-    r.yardstick_01 = qtukey(0.99, r.stimuli, err.df) * se;
+  auto test = [&](ScheffeTerm& t, const ScheffeTerm& against) {
+    if (t.df <= 0 || against.df <= 0 || !(against.ms > 0)) return;
+    t.f = t.ms / against.ms;
+    t.p = f_survival(t.f, t.df, against.df);
+  };
+  const ScheffeTerm* yard_term = nullptr;
+  if (err.df > 0 && err.ms > 0) {
+    r.tested_against = "error";
+    for (auto& t : r.terms)
+      if (t.name != "error" && t.name != "total") test(t, err);
+    yard_term = &err;
   } else {
+    r.tested_against = "subject interactions";
+    const ScheffeTerm* main_b = find_term(r.terms, "main x subject");
+    const ScheffeTerm* order_b = find_term(r.terms, "order x subject");
+    for (auto& t : r.terms) {
+      if (t.name == "main effect" && main_b) test(t, *main_b);
+      if (t.name == "order effect" && order_b) test(t, *order_b);
+    }
+    if (main_b && main_b->df > 0 && main_b->ms > 0) yard_term = main_b;
+  }
+  if (yard_term) {
+    const double se = std::sqrt(yard_term->ms / yard_divisor);
+    r.yardstick_05 = qtukey(0.95, r.stimuli, yard_term->df) * se;
+    r.yardstick_01 = qtukey(0.99, r.stimuli, yard_term->df) * se;
+  } else {
+    r.tested_against = "nothing";
     r.yardstick_05 = r.yardstick_01 = kNaN;
   }
 }

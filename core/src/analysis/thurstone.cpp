@@ -104,12 +104,8 @@ double objective(const std::vector<Cell>& cells, int n, Prior prior, const std::
         top = std::max(top, la);
       }
       double sum = 0;
-      for (size_t m = 0; m < m_count; ++m) sum += std::exp(a[p * m_count + m] - top);
-      for (size_t m = 0; m < m_count; ++m) {
-        const double v = std::exp(a[p * m_count + m] - top) / sum;
-        a[p * m_count + m] = v;
-        prior_m[m] += v;
-      }
+      for (size_t m = 0; m < m_count; ++m) sum += a[p * m_count + m] = std::exp(a[p * m_count + m] - top);
+      for (size_t m = 0; m < m_count; ++m) prior_m[m] += a[p * m_count + m] /= sum;
     }
     std::vector<double> w(m_count);
     for (size_t m = 0; m < m_count; ++m) {
@@ -207,8 +203,10 @@ ScaleResult pw_scale(const ComparisonMatrix& input, const ScaleOptions& options)
     return objective(cells, n, options.prior, q, g);
   };
   MinimizeOptions mo;
-  mo.gradient_tolerance = 1e-9;
-  MinimizeResult m = minimize_bfgs(f, std::vector<double>(n, 0.0), mo);
+  mo.gradient_tolerance = options.gradient_tolerance;
+  std::vector<double> q0(n, 0.0);
+  if (options.start.size() == static_cast<size_t>(n)) q0 = options.start;
+  MinimizeResult m = minimize_bfgs(f, q0, mo);
   r.jod = m.x;
   r.converged = m.converged;
   r.objective = m.value;
@@ -232,12 +230,15 @@ BootstrapResult pw_scale_bootstrap(const std::vector<ComparisonMatrix>& per_obse
   BootstrapResult r;
   r.jod = pw_scale(all, opt.scale).jod;
   r.resamples = opt.resamples;
+  ScaleOptions replicate = opt.scale;
+  replicate.start = r.jod;
+  replicate.gradient_tolerance = std::max(opt.scale.gradient_tolerance, 1e-7);
   std::vector<std::vector<double>> reps(opt.resamples);
   tbb::parallel_for(0, opt.resamples, [&](int b) {
     IndexDraw draw(mix_seed(opt.seed, static_cast<std::uint64_t>(b)));
     ComparisonMatrix sum(n);
     for (int o = 0; o < k; ++o) sum += per_observer[draw(k)];
-    reps[b] = pw_scale(sum, opt.scale).jod;
+    reps[b] = pw_scale(sum, replicate).jod;
   });
   r.low.resize(n), r.high.resize(n);
   std::vector<double> mean(n, 0.0);

@@ -37,7 +37,11 @@ struct ScheffeResult {
   std::vector<ScheffeTerm> terms;    // in the published order, error and total last
   double error_ms = 0;
   int error_df = 0;
-  double yardstick_05 = 0, yardstick_01 = 0;  // Tukey HSD on main effects (NaN if no error df)
+  double yardstick_05 = 0, yardstick_01 = 0;  // Tukey HSD on main effects (NaN when untestable)
+  // "error" (Marui's tables: every term against the error), or "subject
+  // interactions" when no error df is left (two stimuli): main and order
+  // effects against their interaction with subjects; "nothing" when neither.
+  std::string tested_against;
   const ScheffeTerm& term(const std::string& name) const;
   // |alpha_i - alpha_j| > the yardstick at level 0.05 or 0.01.
   bool differs(int i, int j, double level = 0.05) const;

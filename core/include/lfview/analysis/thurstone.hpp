@@ -37,6 +37,8 @@ enum class Prior { None, Gaussian };
 
 struct ScaleOptions {
   Prior prior = Prior::Gaussian;
+  double gradient_tolerance = 1e-9;  // of the minimiser (max |dE/dq|)
+  std::vector<double> start;         // initial scores; empty: all 0 (as pwcmp)
 };
 
 struct ScaleResult {
@@ -74,7 +76,9 @@ struct BootstrapResult {
 
 // per_observer[k]: observer k's own comparisons. Replicates are drawn by
 // observers with replacement from a generator seeded by `seed`; the result
-// depends only on the inputs and the seed (not on the thread count).
+// depends only on the inputs and the seed (not on the thread count). The
+// replicates start from the point estimate and stop at a gradient of 1e-7
+// (their spread, not their last digits, makes the CI).
 BootstrapResult pw_scale_bootstrap(const std::vector<ComparisonMatrix>& per_observer,
                                    const BootstrapOptions& options = {});
 
