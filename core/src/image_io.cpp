@@ -105,6 +105,20 @@ Image load_image(const std::string& path, const LoadOptions& options) {
   return image;
 }
 
+ImageHeader probe_image(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError("cannot open '" + path + "': " + std::strerror(errno));
+  ImageHeader h;
+  const int ok = stbi_info_from_file(f, &h.width, &h.height, &h.channels);
+  if (ok) {
+    std::fseek(f, 0, SEEK_SET);
+    h.bits = stbi_is_16_bit_from_file(f) ? 16 : 8;
+  }
+  std::fclose(f);
+  if (!ok) throw InputError("'" + path + "' is not a readable image: expected PNG, JPEG, BMP or TGA");
+  return h;
+}
+
 namespace {
 
 // A temporary file beside the target, renamed over it on success.

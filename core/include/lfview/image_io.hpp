@@ -16,6 +16,12 @@ struct LoadOptions {
 // native bit depth. A missing, truncated or corrupt file is an InputError.
 Image load_image(const std::string& path, const LoadOptions& options = {});
 
+// Size, channels and bit depth from the file's header, without decoding it.
+struct ImageHeader {
+  int width = 0, height = 0, channels = 0, bits = 8;
+};
+ImageHeader probe_image(const std::string& path);
+
 // Writes an 8- or 16-bit PNG atomically: a temporary file in the same folder
 // is renamed over the target, so a failure never leaves a partial file.
 void save_png(const std::string& path, const Image& image);
