@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "lfview/analysis/csv.hpp"
@@ -114,4 +116,36 @@ TEST_CASE("cli analyze: votes alone, and the errors of its options") {
       {"analyze", kExample + "votes.csv", "--session", dir + "/header.csv", "-o", dir + "/z"});
   CHECK(wrong.exit_code == 2);
   CHECK(wrong.err.find("not valid JSON") != std::string::npos);
+}
+
+TEST_CASE("cli analyze: reads the session files that lfview batch writes") {
+  const std::string dir = lftest::scratch_dir("analyze-batch");
+  const auto batch = lftest::run_lfview(
+      {"batch", std::string(LFVIEW_SOURCE_DIR) + "/examples/tiny-plan.json", "-o", dir + "/stimuli", "-q"});
+  REQUIRE(batch.exit_code == 0);
+  const auto session = nlohmann::json::parse(slurp(dir + "/stimuli/session.json"));
+  std::map<std::string, std::string> path;
+  for (const auto& im : session["images"]) path[im["id"]] = im["path"];
+  std::string votes = "participant,session,version,trial,pair_id,order,left,right,score,rt_ms,time_utc\n";
+  int trial = 0;
+  for (int p = 1; p <= 3; ++p)
+    for (const auto& t : session["tests"])
+      for (const auto& pr : t["pairs"]) {
+        const std::string a = path[pr["a"]], b = path[pr["b"]], id = pr["id"];
+        // B (larger patch size or SSPB) is preferred, a little less in YX.
+        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id + ",XY," + a + "," + b +
+                 ",2,800,2026-12-15T10:00:00.000Z\n";
+        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id + ",YX," + b + "," + a +
+                 "," + std::to_string(p == 3 ? 1 : -1) + ",800,2026-12-15T10:00:00.000Z\n";
+      }
+  write(dir + "/votes.csv", votes);
+  const auto r = lftest::run_lfview({"analyze", dir + "/votes.csv", "--session", dir + "/stimuli/session.json", "-o",
+                                     dir + "/report", "--no-charts", "--bootstrap", "500"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = slurp(dir + "/report/report.md");
+  CHECK(md.find("## Test 1: SSP vs SSPB") != std::string::npos);
+  CHECK(md.find("| sspb (+) | 4 |") != std::string::npos);  // 2 pairs x 2 orders, all won by SSPB (P3 dissents in YX)
+  CHECK(md.find("| ps=3, ws=3 |") != std::string::npos);
+  CHECK(md.find("## Test 2: SSPB: patch size") != std::string::npos);
 }
