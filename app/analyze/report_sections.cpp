@@ -232,7 +232,8 @@ Section test_section(const ReportInput& in, int test, const std::string& chart_d
     Table av{pre + "scheffe-" + slug(u.name) + "-anova", "Analysis of variance of " + u.name,
              {"Source", "Sum of squares", "df", "Mean square", "F", "p"}, {}};
     for (const auto& term : r.terms)
-      av.add({text(term_label(term.name)), number(term.ss, 4), count(term.df), number(term.ms, 4), number(term.f, 4),
+      av.add({text(term_label(term.name)), number(term.ss, 4), count(term.df),
+              term.name == "total" ? missing("") : number(term.ms, 4), number(term.f, 4),
               std::isfinite(term.p) ? Cell{p_text(term.p), fmt("%.10g", term.p)} : missing("")});
     put(s, av);
     if (r.tested_against == "subject interactions")
@@ -264,6 +265,10 @@ Section test_section(const ReportInput& in, int test, const std::string& chart_d
                   (j.unanimous_only ? "; **every pair was unanimous**: the distances are only bounded by the prior "
                                       "(read them as 'at least')"
                                     : "") + ".\n\n";
+    if (u.conditions.size() == 2 && !j.unanimous_only)
+      s.markdown += "With two conditions the distance prior has no other pair to learn from: a bootstrap resample "
+                    "in which every vote goes one way has no finite optimum and lands near the optimiser's limit, "
+                    "which can stretch one end of the interval.\n\n";
     Table jt{pre + "jod-" + slug(u.name), "JOD scale of " + u.name + " (mean 0)",
              {"Condition", "JOD", "95 % CI low", "95 % CI high"}, {}};
     for (size_t i = 0; i < u.conditions.size(); ++i)
