@@ -1,6 +1,7 @@
 #pragma once
 // Adapters from the column layouts of the outside data sets in
 // ../shared/data/pc/ (see its README) to the analysis types. Tests only.
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,6 +17,12 @@ struct Choice {
   std::string observer, group, a, b;
   bool a_selected;
 };
+
+// Whether the outside data set is there (../shared is not part of the repo;
+// the tests that need it say so and pass without it, as the real-image tests).
+inline bool present(const std::string& file) {
+  return std::filesystem::exists(lftest::shared_path("data/pc/" + file));
+}
 
 inline std::vector<lf::analysis::CsvRecord> records(const std::string& file) {
   auto recs = lf::analysis::parse_csv(lf::analysis::read_text_file(lftest::shared_path("data/pc/" + file)));

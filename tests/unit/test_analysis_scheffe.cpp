@@ -39,6 +39,10 @@ void check_term(const ScheffeResult& r, const std::string& name, double ss, int 
 }  // namespace
 
 TEST_CASE("scheffe: outside check, Ura's variation on Marui's example") {
+  if (!pctest::present("scheffe_graded_examples.csv")) {
+    MESSAGE("skipped: ../shared/data/pc/scheffe_graded_examples.csv is missing");
+    return;
+  }
   int n = 0;
   const auto data = example("ura", &n);
   REQUIRE(n == 3);
@@ -66,6 +70,10 @@ TEST_CASE("scheffe: outside check, Ura's variation on Marui's example") {
 }
 
 TEST_CASE("scheffe: outside check, Nakaya's variation on Marui's example") {
+  if (!pctest::present("scheffe_graded_examples.csv")) {
+    MESSAGE("skipped: ../shared/data/pc/scheffe_graded_examples.csv is missing");
+    return;
+  }
   int n = 0;
   const auto data = example("nakaya", &n);
   REQUIRE(n == 6);

@@ -155,6 +155,10 @@ TEST_CASE("thurstone: the bootstrap is reproducible from its seed and significan
 }
 
 TEST_CASE("thurstone: outside check, pwcmp tone-mapping data: the outlier analysis finds bab and M02") {
+  if (!pctest::present("pwcmp_ex3_tmo_cmp_data.csv")) {
+    MESSAGE("skipped: ../shared/data/pc/pwcmp_ex3_tmo_cmp_data.csv is missing");
+    return;
+  }
   const auto choices = pctest::tone_mapping_choices();
   const auto conds = pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.a], m[c.b]; });
   const auto scenes = pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.group]; });
@@ -180,15 +184,20 @@ TEST_CASE("thurstone: outside check, pwcmp tone-mapping data: the outlier analys
     groups.push_back(g);
   }
   const OutlierResult r = pw_outlier_analysis(groups, static_cast<int>(observers.size()));
-  std::vector<std::string> flagged;
+  std::string flagged, all;
   for (size_t o = 0; o < observers.size(); ++o) {
-    MESSAGE(observers[o] << " L=" << r.log_likelihood[o] << " dist_L=" << r.dist_l[o]);
-    if (r.dist_l[o] > 1.5) flagged.push_back(observers[o]);
+    all += observers[o] + "=" + std::to_string(r.dist_l[o]) + " ";
+    if (r.dist_l[o] > 1.5) flagged += observers[o] + " ";
   }
-  CHECK(flagged == std::vector<std::string>{"M02", "bab"});
+  INFO("dist_L: " << all);
+  CHECK(flagged == "M02 bab ");
 }
 
 TEST_CASE("thurstone: outside check, sureal's sharpening data: classical Thurstone scores to 1e-5") {
+  if (!pctest::present("lukas_sharpening_pc.csv")) {
+    MESSAGE("skipped: ../shared/data/pc/lukas_sharpening_pc.csv is missing");
+    return;
+  }
   const auto choices = pctest::sharpening_choices();
   REQUIRE(choices.size() == 2128);
   const auto conds = pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.a], m[c.b]; });
