@@ -24,6 +24,10 @@ Section screening_section(const ReportInput& in);
 Section test_section(const ReportInput& in, int test, const std::string& chart_dir, bool charts,
                      std::vector<std::string>* chart_files);
 
+// Scheffe's ANOVA and the JOD scales of a test, appended to its section.
+void scheffe_part(Section& s, const ReportInput& in, int test);
+void jod_part(Section& s, const ReportInput& in, int test);
+
 // Charts of a test (return the file names written, relative to the report).
 std::vector<std::string> class_chart(const ReportInput& in, int test, const std::string& dir);
 std::vector<std::string> parameter_charts(const ReportInput& in, int test, const std::string& dir);
