@@ -2,7 +2,8 @@
 include(${doctest_DIR}/doctest.cmake)
 file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support/run_command.cpp)
-target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/core/src)  # internal headers (exact cost comparison) tested directly
 target_link_libraries(lfview_tests PRIVATE lfview_core doctest::doctest)
 add_dependencies(lfview_tests lfview)
 # Paths the tests need: the binary under test, the shared data, a scratch dir.

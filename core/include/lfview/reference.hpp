@@ -3,6 +3,8 @@
 // spec's definitions written out literally, one output pixel at a time.
 // They exist to be obviously correct; the tests compare every fast path
 // with them. Never call them on a hot path.
+#include "lfview/all_in_focus.hpp"
+#include "lfview/disparity.hpp"
 #include "lfview/render.hpp"
 
 namespace lf::reference {
@@ -10,6 +12,12 @@ namespace lf::reference {
 ImageF render_av(const LightField& lf, const AvParams& p);
 ImageF render_ssp(const LightField& lf, const SspParams& p);
 ImageF render_sspb(const LightField& lf, const SspbParams& p);
+
+// Disparity estimation in raster order, every candidate summed in full.
+DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& p);
+// DM and DB from a map, in double, each patch resized and placed literally.
+ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p);
+ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p);
 
 // MI pixel (r, c) of block offset (u, v) in an n x n block at (r0, c0),
 // with the 180-degree flip of spec section 1 applied when asked.
