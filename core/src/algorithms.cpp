@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "lfview/disparity_cache.hpp"
 #include "lfview/error.hpp"
 #include "lfview/reference.hpp"
 
@@ -25,6 +26,21 @@ int default_patch(const LensletGrid& grid) {
   return std::max(1, floor_to_odd(std::min(grid.mi_width(), grid.mi_height()) / 5.0));
 }
 
+DisparityParams disparity_params(const RenderSettings& s) {
+  DisparityParams p;
+  p.view = s.view;
+  p.block = s.block;
+  p.alpha = s.alpha;
+  p.max_disparity = s.max_disparity;
+  return p;
+}
+
+std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const RenderSettings& s,
+                                                  Implementation impl) {
+  if (s.disparity) return s.disparity;
+  return shared_disparity_cache().get(lf, disparity_params(s), impl == Implementation::Reference);
+}
+
 ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl) {
   const bool ref = impl == Implementation::Reference;
   const int patch = s.patch > 0 ? s.patch : default_patch(lf.grid);
@@ -41,11 +57,19 @@ ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl
       SspbParams p{s.view, patch, s.window, s.sigma_x, s.sigma_y};
       return ref ? reference::render_sspb(lf, p) : render_sspb(lf, p);
     }
-    case Algorithm::DM:
-    case Algorithm::DB:
-      break;
+    case Algorithm::DM: {
+      DmParams p{s.view};
+      const auto k = disparity_for(lf, s, impl);
+      return ref ? reference::render_dm(lf, *k, p) : render_dm(lf, *k, p);
+    }
+    case Algorithm::DB: {
+      DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
+      validate(p);  // a bad WSP or sigma fails before estimating
+      const auto k = disparity_for(lf, s, impl);
+      return ref ? reference::render_db(lf, *k, p) : render_db(lf, *k, p);
+    }
   }
-  throw InputError("--algo " + algorithm_name(s.algorithm) + ": not implemented yet");
+  throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
 }
 
 }  // namespace lf
