@@ -1,12 +1,15 @@
 // `lfview render`: one rendering of a light field to a PNG.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/algorithms.hpp"
+#include "lfview/disparity_io.hpp"
 #include "lfview/error.hpp"
+#include "lfview/format.hpp"
 #include "lfview/image_io.hpp"
 
 namespace lfapp {
@@ -19,6 +22,10 @@ struct RenderOptions {
   double sigma = lf::kDefaultSigma, sigma_x = 0, sigma_y = 0;
   int bits = 0;
   bool reference = false;
+  // DM / DB
+  int block = 0, max_disparity = -1;
+  double alpha = lf::kDefaultAlpha, wsp = lf::kDefaultWsp;
+  std::string kmap;
   std::string output;
 };
 
@@ -36,11 +43,25 @@ void register_render(CLI::App& app) {
   cmd->add_option("--sigma", o->sigma, "Gaussian sigma of the blending window, both axes. Default 8.");
   cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma).");
   cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma).");
+  cmd->add_option("--block", o->block,
+                  "DM/DB: odd block size B of the disparity estimation, 1..MI size. Default the largest odd "
+                  "size <= 3/8 of the MI (27 for 74-pixel MIs).");
+  cmd->add_option("--alpha", o->alpha,
+                  "DM/DB: regularisation alpha >= 0 of the estimation (eq. 16); 0 is the plain model. Default 0.0625.");
+  cmd->add_option("--wsp", o->wsp,
+                  "DB: window size percentage, a factor 1..64: each window is its patch size times WSP, rounded "
+                  "down to odd. Default 2.");
+  cmd->add_option("--kmap", o->kmap,
+                  "DM/DB: render from this patch-size map (CSV from `lfview depth`) instead of estimating; "
+                  "--block, --alpha and --max-disparity are then unused.");
+  cmd->add_option("--max-disparity", o->max_disparity,
+                  "DM/DB: search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
+                  "disparities. Default: every candidate (the spec).");
   cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")->check(CLI::IsMember({8, 16}));
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
   cmd->add_option("-o,--output", o->output, "Output PNG file.")->required();
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     const lf::LightField lf = open_light_field(o->lf);
@@ -51,6 +72,27 @@ void register_render(CLI::App& app) {
     s.sigma_y = o->sigma_y != 0 ? o->sigma_y : o->sigma;
     if (o->patch < 0) throw lf::InputError("--ps " + std::to_string(o->patch) + ": the patch size must be >= 1");
     if (o->window < 0) throw lf::InputError("--ws " + std::to_string(o->window) + ": the window size must be >= 1");
+    s.block = o->block;
+    s.alpha = o->alpha;
+    s.wsp = o->wsp;
+    s.max_disparity = o->max_disparity;
+    if (cmd->count("--block") && (o->block < 1 || o->block % 2 == 0))
+      throw lf::InputError("--block " + std::to_string(o->block) + ": the block size must be odd and >= 1");
+    if (!std::isfinite(o->alpha) || o->alpha < 0)
+      throw lf::InputError("--alpha " + lf::fmt_num(o->alpha) + ": must be a finite number >= 0 (default 0.0625)");
+    if (cmd->count("--max-disparity") && o->max_disparity < 0)
+      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) + ": must be >= 0");
+    const bool all_in_focus = s.algorithm == lf::Algorithm::DM || s.algorithm == lf::Algorithm::DB;
+    if (!o->kmap.empty() && !all_in_focus)
+      throw lf::InputError("--kmap '" + o->kmap + "': a patch-size map applies to --algo dm and db only");
+    if (!o->kmap.empty()) {
+      s.disparity = std::make_shared<const lf::DisparityMap>(lf::load_disparity_csv(o->kmap));
+      if (s.disparity->rows != lf.grid.rows() || s.disparity->cols != lf.grid.cols())
+        throw lf::InputError("--kmap '" + o->kmap + "': the map is " + std::to_string(s.disparity->rows) + "x" +
+                             std::to_string(s.disparity->cols) + " (rows x cols) but the grid has " +
+                             std::to_string(lf.grid.rows()) + "x" + std::to_string(lf.grid.cols()) +
+                             " micro images");
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const lf::ImageF out =
         lf::render(lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast);

@@ -1,0 +1,97 @@
+// `lfview depth`: estimate the patch-size (disparity) map of a light field
+// and write it as CSV, a colour-mapped picture or raw 16-bit gray.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/light_field_options.hpp"
+#include "lfview/disparity_cache.hpp"
+#include "lfview/disparity_io.hpp"
+#include "lfview/error.hpp"
+#include "lfview/image_io.hpp"
+#include "lfview/reference.hpp"
+
+namespace lfapp {
+namespace {
+
+struct DepthOptions {
+  LightFieldOptions lf;
+  int block = 0, max_disparity = -1;
+  double alpha = lf::kDefaultAlpha;
+  bool raw = false, reference = false;
+  std::string output;
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+void register_depth(CLI::App& app) {
+  auto o = std::make_shared<DepthOptions>();
+  CLI::App* cmd = app.add_subcommand("depth",
+                                     "Estimate the patch-size (disparity) map K, one integer per "
+                                     "micro image, and print its statistics.");
+  add_light_field_options(cmd, o->lf);
+  cmd->add_option("--block", o->block,
+                  "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
+                  "odd size <= 3/8 "
+                  "of the MI (27 for 74-pixel MIs).");
+  cmd->add_option(
+      "--alpha", o->alpha,
+      "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. 16); 0 is the plain "
+      "model. Default 0.0625.");
+  cmd->add_option(
+      "--max-disparity", o->max_disparity,
+      "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
+      "disparities. Default: every candidate (the spec).");
+  cmd->add_flag(
+      "--raw", o->raw,
+      "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
+  cmd->add_flag("--reference", o->reference,
+                "Use the slow reference estimator (for checking; the map is identical).");
+  cmd->add_option("-o,--output", o->output,
+                  "Output: K.csv (one line per MI row, comma-separated integers) or K.png (colour "
+                  "map with a "
+                  "legend of patch sizes; see --raw).")
+      ->required();
+  cmd->callback([o, cmd] {
+    const bool csv = ends_with(o->output, ".csv"), png = ends_with(o->output, ".png");
+    if (!csv && !png)
+      throw lf::InputError("-o '" + o->output +
+                           "': the output must end in .csv (the map) or .png (a picture)");
+    if (o->raw && !png) throw lf::InputError("--raw: applies to a .png output only");
+    if (cmd->count("--block") && o->block < 1)
+      throw lf::InputError("--block " + std::to_string(o->block) +
+                           ": the block size must be odd and >= 1");
+    if (cmd->count("--max-disparity") && o->max_disparity < 0)
+      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) +
+                           ": must be >= 0");
+    const lf::LightField lf = open_light_field(o->lf);
+    lf::DisparityParams p;
+    p.view = view_params(o->lf);
+    p.block = o->block;
+    p.alpha = o->alpha;
+    p.max_disparity = o->max_disparity;
+    p = lf::resolve(lf.grid, p);
+    const auto t0 = std::chrono::steady_clock::now();
+    const lf::DisparityMap k =
+        o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (csv)
+      lf::save_disparity_csv(o->output, k);
+    else
+      lf::save_png(o->output, o->raw ? lf::disparity_raw_image(k) : lf::disparity_picture(k));
+    const lf::DisparityStats s = lf::disparity_stats(k);
+    std::printf("%s: %dx%d patch-size map (block %d, alpha %g, PoV %d,%d), estimated in %.1f ms\n",
+                o->output.c_str(), k.rows, k.cols, p.block, p.alpha, p.view.pov_row, p.view.pov_col,
+                ms);
+    std::printf("min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max, s.mean,
+                s.median, s.mode, s.std);
+  });
+}
+
+}  // namespace lfapp
