@@ -180,3 +180,11 @@ TEST_CASE("DB layout: odd patches, windows P*WSP rounded down to odd within the 
   CHECK(wide.window[3] == 15);  // 27 does not fit: the largest odd that does
   CHECK(wide.S == 27);          // the output window is not limited by the MI
 }
+
+TEST_CASE("DM and DB: fast within half a step of the reference on a fractional grid") {
+  lf::LightField lf = lftest::random_light_field(1, 1, 64, 3, 8, 32);
+  lf.grid = lf::LensletGrid(64, 64, lf::GridSpec{11.5, 12.25, 0.5, 1.0});
+  const lf::DisparityMap k = random_map(lf.grid.rows(), lf.grid.cols(), 10, 5);
+  CHECK(lf::max_abs_difference(lf::render_dm(lf, k, {}), lf::reference::render_dm(lf, k, {})) <= kHalfStep);
+  CHECK(lf::max_abs_difference(lf::render_db(lf, k, {}), lf::reference::render_db(lf, k, {})) <= kHalfStep);
+}

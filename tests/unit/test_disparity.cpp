@@ -162,3 +162,10 @@ TEST_CASE("disparity statistics as in thesis appendix B") {
   for (int v : k.k) sq += (v - 40.0 / 6) * (v - 40.0 / 6);
   CHECK(s.std == doctest::Approx(std::sqrt(sq / 6)));  // population standard deviation
 }
+
+TEST_CASE("disparity: fast equals reference on a fractional grid (pitch and origin)") {
+  lf::LightField lf = lftest::random_light_field(1, 1, 64, 3, 8, 31);  // a 64 x 64 image
+  lf.grid = lf::LensletGrid(64, 64, lf::GridSpec{11.5, 12.25, 0.5, 1.0});
+  REQUIRE(lf.grid.cols() == 5);
+  for (double alpha : {0.0, 0.0625}) check_identical(lf, params(5, alpha));
+}
