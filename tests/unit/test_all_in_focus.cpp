@@ -9,7 +9,7 @@
 #include "lfview/demo.hpp"
 #include "lfview/error.hpp"
 #include "lfview/reference.hpp"
-#include "support/light_fields.hpp"
+#include "support/scenes.hpp"
 
 namespace {
 
@@ -40,7 +40,7 @@ lf::ViewParams view(int r, int c, bool flip) {
 }  // namespace
 
 TEST_CASE("DM with a constant map K = P equals SSP with patch size P") {
-  const lf::LightField lf = lftest::random_light_field(4, 5, 11, 3, 8, 3);
+  const lf::LightField lf = lftest::random_scene(4, 5, 11, 3, 8, 3);
   for (bool flip : {false, true})
     for (int P : {1, 4, 7}) {
       const lf::DmParams p{view(1, -1, flip)};
@@ -52,7 +52,7 @@ TEST_CASE("DM with a constant map K = P equals SSP with patch size P") {
 }
 
 TEST_CASE("DB with a constant odd map and a window that fits equals SSPB") {
-  const lf::LightField lf = lftest::random_light_field(4, 5, 15, 3, 8, 4);
+  const lf::LightField lf = lftest::random_scene(4, 5, 15, 3, 8, 4);
   for (bool flip : {false, true})
     for (int P : {3, 5}) {
       const lf::DbParams p{view(0, 1, flip), 1.5, 2.5, 4.0};
@@ -74,7 +74,7 @@ TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random 
     for (bool flip : {false, true}) {
       CAPTURE(c.channels);
       CAPTURE(flip);
-      const lf::LightField lf = lftest::random_light_field(4, 6, 13, c.channels, c.bits, seed++);
+      const lf::LightField lf = lftest::random_scene(4, 6, 13, c.channels, c.bits, seed++);
       const lf::ViewParams v = view(1, 2, flip);
       const int fit = lf::largest_odd_block(lf.grid, v);
       const lf::DisparityMap k = random_map(4, 6, fit - 1, seed++);
@@ -110,7 +110,7 @@ TEST_CASE(
 }
 
 TEST_CASE("DM and DB: a flat image gives K = 0, patch size 1, and the flat value") {
-  const lf::LightField lf = lftest::flat_light_field(3, 4, 9, 51);
+  const lf::LightField lf = lftest::flat_scene(3, 4, 9, 51);
   lf::DisparityParams dp;
   dp.block = 3;
   const lf::DisparityMap k = lf::estimate_disparity(lf, dp);
@@ -125,7 +125,7 @@ TEST_CASE("DM and DB: a flat image gives K = 0, patch size 1, and the flat value
 }
 
 TEST_CASE("DM and DB: a 1x1 grid renders from a given map") {
-  const lf::LightField lf = lftest::random_light_field(1, 1, 9, 3, 8, 8);
+  const lf::LightField lf = lftest::random_scene(1, 1, 9, 3, 8, 8);
   const lf::DisparityMap k(1, 1, 4);
   const lf::ImageF dm = lf::render_dm(lf, k, {});
   CHECK(dm.width == 4);
@@ -136,7 +136,7 @@ TEST_CASE("DM and DB: a 1x1 grid renders from a given map") {
 }
 
 TEST_CASE("DM and DB: invalid maps and parameters are one-line input errors") {
-  const lf::LightField lf = lftest::random_light_field(3, 4, 9, 3, 8, 9);
+  const lf::LightField lf = lftest::random_scene(3, 4, 9, 3, 8, 9);
   CHECK_THROWS_AS(lf::render_dm(lf, lf::DisparityMap(3, 3, 1), {}), lf::InputError);  // wrong size
   CHECK_THROWS_AS(lf::render_db(lf, lf::DisparityMap(4, 4, 1), {}), lf::InputError);
   CHECK_THROWS_AS(lf::reference::render_dm(lf, lf::DisparityMap(3, 3, 1), {}), lf::InputError);
@@ -182,7 +182,7 @@ TEST_CASE("DB layout: odd patches, windows P*WSP rounded down to odd within the 
 }
 
 TEST_CASE("DM and DB: fast within half a step of the reference on a fractional grid") {
-  lf::LightField lf = lftest::random_light_field(1, 1, 64, 3, 8, 32);
+  lf::LightField lf = lftest::random_scene(1, 1, 64, 3, 8, 32);
   lf.grid = lf::LensletGrid(64, 64, lf::GridSpec{11.5, 12.25, 0.5, 1.0});
   const lf::DisparityMap k = random_map(lf.grid.rows(), lf.grid.cols(), 10, 5);
   CHECK(lf::max_abs_difference(lf::render_dm(lf, k, {}), lf::reference::render_dm(lf, k, {})) <= kHalfStep);

@@ -8,7 +8,7 @@
 #include "lfview/disparity_io.hpp"
 #include "lfview/error.hpp"
 #include "lfview/image_io.hpp"
-#include "support/light_fields.hpp"
+#include "support/scenes.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -27,7 +27,7 @@ void write(const std::string& path, const std::string& text) {
 // A small light field file: 4 x 5 MIs of 11 pixels, constant disparity 2.
 std::string small_light_field(const std::string& dir) {
   const std::string path = dir + "/lf.png";
-  lf::save_png(path, lftest::shifted_light_field(4, 5, 11, 2).image);
+  lf::save_png(path, lftest::shifted_scene(4, 5, 11, 2).image);
   return path;
 }
 
@@ -124,7 +124,7 @@ TEST_CASE("lfview depth and render dm/db: invalid input is one line on stderr an
       with({"render"}, {"--algo", "dm", "--kmap", dir + "/missing.csv", "-o", dir + "/o.png"}),
       "missing.csv");
   // A single micro image has no neighbours to estimate from...
-  lf::save_png(dir + "/one.png", lftest::random_light_field(1, 1, 11, 3, 8, 1).image);
+  lf::save_png(dir + "/one.png", lftest::random_scene(1, 1, 11, 3, 8, 1).image);
   check_input_error({"depth", dir + "/one.png", "--mi", "11", "-o", dir + "/k.csv"}, "1x1");
   // ...but renders from a given map.
   write(dir + "/one.csv", "3\n");

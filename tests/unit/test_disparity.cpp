@@ -9,7 +9,7 @@
 #include "lfview/disparity.hpp"
 #include "lfview/error.hpp"
 #include "lfview/reference.hpp"
-#include "support/light_fields.hpp"
+#include "support/scenes.hpp"
 
 namespace {
 
@@ -39,7 +39,7 @@ lf::DisparityMap check_identical(const lf::LightField& lf, const lf::DisparityPa
 TEST_CASE(
     "disparity: thesis fig. 32-35, 3x3 MIs of 7x7 shifted by one pixel, PoV at the centre, block "
     "3") {
-  const lf::LightField lf = lftest::shifted_light_field(3, 3, 7, 1);
+  const lf::LightField lf = lftest::shifted_scene(3, 3, 7, 1);
   // Thesis row = col = 2 is the block's top-left: the block is centred on the
   // MI centre (3, 3), i.e. our PoV offset 0, 0.
   for (double alpha : {0.0, 0.0625}) {
@@ -50,7 +50,7 @@ TEST_CASE(
 
 TEST_CASE("disparity: a constant shift of 3 gives K = 3 everywhere, also off-centre and 16-bit") {
   for (int bits : {8, 16}) {
-    const lf::LightField lf = lftest::shifted_light_field(4, 5, 15, 3, 3, bits);
+    const lf::LightField lf = lftest::shifted_scene(4, 5, 15, 3, 3, bits);
     for (double alpha : {0.0, 0.25}) {
       CHECK(check_identical(lf, params(5, alpha)).k == std::vector<int>(20, 3));
       CHECK(check_identical(lf, params(5, alpha, 1, -1)).k == std::vector<int>(20, 3));
@@ -71,7 +71,7 @@ TEST_CASE("disparity: fast equals reference on random light fields") {
       CAPTURE(c.bits);
       CAPTURE(alpha);
       const lf::LightField lf =
-          lftest::random_light_field(c.rows, c.cols, c.n, c.channels, c.bits, seed++);
+          lftest::random_scene(c.rows, c.cols, c.n, c.channels, c.bits, seed++);
       check_identical(lf, params(c.block, alpha));
       check_identical(lf, params(c.block, alpha, 1, -1));
     }
@@ -94,7 +94,7 @@ TEST_CASE("disparity: fast equals reference on smooth synthetic scenes with many
   // exactly, and alpha decides between SSDs that differ by a few units.
   for (int shift : {0, 1, 2}) {
     const lf::LightField lf =
-        lftest::make_light_field(5, 6, 13, 3, 8, [&](int i, int j, int r, int c, int ch) {
+        lftest::scene_from(5, 6, 13, 3, 8, [&](int i, int j, int r, int c, int ch) {
           return ((c + shift * j) / 3 + (r + shift * i) / 4 + ch) % 4 * 60;
         });
     for (double alpha : {0.0, 0.015625, 0.0625, 0.3}) check_identical(lf, params(5, alpha));
@@ -102,18 +102,18 @@ TEST_CASE("disparity: fast equals reference on smooth synthetic scenes with many
 }
 
 TEST_CASE("disparity: flat image ties everywhere, K = 0") {
-  const lf::LightField lf = lftest::flat_light_field(4, 5, 9);
+  const lf::LightField lf = lftest::flat_scene(4, 5, 9);
   for (double alpha : {0.0, 0.0625, 1e6})
     CHECK(check_identical(lf, params(3, alpha)).k == std::vector<int>(20, 0));
 }
 
 TEST_CASE("disparity: block equal to the MI size has only d = 0") {
-  const lf::LightField lf = lftest::random_light_field(3, 4, 9, 3, 8, 77);
+  const lf::LightField lf = lftest::random_scene(3, 4, 9, 3, 8, 77);
   CHECK(check_identical(lf, params(9, 0.0625)).k == std::vector<int>(12, 0));
 }
 
 TEST_CASE("disparity: max-disparity limits the search (and changes the result)") {
-  const lf::LightField lf = lftest::shifted_light_field(4, 4, 15, 3);
+  const lf::LightField lf = lftest::shifted_scene(4, 4, 15, 3);
   lf::DisparityParams p = params(5, 0.0);
   p.max_disparity = 2;
   const lf::DisparityMap k = check_identical(lf, p);
@@ -121,7 +121,7 @@ TEST_CASE("disparity: max-disparity limits the search (and changes the result)")
 }
 
 TEST_CASE("disparity: invalid parameters are one-line input errors") {
-  const lf::LightField lf = lftest::random_light_field(3, 3, 9, 3, 8, 5);
+  const lf::LightField lf = lftest::random_scene(3, 3, 9, 3, 8, 5);
   CHECK_THROWS_AS(lf::estimate_disparity(lf, params(4, 0)), lf::InputError);   // even
   CHECK_THROWS_AS(lf::estimate_disparity(lf, params(11, 0)), lf::InputError);  // larger than the MI
   CHECK_THROWS_AS(lf::estimate_disparity(lf, params(-3, 0)), lf::InputError);
@@ -131,7 +131,7 @@ TEST_CASE("disparity: invalid parameters are one-line input errors") {
   CHECK_THROWS_AS(lf::estimate_disparity(lf, params(5, 0, 3, 0)),
                   lf::InputError);  // block leaves the MI
   CHECK_THROWS_AS(lf::reference::estimate_disparity(lf, params(4, 0)), lf::InputError);
-  const lf::LightField single = lftest::random_light_field(1, 1, 9, 3, 8, 5);
+  const lf::LightField single = lftest::random_scene(1, 1, 9, 3, 8, 5);
   CHECK_THROWS_AS(lf::estimate_disparity(single, params(3, 0)), lf::InputError);
   CHECK_THROWS_AS(lf::reference::estimate_disparity(single, params(3, 0)), lf::InputError);
   try {
@@ -164,7 +164,7 @@ TEST_CASE("disparity statistics as in thesis appendix B") {
 }
 
 TEST_CASE("disparity: fast equals reference on a fractional grid (pitch and origin)") {
-  lf::LightField lf = lftest::random_light_field(1, 1, 64, 3, 8, 31);  // a 64 x 64 image
+  lf::LightField lf = lftest::random_scene(1, 1, 64, 3, 8, 31);  // a 64 x 64 image
   lf.grid = lf::LensletGrid(64, 64, lf::GridSpec{11.5, 12.25, 0.5, 1.0});
   REQUIRE(lf.grid.cols() == 5);
   for (double alpha : {0.0, 0.0625}) check_identical(lf, params(5, alpha));

@@ -7,10 +7,10 @@
 #include "lfview/disparity_cache.hpp"
 #include "lfview/error.hpp"
 #include "lfview/reference.hpp"
-#include "support/light_fields.hpp"
+#include "support/scenes.hpp"
 
 TEST_CASE("disparity cache: one estimate per key, shared by every caller") {
-  lf::LightField lf = lftest::shifted_light_field(4, 5, 13, 2);
+  lf::LightField lf = lftest::shifted_scene(4, 5, 13, 2);
   lf::DisparityCache cache;
   lf::DisparityParams p;
   p.block = 5;
@@ -41,7 +41,7 @@ TEST_CASE("disparity cache: one estimate per key, shared by every caller") {
 }
 
 TEST_CASE("disparity cache: concurrent callers share one estimate") {
-  const lf::LightField lf = lftest::random_light_field(6, 6, 11, 3, 8, 2);
+  const lf::LightField lf = lftest::random_scene(6, 6, 11, 3, 8, 2);
   lf::DisparityCache cache;
   lf::DisparityParams p;
   p.block = 5;
@@ -50,7 +50,7 @@ TEST_CASE("disparity cache: concurrent callers share one estimate") {
 }
 
 TEST_CASE("disparity cache: invalid parameters throw and cache nothing") {
-  const lf::LightField lf = lftest::random_light_field(3, 3, 9, 3, 8, 2);
+  const lf::LightField lf = lftest::random_scene(3, 3, 9, 3, 8, 2);
   lf::DisparityCache cache;
   lf::DisparityParams p;
   p.block = 4;
@@ -59,7 +59,7 @@ TEST_CASE("disparity cache: invalid parameters throw and cache nothing") {
 }
 
 TEST_CASE("lf::render DM/DB: re-rendering with other WSP, sigma or flip never re-estimates") {
-  const lf::LightField lf = lftest::shifted_light_field(4, 5, 13, 3);
+  const lf::LightField lf = lftest::shifted_scene(4, 5, 13, 3);
   lf::RenderSettings s;
   s.algorithm = lf::Algorithm::DB;
   s.block = 5;
