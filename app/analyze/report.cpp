@@ -36,7 +36,9 @@ ReportFiles write_report(const ReportInput& in, const std::string& dir) {
       files.tables.push_back(rel);
     }
   }
-  md += "---\nEvery table above is also in `tables/` as CSV (full precision); charts are in `charts/`.\n";
+  md +=
+      "---\nEvery table above is also in `tables/` as CSV (full precision); charts are in "
+      "`charts/`.\n";
   lf::save_text_atomically((fs::path(dir) / "report.md").string(), md);
   return files;
 }

@@ -12,7 +12,9 @@ namespace la = lf::analysis;
 
 namespace {
 
-std::string chart_name(int test, const std::string& what) { return "charts/t" + std::to_string(test + 1) + "-" + what + ".png"; }
+std::string chart_name(int test, const std::string& what) {
+  return "charts/t" + std::to_string(test + 1) + "-" + what + ".png";
+}
 
 }  // namespace
 
@@ -76,7 +78,8 @@ std::vector<std::string> parameter_charts(const ReportInput& in, int test, const
     const size_t levels = g.contents.front()->images.size();
     c.values.assign(levels, {});
     for (size_t l = 0; l < levels; ++l)
-      c.series_names.push_back(g.by_label ? g.contents.front()->images[l].label : "level " + std::to_string(l + 1));
+      c.series_names.push_back(g.by_label ? g.contents.front()->images[l].label
+                                          : "level " + std::to_string(l + 1));
     for (const auto* ct : g.contents) {
       c.categories.push_back(in.data->contents[ct->content]);
       for (size_t l = 0; l < levels; ++l) {
@@ -93,9 +96,11 @@ std::vector<std::string> parameter_charts(const ReportInput& in, int test, const
     }
     if (g.average) {
       c.categories.push_back("average");
-      for (size_t l = 0; l < levels && l < g.average->rows.size(); ++l) c.values[l].push_back(g.average->rows[l].share);
+      for (size_t l = 0; l < levels && l < g.average->rows.size(); ++l)
+        c.values[l].push_back(g.average->rows[l].share);
     }
-    const std::string name = chart_name(test, groups.size() > 1 ? "winning-pairs-" + std::to_string(gi + 1) : "winning-pairs");
+    const std::string name = chart_name(
+        test, groups.size() > 1 ? "winning-pairs-" + std::to_string(gi + 1) : "winning-pairs");
     chart::save_png(c, dir + "/" + name, 1000, 560);
     files.push_back(name);
   }
@@ -105,7 +110,8 @@ std::vector<std::string> parameter_charts(const ReportInput& in, int test, const
 std::vector<std::string> jod_chart(const ReportInput& in, int test, const std::string& dir) {
   const la::Analysis& a = *in.analysis;
   chart::XYChart c;
-  c.title = in.data->tests[test].title + ": quality in JOD (95 % bootstrap CIs; each content has its own mean 0)";
+  c.title = in.data->tests[test].title +
+            ": quality in JOD (95 % bootstrap CIs; each content has its own mean 0)";
   c.y_label = "JOD";
   int x = 0;
   for (const auto& j : a.jod) {

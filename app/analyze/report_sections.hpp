@@ -17,7 +17,8 @@ struct Section {
 void put(Section& s, Table t);
 
 std::string class_label(const lf::analysis::ClassRow& c);
-std::string image_label(const lf::analysis::Dataset& d, const lf::analysis::TestTables& t, int stimulus);
+std::string image_label(const lf::analysis::Dataset& d, const lf::analysis::TestTables& t,
+                        int stimulus);
 
 Section overview_section(const ReportInput& in);
 Section screening_section(const ReportInput& in);

@@ -13,18 +13,23 @@ namespace {
 
 using nlohmann::json;
 
-const json& member(const json& j, const std::string& key, const std::string& where, const std::string& file) {
-  if (!j.is_object() || !j.contains(key)) throw lf::InputError(file + ": " + where + ": missing '" + key + "'");
+const json& member(const json& j, const std::string& key, const std::string& where,
+                   const std::string& file) {
+  if (!j.is_object() || !j.contains(key))
+    throw lf::InputError(file + ": " + where + ": missing '" + key + "'");
   return j.at(key);
 }
 
-std::string string_at(const json& j, const std::string& key, const std::string& where, const std::string& file) {
+std::string string_at(const json& j, const std::string& key, const std::string& where,
+                      const std::string& file) {
   const json& v = member(j, key, where, file);
   if (!v.is_string()) throw lf::InputError(file + ": " + where + "." + key + ": must be a string");
   return v.get<std::string>();
 }
 
-std::string value_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+std::string value_text(const json& v) {
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
 
 }  // namespace
 
@@ -49,8 +54,10 @@ lf::analysis::SessionMap read_session_map(const std::string& path) {
     im.algorithm = string_at(images[i], "algorithm", where, path);
     if (images[i].contains("parameters")) {
       const json& p = images[i].at("parameters");
-      if (!p.is_object()) throw lf::InputError(path + ": " + where + ".parameters: must be an object");
-      for (auto it = p.begin(); it != p.end(); ++it) im.parameters.push_back({it.key(), value_text(it.value())});
+      if (!p.is_object())
+        throw lf::InputError(path + ": " + where + ".parameters: must be an object");
+      for (auto it = p.begin(); it != p.end(); ++it)
+        im.parameters.push_back({it.key(), value_text(it.value())});
     }
     if (!path_of.emplace(im.id, im.path).second)
       throw lf::InputError(path + ": " + where + ".id: '" + im.id + "' is used twice");
@@ -64,15 +71,18 @@ lf::analysis::SessionMap read_session_map(const std::string& path) {
   };
   if (j.contains("training"))
     for (size_t i = 0; i < j.at("training").size(); ++i)
-      s.training_pair_ids.push_back(string_at(j.at("training")[i], "id", "training[" + std::to_string(i) + "]", path));
+      s.training_pair_ids.push_back(
+          string_at(j.at("training")[i], "id", "training[" + std::to_string(i) + "]", path));
   const json& tests = member(j, "tests", "session", path);
-  if (!tests.is_array() || tests.empty()) throw lf::InputError(path + ": tests: must be a non-empty array");
+  if (!tests.is_array() || tests.empty())
+    throw lf::InputError(path + ": tests: must be a non-empty array");
   for (size_t t = 0; t < tests.size(); ++t) {
     const std::string where = "tests[" + std::to_string(t) + "]";
     lf::analysis::SessionMap::Test test;
     test.id = string_at(tests[t], "id", where, path);
-    test.title = tests[t].contains("title") && tests[t].at("title").is_string() ? tests[t].at("title").get<std::string>()
-                                                                               : test.id;
+    test.title = tests[t].contains("title") && tests[t].at("title").is_string()
+                     ? tests[t].at("title").get<std::string>()
+                     : test.id;
     const json& pairs = member(tests[t], "pairs", where, path);
     for (size_t p = 0; p < pairs.size(); ++p) {
       const std::string pw = where + ".pairs[" + std::to_string(p) + "]";

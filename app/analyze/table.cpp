@@ -15,7 +15,9 @@ std::string printf_double(const char* fmt, double v) {
   return buf;
 }
 
-std::string full(double v) { return std::isfinite(v) ? printf_double("%.10g", v) : ""; }
+std::string full(double v) {
+  return std::isfinite(v) ? printf_double("%.10g", v) : "";
+}
 
 std::string md_escape(const std::string& s) {
   std::string out;
@@ -32,11 +34,14 @@ std::string md_escape(const std::string& s) {
 
 }  // namespace
 
-Cell text(const std::string& s) { return {s, s}; }
+Cell text(const std::string& s) {
+  return {s, s};
+}
 
 Cell number(double v, int decimals, bool sign) {
   if (!std::isfinite(v)) return {"", ""};
-  const std::string fmt = std::string("%") + (sign ? "+" : "") + "." + std::to_string(decimals) + "f";
+  const std::string fmt =
+      std::string("%") + (sign ? "+" : "") + "." + std::to_string(decimals) + "f";
   std::string md = printf_double(fmt.c_str(), v);
   if (md == "+0." + std::string(decimals, '0') || md == "-0." + std::string(decimals, '0'))
     md = md.substr(1);  // no sign on a rounded zero
@@ -53,7 +58,9 @@ Cell count(double v) {
   return {whole ? printf_double("%.0f", v) : printf_double("%.1f", v), full(v)};
 }
 
-Cell missing(const std::string& md) { return {md, ""}; }
+Cell missing(const std::string& md) {
+  return {md, ""};
+}
 
 std::string to_markdown(const Table& t) {
   std::string s;
@@ -65,7 +72,8 @@ std::string to_markdown(const Table& t) {
   s += "\n";
   for (const auto& row : t.rows) {
     s += "|";
-    for (size_t i = 0; i < t.header.size(); ++i) s += " " + md_escape(i < row.size() ? row[i].md : "") + " |";
+    for (size_t i = 0; i < t.header.size(); ++i)
+      s += " " + md_escape(i < row.size() ? row[i].md : "") + " |";
     s += "\n";
   }
   return s + "\n";
@@ -73,7 +81,8 @@ std::string to_markdown(const Table& t) {
 
 std::string to_csv(const Table& t) {
   std::string s;
-  for (size_t i = 0; i < t.header.size(); ++i) s += (i ? "," : "") + lf::analysis::csv_field(t.header[i]);
+  for (size_t i = 0; i < t.header.size(); ++i)
+    s += (i ? "," : "") + lf::analysis::csv_field(t.header[i]);
   s += "\n";
   for (const auto& row : t.rows) {
     for (size_t i = 0; i < t.header.size(); ++i)
@@ -86,8 +95,10 @@ std::string to_csv(const Table& t) {
 std::string slug(const std::string& s) {
   std::string out;
   for (unsigned char c : s) {
-    if (std::isalnum(c)) out += static_cast<char>(std::tolower(c));
-    else if (!out.empty() && out.back() != '-') out += '-';
+    if (std::isalnum(c))
+      out += static_cast<char>(std::tolower(c));
+    else if (!out.empty() && out.back() != '-')
+      out += '-';
   }
   while (!out.empty() && out.back() == '-') out.pop_back();
   return out.empty() ? "x" : out;

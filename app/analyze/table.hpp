@@ -13,9 +13,9 @@ struct Cell {
 
 Cell text(const std::string& s);
 Cell number(double v, int decimals, bool sign = false);  // NaN -> "inconclusive"/"" per `missing`
-Cell percent(double v);                                   // "37.50 %"
-Cell count(double v);                                     // "4", "4.5"
-Cell missing(const std::string& md);                      // e.g. "Inconclusive", CSV empty
+Cell percent(double v);                                  // "37.50 %"
+Cell count(double v);                                    // "4", "4.5"
+Cell missing(const std::string& md);                     // e.g. "Inconclusive", CSV empty
 
 struct Table {
   std::string id;     // file name of its CSV (without .csv)

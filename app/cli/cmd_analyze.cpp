@@ -25,7 +25,8 @@ struct AnalyzeOptions {
 void run(const AnalyzeOptions& o) {
   namespace la = lf::analysis;
   if (o.bootstrap < 500)
-    throw lf::InputError("--bootstrap " + std::to_string(o.bootstrap) + " is too few resamples: give 500 or more");
+    throw lf::InputError("--bootstrap " + std::to_string(o.bootstrap) +
+                         " is too few resamples: give 500 or more");
   if (!(o.min_consistency >= 0 && o.min_consistency <= 1))
     throw lf::InputError("--min-consistency must be in 0..1");
   if (!(o.outlier_dist > 0)) throw lf::InputError("--outlier-dist must be positive");
@@ -33,11 +34,14 @@ void run(const AnalyzeOptions& o) {
   if (!votes.bad.empty()) {
     const size_t shown = std::min<size_t>(votes.bad.size(), 20);
     for (size_t i = 0; i < shown; ++i)
-      std::fprintf(stderr, "%s: %s\n", o.skip_bad_rows ? "skipped" : "bad row", votes.bad[i].message().c_str());
-    if (votes.bad.size() > shown) std::fprintf(stderr, "... and %zu more\n", votes.bad.size() - shown);
+      std::fprintf(stderr, "%s: %s\n", o.skip_bad_rows ? "skipped" : "bad row",
+                   votes.bad[i].message().c_str());
+    if (votes.bad.size() > shown)
+      std::fprintf(stderr, "... and %zu more\n", votes.bad.size() - shown);
     if (!o.skip_bad_rows)
-      throw lf::InputError(std::to_string(votes.bad.size()) + " malformed row(s) in the votes (first: " +
-                           votes.bad.front().message() + "); fix them or give --skip-bad-rows to skip them");
+      throw lf::InputError(std::to_string(votes.bad.size()) +
+                           " malformed row(s) in the votes (first: " + votes.bad.front().message() +
+                           "); fix them or give --skip-bad-rows to skip them");
     std::fprintf(stderr, "lfview: skipped %zu malformed row(s)\n", votes.bad.size());
   }
   la::SessionMap session;
@@ -58,39 +62,50 @@ void run(const AnalyzeOptions& o) {
   in.analysis = &analysis;
   in.charts = !o.no_charts;
   const report::ReportFiles files = report::write_report(in, o.output);
-  std::printf("wrote %s/report.md, %zu tables (CSV) and %zu charts (PNG)\n", o.output.c_str(), files.tables.size(),
-              files.charts.size());
+  std::printf("wrote %s/report.md, %zu tables (CSV) and %zu charts (PNG)\n", o.output.c_str(),
+              files.tables.size(), files.charts.size());
 }
 
 }  // namespace
 
 void register_analyze(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "analyze",
-      "Analyse paired-comparison votes: the thesis's tables (chapter 6), Scheffe's ANOVA, JOD scales with bootstrap "
-      "CIs and observer screening, written as REPORT_DIR/report.md with CSV tables and PNG charts.");
-  cmd->add_option("votes", o->votes, "Votes CSV files (the voting mode's format), analysed together.")
+  CLI::App* cmd = app.add_subcommand("analyze",
+                                     "Analyse paired-comparison votes: the thesis's tables "
+                                     "(chapter 6), Scheffe's ANOVA, JOD scales with bootstrap "
+                                     "CIs and observer screening, written as REPORT_DIR/report.md "
+                                     "with CSV tables and PNG charts.");
+  cmd->add_option("votes", o->votes,
+                  "Votes CSV files (the voting mode's format), analysed together.")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--session", o->session,
-                  "Session file (JSON) that names each image's content, algorithm and parameters and the tests; "
-                  "without it image paths name the conditions and each 'session' value of the votes is a test.")
+                  "Session file (JSON) that names each image's content, algorithm and parameters "
+                  "and the tests; "
+                  "without it image paths name the conditions and each 'session' value of the "
+                  "votes is a test.")
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->output, "Report folder (created when missing; files in it are replaced).")
+  cmd->add_option("-o,--output", o->output,
+                  "Report folder (created when missing; files in it are replaced).")
       ->required();
   cmd->add_flag("--skip-bad-rows", o->skip_bad_rows,
-                "Skip malformed rows (listed on stderr and in the report) instead of refusing; default: refuse.");
-  cmd->add_option("--bootstrap", o->bootstrap,
-                  "Bootstrap resamples of participants for the 95 % JOD confidence intervals, at least 500; "
-                  "default 1000.");
-  cmd->add_option("--seed", o->seed, "Seed of the bootstrap (the report is reproducible from it); default 1.");
-  cmd->add_option("--min-consistency", o->min_consistency,
-                  "Flag participants whose XY/YX consistency (share of pairs voted with the same sign in both "
-                  "orders) is below this, 0..1; default 0.5.");
-  cmd->add_option("--outlier-dist", o->outlier_dist,
-                  "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5.");
-  cmd->add_flag("--no-charts", o->no_charts, "Write no PNG charts (they need gnuplot); default: write them.");
+                "Skip malformed rows (listed on stderr and in the report) instead of refusing; "
+                "default: refuse.");
+  cmd->add_option(
+      "--bootstrap", o->bootstrap,
+      "Bootstrap resamples of participants for the 95 % JOD confidence intervals, at least 500; "
+      "default 1000.");
+  cmd->add_option("--seed", o->seed,
+                  "Seed of the bootstrap (the report is reproducible from it); default 1.");
+  cmd->add_option(
+      "--min-consistency", o->min_consistency,
+      "Flag participants whose XY/YX consistency (share of pairs voted with the same sign in both "
+      "orders) is below this, 0..1; default 0.5.");
+  cmd->add_option(
+      "--outlier-dist", o->outlier_dist,
+      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5.");
+  cmd->add_flag("--no-charts", o->no_charts,
+                "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });
 }
 

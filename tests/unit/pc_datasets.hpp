@@ -25,7 +25,8 @@ inline bool present(const std::string& file) {
 }
 
 inline std::vector<lf::analysis::CsvRecord> records(const std::string& file) {
-  auto recs = lf::analysis::parse_csv(lf::analysis::read_text_file(lftest::shared_path("data/pc/" + file)));
+  auto recs =
+      lf::analysis::parse_csv(lf::analysis::read_text_file(lftest::shared_path("data/pc/" + file)));
   recs.erase(recs.begin());  // header
   return recs;
 }
@@ -35,7 +36,8 @@ inline std::vector<lf::analysis::CsvRecord> records(const std::string& file) {
 inline std::vector<Choice> tone_mapping_choices() {
   std::vector<Choice> out;
   for (const auto& r : records("pwcmp_ex3_tmo_cmp_data.csv"))
-    out.push_back({r.fields.at(0), r.fields.at(2), r.fields.at(3), r.fields.at(4), r.fields.at(5) == "1"});
+    out.push_back(
+        {r.fields.at(0), r.fields.at(2), r.fields.at(3), r.fields.at(4), r.fields.at(5) == "1"});
   return out;
 }
 
@@ -44,7 +46,8 @@ inline std::vector<Choice> tone_mapping_choices() {
 inline std::vector<Choice> sharpening_choices() {
   std::vector<Choice> out;
   for (const auto& r : records("lukas_sharpening_pc.csv"))
-    out.push_back({r.fields.at(0), r.fields.at(1), r.fields.at(2), r.fields.at(3), r.fields.at(4) == "1"});
+    out.push_back(
+        {r.fields.at(0), r.fields.at(1), r.fields.at(2), r.fields.at(3), r.fields.at(4) == "1"});
   return out;
 }
 

@@ -32,7 +32,8 @@ TEST_CASE("distributions: normal CDF, log-CDF, quantile and Mills ratio") {
 
 TEST_CASE("distributions: incomplete beta and the F distribution") {
   CHECK(regularized_beta(1, 1, 0.3) == doctest::Approx(0.3));
-  CHECK(regularized_beta(2, 3, 0.4) == doctest::Approx(0.5248).epsilon(1e-12));  // 1 - (1-x)^3 (1+3x)... exact
+  CHECK(regularized_beta(2, 3, 0.4) ==
+        doctest::Approx(0.5248).epsilon(1e-12));  // 1 - (1-x)^3 (1+3x)... exact
   CHECK(regularized_beta(0.5, 0.5, 0.5) == doctest::Approx(0.5));
   // F(2, 8): P(F > 4.459) = 0.05 (table value), P(F > 8.649) = 0.01.
   CHECK(f_survival(4.45897, 2, 8) == doctest::Approx(0.05).epsilon(1e-4));
@@ -58,7 +59,7 @@ TEST_CASE("distributions: MATLAB-style quantiles and binomial log-probabilities"
   const std::vector<double> v = {5, 1, 4, 2, 3};
   CHECK(quantile_matlab(v, 0.5) == 3);
   CHECK(quantile_matlab(v, 0.25) == doctest::Approx(1.75));  // (i-0.5)/n placement
-  CHECK(quantile_matlab(v, 0.05) == 1);                       // clamped
+  CHECK(quantile_matlab(v, 0.05) == 1);                      // clamped
   CHECK(quantile_matlab(v, 0.99) == 5);
   CHECK(quantile_matlab({1, 2, 3, 4}, 0.75) == doctest::Approx(3.5));
   CHECK(std::exp(log_binomial_pmf(2, 5, 0.3)) == doctest::Approx(0.3087));

@@ -32,8 +32,9 @@ Dataset simulate_votes(const std::vector<double>& quality, int participants, uns
           const int left = order == 0 ? i : j, right = order == 0 ? j : i;
           const double z = quality[right] - quality[left] + noise(rng);
           const int size = std::min(3, 1 + static_cast<int>(std::abs(z)));
-          csv << "p" << p << ",sim,1,1,pair" << i << j << "," << (order == 0 ? "XY" : "YX") << ",img" << left
-              << ".png,img" << right << ".png," << (z > 0 ? size : -size) << ",900,2026-01-01T00:00:00.000Z\n";
+          csv << "p" << p << ",sim,1,1,pair" << i << j << "," << (order == 0 ? "XY" : "YX")
+              << ",img" << left << ".png,img" << right << ".png," << (z > 0 ? size : -size)
+              << ",900,2026-01-01T00:00:00.000Z\n";
         }
   VoteTable t;
   parse_votes_text(csv.str(), "sim.csv", t);
@@ -44,13 +45,15 @@ Dataset simulate_votes(const std::vector<double>& quality, int participants, uns
 // The JOD scale of the one content, in image order img0, img1, ...
 std::vector<double> in_image_order(const Dataset& d, const Unit& u, const std::vector<double>& v) {
   std::vector<double> out(v.size());
-  for (size_t c = 0; c < u.stimuli.size(); ++c) out[std::stoi(d.stimuli[u.stimuli[c]].label.substr(3))] = v[c];
+  for (size_t c = 0; c < u.stimuli.size(); ++c)
+    out[std::stoi(d.stimuli[u.stimuli[c]].label.substr(3))] = v[c];
   return out;
 }
 
 }  // namespace
 
-TEST_CASE("jod: votes simulated from known qualities are recovered within the CIs, which shrink with N") {
+TEST_CASE(
+    "jod: votes simulated from known qualities are recovered within the CIs, which shrink with N") {
   std::vector<double> truth = {0.0, 0.4, 1.1, 1.6, 2.4};
   double mean = 0;
   for (double q : truth) mean += q / truth.size();
@@ -59,14 +62,17 @@ TEST_CASE("jod: votes simulated from known qualities are recovered within the CI
   o.bootstrap = 300;
   int inside = 0, total = 0;
   for (unsigned seed : {3u, 4u}) {
-    const Dataset small = simulate_votes(truth, 16, seed), big = simulate_votes(truth, 64, seed + 10);
+    const Dataset small = simulate_votes(truth, 16, seed),
+                  big = simulate_votes(truth, 64, seed + 10);
     const Analysis a = analyze(small, o), b = analyze(big, o);
     REQUIRE(a.jod.size() == 1);
     const Unit& ua = a.units[a.jod[0].unit];
     const auto jod = in_image_order(small, ua, a.jod[0].result.jod);
-    const auto lo = in_image_order(small, ua, a.jod[0].result.low), hi = in_image_order(small, ua, a.jod[0].result.high);
+    const auto lo = in_image_order(small, ua, a.jod[0].result.low),
+               hi = in_image_order(small, ua, a.jod[0].result.high);
     const Unit& ub = b.units[b.jod[0].unit];
-    const auto lo2 = in_image_order(big, ub, b.jod[0].result.low), hi2 = in_image_order(big, ub, b.jod[0].result.high);
+    const auto lo2 = in_image_order(big, ub, b.jod[0].result.low),
+               hi2 = in_image_order(big, ub, b.jod[0].result.high);
     for (size_t c = 0; c < truth.size(); ++c) {
       CAPTURE(c);
       inside += truth[c] >= lo[c] && truth[c] <= hi[c];

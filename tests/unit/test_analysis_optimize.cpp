@@ -20,7 +20,8 @@ TEST_CASE("optimize: quadratic bowl is solved to the tolerance") {
   };
   const MinimizeResult r = minimize_bfgs(f, std::vector<double>(8, 5.0));
   REQUIRE(r.converged);
-  for (size_t i = 0; i < 8; ++i) CHECK(r.x[i] == doctest::Approx(static_cast<double>(i)).epsilon(1e-9));
+  for (size_t i = 0; i < 8; ++i)
+    CHECK(r.x[i] == doctest::Approx(static_cast<double>(i)).epsilon(1e-9));
   CHECK(r.iterations < 60);
 }
 

@@ -99,7 +99,7 @@ TEST_CASE("scheffe: Ura by hand, two stimuli, one subject with an order bias") {
   CHECK(r.main_effects[0] == doctest::Approx(-0.5));
   CHECK(r.main_effects[1] == doctest::Approx(0.5));
   CHECK(r.order_effect == doctest::Approx(2));
-  CHECK(r.term("main effect").ss == doctest::Approx(2.0));  // 2 stimuli x (1 - 3)^2 / (2 t n)
+  CHECK(r.term("main effect").ss == doctest::Approx(2.0));   // 2 stimuli x (1 - 3)^2 / (2 t n)
   CHECK(r.term("order effect").ss == doctest::Approx(8.0));  // 16 / 2
   CHECK(r.term("total").ss == doctest::Approx(10.0));
   CHECK(r.term("error").df == 0);
@@ -126,8 +126,8 @@ TEST_CASE("scheffe: two stimuli test the main effect against main x subject (a p
 }
 
 TEST_CASE("scheffe: incomplete or repeated designs are refused with a reason") {
-  CHECK_THROWS_WITH_AS(scheffe_ura(2, 1, {{0, 0, 1, 1}}), doctest::Contains("did not judge pair 1-0"),
-                       lf::InputError);
+  CHECK_THROWS_WITH_AS(scheffe_ura(2, 1, {{0, 0, 1, 1}}),
+                       doctest::Contains("did not judge pair 1-0"), lf::InputError);
   CHECK_THROWS_WITH_AS(scheffe_ura(2, 1, {{0, 0, 1, 1}, {0, 0, 1, 2}, {0, 1, 0, 1}}),
                        doctest::Contains("more than once"), lf::InputError);
   CHECK_THROWS_AS(scheffe_nakaya(1, 1, {}), lf::InputError);

@@ -26,8 +26,8 @@ std::string votes_csv(const std::vector<std::string>& rows, const std::string& s
     std::string p, pair, order, left, right, score;
     std::getline(ss, p, ','), std::getline(ss, pair, ','), std::getline(ss, order, ',');
     std::getline(ss, left, ','), std::getline(ss, right, ','), std::getline(ss, score, ',');
-    o << p << "," << session << ",1," << trial++ << "," << pair << "," << order << "," << left << "," << right << ","
-      << score << ",1000,2026-01-01T00:00:00.000Z\n";
+    o << p << "," << session << ",1," << trial++ << "," << pair << "," << order << "," << left
+      << "," << right << "," << score << ",1000,2026-01-01T00:00:00.000Z\n";
   }
   return o.str();
 }
@@ -136,8 +136,10 @@ TEST_CASE("thesis: algorithm confidence averages over the presentations won only
   // Session: images x1, x2 of algorithm X, y1, y2 of Y; two pairs (X vs Y).
   SessionMap s;
   s.name = "s";
-  s.images = {{"x1.png", "x1", "c1", "X", {}}, {"y1.png", "y1", "c1", "Y", {}},
-              {"x2.png", "x2", "c2", "X", {}}, {"y2.png", "y2", "c2", "Y", {}}};
+  s.images = {{"x1.png", "x1", "c1", "X", {}},
+              {"y1.png", "y1", "c1", "Y", {}},
+              {"x2.png", "x2", "c2", "X", {}},
+              {"y2.png", "y2", "c2", "Y", {}}};
   s.tests = {{"xy", "X vs Y", {"p1", "p2"}}};
   s.pairs = {{"p1", {"x1.png", "y1.png"}}, {"p2", {"x2.png", "y2.png"}}};
   // p1 XY: 4 of 5 prefer X (A) -> X wins with IC 80; p1 YX: 3 of 5 prefer X -> IC 60;
@@ -179,11 +181,13 @@ TEST_CASE("thesis: per-parameter tables and their average by value or by level")
     for (int k = 0; k < 3; ++k) {
       const int ps = (std::string(c) == "c1" ? 7 : 9) + 2 * k;
       const std::string id = std::string(c) + "-" + std::to_string(ps);
-      s.images.push_back({id + ".png", id, c, "sspb", {{"ps", std::to_string(ps)}, {"sigma", "8"}}});
+      s.images.push_back(
+          {id + ".png", id, c, "sspb", {{"ps", std::to_string(ps)}, {"sigma", "8"}}});
     }
   s.tests = {{"ps", "PS", {"a", "b", "c", "d", "e", "f"}}};
-  s.pairs = {{"a", {"c1-7.png", "c1-9.png"}},  {"b", {"c1-9.png", "c1-11.png"}}, {"c", {"c1-7.png", "c1-11.png"}},
-             {"d", {"c2-9.png", "c2-11.png"}}, {"e", {"c2-11.png", "c2-13.png"}}, {"f", {"c2-9.png", "c2-13.png"}}};
+  s.pairs = {{"a", {"c1-7.png", "c1-9.png"}},   {"b", {"c1-9.png", "c1-11.png"}},
+             {"c", {"c1-7.png", "c1-11.png"}},  {"d", {"c2-9.png", "c2-11.png"}},
+             {"e", {"c2-11.png", "c2-13.png"}}, {"f", {"c2-9.png", "c2-13.png"}}};
   std::vector<std::string> rows;
   for (const auto& [id, ab] : s.pairs) {  // the larger PS always wins, except a draw on e XY
     const int v = id == "e" ? 0 : 2;
@@ -230,7 +234,9 @@ TEST_CASE("thesis: swapping A and B negates every score and swaps every winner")
     CHECK(y.sd == doctest::Approx(x.sd));
     CHECK(y.negative_confidence == doctest::Approx(x.positive_confidence));
     CHECK(y.confidence == doctest::Approx(x.confidence));
-    const Winner flipped = x.winner == Winner::A ? Winner::B : x.winner == Winner::B ? Winner::A : Winner::Draw;
+    const Winner flipped = x.winner == Winner::A   ? Winner::B
+                           : x.winner == Winner::B ? Winner::A
+                                                   : Winner::Draw;
     CHECK(y.winner == flipped);
   }
   CHECK(b.overall_score == doctest::Approx(-a.overall_score));
@@ -247,8 +253,10 @@ TEST_CASE("thesis: duplicating every participant changes no statistic except N")
       for (int j = i + 1; j < 3; ++j) {
         const std::string id = imgs[i].substr(0, 1) + imgs[j].substr(0, 1);
         const int v = (xy[p] + i - j) % 4, w = (yx[p] - i + 2 * j) % 4;
-        rows.push_back("p" + std::to_string(p) + "," + id + ",XY," + imgs[i] + "," + imgs[j] + "," + std::to_string(v));
-        rows.push_back("p" + std::to_string(p) + "," + id + ",YX," + imgs[j] + "," + imgs[i] + "," + std::to_string(w));
+        rows.push_back("p" + std::to_string(p) + "," + id + ",XY," + imgs[i] + "," + imgs[j] + "," +
+                       std::to_string(v));
+        rows.push_back("p" + std::to_string(p) + "," + id + ",YX," + imgs[j] + "," + imgs[i] + "," +
+                       std::to_string(w));
       }
   twice = rows;
   for (const auto& r : rows) twice.push_back("copy-" + r);
@@ -267,7 +275,8 @@ TEST_CASE("thesis: duplicating every participant changes no statistic except N")
   CHECK(b.overall_score == doctest::Approx(a.overall_score));
   for (size_t k = 0; k < a.classes.size(); ++k) {
     CHECK(b.classes[k].winning_pairs == a.classes[k].winning_pairs);
-    CHECK((std::isnan(a.classes[k].confidence) || b.classes[k].confidence == doctest::Approx(a.classes[k].confidence)));
+    CHECK((std::isnan(a.classes[k].confidence) ||
+           b.classes[k].confidence == doctest::Approx(a.classes[k].confidence)));
   }
   for (size_t k = 0; k < a.contents[0].images.size(); ++k)
     CHECK(b.contents[0].images[k].share == doctest::Approx(a.contents[0].images[k].share));
@@ -279,7 +288,8 @@ TEST_CASE("thesis: duplicating every participant changes no statistic except N")
   REQUIRE(y.scheffe[0].result);
   CHECK(y.scheffe[0].result->subjects == 2 * x.scheffe[0].result->subjects);
   for (int i = 0; i < 3; ++i)
-    CHECK(y.scheffe[0].result->main_effects[i] == doctest::Approx(x.scheffe[0].result->main_effects[i]));
+    CHECK(y.scheffe[0].result->main_effects[i] ==
+          doctest::Approx(x.scheffe[0].result->main_effects[i]));
   CHECK(y.scheffe[0].result->order_effect == doctest::Approx(x.scheffe[0].result->order_effect));
   for (size_t p = 0; p < x.screening.size(); ++p)
     CHECK(y.screening[p].consistency == doctest::Approx(x.screening[p].consistency));

@@ -24,7 +24,8 @@ ComparisonMatrix matrix(int n, std::initializer_list<double> values) {
 
 // Observers who each compare every pair of conditions `reps` times,
 // choosing with the Thurstone probability of the true JOD scores.
-std::vector<ComparisonMatrix> simulate(const std::vector<double>& truth, int observers, int reps, unsigned seed) {
+std::vector<ComparisonMatrix> simulate(const std::vector<double>& truth, int observers, int reps,
+                                       unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   const int n = static_cast<int>(truth.size());
@@ -35,8 +36,10 @@ std::vector<ComparisonMatrix> simulate(const std::vector<double>& truth, int obs
       for (int j = i + 1; j < n; ++j)
         for (int r = 0; r < reps; ++r) {
           const double p = normal_cdf((truth[i] - truth[j]) / kJodSigma);
-          if (u(rng) < p) m(i, j) += 1;
-          else m(j, i) += 1;
+          if (u(rng) < p)
+            m(i, j) += 1;
+          else
+            m(j, i) += 1;
         }
     out.push_back(m);
   }
@@ -115,7 +118,8 @@ TEST_CASE("thurstone: bad matrices are refused") {
   CHECK_THROWS_AS(pw_scale(matrix(2, {0, NAN, 2, 0})), lf::InputError);
 }
 
-TEST_CASE("thurstone: simulated votes are recovered within the bootstrap CIs, which shrink with N") {
+TEST_CASE(
+    "thurstone: simulated votes are recovered within the bootstrap CIs, which shrink with N") {
   const std::vector<double> truth = centred({0.0, 0.6, 1.3, 2.0, 3.2});
   int inside = 0, total = 0;
   for (unsigned seed : {11u, 12u, 13u}) {
@@ -154,15 +158,19 @@ TEST_CASE("thurstone: the bootstrap is reproducible from its seed and significan
   CHECK(a.p_value(0, 2) < a.p_value(0, 1));
 }
 
-TEST_CASE("thurstone: outside check, pwcmp tone-mapping data: the outlier analysis finds bab and M02") {
+TEST_CASE(
+    "thurstone: outside check, pwcmp tone-mapping data: the outlier analysis finds bab and M02") {
   if (!pctest::present("pwcmp_ex3_tmo_cmp_data.csv")) {
     MESSAGE("skipped: ../shared/data/pc/pwcmp_ex3_tmo_cmp_data.csv is missing");
     return;
   }
   const auto choices = pctest::tone_mapping_choices();
-  const auto conds = pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.a], m[c.b]; });
-  const auto scenes = pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.group]; });
-  const auto observers = pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.observer]; });
+  const auto conds =
+      pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.a], m[c.b]; });
+  const auto scenes =
+      pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.group]; });
+  const auto observers =
+      pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.observer]; });
   REQUIRE(choices.size() == 1213);
   REQUIRE(observers.size() == 18);
   const int n = static_cast<int>(conds.size());
@@ -175,8 +183,10 @@ TEST_CASE("thurstone: outside check, pwcmp tone-mapping data: the outlier analys
       for (const auto& c : choices)
         if (c.group == scene && c.observer == observers[o]) {
           const int a = pctest::index_of(conds, c.a), b = pctest::index_of(conds, c.b);
-          if (c.a_selected) m(a, b) += 1;
-          else m(b, a) += 1;
+          if (c.a_selected)
+            m(a, b) += 1;
+          else
+            m(b, a) += 1;
           any = true;
         }
       if (any) g.matrices.push_back(m), g.observers.push_back(static_cast<int>(o));
@@ -193,21 +203,25 @@ TEST_CASE("thurstone: outside check, pwcmp tone-mapping data: the outlier analys
   CHECK(flagged == "M02 bab ");
 }
 
-TEST_CASE("thurstone: outside check, sureal's sharpening data: classical Thurstone scores to 1e-5") {
+TEST_CASE(
+    "thurstone: outside check, sureal's sharpening data: classical Thurstone scores to 1e-5") {
   if (!pctest::present("lukas_sharpening_pc.csv")) {
     MESSAGE("skipped: ../shared/data/pc/lukas_sharpening_pc.csv is missing");
     return;
   }
   const auto choices = pctest::sharpening_choices();
   REQUIRE(choices.size() == 2128);
-  const auto conds = pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.a], m[c.b]; });
+  const auto conds =
+      pctest::unique_sorted(choices, [](const pctest::Choice& c, auto& m) { m[c.a], m[c.b]; });
   REQUIRE(conds.size() == 40);
   const int n = 40;
   ComparisonMatrix wins(n);
   for (const auto& c : choices) {
     const int a = pctest::index_of(conds, c.a), b = pctest::index_of(conds, c.b);
-    if (c.a_selected) wins(a, b) += 1;
-    else wins(b, a) += 1;
+    if (c.a_selected)
+      wins(a, b) += 1;
+    else
+      wins(b, a) += 1;
   }
   const std::vector<double> z = z_scores(thurstone_mle(wins, 1e-8 / n));
   CHECK(std::abs(z[pctest::index_of(conds, "Caps1")] - 0.3791409) < 1e-5);

@@ -26,7 +26,8 @@ TEST_CASE("votes: CSV fields may be quoted, hold commas, quotes and CRLF line en
 
 TEST_CASE("votes: good rows are read, YX rows know their images A and B") {
   VoteTable t;
-  parse_votes_text(kHeader + "p1,s,1,1,ab,XY,a.png,b.png,2" + kTail + "\np1,s,1,2,ab,YX,b.png,a.png,-1" + kTail +
+  parse_votes_text(kHeader + "p1,s,1,1,ab,XY,a.png,b.png,2" + kTail +
+                       "\np1,s,1,2,ab,YX,b.png,a.png,-1" + kTail +
                        "\np1,s,1,T1,tr,XY,a.png,c.png,0" + kTail + "\n",
                    "v.csv", t);
   REQUIRE(t.bad.empty());
@@ -40,10 +41,10 @@ TEST_CASE("votes: good rows are read, YX rows know their images A and B") {
 TEST_CASE("votes: malformed rows are reported with file and line") {
   VoteTable t;
   parse_votes_text(kHeader + "p1,s,1,1,ab,XY,a.png,b.png,2" + kTail + "\n" +  // line 2: fine
-                       "p1,s,1,2,ab,XY,a.png,b.png\n" +                        // 3: 8 columns
-                       "p1,s,1,3,cd,XY,c.png,d.png,4" + kTail + "\n" +          // 4: score
-                       "p1,s,1,4,cd,ZZ,c.png,d.png,1" + kTail + "\n" +          // 5: order
-                       "p1,s,1,5,cd,XY,c.png,d.png,1.5" + kTail + "\n",         // 6: not an integer
+                       "p1,s,1,2,ab,XY,a.png,b.png\n" +                       // 3: 8 columns
+                       "p1,s,1,3,cd,XY,c.png,d.png,4" + kTail + "\n" +        // 4: score
+                       "p1,s,1,4,cd,ZZ,c.png,d.png,1" + kTail + "\n" +        // 5: order
+                       "p1,s,1,5,cd,XY,c.png,d.png,1.5" + kTail + "\n",       // 6: not an integer
                    "bad.csv", t);
   REQUIRE(t.bad.size() == 4);
   CHECK(t.bad[0].message().rfind("bad.csv:3: 8 columns, expected 11", 0) == 0);
@@ -55,15 +56,16 @@ TEST_CASE("votes: malformed rows are reported with file and line") {
 
 TEST_CASE("votes: a wrong header is not a votes file") {
   VoteTable t;
-  CHECK_THROWS_WITH_AS(parse_votes_text("participant,score\np,1\n", "x.csv", t), doctest::Contains("x.csv:1: the header"),
-                       lf::InputError);
+  CHECK_THROWS_WITH_AS(parse_votes_text("participant,score\np,1\n", "x.csv", t),
+                       doctest::Contains("x.csv:1: the header"), lf::InputError);
   CHECK_THROWS_AS(parse_votes_text("", "empty.csv", t), lf::InputError);
 }
 
 TEST_CASE("votes: a pair that changes its images and a repeated vote are bad rows") {
   VoteTable t;
-  parse_votes_text(kHeader + "p1,s,1,1,ab,XY,a.png,b.png,2" + kTail + "\np2,s,1,1,ab,XY,a.png,c.png,2" + kTail +
-                       "\np1,s,1,2,ab,XY,a.png,b.png,1" + kTail + "\np1,s,1,3,ab,YX,b.png,a.png,1" + kTail + "\n",
+  parse_votes_text(kHeader + "p1,s,1,1,ab,XY,a.png,b.png,2" + kTail +
+                       "\np2,s,1,1,ab,XY,a.png,c.png,2" + kTail + "\np1,s,1,2,ab,XY,a.png,b.png,1" +
+                       kTail + "\np1,s,1,3,ab,YX,b.png,a.png,1" + kTail + "\n",
                    "v.csv", t);
   check_consistency(t);
   REQUIRE(t.bad.size() == 2);

@@ -16,7 +16,9 @@ namespace {
 
 const std::string kExample = std::string(LFVIEW_SOURCE_DIR) + "/examples/analysis/";
 
-std::string slurp(const std::string& p) { return lf::analysis::read_text_file(p); }
+std::string slurp(const std::string& p) {
+  return lf::analysis::read_text_file(p);
+}
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -26,15 +28,16 @@ void write(const std::string& path, const std::string& text) {
 
 TEST_CASE("cli analyze: the example session gives the report, its CSV tables and charts") {
   const std::string dir = lftest::scratch_dir("analyze-example") + "/report";
-  const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session", kExample + "session.json", "-o",
-                                     dir, "--bootstrap", "500"});
+  const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session",
+                                     kExample + "session.json", "-o", dir, "--bootstrap", "500"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string md = slurp(dir + "/report.md");
-  for (const char* heading : {"## Observer screening", "## Test 1: SSP vs SSPB", "### Individual analysis",
-                              "### Group analysis", "## Test 2: SSPB: patch size", "#### bike",
-                              "### Average over contents: all contents", "### Scheffe's paired comparison",
-                              "### Quality scales in JOD", "Yardstick (Tukey HSD"})
+  for (const char* heading :
+       {"## Observer screening", "## Test 1: SSP vs SSPB", "### Individual analysis",
+        "### Group analysis", "## Test 2: SSPB: patch size", "#### bike",
+        "### Average over contents: all contents", "### Scheffe's paired comparison",
+        "### Quality scales in JOD", "Yardstick (Tukey HSD"})
     CHECK_MESSAGE(md.find(heading) != std::string::npos, heading);
   // The two simulated misfits are flagged.
   CHECK(md.find("| P07 |") != std::string::npos);
@@ -56,8 +59,9 @@ TEST_CASE("cli analyze: the example session gives the report, its CSV tables and
 TEST_CASE("cli analyze: the same seed gives the same JOD intervals") {
   const std::string base = lftest::scratch_dir("analyze-seed");
   for (const char* name : {"a", "b"}) {
-    const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session", kExample + "session.json", "-o",
-                                       base + "/" + name, "--bootstrap", "500", "--seed", "7", "--no-charts"});
+    const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session",
+                                       kExample + "session.json", "-o", base + "/" + name,
+                                       "--bootstrap", "500", "--seed", "7", "--no-charts"});
     REQUIRE(r.exit_code == 0);
   }
   CHECK(slurp(base + "/a/tables/t3-jod-fredo.csv") == slurp(base + "/b/tables/t3-jod-fredo.csv"));
@@ -72,14 +76,19 @@ TEST_CASE("cli analyze: malformed rows are refused with file and line, or skippe
   for (int n = 1; std::getline(in, line); ++n) {
     if (n == 3) line = "P01,analysis-example,1,2,x,XY,a.png";  // wrong column count
     out += line + "\n";
-    if (n == 6) out += "P99,analysis-example,1,1,ssp-sspb-bike-9,XY,stimuli/bike-ssp-9.png,"
-                       "stimuli/bike-sspb-9-13.png,5,100,2026-12-15T10:00:00.000Z\n";  // line 7: score
-    if (n == 8) out += "P99,analysis-example,1,1,ssp-sspb-bike-7,RL,stimuli/bike-ssp-7.png,"
-                       "stimuli/bike-sspb-7-9.png,1,100,2026-12-15T10:00:00.000Z\n";  // line 10: order
+    if (n == 6)
+      out +=
+          "P99,analysis-example,1,1,ssp-sspb-bike-9,XY,stimuli/bike-ssp-9.png,"
+          "stimuli/bike-sspb-9-13.png,5,100,2026-12-15T10:00:00.000Z\n";  // line 7: score
+    if (n == 8)
+      out +=
+          "P99,analysis-example,1,1,ssp-sspb-bike-7,RL,stimuli/bike-ssp-7.png,"
+          "stimuli/bike-sspb-7-9.png,1,100,2026-12-15T10:00:00.000Z\n";  // line 10: order
   }
   write(dir + "/bad.csv", out);
-  const auto refused = lftest::run_lfview(
-      {"analyze", dir + "/bad.csv", "--session", kExample + "session.json", "-o", dir + "/r", "--no-charts"});
+  const auto refused =
+      lftest::run_lfview({"analyze", dir + "/bad.csv", "--session", kExample + "session.json", "-o",
+                          dir + "/r", "--no-charts"});
   CHECK(refused.exit_code == 2);
   CHECK(refused.err.find("bad.csv:3: 7 columns, expected 11") != std::string::npos);
   CHECK(refused.err.find("bad.csv:7: score '5' is not an integer in -3..3") != std::string::npos);
@@ -87,8 +96,9 @@ TEST_CASE("cli analyze: malformed rows are refused with file and line, or skippe
   CHECK(refused.err.find("3 malformed row(s)") != std::string::npos);
   CHECK(refused.err.find("--skip-bad-rows") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir + "/r/report.md"));
-  const auto skipped = lftest::run_lfview({"analyze", dir + "/bad.csv", "--session", kExample + "session.json", "-o",
-                                           dir + "/r", "--no-charts", "--skip-bad-rows", "--bootstrap", "500"});
+  const auto skipped =
+      lftest::run_lfview({"analyze", dir + "/bad.csv", "--session", kExample + "session.json", "-o",
+                          dir + "/r", "--no-charts", "--skip-bad-rows", "--bootstrap", "500"});
   INFO(skipped.err);
   REQUIRE(skipped.exit_code == 0);
   CHECK(skipped.err.find("skipped 3 malformed row(s)") != std::string::npos);
@@ -105,7 +115,8 @@ TEST_CASE("cli analyze: votes alone, and the errors of its options") {
   const std::string md = slurp(dir + "/r/report.md");
   CHECK(md.find("no session file: image paths name the conditions") != std::string::npos);
   CHECK(md.find("| image A (-) |") != std::string::npos);
-  const auto few = lftest::run_lfview({"analyze", kExample + "votes.csv", "-o", dir + "/x", "--bootstrap", "100"});
+  const auto few = lftest::run_lfview(
+      {"analyze", kExample + "votes.csv", "-o", dir + "/x", "--bootstrap", "100"});
   CHECK(few.exit_code == 2);
   CHECK(few.err.find("--bootstrap 100 is too few resamples") != std::string::npos);
   write(dir + "/header.csv", "who,what\n");
@@ -120,32 +131,37 @@ TEST_CASE("cli analyze: votes alone, and the errors of its options") {
 
 TEST_CASE("cli analyze: reads the session files that lfview batch writes") {
   const std::string dir = lftest::scratch_dir("analyze-batch");
-  const auto batch = lftest::run_lfview(
-      {"batch", std::string(LFVIEW_SOURCE_DIR) + "/examples/tiny-plan.json", "-o", dir + "/stimuli", "-q"});
+  const auto batch =
+      lftest::run_lfview({"batch", std::string(LFVIEW_SOURCE_DIR) + "/examples/tiny-plan.json",
+                          "-o", dir + "/stimuli", "-q"});
   REQUIRE(batch.exit_code == 0);
   const auto session = nlohmann::json::parse(slurp(dir + "/stimuli/session.json"));
   std::map<std::string, std::string> path;
   for (const auto& im : session["images"]) path[im["id"]] = im["path"];
-  std::string votes = "participant,session,version,trial,pair_id,order,left,right,score,rt_ms,time_utc\n";
+  std::string votes =
+      "participant,session,version,trial,pair_id,order,left,right,score,rt_ms,time_utc\n";
   int trial = 0;
   for (int p = 1; p <= 3; ++p)
     for (const auto& t : session["tests"])
       for (const auto& pr : t["pairs"]) {
         const std::string a = path[pr["a"]], b = path[pr["b"]], id = pr["id"];
         // B (larger patch size or SSPB) is preferred, a little less in YX.
-        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id + ",XY," + a + "," + b +
-                 ",2,800,2026-12-15T10:00:00.000Z\n";
-        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id + ",YX," + b + "," + a +
-                 "," + std::to_string(p == 3 ? 1 : -1) + ",800,2026-12-15T10:00:00.000Z\n";
+        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id +
+                 ",XY," + a + "," + b + ",2,800,2026-12-15T10:00:00.000Z\n";
+        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id +
+                 ",YX," + b + "," + a + "," + std::to_string(p == 3 ? 1 : -1) +
+                 ",800,2026-12-15T10:00:00.000Z\n";
       }
   write(dir + "/votes.csv", votes);
-  const auto r = lftest::run_lfview({"analyze", dir + "/votes.csv", "--session", dir + "/stimuli/session.json", "-o",
-                                     dir + "/report", "--no-charts", "--bootstrap", "500"});
+  const auto r =
+      lftest::run_lfview({"analyze", dir + "/votes.csv", "--session", dir + "/stimuli/session.json",
+                          "-o", dir + "/report", "--no-charts", "--bootstrap", "500"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string md = slurp(dir + "/report/report.md");
   CHECK(md.find("## Test 1: SSP vs SSPB") != std::string::npos);
-  CHECK(md.find("| sspb (+) | 4 |") != std::string::npos);  // 2 pairs x 2 orders, all won by SSPB (P3 dissents in YX)
+  CHECK(md.find("| sspb (+) | 4 |") !=
+        std::string::npos);  // 2 pairs x 2 orders, all won by SSPB (P3 dissents in YX)
   CHECK(md.find("| ps=3, ws=3 |") != std::string::npos);
   CHECK(md.find("## Test 2: SSPB: patch size") != std::string::npos);
 }

@@ -21,7 +21,9 @@ bool algorithm_test(const Dataset& d, int test) {
   return false;
 }
 
-int sign(int v) { return (v > 0) - (v < 0); }
+int sign(int v) {
+  return (v > 0) - (v < 0);
+}
 
 }  // namespace
 
@@ -32,7 +34,8 @@ bool in_unit(const Dataset& d, const Unit& u, int pair) {
 
 int condition_of(const Dataset& d, const Unit& u, int stimulus) {
   if (u.algorithms) {
-    const auto it = std::find(u.conditions.begin(), u.conditions.end(), d.stimuli[stimulus].algorithm);
+    const auto it =
+        std::find(u.conditions.begin(), u.conditions.end(), d.stimuli[stimulus].algorithm);
     return it == u.conditions.end() ? -1 : static_cast<int>(it - u.conditions.begin());
   }
   const auto it = std::find(u.stimuli.begin(), u.stimuli.end(), stimulus);
@@ -51,14 +54,16 @@ std::vector<Unit> analysis_units(const Dataset& d, int test) {
         if (d.pairs[p].content == c)
           for (int s : {d.pairs[p].a, d.pairs[p].b}) {
             const std::string& alg = d.stimuli[s].algorithm;
-            if (std::find(u.conditions.begin(), u.conditions.end(), alg) == u.conditions.end()) u.conditions.push_back(alg);
+            if (std::find(u.conditions.begin(), u.conditions.end(), alg) == u.conditions.end())
+              u.conditions.push_back(alg);
             if (std::find(all.begin(), all.end(), alg) == all.end()) all.push_back(alg);
           }
       units.push_back(u);
     }
     if (info.contents.size() > 1) {
       Unit u;
-      u.test = test, u.content = -1, u.name = "all contents", u.algorithms = true, u.conditions = all;
+      u.test = test, u.content = -1, u.name = "all contents", u.algorithms = true,
+      u.conditions = all;
       units.push_back(u);
     }
     return units;
@@ -70,7 +75,8 @@ std::vector<Unit> analysis_units(const Dataset& d, int test) {
     const int c = ct.content;
     std::vector<int> stimuli;
     std::vector<std::string> labels;
-    for (const ImageWins& iw : ct.images) stimuli.push_back(iw.stimulus), labels.push_back(iw.label);
+    for (const ImageWins& iw : ct.images)
+      stimuli.push_back(iw.stimulus), labels.push_back(iw.label);
     std::vector<std::pair<int, int>> edges;
     for (int p : info.pairs)
       if (d.pairs[p].content == c) edges.push_back({d.pairs[p].a, d.pairs[p].b});
@@ -97,7 +103,8 @@ std::vector<Unit> analysis_units(const Dataset& d, int test) {
       u.test = test, u.content = c;
       u.name = d.contents[c] + (parts > 1 ? " (part " + std::to_string(k + 1) + ")" : "");
       for (size_t i = 0; i < stimuli.size(); ++i)
-        if (part[stimuli[i]] == k) u.stimuli.push_back(stimuli[i]), u.conditions.push_back(labels[i]);
+        if (part[stimuli[i]] == k)
+          u.stimuli.push_back(stimuli[i]), u.conditions.push_back(labels[i]);
       units.push_back(u);
     }
   }
@@ -113,15 +120,19 @@ std::vector<ComparisonMatrix> unit_matrices(const Dataset& d, const Unit& u) {
     const int ca = condition_of(d, u, p.a), cb = condition_of(d, u, p.b);
     if (ca < 0 || cb < 0 || ca == cb) continue;
     ComparisonMatrix& w = m[j.participant];
-    if (j.normalized > 0) w(cb, ca) += 1;
-    else if (j.normalized < 0) w(ca, cb) += 1;
-    else w(ca, cb) += 0.5, w(cb, ca) += 0.5;
+    if (j.normalized > 0)
+      w(cb, ca) += 1;
+    else if (j.normalized < 0)
+      w(ca, cb) += 1;
+    else
+      w(ca, cb) += 0.5, w(cb, ca) += 0.5;
   }
   return m;
 }
 
 Analysis analyze(const Dataset& d, const AnalysisOptions& opt) {
-  if (opt.bootstrap < 1) throw InputError("--bootstrap must be at least 1 (got " + std::to_string(opt.bootstrap) + ")");
+  if (opt.bootstrap < 1)
+    throw InputError("--bootstrap must be at least 1 (got " + std::to_string(opt.bootstrap) + ")");
   Analysis a;
   a.options = opt;
   for (size_t t = 0; t < d.tests.size(); ++t) {
@@ -139,7 +150,8 @@ Analysis analyze(const Dataset& d, const AnalysisOptions& opt) {
     for (size_t p = 0; p < all.size(); ++p) {
       double trials = 0;
       for (double v : all[p].data) trials += v;
-      if (trials > 0) g.matrices.push_back(all[p]), g.observers.push_back(static_cast<int>(p)), total += all[p];
+      if (trials > 0)
+        g.matrices.push_back(all[p]), g.observers.push_back(static_cast<int>(p)), total += all[p];
     }
     if (g.matrices.empty()) continue;
     JodScale j;
@@ -157,7 +169,8 @@ Analysis analyze(const Dataset& d, const AnalysisOptions& opt) {
   }
   // Observer screening.
   const OutlierResult out = pw_outlier_analysis(groups, static_cast<int>(d.participants.size()));
-  std::map<std::pair<int, int>, std::map<int, int>> orders;  // (participant, pair) -> order -> normalised
+  std::map<std::pair<int, int>, std::map<int, int>>
+      orders;  // (participant, pair) -> order -> normalised
   a.screening.resize(d.participants.size());
   for (const Judgement& j : d.judgements) {
     orders[{j.participant, j.pair}][static_cast<int>(j.order)] = j.normalized;

@@ -18,7 +18,8 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
   }
   // Per participant: ordered (left, right) condition pair -> first-favouring scores.
   std::map<int, std::map<std::pair<int, int>, std::vector<double>>> by_participant;
-  std::map<std::pair<int, int>, std::map<int, std::pair<int, int>>> blocks;  // (participant, pair) -> order -> cells
+  std::map<std::pair<int, int>, std::map<int, std::pair<int, int>>>
+      blocks;  // (participant, pair) -> order -> cells
   for (const Judgement& j : d.judgements) {
     if (!in_unit(d, u, j.pair)) continue;
     const PairInfo& p = d.pairs[j.pair];
@@ -42,7 +43,8 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
       ++excluded;
       continue;
     }
-    for (const auto& [ij, scores] : cells) data.push_back({complete, ij.first, ij.second, scores.front()});
+    for (const auto& [ij, scores] : cells)
+      data.push_back({complete, ij.first, ij.second, scores.front()});
     ++complete;
   }
   if (complete >= 2) {

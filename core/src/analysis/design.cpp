@@ -10,7 +10,9 @@
 namespace lf::analysis {
 namespace {
 
-std::string where(const VoteRecord& v) { return v.file + ":" + std::to_string(v.line); }
+std::string where(const VoteRecord& v) {
+  return v.file + ":" + std::to_string(v.line);
+}
 
 // File name without folder and extension.
 std::string stem(const std::string& path) {
@@ -21,7 +23,9 @@ std::string stem(const std::string& path) {
   return s;
 }
 
-bool separator(char c) { return c == '-' || c == '_' || c == '.' || c == ' '; }
+bool separator(char c) {
+  return c == '-' || c == '_' || c == '.' || c == ' ';
+}
 
 // The longest common prefix of the names that ends at a word boundary in
 // every one of them ("fredo-ssp-9", "fredo-sspb-9" -> "fredo").
@@ -73,7 +77,8 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
   std::map<std::string, int> participants;
   std::vector<const VoteRecord*> test_votes;
   std::set<std::string> training_ids;
-  if (session) training_ids.insert(session->training_pair_ids.begin(), session->training_pair_ids.end());
+  if (session)
+    training_ids.insert(session->training_pair_ids.begin(), session->training_pair_ids.end());
   for (const VoteRecord& v : votes) {
     if (v.training() || training_ids.count(v.pair_id)) {
       ++d.training_votes;
@@ -81,14 +86,15 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
     }
     test_votes.push_back(&v);
   }
-  if (test_votes.empty()) throw InputError("the votes files hold no test votes (only training or nothing)");
+  if (test_votes.empty())
+    throw InputError("the votes files hold no test votes (only training or nothing)");
 
   std::map<std::pair<std::string, std::string>, int> pair_index;  // (votes session, pair_id)
   if (session) {
     std::map<std::string, const SessionMap::Image*> by_path;
     for (const auto& im : session->images) by_path[im.path] = &im;
     std::map<std::string, std::pair<std::string, std::string>> pair_images(session->pairs.begin(),
-                                                                            session->pairs.end());
+                                                                           session->pairs.end());
     std::map<std::string, int> test_of_pair, stimulus_of_path, content_index;
     for (size_t t = 0; t < session->tests.size(); ++t) {
       d.tests.push_back({session->tests[t].id, session->tests[t].title, {}, {}});
@@ -99,25 +105,28 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
       if (it != stimulus_of_path.end()) return it->second;
       auto im = by_path.find(path);
       if (im == by_path.end())
-        throw InputError(where(v) + ": image '" + path + "' is not in the session '" + session->name + "'");
-      const int c = intern(content_index, im->second->content, static_cast<int>(content_index.size()));
+        throw InputError(where(v) + ": image '" + path + "' is not in the session '" +
+                         session->name + "'");
+      const int c =
+          intern(content_index, im->second->content, static_cast<int>(content_index.size()));
       if (c == static_cast<int>(d.contents.size())) d.contents.push_back(im->second->content);
-      d.stimuli.push_back({path, im->second->id, im->second->content, im->second->algorithm, im->second->parameters});
+      d.stimuli.push_back({path, im->second->id, im->second->content, im->second->algorithm,
+                           im->second->parameters});
       return stimulus_of_path[path] = static_cast<int>(d.stimuli.size()) - 1;
     };
     for (const VoteRecord* v : test_votes) {
       if (v->session != session->name)
-        throw InputError(where(*v) + ": a vote of session '" + v->session + "', but the session file is '" +
-                         session->name + "'");
+        throw InputError(where(*v) + ": a vote of session '" + v->session +
+                         "', but the session file is '" + session->name + "'");
       auto t = test_of_pair.find(v->pair_id);
       if (t == test_of_pair.end())
-        throw InputError(where(*v) + ": pair '" + v->pair_id + "' is not a test pair of session '" + session->name +
-                         "'");
+        throw InputError(where(*v) + ": pair '" + v->pair_id + "' is not a test pair of session '" +
+                         session->name + "'");
       const auto& expected = pair_images.at(v->pair_id);
       if (expected.first != v->image_a() || expected.second != v->image_b())
-        throw InputError(where(*v) + ": pair '" + v->pair_id + "' shows '" + v->image_a() + "' (A) and '" +
-                         v->image_b() + "' (B), but the session pairs '" + expected.first + "' and '" +
-                         expected.second + "'");
+        throw InputError(where(*v) + ": pair '" + v->pair_id + "' shows '" + v->image_a() +
+                         "' (A) and '" + v->image_b() + "' (B), but the session pairs '" +
+                         expected.first + "' and '" + expected.second + "'");
       const auto key = std::make_pair(v->session, v->pair_id);
       if (!pair_index.count(key)) {
         PairInfo p;
@@ -125,8 +134,9 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
         p.a = stimulus(v->image_a(), *v), p.b = stimulus(v->image_b(), *v);
         p.content = content_index.at(d.stimuli[p.a].content);
         if (d.stimuli[p.b].content != d.stimuli[p.a].content)
-          d.notes.push_back("pair '" + p.id + "' compares images of two contents ('" + d.stimuli[p.a].content +
-                            "', '" + d.stimuli[p.b].content + "'); it is counted under the first");
+          d.notes.push_back("pair '" + p.id + "' compares images of two contents ('" +
+                            d.stimuli[p.a].content + "', '" + d.stimuli[p.b].content +
+                            "'); it is counted under the first");
         pair_index[key] = static_cast<int>(d.pairs.size());
         d.pairs.push_back(p);
       }
@@ -150,8 +160,10 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
       const auto key = std::make_pair(v->session, v->pair_id);
       if (pair_index.count(key)) continue;
       auto stimulus = [&](const std::string& path) {
-        const int s = intern(stimulus_index, std::make_pair(t, path), static_cast<int>(d.stimuli.size()));
-        if (s == static_cast<int>(d.stimuli.size())) d.stimuli.push_back({path, stem(path), "", "", {}});
+        const int s =
+            intern(stimulus_index, std::make_pair(t, path), static_cast<int>(d.stimuli.size()));
+        if (s == static_cast<int>(d.stimuli.size()))
+          d.stimuli.push_back({path, stem(path), "", "", {}});
         return s;
       };
       PairInfo p;
@@ -167,7 +179,8 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
     std::map<int, int> content_of_root;
     std::vector<std::vector<int>> members;
     for (size_t s = 0; s < d.stimuli.size(); ++s) {
-      const int c = intern(content_of_root, uf.find(static_cast<int>(s)), static_cast<int>(members.size()));
+      const int c =
+          intern(content_of_root, uf.find(static_cast<int>(s)), static_cast<int>(members.size()));
       if (c == static_cast<int>(members.size())) members.emplace_back();
       members[c].push_back(static_cast<int>(s));
     }
@@ -190,8 +203,9 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
       if (!unique)
         for (int s : members[c]) d.stimuli[s].label = d.stimuli[s].path;
     }
-    d.notes.push_back("no session file: image paths name the conditions, each votes 'session' value is a test, "
-                      "and contents are the connected groups of compared images");
+    d.notes.push_back(
+        "no session file: image paths name the conditions, each votes 'session' value is a test, "
+        "and contents are the connected groups of compared images");
   }
   for (size_t p = 0; p < d.pairs.size(); ++p) {
     TestInfo& t = d.tests[d.pairs[p].test];
@@ -200,8 +214,10 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
       t.contents.push_back(d.pairs[p].content);
   }
   for (const VoteRecord* v : test_votes) {
-    const int participant = intern(participants, v->participant, static_cast<int>(d.participants.size()));
-    if (participant == static_cast<int>(d.participants.size())) d.participants.push_back(v->participant);
+    const int participant =
+        intern(participants, v->participant, static_cast<int>(d.participants.size()));
+    if (participant == static_cast<int>(d.participants.size()))
+      d.participants.push_back(v->participant);
     Judgement j;
     j.participant = participant;
     j.pair = pair_index.at({v->session, v->pair_id});

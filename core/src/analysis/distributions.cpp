@@ -6,8 +6,8 @@
 #include <limits>
 #include <map>
 #include <mutex>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 
 namespace lf::analysis {
 namespace {
@@ -97,9 +97,13 @@ double range_cdf(double w, int k) {
 
 }  // namespace
 
-double normal_pdf(double x) { return kInvSqrt2Pi * std::exp(-0.5 * x * x); }
+double normal_pdf(double x) {
+  return kInvSqrt2Pi * std::exp(-0.5 * x * x);
+}
 
-double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+double normal_cdf(double x) {
+  return 0.5 * std::erfc(-x / std::sqrt(2.0));
+}
 
 double log_normal_cdf(double x) {
   if (x > -30) return std::log(normal_cdf(x));
@@ -125,7 +129,7 @@ double normal_quantile(double p) {
   }
   // Acklam's rational approximation (relative error 1.2e-9), then Halley
   // steps on Phi for full precision.
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
                              1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
                              6.680131188771972e+01, -1.328068155288572e+01};
@@ -158,7 +162,8 @@ double normal_quantile(double p) {
 }
 
 double regularized_beta(double a, double b, double x) {
-  if (!(a > 0 && b > 0) || !(x >= 0 && x <= 1)) throw std::domain_error("regularized_beta: bad argument");
+  if (!(a > 0 && b > 0) || !(x >= 0 && x <= 1))
+    throw std::domain_error("regularized_beta: bad argument");
   if (x == 0 || x == 1) return x;
   if (x > (a + 1) / (a + b + 2)) return 1 - regularized_beta(b, a, 1 - x);
   // Continued fraction by the modified Lentz method.
@@ -186,8 +191,8 @@ double regularized_beta(double a, double b, double x) {
     h *= del;
     if (std::abs(del - 1) < 1e-16) break;
   }
-  const double front =
-      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
+                                a * std::log(x) + b * std::log1p(-x));
   return front * h / a;
 }
 

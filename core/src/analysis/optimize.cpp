@@ -66,7 +66,8 @@ double wolfe_search(LineFunction& phi, double f0, double g0, double t1, double* 
       double gj;
       const double fj = phi(tj, &gj);
       if (!std::isfinite(fj) || too_high(tj, fj) || fj > flo + slack) {
-        hi = tj, fhi = std::isfinite(fj) ? fj : std::numeric_limits<double>::max(), ghi = std::isfinite(gj) ? gj : 0;
+        hi = tj, fhi = std::isfinite(fj) ? fj : std::numeric_limits<double>::max(),
+        ghi = std::isfinite(gj) ? gj : 0;
       } else {
         if (std::abs(gj) <= -c2 * g0) {
           *f_out = fj;
@@ -88,7 +89,8 @@ double wolfe_search(LineFunction& phi, double f0, double g0, double t1, double* 
     double g;
     const double fv = phi(t, &g);
     if (!std::isfinite(fv) || too_high(t, fv) || (it > 0 && fv > f_prev + slack))
-      return zoom(t_prev, f_prev, g_prev, t, std::isfinite(fv) ? fv : std::numeric_limits<double>::max(),
+      return zoom(t_prev, f_prev, g_prev, t,
+                  std::isfinite(fv) ? fv : std::numeric_limits<double>::max(),
                   std::isfinite(g) ? g : 0);
     if (std::abs(g) <= -c2 * g0) {
       *f_out = fv;
@@ -103,7 +105,8 @@ double wolfe_search(LineFunction& phi, double f0, double g0, double t1, double* 
 
 }  // namespace
 
-MinimizeResult minimize_bfgs(const Objective& f, std::vector<double> x, const MinimizeOptions& opt) {
+MinimizeResult minimize_bfgs(const Objective& f, std::vector<double> x,
+                             const MinimizeOptions& opt) {
   const size_t n = x.size();
   MinimizeResult r;
   std::vector<double> g(n, 0.0);
@@ -171,7 +174,8 @@ MinimizeResult minimize_bfgs(const Objective& f, std::vector<double> x, const Mi
       const double yHy = dot(y, Hy);
       for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < n; ++j)
-          H[i * n + j] += -rho * (Hy[i] * s[j] + s[i] * Hy[j]) + (rho * rho * yHy + rho) * s[i] * s[j];
+          H[i * n + j] +=
+              -rho * (Hy[i] * s[j] + s[i] * Hy[j]) + (rho * rho * yHy + rho) * s[i] * s[j];
     }
     if (step < opt.step_tolerance && std::abs(f_old - fx) <= 1e-16 * std::abs(fx)) {
       r.message = "step below tolerance";

@@ -19,7 +19,8 @@ struct IndexDraw {
   std::mt19937_64 rng;
   explicit IndexDraw(std::uint64_t seed) : rng(seed) {}
   int operator()(int k) {
-    return static_cast<int>((static_cast<unsigned __int128>(rng()) * static_cast<unsigned>(k)) >> 64);
+    return static_cast<int>((static_cast<unsigned __int128>(rng()) * static_cast<unsigned>(k)) >>
+                            64);
   }
 };
 
@@ -40,7 +41,8 @@ double BootstrapResult::p_value(int i, int j) const {
   return 2 * normal_cdf(-diff / std::sqrt(v));
 }
 
-BootstrapResult pw_scale_bootstrap(const std::vector<ComparisonMatrix>& per_observer, const BootstrapOptions& opt) {
+BootstrapResult pw_scale_bootstrap(const std::vector<ComparisonMatrix>& per_observer,
+                                   const BootstrapOptions& opt) {
   if (per_observer.empty()) throw InputError("bootstrap: no observers");
   if (opt.resamples < 1) throw InputError("bootstrap: resamples must be at least 1");
   const int n = per_observer.front().n, k = static_cast<int>(per_observer.size());
@@ -73,7 +75,8 @@ BootstrapResult pw_scale_bootstrap(const std::vector<ComparisonMatrix>& per_obse
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
         double s = 0;
-        for (int b = 0; b < opt.resamples; ++b) s += (reps[b][i] - mean[i]) * (reps[b][j] - mean[j]);
+        for (int b = 0; b < opt.resamples; ++b)
+          s += (reps[b][i] - mean[i]) * (reps[b][j] - mean[j]);
         r.covariance[static_cast<size_t>(i) * n + j] = s / (opt.resamples - 1);
       }
   return r;
@@ -85,7 +88,8 @@ OutlierResult pw_outlier_analysis(const std::vector<OutlierGroup>& groups, int o
   std::vector<double> sum(observer_count, 0.0);
   r.pairs.assign(observer_count, 0);
   for (const OutlierGroup& g : groups) {
-    if (g.matrices.size() != g.observers.size()) throw InputError("outlier analysis: observers and matrices differ");
+    if (g.matrices.size() != g.observers.size())
+      throw InputError("outlier analysis: observers and matrices differ");
     if (g.matrices.size() < 2) continue;  // nobody to compare with
     const int n = g.matrices.front().n;
     ComparisonMatrix total(n);
@@ -124,7 +128,8 @@ OutlierResult pw_outlier_analysis(const std::vector<OutlierGroup>& groups, int o
   const double q1 = quantile_matlab(known, 0.25), iqr = quantile_matlab(known, 0.75) - q1;
   for (int o = 0; o < observer_count; ++o) {
     const double l = r.log_likelihood[o];
-    if (r.pairs[o] > 0 && l < q1) r.dist_l[o] = iqr > 0 ? (q1 - l) / iqr : std::numeric_limits<double>::infinity();
+    if (r.pairs[o] > 0 && l < q1)
+      r.dist_l[o] = iqr > 0 ? (q1 - l) / iqr : std::numeric_limits<double>::infinity();
   }
   return r;
 }

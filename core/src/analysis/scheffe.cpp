@@ -16,7 +16,8 @@ struct Cube {
   int t, n;
   std::vector<double> x;
   std::vector<int> seen;
-  Cube(int t_, int n_) : t(t_), n(n_), x(static_cast<size_t>(t_) * t_ * n_, 0.0), seen(x.size(), 0) {}
+  Cube(int t_, int n_)
+      : t(t_), n(n_), x(static_cast<size_t>(t_) * t_ * n_, 0.0), seen(x.size(), 0) {}
   size_t at(int l, int i, int j) const { return (static_cast<size_t>(l) * t + i) * t + j; }
 };
 
@@ -25,25 +26,27 @@ Cube fill(int t, int n, const std::vector<GradedComparison>& data, bool ordered)
   if (n < 1) throw InputError("Scheffe: need at least 1 subject");
   Cube c(t, n);
   for (const auto& g : data) {
-    if (g.subject < 0 || g.subject >= n || g.first < 0 || g.first >= t || g.second < 0 || g.second >= t ||
-        g.first == g.second || !std::isfinite(g.score))
-      throw InputError("Scheffe: judgement out of range (subject " + std::to_string(g.subject) + ", pair " +
-                       std::to_string(g.first) + "-" + std::to_string(g.second) + ")");
+    if (g.subject < 0 || g.subject >= n || g.first < 0 || g.first >= t || g.second < 0 ||
+        g.second >= t || g.first == g.second || !std::isfinite(g.score))
+      throw InputError("Scheffe: judgement out of range (subject " + std::to_string(g.subject) +
+                       ", pair " + std::to_string(g.first) + "-" + std::to_string(g.second) + ")");
     int i = g.first, j = g.second;
     double s = g.score;
     if (!ordered && i > j) std::swap(i, j), s = -s;
     const size_t k = c.at(g.subject, i, j);
     if (c.seen[k]++)
-      throw InputError("Scheffe: subject " + std::to_string(g.subject) + " judged pair " + std::to_string(g.first) +
-                       "-" + std::to_string(g.second) + " more than once");
+      throw InputError("Scheffe: subject " + std::to_string(g.subject) + " judged pair " +
+                       std::to_string(g.first) + "-" + std::to_string(g.second) +
+                       " more than once");
     c.x[k] = s;
   }
   for (int l = 0; l < n; ++l)
     for (int i = 0; i < t; ++i)
       for (int j = 0; j < t; ++j)
         if (i != j && (ordered || i < j) && !c.seen[c.at(l, i, j)])
-          throw InputError("Scheffe: subject " + std::to_string(l) + " did not judge pair " + std::to_string(i) +
-                           "-" + std::to_string(j) + (ordered ? " in this order" : ""));
+          throw InputError("Scheffe: subject " + std::to_string(l) + " did not judge pair " +
+                           std::to_string(i) + "-" + std::to_string(j) +
+                           (ordered ? " in this order" : ""));
   return c;
 }
 
@@ -168,13 +171,16 @@ ScheffeResult scheffe_ura(int t, int n, const std::vector<GradedComparison>& dat
     r.subject_order[l] = xl[l] / pairs - r.order_effect;
   }
   s_delta_b -= s_delta;
-  const int df_total = t * (t - 1) * n, df_a = t - 1, df_ab = (t - 1) * (n - 1), df_g = (t - 1) * (t - 2) / 2,
-            df_d = 1, df_db = n - 1;
+  const int df_total = t * (t - 1) * n, df_a = t - 1, df_ab = (t - 1) * (n - 1),
+            df_g = (t - 1) * (t - 2) / 2, df_d = 1, df_db = n - 1;
   const int df_e = df_total - df_a - df_ab - df_g - df_d - df_db;
   const double s_e = st - (s_alpha + s_alpha_b + s_gamma + s_delta + s_delta_b);
-  r.terms = {make_term("main effect", s_alpha, df_a),     make_term("main x subject", s_alpha_b, df_ab),
-             make_term("combination", s_gamma, df_g),     make_term("order effect", s_delta, df_d),
-             make_term("order x subject", s_delta_b, df_db), make_term("error", s_e, df_e),
+  r.terms = {make_term("main effect", s_alpha, df_a),
+             make_term("main x subject", s_alpha_b, df_ab),
+             make_term("combination", s_gamma, df_g),
+             make_term("order effect", s_delta, df_d),
+             make_term("order x subject", s_delta_b, df_db),
+             make_term("error", s_e, df_e),
              make_term("total", st, df_total)};
   finish(r, 2.0 * t * n);
   return r;
@@ -212,7 +218,8 @@ ScheffeResult scheffe_nakaya(int t, int n, const std::vector<GradedComparison>& 
   for (int i = 0; i < t; ++i)
     for (int j = i + 1; j < t; ++j) s_gamma += xij[i * t + j] * xij[i * t + j] / n;
   s_gamma -= s_alpha;
-  const int df_total = t * (t - 1) / 2 * n, df_a = t - 1, df_ab = (t - 1) * (n - 1), df_g = (t - 1) * (t - 2) / 2;
+  const int df_total = t * (t - 1) / 2 * n, df_a = t - 1, df_ab = (t - 1) * (n - 1),
+            df_g = (t - 1) * (t - 2) / 2;
   const int df_e = df_total - df_a - df_ab - df_g;
   const double s_e = st - s_alpha - s_alpha_b - s_gamma;
   r.terms = {make_term("main effect", s_alpha, df_a), make_term("main x subject", s_alpha_b, df_ab),

@@ -77,8 +77,12 @@ void fill_classes(const Dataset& d, TestTables& t) {
   for (const GroupRow& g : t.groups) {
     const PairInfo& p = d.pairs[g.pair];
     switch (g.stats.winner) {
-      case GroupWinner::Inconclusive: ++t.inconclusive_groups; break;
-      case GroupWinner::Draw: ++t.draw_groups; break;
+      case GroupWinner::Inconclusive:
+        ++t.inconclusive_groups;
+        break;
+      case GroupWinner::Draw:
+        ++t.draw_groups;
+        break;
       case GroupWinner::A:
       case GroupWinner::B: {
         const bool a = g.stats.winner == GroupWinner::A;
@@ -119,7 +123,8 @@ ContentTables content_tables(const Dataset& d, const TestTables& t, int content)
   for (int s : stimuli) {
     ImageWins w;
     w.stimulus = s;
-    for (const auto& k : c.varied) w.label += (w.label.empty() ? "" : ", ") + k + "=" + parameter(d.stimuli[s], k);
+    for (const auto& k : c.varied)
+      w.label += (w.label.empty() ? "" : ", ") + k + "=" + parameter(d.stimuli[s], k);
     if (w.label.empty()) w.label = d.stimuli[s].label;
     c.images.push_back(w);
   }
@@ -133,7 +138,8 @@ ContentTables content_tables(const Dataset& d, const TestTables& t, int content)
       if (iw.stimulus == p.b) iw.winning_pairs += w.b;
     }
   }
-  for (ImageWins& iw : c.images) iw.share = c.presentations ? 100 * iw.winning_pairs / c.presentations : 0;
+  for (ImageWins& iw : c.images)
+    iw.share = c.presentations ? 100 * iw.winning_pairs / c.presentations : 0;
   // Order by the first varied parameter when it is numeric (PS 7, 9, 11 ...).
   if (!c.varied.empty()) {
     bool all_numeric = true;
@@ -145,7 +151,9 @@ ContentTables content_tables(const Dataset& d, const TestTables& t, int content)
     }
     if (all_numeric)
       std::stable_sort(c.images.begin(), c.images.end(),
-                       [&](const ImageWins& x, const ImageWins& y) { return value[x.stimulus] < value[y.stimulus]; });
+                       [&](const ImageWins& x, const ImageWins& y) {
+                         return value[x.stimulus] < value[y.stimulus];
+                       });
   }
   return c;
 }
@@ -208,7 +216,8 @@ TestTables test_tables(const Dataset& d, int test) {
   t.test = test;
   const TestInfo& info = d.tests.at(test);
   std::map<std::pair<int, int>, std::vector<int>> votes;  // (pair, order) -> normalised scores
-  for (const Judgement& j : d.judgements) votes[{j.pair, static_cast<int>(j.order)}].push_back(j.normalized);
+  for (const Judgement& j : d.judgements)
+    votes[{j.pair, static_cast<int>(j.order)}].push_back(j.normalized);
   double is_sum = 0;
   for (int p : info.pairs) {
     GroupRow g;
@@ -225,9 +234,11 @@ TestTables test_tables(const Dataset& d, int test) {
     g.stats = group_stats(g.xy ? &*g.xy : nullptr, g.yx ? &*g.yx : nullptr);
     t.groups.push_back(g);
   }
-  t.overall_score = t.presentations.empty() ? kNaN : is_sum / static_cast<double>(t.presentations.size());
+  t.overall_score =
+      t.presentations.empty() ? kNaN : is_sum / static_cast<double>(t.presentations.size());
   if (d.has_algorithms()) {
-    for (int p : info.pairs) t.compares_classes |= d.stimuli[d.pairs[p].a].algorithm != d.stimuli[d.pairs[p].b].algorithm;
+    for (int p : info.pairs)
+      t.compares_classes |= d.stimuli[d.pairs[p].a].algorithm != d.stimuli[d.pairs[p].b].algorithm;
   } else {
     t.compares_classes = true;
   }

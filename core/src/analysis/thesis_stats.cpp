@@ -15,7 +15,7 @@ PresentationStats presentation_stats(const std::vector<int>& x) {
   for (int v : x) {
     if (v < -3 || v > 3) throw InputError("score " + std::to_string(v) + " is outside -3..3");
     sum += v;
-    neg += v < 0, pos += v > 0;
+    neg += v<0, pos += v> 0;
   }
   s.mean = sum / s.n;
   double var = 0;
@@ -52,15 +52,20 @@ GroupStats group_stats(const PresentationStats* xy, const PresentationStats* yx)
   g.score /= count;
   g.complete = xy && yx;
   if (g.complete && xy->winner == yx->winner)
-    g.winner = xy->winner == Winner::A ? GroupWinner::A : xy->winner == Winner::B ? GroupWinner::B : GroupWinner::Draw;
+    g.winner = xy->winner == Winner::A   ? GroupWinner::A
+               : xy->winner == Winner::B ? GroupWinner::B
+                                         : GroupWinner::Draw;
   return g;
 }
 
 WinningPairs winning_pairs(Winner w) {
   switch (w) {
-    case Winner::A: return {1, 0};
-    case Winner::B: return {0, 1};
-    case Winner::Draw: return {0.5, 0.5};
+    case Winner::A:
+      return {1, 0};
+    case Winner::B:
+      return {0, 1};
+    case Winner::Draw:
+      return {0.5, 0.5};
   }
   return {};
 }

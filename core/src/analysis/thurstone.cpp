@@ -48,7 +48,8 @@ void validate(const ComparisonMatrix& d) {
     throw InputError("comparison matrix: must be square with at least one condition");
   for (double v : d.data)
     if (!std::isfinite(v) || v < 0)
-      throw InputError("comparison matrix: entries must be finite and non-negative (got " + std::to_string(v) + ")");
+      throw InputError("comparison matrix: entries must be finite and non-negative (got " +
+                       std::to_string(v) + ")");
 }
 
 // pwcmp step 3: link disconnected components by fake ties between their
@@ -101,7 +102,8 @@ double objective(const std::vector<Cell>& cells, int n, Prior prior, const std::
         top = std::max(top, la);
       }
       double sum = 0;
-      for (size_t m = 0; m < m_count; ++m) sum += a[p * m_count + m] = std::exp(a[p * m_count + m] - top);
+      for (size_t m = 0; m < m_count; ++m)
+        sum += a[p * m_count + m] = std::exp(a[p * m_count + m] - top);
       for (size_t m = 0; m < m_count; ++m) prior_m[m] += a[p * m_count + m] /= sum;
     }
     std::vector<double> w(m_count);
@@ -160,8 +162,8 @@ std::vector<int> comparison_components(const ComparisonMatrix& d) {
   return comp;
 }
 
-double pw_scale_objective(const ComparisonMatrix& d, const ScaleOptions& options, const std::vector<double>& q,
-                          std::vector<double>* grad) {
+double pw_scale_objective(const ComparisonMatrix& d, const ScaleOptions& options,
+                          const std::vector<double>& q, std::vector<double>* grad) {
   const std::vector<Cell> cells = compared_cells(d, unanimous_cells(d));
   return objective(cells, d.n, options.prior, q, grad);
 }

@@ -14,7 +14,8 @@ std::vector<double> thurstone_mle(const ComparisonMatrix& wins, double epsilon) 
   if (wins.n < 1 || wins.data.size() != static_cast<size_t>(wins.n) * wins.n)
     throw InputError("comparison matrix: must be square with at least one condition");
   for (double v : wins.data)
-    if (!std::isfinite(v) || v < 0) throw InputError("comparison matrix: entries must be finite and non-negative");
+    if (!std::isfinite(v) || v < 0)
+      throw InputError("comparison matrix: entries must be finite and non-negative");
   const int n = wins.n;
   const Objective f = [&](const std::vector<double>& v, std::vector<double>* g) {
     double e = 0;

@@ -26,16 +26,21 @@ std::string to_vote(const CsvRecord& rec, VoteRecord& v) {
   if (!rec.error.empty()) return rec.error;
   const auto& f = rec.fields;
   if (f.size() != kColumns)
-    return std::to_string(f.size()) + " columns, expected " + std::to_string(kColumns) + " (" + kVotesHeaderLine + ")";
+    return std::to_string(f.size()) + " columns, expected " + std::to_string(kColumns) + " (" +
+           kVotesHeaderLine + ")";
   if (f[0].empty()) return "empty participant";
   if (f[4].empty()) return "empty pair_id";
-  if (f[5] == "XY") v.order = Order::XY;
-  else if (f[5] == "YX") v.order = Order::YX;
-  else return "order '" + f[5] + "' is not XY or YX";
+  if (f[5] == "XY")
+    v.order = Order::XY;
+  else if (f[5] == "YX")
+    v.order = Order::YX;
+  else
+    return "order '" + f[5] + "' is not XY or YX";
   if (f[6].empty() || f[7].empty()) return "empty image path";
   if (f[6] == f[7]) return "the same image '" + f[6] + "' on both sides";
   long long score = 0;
-  if (!parse_int(f[8], score) || score < -3 || score > 3) return "score '" + f[8] + "' is not an integer in -3..3";
+  if (!parse_int(f[8], score) || score < -3 || score > 3)
+    return "score '" + f[8] + "' is not an integer in -3..3";
   v.participant = f[0], v.session = f[1], v.version = f[2], v.trial = f[3], v.pair_id = f[4];
   v.left = f[6], v.right = f[7];
   v.score = static_cast<int>(score);
@@ -47,19 +52,22 @@ std::string to_vote(const CsvRecord& rec, VoteRecord& v) {
 void parse_votes_text(std::string_view text, const std::string& file, VoteTable& table) {
   const std::vector<CsvRecord> recs = parse_csv(text);
   table.files.push_back(file);
-  if (recs.empty()) throw InputError(file + ": empty, expected the header '" + std::string(kVotesHeaderLine) + "'");
+  if (recs.empty())
+    throw InputError(file + ": empty, expected the header '" + std::string(kVotesHeaderLine) + "'");
   std::string header;
   for (const auto& f : recs[0].fields) header += (header.empty() ? "" : ",") + f;
   if (header != kVotesHeaderLine)
-    throw InputError(file + ":" + std::to_string(recs[0].line) + ": the header is '" + header + "', expected '" +
-                     kVotesHeaderLine + "' (not a votes file?)");
+    throw InputError(file + ":" + std::to_string(recs[0].line) + ": the header is '" + header +
+                     "', expected '" + kVotesHeaderLine + "' (not a votes file?)");
   for (size_t i = 1; i < recs.size(); ++i) {
     VoteRecord v;
     v.file = file;
     v.line = recs[i].line;
     const std::string problem = to_vote(recs[i], v);
-    if (problem.empty()) table.votes.push_back(std::move(v));
-    else table.bad.push_back({file, recs[i].line, problem});
+    if (problem.empty())
+      table.votes.push_back(std::move(v));
+    else
+      table.bad.push_back({file, recs[i].line, problem});
   }
 }
 
@@ -74,12 +82,14 @@ void check_consistency(VoteTable& table) {
     auto [it, fresh] = pairs.emplace(key, &v);
     if (!fresh && (it->second->image_a() != v.image_a() || it->second->image_b() != v.image_b())) {
       bad.push_back({v.file, v.line,
-                     "pair '" + v.pair_id + "' shows '" + v.image_a() + "' and '" + v.image_b() + "', but " +
-                         it->second->file + ":" + std::to_string(it->second->line) + " showed '" +
-                         it->second->image_a() + "' and '" + it->second->image_b() + "'"});
+                     "pair '" + v.pair_id + "' shows '" + v.image_a() + "' and '" + v.image_b() +
+                         "', but " + it->second->file + ":" + std::to_string(it->second->line) +
+                         " showed '" + it->second->image_a() + "' and '" + it->second->image_b() +
+                         "'"});
       continue;
     }
-    const auto vote_key = std::make_tuple(v.session, v.participant, v.pair_id, static_cast<int>(v.order));
+    const auto vote_key =
+        std::make_tuple(v.session, v.participant, v.pair_id, static_cast<int>(v.order));
     auto [jt, first] = seen.emplace(vote_key, &v);
     if (!first && !v.training()) {
       bad.push_back({v.file, v.line,

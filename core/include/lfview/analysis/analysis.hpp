@@ -46,15 +46,15 @@ struct ScheffeUnit {
   std::string subjects;  // what one "subject" is: "participant" or "participant x pair"
   int excluded = 0;      // participants left out for an incomplete design
   std::optional<ScheffeResult> result;
-  std::string skipped;   // why there is no result
+  std::string skipped;  // why there is no result
 };
 
 struct ParticipantScreening {
   std::string participant;
   int votes = 0;
-  int both_orders = 0;  // pairs seen in both orders
-  int consistent = 0;   // ... whose two presentations got the same sign
-  double consistency = 0;  // consistent / both_orders (NaN when none)
+  int both_orders = 0;        // pairs seen in both orders
+  int consistent = 0;         // ... whose two presentations got the same sign
+  double consistency = 0;     // consistent / both_orders (NaN when none)
   double log_likelihood = 0;  // pwcmp L per compared pair (NaN: no data)
   double dist_l = 0;
   bool inconsistent = false, outlier = false;

@@ -29,7 +29,8 @@ struct SessionMap {
   std::string name;
   std::vector<Image> images;
   std::vector<Test> tests;
-  std::vector<std::pair<std::string, std::pair<std::string, std::string>>> pairs;  // id -> (A path, B path)
+  std::vector<std::pair<std::string, std::pair<std::string, std::string>>>
+      pairs;  // id -> (A path, B path)
   std::vector<std::string> training_pair_ids;
 };
 
@@ -65,7 +66,7 @@ struct Dataset {
   std::vector<std::string> participants;
   std::vector<Judgement> judgements;
   bool from_session = false;
-  int training_votes = 0;  // rows skipped as training
+  int training_votes = 0;          // rows skipped as training
   std::vector<std::string> notes;  // what the reader had to assume
 
   bool has_algorithms() const { return from_session; }

@@ -23,13 +23,15 @@ struct MinimizeResult {
   double value = 0;
   double gradient_norm = 0;  // max |g_i| at x
   int iterations = 0;
-  bool converged = false;    // gradient_norm <= gradient_tolerance
+  bool converged = false;  // gradient_norm <= gradient_tolerance
   std::string message;
 };
 
-MinimizeResult minimize_bfgs(const Objective& f, std::vector<double> x0, const MinimizeOptions& options = {});
+MinimizeResult minimize_bfgs(const Objective& f, std::vector<double> x0,
+                             const MinimizeOptions& options = {});
 
 // Central-difference gradient, for checking analytic gradients in tests.
-std::vector<double> numeric_gradient(const Objective& f, const std::vector<double>& x, double h = 1e-6);
+std::vector<double> numeric_gradient(const Objective& f, const std::vector<double>& x,
+                                     double h = 1e-6);
 
 }  // namespace lf::analysis

@@ -20,21 +20,21 @@ struct GradedComparison {
 enum class ScheffeVariation { Ura, Nakaya };
 
 struct ScheffeTerm {
-  std::string name;   // "main effect", "main x subject", "combination", ...
-  double ss = 0;      // sum of squares
+  std::string name;  // "main effect", "main x subject", "combination", ...
+  double ss = 0;     // sum of squares
   int df = 0;
-  double ms = 0;      // ss / df
-  double f = 0;       // ms / error ms (NaN for error and total, or df 0)
-  double p = 0;       // P(F > f)
+  double ms = 0;  // ss / df
+  double f = 0;   // ms / error ms (NaN for error and total, or df 0)
+  double p = 0;   // P(F > f)
 };
 
 struct ScheffeResult {
   ScheffeVariation variation = ScheffeVariation::Ura;
   int stimuli = 0, subjects = 0;
-  std::vector<double> main_effects;  // alpha_i: average preference, -3..3 scale
-  double order_effect = 0;           // delta (Ura): > 0 favours the first shown
-  std::vector<double> subject_order; // delta_l (Ura)
-  std::vector<ScheffeTerm> terms;    // in the published order, error and total last
+  std::vector<double> main_effects;   // alpha_i: average preference, -3..3 scale
+  double order_effect = 0;            // delta (Ura): > 0 favours the first shown
+  std::vector<double> subject_order;  // delta_l (Ura)
+  std::vector<ScheffeTerm> terms;     // in the published order, error and total last
   double error_ms = 0;
   int error_df = 0;
   double yardstick_05 = 0, yardstick_01 = 0;  // Tukey HSD on main effects (NaN when untestable)

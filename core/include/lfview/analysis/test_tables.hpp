@@ -28,24 +28,24 @@ struct GroupRow {
 // session) or a side, image A or B (without one).
 struct ClassRow {
   std::string name;
-  std::string side;           // "-" all its images were A, "+" all B, "" mixed
-  double winning_pairs = 0;   // presentations won (draws in their own row)
-  double share = 0;           // % of the test's presentations
-  double confidence = 0;      // AC: mean IC over the presentations it won (NaN: none)
+  std::string side;          // "-" all its images were A, "+" all B, "" mixed
+  double winning_pairs = 0;  // presentations won (draws in their own row)
+  double share = 0;          // % of the test's presentations
+  double confidence = 0;     // AC: mean IC over the presentations it won (NaN: none)
   int winning_groups = 0;
   double group_share = 0;
 };
 
 struct ImageWins {
   int stimulus = 0;
-  std::string label;      // the parameters that vary in this content, or the image label
+  std::string label;         // the parameters that vary in this content, or the image label
   double winning_pairs = 0;  // draws count 1/2
   double share = 0;          // % of the content's presentations
 };
 
 struct ContentTables {
   int content = 0;
-  std::vector<int> groups;  // indices into TestTables::groups (table 11 shape)
+  std::vector<int> groups;        // indices into TestTables::groups (table 11 shape)
   std::vector<ImageWins> images;  // table 12 / 25 shape, ordered by parameter value
   int presentations = 0;
   std::vector<std::string> varied;  // parameter names that vary between its images
@@ -71,7 +71,7 @@ struct TestTables {
   std::vector<GroupRow> groups;
   // Algorithm comparison.
   std::vector<ClassRow> classes;
-  ClassRow draws;          // presentations without a winner (name "Draw")
+  ClassRow draws;  // presentations without a winner (name "Draw")
   int inconclusive_groups = 0, draw_groups = 0;
   double overall_score = 0;  // OS: mean IS of all presentations (eq. 46)
   // Per content.

@@ -33,7 +33,7 @@ struct GroupStats {
   double confidence = 0;  // GC
   double score = 0;       // GS
   GroupWinner winner = GroupWinner::Inconclusive;
-  bool complete = false;  // both orders present
+  bool complete = false;          // both orders present
   double wins_a = 0, wins_b = 0;  // winning presentations, a draw counting 1/2 to each
 };
 GroupStats group_stats(const PresentationStats* xy, const PresentationStats* yx);

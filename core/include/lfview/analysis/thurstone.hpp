@@ -54,8 +54,8 @@ ScaleResult pw_scale(const ComparisonMatrix& d, const ScaleOptions& options = {}
 
 // pwcmp's objective E(q) (exposed for gradient tests); d must already have
 // its components linked (see pw_scale).
-double pw_scale_objective(const ComparisonMatrix& d, const ScaleOptions& options, const std::vector<double>& q,
-                          std::vector<double>* grad);
+double pw_scale_objective(const ComparisonMatrix& d, const ScaleOptions& options,
+                          const std::vector<double>& q, std::vector<double>* grad);
 
 struct BootstrapOptions {
   int resamples = 1000;
@@ -65,9 +65,9 @@ struct BootstrapOptions {
 };
 
 struct BootstrapResult {
-  std::vector<double> jod;        // point estimate: pw_scale of all data
-  std::vector<double> low, high;  // percentile CI (MATLAB prctile)
-  std::vector<double> covariance; // n x n, of the bootstrap replicates
+  std::vector<double> jod;         // point estimate: pw_scale of all data
+  std::vector<double> low, high;   // percentile CI (MATLAB prctile)
+  std::vector<double> covariance;  // n x n, of the bootstrap replicates
   int resamples = 0;
   // Two-tailed p-value of the difference between conditions i and j
   // (pwcmp's significance test on the bootstrap covariance).
