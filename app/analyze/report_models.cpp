@@ -77,6 +77,15 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
               term.name == "total" ? missing("") : number(term.ms, 4), number(term.f, 4),
               std::isfinite(term.p) ? Cell{p_text(term.p), fmt("%.10g", term.p)} : missing("")});
     put(s, av);
+    if (su.subject_participants.size() == static_cast<size_t>(r.subjects)) {
+      // The individual order effects: who favours the left (or right) image.
+      Table od{pre + "scheffe-" + slug(u.name) + "-order",
+               "Order effect per subject (delta_l, deviation from delta; positive: favours the left image)",
+               {"Participant", "delta_l"}, {}};
+      for (int l = 0; l < r.subjects; ++l)
+        od.add({text(in.data->participants[su.subject_participants[l]]), number(r.subject_order[l], 4, true)});
+      put(s, od);
+    }
     if (r.tested_against == "subject interactions")
       s.markdown +=
           "No error degrees of freedom are left (two conditions): the main and order effects are "

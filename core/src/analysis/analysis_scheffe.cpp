@@ -45,6 +45,7 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
     }
     for (const auto& [ij, scores] : cells)
       data.push_back({complete, ij.first, ij.second, scores.front()});
+    s.subject_participants.push_back(participant);
     ++complete;
   }
   if (complete >= 2) {
@@ -80,6 +81,7 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
     }
     if (n >= 2) {
       s.subjects = "participant x pair";
+    s.subject_participants.clear();
       s.excluded = incomplete;
       s.result = scheffe_ura(t, n, data);
       return s;
