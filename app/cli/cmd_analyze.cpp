@@ -75,7 +75,7 @@ void register_analyze(CLI::App& app) {
                                      "(chapter 6), Scheffe's ANOVA, JOD scales with bootstrap "
                                      "CIs and observer screening, written as REPORT_DIR/report.md "
                                      "with CSV tables and PNG charts.");
-  cmd->add_option("votes", o->votes,
+  cmd->add_option("VOTES", o->votes,
                   "Votes CSV files (the voting mode's format), analysed together.")
       ->required()
       ->check(CLI::ExistingFile);
