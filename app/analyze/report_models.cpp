@@ -45,7 +45,7 @@ std::string p_text(double p) {
 void scheffe_part(Section& s, const ReportInput& in, int test) {
   const la::Analysis& a = *in.analysis;
   const std::string pre = test_prefix(test);
-  s.markdown += "### Scheffe's paired comparison (Ura's variation)\n\n";
+  s.markdown += "### Scheffe's paired comparison\n\n";
   for (const auto& su : a.scheffe) {
     const la::Unit& u = a.units[su.unit];
     if (u.test != test) continue;
@@ -55,12 +55,18 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
       continue;
     }
     const la::ScheffeResult& r = *su.result;
+    const bool ura = r.variation == la::ScheffeVariation::Ura;
+    s.markdown += std::string(ura ? "Ura's variation (both orders, with an order effect)"
+                                  : "Nakaya's variation (one order per pair, no order effect)") +
+                  ". ";
     s.markdown +=
         std::to_string(r.subjects) + " subjects (one subject = one " + su.subjects + ")" +
         (su.excluded ? ", " + std::to_string(su.excluded) + " left out for an incomplete design"
                      : "") +
-        "; order effect delta = " + fmt("%+.4f", r.order_effect) +
-        " (positive: the left image is favoured).\n\n";
+        (ura ? "; order effect delta = " + fmt("%+.4f", r.order_effect) +
+                   " (positive: the left image is favoured)"
+             : std::string()) +
+        ".\n\n";
     Table me{pre + "scheffe-" + slug(u.name) + "-effects",
              "Main effects (average preference, -3..3) of " + u.name,
              {"Condition", "alpha"},
@@ -77,13 +83,16 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
               term.name == "total" ? missing("") : number(term.ms, 4), number(term.f, 4),
               std::isfinite(term.p) ? Cell{p_text(term.p), fmt("%.10g", term.p)} : missing("")});
     put(s, av);
-    if (su.subject_participants.size() == static_cast<size_t>(r.subjects)) {
+    if (ura && su.subject_participants.size() == static_cast<size_t>(r.subjects)) {
       // The individual order effects: who favours the left (or right) image.
       Table od{pre + "scheffe-" + slug(u.name) + "-order",
-               "Order effect per subject (delta_l, deviation from delta; positive: favours the left image)",
-               {"Participant", "delta_l"}, {}};
+               "Order effect per subject (delta_l, deviation from delta; positive: favours the "
+               "left image)",
+               {"Participant", "delta_l"},
+               {}};
       for (int l = 0; l < r.subjects; ++l)
-        od.add({text(in.data->participants[su.subject_participants[l]]), number(r.subject_order[l], 4, true)});
+        od.add({text(in.data->participants[su.subject_participants[l]]),
+                number(r.subject_order[l], 4, true)});
       put(s, od);
     }
     if (r.tested_against == "subject interactions")

@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/scheffe.hpp"
+#include "lfview/analysis/votes.hpp"
 #include "lfview/error.hpp"
 #include "pc_datasets.hpp"
 
@@ -132,4 +134,47 @@ TEST_CASE("scheffe: incomplete or repeated designs are refused with a reason") {
                        doctest::Contains("more than once"), lf::InputError);
   CHECK_THROWS_AS(scheffe_nakaya(1, 1, {}), lf::InputError);
   CHECK_THROWS_AS(scheffe_ura(2, 1, {{0, 0, 0, 1}}), lf::InputError);
+}
+
+TEST_CASE(
+    "scheffe: Marui's examples as votes files give the published analysis through lfview's "
+    "pipeline") {
+  if (!pctest::present("scheffe_graded_examples.csv")) {
+    MESSAGE("skipped: ../shared/data/pc/scheffe_graded_examples.csv is missing");
+    return;
+  }
+  for (const std::string name : {"ura", "nakaya"}) {
+    CAPTURE(name);
+    int n = 0;
+    // first/second shown left/right; the vote rates the right image, so it is -score.
+    std::string csv = std::string(kVotesHeaderLine) + "\n";
+    for (const auto& g : example(name, &n)) {
+      const int lo = std::min(g.first, g.second), hi = std::max(g.first, g.second);
+      csv += "subject" + std::to_string(g.subject) + ",marui,1,1,p" + std::to_string(lo) +
+             std::to_string(hi) + "," + (g.first == lo ? "XY" : "YX") + ",s" +
+             std::to_string(g.first) + ".png,s" + std::to_string(g.second) + ".png," +
+             std::to_string(static_cast<int>(-g.score)) + ",1000,2026-01-01T00:00:00.000Z\n";
+    }
+    VoteTable t;
+    parse_votes_text(csv, name + ".csv", t);
+    check_consistency(t);
+    REQUIRE(t.bad.empty());
+    AnalysisOptions o;
+    o.bootstrap = 10;
+    const Analysis a = analyze(build_dataset(t.votes, nullptr), o);
+    REQUIRE(a.scheffe.size() == 1);
+    REQUIRE(a.scheffe[0].result);
+    const ScheffeResult& r = *a.scheffe[0].result;
+    CHECK(r.variation == (name == "ura" ? ScheffeVariation::Ura : ScheffeVariation::Nakaya));
+    CHECK(r.term("main effect").ss == doctest::Approx(50.7778).epsilon(1e-4));
+    CHECK(r.term("error").ss == doctest::Approx(name == "ura" ? 7.4444 : 2.9444).epsilon(1e-4));
+    CHECK(r.yardstick_05 == doctest::Approx(name == "ura" ? 0.9188 : 0.8323).epsilon(1e-4));
+    // Conditions are in the order of the images (s0, s1, s2 by first appearance).
+    const Unit& u = a.units[0];
+    for (size_t c = 0; c < u.conditions.size(); ++c) {
+      const int stimulus = std::stoi(u.conditions[c].substr(1));
+      const double published[] = {-0.9444, 1.3333, -0.3889};
+      CHECK(r.main_effects[c] == doctest::Approx(published[stimulus]).epsilon(1e-4));
+    }
+  }
 }

@@ -1,5 +1,6 @@
 // Scheffe's ANOVA for one analysis unit: gathering the votes into Ura's
-// design (who counts as a subject) before scheffe_ura.
+// design (who counts as a subject) before scheffe_ura, or Nakaya's when each
+// pair was shown in one order only.
 #include <map>
 #include <string>
 #include <vector>
@@ -81,11 +82,38 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
     }
     if (n >= 2) {
       s.subjects = "participant x pair";
-    s.subject_participants.clear();
+      s.subject_participants.clear();
       s.excluded = incomplete;
       s.result = scheffe_ura(t, n, data);
       return s;
     }
+  }
+  // One order per pair (no XY/YX repetition): Nakaya's variation, with
+  // participants who judged every unordered pair exactly once.
+  data.clear();
+  std::vector<int> nakaya_participants;
+  for (const auto& [participant, cells] : by_participant) {
+    bool ok = true;
+    for (int i = 0; i < t && ok; ++i)
+      for (int j = i + 1; j < t && ok; ++j) {
+        size_t count = 0;
+        for (const auto& key : {std::make_pair(i, j), std::make_pair(j, i)}) {
+          const auto it = cells.find(key);
+          if (it != cells.end()) count += it->second.size();
+        }
+        ok = count == 1;
+      }
+    if (!ok) continue;
+    const int l = static_cast<int>(nakaya_participants.size());
+    for (const auto& [ij, scores] : cells) data.push_back({l, ij.first, ij.second, scores.front()});
+    nakaya_participants.push_back(participant);
+  }
+  if (nakaya_participants.size() >= 2) {
+    s.subjects = "participant";
+    s.subject_participants = nakaya_participants;
+    s.excluded = static_cast<int>(by_participant.size() - nakaya_participants.size());
+    s.result = scheffe_nakaya(t, static_cast<int>(nakaya_participants.size()), data);
+    return s;
   }
   s.skipped = complete + excluded == 0 ? "no votes"
                                        : "no two participants judged every ordered pair of the " +
