@@ -465,21 +465,16 @@ Plan load_plan(const std::string& path) {
 }
 
 void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
-  const int limit = std::min(grid.mi_width(), grid.mi_height());
   switch (s.algorithm) {
     case Algorithm::AV: validate(grid, AvParams{s.view}); return;
     case Algorithm::SSP: validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)}); return;
     case Algorithm::SSPB: resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x, s.sigma_y}); return;
     case Algorithm::DM:
     case Algorithm::DB:
-      if (s.block != 0 && (s.block < 1 || s.block % 2 == 0 || s.block > limit))
-        throw InputError("block " + std::to_string(s.block) + ": must be odd, 1.." + std::to_string(limit));
-      if (!(s.alpha >= 0) || !std::isfinite(s.alpha)) throw InputError("alpha " + fmt_num(s.alpha) + ": must be >= 0");
-      if (s.algorithm == Algorithm::DB && (!(s.wsp >= 1) || !std::isfinite(s.wsp)))
-        throw InputError("wsp " + fmt_num(s.wsp) + ": the window size percentage must be >= 1");
-      for (double sg : {s.sigma_x, s.sigma_y})
-        if (!(sg > 0) || !std::isfinite(sg)) throw InputError("sigma " + fmt_num(sg) + ": must be > 0");
-      require_block_fits(grid, s.view, 1, "the PoV");
+      // The estimator's and DB's own checks; whether each MI's patch fits
+      // depends on the estimated map and is checked when rendering.
+      resolve(grid, disparity_params(s));
+      if (s.algorithm == Algorithm::DB) validate(DbParams{s.view, s.wsp, s.sigma_x, s.sigma_y});
       return;
   }
 }
