@@ -40,14 +40,21 @@ Dataset dataset(const std::string& text, const SessionMap* session = nullptr) {
   return build_dataset(t.votes, session);
 }
 
+// "p0", "p1", ... (appending avoids a GCC 12 -Wrestrict false positive on "p" + string).
+std::string participant(size_t i) {
+  std::string id = "p";
+  id += std::to_string(i);
+  return id;
+}
+
 // One pair (a.png = A, b.png = B) voted by N participants in both orders,
 // normalised scores given per order.
 std::string one_pair(const std::vector<int>& xy, const std::vector<int>& yx) {
   std::vector<std::string> rows;
   for (size_t i = 0; i < xy.size(); ++i)
-    rows.push_back("p" + std::to_string(i) + ",ab,XY,a.png,b.png," + std::to_string(xy[i]));
+    rows.push_back(participant(i) + ",ab,XY,a.png,b.png," + std::to_string(xy[i]));
   for (size_t i = 0; i < yx.size(); ++i)  // YX: B is left; voted = -normalised
-    rows.push_back("p" + std::to_string(i) + ",ab,YX,b.png,a.png," + std::to_string(-yx[i]));
+    rows.push_back(participant(i) + ",ab,YX,b.png,a.png," + std::to_string(-yx[i]));
   return votes_csv(rows);
 }
 

@@ -54,12 +54,19 @@ std::vector<double> centred(std::vector<double> v) {
   return v;
 }
 
+ScaleOptions without_prior() {
+  ScaleOptions o;
+  o.prior = Prior::None;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("thurstone: pwcmp objective gradient matches finite differences") {
   const ComparisonMatrix d = matrix(4, {0, 7, 2, 0, 3, 0, 6, 1, 1, 2, 0, 0, 5, 4, 9, 0});
   for (Prior prior : {Prior::None, Prior::Gaussian}) {
-    ScaleOptions o{prior};
+    ScaleOptions o;
+    o.prior = prior;
     const Objective f = [&](const std::vector<double>& q, std::vector<double>* g) {
       return pw_scale_objective(d, o, q, g);
     };
@@ -73,7 +80,7 @@ TEST_CASE("thurstone: pwcmp objective gradient matches finite differences") {
 
 TEST_CASE("thurstone: two conditions without prior give sigma * Phi^-1 of the share") {
   // 30 of 40 prefer condition 1: the distance is exactly 1 JOD.
-  const ScaleResult r = pw_scale(matrix(2, {0, 10, 30, 0}), {Prior::None});
+  const ScaleResult r = pw_scale(matrix(2, {0, 10, 30, 0}), without_prior());
   REQUIRE(r.converged);
   CHECK(r.jod[1] - r.jod[0] == doctest::Approx(kJodSigma * normal_quantile(0.75)).epsilon(1e-6));
   CHECK(r.jod[0] + r.jod[1] == doctest::Approx(0).epsilon(1e-7));
@@ -81,7 +88,7 @@ TEST_CASE("thurstone: two conditions without prior give sigma * Phi^-1 of the sh
 
 TEST_CASE("thurstone: JOD without prior equals sigma times the classical Thurstone MLE") {
   const ComparisonMatrix d = matrix(3, {0, 7, 9, 3, 0, 6, 2, 4, 0});
-  const std::vector<double> jod = pw_scale(d, {Prior::None}).jod;
+  const std::vector<double> jod = pw_scale(d, without_prior()).jod;
   const std::vector<double> psi = thurstone_mle(d, 0.0);
   for (int i = 0; i < 3; ++i) CHECK(jod[i] == doctest::Approx(kJodSigma * psi[i]).epsilon(1e-6));
 }
