@@ -260,9 +260,9 @@ TEST_CASE("thesis: duplicating every participant changes no statistic except N")
       for (int j = i + 1; j < 3; ++j) {
         const std::string id = imgs[i].substr(0, 1) + imgs[j].substr(0, 1);
         const int v = (xy[p] + i - j) % 4, w = (yx[p] - i + 2 * j) % 4;
-        rows.push_back("p" + std::to_string(p) + "," + id + ",XY," + imgs[i] + "," + imgs[j] + "," +
+        rows.push_back(participant(size_t(p)) + "," + id + ",XY," + imgs[i] + "," + imgs[j] + "," +
                        std::to_string(v));
-        rows.push_back("p" + std::to_string(p) + "," + id + ",YX," + imgs[j] + "," + imgs[i] + "," +
+        rows.push_back(participant(size_t(p)) + "," + id + ",YX," + imgs[j] + "," + imgs[i] + "," +
                        std::to_string(w));
       }
   twice = rows;
