@@ -43,7 +43,9 @@ Image resize_rgba8(const Image& src, int width, int height) {
 PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin, int lw, int lh,
                        int rw, int rh) {
   const int half = screen_w / 2;
-  const int avail_w = std::max(1, half - 2 * margin);
+  // Horizontally an image may fill its half: the thesis's 4:3 images at 720 px
+  // are 960 px wide, exactly half of a 1920 px screen.
+  const int avail_w = std::max(1, half);
   const int avail_h = std::max(1, screen_h - panel_height - 2 * margin);
   // The tallest common height at which both images fit their half.
   const int fit_l = int(std::floor(double(avail_w) * lh / lw));
