@@ -172,14 +172,15 @@ TEST_CASE("kiosk: resuming starts at the given trial; the upcoming trial is know
   auto& k = r.kiosk;
   std::vector<std::string> log;
   k.on_change = [&](const lf::Kiosk& kk) {
-    log.push_back(lf::state_name(kk.state()) + (kk.upcoming() ? ":" + kk.upcoming()->label : ""));
+    const size_t u = kk.upcoming();
+    log.push_back(lf::state_name(kk.state()) + (u < kk.schedule().size() ? ":" + kk.schedule()[u].label : ""));
   };
-  CHECK(k.upcoming()->label == "3");
+  CHECK(k.schedule()[k.upcoming()].label == "3");
   k.start();
   k.vote();
   r.wait(500);
   k.vote();
   r.wait(500);
-  CHECK(log == std::vector<std::string>{"trial:3", "interstitial:4", "trial:4", "interstitial", "end"});
+  CHECK(log == std::vector<std::string>{"trial:4", "interstitial:4", "trial", "interstitial", "end"});
   CHECK(r.sink.rows.front().trial == "3");
 }

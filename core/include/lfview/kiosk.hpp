@@ -4,6 +4,7 @@
 // simulated clock. Start -> [training trials -> TrainingDone] -> test trials
 // -> End; after every vote the vote is saved (SaveFailed until it is), then
 // an Interstitial of uniform mid-gray during which input is ignored.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -81,8 +82,9 @@ class Kiosk {
   const std::vector<Trial>& schedule() const { return schedule_; }
   // The trial on screen in Trial and SaveFailed; nullptr otherwise.
   const Trial* current() const;
-  // The next trial whose images will be shown (for decoding ahead); nullptr at the end.
-  const Trial* upcoming() const { return index_ < schedule_.size() ? &schedule_[index_] : nullptr; }
+  // The index of the next trial not yet on screen (what to decode ahead), or
+  // schedule().size() when there is none.
+  size_t upcoming() const { return std::min(schedule_.size(), current() ? index_ + 1 : index_); }
   int64_t shown_at() const { return shown_at_; }
   const std::string& save_error() const { return sink_.error(); }
   const KioskConfig& config() const { return config_; }

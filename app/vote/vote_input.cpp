@@ -1,0 +1,80 @@
+#include "vote/vote_input.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <cctype>
+#include <map>
+
+namespace lfapp::vote {
+
+Command command_for_key(const KeyPress& p, lf::KioskState state) {
+  using S = lf::KioskState;
+  if (p.key == GLFW_KEY_Q && p.ctrl && p.shift && !p.alt) return {Action::Quit};
+  if (p.ctrl || p.alt) return {};  // no other chords: a stray modifier does nothing
+  const bool enter = p.key == GLFW_KEY_ENTER || p.key == GLFW_KEY_KP_ENTER;
+  switch (state) {
+    case S::Start:
+    case S::TrainingDone:
+      return enter ? Command{Action::Start} : Command{};
+    case S::Trial:
+      if (enter) return {Action::Vote};
+      if (p.key == GLFW_KEY_LEFT) return {Action::Nudge, -1};
+      if (p.key == GLFW_KEY_RIGHT) return {Action::Nudge, +1};
+      for (int base : {GLFW_KEY_1, GLFW_KEY_KP_1})
+        if (p.key >= base && p.key < base + 7) return {Action::Select, p.key - base + lf::kMinScore};
+      return {};
+    case S::SaveFailed:
+      return enter ? Command{Action::Retry} : Command{};
+    case S::Interstitial:  // input is ignored while the screen is gray
+    case S::End:
+      return {};
+  }
+  return {};
+}
+
+bool apply(lf::Kiosk& k, const Command& c) {
+  switch (c.action) {
+    case Action::Start: return k.start();
+    case Action::Select: return k.select(c.value);
+    case Action::Nudge: return k.nudge(c.value);
+    case Action::Vote: return k.vote();
+    case Action::Retry: return k.retry();
+    case Action::Quit:
+    case Action::None: return false;
+  }
+  return false;
+}
+
+bool parse_key(const std::string& name, KeyPress& p) {
+  static const std::map<std::string, int> named = {
+      {"Enter", GLFW_KEY_ENTER}, {"KPEnter", GLFW_KEY_KP_ENTER}, {"Left", GLFW_KEY_LEFT},
+      {"Right", GLFW_KEY_RIGHT}, {"Up", GLFW_KEY_UP},            {"Down", GLFW_KEY_DOWN},
+      {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},    {"Tab", GLFW_KEY_TAB}};
+  p = KeyPress{};
+  std::string rest = name;
+  for (;;) {
+    const size_t plus = rest.find('+');
+    if (plus == std::string::npos || plus + 1 == rest.size()) break;
+    const std::string mod = rest.substr(0, plus);
+    if (mod == "Ctrl") p.ctrl = true;
+    else if (mod == "Shift") p.shift = true;
+    else if (mod == "Alt") p.alt = true;
+    else return false;
+    rest = rest.substr(plus + 1);
+  }
+  if (auto it = named.find(rest); it != named.end()) {
+    p.key = it->second;
+    return true;
+  }
+  if (rest.size() == 1 && std::isdigit(static_cast<unsigned char>(rest[0]))) {
+    p.key = GLFW_KEY_0 + (rest[0] - '0');
+    return true;
+  }
+  if (rest.size() == 1 && std::isalpha(static_cast<unsigned char>(rest[0]))) {
+    p.key = GLFW_KEY_A + (std::toupper(static_cast<unsigned char>(rest[0])) - 'A');
+    return true;
+  }
+  return false;
+}
+
+}  // namespace lfapp::vote
