@@ -8,5 +8,6 @@ namespace lfapp {
 
 void register_info(CLI::App& app);
 void register_render(CLI::App& app);
+void register_vote(CLI::App& app);
 
 }  // namespace lfapp

@@ -62,21 +62,21 @@ std::vector<const VoteRow*> rows_of(const std::vector<VoteRow>& rows, const std:
   return out;
 }
 
-int choose_version(const PreparedVote& p, const VoteRequest& req) {
+int choose_version(const PreparedVote& p, const std::vector<VoteRow>& rows, const VoteRequest& req) {
   const Session& s = *p.session;
-  const auto mine = rows_of(p.votes->rows(), s.name, p.participant);
+  const auto mine = rows_of(rows, s.name, p.participant);
   if (!mine.empty()) {
     const int recorded = mine.front()->version;
     if (req.version && *req.version != recorded)
       throw InputError("--version " + std::to_string(*req.version) + ": participant " + p.participant +
                        " already voted in version " + std::to_string(recorded) + " of session " + s.name + " (" +
-                       p.votes->path() + ":" + std::to_string(mine.front()->line) + ")");
+                       p.votes_path + ":" + std::to_string(mine.front()->line) + ")");
     return recorded;
   }
   if (req.version) return *req.version;
   // A new participant gets the versions in turn.
   std::set<std::string> others;
-  for (const auto& r : p.votes->rows())
+  for (const auto& r : rows)
     if (r.session == s.name) others.insert(r.participant);
   return s.versions[others.size() % s.versions.size()].number;
 }
@@ -111,15 +111,21 @@ PreparedVote prepare_vote(const VoteRequest& req) {
     throw InputError("--participant \"" + req.participant +
                      "\": not an identifier (1 to 64 letters, digits, '_', '-' or '.')");
   if (req.version && !s.find_version(*req.version)) build_schedule(s, *req.version, "");  // throws the message
-  const std::string votes_path = req.votes_path.empty() ? default_votes_path(req.session_path) : req.votes_path;
-  p.votes = std::make_unique<VotesFile>(votes_path, req.file_calls);
-  p.participant = req.participant.empty() ? next_free_participant(p.votes->rows()) : req.participant;
-  p.version = choose_version(p, req);
+  p.votes_path = req.votes_path.empty() ? default_votes_path(req.session_path) : req.votes_path;
+  const std::string& votes_path = p.votes_path;
+  std::vector<VoteRow> dry_rows;
+  if (!req.dry_run)
+    p.votes = std::make_unique<VotesFile>(votes_path, req.file_calls);
+  else if (std::filesystem::exists(votes_path))
+    dry_rows = read_votes_file(votes_path);
+  const std::vector<VoteRow>& rows = p.votes ? p.votes->rows() : dry_rows;
+  p.participant = req.participant.empty() ? next_free_participant(rows) : req.participant;
+  p.version = choose_version(p, rows, req);
   p.seed = participant_seed(s.seed, p.participant);
   p.schedule = build_schedule(s, p.version, p.participant);
   if (p.schedule.empty())
     throw InputError(s.source + ": version " + std::to_string(p.version) + " shows no pair");
-  p.first = resume_point(p.votes->rows(), votes_path, s.name, p.participant, p.version, p.schedule);
+  p.first = resume_point(rows, votes_path, s.name, p.participant, p.version, p.schedule);
   if (p.first == p.schedule.size())
     throw InputError("participant " + p.participant + " has already voted all " + std::to_string(p.schedule.size()) +
                      " presentations of session " + s.name + " in " + votes_path + "; choose another --participant");

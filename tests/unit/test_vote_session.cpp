@@ -116,3 +116,20 @@ TEST_CASE("vote session: default votes path") {
   CHECK(lf::default_votes_path("s") == "s-votes.csv");
   CHECK(lf::next_free_participant({}) == "P001");
 }
+
+TEST_CASE("vote session: a dry run reads the votes file but creates nothing") {
+  const auto f = lftest::make_vote_fixture("prep-dry");
+  lf::VoteRequest req{f.session_path, "", {}, "", {}, nullptr};
+  req.dry_run = true;
+  lf::PreparedVote p = lf::prepare_vote(req);
+  CHECK(p.votes == nullptr);
+  CHECK(p.participant == "P001");
+  CHECK_FALSE(std::filesystem::exists(f.votes_path));
+  {
+    lf::PreparedVote real = lf::prepare_vote({f.session_path, "", {}, "", {}, nullptr});
+    vote_n(real, 2);
+  }
+  p = lf::prepare_vote(req);
+  CHECK(p.participant == "P002");
+  CHECK(p.version == 2);
+}

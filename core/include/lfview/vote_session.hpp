@@ -24,6 +24,7 @@ struct VoteRequest {
   std::string votes_path;       // empty: default_votes_path(session_path)
   LoadOptions load;
   std::shared_ptr<FileSystemCalls> file_calls;  // tests inject failures here
+  bool dry_run = false;  // read the votes file if it exists, create and lock nothing
 };
 
 struct ImageSize {
@@ -32,7 +33,8 @@ struct ImageSize {
 
 struct PreparedVote {
   std::unique_ptr<Session> session;  // stable address: the schedule points into it
-  std::unique_ptr<VotesFile> votes;
+  std::unique_ptr<VotesFile> votes;  // null in a dry run
+  std::string votes_path;
   std::string participant;
   int version = 1;
   uint64_t seed = 0;  // participant_seed(session seed, participant)
@@ -55,7 +57,7 @@ size_t resume_point(const std::vector<VoteRow>& rows, const std::string& votes_p
 
 // Does every check, in order: session, images, votes file, participant,
 // version, resume. Throws InputError; creates the votes file (header only)
-// only when everything before it is valid.
+// only when everything before it is valid, and never in a dry run.
 PreparedVote prepare_vote(const VoteRequest& request);
 
 }  // namespace lf

@@ -1,0 +1,96 @@
+// `lfview vote`: the paired-comparison kiosk (spec voting.md, docs/session-format.md).
+#include <csignal>
+#include <cstdlib>
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "lfview/error.hpp"
+#include "lfview/vote_session.hpp"
+#include "vote/vote_input.hpp"
+#include "vote/vote_runners.hpp"
+
+namespace lfapp {
+namespace {
+
+struct VoteOptions {
+  std::string session, participant, votes, script, size;
+  int version = 0;
+  int interstitial_ms = -1;
+  bool windowed = false, print_schedule = false;
+};
+
+void print_schedule(const lf::PreparedVote& p) {
+  std::printf("# session %s, participant %s, version %d, shuffle seed 0x%016llx, resumes at %zu of %zu\n",
+              p.session->name.c_str(), p.participant.c_str(), p.version, (unsigned long long)p.seed, p.first + 1,
+              p.schedule.size());
+  std::printf("trial,test,pair_id,order,left,right\n");
+  for (const auto& t : p.schedule)
+    std::printf("%s,%s,%s,%s,%s,%s\n", t.label.c_str(), t.training ? "training" : t.test_id.c_str(),
+                t.pair_id.c_str(), lf::order_name(t.order).c_str(), t.left->path.c_str(), t.right->path.c_str());
+}
+
+void parse_size(const std::string& text, int& w, int& h) {
+  char x = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 || w > 8192 || h > 8192)
+    throw lf::InputError("--size " + text + ": expected WxH with 320x240 <= WxH <= 8192x8192, e.g. 1920x1080");
+}
+
+}  // namespace
+
+void register_vote(CLI::App& app) {
+  auto o = std::make_shared<VoteOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "vote", "Run a paired-comparison test session full screen: pairs side by side, the seven-level scale, a gray "
+              "pause after each vote, every vote saved to disk at once. Leave with " +
+                  std::string(vote::kQuitChord) + ".");
+  cmd->add_option("SESSION", o->session, "Session file (JSON, see docs/session-format.md).")->required();
+  cmd->add_option("--participant", o->participant,
+                  "Participant ID (letters, digits, _ - .). Default: the first of P001, P002, ... not yet in the "
+                  "votes file. The same ID resumes after its last recorded vote.");
+  cmd->add_option("--version", o->version,
+                  "Test version (thesis table 8). Default: the participant's recorded one, or the versions in turn "
+                  "for new participants.");
+  cmd->add_option("--votes", o->votes,
+                  "Votes file (CSV) to append to; created with its header if missing. Default SESSION-votes.csv "
+                  "beside the session file.");
+  cmd->add_flag("--windowed", o->windowed, "Run in a window instead of full screen (for trying a session out).");
+  cmd->add_option("--interstitial-ms", o->interstitial_ms,
+                  "Length of the mid-gray screen after each vote, 0..10000 ms. Default: the session's "
+                  "presentation.interstitial_ms, or 500.");
+  cmd->add_option("--script", o->script,
+                  "Run headless (OSMesa) with input from this script file and a simulated clock, printing every "
+                  "state change; for tests and dry runs (commands in app/vote/vote_script.hpp).");
+  cmd->add_option("--size", o->size, "Screen size of a --script run, or window size with --windowed. Default 1920x1080.");
+  cmd->add_flag("--print-schedule", o->print_schedule,
+                "Check everything, print the participant's presentation order as CSV and exit (creates no file).");
+  cmd->callback([o] {
+    lf::VoteRequest req;
+    req.session_path = o->session;
+    req.participant = o->participant;
+    if (o->version != 0) req.version = o->version;
+    req.votes_path = o->votes;
+    req.dry_run = o->print_schedule;
+    vote::RunOptions run;
+    if (!o->size.empty()) parse_size(o->size, run.width, run.height);
+    if (o->interstitial_ms != -1 && (o->interstitial_ms < 0 || o->interstitial_ms > 10000))
+      throw lf::InputError("--interstitial-ms " + std::to_string(o->interstitial_ms) + ": expected 0..10000");
+    run.windowed = o->windowed;
+    run.script = o->script;
+    // A file-size limit must make write() fail (EFBIG), not kill the process.
+    std::signal(SIGXFSZ, SIG_IGN);
+    lf::PreparedVote prepared = lf::prepare_vote(req);  // every check happens here, before any screen
+    run.interstitial_ms = o->interstitial_ms >= 0 ? o->interstitial_ms : prepared.session->presentation.interstitial_ms;
+    if (o->print_schedule) {
+      print_schedule(prepared);
+      return;
+    }
+    const int status = run.script.empty() ? vote::run_kiosk(prepared, run) : vote::run_script(prepared, run);
+    if (status != 0) {  // an unsaved vote: already reported on stderr
+      std::fflush(nullptr);
+      std::exit(status);
+    }
+  });
+}
+
+}  // namespace lfapp
