@@ -2,5 +2,10 @@
 file(GLOB_RECURSE LFVIEW_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(lfview ${LFVIEW_APP_SOURCES})
 target_include_directories(lfview PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lfview PRIVATE lfview_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# GL is never linked: the window path gets it from GLFW (which opens libGL),
+# the headless path dlopens libOSMesa.so.8 (app/gl/osmesa_context.cpp).
+# imgui_gl3_backend comes before libimgui.a so its OpenGL3 backend, which
+# loads GL through our pointers, is the one linked.
+target_link_libraries(lfview PRIVATE lfview_core imgui_gl3_backend PkgConfig::IMGUI PkgConfig::GLFW
+                      CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(lfview PRIVATE $<$<CONFIG:Release>:-O2>)

@@ -1,0 +1,48 @@
+#pragma once
+// An OpenGL texture holding an lf::Image or lf::ImageF for ImGui to draw
+// (ImGui::Image / ImDrawList::AddImage take id()). Uploads convert to RGBA8
+// in strips, so a 7104x5328 light field needs no full-size temporary, and
+// build mipmaps, so the GPU shows any size at screen resolution: zoomed out it
+// samples a smaller level, zoomed in it magnifies with nearest texels (sharp
+// pixels). An image larger than GL_MAX_TEXTURE_SIZE is box-filtered down by
+// powers of two first; uv coordinates stay 0..1 either way.
+// Needs a current context and load_gl(). Alpha is ignored: textures are opaque.
+#include <cstdint>
+
+#include "lfview/image.hpp"
+
+namespace lfgl {
+
+class GlTexture {
+ public:
+  GlTexture() = default;
+  ~GlTexture();
+  GlTexture(GlTexture&& other) noexcept;
+  GlTexture& operator=(GlTexture&& other) noexcept;
+  GlTexture(const GlTexture&) = delete;
+  GlTexture& operator=(const GlTexture&) = delete;
+
+  void upload(const lf::Image& image);
+  void upload(const lf::ImageF& image);
+  void reset();
+
+  bool empty() const { return name_ == 0; }
+  // The size of the image given (not of the possibly reduced texture).
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Image pixels per texel: 1 unless the image exceeded the GPU's limit.
+  int reduction() const { return reduction_; }
+  void* id() const { return reinterpret_cast<void*>(uintptr_t(name_)); }
+
+ private:
+  template <class RowFn>
+  void upload_rows(int width, int height, RowFn&& row_to_rgba8);
+  unsigned name_ = 0;
+  int width_ = 0, height_ = 0, reduction_ = 1;
+};
+
+// Reads the bound framebuffer (width x height from the bottom-left) into a
+// top-down 8-bit RGB image: GL rows are bottom-up, images are top-down.
+lf::Image read_framebuffer(int width, int height);
+
+}  // namespace lfgl

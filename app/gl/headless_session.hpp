@@ -1,0 +1,43 @@
+#pragma once
+// A headless UI session: an OSMesa context, the GL functions and an ImGui
+// driver in headless mode, ready for frames. settle() renders frames until the
+// app says its data is ready and the layout stops changing, then reads the
+// picture back: what `lfview shot` (and any headless screenshot) needs.
+#include <functional>
+#include <memory>
+
+#include "gl/imgui_driver.hpp"
+#include "gl/osmesa_context.hpp"
+#include "lfview/image.hpp"
+
+namespace lfgl {
+
+struct SettleOptions {
+  int min_frames = 3;   // ImGui needs a couple of frames to size auto windows
+  int max_frames = 60;  // give up waiting for a stable layout after this many
+};
+
+class HeadlessSession {
+ public:
+  // Throws std::runtime_error when OSMesa cannot provide GL 3.3.
+  HeadlessSession(int width, int height, float frame_time_s = 1.f / 60);
+
+  int width() const { return context_.width(); }
+  int height() const { return context_.height(); }
+  ImGuiDriver& driver() { return *driver_; }
+
+  // One frame: begin, ui(), end.
+  void frame(const std::function<void()>& ui, const HeadlessInput& input = {});
+  // Frames with the same input until ready() holds and two successive frames
+  // draw the same; returns the last frame (top-down RGB). Returns how many
+  // frames it took in *frames when given.
+  lf::Image settle(const std::function<void()>& ui, const HeadlessInput& input = {},
+                   const std::function<bool()>& ready = nullptr, const SettleOptions& options = {},
+                   int* frames = nullptr);
+
+ private:
+  OsMesaContext context_;
+  std::unique_ptr<ImGuiDriver> driver_;
+};
+
+}  // namespace lfgl
