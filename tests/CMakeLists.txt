@@ -2,7 +2,7 @@
 include(${doctest_DIR}/doctest.cmake)
 file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support/run_command.cpp
-  support/vote_fixture.cpp)
+  support/vote_fixture.cpp support/spawn.cpp)
 target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest)
 add_dependencies(lfview_tests lfview)

@@ -77,6 +77,11 @@ void register_vote(CLI::App& app) {
       throw lf::InputError("--interstitial-ms " + std::to_string(o->interstitial_ms) + ": expected 0..10000");
     run.windowed = o->windowed;
     run.script = o->script;
+    if (!run.script.empty()) {
+      run.steps = vote::load_script(run.script);
+      run.faults = std::make_shared<vote::ScriptedFaults>();
+      req.file_calls = run.faults;
+    }
     // A file-size limit must make write() fail (EFBIG), not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);
     lf::PreparedVote prepared = lf::prepare_vote(req);  // every check happens here, before any screen

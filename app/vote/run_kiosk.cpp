@@ -8,6 +8,7 @@
 #include "gl/window_loop.hpp"
 #include "lfview/error.hpp"
 #include "vote/vote_app.hpp"
+#include "vote/vote_input.hpp"
 #include "vote/vote_runners.hpp"
 #include "vote/vote_style.hpp"
 

@@ -18,7 +18,8 @@ namespace {
 class ScriptRunner {
  public:
   ScriptRunner(lf::PreparedVote& p, const RunOptions& o)
-      : session_(o.width, o.height),
+      : faults_(o.faults),
+        session_(o.width, o.height),
         screen_{o.width, o.height, p.session->presentation.image_height},
         app_(p, clock_, screen_, o.interstitial_ms, stdout) {
     frame({});
@@ -61,10 +62,12 @@ class ScriptRunner {
     lfgl::HeadlessInput down;
     down.mouse_down[0] = true;
     frame(down);
-    frame({});
+    frame({});  // the click lands on release
+    frame({});  // and the screen shows what it did
   }
 
   void wait(int64_t ms) {
+    frame({});  // the screen as it is now, before time passes
     const int64_t end = clock_.now_ms() + ms;
     while (auto d = app_.next_deadline()) {
       if (*d > end) break;
@@ -93,7 +96,14 @@ class ScriptRunner {
       case K::Wait: wait(s.number); break;
       case K::Shot: {
         const lf::Image shot = session_.settle([this] { app_.frame(); });
+        // A screenshot is the test's, not the session's: an fsize-limit must not stop it.
+        rlimit saved{}, open{};
+        getrlimit(RLIMIT_FSIZE, &saved);
+        open = saved;
+        open.rlim_cur = open.rlim_max;
+        setrlimit(RLIMIT_FSIZE, &open);
         lf::save_png(s.text, shot);
+        setrlimit(RLIMIT_FSIZE, &saved);
         std::printf("t=%lld shot=%s\n", (long long)clock_.now_ms(), s.text.c_str());
         break;
       }
@@ -101,6 +111,9 @@ class ScriptRunner {
         std::printf("t=%lld paused line=%d\n", (long long)clock_.now_ms(), s.line);
         std::fflush(stdout);
         for (;;) pause();  // until killed
+      case K::FailWrites:
+        if (faults_) faults_->failures_left = s.number;
+        break;
       case K::FsizeLimit: {
         rlimit r{};
         getrlimit(RLIMIT_FSIZE, &r);
@@ -114,6 +127,7 @@ class ScriptRunner {
   }
 
   lf::SimulatedClock clock_;
+  std::shared_ptr<ScriptedFaults> faults_;
   lfgl::HeadlessSession session_;
   lf::ScreenGeometry screen_;
   VoteApp app_;
@@ -124,9 +138,8 @@ class ScriptRunner {
 }  // namespace
 
 int run_script(lf::PreparedVote& prepared, const RunOptions& options) {
-  const std::vector<ScriptStep> steps = load_script(options.script);  // checked before anything is shown
   ScriptRunner runner(prepared, options);
-  runner.run(steps, options.script);
+  runner.run(options.steps, options.script);
   return finish(prepared, runner.app().votes_saved());
 }
 

@@ -40,10 +40,17 @@ void VoteApp::on_change() {
   if (k.upcoming() < k.schedule().size()) prefetch_.request(k.upcoming());
   if (k.state() == lf::KioskState::Interstitial) ++votes_saved_;
   if (!trace_) return;
+  const bool selecting = k.state() == lf::KioskState::Trial && last_state_ == lf::KioskState::Trial;
+  last_state_ = k.state();
+  if (selecting) {
+    std::fprintf(trace_, "t=%lld select score=%d\n", (long long)clock_.now_ms(), k.score());
+    std::fflush(trace_);
+    return;
+  }
   std::fprintf(trace_, "t=%lld state=%s", (long long)clock_.now_ms(), lf::state_name(k.state()).c_str());
   if (const lf::Trial* t = k.current()) {
-    std::fprintf(trace_, " trial=%s pair=%s order=%s score=%d", t->label.c_str(), t->pair_id.c_str(),
-                 lf::order_name(t->order).c_str(), k.score());
+    std::fprintf(trace_, " trial=%s pair=%s order=%s", t->label.c_str(), t->pair_id.c_str(),
+                 lf::order_name(t->order).c_str());
     if (k.state() == lf::KioskState::Trial) std::fprintf(trace_, " preloaded=%s", textures_for_ == k.index() ? "yes" : "no");
     if (k.state() == lf::KioskState::SaveFailed) std::fprintf(trace_, " error=\"%s\"", k.save_error().c_str());
   }

@@ -66,6 +66,7 @@ class VoteApp {
   lfgl::GlTexture left_, right_;
   size_t textures_for_ = size_t(-1);  // trial index of the uploaded pair
   bool waiting_for_decode_ = false;
+  lf::KioskState last_state_ = lf::KioskState::Start;  // for the trace
   bool quit_ = false;
   int votes_saved_ = 0;
   std::map<std::string, lf::PixelRect> widgets_;

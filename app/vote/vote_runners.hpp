@@ -2,9 +2,11 @@
 // The two ways a vote session runs: a full-screen (or windowed) kiosk on the
 // real clock, or headless under OSMesa from a script on a simulated clock.
 // Both return the process exit status.
+#include <memory>
 #include <string>
 
 #include "lfview/vote_session.hpp"
+#include "vote/vote_script.hpp"
 
 namespace lfapp::vote {
 
@@ -13,6 +15,8 @@ struct RunOptions {
   int width = 1920, height = 1080;  // headless screen, or the window when windowed
   bool windowed = false;
   std::string script;  // headless when set
+  std::vector<ScriptStep> steps;  // the script, parsed before anything else
+  std::shared_ptr<ScriptedFaults> faults;  // the votes file's calls in a scripted run
 };
 
 int run_kiosk(lf::PreparedVote& prepared, const RunOptions& options);

@@ -69,9 +69,9 @@ void VoteApp::draw_start() {
   ImGui::Dummy(ImVec2(0, 6 * scale));
   wrapped_text(std::string("Choose with the mouse, the keys 1 to 7 or the arrow keys, then press Vote (or Enter). "
                            "After each vote the screen turns gray for a moment, then the next pair appears.") +
-                   (training > 0 && prepared_.first < training
-                        ? " The first " + std::to_string(training) + " pairs are for practice."
-                        : ""),
+                   (training == 0 || prepared_.first >= training ? ""
+                    : training == 1                              ? " The first pair is for practice."
+                        : " The first " + std::to_string(training) + " pairs are for practice."),
                width);
   ImGui::Dummy(ImVec2(0, 30 * scale));
   const ImVec2 button(260 * scale, 70 * scale);
@@ -124,6 +124,7 @@ void VoteApp::draw_pair() {
 }
 
 void VoteApp::draw_scale(float top) {
+  const lf::Trial& t = *kiosk_.current();  // taken first: a click on Vote below moves the kiosk on
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const float scale = d.y / 1080.f;
   begin_panel("scale", ImVec2(0, top), ImVec2(d.x, d.y - top));
@@ -164,7 +165,6 @@ void VoteApp::draw_scale(float top) {
   if (ImGui::Button("Vote", ImVec2(vote_w, h))) kiosk_.vote();
   remember("vote");
   ImGui::PopStyleColor(3);
-  const lf::Trial& t = *kiosk_.current();
   if (!t.training) {
     size_t tests = 0;
     for (const auto& x : kiosk_.schedule()) tests += !x.training;

@@ -73,12 +73,26 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
         s.number = -1;
       else if (!to_int(a, s.number) || s.number < 0)
         fail("'fsize-limit " + a + "': expected a number of bytes or 'none'");
+    } else if (cmd == "fail-writes") {
+      s.kind = ScriptStep::Kind::FailWrites;
+      const std::string a = one_arg("a count or always");
+      if (a == "always")
+        s.number = -1;
+      else if (!to_int(a, s.number) || s.number < 0)
+        fail("'fail-writes " + a + "': expected a number of writes or 'always'");
     } else {
-      fail("unknown command '" + cmd + "' (valid: key, click, vote, wait, shot, pause, fsize-limit)");
+      fail("unknown command '" + cmd + "' (valid: key, click, vote, wait, shot, pause, fsize-limit, fail-writes)");
     }
     steps.push_back(std::move(s));
   }
   return steps;
+}
+
+ssize_t ScriptedFaults::write(int fd, const void* data, size_t size) {
+  if (failures_left == 0) return lf::FileSystemCalls::write(fd, data, size);
+  if (failures_left > 0) --failures_left;
+  errno = ENOSPC;
+  return -1;
 }
 
 std::vector<ScriptStep> load_script(const std::string& path) {

@@ -26,22 +26,13 @@ void write_session(const VoteFixture& f) {
   std::ofstream(f.session_path) << f.session.dump(2) << "\n";
 }
 
-VoteFixture make_vote_fixture(const std::string& name, void (*edit)(nlohmann::json&)) {
-  VoteFixture f;
-  f.dir = scratch_dir(name);
-  f.session_path = f.dir + "/session.json";
-  f.votes_path = f.dir + "/session-votes.csv";
-  solid_png(f.dir + "/img-a.png", 40, 30, 200, 40, 40);
-  solid_png(f.dir + "/img-b.png", 40, 30, 40, 200, 40);
-  solid_png(f.dir + "/img-c.png", 60, 30, 40, 40, 200);
-  solid_png(f.dir + "/img-d.png", 40, 30, 220, 220, 40);
-  solid_png(f.dir + "/img-e.png", 40, 30, 40, 220, 220);
+nlohmann::json vote_fixture_json() {
   using nlohmann::json;
   auto image = [](const char* id, const char* algo, json params) {
     return json{{"id", id}, {"path", std::string(id) + ".png"}, {"content", "flat"}, {"algorithm", algo},
                 {"parameters", params}};
   };
-  f.session = {
+  return {
       {"lfview_session", 1},
       {"name", "fixture"},
       {"seed", 42},
@@ -61,6 +52,19 @@ VoteFixture make_vote_fixture(const std::string& name, void (*edit)(nlohmann::js
        {{{"version", 1}, {"groups", {{"t1", "A"}, {"t2", "A"}}}},
         {{"version", 2}, {"groups", {{"t1", "B"}, {"t2", "A"}}}}}},
   };
+}
+
+VoteFixture make_vote_fixture(const std::string& name, void (*edit)(nlohmann::json&)) {
+  VoteFixture f;
+  f.dir = scratch_dir(name);
+  f.session_path = f.dir + "/session.json";
+  f.votes_path = f.dir + "/session-votes.csv";
+  solid_png(f.dir + "/img-a.png", 40, 30, 200, 40, 40);
+  solid_png(f.dir + "/img-b.png", 40, 30, 40, 200, 40);
+  solid_png(f.dir + "/img-c.png", 60, 30, 40, 40, 200);
+  solid_png(f.dir + "/img-d.png", 40, 30, 220, 220, 40);
+  solid_png(f.dir + "/img-e.png", 40, 30, 40, 220, 220);
+  f.session = vote_fixture_json();
   if (edit) edit(f.session);
   write_session(f);
   return f;

@@ -18,6 +18,9 @@ struct VoteFixture {
 // and 2 (t1 B, t2 A). `edit` may change the JSON before it is written.
 VoteFixture make_vote_fixture(const std::string& name, void (*edit)(nlohmann::json&) = nullptr);
 
+// The fixture's session JSON alone (no files), for tests that only parse it.
+nlohmann::json vote_fixture_json();
+
 // Rewrites the session file from fixture.session.
 void write_session(const VoteFixture& fixture);
 

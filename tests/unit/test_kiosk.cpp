@@ -37,7 +37,7 @@ class MemorySink : public lf::VoteSink {
 };
 
 struct Rig {
-  lf::Session session = lf::parse_session(lftest::make_vote_fixture("kiosk").session, "s.json", "");
+  lf::Session session = lf::parse_session(lftest::vote_fixture_json(), "s.json", "");
   MemorySink sink;
   lf::SimulatedClock clock;
   std::vector<lf::Trial> schedule = lf::build_schedule(session, 1, "P007");

@@ -12,15 +12,22 @@
 
 namespace {
 
+// "q" + std::to_string(n) trips GCC 12's -Wrestrict false positive (PR105651).
+std::string id(const char* prefix, int n) {
+  std::string s = prefix;
+  s += std::to_string(n);
+  return s;
+}
+
 lf::Session big_session(lf::OrderMode mode) {
   // One test of 12 pairs over 6 images, for shuffle statistics.
-  nlohmann::json j = lftest::make_vote_fixture("schedule-big").session;
+  nlohmann::json j = lftest::vote_fixture_json();
   j["tests"] = nlohmann::json::array();
   nlohmann::json pairs = nlohmann::json::array();
   const char* ids[] = {"img-a", "img-b", "img-c", "img-d", "img-e"};
   int n = 0;
   for (int i = 0; i < 5; ++i)
-    for (int k = i + 1; k < 5; ++k) pairs.push_back({{"id", "q" + std::to_string(++n)}, {"a", ids[i]}, {"b", ids[k]}});
+    for (int k = i + 1; k < 5; ++k) pairs.push_back({{"id", id("q", ++n)}, {"a", ids[i]}, {"b", ids[k]}});
   j["tests"].push_back({{"id", "all"}, {"pairs", pairs}});
   j.erase("versions");
   j.erase("training");
@@ -60,7 +67,7 @@ TEST_CASE("schedule: uniform() is in range and unbiased enough, shuffle is a per
 }
 
 TEST_CASE("schedule: training first, then both orders of every pair of the version's groups") {
-  const lf::Session s = lf::parse_session(lftest::make_vote_fixture("schedule-v").session, "s.json", "");
+  const lf::Session s = lf::parse_session(lftest::vote_fixture_json(), "s.json", "");
   const auto v1 = lf::build_schedule(s, 1, "P001");
   REQUIRE(v1.size() == 5);
   CHECK(v1[0].training);
@@ -93,7 +100,7 @@ TEST_CASE("schedule: the same participant always gets the same order, others ano
   REQUIRE(a.size() == 20);
   CHECK(order_string(a) == order_string(lf::build_schedule(s, 1, "P001")));
   std::set<std::string> distinct;
-  for (int p = 1; p <= 20; ++p) distinct.insert(order_string(lf::build_schedule(s, 1, "P" + std::to_string(p))));
+  for (int p = 1; p <= 20; ++p) distinct.insert(order_string(lf::build_schedule(s, 1, id("P", p))));
   CHECK(distinct.size() == 20);
   // A different session seed reshuffles the same participant.
   lf::Session s2 = s;
@@ -109,8 +116,8 @@ TEST_CASE("schedule: the shuffle of a given seed is pinned (so it never changes 
   lf::Shuffler sh(lf::participant_seed(42, "P001"));
   std::vector<std::string> ref;
   for (int i = 1; i <= 10; ++i) {
-    ref.push_back("q" + std::to_string(i) + "XY");
-    ref.push_back("q" + std::to_string(i) + "YX");
+    ref.push_back(id("q", i) + "XY");
+    ref.push_back(id("q", i) + "YX");
   }
   sh.shuffle(ref);
   std::string expected;

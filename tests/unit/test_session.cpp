@@ -22,7 +22,7 @@ std::string error_of(const json& j) {
   return "";
 }
 
-json valid() { return lftest::make_vote_fixture("session-parse").session; }
+json valid() { return lftest::vote_fixture_json(); }
 
 }  // namespace
 

@@ -25,7 +25,9 @@ std::string slurp(const std::string& path) {
 }
 
 lf::VoteRow row(int n, int score) {
-  return {"P001", "s", 1, std::to_string(n), "p" + std::to_string(n), "XY", "a.png", "b.png", score, 1234,
+  std::string pair = "p";
+  pair += std::to_string(n);  // not "p" + ...: GCC 12's -Wrestrict false positive
+  return {"P001", "s", 1, std::to_string(n), pair, "XY", "a.png", "b.png", score, 1234,
           "2000-01-01T00:00:01.234Z"};
 }
 
