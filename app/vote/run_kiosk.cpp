@@ -33,6 +33,7 @@ int run_kiosk(lf::PreparedVote& prepared, const RunOptions& o) {
               prepared.votes_path.c_str(), kQuitChord);
   std::fflush(stdout);
 
+  bool first_frame = true;
   lfgl::WindowLoopOptions loop;
   for (float& c : loop.clear_rgb) c = kMidGray / 255.f;
   lfgl::run_window_loop(window, driver, [&] {
@@ -45,6 +46,11 @@ int run_kiosk(lf::PreparedVote& prepared, const RunOptions& o) {
     r.close = app.quit_requested();
     if (auto d = app.next_deadline()) r.wake_after_s = std::max<double>(0, double(*d - clock.now_ms()) / 1000.0);
     if (app.waiting_for_decode()) r.wake_after_s = 0.005;
+    if (first_frame) {
+      std::printf("lfview vote: window ready, %dx%d\n", fw, fh);
+      std::fflush(stdout);
+      first_frame = false;
+    }
     return r;
   }, loop);
   return finish(prepared, app.votes_saved());

@@ -183,16 +183,15 @@ void VoteApp::draw_save_failed(float top) {
   ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(0, top), d, IM_COL32(170, 40, 40, 255));
   begin_panel("save-failed", ImVec2(0, top), ImVec2(d.x, d.y - top));
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 1, 1, 1));
-  ImGui::Dummy(ImVec2(0, 16 * scale));
-  ImGui::PushFont(fonts_.large);
+  ImGui::Dummy(ImVec2(0, 12 * scale));
   centered_text("Your vote could not be saved yet. Please call the operator.", d.x);
+  ImGui::PushFont(fonts_.small);
+  centered_text("Writing " + prepared_.votes_path + " failed: " + kiosk_.save_error() + ".", d.x);
+  centered_text("The vote is kept and retried every second; the test goes on once it is saved.", d.x);
   ImGui::PopFont();
-  centered_text("Writing " + prepared_.votes_path + " failed: " + kiosk_.save_error() +
-                    ". The vote is kept and retried every second; the test goes on once it is saved.",
-                d.x);
   ImGui::PopStyleColor();
-  ImGui::Dummy(ImVec2(0, 10 * scale));
-  const ImVec2 button(260 * scale, 60 * scale);
+  ImGui::Dummy(ImVec2(0, 6 * scale));
+  const ImVec2 button(260 * scale, 56 * scale);
   ImGui::SetCursorPosX((d.x - button.x) / 2);
   if (ImGui::Button("Retry now", button)) kiosk_.retry();
   remember("retry");

@@ -23,7 +23,9 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-Spawned spawn_lfview(const std::vector<std::string>& args) {
+Spawned spawn_lfview(const std::vector<std::string>& args) { return spawn_lfview_env(args, {}); }
+
+Spawned spawn_lfview_env(const std::vector<std::string>& args, const std::vector<std::string>& env_extra) {
   static int counter = 0;
   std::filesystem::create_directories(LFVIEW_SCRATCH_DIR);
   Spawned s;
@@ -41,7 +43,13 @@ Spawned spawn_lfview(const std::vector<std::string>& args) {
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 1, s.out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, s.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (posix_spawn(&s.pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) s.pid = -1;
+  std::vector<std::string> env_s;
+  for (char** e = environ; *e; ++e) env_s.push_back(*e);
+  env_s.insert(env_s.end(), env_extra.begin(), env_extra.end());
+  std::vector<char*> envp;
+  for (auto& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  if (posix_spawn(&s.pid, argv[0], &fa, nullptr, argv.data(), envp.data()) != 0) s.pid = -1;
   posix_spawn_file_actions_destroy(&fa);
   return s;
 }
@@ -62,6 +70,47 @@ int kill_and_reap(const Spawned& s, int signal) {
   int status = 0;
   waitpid(s.pid, &status, 0);
   return status;
+}
+
+}  // namespace lftest
+
+namespace lftest {
+
+VirtualDisplay::VirtualDisplay() {
+  const char* xvfb = "/usr/bin/Xvfb";
+  if (access(xvfb, X_OK) != 0) return;
+  std::filesystem::create_directories(LFVIEW_SCRATCH_DIR);
+  const std::string fd_file = std::string(LFVIEW_SCRATCH_DIR) + "/xvfb-" + std::to_string(getpid()) + ".display";
+  std::vector<std::string> argv_s = {xvfb, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"};
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 3, fd_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (posix_spawn(&pid_, xvfb, &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  // Xvfb writes the display number once it accepts connections.
+  for (int i = 0; i < 2000 && pid_ > 0; ++i) {
+    const std::string n = read_text(fd_file);
+    if (!n.empty() && n.back() == '\n') {
+      display_ = n.substr(0, n.size() - 1);
+      display_.insert(0, 1, ':');
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::filesystem::remove(fd_file);
+}
+
+VirtualDisplay::~VirtualDisplay() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGTERM);
+  int status = 0;
+  waitpid(pid_, &status, 0);
 }
 
 }  // namespace lftest

@@ -22,3 +22,22 @@ int kill_and_reap(const Spawned& s, int signal);
 std::string read_text(const std::string& path);
 
 }  // namespace lftest
+
+namespace lftest {
+
+// An Xvfb server on a display it picks itself, for windowed smoke tests.
+class VirtualDisplay {
+ public:
+  VirtualDisplay();  // display() is empty when Xvfb is missing or fails
+  ~VirtualDisplay();
+  const std::string& display() const { return display_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string display_;
+};
+
+// spawn_lfview with extra environment variables ("NAME=value").
+Spawned spawn_lfview_env(const std::vector<std::string>& args, const std::vector<std::string>& env);
+
+}  // namespace lftest
