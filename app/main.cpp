@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   lfapp::register_info(app);
   lfapp::register_render(app);
   lfapp::register_vote(app);
+  lfapp::register_batch(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
