@@ -1,6 +1,7 @@
 // `lfview vote`: the paired-comparison kiosk (spec voting.md, docs/session-format.md).
 #include <csignal>
 #include <cstdlib>
+#include <limits>
 #include <cstdio>
 #include <memory>
 
@@ -15,7 +16,8 @@ namespace {
 
 struct VoteOptions {
   std::string session, participant, votes, script, size;
-  int version = 0;
+  int version = kNoVersion;
+  static constexpr int kNoVersion = std::numeric_limits<int>::min();
   int interstitial_ms = -1;
   bool windowed = false, print_schedule = false;
 };
@@ -61,18 +63,23 @@ void register_vote(CLI::App& app) {
   cmd->add_option("--script", o->script,
                   "Run headless (OSMesa) with input from this script file and a simulated clock, printing every "
                   "state change; for tests and dry runs (commands in app/vote/vote_script.hpp).");
-  cmd->add_option("--size", o->size, "Screen size of a --script run, or window size with --windowed. Default 1920x1080.");
+  cmd->add_option("--size", o->size,
+                  "Screen size WxH of a --script run (default 1920x1080), or the window's with --windowed (default "
+                  "1280x800).");
   cmd->add_flag("--print-schedule", o->print_schedule,
                 "Check everything, print the participant's presentation order as CSV and exit (creates no file).");
   cmd->callback([o] {
     lf::VoteRequest req;
     req.session_path = o->session;
     req.participant = o->participant;
-    if (o->version != 0) req.version = o->version;
+    if (o->version != VoteOptions::kNoVersion) req.version = o->version;
     req.votes_path = o->votes;
     req.dry_run = o->print_schedule;
     vote::RunOptions run;
-    if (!o->size.empty()) parse_size(o->size, run.width, run.height);
+    if (!o->size.empty())
+      parse_size(o->size, run.width, run.height);
+    else if (o->windowed)
+      run.width = 1280, run.height = 800;
     if (o->interstitial_ms != -1 && (o->interstitial_ms < 0 || o->interstitial_ms > 10000))
       throw lf::InputError("--interstitial-ms " + std::to_string(o->interstitial_ms) + ": expected 0..10000");
     run.windowed = o->windowed;
