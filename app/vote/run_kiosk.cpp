@@ -18,9 +18,6 @@
 namespace lfapp::vote {
 
 int run_kiosk(lf::PreparedVote& prepared, const RunOptions& o) {
-  if (!lfgl::GlfwWindow::display_available())
-    throw lf::InputError("lfview vote: no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
-                         "headless run");
   lfgl::GlfwWindow window({o.width, o.height, "lfview vote", !o.windowed});
   lfgl::load_gl(lfgl::GlfwWindow::get_proc());
   lfgl::ImGuiDriver driver(window);

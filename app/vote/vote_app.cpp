@@ -117,6 +117,11 @@ void VoteApp::frame() {
       break;
     case lf::KioskState::End: draw_end(); break;
   }
+  // A click on Vote lands while the pair is being drawn: cover this frame
+  // too, so the screen turns gray on the frame of the vote.
+  if (kiosk_.state() == lf::KioskState::Interstitial)
+    ImGui::GetForegroundDrawList()->AddRectFilled(ImVec2(0, 0), io.DisplaySize,
+                                                  IM_COL32(kMidGray, kMidGray, kMidGray, 255));
 }
 
 void VoteApp::remember(const std::string& name) {
