@@ -18,4 +18,6 @@ render demo-ssp-11 --algo ssp --ps 11
 render demo-sspb-7 --algo sspb --ps 7 --ws 9
 render demo-sspb-11 --algo sspb --ps 11 --ws 15
 render demo-sspb-15 --algo sspb --ps 15 --ws 21
+render demo-sspb-11-23 --algo sspb --ps 11 --ws 23
+render demo-db --algo db --alpha 0.0625 --wsp 2
 exec "$lfview" vote "$here/session.json" "$@"

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "lfview/error.hpp"
+#include "lfview/schedule.hpp"
 #include "lfview/session.hpp"
 #include "support/run_command.hpp"
 #include "support/vote_fixture.hpp"
@@ -109,4 +110,12 @@ TEST_CASE("session: a file that is not JSON names the line and column") {
   }
   CHECK_THROWS_WITH_AS(lf::load_session(dir + "/missing.json"), doctest::Contains("cannot open session file"),
                        lf::InputError);
+}
+
+TEST_CASE("session: the example session of the README is valid") {
+  const lf::Session s = lf::load_session(std::string(LFVIEW_SOURCE_DIR) + "/examples/vote-demo/session.json");
+  CHECK(s.tests.size() == 3);
+  CHECK(s.versions.size() == 2);
+  CHECK(s.training.size() == 1);
+  for (int v : {1, 2}) CHECK(lf::build_schedule(s, v, "P001").size() == 11);
 }
