@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   lfapp::register_vote(app);
   lfapp::register_depth(app);
   lfapp::register_batch(app);
+  lfapp::register_analyze(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,5 +11,6 @@ void register_render(CLI::App& app);
 void register_vote(CLI::App& app);
 void register_depth(CLI::App& app);
 void register_batch(CLI::App& app);
+void register_analyze(CLI::App& app);
 
 }  // namespace lfapp
