@@ -4,7 +4,12 @@ file(GLOB_RECURSE LFVIEW_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 list(REMOVE_ITEM LFVIEW_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(lfview_app STATIC ${LFVIEW_APP_SOURCES})
 target_include_directories(lfview_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lfview_app PUBLIC lfview_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# GL is never linked: the window path gets it from GLFW (which opens libGL),
+# the headless path dlopens libOSMesa.so.8 (app/gl/osmesa_context.cpp).
+# imgui_gl3_backend comes before libimgui.a so its OpenGL3 backend, which
+# loads GL through our pointers, is the one linked.
+target_link_libraries(lfview_app PUBLIC lfview_core imgui_gl3_backend PkgConfig::IMGUI PkgConfig::GLFW
+                      CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(lfview_app PRIVATE $<$<CONFIG:Release>:-O2>)
 
 add_executable(lfview main.cpp)
