@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lfview/analysis/csv.hpp"
+#include "lfview/csv.hpp"
 #include "lfview/error.hpp"
 
 namespace lfapp {
@@ -36,7 +36,7 @@ std::string value_text(const json& v) {
 lf::analysis::SessionMap read_session_map(const std::string& path) {
   json j;
   try {
-    j = json::parse(lf::analysis::read_text_file(path));
+    j = json::parse(lf::read_text_file(path));
   } catch (const json::parse_error& e) {
     throw lf::InputError(path + ": not valid JSON: " + e.what());
   }

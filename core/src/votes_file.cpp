@@ -6,12 +6,9 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "lfview/csv.hpp"
 #include "lfview/error.hpp"
@@ -20,18 +17,6 @@ namespace lf {
 
 ssize_t FileSystemCalls::write(int fd, const void* data, size_t size) { return ::write(fd, data, size); }
 int FileSystemCalls::fsync(int fd) { return ::fsync(fd); }
-
-std::string format_vote_row(const VoteRow& r) {
-  std::string s;
-  for (const std::string& f : {r.participant, r.session, std::to_string(r.version), r.trial, r.pair_id, r.order,
-                               r.left, r.right, std::to_string(r.score), std::to_string(r.rt_ms), r.time_utc})
-  {
-    if (!s.empty()) s += ',';
-    s += csv_field(f);
-  }
-  s += '\n';
-  return s;
-}
 
 std::string format_utc(int64_t unix_ms) {
   int64_t secs = unix_ms / 1000, ms = unix_ms % 1000;
@@ -46,31 +31,6 @@ std::string format_utc(int64_t unix_ms) {
 }
 
 namespace {
-
-bool parse_int(const std::string& s, int64_t& out) {
-  const char* b = s.data();
-  if (!s.empty() && s[0] == '+') ++b;
-  auto [p, ec] = std::from_chars(b, s.data() + s.size(), out);
-  return !s.empty() && ec == std::errc() && p == s.data() + s.size();
-}
-
-// Checks one record; returns "" or the problem.
-std::string to_row(const CsvRecord& rec, VoteRow& r) {
-  constexpr size_t kColumns = 11;
-  if (rec.fields.size() != kColumns)
-    return std::to_string(rec.fields.size()) + " columns, expected " + std::to_string(kColumns);
-  const auto& f = rec.fields;
-  int64_t version = 0, score = 0, rt = 0;
-  if (f[0].empty()) return "empty participant";
-  if (!parse_int(f[2], version) || version < 1) return "version '" + f[2] + "' is not a number >= 1";
-  if (f[3].empty()) return "empty trial";
-  if (f[4].empty()) return "empty pair_id";
-  if (f[5] != "XY" && f[5] != "YX") return "order '" + f[5] + "' is not XY or YX";
-  if (!parse_int(f[8], score) || score < -3 || score > 3) return "score '" + f[8] + "' is not an integer in -3..3";
-  if (!parse_int(f[9], rt) || rt < 0) return "rt_ms '" + f[9] + "' is not an integer >= 0";
-  r = VoteRow{f[0], f[1], int(version), f[3], f[4], f[5], f[6], f[7], int(score), rt, f[10], rec.line};
-  return "";
-}
 
 std::string slurp_fd(int fd, const std::string& path) {
   std::string text;
@@ -92,17 +52,12 @@ std::string slurp_fd(int fd, const std::string& path) {
 std::vector<VoteRow> parse_votes(const std::string& text, const std::string& source,
                                  std::vector<std::string>* problems) {
   bool complete = true;
-  const std::vector<CsvRecord> records = parse_csv(text, source, &complete);
-  if (records.empty()) throw InputError(source + ": empty, expected the header '" + std::string(kVotesHeader) + "'");
-  std::string header;
-  for (const auto& f : records[0].fields) header += (header.empty() ? "" : ",") + f;
-  if (header != kVotesHeader)
-    throw InputError(source + ":1: the header is '" + header + "', expected '" + kVotesHeader +
-                     "' (not an lfview votes file?)");
+  const std::vector<CsvRecord> records = parse_csv(text, source, &complete);  // refuses unreadable records
+  require_votes_header(records, source);
   std::vector<VoteRow> rows;
   for (size_t i = 1; i < records.size(); ++i) {
     const CsvRecord& rec = records[i];
-    std::string problem = to_row(rec, rows.emplace_back());
+    std::string problem = parse_vote_row(rec, rows.emplace_back());
     if (problem.empty() && i + 1 == records.size() && !complete)
       problem = "the last row has no line break (a write that did not finish?)";
     if (problem.empty()) continue;
@@ -115,11 +70,7 @@ std::vector<VoteRow> parse_votes(const std::string& text, const std::string& sou
 }
 
 std::vector<VoteRow> read_votes_file(const std::string& path, std::vector<std::string>* problems) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open votes file '" + path + "': " + std::strerror(errno));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_votes(ss.str(), path, problems);
+  return parse_votes(read_text_file(path), path, problems);
 }
 
 VotesFile::VotesFile(const std::string& path, std::shared_ptr<FileSystemCalls> calls)

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "lfview/analysis/csv.hpp"
+#include "lfview/csv.hpp"
 #include "lfview/analysis/thurstone.hpp"
 #include "support/run_command.hpp"
 
@@ -24,9 +24,9 @@ inline bool present(const std::string& file) {
   return std::filesystem::exists(lftest::shared_path("data/pc/" + file));
 }
 
-inline std::vector<lf::analysis::CsvRecord> records(const std::string& file) {
+inline std::vector<lf::CsvRecord> records(const std::string& file) {
   auto recs =
-      lf::analysis::parse_csv(lf::analysis::read_text_file(lftest::shared_path("data/pc/" + file)));
+      lf::parse_csv(lf::read_text_file(lftest::shared_path("data/pc/" + file)));
   recs.erase(recs.begin());  // header
   return recs;
 }

@@ -2,11 +2,13 @@
 // that only together are wrong (a pair changing images, a repeated vote).
 #include <doctest/doctest.h>
 
-#include "lfview/analysis/csv.hpp"
+#include "lfview/csv.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/error.hpp"
 
 using namespace lf::analysis;
+using lf::csv_field;
+using lf::parse_csv;
 
 namespace {
 const std::string kHeader = std::string(kVotesHeaderLine) + "\n";

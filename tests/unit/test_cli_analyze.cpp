@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "lfview/analysis/csv.hpp"
+#include "lfview/csv.hpp"
 #include "lfview/image_io.hpp"
 #include "support/run_command.hpp"
 
@@ -17,7 +17,7 @@ namespace {
 const std::string kExample = std::string(LFVIEW_SOURCE_DIR) + "/examples/analysis/";
 
 std::string slurp(const std::string& p) {
-  return lf::analysis::read_text_file(p);
+  return lf::read_text_file(p);
 }
 
 void write(const std::string& path, const std::string& text) {
@@ -50,7 +50,7 @@ TEST_CASE("cli analyze: the example session gives the report, its CSV tables and
     const lf::Image img = lf::load_image(dir + "/charts/" + chart);
     CHECK(img.width() >= 900);
   }
-  const auto csv = lf::analysis::parse_csv(slurp(dir + "/tables/t1-individual.csv"));
+  const auto csv = lf::parse_csv(slurp(dir + "/tables/t1-individual.csv"));
   REQUIRE(csv.size() == 5);  // header, ssp, sspb, Draw, Total
   CHECK(csv[0].fields[0] == "Winner");
   CHECK(csv[4].fields[1] == "12");

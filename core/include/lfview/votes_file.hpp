@@ -9,28 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "lfview/vote_row.hpp"
+
 namespace lf {
 
-inline constexpr const char* kVotesHeader =
-    "participant,session,version,trial,pair_id,order,left,right,score,rt_ms,time_utc";
-
-struct VoteRow {
-  std::string participant, session;
-  int version = 1;
-  std::string trial;  // "1", "2", ... or "T1", ... for training
-  std::string pair_id;
-  std::string order;  // "XY" or "YX"
-  std::string left, right;
-  int score = 0;      // -3..3, the right image rated against the left one
-  int64_t rt_ms = 0;  // from the pair appearing to the vote
-  std::string time_utc;
-  int line = 0;  // line in the file it was read from (0 for a new row)
-
-  bool training() const { return !trial.empty() && trial[0] == 'T'; }
-};
-
-// One CSV line, with its line break.
-std::string format_vote_row(const VoteRow& row);
 // ISO 8601 UTC with milliseconds: "2026-12-15T10:20:30.123Z".
 std::string format_utc(int64_t unix_ms);
 

@@ -1,49 +1,24 @@
 #include "lfview/analysis/votes.hpp"
 
-#include <charconv>
 #include <map>
 #include <set>
 #include <tuple>
 
-#include "lfview/analysis/csv.hpp"
+#include "lfview/csv.hpp"
+#include "lfview/vote_row.hpp"
 #include "lfview/error.hpp"
 
 namespace lf::analysis {
 namespace {
 
-constexpr size_t kColumns = 11;
-
-bool parse_int(const std::string& s, long long& out) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (b != e && *b == '+') ++b;
-  auto [p, ec] = std::from_chars(b, e, out);
-  return !s.empty() && ec == std::errc() && p == e;
-}
-
-// "" or why the record is not a vote.
+// "" or why the record is not a vote; the row itself is checked by lf::parse_vote_row.
 std::string to_vote(const CsvRecord& rec, VoteRecord& v) {
-  if (!rec.error.empty()) return rec.error;
-  const auto& f = rec.fields;
-  if (f.size() != kColumns)
-    return std::to_string(f.size()) + " columns, expected " + std::to_string(kColumns) + " (" +
-           kVotesHeaderLine + ")";
-  if (f[0].empty()) return "empty participant";
-  if (f[4].empty()) return "empty pair_id";
-  if (f[5] == "XY")
-    v.order = Order::XY;
-  else if (f[5] == "YX")
-    v.order = Order::YX;
-  else
-    return "order '" + f[5] + "' is not XY or YX";
-  if (f[6].empty() || f[7].empty()) return "empty image path";
-  if (f[6] == f[7]) return "the same image '" + f[6] + "' on both sides";
-  long long score = 0;
-  if (!parse_int(f[8], score) || score < -3 || score > 3)
-    return "score '" + f[8] + "' is not an integer in -3..3";
-  v.participant = f[0], v.session = f[1], v.version = f[2], v.trial = f[3], v.pair_id = f[4];
-  v.left = f[6], v.right = f[7];
-  v.score = static_cast<int>(score);
+  VoteRow row;
+  if (std::string problem = parse_vote_row(rec, row); !problem.empty()) return problem;
+  v.participant = row.participant, v.session = row.session, v.version = rec.fields[2], v.trial = row.trial;
+  v.pair_id = row.pair_id, v.left = row.left, v.right = row.right;
+  v.order = row.order == "XY" ? Order::XY : Order::YX;
+  v.score = row.score;
   return "";
 }
 
@@ -52,13 +27,7 @@ std::string to_vote(const CsvRecord& rec, VoteRecord& v) {
 void parse_votes_text(std::string_view text, const std::string& file, VoteTable& table) {
   const std::vector<CsvRecord> recs = parse_csv(text);
   table.files.push_back(file);
-  if (recs.empty())
-    throw InputError(file + ": empty, expected the header '" + std::string(kVotesHeaderLine) + "'");
-  std::string header;
-  for (const auto& f : recs[0].fields) header += (header.empty() ? "" : ",") + f;
-  if (header != kVotesHeaderLine)
-    throw InputError(file + ":" + std::to_string(recs[0].line) + ": the header is '" + header +
-                     "', expected '" + kVotesHeaderLine + "' (not a votes file?)");
+  require_votes_header(recs, file);
   for (size_t i = 1; i < recs.size(); ++i) {
     VoteRecord v;
     v.file = file;

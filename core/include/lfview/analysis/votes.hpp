@@ -1,10 +1,13 @@
 #pragma once
 // Reading the votes files of ../shared/spec/voting.md for the analysis:
-// every row is checked, and every bad row is kept with its file and line so
-// that the analysis can refuse (or, when asked, skip and count them).
+// every row is checked (lf::parse_vote_row, as the kiosk does), and every bad
+// row is kept with its file and line so that the analysis can refuse (or,
+// when asked, skip and count them).
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "lfview/vote_row.hpp"
 
 namespace lf::analysis {
 
@@ -37,8 +40,7 @@ struct VoteTable {
   std::vector<std::string> files;
 };
 
-inline constexpr const char* kVotesHeaderLine =
-    "participant,session,version,trial,pair_id,order,left,right,score,rt_ms,time_utc";
+inline constexpr const char* kVotesHeaderLine = lf::kVotesHeader;
 
 // Parses one file's text. The header must be exactly the spec's (else
 // lf::InputError naming the file): a different file is not "bad rows".
