@@ -4,19 +4,21 @@
 #include <cmath>
 #include <cstdio>
 
-#include "lfview/analysis/csv.hpp"
+#include "lfview/csv.hpp"
 
 namespace lfapp::report {
-namespace {
-
-std::string printf_double(const char* fmt, double v) {
+std::string format_number(const char* fmt, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
 }
 
+std::string test_prefix(int test) { return "t" + std::to_string(test + 1) + "-"; }
+
+namespace {
+
 std::string full(double v) {
-  return std::isfinite(v) ? printf_double("%.10g", v) : "";
+  return std::isfinite(v) ? format_number("%.10g", v) : "";
 }
 
 std::string md_escape(const std::string& s) {
@@ -42,7 +44,7 @@ Cell number(double v, int decimals, bool sign) {
   if (!std::isfinite(v)) return {"", ""};
   const std::string fmt =
       std::string("%") + (sign ? "+" : "") + "." + std::to_string(decimals) + "f";
-  std::string md = printf_double(fmt.c_str(), v);
+  std::string md = format_number(fmt.c_str(), v);
   if (md == "+0." + std::string(decimals, '0') || md == "-0." + std::string(decimals, '0'))
     md = md.substr(1);  // no sign on a rounded zero
   return {md, full(v)};
@@ -50,12 +52,12 @@ Cell number(double v, int decimals, bool sign) {
 
 Cell percent(double v) {
   if (!std::isfinite(v)) return missing("Inconclusive");
-  return {printf_double("%.2f %%", v), full(v)};
+  return {format_number("%.2f %%", v), full(v)};
 }
 
 Cell count(double v) {
   const bool whole = std::abs(v - std::round(v)) < 1e-9;
-  return {whole ? printf_double("%.0f", v) : printf_double("%.1f", v), full(v)};
+  return {whole ? format_number("%.0f", v) : format_number("%.1f", v), full(v)};
 }
 
 Cell missing(const std::string& md) {
@@ -82,11 +84,11 @@ std::string to_markdown(const Table& t) {
 std::string to_csv(const Table& t) {
   std::string s;
   for (size_t i = 0; i < t.header.size(); ++i)
-    s += (i ? "," : "") + lf::analysis::csv_field(t.header[i]);
+    s += (i ? "," : "") + lf::csv_field(t.header[i]);
   s += "\n";
   for (const auto& row : t.rows) {
     for (size_t i = 0; i < t.header.size(); ++i)
-      s += (i ? "," : "") + lf::analysis::csv_field(i < row.size() ? row[i].csv : "");
+      s += (i ? "," : "") + lf::csv_field(i < row.size() ? row[i].csv : "");
     s += "\n";
   }
   return s;

@@ -28,6 +28,11 @@ struct Table {
 std::string to_markdown(const Table& t);
 std::string to_csv(const Table& t);
 
+// printf(FMT, v) as a string, for the report's numbers.
+std::string format_number(const char* fmt, double v);
+// The prefix of a test's table ids: "t1-", "t2-", ...
+std::string test_prefix(int test);
+
 // A name that is safe as a file name ("SSP vs SSPB" -> "ssp-vs-sspb").
 std::string slug(const std::string& s);
 
