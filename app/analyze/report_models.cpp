@@ -11,16 +11,6 @@ namespace la = lf::analysis;
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-std::string test_prefix(int test) {
-  return "t" + std::to_string(test + 1) + "-";
-}
-
 std::string term_label(const std::string& name) {
   static const std::map<std::string, std::string> names = {
       {"main effect", "Main effects (alpha)"},
@@ -37,7 +27,7 @@ std::string term_label(const std::string& name) {
 std::string p_text(double p) {
   if (!std::isfinite(p)) return "";
   if (p < 0.0001) return "< 0.0001";
-  return fmt("%.4f", p);
+  return format_number("%.4f", p);
 }
 
 }  // namespace
@@ -63,7 +53,7 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
         std::to_string(r.subjects) + " subjects (one subject = one " + su.subjects + ")" +
         (su.excluded ? ", " + std::to_string(su.excluded) + " left out for an incomplete design"
                      : "") +
-        (ura ? "; order effect delta = " + fmt("%+.4f", r.order_effect) +
+        (ura ? "; order effect delta = " + format_number("%+.4f", r.order_effect) +
                    " (positive: the left image is favoured)"
              : std::string()) +
         ".\n\n";
@@ -81,7 +71,7 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
     for (const auto& term : r.terms)
       av.add({text(term_label(term.name)), number(term.ss, 4), count(term.df),
               term.name == "total" ? missing("") : number(term.ms, 4), number(term.f, 4),
-              std::isfinite(term.p) ? Cell{p_text(term.p), fmt("%.10g", term.p)} : missing("")});
+              std::isfinite(term.p) ? Cell{p_text(term.p), format_number("%.10g", term.p)} : missing("")});
     put(s, av);
     if (ura && su.subject_participants.size() == static_cast<size_t>(r.subjects)) {
       // The individual order effects: who favours the left (or right) image.
@@ -104,8 +94,8 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
           "paired t-test), and the yardstick uses the main x subjects mean square.\n\n";
     if (std::isfinite(r.yardstick_05)) {
       s.markdown +=
-          "Yardstick (Tukey HSD on the main effects): Y(0.05) = " + fmt("%.4f", r.yardstick_05) +
-          ", Y(0.01) = " + fmt("%.4f", r.yardstick_01) + ".";
+          "Yardstick (Tukey HSD on the main effects): Y(0.05) = " + format_number("%.4f", r.yardstick_05) +
+          ", Y(0.01) = " + format_number("%.4f", r.yardstick_01) + ".";
       std::string diff;
       for (size_t i = 0; i < u.conditions.size(); ++i)
         for (size_t j = i + 1; j < u.conditions.size(); ++j)
@@ -161,7 +151,7 @@ void jod_part(Section& s, const ReportInput& in, int test) {
           const double pv = j.result.p_value(static_cast<int>(i), static_cast<int>(k2));
           pt.add({text(u.conditions[i]), text(u.conditions[k2]),
                   number(j.result.jod[i] - j.result.jod[k2], 3, true),
-                  Cell{p_text(pv), fmt("%.10g", pv)}});
+                  Cell{p_text(pv), format_number("%.10g", pv)}});
         }
       put(s, pt);
     }

@@ -10,12 +10,6 @@ namespace la = lf::analysis;
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string order_name(la::Order o) {
   return o == la::Order::XY ? "XY" : "YX";
 }
@@ -38,10 +32,6 @@ std::string group_winner_name(const la::Dataset& d, const la::TestTables& t,
       return g.stats.complete ? "Inconclusive" : "Inconclusive (one order)";
   }
   return "";
-}
-
-std::string test_prefix(int test) {
-  return "t" + std::to_string(test + 1) + "-";
 }
 
 }  // namespace
@@ -109,13 +99,13 @@ Section screening_section(const ReportInput& in) {
       "XY/YX consistency: the share of a participant's pairs, seen in both orders, whose two votes "
       "have the "
       "same sign (after negating YX; two 0 votes agree). Flagged below " +
-      fmt("%.2f", a.options.min_consistency) +
+      format_number("%.2f", a.options.min_consistency) +
       ". Outlier analysis (pwcmp): each participant's log10-likelihood per compared pair under the "
       "JOD "
       "scale of all the others, summed over contents; dist_L = (Q1 - L) / IQR below the first "
       "quartile. "
       "Flagged above " +
-      fmt("%.2f", a.options.outlier_dist) + " (investigate from 1).\n\n";
+      format_number("%.2f", a.options.outlier_dist) + " (investigate from 1).\n\n";
   Table t{"screening",
           "Observer screening",
           {"Participant", "Votes", "Pairs in both orders", "Consistent pairs", "XY/YX consistency",
