@@ -17,6 +17,9 @@ CommandResult run_lfview(const std::vector<std::string>& args);
 // A fresh, empty scratch directory for one test, under the build tree.
 std::string scratch_dir(const std::string& name);
 
+// A whole file's bytes ("" when it cannot be read).
+std::string read_text(const std::string& path);
+
 // Path to a file in ../shared (the real data), and whether it exists.
 std::string shared_path(const std::string& relative);
 

@@ -8,22 +8,37 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 extern char** environ;
 
 namespace lftest {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 Spawned spawn_lfview(const std::vector<std::string>& args) { return spawn_lfview_env(args, {}); }
+
+pid_t spawn_process(std::vector<std::string> argv_s, const std::string& out_path, const std::string& err_path,
+                    const std::vector<std::string>& env_extra, const std::string& fd3_path) {
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const auto or_null = [](const std::string& path) { return path.empty() ? "/dev/null" : path.c_str(); };
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, or_null(out_path), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, or_null(err_path), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (!fd3_path.empty()) posix_spawn_file_actions_addopen(&fa, 3, fd3_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> env_s;
+  for (char** e = environ; *e; ++e) env_s.push_back(*e);
+  env_s.insert(env_s.end(), env_extra.begin(), env_extra.end());
+  std::vector<char*> envp;
+  for (auto& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data()) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
 
 Spawned spawn_lfview_env(const std::vector<std::string>& args, const std::vector<std::string>& env_extra) {
   static int counter = 0;
@@ -33,24 +48,9 @@ Spawned spawn_lfview_env(const std::vector<std::string>& args, const std::vector
                            std::to_string(counter++);
   s.out_path = base + ".out";
   s.err_path = base + ".err";
-  std::vector<std::string> argv_s = {LFVIEW_BINARY};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, s.out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, s.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> env_s;
-  for (char** e = environ; *e; ++e) env_s.push_back(*e);
-  env_s.insert(env_s.end(), env_extra.begin(), env_extra.end());
-  std::vector<char*> envp;
-  for (auto& e : env_s) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  if (posix_spawn(&s.pid, argv[0], &fa, nullptr, argv.data(), envp.data()) != 0) s.pid = -1;
-  posix_spawn_file_actions_destroy(&fa);
+  std::vector<std::string> argv = {LFVIEW_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  s.pid = spawn_process(std::move(argv), s.out_path, s.err_path, env_extra);
   return s;
 }
 
@@ -81,18 +81,8 @@ VirtualDisplay::VirtualDisplay() {
   if (access(xvfb, X_OK) != 0) return;
   std::filesystem::create_directories(LFVIEW_SCRATCH_DIR);
   const std::string fd_file = std::string(LFVIEW_SCRATCH_DIR) + "/xvfb-" + std::to_string(getpid()) + ".display";
-  std::vector<std::string> argv_s = {xvfb, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"};
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 3, fd_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (posix_spawn(&pid_, xvfb, &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  posix_spawn_file_actions_destroy(&fa);
+  pid_ = spawn_process({xvfb, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, "", "", {},
+                       fd_file);
   // Xvfb writes the display number once it accepts connections.
   for (int i = 0; i < 2000 && pid_ > 0; ++i) {
     const std::string n = read_text(fd_file);

@@ -1,9 +1,12 @@
 #pragma once
-// Runs lfview in the background, for tests that kill it (crash safety).
+// Starts processes for the tests: lfview in the background (for tests that
+// kill it: crash safety), Xvfb; run_lfview (run_command.hpp) waits for one.
 #include <sys/types.h>
 
 #include <string>
 #include <vector>
+
+#include "support/run_command.hpp"  // read_text
 
 namespace lftest {
 
@@ -12,6 +15,11 @@ struct Spawned {
   std::string out_path, err_path;  // its stdout and stderr, as files
 };
 
+// Starts ARGV (argv[0] a path, no shell) with stdin from /dev/null, stdout and
+// stderr into the files ("" for /dev/null), fd 3 into `fd3_path` when given,
+// and the environment plus `env_extra`. The pid, or -1 when it did not start.
+pid_t spawn_process(std::vector<std::string> argv, const std::string& out_path, const std::string& err_path,
+                    const std::vector<std::string>& env_extra = {}, const std::string& fd3_path = "");
 // Starts `lfview ARGS...` with stdout and stderr in files under the scratch dir.
 Spawned spawn_lfview(const std::vector<std::string>& args);
 // Waits until the process's stdout contains `text` (true) or it exits or
@@ -19,7 +27,6 @@ Spawned spawn_lfview(const std::vector<std::string>& args);
 bool wait_for_output(const Spawned& s, const std::string& text, double limit_s = 120);
 // Sends `signal` and reaps the process; returns its wait status.
 int kill_and_reap(const Spawned& s, int signal);
-std::string read_text(const std::string& path);
 
 }  // namespace lftest
 

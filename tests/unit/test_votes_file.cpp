@@ -17,12 +17,7 @@
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return lftest::read_text(path); }
 
 lf::VoteRow row(int n, int score) {
   std::string pair = "p";
