@@ -13,12 +13,7 @@
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return lftest::read_text(path); }
 
 // A script that starts the session and votes `scores` in turn (the rating of
 // the right image), each after a short look and the gray interstitial.
