@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lfview/error.hpp"
+
 namespace lf {
 namespace {
 
@@ -43,7 +45,24 @@ double fractal(uint64_t seed, double x, double y, int channel, double max_freque
 
 }  // namespace
 
+const std::vector<std::string>& texture_kind_names() {
+  static const std::vector<std::string> names = {"noise", "stripes", "checker", "glyphs", "rings", "constant"};
+  return names;
+}
+
+std::string texture_kind_name(TextureKind kind) { return texture_kind_names()[int(kind)]; }
+
+TextureKind parse_texture_kind(const std::string& name, const std::string& what) {
+  const auto& names = texture_kind_names();
+  auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw InputError(what + " '" + name + "': unknown texture; valid: noise, stripes, checker, glyphs, rings, constant");
+  return TextureKind(it - names.begin());
+}
+
 Rgb sample_texture(const Texture& t, double x, double y) {
+  if (t.kind == TextureKind::Constant)
+    return {std::clamp(t.tint[0], 0.0, 1.0), std::clamp(t.tint[1], 0.0, 1.0), std::clamp(t.tint[2], 0.0, 1.0)};
   const double f = std::max(t.max_frequency, 0.25);
   Rgb rgb{};
   for (int ch = 0; ch < 3; ++ch) {
@@ -66,6 +85,13 @@ Rgb sample_texture(const Texture& t, double x, double y) {
         v = 0.85 - 0.7 / (1 + std::exp(-(n - 0.55) * 18)) + 0.15 * (base - 0.5);
         break;
       }
+      case TextureKind::Rings: {  // concentric rings around the origin at half the band limit
+        const double d = std::hypot(x - 0.37, y - 0.61);
+        v = 0.5 + 0.35 * std::cos(2 * M_PI * d * f * 0.5 + ch) + 0.25 * (base - 0.5);
+        break;
+      }
+      case TextureKind::Constant:
+        break;
     }
     rgb[ch] = std::clamp(v * t.tint[ch], 0.0, 1.0);
   }

@@ -4,18 +4,27 @@
 // unit does not alias (shared/spec/synthetic.md, "Textures").
 #include <array>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace lf {
 
 using Rgb = std::array<double, 3>;
 
-enum class TextureKind { Noise, Stripes, Checker, Glyphs };
+// Constant is the flat tint: no texture at all (stress tests, saturated images).
+enum class TextureKind { Noise, Stripes, Checker, Glyphs, Rings, Constant };
+
+// "noise", "stripes", "checker", "glyphs", "rings", "constant"; parse throws
+// InputError naming `what` and the valid names.
+std::string texture_kind_name(TextureKind kind);
+TextureKind parse_texture_kind(const std::string& name, const std::string& what);
+const std::vector<std::string>& texture_kind_names();
 
 struct Texture {
   TextureKind kind = TextureKind::Noise;
   uint64_t seed = 1;
   double max_frequency = 2.0;  // highest frequency, cycles per world unit
-  Rgb tint{1.0, 1.0, 1.0};
+  Rgb tint{1.0, 1.0, 1.0};      // per-channel gain (values above 1 saturate)
 };
 
 // The texture's colour at world point (x, y), each channel in [0, 1].
