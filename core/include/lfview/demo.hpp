@@ -1,6 +1,7 @@
 #pragma once
 // The embedded demo light field: generated in code, so `lfview ... demo` needs
-// no file. Three textured layers at patch sizes 7 (background), 11 and 15.
+// no file. Three textured layers at patch sizes 7 (background), 11 and 15:
+// the "demo" preset of lfview/synth.hpp.
 #include "lfview/geometry.hpp"
 
 namespace lf {
