@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   lfapp::register_info(app);
   lfapp::register_render(app);
+  lfapp::register_synth(app);
+  lfapp::register_bench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,5 +8,7 @@ namespace lfapp {
 
 void register_info(CLI::App& app);
 void register_render(CLI::App& app);
+void register_synth(CLI::App& app);
+void register_bench(CLI::App& app);
 
 }  // namespace lfapp

@@ -1,0 +1,181 @@
+// `lfview synth`: a synthetic light field with its ground truth, from a
+// preset or a scene file (docs/scene-format.md).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/light_field_options.hpp"
+#include "lfview/error.hpp"
+#include "lfview/image_io.hpp"
+#include "lfview/scene_json.hpp"
+#include "lfview/synth.hpp"
+
+namespace lfapp {
+namespace {
+
+struct SynthOptions {
+  std::string scene;
+  std::string mi, grid;
+  std::vector<double> offset;
+  std::vector<std::string> dead;
+  long long seed = -1;
+  double noise = -1, vignetting = -1;
+  bool flip = false, list = false;
+  int bits = 0, channels = 0, scale = 0;
+  std::string output;
+};
+
+void parse_grid(const std::string& text, int& rows, int& cols) {
+  const size_t x = text.find_first_of("xX");
+  char* end = nullptr;
+  if (x != std::string::npos) {
+    const long r = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() + x) {
+      const long c = std::strtol(text.c_str() + x + 1, &end, 10);
+      if (*end == '\0' && r >= 1 && c >= 1 && r <= 100000 && c <= 100000) {
+        rows = int(r), cols = int(c);
+        return;
+      }
+    }
+  }
+  throw lf::InputError("--grid '" + text + "': expected ROWSxCOLS, integers >= 1 (e.g. 72x96)");
+}
+
+std::pair<int, int> parse_dead(const std::string& text) {
+  int i = -1, j = -1;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d,%d%c", &i, &j, &tail) != 2)
+    throw lf::InputError("--dead '" + text + "': expected ROW,COL of a micro image (e.g. 10,42)");
+  return {i, j};
+}
+
+// The scene the options describe: a preset sized by --mi/--grid, or a file
+// with --mi/--grid overriding its grid; then the realism knobs.
+lf::synth::Scene resolve_scene(const SynthOptions& o) {
+  lf::synth::Scene s;
+  const auto& names = lf::synth::preset_names();
+  const bool preset = std::find(names.begin(), names.end(), o.scene) != names.end();
+  double px = 0, py = 0;
+  if (!o.mi.empty()) parse_pitch(o.mi, px, py);
+  int rows = 0, cols = 0;
+  if (!o.grid.empty()) parse_grid(o.grid, rows, cols);
+  if (preset) {
+    lf::synth::PresetSize size;
+    if (px > 0) size.mi = px;
+    if (rows > 0) size.rows = rows, size.cols = cols;
+    s = lf::synth::make_preset(o.scene, size);
+    if (py > 0) s.grid.pitch_y = py;
+  } else {
+    if (!std::filesystem::exists(o.scene))
+      throw lf::InputError("SCENE '" + o.scene + "': neither a preset (plane, two-planes, portrait, slanted, demo) "
+                           "nor an existing scene file");
+    s = lf::synth::load_scene(o.scene);
+    if (px > 0) s.grid.pitch_x = px, s.grid.pitch_y = py;
+    if (rows > 0) s.rows = rows, s.cols = cols;
+  }
+  if (o.offset.size() == 2) s.grid.origin_x = o.offset[0], s.grid.origin_y = o.offset[1];
+  if (o.seed >= 0) s.seed = uint64_t(o.seed);
+  if (o.noise >= 0) s.noise = o.noise;
+  if (o.vignetting >= 0) s.vignetting = o.vignetting;
+  for (const std::string& d : o.dead) s.dead.push_back(parse_dead(d));
+  if (o.flip) s.flip = true;
+  if (o.bits) s.bits = o.bits;
+  if (o.channels) s.channels = o.channels;
+  lf::synth::validate(s);
+  return s;
+}
+
+std::string stem(const std::string& path) {
+  const std::string ext = ".png";
+  if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0)
+    return path.substr(0, path.size() - ext.size());
+  throw lf::InputError("-o '" + path + "': the lenslet output must be a .png file");
+}
+
+void list_presets() {
+  for (const std::string& n : lf::synth::preset_names())
+    std::printf("%-11s %s\n", n.c_str(), lf::synth::preset_description(n).c_str());
+}
+
+}  // namespace
+
+void register_synth(CLI::App& app) {
+  auto o = std::make_shared<SynthOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "synth",
+      "Generate a synthetic light field with ground truth (K map, textured map, all-in-focus image, sidecar).");
+  cmd->add_option("SCENE", o->scene,
+                  "A preset (plane, two-planes, portrait, slanted, demo; see --list) or a scene file (.json, "
+                  "docs/scene-format.md).");
+  cmd->add_flag("--list", o->list, "List the presets and exit.");
+  cmd->add_option("--mi", o->mi,
+                  "Micro-image pitch in pixels, P or PxQ. Presets scale their patch sizes with it. Default: 37 for "
+                  "presets, the file's for scene files.");
+  cmd->add_option("--grid", o->grid, "Micro-image grid ROWSxCOLS (72x96 is the thesis's). Default 24x32 for presets.");
+  cmd->add_option("--offset", o->offset, "Grid origin X,Y in pixels (top-left of MI (0,0)). Default 0,0.")
+      ->delimiter(',')
+      ->expected(2);
+  cmd->add_option("--seed", o->seed,
+                  "Seed of the noise; it also offsets every texture seed (1 keeps them as written). Default 1.");
+  cmd->add_option("--noise", o->noise, "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0.");
+  cmd->add_option("--vignetting", o->vignetting,
+                  "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI centre. Default 0.");
+  cmd->add_option("--dead", o->dead, "A dead micro image ROW,COL, set to black; repeat for more. Default none.");
+  cmd->add_flag("--flip", o->flip, "Keplerian: every micro image upside down (180 degrees). Default off.");
+  cmd->add_option("--bits", o->bits, "Bit depth of the lenslet and ground-truth PNGs, 8 or 16. Default 8.")
+      ->check(CLI::IsMember({8, 16}));
+  cmd->add_option("--channels", o->channels, "Channels: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA. Default 3.")
+      ->check(CLI::Range(1, 4));
+  cmd->add_option("--scale", o->scale,
+                  "Ground-truth scale S, output pixels per micro image (1..4096). Default: the largest patch size "
+                  "in the scene (what DM and DB render at).")
+      ->check(CLI::Range(0, 4096));
+  cmd->add_option("-o,--output", o->output,
+                  "Lenslet PNG to write; beside it go NAME-k.csv (K_true), NAME-textured.csv (1 = textured "
+                  "reference block), NAME-gt.png (all-in-focus at --scale) and NAME.json (sidecar).");
+  cmd->callback([o] {
+    if (o->list) return list_presets();
+    if (o->scene.empty()) throw lf::InputError("SCENE is required: a preset name (see --list) or a scene file");
+    if (o->output.empty()) throw lf::InputError("-o is required: the lenslet PNG to write");
+    const std::string base = stem(o->output);
+    const lf::synth::Scene scene = resolve_scene(*o);
+    const int scale = o->scale > 0 ? o->scale : lf::synth::max_patch(scene);
+    const lf::synth::SynthResult r = lf::synth::generate(scene);
+    const lf::ImageF truth = lf::synth::render_all_in_focus(scene, scale);
+    const lf::synth::GroundTruth& gt = r.truth;
+    std::vector<int> textured(gt.textured.begin(), gt.textured.end());
+    const int textured_count = int(std::count(textured.begin(), textured.end(), 1));
+
+    nlohmann::json side = lf::synth::scene_to_json(scene);
+    auto name = [](const std::string& p) { return std::filesystem::path(p).filename().string(); };
+    side["generated"] = {
+        {"by", "lfview synth"},
+        {"scene", o->scene},
+        {"image", {r.lf.image.width(), r.lf.image.height()}},
+        {"mi_block", {r.lf.grid.mi_width(), r.lf.grid.mi_height()}},
+        {"lenslet", name(o->output)},
+        {"k_map", name(base + "-k.csv")},
+        {"textured_map", name(base + "-textured.csv")},
+        {"textured_block", gt.block},
+        {"textured_count", textured_count},
+        {"k_range", {*std::min_element(gt.k.begin(), gt.k.end()), *std::max_element(gt.k.begin(), gt.k.end())}},
+        {"ground_truth", name(base + "-gt.png")},
+        {"ground_truth_scale", scale},
+    };
+    lf::save_png(o->output, r.lf.image);
+    lf::save_text_atomically(base + "-k.csv", lf::synth::format_map_csv(gt.rows, gt.cols, gt.k));
+    lf::save_text_atomically(base + "-textured.csv", lf::synth::format_map_csv(gt.rows, gt.cols, textured));
+    lf::save_png(base + "-gt.png", lf::quantize(truth, scene.bits));
+    lf::save_text_atomically(base + ".json", side.dump(2) + "\n");
+    std::printf("%s: %dx%d, %d channels, %d-bit, %dx%d micro images of %gx%g px, %zu layers, K %d..%d, "
+                "%d of %d reference blocks textured; ground truth %dx%d at scale %d\n",
+                o->output.c_str(), r.lf.image.width(), r.lf.image.height(), scene.channels, scene.bits, scene.rows,
+                scene.cols, scene.grid.pitch_x, scene.grid.pitch_y, scene.layers.size(),
+                side["generated"]["k_range"][0].get<int>(), side["generated"]["k_range"][1].get<int>(),
+                textured_count, gt.rows * gt.cols, truth.width, truth.height, scale);
+  });
+}
+
+}  // namespace lfapp
