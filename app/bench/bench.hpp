@@ -1,0 +1,91 @@
+#pragma once
+// `lfview bench`: every algorithm over a grid of parameters and scenes, timed
+// against two yardsticks (the reference implementation and the memory floor)
+// and scored against the synthetic ground truth.
+#include <string>
+#include <vector>
+
+#include "lfview/algorithms.hpp"
+#include "lfview/synth.hpp"
+
+namespace lfapp::bench {
+
+enum class Mode { Full, Quick, Stress };
+
+struct SceneEntry {
+  std::string name;
+  lf::synth::Scene scene;
+};
+
+struct Options {
+  Mode mode = Mode::Full;
+  std::vector<SceneEntry> scenes;
+  lf::synth::PresetSize stress_size{37, 12, 16};  // the base scene of --stress
+  std::vector<lf::Algorithm> algorithms;  // empty: all
+  int repeats = 5;
+  int ref_rows = 4, ref_cols = 6;  // reference crop, in micro images
+  std::string out_dir = "bench-out";
+  bool chart = true;
+  bool progress = true;  // one line per run on stderr
+};
+
+// One algorithm with one parameter set.
+struct Case {
+  lf::RenderSettings settings;
+  std::string params;  // "ps=9 ws=13 sigma=8"; no commas (CSV)
+};
+
+// The parameter grid for a scene: patch sizes at the presets' fractions of
+// the MI (0.19, 0.24, 0.30), windows, sigmas, alphas and WSPs; --quick
+// takes a subset.
+std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vector<lf::Algorithm>& algorithms);
+
+// One rendering run: time, memory, accuracy and the two yardsticks.
+struct Run {
+  std::string scene, group, algorithm, params;
+  int out_width = 0, out_height = 0, scale = 0, repeats = 0;
+  double time_median_ms = 0, time_min_ms = 0, time_max_ms = 0, spread_pct = 0;
+  double peak_mb = 0;
+  double psnr = 0, ssim = 0;                // at the rendering's own scale
+  int common_scale = 0;                     // the scene's largest patch size M
+  double psnr_common = 0, ssim_common = 0;  // resized (bilinear) to M pixels per MI
+  double ref_crop_ms = 0, ref_scaled_ms = 0, vs_reference = 0, ref_max_diff = 0;
+  double floor_read_mb = 0, floor_write_mb = 0, floor_ms = 0, vs_floor = 0;
+};
+
+struct Report {
+  Mode mode = Mode::Full;
+  std::string machine, memory_method;
+  int repeats = 0;
+  std::vector<Run> runs;
+  std::vector<std::string> notes;  // skipped algorithms and cases
+  double total_seconds = 0;
+};
+
+Report run_bench(const Options& options);
+
+// The first rows x cols micro images of a light field, as a light field.
+lf::LightField crop_light_field(const lf::LightField& lf, int rows, int cols);
+// "37px 24x32": scenes with one name are timed and scored together.
+std::string group_name(const lf::synth::Scene& scene);
+
+// bench.csv, bench.md and one chart per group of same-size scenes
+// (bench-GROUP.png) in the output folder; returns the Markdown.
+std::string write_report(const Report& report, const Options& options);
+
+// Summary over the scenes of one group: one row per algorithm + parameters.
+struct SummaryRow {
+  std::string group, algorithm, params;
+  int scenes = 0;
+  double time_ms = 0, vs_reference = 0, vs_floor = 0, psnr = 0, ssim = 0, peak_mb = 0, spread_pct = 0;
+  double psnr_common = 0, ssim_common = 0;
+  // No other row of the group is both faster and more accurate (PSNR at the
+  // common scale, where outputs of every size are compared alike).
+  bool pareto = false;
+};
+std::vector<SummaryRow> summarize_runs(const std::vector<Run>& runs);
+
+// `--stress`: the numerically risky inputs; returns the number of NaN/Inf found.
+int run_stress(const Options& options, std::string& markdown);
+
+}  // namespace lfapp::bench

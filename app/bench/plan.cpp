@@ -1,0 +1,73 @@
+#include <algorithm>
+
+#include "bench/bench.hpp"
+#include "lfview/format.hpp"
+
+namespace lfapp::bench {
+namespace {
+
+bool wanted(const std::vector<lf::Algorithm>& algorithms, lf::Algorithm a) {
+  return algorithms.empty() || std::find(algorithms.begin(), algorithms.end(), a) != algorithms.end();
+}
+
+Case make(lf::Algorithm a, std::string params) {
+  Case c;
+  c.settings.algorithm = a;
+  c.params = std::move(params);
+  return c;
+}
+
+}  // namespace
+
+std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vector<lf::Algorithm>& algorithms) {
+  const bool quick = mode == Mode::Quick;
+  const int mi = std::min(int(scene.grid.pitch_x), int(scene.grid.pitch_y));
+  std::vector<int> patches;
+  for (double f : {0.19, 0.24, 0.30}) patches.push_back(lf::synth::preset_patch(mi, f));
+  patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
+  std::vector<Case> cases;
+  using lf::Algorithm;
+  if (wanted(algorithms, Algorithm::AV)) cases.push_back(make(Algorithm::AV, "-"));
+  if (wanted(algorithms, Algorithm::SSP))
+    for (int p : patches) {
+      Case c = make(Algorithm::SSP, "ps=" + std::to_string(p));
+      c.settings.patch = p;
+      cases.push_back(c);
+    }
+  if (wanted(algorithms, Algorithm::SSPB)) {
+    const std::vector<double> sigmas = quick ? std::vector<double>{lf::kDefaultSigma}
+                                             : std::vector<double>{2.0, lf::kDefaultSigma};
+    for (int p : patches) {
+      // The default window (eq. 31) and a wide one, both limited to the MI.
+      const int widest = lf::floor_to_odd(std::min(2.0 * p - 1, double(mi)));
+      std::vector<int> windows = {0, widest};
+      for (int w : windows)
+        for (double sigma : sigmas) {
+          Case c = make(Algorithm::SSPB, "ps=" + std::to_string(p) + " ws=" + (w ? std::to_string(w) : "def") +
+                                             " sigma=" + lf::fmt_num(sigma));
+          c.settings.patch = p;
+          c.settings.window = w;
+          c.settings.sigma_x = c.settings.sigma_y = sigma;
+          cases.push_back(c);
+        }
+    }
+  }
+  const std::vector<double> alphas = quick ? std::vector<double>{0.0, 0.0625} : std::vector<double>{0.0, 0.0625, 0.25};
+  if (wanted(algorithms, Algorithm::DM))
+    for (double a : alphas) {
+      Case c = make(Algorithm::DM, "alpha=" + lf::fmt_num(a));
+      c.settings.alpha = a;
+      cases.push_back(c);
+    }
+  if (wanted(algorithms, Algorithm::DB)) {
+    const std::vector<double> wsps = quick ? std::vector<double>{1.5, 2.0} : std::vector<double>{1.5, 2.0, 3.0};
+    for (double w : wsps) {
+      Case c = make(Algorithm::DB, "alpha=0.0625 wsp=" + lf::fmt_num(w));
+      c.settings.wsp = w;
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+}  // namespace lfapp::bench

@@ -1,0 +1,125 @@
+#include "bench/probe.hpp"
+
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <thread>
+
+namespace lfapp::bench {
+namespace {
+
+long status_kb(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const size_t n = std::strlen(key);
+  while (std::getline(in, line))
+    if (line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':') return std::atol(line.c_str() + n + 1);
+  return 0;
+}
+
+bool reset_peak() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return bool(out);
+}
+
+}  // namespace
+
+Timing summarize(std::vector<double> t) {
+  Timing r;
+  if (t.empty()) return r;
+  std::sort(t.begin(), t.end());
+  const size_t n = t.size();
+  r.median = n % 2 ? t[n / 2] : (t[n / 2 - 1] + t[n / 2]) / 2;
+  r.min = t.front();
+  r.max = t.back();
+  r.spread_pct = r.median > 0 ? 100.0 * (r.max - r.min) / r.median : 0;
+  return r;
+}
+
+bool PeakMemory::resettable() {
+  static const bool ok = [] {
+    // A fixed mmap threshold turns off glibc's adaptive one, so every large
+    // buffer is mapped on allocation and unmapped on free: freed memory
+    // leaves VmRSS and each call's own allocations show in its peak.
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 256 * 1024);
+    return reset_peak();
+  }();
+  return ok;
+}
+
+const char* PeakMemory::method() {
+  return resettable() ? "VmHWM after the call minus VmRSS before it (VmHWM reset through /proc/self/clear_refs, "
+                        "glibc's mmap threshold fixed at 256 KiB so freed buffers leave VmRSS)"
+                      : "growth of VmHWM during the call (clear_refs unavailable: a lower bound)";
+}
+
+void PeakMemory::start() {
+  malloc_trim(0);
+  if (resettable()) reset_peak();
+  rss0_kb_ = status_kb("VmRSS");
+  hwm0_kb_ = status_kb("VmHWM");
+}
+
+double PeakMemory::stop_mb() {
+  const long hwm = status_kb("VmHWM");
+  const long base = resettable() ? rss0_kb_ : hwm0_kb_;
+  return std::max(0L, hwm - base) / 1024.0;
+}
+
+double memory_floor_ms(size_t read_bytes, size_t write_bytes) {
+  static std::vector<uint8_t> src, dst;
+  if (src.size() < read_bytes) src.assign(read_bytes, 1);  // assign touches every page
+  if (dst.size() < write_bytes) dst.assign(write_bytes, 0);
+  const size_t common = std::min(read_bytes, write_bytes);
+  const size_t chunk = size_t(1) << 20;
+  std::vector<double> times;
+  volatile uint64_t sink = 0;
+  for (int run = 0; run < 5; ++run) {
+    const auto t0 = Clock::now();
+    tbb::parallel_for(size_t(0), (common + chunk - 1) / chunk, [&](size_t k) {
+      const size_t b = k * chunk, n = std::min(chunk, common - b);
+      std::memcpy(dst.data() + b, src.data() + b, n);
+    });
+    if (write_bytes > common) {
+      tbb::parallel_for(size_t(0), (write_bytes - common + chunk - 1) / chunk, [&](size_t k) {
+        const size_t b = common + k * chunk, n = std::min(chunk, write_bytes - b);
+        std::memset(dst.data() + b, int(run), n);
+      });
+    } else if (read_bytes > common) {
+      sink = sink + tbb::parallel_reduce(
+          tbb::blocked_range<size_t>(common / 8, read_bytes / 8, chunk / 8), uint64_t(0),
+          [&](const tbb::blocked_range<size_t>& r, uint64_t acc) {
+            const uint64_t* p = reinterpret_cast<const uint64_t*>(src.data());
+            for (size_t i = r.begin(); i != r.end(); ++i) acc += p[i];
+            return acc;
+          },
+          [](uint64_t a, uint64_t b) { return a + b; });
+    }
+    times.push_back(elapsed_ms(t0));
+  }
+  return summarize(times).median;
+}
+
+std::string machine_description() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, TBB uses " +
+         std::to_string(tbb::info::default_concurrency());
+}
+
+}  // namespace lfapp::bench

@@ -1,0 +1,106 @@
+// `lfview bench` on a tiny configuration: every output written, every CSV
+// column filled (timings are not asserted: they are the bench's business).
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <set>
+#include <fstream>
+#include <sstream>
+
+#include "bench/bench.hpp"
+#include "bench/probe.hpp"
+#include "bench/traffic.hpp"
+#include "support/run_command.hpp"
+
+namespace {
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.push_back("");
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("bench: a tiny run fills every CSV column and writes the table and chart") {
+  const std::string dir = lftest::scratch_dir("bench-tiny");
+  auto r = lftest::run_lfview({"bench", "--preset", "plane", "--preset", "two-planes", "--mi", "15", "--grid", "4x5",
+                               "--repeats", "1", "--ref-crop", "2,2", "--quiet", "--out", dir});
+  REQUIRE(r.exit_code == 0);
+  const auto rows = read_csv(dir + "/bench.csv");
+  REQUIRE(rows.size() > 5);
+  const size_t columns = rows[0].size();
+  CHECK(columns >= 20);
+  std::set<std::string> algorithms;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    CAPTURE(i);
+    REQUIRE(rows[i].size() == columns);
+    for (size_t c = 0; c < columns; ++c) {
+      CAPTURE(rows[0][c]);
+      CHECK_FALSE(rows[i][c].empty());
+      CHECK(rows[i][c] != "nan");
+    }
+    algorithms.insert(rows[i][2]);
+  }
+  CHECK(algorithms.count("av"));
+  CHECK(algorithms.count("ssp"));
+  CHECK(algorithms.count("sspb"));
+  CHECK(std::filesystem::file_size(dir + "/bench-15px-4x5.png") > 1000);
+  CHECK(r.out.find("| algorithm | params |") != std::string::npos);
+  CHECK(r.out.find("Pareto") != std::string::npos);
+}
+
+TEST_CASE("bench: --stress on a tiny scene finds no NaN or Inf") {
+  const std::string dir = lftest::scratch_dir("bench-stress");
+  auto r = lftest::run_lfview({"bench", "--stress", "--mi", "11", "--grid", "4x5", "--ref-crop", "2,2", "--out", dir});
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("**NaN: 0, Inf: 0**") != std::string::npos);
+  CHECK(std::filesystem::exists(dir + "/stress.csv"));
+}
+
+TEST_CASE("bench: bad options exit 2") {
+  CHECK(lftest::run_lfview({"bench", "--quick", "--stress"}).exit_code == 2);
+  CHECK(lftest::run_lfview({"bench", "--algo", "fast"}).exit_code == 2);
+  CHECK(lftest::run_lfview({"bench", "--grid", "3"}).exit_code == 2);
+  CHECK(lftest::run_lfview({"bench", "--scene", "/nonexistent.json"}).exit_code == 2);
+}
+
+TEST_CASE("bench: the Pareto front, the memory floor and the traffic model") {
+  using namespace lfapp::bench;
+  auto run = [](const char* algorithm, double ms, double psnr) {
+    Run r;
+    r.algorithm.assign(algorithm);
+    r.time_median_ms = ms;
+    r.psnr_common = psnr;
+    return r;
+  };
+  const std::vector<Run> runs = {run("a", 1, 20), run("b", 2, 30), run("c", 3, 25)};  // c: slower and worse than b
+  const auto rows = summarize_runs(runs);
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0].pareto);
+  CHECK(rows[1].pareto);
+  CHECK_FALSE(rows[2].pareto);
+  CHECK(memory_floor_ms(1 << 20, 1 << 21) > 0);
+  CHECK(memory_floor_ms(1 << 21, 1 << 10) > 0);
+  const auto scene = lf::synth::make_preset("plane", {15, 2, 3});
+  const auto synth = lf::synth::generate(scene);
+  lf::RenderSettings s;
+  s.algorithm = lf::Algorithm::SSP;
+  s.patch = 5;
+  const Traffic t = traffic(synth.lf, s, synth.truth, lf::render(synth.lf, s));
+  CHECK(t.read_bytes == 6u * 25 * 3);
+  CHECK(t.write_bytes == 6u * 25 * 3 * 4);
+  const lf::LightField crop = crop_light_field(synth.lf, 1, 2);
+  CHECK(crop.grid.rows() == 1);
+  CHECK(crop.grid.cols() == 2);
+  CHECK(crop.image.get(16, 3, 1) == synth.lf.image.get(16, 3, 1));
+}
