@@ -46,20 +46,13 @@ Timing summarize(std::vector<double> t) {
 }
 
 bool PeakMemory::resettable() {
-  static const bool ok = [] {
-    // A fixed mmap threshold turns off glibc's adaptive one, so every large
-    // buffer is mapped on allocation and unmapped on free: freed memory
-    // leaves VmRSS and each call's own allocations show in its peak.
-    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
-    mallopt(M_TRIM_THRESHOLD, 256 * 1024);
-    return reset_peak();
-  }();
+  static const bool ok = reset_peak();
   return ok;
 }
 
 const char* PeakMemory::method() {
-  return resettable() ? "VmHWM after the call minus VmRSS before it (VmHWM reset through /proc/self/clear_refs, "
-                        "glibc's mmap threshold fixed at 256 KiB so freed buffers leave VmRSS)"
+  return resettable() ? "VmHWM after the call minus VmRSS before it (VmHWM reset through /proc/self/clear_refs; "
+                        "pixel buffers of 2 MiB and more are mapped and unmapped, the heap trimmed before each call)"
                       : "growth of VmHWM during the call (clear_refs unavailable: a lower bound)";
 }
 

@@ -24,8 +24,9 @@ Timing summarize(std::vector<double> times_ms);
 // (resets VmHWM to the current VmRSS), read VmRSS, run, read VmHWM: the peak
 // is VmHWM - VmRSS before, i.e. what the call added at its highest point,
 // whoever allocated it (threads, libraries, page cache of mmaps). Without
-// clear_refs it falls back to the growth of VmHWM, a lower bound. The first
-// use fixes glibc's mmap threshold (see probe.cpp).
+// clear_refs it falls back to the growth of VmHWM, a lower bound. Pixel
+// buffers of 2 MiB and more are their own mappings (lf::PixelVector), so
+// they always count; smaller ones may reuse freed heap memory and not count.
 class PeakMemory {
  public:
   void start();

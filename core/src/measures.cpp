@@ -20,18 +20,21 @@ void require_same_shape(const ImageF& a, const ImageF& b, const char* what) {
                      "x" + std::to_string(b.height) + "x" + std::to_string(b.channels) + ")");
 }
 
+// Planes are big: huge-page buffers keep first-touch page faults cheap.
+using Plane = PixelVector<double>;
+
 // One channel of an image as a double plane.
-std::vector<double> plane(const ImageF& im, int ch) {
-  std::vector<double> p(size_t(im.width) * im.height);
+Plane plane(const ImageF& im, int ch) {
+  Plane p(size_t(im.width) * im.height);
   for (size_t k = 0; k < p.size(); ++k) p[k] = im.pixels[k * im.channels + ch];
   return p;
 }
 
 // Separable Gaussian filtering of a plane, keeping only the positions where
 // the whole window fits ("valid").
-std::vector<double> filter_valid(const std::vector<double>& p, int w, int h, const std::vector<double>& g) {
+Plane filter_valid(const Plane& p, int w, int h, const std::vector<double>& g) {
   const int n = int(g.size()), ow = w - n + 1, oh = h - n + 1;
-  std::vector<double> tmp(size_t(ow) * h), out(size_t(ow) * oh);
+  Plane tmp(size_t(ow) * h), out(size_t(ow) * oh);
   tbb::parallel_for(0, h, [&](int y) {
     for (int x = 0; x < ow; ++x) {
       double s = 0;
@@ -128,8 +131,8 @@ double ssim(const ImageF& a, const ImageF& b) {
   const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
   double total = 0;
   for (int ch = 0; ch < colour; ++ch) {
-    const std::vector<double> x = plane(a, ch), y = plane(b, ch);
-    std::vector<double> xx(x.size()), yy(x.size()), xy(x.size());
+    const Plane x = plane(a, ch), y = plane(b, ch);
+    Plane xx(x.size()), yy(x.size()), xy(x.size());
     for (size_t k = 0; k < x.size(); ++k) xx[k] = x[k] * x[k], yy[k] = y[k] * y[k], xy[k] = x[k] * y[k];
     const auto mx = filter_valid(x, w, h, g), my = filter_valid(y, w, h, g);
     const auto sxx = filter_valid(xx, w, h, g), syy = filter_valid(yy, w, h, g), sxy = filter_valid(xy, w, h, g);

@@ -1,6 +1,9 @@
 // Scene files (docs/scene-format.md): round trips and error messages.
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "lfview/error.hpp"
 #include "lfview/scene_json.hpp"
 
@@ -85,4 +88,21 @@ TEST_CASE("scene json: errors name the file and the field") {
   CHECK(error_of(R"({"preset": "moon"})").find("preset 'moon'") != std::string::npos);
   CHECK(error_of(R"({"layers": [{"patch_left": 3}]})").find("patch_right") != std::string::npos);
   CHECK_THROWS_AS(load_scene("/nonexistent/scene.json"), lf::InputError);
+}
+
+TEST_CASE("scene json: the examples of docs/scene-format.md parse") {
+  std::ifstream in(std::string(LFVIEW_SOURCE_DIR) + "/docs/scene-format.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  int examples = 0;
+  for (size_t at = doc.find("```json\n"); at != std::string::npos; at = doc.find("```json\n", at + 1)) {
+    const size_t begin = at + 8, end = doc.find("```", begin);
+    const std::string text = doc.substr(begin, end - begin);
+    CAPTURE(text);
+    const Scene s = parse_scene(text, "docs example");
+    CHECK(!s.layers.empty());
+    ++examples;
+  }
+  CHECK(examples == 2);
 }
