@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   lfapp::register_render(app);
   lfapp::register_synth(app);
   lfapp::register_bench(app);
+  lfapp::register_batch(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

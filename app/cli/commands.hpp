@@ -10,5 +10,6 @@ void register_info(CLI::App& app);
 void register_render(CLI::App& app);
 void register_synth(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_batch(CLI::App& app);
 
 }  // namespace lfapp
