@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
   lfapp::register_render(app);
   lfapp::register_synth(app);
   lfapp::register_bench(app);
+  lfapp::register_depth(app);
   lfapp::register_batch(app);
+  lfapp::register_analyze(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
