@@ -74,6 +74,10 @@ std::string gnuplot_script(const XYChart& c, const std::string& path, int w, int
       s << (i ? ", " : "") << quoted(c.x_tick_labels[i]) << " " << i;
     s << ") rotate by -30\nset xrange [-0.5:" << c.x_tick_labels.size() - 0.5 << "]\n";
   }
+  // Room on the right and at the top for the text next to the points.
+  bool labelled = false;
+  for (const Series& sr : c.series) labelled |= !sr.labels.empty();
+  if (labelled) s << "set offsets graph 0, graph 0.15, graph 0.06, graph 0.03\n";
   // Inline data blocks, one per series: x y low high "label".
   for (size_t k = 0; k < c.series.size(); ++k) {
     const Series& sr = c.series[k];
@@ -94,16 +98,20 @@ std::string gnuplot_script(const XYChart& c, const std::string& path, int w, int
     const Series& sr = c.series[k];
     const std::string title = sr.name.empty() ? "notitle" : "title " + quoted(sr.name);
     const std::string data = "$d" + std::to_string(k);
+    const std::string colour = sr.color.empty() ? "" : "lc rgb " + quoted(sr.color) + " ";
     s << (first ? "" : ", \\\n     ");
     first = false;
     switch (sr.style) {
-      case Style::Points: s << data << " using 1:2 with points pt 7 ps 1.3 " << title; break;
-      case Style::Lines: s << data << " using 1:2 with lines lw 2 " << title; break;
-      case Style::LinesPoints: s << data << " using 1:2 with linespoints pt 7 lw 2 " << title; break;
-      case Style::ErrorBars: s << data << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lw 1.5 " << title; break;
+      case Style::Points: s << data << " using 1:2 with points pt 7 ps 1.3 " << colour << title; break;
+      case Style::Lines: s << data << " using 1:2 with lines lw 2 " << colour << title; break;
+      case Style::LinesPoints: s << data << " using 1:2 with linespoints pt 7 lw 2 " << colour << title; break;
+      case Style::ErrorBars:
+        s << data << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lw 1.5 " << colour << title;
+        break;
     }
+    // Labels in dark grey, whatever the series colour.
     if (!sr.labels.empty())
-      s << ", \\\n     " << data << " using 1:2:5 with labels offset 0.8,0.6 left font 'sans,8' notitle";
+      s << ", \\\n     " << data << " using 1:2:5 with labels offset 0.8,0.6 left font 'sans,8' tc rgb '#333333' notitle";
   }
   s << "\n";
   return s.str();

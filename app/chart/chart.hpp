@@ -17,6 +17,7 @@ struct Series {
   std::vector<double> y_error;  // ErrorBars: half-widths (or give y_low/y_high)
   std::vector<double> y_low, y_high;
   std::vector<std::string> labels;  // optional text next to each point
+  std::string color;                // optional, e.g. "#0072b2"; empty: gnuplot's next colour
 };
 
 struct XYChart {

@@ -18,6 +18,8 @@ TEST_CASE("chart: XY script quotes labels and carries every point") {
   CHECK(s.find("1 30 30 30 \"ps 7\"") != std::string::npos);
   CHECK(s.find("2 31 31 31 \"ps 9\"") != std::string::npos);
   CHECK(s.find("with labels") != std::string::npos);
+  c.series[0].color = "#0072b2";
+  CHECK(gnuplot_script(c, "/tmp/x.png", 640, 480).find("lc rgb \"#0072b2\"") != std::string::npos);
 }
 
 TEST_CASE("chart: error bars and bars render to a PNG of the asked size") {
