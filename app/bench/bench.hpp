@@ -29,11 +29,20 @@ struct Options {
   bool progress = true;  // one line per run on stderr
 };
 
+// Where DM and DB take their patch-size map from.
+enum class MapSource { None, Estimate, Truth };
+
 // One algorithm with one parameter set.
 struct Case {
   lf::RenderSettings settings;
   std::string params;  // "ps=9 ws=13 sigma=8"; no commas (CSV)
+  // DM/DB: the estimator's map at settings.alpha (timed on its own, in the
+  // estimator rows), or the ground-truth map (rendering error alone).
+  MapSource map = MapSource::None;
 };
+
+// The estimator's parameter grid (alphas) for a mode.
+std::vector<double> estimator_alphas(Mode mode);
 
 // The parameter grid for a scene: patch sizes at the presets' fractions of
 // the MI (0.19, 0.24, 0.30), windows, sigmas, alphas and WSPs; --quick
@@ -53,11 +62,26 @@ struct Run {
   double floor_read_mb = 0, floor_write_mb = 0, floor_ms = 0, vs_floor = 0;
 };
 
+// One run of the disparity (patch-size) estimator.
+struct EstimateRun {
+  std::string scene, group, params;
+  int repeats = 0;
+  double time_median_ms = 0, time_min_ms = 0, time_max_ms = 0, spread_pct = 0;
+  double peak_mb = 0;
+  double exact_textured = 0, mae_textured = 0, exact_all = 0, mae_all = 0;
+  int textured = 0, total = 0;
+  // Reference on the crop, scaled per micro image; share of the crop's MIs
+  // where the fast map equals the reference map (1 = identical).
+  double ref_crop_ms = 0, ref_scaled_ms = 0, vs_reference = 0, ref_agree = 0;
+  double floor_read_mb = 0, floor_write_mb = 0, floor_ms = 0, vs_floor = 0;
+};
+
 struct Report {
   Mode mode = Mode::Full;
   std::string machine, memory_method;
   int repeats = 0;
   std::vector<Run> runs;
+  std::vector<EstimateRun> estimates;
   std::vector<std::string> notes;  // skipped algorithms and cases
   double total_seconds = 0;
 };

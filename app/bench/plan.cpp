@@ -19,6 +19,10 @@ Case make(lf::Algorithm a, std::string params) {
 
 }  // namespace
 
+std::vector<double> estimator_alphas(Mode mode) {
+  return mode == Mode::Quick ? std::vector<double>{0.0, 0.0625} : std::vector<double>{0.0, 0.0625, 0.25};
+}
+
 std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vector<lf::Algorithm>& algorithms) {
   const bool quick = mode == Mode::Quick;
   const int mi = std::min(int(scene.grid.pitch_x), int(scene.grid.pitch_y));
@@ -52,20 +56,26 @@ std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vect
         }
     }
   }
-  const std::vector<double> alphas = quick ? std::vector<double>{0.0, 0.0625} : std::vector<double>{0.0, 0.0625, 0.25};
-  if (wanted(algorithms, Algorithm::DM))
-    for (double a : alphas) {
-      Case c = make(Algorithm::DM, "alpha=" + lf::fmt_num(a));
-      c.settings.alpha = a;
-      cases.push_back(c);
-    }
+  // DM/DB from the estimator's map at each alpha, and from the true map.
+  auto from_map = [](Case c, MapSource source, double alpha) {
+    c.map = source;
+    c.settings.alpha = alpha;
+    c.params = (source == MapSource::Truth ? std::string("K=truth") : "alpha=" + lf::fmt_num(alpha)) +
+               (c.params.empty() ? "" : " " + c.params);
+    return c;
+  };
+  if (wanted(algorithms, Algorithm::DM)) {
+    for (double a : estimator_alphas(mode)) cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Estimate, a));
+    cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Truth, 0));
+  }
   if (wanted(algorithms, Algorithm::DB)) {
     const std::vector<double> wsps = quick ? std::vector<double>{1.5, 2.0} : std::vector<double>{1.5, 2.0, 3.0};
-    for (double w : wsps) {
-      Case c = make(Algorithm::DB, "alpha=0.0625 wsp=" + lf::fmt_num(w));
-      c.settings.wsp = w;
-      cases.push_back(c);
-    }
+    for (double w : wsps)
+      for (MapSource src : {MapSource::Estimate, MapSource::Truth}) {
+        Case c = make(Algorithm::DB, "wsp=" + lf::fmt_num(w));
+        c.settings.wsp = w;
+        cases.push_back(from_map(c, src, lf::kDefaultAlpha));
+      }
   }
   return cases;
 }

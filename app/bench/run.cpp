@@ -1,17 +1,20 @@
-// The bench loop: for each scene and case, time the fast implementation,
-// measure its peak memory, score it against the ground truth, and time the
-// two yardsticks.
+// The bench loop: per scene, the estimator first (its maps feed DM and DB),
+// then every rendering case: time the fast implementation, measure its peak
+// memory, score it against the ground truth, and time the two yardsticks.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "bench/bench.hpp"
 #include "bench/probe.hpp"
 #include "bench/traffic.hpp"
 #include "lfview/error.hpp"
+#include "lfview/format.hpp"
 #include "lfview/measures.hpp"
+#include "lfview/reference.hpp"
 
 namespace lfapp::bench {
 
@@ -40,24 +43,78 @@ std::string group_name(const lf::synth::Scene& s) {
 
 namespace {
 
+using MapPtr = std::shared_ptr<const lf::DisparityMap>;
+
 bool not_implemented(const lf::InputError& e) { return std::strstr(e.what(), "not implemented") != nullptr; }
 
-// The reference on a small crop, scaled to the full output per output pixel,
-// and how far the fast path is from it there.
-void reference_yardstick(const lf::LightField& lf, const Case& c, const Options& o, const lf::ImageF& full, Run& run) {
-  const lf::LightField crop = crop_light_field(lf, o.ref_rows, o.ref_cols);
+lf::DisparityMap crop_map(const lf::DisparityMap& k, int rows, int cols) {
+  lf::DisparityMap out(std::min(rows, k.rows), std::min(cols, k.cols));
+  for (int i = 0; i < out.rows; ++i)
+    for (int j = 0; j < out.cols; ++j) out.at(i, j) = k.at(i, j);
+  return out;
+}
+
+// Median time, min/max and peak memory of `repeats` calls of f (after the
+// caller's warm-up); f returns what it computed so that the result of the
+// last call can be kept.
+template <class F>
+auto timed(int repeats, Timing& timing, double& peak_mb, F&& f) {
   std::vector<double> times;
-  lf::ImageF ref;
+  decltype(f()) result{};
+  for (int k = 0; k < repeats; ++k) {
+    result = {};  // the previous result is not part of this call's memory
+    PeakMemory mem;
+    mem.start();
+    const auto t0 = Clock::now();
+    result = f();
+    times.push_back(elapsed_ms(t0));
+    peak_mb = std::max(peak_mb, mem.stop_mb());
+  }
+  timing = summarize(times);
+  return result;
+}
+
+// The reference on a small crop, timed (once if slow, else the median of 3).
+template <class F>
+double reference_ms(F&& f) {
+  std::vector<double> times;
   for (int k = 0; k < 3; ++k) {
     const auto t0 = Clock::now();
-    ref = lf::render(crop, c.settings, lf::Implementation::Reference);
+    f();
     times.push_back(elapsed_ms(t0));
-    if (times.back() > 300) break;  // slow enough to time once
+    if (times.back() > 300) break;
   }
-  run.ref_crop_ms = summarize(times).median;
-  const double scale = double(full.width) * full.height / (double(ref.width) * ref.height);
-  run.ref_scaled_ms = run.ref_crop_ms * scale;
-  run.ref_max_diff = lf::max_abs_difference(lf::render(crop, c.settings), ref);
+  return summarize(times).median;
+}
+
+EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& synth, double alpha, const Options& o,
+                          lf::DisparityMap& map) {
+  EstimateRun e;
+  e.scene = se.name, e.group = group_name(se.scene), e.params = "alpha=" + lf::fmt_num(alpha);
+  lf::DisparityParams p;
+  p.alpha = alpha;
+  map = lf::estimate_disparity(synth.lf, p);  // warm-up and validation
+  Timing t;
+  map = timed(o.repeats, t, e.peak_mb, [&] { return lf::estimate_disparity(synth.lf, p); });
+  e.repeats = o.repeats;
+  e.time_median_ms = t.median, e.time_min_ms = t.min, e.time_max_ms = t.max, e.spread_pct = t.spread_pct;
+  const lf::PatchSizeAccuracy a = lf::patch_size_accuracy(map.k, synth.truth.k, synth.truth.textured);
+  e.exact_textured = a.exact_textured, e.mae_textured = a.mae_textured;
+  e.exact_all = a.exact_all, e.mae_all = a.mae_all, e.textured = a.textured, e.total = a.total;
+  const lf::LightField crop = crop_light_field(synth.lf, o.ref_rows, o.ref_cols);
+  lf::DisparityMap ref;
+  e.ref_crop_ms = reference_ms([&] { ref = lf::reference::estimate_disparity(crop, p); });
+  e.ref_scaled_ms = e.ref_crop_ms * double(map.k.size()) / double(ref.k.size());
+  e.vs_reference = e.ref_scaled_ms / std::max(e.time_median_ms, 1e-6);
+  const lf::DisparityMap fast = lf::estimate_disparity(crop, p);
+  size_t equal = 0;
+  for (size_t m = 0; m < ref.k.size(); ++m) equal += fast.k[m] == ref.k[m];
+  e.ref_agree = double(equal) / double(ref.k.size());
+  const Traffic tr = estimator_traffic(synth.lf, p);
+  e.floor_read_mb = tr.read_bytes / 1048576.0, e.floor_write_mb = tr.write_bytes / 1048576.0;
+  e.floor_ms = memory_floor_ms(tr.read_bytes, tr.write_bytes);
+  e.vs_floor = e.time_median_ms / std::max(e.floor_ms, 1e-6);
+  return e;
 }
 
 }  // namespace
@@ -76,16 +133,50 @@ Report run_bench(const Options& o) {
     if (o.progress)
       std::fprintf(stderr, "bench: scene %s (%s, %dx%d px) generated in %.0f ms\n", se.name.c_str(),
                    group_name(se.scene).c_str(), synth.lf.image.width(), synth.lf.image.height(), elapsed_ms(t_gen));
-    std::map<int, lf::ImageF> truth;  // interior of the all-in-focus image, per scale
     const std::vector<Case> cases = plan(se.scene, o.mode, o.algorithms);
-    for (const Case& c : cases) {
-      const std::string algo = lf::algorithm_name(c.settings.algorithm);
+
+    // The estimator, at every alpha a case needs (and the grid's alphas).
+    std::map<double, MapPtr> maps;
+    const auto truth_map = std::make_shared<lf::DisparityMap>(se.scene.rows, se.scene.cols);
+    truth_map->k = synth.truth.k;
+    bool needs_maps = false;
+    for (const Case& c : cases) needs_maps |= c.map != MapSource::None;
+    if (needs_maps)
+      for (double alpha : estimator_alphas(o.mode)) {
+        lf::DisparityMap map;
+        try {
+          rep.estimates.push_back(run_estimator(se, synth, alpha, o, map));
+        } catch (const lf::InputError& e) {
+          rep.notes.push_back(se.name + " estimator alpha=" + lf::fmt_num(alpha) + ": skipped (" + e.what() + ")");
+          continue;
+        }
+        const EstimateRun& e = rep.estimates.back();
+        if (o.progress)
+          std::fprintf(stderr, "bench: %-10s est  %-22s %8.2f ms (+-%3.0f%%)  K exact %5.1f%% of textured  x%.0f vs ref"
+                               "  x%.1f vs floor\n",
+                       se.name.c_str(), e.params.c_str(), e.time_median_ms, e.spread_pct, 100 * e.exact_textured,
+                       e.vs_reference, e.vs_floor);
+        maps[alpha] = std::make_shared<const lf::DisparityMap>(std::move(map));
+      }
+
+    std::map<int, lf::ImageF> truth;  // interior of the all-in-focus image, per scale
+    auto truth_at = [&](int scale) -> const lf::ImageF& {
+      auto it = truth.find(scale);
+      if (it == truth.end())
+        it = truth.emplace(scale, lf::interior(lf::synth::render_all_in_focus(se.scene, scale), scale)).first;
+      return it->second;
+    };
+    for (const Case& proto : cases) {
+      const std::string algo = lf::algorithm_name(proto.settings.algorithm);
       if (unavailable.count(algo)) continue;
+      Case c = proto;
+      if (c.map == MapSource::Truth) c.settings.disparity = truth_map;
+      if (c.map == MapSource::Estimate) {
+        if (!maps.count(c.settings.alpha)) continue;  // its estimate was skipped (noted)
+        c.settings.disparity = maps.at(c.settings.alpha);
+      }
       Run run;
-      run.scene = se.name;
-      run.group = group_name(se.scene);
-      run.algorithm = algo;
-      run.params = c.params;
+      run.scene = se.name, run.group = group_name(se.scene), run.algorithm = algo, run.params = c.params;
       lf::ImageF out;
       try {
         out = lf::render(synth.lf, c.settings);  // warm-up, and validation
@@ -98,38 +189,32 @@ Report run_bench(const Options& o) {
         }
         continue;
       }
-      std::vector<double> times;
-      for (int k = 0; k < o.repeats; ++k) {
-        out = lf::ImageF();  // the previous output is not part of this run's memory
-        PeakMemory mem;
-        mem.start();
-        const auto t0 = Clock::now();
-        out = lf::render(synth.lf, c.settings);
-        times.push_back(elapsed_ms(t0));
-        run.peak_mb = std::max(run.peak_mb, mem.stop_mb());
-      }
-      const Timing t = summarize(times);
+      Timing t;
+      out = timed(o.repeats, t, run.peak_mb, [&] { return lf::render(synth.lf, c.settings); });
       run.repeats = o.repeats;
       run.time_median_ms = t.median, run.time_min_ms = t.min, run.time_max_ms = t.max, run.spread_pct = t.spread_pct;
       run.out_width = out.width, run.out_height = out.height;
       run.scale = out.width / se.scene.cols;
-      auto it = truth.find(run.scale);
-      if (it == truth.end())
-        it = truth.emplace(run.scale, lf::interior(lf::synth::render_all_in_focus(se.scene, run.scale), run.scale)).first;
       const lf::ImageF inner = lf::interior(out, run.scale);
-      run.psnr = lf::psnr(inner, it->second);
-      run.ssim = lf::ssim(inner, it->second);
-      run.common_scale = lf::synth::max_patch(se.scene);
-      const int M = run.common_scale;
-      if (!truth.count(M))
-        truth.emplace(M, lf::interior(lf::synth::render_all_in_focus(se.scene, M), M));
+      run.psnr = lf::psnr(inner, truth_at(run.scale));
+      run.ssim = lf::ssim(inner, truth_at(run.scale));
+      const int M = run.common_scale = lf::synth::max_patch(se.scene);
       const lf::ImageF common =
           run.scale == M ? inner : lf::interior(lf::resize_bilinear(out, se.scene.cols * M, se.scene.rows * M), M);
-      run.psnr_common = lf::psnr(common, truth.at(M));
-      run.ssim_common = lf::ssim(common, truth.at(M));
-      reference_yardstick(synth.lf, c, o, out, run);
+      run.psnr_common = lf::psnr(common, truth_at(M));
+      run.ssim_common = lf::ssim(common, truth_at(M));
+
+      // Yardstick 1: the reference on a crop (DM/DB from the same map, cropped).
+      const lf::LightField crop = crop_light_field(synth.lf, o.ref_rows, o.ref_cols);
+      lf::RenderSettings cs = c.settings;
+      if (cs.disparity) cs.disparity = std::make_shared<const lf::DisparityMap>(crop_map(*cs.disparity, o.ref_rows, o.ref_cols));
+      lf::ImageF ref;
+      run.ref_crop_ms = reference_ms([&] { ref = lf::render(crop, cs, lf::Implementation::Reference); });
+      run.ref_scaled_ms = run.ref_crop_ms * double(out.pixels.size()) / double(ref.pixels.size());
       run.vs_reference = run.ref_scaled_ms / std::max(run.time_median_ms, 1e-6);
-      const Traffic tr = traffic(synth.lf, c.settings, synth.truth, out);
+      run.ref_max_diff = lf::max_abs_difference(lf::render(crop, cs), ref);
+      // Yardstick 2: the memory floor.
+      const Traffic tr = traffic(synth.lf, c.settings, c.settings.disparity.get(), out);
       run.floor_read_mb = tr.read_bytes / 1048576.0, run.floor_write_mb = tr.write_bytes / 1048576.0;
       run.floor_ms = memory_floor_ms(tr.read_bytes, tr.write_bytes);
       run.vs_floor = run.time_median_ms / std::max(run.floor_ms, 1e-6);

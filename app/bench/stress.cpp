@@ -15,6 +15,7 @@
 #include "lfview/format.hpp"
 #include "lfview/image_io.hpp"
 #include "lfview/measures.hpp"
+#include "lfview/reference.hpp"
 
 namespace lfapp::bench {
 namespace {
@@ -81,7 +82,36 @@ class Stress {
     return true;
   }
 
+  // The estimator: accuracy against K_true and agreement with the reference.
+  void estimate(const std::string& sweep, StressScene& sc, double alpha) {
+    lf::DisparityParams p;
+    p.alpha = alpha;
+    EstRow e{sweep, sc.name, "alpha=" + lf::fmt_num(alpha)};
+    try {
+      const lf::DisparityMap k = lf::estimate_disparity(sc.synth.lf, p);
+      const lf::DisparityGeometry geo = lf::disparity_geometry(sc.synth.lf, lf::resolve(sc.synth.lf.grid, p));
+      for (int v : k.k) e.out_of_range += v < 0 || v > std::max(geo.max_dh, geo.max_dv);
+      e.accuracy = lf::patch_size_accuracy(k.k, sc.synth.truth.k, sc.synth.truth.textured);
+      const lf::LightField crop = crop_light_field(sc.synth.lf, o_.ref_rows, o_.ref_cols);
+      const lf::DisparityMap fast = lf::estimate_disparity(crop, p), ref = lf::reference::estimate_disparity(crop, p);
+      size_t equal = 0;
+      for (size_t m = 0; m < ref.k.size(); ++m) equal += fast.k[m] == ref.k[m];
+      e.ref_agree = double(equal) / ref.k.size();
+    } catch (const lf::InputError& err) {
+      notes.push_back(sweep + " " + sc.name + " estimator " + e.params + ": rejected (" + err.what() + ")");
+      return;
+    }
+    estimates.push_back(e);
+  }
+
+  struct EstRow {
+    std::string sweep, scene, params;
+    lf::PatchSizeAccuracy accuracy;
+    long out_of_range = 0;
+    double ref_agree = 0;
+  };
   std::vector<Row> rows;
+  std::vector<EstRow> estimates;
   std::vector<std::string> notes;
 
  private:
@@ -168,13 +198,15 @@ int run_stress(const Options& o, std::string& markdown) {
     s.sigma_x = s.sigma_y = sigma;
     st.run("sigma", two, s, "sigma=" + lf::fmt_num(sigma));
   }
-  // alpha (DM, DB) and WSP (DB).
-  for (double a : alphas)
+  // alpha (estimator, DM, DB) and WSP (DB).
+  for (double a : alphas) {
+    st.estimate("alpha", two, a);
     for (Algorithm algo : {Algorithm::DM, Algorithm::DB}) {
       lf::RenderSettings s = settings(algo);
       s.alpha = a;
       st.run("alpha", two, s, "alpha=" + lf::fmt_num(a));
     }
+  }
   for (double wsp : {1.0, 1.5, 2.0, 3.0, 4.0}) {
     lf::RenderSettings s = settings(Algorithm::DB);
     s.wsp = wsp;
@@ -186,6 +218,8 @@ int run_stress(const Options& o, std::string& markdown) {
     lf::synth::Scene s = two.scene;
     s.noise = pct / 100 * 255;
     StressScene& sc = st.scene("two-planes noise " + lf::fmt_num(pct) + "%", s);
+    st.estimate("noise", sc, 0);
+    st.estimate("noise", sc, lf::kDefaultAlpha);
     for (Algorithm a : every) st.run("noise", sc, settings(a, front), "noise=" + lf::fmt_num(pct) + "%");
   }
   // images: constant, saturated, clipped, 16-bit, grey and RGBA.
@@ -207,6 +241,7 @@ int run_stress(const Options& o, std::string& markdown) {
   images.push_back({"two-planes RGBA 16-bit", rgba});
   for (auto& [name, scene] : images) {
     StressScene& sc = st.scene(name, scene);
+    st.estimate("images", sc, lf::kDefaultAlpha);
     for (Algorithm a : every) st.run("images", sc, settings(a, front), "default");
     for (double sigma : {1e-6, 1e6}) {
       lf::RenderSettings s = settings(Algorithm::SSPB, front);
@@ -216,8 +251,9 @@ int run_stress(const Options& o, std::string& markdown) {
     }
   }
 
-  long nan = 0, inf = 0;
+  long nan = 0, inf = 0, out_of_range = 0;
   for (const Row& r : st.rows) nan += r.nan, inf += r.inf;
+  for (const auto& e : st.estimates) out_of_range += e.out_of_range;
   std::filesystem::create_directories(o.out_dir);
   lf::save_text_atomically(o.out_dir + "/stress.csv", csv(st.rows));
   std::ostringstream md;
@@ -225,7 +261,9 @@ int run_stress(const Options& o, std::string& markdown) {
   md << "Base scene: two-planes at " << lf::fmt_num(size.mi) << "-pixel MIs, " << size.rows << "x" << size.cols
      << " grid (patch sizes " << lf::synth::preset_patch(size.mi, 0.19) << " and " << front << "). "
      << st.rows.size() << " runs in " << num(elapsed_ms(t0) / 1000, 3) << " s.\n\n";
-  md << "**NaN: " << nan << ", Inf: " << inf << "** (over every output sample of every run).\n\n";
+  md << "**NaN: " << nan << ", Inf: " << inf << "** (over every output sample of every run). Estimated K "
+        "outside 0..largest candidate disparity: "
+     << out_of_range << " (over " << st.estimates.size() << " estimates).\n\n";
   md << "PSNR/SSIM against the clean all-in-focus ground truth at the rendering's scale (interior). "
         "\"vs reference\": max |fast - reference| on a " << o.ref_rows << "x" << o.ref_cols
      << " crop. \"limit\": for sigma <= 1e-3, max |SSPB - SSP| with the same patch size (the sigma -> 0 "
@@ -241,13 +279,24 @@ int run_stress(const Options& o, std::string& markdown) {
     if (any) table(md, st.rows, key);
     else md << "(no algorithm of this build takes this parameter yet)\n\n";
   }
+  if (!st.estimates.empty()) {
+    md << "## Estimator: K accuracy against the ground truth\n\n";
+    md << "| sweep | scene | params | K exact (textured) | MAE (textured) | K exact (all) | MAE (all) | K out of "
+          "range | fast = reference on crop |\n";
+    md << "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& e : st.estimates)
+      md << "| " << e.sweep << " | " << e.scene << " | " << e.params << " | " << num(100 * e.accuracy.exact_textured, 3)
+         << "% | " << num(e.accuracy.mae_textured, 3) << " | " << num(100 * e.accuracy.exact_all, 3) << "% | "
+         << num(e.accuracy.mae_all, 3) << " | " << e.out_of_range << " | " << num(100 * e.ref_agree, 4) << "% |\n";
+    md << "\n";
+  }
   if (!st.notes.empty()) {
     md << "## Notes\n\n";
     for (const std::string& n : st.notes) md << "- " << n << "\n";
   }
   markdown = md.str();
   lf::save_text_atomically(o.out_dir + "/stress.md", markdown);
-  return int(nan + inf);
+  return int(nan + inf + out_of_range);
 }
 
 }  // namespace lfapp::bench

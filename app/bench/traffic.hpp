@@ -4,7 +4,6 @@
 #include <cstddef>
 
 #include "lfview/algorithms.hpp"
-#include "lfview/synth.hpp"
 
 namespace lfapp::bench {
 
@@ -13,11 +12,15 @@ struct Traffic {
 };
 
 // Reads: AV one pixel per MI; SSP P x P per MI; SSPB its W x W window per MI;
-// the estimator the union of the rows and columns its block and candidates
-// cover (B x w + h x B - B x B per MI); DM/DB the estimator's plus each MI's
-// patch (window) at the ground-truth K. Writes: the float output (and a
-// 4-byte K per MI for DM/DB). Samples count at their native 1 or 2 bytes.
-Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf::synth::GroundTruth& truth,
+// DM each MI's P x P patch and DB its Wn x Wn window at the map it renders
+// from (`map`, required for DM/DB). Writes: the float output. Samples count
+// at their native 1 or 2 bytes.
+Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf::DisparityMap* map,
                 const lf::ImageF& out);
+
+// The estimator reads the union of the rows and columns its block and the
+// candidates cover (B x w + h x B - B x B pixels per MI) and writes one
+// 4-byte K per MI.
+Traffic estimator_traffic(const lf::LightField& lf, const lf::DisparityParams& params);
 
 }  // namespace lfapp::bench

@@ -54,7 +54,19 @@ TEST_CASE("bench: a tiny run fills every CSV column and writes the table and cha
   CHECK(algorithms.count("av"));
   CHECK(algorithms.count("ssp"));
   CHECK(algorithms.count("sspb"));
+  CHECK(algorithms.count("dm"));
+  CHECK(algorithms.count("db"));
   CHECK(std::filesystem::file_size(dir + "/bench-15px-4x5.png") > 1000);
+  const auto est = read_csv(dir + "/bench-estimator.csv");
+  REQUIRE(est.size() == 1 + 2 * 3);  // two scenes, three alphas
+  for (size_t i = 1; i < est.size(); ++i) {
+    REQUIRE(est[i].size() == est[0].size());
+    for (size_t c = 0; c < est[0].size(); ++c) {
+      CAPTURE(est[0][c]);
+      CHECK_FALSE(est[i][c].empty());
+      CHECK(est[i][c] != "nan");
+    }
+  }
   CHECK(r.out.find("| algorithm | params |") != std::string::npos);
   CHECK(r.out.find("Pareto") != std::string::npos);
 }
@@ -96,7 +108,7 @@ TEST_CASE("bench: the Pareto front, the memory floor and the traffic model") {
   lf::RenderSettings s;
   s.algorithm = lf::Algorithm::SSP;
   s.patch = 5;
-  const Traffic t = traffic(synth.lf, s, synth.truth, lf::render(synth.lf, s));
+  const Traffic t = traffic(synth.lf, s, nullptr, lf::render(synth.lf, s));
   CHECK(t.read_bytes == 6u * 25 * 3);
   CHECK(t.write_bytes == 6u * 25 * 3 * 4);
   const lf::LightField crop = crop_light_field(synth.lf, 1, 2);
