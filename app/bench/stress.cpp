@@ -61,7 +61,8 @@ class Stress {
       }
       return false;
     }
-    Row r{sweep, sc.name, algo, params};
+    Row r;
+    r.sweep = sweep, r.scene = sc.name, r.algorithm = algo, r.params = params;
     r.min = INFINITY, r.max = -INFINITY;
     for (float v : out.pixels) {
       if (std::isnan(v)) ++r.nan;
@@ -86,7 +87,8 @@ class Stress {
   void estimate(const std::string& sweep, StressScene& sc, double alpha) {
     lf::DisparityParams p;
     p.alpha = alpha;
-    EstRow e{sweep, sc.name, "alpha=" + lf::fmt_num(alpha)};
+    EstRow e;
+    e.sweep = sweep, e.scene = sc.name, e.params = "alpha=" + lf::fmt_num(alpha);
     try {
       const lf::DisparityMap k = lf::estimate_disparity(sc.synth.lf, p);
       const lf::DisparityGeometry geo = lf::disparity_geometry(sc.synth.lf, lf::resolve(sc.synth.lf.grid, p));
