@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "lfview/disparity_io.hpp"
 #include "lfview/image_io.hpp"
 #include "support/run_command.hpp"
 
@@ -44,6 +45,14 @@ TEST_CASE("synth cli: writes the lenslet, K map, textured map, ground truth and 
   CHECK(side["layers"].size() == 2);
   CHECK(side["offset"] == nlohmann::json::array({0.0, 0.0}));
   CHECK(side["generated"]["ground_truth_scale"] == 5);
+  // The K map is in the format of `lfview depth`: DM renders from it.
+  const lf::DisparityMap truth = lf::load_disparity_csv(dir + "/x-k.csv");
+  CHECK(truth.rows == 4);
+  CHECK(lf::disparity_csv(truth) == k);
+  auto dm = lftest::run_lfview({"render", dir + "/x.png", "--mi", "15", "--flip", "--algo", "dm", "--kmap",
+                                dir + "/x-k.csv", "-o", dir + "/dm.png"});
+  CHECK(dm.exit_code == 0);
+  CHECK(lf::load_image(dir + "/dm.png").width() == 6 * 5);
   // The sidecar is a scene file: it regenerates the same bytes.
   auto again = lftest::run_lfview({"synth", dir + "/x.json", "-o", dir + "/y.png"});
   REQUIRE(again.exit_code == 0);
