@@ -144,6 +144,32 @@ std::string num(double v, int digits = 4) {
   return buf;
 }
 
+std::string pct(double share) { return std::isnan(share) ? "n/a" : num(100 * share, 3) + "%"; }
+
+// The noise sweep as one line per noise level: how the error grows.
+void growth_table(std::ostringstream& md, const std::vector<Row>& rows, const std::vector<std::string>& algorithms) {
+  std::vector<std::string> levels;
+  std::map<std::string, std::map<std::string, double>> psnr;
+  for (const Row& r : rows)
+    if (r.sweep == "noise") {
+      if (!psnr.count(r.params)) levels.push_back(r.params);
+      psnr[r.params][r.algorithm] = r.psnr;
+    }
+  if (levels.empty()) return;
+  md << "PSNR (dB) against the clean ground truth as the noise grows (SSP/SSPB at the front layer's patch size):\n\n";
+  md << "| noise |";
+  for (const std::string& a : algorithms) md << " " << a << " |";
+  md << "\n|---|";
+  for (size_t k = 0; k < algorithms.size(); ++k) md << "---:|";
+  md << "\n";
+  for (const std::string& l : levels) {
+    md << "| " << l.substr(l.find('=') + 1) << " |";
+    for (const std::string& a : algorithms) md << " " << (psnr[l].count(a) ? num(psnr[l][a], 4) : "-") << " |";
+    md << "\n";
+  }
+  md << "\n";
+}
+
 std::string csv(const std::vector<Row>& rows) {
   std::ostringstream s;
   s << "sweep,scene,algorithm,params,nan,inf,min,max,psnr_db,ssim,ref_max_diff,limit_diff\n";
@@ -278,6 +304,7 @@ int run_stress(const Options& o, std::string& markdown) {
     bool any = false;
     for (const Row& r : st.rows) any |= r.sweep == key;
     md << "## " << title << "\n\n";
+    if (std::string(key) == "noise") growth_table(md, st.rows, lf::algorithm_names());
     if (any) table(md, st.rows, key);
     else md << "(no algorithm of this build takes this parameter yet)\n\n";
   }
@@ -287,8 +314,8 @@ int run_stress(const Options& o, std::string& markdown) {
           "range | fast = reference on crop |\n";
     md << "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& e : st.estimates)
-      md << "| " << e.sweep << " | " << e.scene << " | " << e.params << " | " << num(100 * e.accuracy.exact_textured, 3)
-         << "% | " << num(e.accuracy.mae_textured, 3) << " | " << num(100 * e.accuracy.exact_all, 3) << "% | "
+      md << "| " << e.sweep << " | " << e.scene << " | " << e.params << " | " << pct(e.accuracy.exact_textured)
+         << " | " << num(e.accuracy.mae_textured, 3) << " | " << pct(e.accuracy.exact_all) << " | "
          << num(e.accuracy.mae_all, 3) << " | " << e.out_of_range << " | " << num(100 * e.ref_agree, 4) << "% |\n";
     md << "\n";
   }
