@@ -60,7 +60,7 @@ Scene demo(const PresetSize& size) {
 
 const std::vector<std::pair<std::string, std::string>>& presets() {
   static const std::vector<std::pair<std::string, std::string>> list = {
-      {"plane", "one textured plane at patch size 0.25 x MI (9 for 37-pixel MIs)"},
+      {"plane", "one textured plane at patch size 0.24 x MI (9 for 37-pixel MIs, 17 for 74)"},
       {"two-planes", "a textured disc at 0.30 x MI in front of a plane at 0.19 x MI (11 and 7 for 37)"},
       {"portrait", "a head-and-shoulders silhouette (0.30 x MI), a picture frame (0.24) and a wall (0.19)"},
       {"slanted", "one plane whose patch size runs from 0.19 to 0.30 x MI, left to right"},
@@ -97,7 +97,7 @@ Scene make_preset(const std::string& name, const PresetSize& size) {
   const double R = size.rows, C = size.cols, mi = size.mi;
   const int back = preset_patch(mi, 0.19), mid = preset_patch(mi, 0.24), front = preset_patch(mi, 0.30);
   if (name == "plane") {
-    s.layers = {plane(preset_patch(mi, 0.25), TextureKind::Noise, 11, {1.0, 0.85, 0.7})};
+    s.layers = {plane(mid, TextureKind::Noise, 11, {1.0, 0.85, 0.7})};
   } else if (name == "two-planes") {
     s.layers = {plane(front, TextureKind::Glyphs, 12, {1.0, 0.8, 0.6}, {disc(C * 0.6, R * 0.5, R * 0.3)}),
                 plane(back, TextureKind::Noise, 13, {0.75, 0.9, 1.0})};
