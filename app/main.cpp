@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   lfapp::register_render(app);
   lfapp::register_synth(app);
   lfapp::register_bench(app);
+  lfapp::register_vote(app);
   lfapp::register_depth(app);
   lfapp::register_batch(app);
   lfapp::register_analyze(app);

@@ -10,6 +10,7 @@ void register_info(CLI::App& app);
 void register_render(CLI::App& app);
 void register_synth(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_vote(CLI::App& app);
 void register_depth(CLI::App& app);
 void register_batch(CLI::App& app);
 void register_analyze(CLI::App& app);
