@@ -12,7 +12,7 @@ using namespace lfapp::chart;
 TEST_CASE("chart: XY script quotes labels and carries every point") {
   XYChart c;
   c.title = "time \"vs\" error";
-  c.series.push_back({"SSP", Style::Points, {1, 2}, {30, 31}, {}, {}, {}, {"ps 7", "ps 9"}});
+  c.series.push_back({"SSP", Style::Points, {1, 2}, {30, 31}, {}, {}, {}, {"ps 7", "ps 9"}, ""});
   const std::string s = gnuplot_script(c, "/tmp/x.png", 640, 480);
   CHECK(s.find("\"time \\\"vs\\\" error\"") != std::string::npos);
   CHECK(s.find("1 30 30 30 \"ps 7\"") != std::string::npos);
@@ -25,7 +25,7 @@ TEST_CASE("chart: XY script quotes labels and carries every point") {
 TEST_CASE("chart: error bars and bars render to a PNG of the asked size") {
   const std::string dir = lftest::scratch_dir("chart");
   XYChart c;
-  c.series.push_back({"JOD", Style::ErrorBars, {0, 1, 2}, {0, 0.5, 1.2}, {0.1, 0.2, 0.3}, {}, {}, {}});
+  c.series.push_back({"JOD", Style::ErrorBars, {0, 1, 2}, {0, 0.5, 1.2}, {0.1, 0.2, 0.3}, {}, {}, {}, ""});
   c.x_tick_labels = {"a", "b", "c"};
   save_png(c, dir + "/xy.png", 400, 300);
   lf::Image xy = lf::load_image(dir + "/xy.png");
