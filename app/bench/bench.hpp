@@ -21,7 +21,7 @@ struct Options {
   Mode mode = Mode::Full;
   std::vector<SceneEntry> scenes;
   lf::synth::PresetSize stress_size{37, 12, 16};  // the base scene of --stress
-  std::vector<lf::Algorithm> algorithms;  // empty: all
+  std::vector<lf::Algorithm> algorithms;          // empty: all
   int repeats = 5;
   int ref_rows = 4, ref_cols = 6;  // reference crop, in micro images
   std::string out_dir = "bench-out";
@@ -47,7 +47,8 @@ std::vector<double> estimator_alphas(Mode mode);
 // The parameter grid for a scene: patch sizes at the presets' fractions of
 // the MI (0.19, 0.24, 0.30), windows, sigmas, alphas and WSPs; --quick
 // takes a subset.
-std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vector<lf::Algorithm>& algorithms);
+std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode,
+                       const std::vector<lf::Algorithm>& algorithms);
 
 // One rendering run: time, memory, accuracy and the two yardsticks.
 struct Run {
@@ -101,7 +102,8 @@ std::string write_report(const Report& report, const Options& options);
 struct SummaryRow {
   std::string group, algorithm, params;
   int scenes = 0;
-  double time_ms = 0, vs_reference = 0, vs_floor = 0, psnr = 0, ssim = 0, peak_mb = 0, spread_pct = 0;
+  double time_ms = 0, vs_reference = 0, vs_floor = 0, psnr = 0, ssim = 0, peak_mb = 0,
+         spread_pct = 0;
   double psnr_common = 0, ssim_common = 0;
   // No other row of the group is both faster and more accurate (PSNR at the
   // common scale, where outputs of every size are compared alike).

@@ -7,7 +7,8 @@ namespace lfapp::bench {
 namespace {
 
 bool wanted(const std::vector<lf::Algorithm>& algorithms, lf::Algorithm a) {
-  return algorithms.empty() || std::find(algorithms.begin(), algorithms.end(), a) != algorithms.end();
+  return algorithms.empty() ||
+         std::find(algorithms.begin(), algorithms.end(), a) != algorithms.end();
 }
 
 Case make(lf::Algorithm a, std::string params) {
@@ -20,10 +21,12 @@ Case make(lf::Algorithm a, std::string params) {
 }  // namespace
 
 std::vector<double> estimator_alphas(Mode mode) {
-  return mode == Mode::Quick ? std::vector<double>{0.0, 0.0625} : std::vector<double>{0.0, 0.0625, 0.25};
+  return mode == Mode::Quick ? std::vector<double>{0.0, 0.0625}
+                             : std::vector<double>{0.0, 0.0625, 0.25};
 }
 
-std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vector<lf::Algorithm>& algorithms) {
+std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode,
+                       const std::vector<lf::Algorithm>& algorithms) {
   const bool quick = mode == Mode::Quick;
   const int mi = std::min(int(scene.grid.pitch_x), int(scene.grid.pitch_y));
   std::vector<int> patches;
@@ -47,7 +50,8 @@ std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vect
       std::vector<int> windows = {0, widest};
       for (int w : windows)
         for (double sigma : sigmas) {
-          Case c = make(Algorithm::SSPB, "ps=" + std::to_string(p) + " ws=" + (w ? std::to_string(w) : "def") +
+          Case c = make(Algorithm::SSPB, "ps=" + std::to_string(p) +
+                                             " ws=" + (w ? std::to_string(w) : "def") +
                                              " sigma=" + lf::fmt_num(sigma));
           c.settings.patch = p;
           c.settings.window = w;
@@ -60,16 +64,19 @@ std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode, const std::vect
   auto from_map = [](Case c, MapSource source, double alpha) {
     c.map = source;
     c.settings.alpha = alpha;
-    c.params = (source == MapSource::Truth ? std::string("K=truth") : "alpha=" + lf::fmt_num(alpha)) +
-               (c.params.empty() ? "" : " " + c.params);
+    c.params =
+        (source == MapSource::Truth ? std::string("K=truth") : "alpha=" + lf::fmt_num(alpha)) +
+        (c.params.empty() ? "" : " " + c.params);
     return c;
   };
   if (wanted(algorithms, Algorithm::DM)) {
-    for (double a : estimator_alphas(mode)) cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Estimate, a));
+    for (double a : estimator_alphas(mode))
+      cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Estimate, a));
     cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Truth, 0));
   }
   if (wanted(algorithms, Algorithm::DB)) {
-    const std::vector<double> wsps = quick ? std::vector<double>{1.5, 2.0} : std::vector<double>{1.5, 2.0, 3.0};
+    const std::vector<double> wsps =
+        quick ? std::vector<double>{1.5, 2.0} : std::vector<double>{1.5, 2.0, 3.0};
     for (double w : wsps)
       for (MapSource src : {MapSource::Estimate, MapSource::Truth}) {
         Case c = make(Algorithm::DB, "wsp=" + lf::fmt_num(w));

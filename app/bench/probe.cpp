@@ -1,10 +1,9 @@
 #include "bench/probe.hpp"
 
+#include <malloc.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
-
-#include <malloc.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -20,7 +19,8 @@ long status_kb(const char* key) {
   std::string line;
   const size_t n = std::strlen(key);
   while (std::getline(in, line))
-    if (line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':') return std::atol(line.c_str() + n + 1);
+    if (line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':')
+      return std::atol(line.c_str() + n + 1);
   return 0;
 }
 
@@ -51,8 +51,10 @@ bool PeakMemory::resettable() {
 }
 
 const char* PeakMemory::method() {
-  return resettable() ? "VmHWM after the call minus VmRSS before it (VmHWM reset through /proc/self/clear_refs; "
-                        "pixel buffers of 2 MiB and more are mapped and unmapped, the heap trimmed before each call)"
+  return resettable() ? "VmHWM after the call minus VmRSS before it (VmHWM reset through "
+                        "/proc/self/clear_refs; "
+                        "pixel buffers of 2 MiB and more are mapped and unmapped, the heap trimmed "
+                        "before each call)"
                       : "growth of VmHWM during the call (clear_refs unavailable: a lower bound)";
 }
 
@@ -89,14 +91,15 @@ double memory_floor_ms(size_t read_bytes, size_t write_bytes) {
         std::memset(dst.data() + b, int(run), n);
       });
     } else if (read_bytes > common) {
-      sink = sink + tbb::parallel_reduce(
-          tbb::blocked_range<size_t>(common / 8, read_bytes / 8, chunk / 8), uint64_t(0),
-          [&](const tbb::blocked_range<size_t>& r, uint64_t acc) {
-            const uint64_t* p = reinterpret_cast<const uint64_t*>(src.data());
-            for (size_t i = r.begin(); i != r.end(); ++i) acc += p[i];
-            return acc;
-          },
-          [](uint64_t a, uint64_t b) { return a + b; });
+      sink =
+          sink + tbb::parallel_reduce(
+                     tbb::blocked_range<size_t>(common / 8, read_bytes / 8, chunk / 8), uint64_t(0),
+                     [&](const tbb::blocked_range<size_t>& r, uint64_t acc) {
+                       const uint64_t* p = reinterpret_cast<const uint64_t*>(src.data());
+                       for (size_t i = r.begin(); i != r.end(); ++i) acc += p[i];
+                       return acc;
+                     },
+                     [](uint64_t a, uint64_t b) { return a + b; });
     }
     times.push_back(elapsed_ms(t0));
   }
@@ -111,8 +114,8 @@ std::string machine_description() {
       model = line.substr(line.find(':') + 2);
       break;
     }
-  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, TBB uses " +
-         std::to_string(tbb::info::default_concurrency());
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) +
+         " hardware threads, TBB uses " + std::to_string(tbb::info::default_concurrency());
 }
 
 }  // namespace lfapp::bench

@@ -35,51 +35,66 @@ std::string slug(const std::string& s) {
   return out;
 }
 
-const char* mode_name(Mode m) { return m == Mode::Quick ? "quick" : m == Mode::Stress ? "stress" : "full"; }
+const char* mode_name(Mode m) {
+  return m == Mode::Quick ? "quick" : m == Mode::Stress ? "stress" : "full";
+}
 
 std::string csv(const Report& rep) {
   std::ostringstream s;
-  s << "scene,group,algorithm,params,out_width,out_height,scale,repeats,time_median_ms,time_min_ms,time_max_ms,"
-       "spread_pct,peak_mb,psnr_db,ssim,common_scale,psnr_common_db,ssim_common,ref_crop_ms,ref_scaled_ms,vs_reference,ref_max_diff,floor_read_mb,"
+  s << "scene,group,algorithm,params,out_width,out_height,scale,repeats,time_median_ms,time_min_ms,"
+       "time_max_ms,"
+       "spread_pct,peak_mb,psnr_db,ssim,common_scale,psnr_common_db,ssim_common,ref_crop_ms,ref_"
+       "scaled_ms,vs_reference,ref_max_diff,floor_read_mb,"
        "floor_write_mb,floor_ms,vs_floor\n";
   for (const Run& r : rep.runs)
-    s << r.scene << "," << r.group << "," << r.algorithm << "," << r.params << "," << r.out_width << ","
-      << r.out_height << "," << r.scale << "," << r.repeats << "," << num(r.time_median_ms, 6) << ","
-      << num(r.time_min_ms, 6) << "," << num(r.time_max_ms, 6) << "," << num(r.spread_pct, 4) << ","
-      << num(r.peak_mb, 5) << "," << num(r.psnr, 6) << "," << num(r.ssim, 6) << "," << r.common_scale << ","
-      << num(r.psnr_common, 6) << "," << num(r.ssim_common, 6) << "," << num(r.ref_crop_ms, 6) << ","
-      << num(r.ref_scaled_ms, 6) << "," << num(r.vs_reference, 5) << "," << num(r.ref_max_diff, 4) << ","
-      << num(r.floor_read_mb, 5) << "," << num(r.floor_write_mb, 5) << "," << num(r.floor_ms, 5) << ","
-      << num(r.vs_floor, 5) << "\n";
+    s << r.scene << "," << r.group << "," << r.algorithm << "," << r.params << "," << r.out_width
+      << "," << r.out_height << "," << r.scale << "," << r.repeats << ","
+      << num(r.time_median_ms, 6) << "," << num(r.time_min_ms, 6) << "," << num(r.time_max_ms, 6)
+      << "," << num(r.spread_pct, 4) << "," << num(r.peak_mb, 5) << "," << num(r.psnr, 6) << ","
+      << num(r.ssim, 6) << "," << r.common_scale << "," << num(r.psnr_common, 6) << ","
+      << num(r.ssim_common, 6) << "," << num(r.ref_crop_ms, 6) << "," << num(r.ref_scaled_ms, 6)
+      << "," << num(r.vs_reference, 5) << "," << num(r.ref_max_diff, 4) << ","
+      << num(r.floor_read_mb, 5) << "," << num(r.floor_write_mb, 5) << "," << num(r.floor_ms, 5)
+      << "," << num(r.vs_floor, 5) << "\n";
   return s.str();
 }
 
 std::string estimator_csv(const Report& rep) {
   std::ostringstream s;
-  s << "scene,group,params,repeats,time_median_ms,time_min_ms,time_max_ms,spread_pct,peak_mb,k_exact_textured,"
-       "k_mae_textured,k_exact_all,k_mae_all,textured_mis,mis,ref_crop_ms,ref_scaled_ms,vs_reference,ref_agree,"
+  s << "scene,group,params,repeats,time_median_ms,time_min_ms,time_max_ms,spread_pct,peak_mb,k_"
+       "exact_textured,"
+       "k_mae_textured,k_exact_all,k_mae_all,textured_mis,mis,ref_crop_ms,ref_scaled_ms,vs_"
+       "reference,ref_agree,"
        "floor_read_mb,floor_write_mb,floor_ms,vs_floor\n";
   for (const EstimateRun& e : rep.estimates)
-    s << e.scene << "," << e.group << "," << e.params << "," << e.repeats << "," << num(e.time_median_ms, 6) << ","
-      << num(e.time_min_ms, 6) << "," << num(e.time_max_ms, 6) << "," << num(e.spread_pct, 4) << ","
-      << num(e.peak_mb, 5) << "," << num(e.exact_textured, 6) << "," << num(e.mae_textured, 6) << ","
-      << num(e.exact_all, 6) << "," << num(e.mae_all, 6) << "," << e.textured << "," << e.total << ","
-      << num(e.ref_crop_ms, 6) << "," << num(e.ref_scaled_ms, 6) << "," << num(e.vs_reference, 5) << ","
-      << num(e.ref_agree, 4) << "," << num(e.floor_read_mb, 5) << "," << num(e.floor_write_mb, 5) << ","
+    s << e.scene << "," << e.group << "," << e.params << "," << e.repeats << ","
+      << num(e.time_median_ms, 6) << "," << num(e.time_min_ms, 6) << "," << num(e.time_max_ms, 6)
+      << "," << num(e.spread_pct, 4) << "," << num(e.peak_mb, 5) << "," << num(e.exact_textured, 6)
+      << "," << num(e.mae_textured, 6) << "," << num(e.exact_all, 6) << "," << num(e.mae_all, 6)
+      << "," << e.textured << "," << e.total << "," << num(e.ref_crop_ms, 6) << ","
+      << num(e.ref_scaled_ms, 6) << "," << num(e.vs_reference, 5) << "," << num(e.ref_agree, 4)
+      << "," << num(e.floor_read_mb, 5) << "," << num(e.floor_write_mb, 5) << ","
       << num(e.floor_ms, 5) << "," << num(e.vs_floor, 5) << "\n";
   return s.str();
 }
 
-std::string pct(double share) { return std::isfinite(share) ? fixed(100 * share, 1) + "%" : "n/a"; }
+std::string pct(double share) {
+  return std::isfinite(share) ? fixed(100 * share, 1) + "%" : "n/a";
+}
 
-void estimator_tables(std::ostringstream& md, const Report& rep, const std::vector<std::string>& groups) {
+void estimator_tables(std::ostringstream& md, const Report& rep,
+                      const std::vector<std::string>& groups) {
   if (rep.estimates.empty()) return;
   md << "## Estimator (patch-size map): mean over the scenes\n\n";
-  md << "K exact: share of micro images with K == K_true; MAE: mean |K - K_true|; over the MIs whose reference "
-        "block is textured, and over all. vs ref: the reference estimator on the crop, scaled per micro image. "
-        "DM and DB rows below render from these maps (their time excludes the estimate), or from the true map "
+  md << "K exact: share of micro images with K == K_true; MAE: mean |K - K_true|; over the MIs "
+        "whose reference "
+        "block is textured, and over all. vs ref: the reference estimator on the crop, scaled per "
+        "micro image. "
+        "DM and DB rows below render from these maps (their time excludes the estimate), or from "
+        "the true map "
         "(K=truth: the rendering's own error).\n\n";
-  md << "| group | params | time ms | spread | vs ref | vs floor | K exact (textured) | MAE (textured) | K exact (all) "
+  md << "| group | params | time ms | spread | vs ref | vs floor | K exact (textured) | MAE "
+        "(textured) | K exact (all) "
         "| MAE (all) | peak MB |\n";
   md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const std::string& g : groups) {
@@ -100,19 +115,21 @@ void estimator_tables(std::ostringstream& md, const Report& rep, const std::vect
         if (e->textured) et += e->exact_textured, mt += e->mae_textured, ++nt;
       }
       const double n = v.size();
-      md << "| " << g << " | " << p << " | " << num(t / n) << " | " << fixed(sp / n, 0) << "% | " << fixed(vr / n, 0)
-         << "x | " << fixed(vf / n, 1) << "x | " << pct(nt ? et / nt : NAN) << " | " << (nt ? fixed(mt / nt, 3) : "n/a")
-         << " | " << pct(ea / n) << " | " << fixed(ma / n, 3) << " | " << fixed(pk / n, 1) << " |\n";
+      md << "| " << g << " | " << p << " | " << num(t / n) << " | " << fixed(sp / n, 0) << "% | "
+         << fixed(vr / n, 0) << "x | " << fixed(vf / n, 1) << "x | " << pct(nt ? et / nt : NAN)
+         << " | " << (nt ? fixed(mt / nt, 3) : "n/a") << " | " << pct(ea / n) << " | "
+         << fixed(ma / n, 3) << " | " << fixed(pk / n, 1) << " |\n";
     }
   }
-  md << "\n| scene | params | time ms | spread | vs ref | ref agree | vs floor | K exact (textured) | MAE (textured) "
+  md << "\n| scene | params | time ms | spread | vs ref | ref agree | vs floor | K exact "
+        "(textured) | MAE (textured) "
         "| K exact (all) | MAE (all) |\n";
   md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const EstimateRun& e : rep.estimates)
-    md << "| " << e.scene << " | " << e.params << " | " << num(e.time_median_ms) << " | " << fixed(e.spread_pct, 0)
-       << "% | " << fixed(e.vs_reference, 0) << "x | " << pct(e.ref_agree) << " | " << fixed(e.vs_floor, 1) << "x | "
-       << pct(e.exact_textured) << " | " << num(e.mae_textured) << " | " << pct(e.exact_all) << " | "
-       << num(e.mae_all) << " |\n";
+    md << "| " << e.scene << " | " << e.params << " | " << num(e.time_median_ms) << " | "
+       << fixed(e.spread_pct, 0) << "% | " << fixed(e.vs_reference, 0) << "x | " << pct(e.ref_agree)
+       << " | " << fixed(e.vs_floor, 1) << "x | " << pct(e.exact_textured) << " | "
+       << num(e.mae_textured) << " | " << pct(e.exact_all) << " | " << num(e.mae_all) << " |\n";
   md << "\n";
 }
 
@@ -129,7 +146,8 @@ std::string algorithm_colour(const std::string& a) {
 std::string chart_label(std::string p) {
   if (p == "-") return "";
   auto replace = [&](const std::string& from, const std::string& to) {
-    for (size_t at = p.find(from); at != std::string::npos; at = p.find(from, at + to.size())) p.replace(at, from.size(), to);
+    for (size_t at = p.find(from); at != std::string::npos; at = p.find(from, at + to.size()))
+      p.replace(at, from.size(), to);
   };
   replace(" sigma=8", "");
   replace("alpha=", "α=");
@@ -142,8 +160,8 @@ void chart(const std::vector<SummaryRow>& rows, const std::string& group, const 
   int scenes = 0;
   for (const SummaryRow& r : rows)
     if (r.group == group) scenes = std::max(scenes, r.scenes);
-  c.title = "Time against error, " + group + " micro images, mean over " + std::to_string(scenes) + " scene" +
-            (scenes == 1 ? "" : "s");
+  c.title = "Time against error, " + group + " micro images, mean over " + std::to_string(scenes) +
+            " scene" + (scenes == 1 ? "" : "s");
   c.x_label = "median wall time per rendering (ms, log scale)";
   c.y_label = "PSNR at the common scale M (dB, interior)";
   c.log_x = true;
@@ -189,13 +207,15 @@ std::vector<SummaryRow> summarize_runs(const std::vector<Run>& runs) {
   }
   for (SummaryRow& s : rows) {
     const double n = s.scenes;
-    s.time_ms /= n, s.vs_reference /= n, s.vs_floor /= n, s.psnr /= n, s.ssim /= n, s.peak_mb /= n, s.spread_pct /= n;
+    s.time_ms /= n, s.vs_reference /= n, s.vs_floor /= n, s.psnr /= n, s.ssim /= n, s.peak_mb /= n,
+        s.spread_pct /= n;
     s.psnr_common /= n, s.ssim_common /= n;
   }
   for (SummaryRow& s : rows) {
     s.pareto = true;
     for (const SummaryRow& o : rows)
-      if (&o != &s && o.group == s.group && o.time_ms <= s.time_ms && o.psnr_common >= s.psnr_common &&
+      if (&o != &s && o.group == s.group && o.time_ms <= s.time_ms &&
+          o.psnr_common >= s.psnr_common &&
           (o.time_ms < s.time_ms || o.psnr_common > s.psnr_common))
         s.pareto = false;
   }
@@ -205,7 +225,8 @@ std::vector<SummaryRow> summarize_runs(const std::vector<Run>& runs) {
 std::string write_report(const Report& rep, const Options& o) {
   std::filesystem::create_directories(o.out_dir);
   lf::save_text_atomically(o.out_dir + "/bench.csv", csv(rep));
-  if (!rep.estimates.empty()) lf::save_text_atomically(o.out_dir + "/bench-estimator.csv", estimator_csv(rep));
+  if (!rep.estimates.empty())
+    lf::save_text_atomically(o.out_dir + "/bench-estimator.csv", estimator_csv(rep));
   const std::vector<SummaryRow> summary = summarize_runs(rep.runs);
   std::vector<std::string> groups;
   for (const SummaryRow& r : summary)
@@ -213,32 +234,41 @@ std::string write_report(const Report& rep, const Options& o) {
 
   std::ostringstream md;
   md << "# lfview bench (" << mode_name(rep.mode) << ")\n\n";
-  md << "Machine: " << rep.machine << ". Median of " << rep.repeats << " timed runs after one warm-up; total "
-     << fixed(rep.total_seconds, 1) << " s.\n\n";
-  md << "- **vs ref**: the reference implementation's time on a crop of " << o.ref_rows << "x" << o.ref_cols
-     << " micro images, scaled to the full output per output pixel, divided by the fast time (how many times "
+  md << "Machine: " << rep.machine << ". Median of " << rep.repeats
+     << " timed runs after one warm-up; total " << fixed(rep.total_seconds, 1) << " s.\n\n";
+  md << "- **vs ref**: the reference implementation's time on a crop of " << o.ref_rows << "x"
+     << o.ref_cols
+     << " micro images, scaled to the full output per output pixel, divided by the fast time (how "
+        "many times "
         "faster).\n";
-  md << "- **vs floor**: the fast time divided by the time of a plain multi-threaded copy of the bytes the "
+  md << "- **vs floor**: the fast time divided by the time of a plain multi-threaded copy of the "
+        "bytes the "
         "algorithm must read and write (1 = as fast as memory allows).\n";
-  md << "- **PSNR / SSIM**: against the all-in-focus ground truth at the rendering's own scale, one micro-image "
-        "cell of margin dropped. SSP/SSPB only match the layer whose patch size they use; AV (one pixel per micro "
+  md << "- **PSNR / SSIM**: against the all-in-focus ground truth at the rendering's own scale, "
+        "one micro-image "
+        "cell of margin dropped. SSP/SSPB only match the layer whose patch size they use; AV (one "
+        "pixel per micro "
         "image) reproduces its tiny ground truth exactly.\n";
-  md << "- **PSNR@M / SSIM@M**: the same after resizing every output (bilinear) to the common scale M, the "
-        "scene's largest patch size, which DM and DB render at: outputs of every size compared alike. The chart "
+  md << "- **PSNR@M / SSIM@M**: the same after resizing every output (bilinear) to the common "
+        "scale M, the "
+        "scene's largest patch size, which DM and DB render at: outputs of every size compared "
+        "alike. The chart "
         "and the Pareto front use PSNR@M.\n";
   md << "- **peak MB**: " << rep.memory_method << ".\n\n";
   for (const std::string& g : groups) {
     const std::string png = "bench-" + slug(g) + ".png";
     md << "## " << g << " micro images: mean over the scenes\n\n";
-    md << "| algorithm | params | time ms | spread | vs ref | vs floor | PSNR dB | SSIM | PSNR@M | SSIM@M | peak MB "
+    md << "| algorithm | params | time ms | spread | vs ref | vs floor | PSNR dB | SSIM | PSNR@M | "
+          "SSIM@M | peak MB "
           "| Pareto |\n";
     md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|:-:|\n";
     for (const SummaryRow& r : summary)
       if (r.group == g)
-        md << "| " << r.algorithm << " | " << r.params << " | " << num(r.time_ms) << " | " << fixed(r.spread_pct, 0)
-           << "% | " << fixed(r.vs_reference, 0) << "x | " << fixed(r.vs_floor, 1) << "x | " << fixed(r.psnr, 2)
-           << " | " << fixed(r.ssim, 3) << " | " << fixed(r.psnr_common, 2) << " | " << fixed(r.ssim_common, 3)
-           << " | " << fixed(r.peak_mb, 1) << " | " << (r.pareto ? "*" : "") << " |\n";
+        md << "| " << r.algorithm << " | " << r.params << " | " << num(r.time_ms) << " | "
+           << fixed(r.spread_pct, 0) << "% | " << fixed(r.vs_reference, 0) << "x | "
+           << fixed(r.vs_floor, 1) << "x | " << fixed(r.psnr, 2) << " | " << fixed(r.ssim, 3)
+           << " | " << fixed(r.psnr_common, 2) << " | " << fixed(r.ssim_common, 3) << " | "
+           << fixed(r.peak_mb, 1) << " | " << (r.pareto ? "*" : "") << " |\n";
     md << "\n";
     if (o.chart) {
       chart(summary, g, o.out_dir + "/" + png);
@@ -247,14 +277,17 @@ std::string write_report(const Report& rep, const Options& o) {
   }
   estimator_tables(md, rep, groups);
   md << "## Every run\n\n";
-  md << "| scene | group | algorithm | params | output | time ms | spread | peak MB | PSNR dB | SSIM | PSNR@M | "
+  md << "| scene | group | algorithm | params | output | time ms | spread | peak MB | PSNR dB | "
+        "SSIM | PSNR@M | "
         "vs ref | ref diff | vs floor |\n";
   md << "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Run& r : rep.runs)
-    md << "| " << r.scene << " | " << r.group << " | " << r.algorithm << " | " << r.params << " | " << r.out_width
-       << "x" << r.out_height << " | " << num(r.time_median_ms) << " | " << fixed(r.spread_pct, 0) << "% | "
-       << fixed(r.peak_mb, 1) << " | " << fixed(r.psnr, 2) << " | " << fixed(r.ssim, 3) << " | "
-       << fixed(r.psnr_common, 2) << " | " << fixed(r.vs_reference, 0) << "x | " << num(r.ref_max_diff, 2) << " | " << fixed(r.vs_floor, 1) << "x |\n";
+    md << "| " << r.scene << " | " << r.group << " | " << r.algorithm << " | " << r.params << " | "
+       << r.out_width << "x" << r.out_height << " | " << num(r.time_median_ms) << " | "
+       << fixed(r.spread_pct, 0) << "% | " << fixed(r.peak_mb, 1) << " | " << fixed(r.psnr, 2)
+       << " | " << fixed(r.ssim, 3) << " | " << fixed(r.psnr_common, 2) << " | "
+       << fixed(r.vs_reference, 0) << "x | " << num(r.ref_max_diff, 2) << " | "
+       << fixed(r.vs_floor, 1) << "x |\n";
   if (!rep.notes.empty()) {
     md << "\n## Notes\n\n";
     for (const std::string& n : rep.notes) md << "- " << n << "\n";

@@ -28,8 +28,10 @@ lf::LightField crop_light_field(const lf::LightField& lf, int rows, int cols) {
   out.image = lf::Image(w, h, src.channels(), src.bits());
   const size_t bps = src.bits() / 8, row_bytes = size_t(w) * src.channels() * bps;
   const size_t src_stride = size_t(src.width()) * src.channels() * bps;
-  const uint8_t* s = src.bits() == 16 ? reinterpret_cast<const uint8_t*>(src.data16()) : src.data8();
-  uint8_t* d = src.bits() == 16 ? reinterpret_cast<uint8_t*>(out.image.data16()) : out.image.data8();
+  const uint8_t* s =
+      src.bits() == 16 ? reinterpret_cast<const uint8_t*>(src.data16()) : src.data8();
+  uint8_t* d =
+      src.bits() == 16 ? reinterpret_cast<uint8_t*>(out.image.data16()) : out.image.data8();
   for (int y = 0; y < h; ++y) std::memcpy(d + y * row_bytes, s + y * src_stride, row_bytes);
   out.grid = lf::LensletGrid(w, h, g.spec());
   return out;
@@ -45,7 +47,9 @@ namespace {
 
 using MapPtr = std::shared_ptr<const lf::DisparityMap>;
 
-bool not_implemented(const lf::InputError& e) { return std::strstr(e.what(), "not implemented") != nullptr; }
+bool not_implemented(const lf::InputError& e) {
+  return std::strstr(e.what(), "not implemented") != nullptr;
+}
 
 lf::DisparityMap crop_map(const lf::DisparityMap& k, int rows, int cols) {
   lf::DisparityMap out(std::min(rows, k.rows), std::min(cols, k.cols));
@@ -87,8 +91,8 @@ double reference_ms(F&& f) {
   return summarize(times).median;
 }
 
-EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& synth, double alpha, const Options& o,
-                          lf::DisparityMap& map) {
+EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& synth, double alpha,
+                          const Options& o, lf::DisparityMap& map) {
   EstimateRun e;
   e.scene = se.name, e.group = group_name(se.scene), e.params = "alpha=" + lf::fmt_num(alpha);
   lf::DisparityParams p;
@@ -97,8 +101,10 @@ EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& sy
   Timing t;
   map = timed(o.repeats, t, e.peak_mb, [&] { return lf::estimate_disparity(synth.lf, p); });
   e.repeats = o.repeats;
-  e.time_median_ms = t.median, e.time_min_ms = t.min, e.time_max_ms = t.max, e.spread_pct = t.spread_pct;
-  const lf::PatchSizeAccuracy a = lf::patch_size_accuracy(map.k, synth.truth.k, synth.truth.textured);
+  e.time_median_ms = t.median, e.time_min_ms = t.min, e.time_max_ms = t.max,
+  e.spread_pct = t.spread_pct;
+  const lf::PatchSizeAccuracy a =
+      lf::patch_size_accuracy(map.k, synth.truth.k, synth.truth.textured);
   e.exact_textured = a.exact_textured, e.mae_textured = a.mae_textured;
   e.exact_all = a.exact_all, e.mae_all = a.mae_all, e.textured = a.textured, e.total = a.total;
   const lf::LightField crop = crop_light_field(synth.lf, o.ref_rows, o.ref_cols);
@@ -132,7 +138,8 @@ Report run_bench(const Options& o) {
     const lf::synth::SynthResult synth = lf::synth::generate(se.scene);
     if (o.progress)
       std::fprintf(stderr, "bench: scene %s (%s, %dx%d px) generated in %.0f ms\n", se.name.c_str(),
-                   group_name(se.scene).c_str(), synth.lf.image.width(), synth.lf.image.height(), elapsed_ms(t_gen));
+                   group_name(se.scene).c_str(), synth.lf.image.width(), synth.lf.image.height(),
+                   elapsed_ms(t_gen));
     const std::vector<Case> cases = plan(se.scene, o.mode, o.algorithms);
 
     // The estimator, at every alpha a case needs (and the grid's alphas).
@@ -147,15 +154,18 @@ Report run_bench(const Options& o) {
         try {
           rep.estimates.push_back(run_estimator(se, synth, alpha, o, map));
         } catch (const lf::InputError& e) {
-          rep.notes.push_back(se.name + " estimator alpha=" + lf::fmt_num(alpha) + ": skipped (" + e.what() + ")");
+          rep.notes.push_back(se.name + " estimator alpha=" + lf::fmt_num(alpha) + ": skipped (" +
+                              e.what() + ")");
           continue;
         }
         const EstimateRun& e = rep.estimates.back();
         if (o.progress)
-          std::fprintf(stderr, "bench: %-10s est  %-22s %8.2f ms (+-%3.0f%%)  K exact %5.1f%% of textured  x%.0f vs ref"
-                               "  x%.1f vs floor\n",
-                       se.name.c_str(), e.params.c_str(), e.time_median_ms, e.spread_pct, 100 * e.exact_textured,
-                       e.vs_reference, e.vs_floor);
+          std::fprintf(stderr,
+                       "bench: %-10s est  %-22s %8.2f ms (+-%3.0f%%)  K exact %5.1f%% of textured  "
+                       "x%.0f vs ref"
+                       "  x%.1f vs floor\n",
+                       se.name.c_str(), e.params.c_str(), e.time_median_ms, e.spread_pct,
+                       100 * e.exact_textured, e.vs_reference, e.vs_floor);
         maps[alpha] = std::make_shared<const lf::DisparityMap>(std::move(map));
       }
 
@@ -163,7 +173,10 @@ Report run_bench(const Options& o) {
     auto truth_at = [&](int scale) -> const lf::ImageF& {
       auto it = truth.find(scale);
       if (it == truth.end())
-        it = truth.emplace(scale, lf::interior(lf::synth::render_all_in_focus(se.scene, scale), scale)).first;
+        it = truth
+                 .emplace(scale,
+                          lf::interior(lf::synth::render_all_in_focus(se.scene, scale), scale))
+                 .first;
       return it->second;
     };
     for (const Case& proto : cases) {
@@ -176,7 +189,8 @@ Report run_bench(const Options& o) {
         c.settings.disparity = maps.at(c.settings.alpha);
       }
       Run run;
-      run.scene = se.name, run.group = group_name(se.scene), run.algorithm = algo, run.params = c.params;
+      run.scene = se.name, run.group = group_name(se.scene), run.algorithm = algo,
+      run.params = c.params;
       lf::ImageF out;
       try {
         out = lf::render(synth.lf, c.settings);  // warm-up, and validation
@@ -185,14 +199,16 @@ Report run_bench(const Options& o) {
           unavailable.insert(algo);
           rep.notes.push_back(algo + ": skipped, not implemented in this build (" + e.what() + ")");
         } else {
-          rep.notes.push_back(se.name + " " + algo + " " + c.params + ": skipped (" + e.what() + ")");
+          rep.notes.push_back(se.name + " " + algo + " " + c.params + ": skipped (" + e.what() +
+                              ")");
         }
         continue;
       }
       Timing t;
       out = timed(o.repeats, t, run.peak_mb, [&] { return lf::render(synth.lf, c.settings); });
       run.repeats = o.repeats;
-      run.time_median_ms = t.median, run.time_min_ms = t.min, run.time_max_ms = t.max, run.spread_pct = t.spread_pct;
+      run.time_median_ms = t.median, run.time_min_ms = t.min, run.time_max_ms = t.max,
+      run.spread_pct = t.spread_pct;
       run.out_width = out.width, run.out_height = out.height;
       run.scale = out.width / se.scene.cols;
       const lf::ImageF inner = lf::interior(out, run.scale);
@@ -200,28 +216,36 @@ Report run_bench(const Options& o) {
       run.ssim = lf::ssim(inner, truth_at(run.scale));
       const int M = run.common_scale = lf::synth::max_patch(se.scene);
       const lf::ImageF common =
-          run.scale == M ? inner : lf::interior(lf::resize_bilinear(out, se.scene.cols * M, se.scene.rows * M), M);
+          run.scale == M
+              ? inner
+              : lf::interior(lf::resize_bilinear(out, se.scene.cols * M, se.scene.rows * M), M);
       run.psnr_common = lf::psnr(common, truth_at(M));
       run.ssim_common = lf::ssim(common, truth_at(M));
 
       // Yardstick 1: the reference on a crop (DM/DB from the same map, cropped).
       const lf::LightField crop = crop_light_field(synth.lf, o.ref_rows, o.ref_cols);
       lf::RenderSettings cs = c.settings;
-      if (cs.disparity) cs.disparity = std::make_shared<const lf::DisparityMap>(crop_map(*cs.disparity, o.ref_rows, o.ref_cols));
+      if (cs.disparity)
+        cs.disparity = std::make_shared<const lf::DisparityMap>(
+            crop_map(*cs.disparity, o.ref_rows, o.ref_cols));
       lf::ImageF ref;
-      run.ref_crop_ms = reference_ms([&] { ref = lf::render(crop, cs, lf::Implementation::Reference); });
+      run.ref_crop_ms =
+          reference_ms([&] { ref = lf::render(crop, cs, lf::Implementation::Reference); });
       run.ref_scaled_ms = run.ref_crop_ms * double(out.pixels.size()) / double(ref.pixels.size());
       run.vs_reference = run.ref_scaled_ms / std::max(run.time_median_ms, 1e-6);
       run.ref_max_diff = lf::max_abs_difference(lf::render(crop, cs), ref);
       // Yardstick 2: the memory floor.
       const Traffic tr = traffic(synth.lf, c.settings, c.settings.disparity.get(), out);
-      run.floor_read_mb = tr.read_bytes / 1048576.0, run.floor_write_mb = tr.write_bytes / 1048576.0;
+      run.floor_read_mb = tr.read_bytes / 1048576.0,
+      run.floor_write_mb = tr.write_bytes / 1048576.0;
       run.floor_ms = memory_floor_ms(tr.read_bytes, tr.write_bytes);
       run.vs_floor = run.time_median_ms / std::max(run.floor_ms, 1e-6);
       if (o.progress)
-        std::fprintf(stderr, "bench: %-10s %-4s %-22s %8.2f ms (+-%3.0f%%)  %6.2f dB (%5.2f at M)  x%.0f vs ref  x%.1f vs floor\n",
-                     se.name.c_str(), algo.c_str(), c.params.c_str(), run.time_median_ms, run.spread_pct, run.psnr,
-                     run.psnr_common, run.vs_reference, run.vs_floor);
+        std::fprintf(stderr,
+                     "bench: %-10s %-4s %-22s %8.2f ms (+-%3.0f%%)  %6.2f dB (%5.2f at M)  x%.0f "
+                     "vs ref  x%.1f vs floor\n",
+                     se.name.c_str(), algo.c_str(), c.params.c_str(), run.time_median_ms,
+                     run.spread_pct, run.psnr, run.psnr_common, run.vs_reference, run.vs_floor);
       rep.runs.push_back(run);
     }
   }

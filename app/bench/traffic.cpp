@@ -8,18 +8,25 @@ namespace lfapp::bench {
 Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf::DisparityMap* map,
                 const lf::ImageF& out) {
   const lf::LensletGrid& g = lf.grid;
-  const size_t mis = size_t(g.rows()) * g.cols(), sample = size_t(lf.image.channels()) * (lf.image.bits() / 8);
+  const size_t mis = size_t(g.rows()) * g.cols(),
+               sample = size_t(lf.image.channels()) * (lf.image.bits() / 8);
   const int patch = s.patch > 0 ? s.patch : lf::default_patch(g);
   auto squares = [](const std::vector<int>& sizes) {
-    return std::accumulate(sizes.begin(), sizes.end(), size_t(0), [](size_t a, int n) { return a + size_t(n) * n; });
+    return std::accumulate(sizes.begin(), sizes.end(), size_t(0),
+                           [](size_t a, int n) { return a + size_t(n) * n; });
   };
   Traffic t;
   t.write_bytes = out.pixels.size() * sizeof(float);
   switch (s.algorithm) {
-    case lf::Algorithm::AV: t.read_bytes = mis * sample; break;
-    case lf::Algorithm::SSP: t.read_bytes = mis * size_t(patch) * patch * sample; break;
+    case lf::Algorithm::AV:
+      t.read_bytes = mis * sample;
+      break;
+    case lf::Algorithm::SSP:
+      t.read_bytes = mis * size_t(patch) * patch * sample;
+      break;
     case lf::Algorithm::SSPB: {
-      const lf::SspbParams p = lf::resolve(g, lf::SspbParams{s.view, patch, s.window, s.sigma_x, s.sigma_y});
+      const lf::SspbParams p =
+          lf::resolve(g, lf::SspbParams{s.view, patch, s.window, s.sigma_x, s.sigma_y});
       t.read_bytes = mis * size_t(p.window) * p.window * sample;
       break;
     }
@@ -27,7 +34,10 @@ Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf:
       t.read_bytes = squares(lf::dm_layout(g, *map, lf::DmParams{s.view}).patch) * sample;
       break;
     case lf::Algorithm::DB:
-      t.read_bytes = squares(lf::db_layout(g, *map, lf::DbParams{s.view, s.wsp, s.sigma_x, s.sigma_y}).window) * sample;
+      t.read_bytes =
+          squares(
+              lf::db_layout(g, *map, lf::DbParams{s.view, s.wsp, s.sigma_x, s.sigma_y}).window) *
+          sample;
       break;
   }
   return t;
@@ -35,7 +45,8 @@ Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf:
 
 Traffic estimator_traffic(const lf::LightField& lf, const lf::DisparityParams& params) {
   const lf::LensletGrid& g = lf.grid;
-  const size_t mis = size_t(g.rows()) * g.cols(), sample = size_t(lf.image.channels()) * (lf.image.bits() / 8);
+  const size_t mis = size_t(g.rows()) * g.cols(),
+               sample = size_t(lf.image.channels()) * (lf.image.bits() / 8);
   const size_t w = g.mi_width(), h = g.mi_height(), B = lf::resolve(g, params).block;
   return {mis * (B * w + h * B - B * B) * sample, mis * sizeof(int)};
 }

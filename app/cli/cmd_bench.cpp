@@ -54,11 +54,13 @@ bench::Options resolve(const BenchCli& c) {
   if (!c.mi.empty()) parse_pitch(c.mi, size.mi, py);
   char tail = 0;
   if (!c.grid.empty() &&
-      (std::sscanf(c.grid.c_str(), "%dx%d%c", &size.rows, &size.cols, &tail) != 2 || size.rows < 1 || size.cols < 1))
+      (std::sscanf(c.grid.c_str(), "%dx%d%c", &size.rows, &size.cols, &tail) != 2 ||
+       size.rows < 1 || size.cols < 1))
     throw lf::InputError("--grid '" + c.grid + "': expected ROWSxCOLS, integers >= 1");
   o.stress_size = size;
   std::vector<std::string> presets = c.presets;
-  if (presets.empty() && c.scenes.empty() && o.mode != bench::Mode::Stress) presets = lf::synth::preset_names();
+  if (presets.empty() && c.scenes.empty() && o.mode != bench::Mode::Stress)
+    presets = lf::synth::preset_names();
   for (const std::string& p : presets) o.scenes.push_back({p, lf::synth::make_preset(p, size)});
   for (const std::string& f : c.scenes) {
     std::string name = f.substr(f.find_last_of('/') + 1);
@@ -74,30 +76,44 @@ bench::Options resolve(const BenchCli& c) {
 
 void register_bench(CLI::App& app) {
   auto c = std::make_shared<BenchCli>();
-  CLI::App* cmd = app.add_subcommand(
-      "bench", "Benchmark every algorithm: time, memory and error against synthetic ground truth, with yardsticks.");
+  CLI::App* cmd = app.add_subcommand("bench",
+                                     "Benchmark every algorithm: time, memory and error against "
+                                     "synthetic ground truth, with yardsticks.");
   cmd->add_flag("--quick", c->quick,
-                "Quick run (under two minutes on 2 cores): the presets at 24x32 MIs of 74 px, a smaller parameter grid, 3 "
-                "repeats. Default: the full run, which adds more parameters and the thesis-size portrait (72x96 MIs "
+                "Quick run (under two minutes on 2 cores): the presets at 24x32 MIs of 74 px, a "
+                "smaller parameter grid, 3 "
+                "repeats. Default: the full run, which adds more parameters and the thesis-size "
+                "portrait (72x96 MIs "
                 "of 74 px).");
-  cmd->add_flag("--stress", c->stress,
-                "Numerical stress run: sigma 1e-6..1e6, alpha 0..1e6, WSP 1..4, noise up to 20% of full scale, "
-                "constant, saturated and 16-bit images. Reports every NaN/Inf (exit status 1 if any).");
-  cmd->add_option("--preset", c->presets, "Bench only these presets (repeatable). Default: all presets.");
-  cmd->add_option("--scene", c->scenes, "Also bench this scene file (.json, docs/scene-format.md); repeatable.");
-  cmd->add_option("--mi", c->mi,
-                  "Micro-image pitch of the presets in pixels. Default 74 (the thesis camera); --stress 37.");
-  cmd->add_option("--grid", c->grid, "Micro-image grid of the presets, ROWSxCOLS. Default 24x32; --stress 12x16.");
-  cmd->add_option("--algo", c->algos, "Comma-separated algorithms to bench (av,ssp,sspb,dm,db). Default: all.");
-  cmd->add_option("--repeats", c->repeats, "Timed runs per case (the median is reported). Default 5, --quick 3.")
+  cmd->add_flag(
+      "--stress", c->stress,
+      "Numerical stress run: sigma 1e-6..1e6, alpha 0..1e6, WSP 1..4, noise up to 20% of full "
+      "scale, "
+      "constant, saturated and 16-bit images. Reports every NaN/Inf (exit status 1 if any).");
+  cmd->add_option("--preset", c->presets,
+                  "Bench only these presets (repeatable). Default: all presets.");
+  cmd->add_option("--scene", c->scenes,
+                  "Also bench this scene file (.json, docs/scene-format.md); repeatable.");
+  cmd->add_option(
+      "--mi", c->mi,
+      "Micro-image pitch of the presets in pixels. Default 74 (the thesis camera); --stress 37.");
+  cmd->add_option("--grid", c->grid,
+                  "Micro-image grid of the presets, ROWSxCOLS. Default 24x32; --stress 12x16.");
+  cmd->add_option("--algo", c->algos,
+                  "Comma-separated algorithms to bench (av,ssp,sspb,dm,db). Default: all.");
+  cmd->add_option("--repeats", c->repeats,
+                  "Timed runs per case (the median is reported). Default 5, --quick 3.")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--ref-crop", c->ref_crop,
                   "Rows,cols of micro images the reference implementation runs on. Default 4,6.")
       ->delimiter(',')
       ->expected(2);
-  cmd->add_option("--out", c->out, "Folder for bench.csv, bench.md and the charts (stress.csv, stress.md). Default bench-out.")
+  cmd->add_option("--out", c->out,
+                  "Folder for bench.csv, bench.md and the charts (stress.csv, stress.md). Default "
+                  "bench-out.")
       ->capture_default_str();
-  cmd->add_flag("--no-chart", c->no_chart, "Do not draw the charts (no gnuplot needed). Default: draw them.");
+  cmd->add_flag("--no-chart", c->no_chart,
+                "Do not draw the charts (no gnuplot needed). Default: draw them.");
   cmd->add_flag("--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
   cmd->callback([c] {
     const bench::Options o = resolve(*c);

@@ -69,7 +69,8 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
     if (py > 0) s.grid.pitch_y = py;
   } else {
     if (!std::filesystem::exists(o.scene))
-      throw lf::InputError("SCENE '" + o.scene + "': neither a preset (plane, two-planes, portrait, slanted, demo) "
+      throw lf::InputError("SCENE '" + o.scene +
+                           "': neither a preset (plane, two-planes, portrait, slanted, demo) "
                            "nor an existing scene file");
     s = lf::synth::load_scene(o.scene);
     if (px > 0) s.grid.pitch_x = px, s.grid.pitch_y = py;
@@ -103,41 +104,55 @@ void list_presets() {
 
 void register_synth(CLI::App& app) {
   auto o = std::make_shared<SynthOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "synth",
-      "Generate a synthetic light field with ground truth (K map, textured map, all-in-focus image, sidecar).");
-  cmd->add_option("SCENE", o->scene,
-                  "A preset (plane, two-planes, portrait, slanted, demo; see --list) or a scene file (.json, "
-                  "docs/scene-format.md).");
+  CLI::App* cmd = app.add_subcommand("synth",
+                                     "Generate a synthetic light field with ground truth (K map, "
+                                     "textured map, all-in-focus image, sidecar).");
+  cmd->add_option(
+      "SCENE", o->scene,
+      "A preset (plane, two-planes, portrait, slanted, demo; see --list) or a scene file (.json, "
+      "docs/scene-format.md).");
   cmd->add_flag("--list", o->list, "List the presets and exit.");
   cmd->add_option("--mi", o->mi,
-                  "Micro-image pitch in pixels, P or PxQ. Presets scale their patch sizes with it. Default: 37 for "
+                  "Micro-image pitch in pixels, P or PxQ. Presets scale their patch sizes with it. "
+                  "Default: 37 for "
                   "presets, the file's for scene files.");
-  cmd->add_option("--grid", o->grid, "Micro-image grid ROWSxCOLS (72x96 is the thesis's). Default 24x32 for presets.");
-  cmd->add_option("--offset", o->offset, "Grid origin X,Y in pixels (top-left of MI (0,0)). Default 0,0.")
+  cmd->add_option("--grid", o->grid,
+                  "Micro-image grid ROWSxCOLS (72x96 is the thesis's). Default 24x32 for presets.");
+  cmd->add_option("--offset", o->offset,
+                  "Grid origin X,Y in pixels (top-left of MI (0,0)). Default 0,0.")
       ->delimiter(',')
       ->expected(2);
   cmd->add_option("--seed", o->seed,
-                  "Seed of the noise; it also offsets every texture seed (1 keeps them as written). Default 1.");
-  cmd->add_option("--noise", o->noise, "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0.");
+                  "Seed of the noise; it also offsets every texture seed (1 keeps them as "
+                  "written). Default 1.");
+  cmd->add_option("--noise", o->noise,
+                  "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0.");
   cmd->add_option("--vignetting", o->vignetting,
-                  "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI centre. Default 0.");
-  cmd->add_option("--dead", o->dead, "A dead micro image ROW,COL, set to black; repeat for more. Default none.");
-  cmd->add_flag("--flip", o->flip, "Keplerian: every micro image upside down (180 degrees). Default off.");
-  cmd->add_option("--bits", o->bits, "Bit depth of the lenslet and ground-truth PNGs, 8 or 16. Default 8.")
+                  "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI "
+                  "centre. Default 0.");
+  cmd->add_option("--dead", o->dead,
+                  "A dead micro image ROW,COL, set to black; repeat for more. Default none.");
+  cmd->add_flag("--flip", o->flip,
+                "Keplerian: every micro image upside down (180 degrees). Default off.");
+  cmd->add_option("--bits", o->bits,
+                  "Bit depth of the lenslet and ground-truth PNGs, 8 or 16. Default 8.")
       ->check(CLI::IsMember({8, 16}));
-  cmd->add_option("--channels", o->channels, "Channels: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA. Default 3.")
+  cmd->add_option("--channels", o->channels,
+                  "Channels: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA. Default 3.")
       ->check(CLI::Range(1, 4));
   cmd->add_option("--scale", o->scale,
-                  "Ground-truth scale S, output pixels per micro image (1..4096). Default: the largest patch size "
+                  "Ground-truth scale S, output pixels per micro image (1..4096). Default: the "
+                  "largest patch size "
                   "in the scene (what DM and DB render at).")
       ->check(CLI::Range(0, 4096));
-  cmd->add_option("-o,--output", o->output,
-                  "Lenslet PNG to write; beside it go NAME-k.csv (K_true), NAME-textured.csv (1 = textured "
-                  "reference block), NAME-gt.png (all-in-focus at --scale) and NAME.json (sidecar).");
+  cmd->add_option(
+      "-o,--output", o->output,
+      "Lenslet PNG to write; beside it go NAME-k.csv (K_true), NAME-textured.csv (1 = textured "
+      "reference block), NAME-gt.png (all-in-focus at --scale) and NAME.json (sidecar).");
   cmd->callback([o] {
     if (o->list) return list_presets();
-    if (o->scene.empty()) throw lf::InputError("SCENE is required: a preset name (see --list) or a scene file");
+    if (o->scene.empty())
+      throw lf::InputError("SCENE is required: a preset name (see --list) or a scene file");
     if (o->output.empty()) throw lf::InputError("-o is required: the lenslet PNG to write");
     const std::string base = stem(o->output);
     const lf::synth::Scene scene = resolve_scene(*o);
@@ -160,21 +175,25 @@ void register_synth(CLI::App& app) {
         {"textured_map", name(base + "-textured.csv")},
         {"textured_block", gt.block},
         {"textured_count", textured_count},
-        {"k_range", {*std::min_element(gt.k.begin(), gt.k.end()), *std::max_element(gt.k.begin(), gt.k.end())}},
+        {"k_range",
+         {*std::min_element(gt.k.begin(), gt.k.end()),
+          *std::max_element(gt.k.begin(), gt.k.end())}},
         {"ground_truth", name(base + "-gt.png")},
         {"ground_truth_scale", scale},
     };
     lf::save_png(o->output, r.lf.image);
     lf::save_text_atomically(base + "-k.csv", lf::synth::format_map_csv(gt.rows, gt.cols, gt.k));
-    lf::save_text_atomically(base + "-textured.csv", lf::synth::format_map_csv(gt.rows, gt.cols, textured));
+    lf::save_text_atomically(base + "-textured.csv",
+                             lf::synth::format_map_csv(gt.rows, gt.cols, textured));
     lf::save_png(base + "-gt.png", lf::quantize(truth, scene.bits));
     lf::save_text_atomically(base + ".json", side.dump(2) + "\n");
-    std::printf("%s: %dx%d, %d channels, %d-bit, %dx%d micro images of %gx%g px, %zu layers, K %d..%d, "
-                "%d of %d reference blocks textured; ground truth %dx%d at scale %d\n",
-                o->output.c_str(), r.lf.image.width(), r.lf.image.height(), scene.channels, scene.bits, scene.rows,
-                scene.cols, scene.grid.pitch_x, scene.grid.pitch_y, scene.layers.size(),
-                side["generated"]["k_range"][0].get<int>(), side["generated"]["k_range"][1].get<int>(),
-                textured_count, gt.rows * gt.cols, truth.width, truth.height, scale);
+    std::printf(
+        "%s: %dx%d, %d channels, %d-bit, %dx%d micro images of %gx%g px, %zu layers, K %d..%d, "
+        "%d of %d reference blocks textured; ground truth %dx%d at scale %d\n",
+        o->output.c_str(), r.lf.image.width(), r.lf.image.height(), scene.channels, scene.bits,
+        scene.rows, scene.cols, scene.grid.pitch_x, scene.grid.pitch_y, scene.layers.size(),
+        side["generated"]["k_range"][0].get<int>(), side["generated"]["k_range"][1].get<int>(),
+        textured_count, gt.rows * gt.cols, truth.width, truth.height, scale);
   });
 }
 

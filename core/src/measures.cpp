@@ -11,13 +11,16 @@
 namespace lf {
 namespace {
 
-int colour_channels(int channels) { return channels == 2 || channels == 4 ? channels - 1 : channels; }
+int colour_channels(int channels) {
+  return channels == 2 || channels == 4 ? channels - 1 : channels;
+}
 
 void require_same_shape(const ImageF& a, const ImageF& b, const char* what) {
   if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.empty())
-    throw InputError(std::string(what) + ": images of different shapes (" + std::to_string(a.width) + "x" +
-                     std::to_string(a.height) + "x" + std::to_string(a.channels) + " and " + std::to_string(b.width) +
-                     "x" + std::to_string(b.height) + "x" + std::to_string(b.channels) + ")");
+    throw InputError(std::string(what) + ": images of different shapes (" +
+                     std::to_string(a.width) + "x" + std::to_string(a.height) + "x" +
+                     std::to_string(a.channels) + " and " + std::to_string(b.width) + "x" +
+                     std::to_string(b.height) + "x" + std::to_string(b.channels) + ")");
 }
 
 // Planes are big: huge-page buffers keep first-touch page faults cheap.
@@ -58,7 +61,8 @@ ImageF interior(const ImageF& im, int margin) {
   const int w = im.width - 2 * margin, h = im.height - 2 * margin;
   if (margin < 0 || w < 1 || h < 1)
     throw InputError("interior: a " + std::to_string(im.width) + "x" + std::to_string(im.height) +
-                     " image has no interior with a margin of " + std::to_string(margin) + " pixels");
+                     " image has no interior with a margin of " + std::to_string(margin) +
+                     " pixels");
   ImageF out(w, h, im.channels);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -68,8 +72,9 @@ ImageF interior(const ImageF& im, int margin) {
 
 ImageF resize_bilinear(const ImageF& im, int width, int height) {
   if (width < 1 || height < 1 || im.empty())
-    throw InputError("resize: cannot resize a " + std::to_string(im.width) + "x" + std::to_string(im.height) +
-                     " image to " + std::to_string(width) + "x" + std::to_string(height));
+    throw InputError("resize: cannot resize a " + std::to_string(im.width) + "x" +
+                     std::to_string(im.height) + " image to " + std::to_string(width) + "x" +
+                     std::to_string(height));
   struct Tap {
     int i0, i1;
     double t;
@@ -126,19 +131,23 @@ double ssim(const ImageF& a, const ImageF& b) {
   const double sigma = 1.5 * n / 11.0;  // a smaller window keeps its shape
   std::vector<double> g(n);
   double gs = 0;
-  for (int k = 0; k < n; ++k) gs += g[k] = std::exp(-0.5 * std::pow((k - (n - 1) / 2.0) / sigma, 2));
+  for (int k = 0; k < n; ++k)
+    gs += g[k] = std::exp(-0.5 * std::pow((k - (n - 1) / 2.0) / sigma, 2));
   for (double& v : g) v /= gs;
   const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
   double total = 0;
   for (int ch = 0; ch < colour; ++ch) {
     const Plane x = plane(a, ch), y = plane(b, ch);
     Plane xx(x.size()), yy(x.size()), xy(x.size());
-    for (size_t k = 0; k < x.size(); ++k) xx[k] = x[k] * x[k], yy[k] = y[k] * y[k], xy[k] = x[k] * y[k];
+    for (size_t k = 0; k < x.size(); ++k)
+      xx[k] = x[k] * x[k], yy[k] = y[k] * y[k], xy[k] = x[k] * y[k];
     const auto mx = filter_valid(x, w, h, g), my = filter_valid(y, w, h, g);
-    const auto sxx = filter_valid(xx, w, h, g), syy = filter_valid(yy, w, h, g), sxy = filter_valid(xy, w, h, g);
+    const auto sxx = filter_valid(xx, w, h, g), syy = filter_valid(yy, w, h, g),
+               sxy = filter_valid(xy, w, h, g);
     double sum = 0;
     for (size_t k = 0; k < mx.size(); ++k) {
-      const double vx = sxx[k] - mx[k] * mx[k], vy = syy[k] - my[k] * my[k], cxy = sxy[k] - mx[k] * my[k];
+      const double vx = sxx[k] - mx[k] * mx[k], vy = syy[k] - my[k] * my[k],
+                   cxy = sxy[k] - mx[k] * my[k];
       sum += ((2 * mx[k] * my[k] + c1) * (2 * cxy + c2)) /
              ((mx[k] * mx[k] + my[k] * my[k] + c1) * (vx + vy + c2));
     }
@@ -150,8 +159,9 @@ double ssim(const ImageF& a, const ImageF& b) {
 PatchSizeAccuracy patch_size_accuracy(const std::vector<int>& k, const std::vector<int>& k_true,
                                       const std::vector<uint8_t>& textured) {
   if (k.size() != k_true.size() || textured.size() != k.size())
-    throw InputError("patch-size accuracy: maps of different sizes (" + std::to_string(k.size()) + ", " +
-                     std::to_string(k_true.size()) + ", " + std::to_string(textured.size()) + ")");
+    throw InputError("patch-size accuracy: maps of different sizes (" + std::to_string(k.size()) +
+                     ", " + std::to_string(k_true.size()) + ", " + std::to_string(textured.size()) +
+                     ")");
   PatchSizeAccuracy a;
   double exact_t = 0, err_t = 0, exact = 0, err = 0;
   for (size_t m = 0; m < k.size(); ++m) {

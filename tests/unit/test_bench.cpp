@@ -3,8 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <set>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "bench/bench.hpp"
@@ -33,8 +33,9 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 
 TEST_CASE("bench: a tiny run fills every CSV column and writes the table and chart") {
   const std::string dir = lftest::scratch_dir("bench-tiny");
-  auto r = lftest::run_lfview({"bench", "--preset", "plane", "--preset", "two-planes", "--mi", "15", "--grid", "4x5",
-                               "--repeats", "1", "--ref-crop", "2,2", "--quiet", "--out", dir});
+  auto r = lftest::run_lfview({"bench", "--preset", "plane", "--preset", "two-planes", "--mi", "15",
+                               "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2", "--quiet",
+                               "--out", dir});
   REQUIRE(r.exit_code == 0);
   const auto rows = read_csv(dir + "/bench.csv");
   REQUIRE(rows.size() > 5);
@@ -73,7 +74,8 @@ TEST_CASE("bench: a tiny run fills every CSV column and writes the table and cha
 
 TEST_CASE("bench: --stress on a tiny scene finds no NaN or Inf") {
   const std::string dir = lftest::scratch_dir("bench-stress");
-  auto r = lftest::run_lfview({"bench", "--stress", "--mi", "11", "--grid", "4x5", "--ref-crop", "2,2", "--out", dir});
+  auto r = lftest::run_lfview(
+      {"bench", "--stress", "--mi", "11", "--grid", "4x5", "--ref-crop", "2,2", "--out", dir});
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("**NaN: 0, Inf: 0**") != std::string::npos);
   CHECK(std::filesystem::exists(dir + "/stress.csv"));
@@ -95,7 +97,8 @@ TEST_CASE("bench: the Pareto front, the memory floor and the traffic model") {
     r.psnr_common = psnr;
     return r;
   };
-  const std::vector<Run> runs = {run("a", 1, 20), run("b", 2, 30), run("c", 3, 25)};  // c: slower and worse than b
+  const std::vector<Run> runs = {run("a", 1, 20), run("b", 2, 30),
+                                 run("c", 3, 25)};  // c: slower and worse than b
   const auto rows = summarize_runs(runs);
   REQUIRE(rows.size() == 3);
   CHECK(rows[0].pareto);

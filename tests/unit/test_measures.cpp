@@ -52,7 +52,8 @@ TEST_CASE("measures: SSIM is 1 for identical images, symmetric, and falls with n
   lf::ImageF inv = a;
   for (float& v : inv.pixels) v = 1 - v;
   CHECK(lf::ssim(a, inv) < 0);
-  CHECK(lf::ssim(random_image(5, 3, 1, 3), random_image(5, 3, 1, 3)) == doctest::Approx(1.0));  // tiny images
+  CHECK(lf::ssim(random_image(5, 3, 1, 3), random_image(5, 3, 1, 3)) ==
+        doctest::Approx(1.0));  // tiny images
 }
 
 TEST_CASE("measures: interior drops a margin on every side") {

@@ -74,17 +74,19 @@ TEST_CASE("scene json: a preset with overrides, and a sidecar reads back") {
 
 TEST_CASE("scene json: errors name the file and the field") {
   CHECK(error_of("{").find("s.json: not valid JSON") == 0);
-  CHECK(error_of(R"({"layers": [{"patch": 3}], "layerz": 1})").find("layerz: unknown key") != std::string::npos);
-  CHECK(error_of(R"({"layers": [{"patch": 3}, {"patch": "x"}]})").find("layers[1].patch: expected an integer") !=
+  CHECK(error_of(R"({"layers": [{"patch": 3}], "layerz": 1})").find("layerz: unknown key") !=
         std::string::npos);
+  CHECK(error_of(R"({"layers": [{"patch": 3}, {"patch": "x"}]})")
+            .find("layers[1].patch: expected an integer") != std::string::npos);
   CHECK(error_of(R"({"layers": [{"patch": 3, "mask": [{"shape": "star"}]}, {"patch": 2}]})")
             .find("layers[0].mask[0].shape") != std::string::npos);
-  CHECK(error_of(R"({"layers": [{"patch": 3, "texture": {"kind": "fur"}}]})").find("layers[0].texture.kind") !=
-        std::string::npos);
-  CHECK(error_of(R"({"layers": [{"patch": 3, "mask": [{"shape": "disc", "r": 1}]}]})").find("back layer") !=
-        std::string::npos);
+  CHECK(error_of(R"({"layers": [{"patch": 3, "texture": {"kind": "fur"}}]})")
+            .find("layers[0].texture.kind") != std::string::npos);
+  CHECK(error_of(R"({"layers": [{"patch": 3, "mask": [{"shape": "disc", "r": 1}]}]})")
+            .find("back layer") != std::string::npos);
   CHECK(error_of(R"({"mi": 21})").find("layers: missing") != std::string::npos);
-  CHECK(error_of(R"({"grid": [2, 0], "layers": [{"patch": 3}]})").find("grid") != std::string::npos);
+  CHECK(error_of(R"({"grid": [2, 0], "layers": [{"patch": 3}]})").find("grid") !=
+        std::string::npos);
   CHECK(error_of(R"({"preset": "moon"})").find("preset 'moon'") != std::string::npos);
   CHECK(error_of(R"({"layers": [{"patch_left": 3}]})").find("patch_right") != std::string::npos);
   CHECK_THROWS_AS(load_scene("/nonexistent/scene.json"), lf::InputError);
@@ -96,7 +98,8 @@ TEST_CASE("scene json: the examples of docs/scene-format.md parse") {
   ss << in.rdbuf();
   const std::string doc = ss.str();
   int examples = 0;
-  for (size_t at = doc.find("```json\n"); at != std::string::npos; at = doc.find("```json\n", at + 1)) {
+  for (size_t at = doc.find("```json\n"); at != std::string::npos;
+       at = doc.find("```json\n", at + 1)) {
     const size_t begin = at + 8, end = doc.find("```", begin);
     const std::string text = doc.substr(begin, end - begin);
     CAPTURE(text);

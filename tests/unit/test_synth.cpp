@@ -32,7 +32,8 @@ uint64_t fnv(const lf::Image& im) {
 }
 
 bool same_samples(const lf::Image& a, const lf::Image& b) {
-  return a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() && fnv(a) == fnv(b);
+  return a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() &&
+         fnv(a) == fnv(b);
 }
 
 lf::ImageF ssp(const lf::LightField& lf, int patch, bool flip) {
@@ -73,8 +74,10 @@ TEST_CASE("synth: fractional pitch and origin, grey and RGBA keep SSP equal to t
     const SynthResult r = generate(s);
     CHECK(r.lf.grid.rows() == s.rows);
     CHECK(r.lf.grid.cols() == s.cols);
-    CHECK(lf::max_abs_difference(ssp(r.lf, 7, false), render_all_in_focus(s, 7)) <= 0.5 / 255 + 1e-6);
-    if (channels == 2 || channels == 4) CHECK(r.lf.image.get(30, 30, channels - 1) == 1.0);  // opaque
+    CHECK(lf::max_abs_difference(ssp(r.lf, 7, false), render_all_in_focus(s, 7)) <=
+          0.5 / 255 + 1e-6);
+    if (channels == 2 || channels == 4)
+      CHECK(r.lf.image.get(30, 30, channels - 1) == 1.0);  // opaque
   }
 }
 
@@ -82,7 +85,8 @@ TEST_CASE("synth: AV equals the ground truth at scale 1 for an odd patch size") 
   const Scene s = one_plane(9);
   lf::RenderSettings av;
   av.algorithm = lf::Algorithm::AV;
-  CHECK(lf::max_abs_difference(lf::render(generate(s).lf, av), render_all_in_focus(s, 1)) <= 0.5 / 255 + 1e-6);
+  CHECK(lf::max_abs_difference(lf::render(generate(s).lf, av), render_all_in_focus(s, 1)) <=
+        0.5 / 255 + 1e-6);
 }
 
 TEST_CASE("synth: a slanted layer of constant odd patch size is the fronto-parallel model") {
@@ -119,7 +123,8 @@ TEST_CASE("synth: textured reference blocks") {
   CHECK(std::count(none.textured.begin(), none.textured.end(), 1) == 0);
 }
 
-TEST_CASE("synth: determinism - same seed same bytes whatever the schedule, other seed other image") {
+TEST_CASE(
+    "synth: determinism - same seed same bytes whatever the schedule, other seed other image") {
   Scene s = make_preset("portrait", {21, 6, 8});
   s.noise = 3;
   s.vignetting = 0.4;
@@ -148,7 +153,8 @@ TEST_CASE("synth: the demo preset is the foundation's demo, byte for byte") {
 TEST_CASE("synth: noise has the asked standard deviation") {
   Scene clean = make_preset("plane", {21, 8, 10}), noisy = clean;
   noisy.noise = 10;
-  const lf::ImageF a = lf::to_float(generate(clean).lf.image), b = lf::to_float(generate(noisy).lf.image);
+  const lf::ImageF a = lf::to_float(generate(clean).lf.image),
+                   b = lf::to_float(generate(noisy).lf.image);
   double sum = 0, sq = 0;
   size_t n = 0;
   for (size_t k = 0; k < a.pixels.size(); ++k) {
@@ -158,7 +164,8 @@ TEST_CASE("synth: noise has the asked standard deviation") {
   }
   REQUIRE(n > 10000);
   CHECK(std::fabs(sum / n) < 0.3);
-  CHECK(std::sqrt(sq / n) == doctest::Approx(std::sqrt(100 + 1.0 / 6)).epsilon(0.05));  // noise + rounding
+  CHECK(std::sqrt(sq / n) ==
+        doctest::Approx(std::sqrt(100 + 1.0 / 6)).epsilon(0.05));  // noise + rounding
 }
 
 TEST_CASE("synth: vignetting darkens towards the rim, dead micro images are black") {

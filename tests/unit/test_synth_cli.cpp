@@ -23,8 +23,8 @@ std::string slurp(const std::string& path) {
 
 TEST_CASE("synth cli: writes the lenslet, K map, textured map, ground truth and sidecar") {
   const std::string dir = lftest::scratch_dir("synth-cli");
-  auto r = lftest::run_lfview({"synth", "two-planes", "--mi", "15", "--grid", "4x6", "--noise", "1", "--dead", "1,2",
-                               "--flip", "-o", dir + "/x.png"});
+  auto r = lftest::run_lfview({"synth", "two-planes", "--mi", "15", "--grid", "4x6", "--noise", "1",
+                               "--dead", "1,2", "--flip", "-o", dir + "/x.png"});
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("4x6 micro images") != std::string::npos);
   const lf::Image lenslet = lf::load_image(dir + "/x.png");
@@ -49,8 +49,8 @@ TEST_CASE("synth cli: writes the lenslet, K map, textured map, ground truth and 
   const lf::DisparityMap truth = lf::load_disparity_csv(dir + "/x-k.csv");
   CHECK(truth.rows == 4);
   CHECK(lf::disparity_csv(truth) == k);
-  auto dm = lftest::run_lfview({"render", dir + "/x.png", "--mi", "15", "--flip", "--algo", "dm", "--kmap",
-                                dir + "/x-k.csv", "-o", dir + "/dm.png"});
+  auto dm = lftest::run_lfview({"render", dir + "/x.png", "--mi", "15", "--flip", "--algo", "dm",
+                                "--kmap", dir + "/x-k.csv", "-o", dir + "/dm.png"});
   CHECK(dm.exit_code == 0);
   CHECK(lf::load_image(dir + "/dm.png").width() == 6 * 5);
   // The sidecar is a scene file: it regenerates the same bytes.
@@ -64,7 +64,8 @@ TEST_CASE("synth cli: writes the lenslet, K map, textured map, ground truth and 
 
 TEST_CASE("synth cli: 16-bit output, lists presets") {
   const std::string dir = lftest::scratch_dir("synth-cli-16");
-  REQUIRE(lftest::run_lfview({"synth", "plane", "--mi", "9", "--grid", "2x3", "--bits", "16", "-o", dir + "/p.png"})
+  REQUIRE(lftest::run_lfview({"synth", "plane", "--mi", "9", "--grid", "2x3", "--bits", "16", "-o",
+                              dir + "/p.png"})
               .exit_code == 0);
   CHECK(lf::load_image(dir + "/p.png").bits() == 16);
   CHECK(lf::load_image(dir + "/p-gt.png").bits() == 16);

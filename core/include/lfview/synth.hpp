@@ -53,7 +53,7 @@ struct Scene {
   double noise = 0;             // Gaussian noise, standard deviation in 8-bit steps
   double vignetting = 0;        // 0 (off) .. 1 (full cos^4 falloff, dark beyond min(w, h)/2)
   std::vector<std::pair<int, int>> dead;  // (row, col) of micro images set to black
-  std::vector<Layer> layers;    // front to back; the last one covers everything
+  std::vector<Layer> layers;              // front to back; the last one covers everything
 };
 
 // Throws InputError naming the field and what is valid.
@@ -71,9 +71,9 @@ constexpr double kTexturedStd = 0.02;
 
 struct GroundTruth {
   int rows = 0, cols = 0;
-  std::vector<int> k;              // K_true, row-major (spec "Ground truth")
-  std::vector<uint8_t> textured;   // 1 where the reference block is textured
-  int block = 0;                   // B used for `textured`
+  std::vector<int> k;             // K_true, row-major (spec "Ground truth")
+  std::vector<uint8_t> textured;  // 1 where the reference block is textured
+  int block = 0;                  // B used for `textured`
   int at(int i, int j) const { return k[size_t(i) * cols + j]; }
 };
 

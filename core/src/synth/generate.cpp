@@ -35,7 +35,9 @@ double vignetting_factor(double strength, int w, int h, int r, int c) {
   return 1.0 - strength * (1.0 - f);
 }
 
-int estimator_block(int w, int h) { return std::max(1, floor_to_odd(3.0 * std::min(w, h) / 8.0)); }
+int estimator_block(int w, int h) {
+  return std::max(1, floor_to_odd(3.0 * std::min(w, h) / 8.0));
+}
 
 }  // namespace
 
@@ -92,7 +94,8 @@ SynthResult generate(const Scene& scene) {
   for (const auto& [i, j] : scene.dead) dead[size_t(i) * scene.cols + j] = 1;
   std::vector<double> vig(size_t(w) * h);
   for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) vig[size_t(r) * w + c] = vignetting_factor(scene.vignetting, w, h, r, c);
+    for (int c = 0; c < w; ++c)
+      vig[size_t(r) * w + c] = vignetting_factor(scene.vignetting, w, h, r, c);
   Image& img = out.lf.image;
   tbb::parallel_for(0, scene.rows, [&](int i) {
     double v[4];

@@ -20,7 +20,8 @@ double silhouette_distance(const Shape& s, double x, double y) {
   const double a = 0.15 * h, b = 0.22 * h;  // head radii
   const double ex = (x - s.cx) / a, ey = (y - (s.top + b)) / b;
   const double head = (std::hypot(ex, ey) - 1.0) * std::min(a, b);
-  const double neck = box_distance(x, y, s.cx - 0.065 * h, s.top + 0.38 * h, s.cx + 0.065 * h, s.top + 0.62 * h);
+  const double neck =
+      box_distance(x, y, s.cx - 0.065 * h, s.top + 0.38 * h, s.cx + 0.065 * h, s.top + 0.62 * h);
   const double half = 0.45 * h, round = 0.22 * h, shoulder_top = s.top + 0.58 * h;
   const double dx = std::fabs(x - s.cx) - (half - round), dy = (shoulder_top + round) - y;
   const double shoulders =
@@ -34,9 +35,12 @@ constexpr uint64_t kSeedStride = 0x9e3779b97f4a7c15ull;  // odd: seeds never col
 
 double signed_distance(const Shape& s, double x, double y) {
   switch (s.kind) {
-    case ShapeKind::Rect: return box_distance(x, y, s.x0, s.y0, s.x1, s.y1);
-    case ShapeKind::Disc: return std::hypot(x - s.cx, y - s.cy) - s.r;
-    case ShapeKind::Silhouette: return silhouette_distance(s, x, y);
+    case ShapeKind::Rect:
+      return box_distance(x, y, s.x0, s.y0, s.x1, s.y1);
+    case ShapeKind::Disc:
+      return std::hypot(x - s.cx, y - s.cy) - s.r;
+    case ShapeKind::Silhouette:
+      return silhouette_distance(s, x, y);
   }
   return 1.0;
 }
@@ -45,7 +49,8 @@ double coverage(const Layer& L, double x, double y, double patch) {
   if (L.mask.empty()) return L.invert ? 0.0 : 1.0;
   double d = INFINITY;
   for (const Shape& s : L.mask) d = std::min(d, signed_distance(s, x, y));
-  const double a = L.edge == Edge::Hard ? (d < 0 ? 1.0 : 0.0) : std::clamp(0.5 - d * patch, 0.0, 1.0);
+  const double a =
+      L.edge == Edge::Hard ? (d < 0 ? 1.0 : 0.0) : std::clamp(0.5 - d * patch, 0.0, 1.0);
   return L.invert ? 1.0 - a : a;
 }
 
@@ -74,7 +79,8 @@ Model::Model(const Scene& scene) : scene_(scene) {
   }
 }
 
-void Model::locate(const Layer& L, int i, int j, int r, int c, double& x, double& y, double& patch) const {
+void Model::locate(const Layer& L, int i, int j, int r, int c, double& x, double& y,
+                   double& patch) const {
   const bool flip = scene_.flip;
   if (!L.slanted) {
     const int P = L.patch;
@@ -104,7 +110,8 @@ Rgb Model::lenslet(int i, int j, int r, int c) const {
     const Layer& L = scene_.layers[k];
     double x, y, patch;
     locate(L, i, j, r, c, x, y, patch);
-    const double a = k + 1 == n ? 1.0 : coverage(L, x, y, patch);  // the back layer covers everything
+    const double a =
+        k + 1 == n ? 1.0 : coverage(L, x, y, patch);  // the back layer covers everything
     if (a <= 0) continue;
     const Rgb t = sample_texture(textures_[k], x, y);
     for (int ch = 0; ch < 3; ++ch) colour[ch] += transmit * a * t[ch];

@@ -12,7 +12,9 @@ namespace lf::synth::detail {
 // unit. The lenslet (offset from the patch anchor, scale P) and the ground
 // truth (offset inside the output cell, scale S) both go through this one
 // expression, so SSP at P reproduces the ground truth at S = P bit for bit.
-inline double world(int cell, int offset, double scale) { return cell + (offset + 0.5) / scale; }
+inline double world(int cell, int offset, double scale) {
+  return cell + (offset + 0.5) / scale;
+}
 
 // Signed distance from (x, y) to a shape's boundary, negative inside.
 double signed_distance(const Shape& shape, double x, double y);
@@ -40,7 +42,8 @@ class Model {
  private:
   // Where lenslet pixel (r, c) of MI (i, j) looks in layer L, and at how many
   // pixels per unit it samples it there.
-  void locate(const Layer& L, int i, int j, int r, int c, double& x, double& y, double& patch) const;
+  void locate(const Layer& L, int i, int j, int r, int c, double& x, double& y,
+              double& patch) const;
 
   const Scene& scene_;
   std::vector<Texture> textures_;  // effective: seeds mixed with the scene seed
@@ -59,6 +62,8 @@ inline void to_channels(const Rgb& rgb, int channels, double* out) {
 }
 
 // Colour channels: every channel but an alpha channel.
-inline int colour_channels(int channels) { return channels == 2 || channels == 4 ? channels - 1 : channels; }
+inline int colour_channels(int channels) {
+  return channels == 2 || channels == 4 ? channels - 1 : channels;
+}
 
 }  // namespace lf::synth::detail

@@ -51,9 +51,11 @@ Scene demo(const PresetSize& size) {
   // The foundation's embedded demo, byte for byte: hard edges, seeds 3, 2, 1.
   Scene s = base(size);
   const double R = size.rows, C = size.cols, cx = C / 2.0, cy = R / 2.0;
-  s.layers = {plane(15, TextureKind::Glyphs, 3, {1.0, 0.75, 0.55}, {disc(cx * 1.35, cy * 0.95, R * 0.26)}),
-              plane(11, TextureKind::Checker, 2, {0.55, 0.85, 1.0}, {rect(C * 0.12, R * 0.2, C * 0.55, R * 0.8)}),
-              plane(7, TextureKind::Noise, 1, {0.8, 1.0, 0.7})};
+  s.layers = {
+      plane(15, TextureKind::Glyphs, 3, {1.0, 0.75, 0.55}, {disc(cx * 1.35, cy * 0.95, R * 0.26)}),
+      plane(11, TextureKind::Checker, 2, {0.55, 0.85, 1.0},
+            {rect(C * 0.12, R * 0.2, C * 0.55, R * 0.8)}),
+      plane(7, TextureKind::Noise, 1, {0.8, 1.0, 0.7})};
   for (Layer& L : s.layers) L.edge = Edge::Hard;
   return s;
 }
@@ -61,10 +63,13 @@ Scene demo(const PresetSize& size) {
 const std::vector<std::pair<std::string, std::string>>& presets() {
   static const std::vector<std::pair<std::string, std::string>> list = {
       {"plane", "one textured plane at patch size 0.24 x MI (9 for 37-pixel MIs, 17 for 74)"},
-      {"two-planes", "a textured disc at 0.30 x MI in front of a plane at 0.19 x MI (11 and 7 for 37)"},
-      {"portrait", "a head-and-shoulders silhouette (0.30 x MI), a picture frame (0.24) and a wall (0.19)"},
+      {"two-planes",
+       "a textured disc at 0.30 x MI in front of a plane at 0.19 x MI (11 and 7 for 37)"},
+      {"portrait",
+       "a head-and-shoulders silhouette (0.30 x MI), a picture frame (0.24) and a wall (0.19)"},
       {"slanted", "one plane whose patch size runs from 0.19 to 0.30 x MI, left to right"},
-      {"demo", "the embedded demo: layers at patch sizes 15 (disc), 11 (rectangle) and 7, hard edges"},
+      {"demo",
+       "the embedded demo: layers at patch sizes 15 (disc), 11 (rectangle) and 7, hard edges"},
   };
   return list;
 }
@@ -87,7 +92,8 @@ const std::vector<std::string>& preset_names() {
 const std::string& preset_description(const std::string& name) {
   for (const auto& p : presets())
     if (p.first == name) return p.second;
-  throw InputError("preset '" + name + "': unknown; valid: plane, two-planes, portrait, slanted, demo");
+  throw InputError("preset '" + name +
+                   "': unknown; valid: plane, two-planes, portrait, slanted, demo");
 }
 
 Scene make_preset(const std::string& name, const PresetSize& size) {
@@ -95,15 +101,19 @@ Scene make_preset(const std::string& name, const PresetSize& size) {
   if (name == "demo") return demo(size);
   Scene s = base(size);
   const double R = size.rows, C = size.cols, mi = size.mi;
-  const int back = preset_patch(mi, 0.19), mid = preset_patch(mi, 0.24), front = preset_patch(mi, 0.30);
+  const int back = preset_patch(mi, 0.19), mid = preset_patch(mi, 0.24),
+            front = preset_patch(mi, 0.30);
   if (name == "plane") {
     s.layers = {plane(mid, TextureKind::Noise, 11, {1.0, 0.85, 0.7})};
   } else if (name == "two-planes") {
-    s.layers = {plane(front, TextureKind::Glyphs, 12, {1.0, 0.8, 0.6}, {disc(C * 0.6, R * 0.5, R * 0.3)}),
-                plane(back, TextureKind::Noise, 13, {0.75, 0.9, 1.0})};
+    s.layers = {
+        plane(front, TextureKind::Glyphs, 12, {1.0, 0.8, 0.6}, {disc(C * 0.6, R * 0.5, R * 0.3)}),
+        plane(back, TextureKind::Noise, 13, {0.75, 0.9, 1.0})};
   } else if (name == "portrait") {
-    s.layers = {plane(front, TextureKind::Noise, 14, {1.0, 0.78, 0.62}, {silhouette(C * 0.6, R * 0.16, R * 0.56)}),
-                plane(mid, TextureKind::Checker, 15, {0.6, 0.8, 1.0}, {rect(C * 0.06, R * 0.1, C * 0.36, R * 0.72)}),
+    s.layers = {plane(front, TextureKind::Noise, 14, {1.0, 0.78, 0.62},
+                      {silhouette(C * 0.6, R * 0.16, R * 0.56)}),
+                plane(mid, TextureKind::Checker, 15, {0.6, 0.8, 1.0},
+                      {rect(C * 0.06, R * 0.1, C * 0.36, R * 0.72)}),
                 plane(back, TextureKind::Stripes, 16, {0.85, 0.95, 0.75})};
   } else {  // slanted
     Layer L = plane(back, TextureKind::Noise, 17, {0.9, 0.9, 1.0});

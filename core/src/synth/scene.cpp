@@ -13,30 +13,36 @@ namespace {
   throw InputError("scene " + field + " " + fmt_num(value) + ": " + valid);
 }
 
-void check_range(const std::string& field, double v, double lo, double hi, const std::string& valid) {
+void check_range(const std::string& field, double v, double lo, double hi,
+                 const std::string& valid) {
   if (!std::isfinite(v) || v < lo || v > hi) bad(field, v, valid);
 }
 
 }  // namespace
 
 int image_width(const Scene& s) {
-  return int(std::floor(s.grid.origin_x + (s.cols - 1) * s.grid.pitch_x + 0.5)) + int(s.grid.pitch_x);
+  return int(std::floor(s.grid.origin_x + (s.cols - 1) * s.grid.pitch_x + 0.5)) +
+         int(s.grid.pitch_x);
 }
 
 int image_height(const Scene& s) {
-  return int(std::floor(s.grid.origin_y + (s.rows - 1) * s.grid.pitch_y + 0.5)) + int(s.grid.pitch_y);
+  return int(std::floor(s.grid.origin_y + (s.rows - 1) * s.grid.pitch_y + 0.5)) +
+         int(s.grid.pitch_y);
 }
 
 void validate(const Scene& s) {
-  check_range("mi (pitch x)", s.grid.pitch_x, 1, 4096, "the micro-image pitch must be 1..4096 pixels");
-  check_range("mi (pitch y)", s.grid.pitch_y, 1, 4096, "the micro-image pitch must be 1..4096 pixels");
+  check_range("mi (pitch x)", s.grid.pitch_x, 1, 4096,
+              "the micro-image pitch must be 1..4096 pixels");
+  check_range("mi (pitch y)", s.grid.pitch_y, 1, 4096,
+              "the micro-image pitch must be 1..4096 pixels");
   check_range("offset x", s.grid.origin_x, 0, 1e5, "the grid origin must be >= 0");
   check_range("offset y", s.grid.origin_y, 0, 1e5, "the grid origin must be >= 0");
   check_range("grid rows", s.rows, 1, 1e5, "the grid needs at least one micro-image row");
   check_range("grid cols", s.cols, 1, 1e5, "the grid needs at least one micro-image column");
   const double pixels = double(image_width(s)) * image_height(s);
   if (pixels > double(1u << 28))
-    throw InputError("scene size " + std::to_string(image_width(s)) + "x" + std::to_string(image_height(s)) +
+    throw InputError("scene size " + std::to_string(image_width(s)) + "x" +
+                     std::to_string(image_height(s)) +
                      ": more than 2^28 pixels; use a smaller grid or MI size");
   if (s.channels < 1 || s.channels > 4) bad("channels", s.channels, "valid: 1, 2, 3 or 4");
   if (s.bits != 8 && s.bits != 16) bad("bits", s.bits, "valid: 8 or 16");
@@ -45,16 +51,21 @@ void validate(const Scene& s) {
   for (const auto& [i, j] : s.dead)
     if (i < 0 || i >= s.rows || j < 0 || j >= s.cols)
       throw InputError("scene dead micro image (" + std::to_string(i) + ", " + std::to_string(j) +
-                       "): outside the " + std::to_string(s.rows) + "x" + std::to_string(s.cols) + " grid");
-  if (s.layers.empty()) throw InputError("scene layers: a scene needs at least one layer (the back one)");
+                       "): outside the " + std::to_string(s.rows) + "x" + std::to_string(s.cols) +
+                       " grid");
+  if (s.layers.empty())
+    throw InputError("scene layers: a scene needs at least one layer (the back one)");
   for (size_t k = 0; k < s.layers.size(); ++k) {
     const Layer& L = s.layers[k];
     const std::string name = "layers[" + std::to_string(k) + "]";
     if (L.slanted) {
-      check_range(name + ".patch_left", L.patch_left, 1, 4096, "a slanted layer's patch sizes must be 1..4096");
-      check_range(name + ".patch_right", L.patch_right, 1, 4096, "a slanted layer's patch sizes must be 1..4096");
+      check_range(name + ".patch_left", L.patch_left, 1, 4096,
+                  "a slanted layer's patch sizes must be 1..4096");
+      check_range(name + ".patch_right", L.patch_right, 1, 4096,
+                  "a slanted layer's patch sizes must be 1..4096");
     } else if (L.patch < 1 || L.patch > 4096) {
-      bad(name + ".patch", L.patch, "a patch size is an integer 1..4096 (pixels per micro-image pitch)");
+      bad(name + ".patch", L.patch,
+          "a patch size is an integer 1..4096 (pixels per micro-image pitch)");
     }
     check_range(name + ".texture.max_frequency", L.texture.max_frequency, 0, 1e4,
                 "the band limit must be >= 0 cycles per micro image");
@@ -68,7 +79,8 @@ void validate(const Scene& s) {
       const double values[] = {sh.x0, sh.y0, sh.x1, sh.y1, sh.cx, sh.cy, sh.r, sh.top, sh.height};
       for (double v : values)
         if (!std::isfinite(v)) bad(sn, v, "shape coordinates must be finite");
-      if (sh.kind == ShapeKind::Disc && sh.r <= 0) bad(sn + ".r", sh.r, "a disc's radius must be > 0");
+      if (sh.kind == ShapeKind::Disc && sh.r <= 0)
+        bad(sn + ".r", sh.r, "a disc's radius must be > 0");
       if (sh.kind == ShapeKind::Silhouette && sh.height <= 0)
         bad(sn + ".height", sh.height, "a silhouette's height must be > 0");
       if (sh.kind == ShapeKind::Rect && (sh.x1 <= sh.x0 || sh.y1 <= sh.y0))
@@ -80,7 +92,8 @@ void validate(const Scene& s) {
 int max_patch(const Scene& s) {
   int m = 1;
   for (const Layer& L : s.layers)
-    m = std::max(m, L.slanted ? int(std::floor(std::max(L.patch_left, L.patch_right) + 0.5)) : L.patch);
+    m = std::max(
+        m, L.slanted ? int(std::floor(std::max(L.patch_left, L.patch_right) + 0.5)) : L.patch);
   return m;
 }
 

@@ -14,7 +14,8 @@ using nlohmann::json;
 // Reads one JSON object strictly, with the path of every field for errors.
 class Reader {
  public:
-  Reader(const json& obj, std::string source, std::string path) : obj_(obj), source_(std::move(source)), path_(std::move(path)) {
+  Reader(const json& obj, std::string source, std::string path)
+      : obj_(obj), source_(std::move(source)), path_(std::move(path)) {
     if (!obj.is_object()) fail("", "expected a JSON object");
   }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
@@ -35,7 +36,8 @@ class Reader {
   long long integer(const std::string& key, long long fallback) {
     if (!has(key)) return fallback;
     const json& v = obj_.at(key);
-    if (!v.is_number_integer() && !(v.is_number_float() && v.get<double>() == std::floor(v.get<double>())))
+    if (!v.is_number_integer() &&
+        !(v.is_number_float() && v.get<double>() == std::floor(v.get<double>())))
       fail(key, "expected an integer, got " + v.dump());
     return v.get<long long>();
   }
@@ -54,7 +56,8 @@ class Reader {
   // A number or an array of exactly n numbers.
   std::vector<double> numbers(const std::string& key, size_t n) {
     const json& v = obj_.at(key);
-    if (!v.is_array() || v.size() != n) fail(key, "expected an array of " + std::to_string(n) + " numbers, got " + v.dump());
+    if (!v.is_array() || v.size() != n)
+      fail(key, "expected an array of " + std::to_string(n) + " numbers, got " + v.dump());
     std::vector<double> out;
     for (const json& e : v) {
       if (!e.is_number()) fail(key, "expected numbers, got " + v.dump());
@@ -66,7 +69,9 @@ class Reader {
     for (auto it = obj_.begin(); it != obj_.end(); ++it)
       if (!seen_.count(it.key())) fail(it.key(), "unknown key (see docs/scene-format.md)");
   }
-  std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string child(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
   const std::string& source() const { return source_; }
 
  private:
@@ -81,7 +86,8 @@ Shape read_shape(const json& j, const std::string& source, const std::string& pa
   const std::string kind = r.text("shape", "");
   if (kind == "rect") {
     s.kind = ShapeKind::Rect;
-    s.x0 = r.number("x0", 0), s.y0 = r.number("y0", 0), s.x1 = r.number("x1", 0), s.y1 = r.number("y1", 0);
+    s.x0 = r.number("x0", 0), s.y0 = r.number("y0", 0), s.x1 = r.number("x1", 0),
+    s.y1 = r.number("y1", 0);
   } else if (kind == "disc") {
     s.kind = ShapeKind::Disc;
     s.cx = r.number("cx", 0), s.cy = r.number("cy", 0), s.r = r.number("r", 0);
@@ -95,7 +101,8 @@ Shape read_shape(const json& j, const std::string& source, const std::string& pa
   return s;
 }
 
-Texture read_texture(const json& j, const std::string& source, const std::string& path, double band_limit) {
+Texture read_texture(const json& j, const std::string& source, const std::string& path,
+                     double band_limit) {
   Reader r(j, source, path);
   Texture t;
   t.kind = parse_texture_kind(r.text("kind", "noise"), source + ": " + r.child("kind"));
@@ -115,22 +122,28 @@ Layer read_layer(const json& j, const std::string& source, const std::string& pa
   Reader r(j, source, path);
   Layer L;
   const bool fronto = r.has("patch"), slanted = r.has("patch_left") || r.has("patch_right");
-  if (fronto == slanted) r.fail("", "give either \"patch\" or both \"patch_left\" and \"patch_right\" (a slanted layer)");
+  if (fronto == slanted)
+    r.fail("",
+           "give either \"patch\" or both \"patch_left\" and \"patch_right\" (a slanted layer)");
   double lowest = 1;
   if (fronto) {
     const long long p = r.integer("patch", 0);
-    if (p < 1 || p > 4096) r.fail("patch", std::to_string(p) + ": a patch size is an integer 1..4096");
+    if (p < 1 || p > 4096)
+      r.fail("patch", std::to_string(p) + ": a patch size is an integer 1..4096");
     L.patch = int(p);
     lowest = p;
   } else {
-    if (!r.has("patch_left") || !r.has("patch_right")) r.fail("", "a slanted layer needs both patch_left and patch_right");
+    if (!r.has("patch_left") || !r.has("patch_right"))
+      r.fail("", "a slanted layer needs both patch_left and patch_right");
     L.slanted = true;
     L.patch_left = r.number("patch_left", 0);
     L.patch_right = r.number("patch_right", 0);
     lowest = std::min(L.patch_left, L.patch_right);
   }
   L.texture.max_frequency = band_limit_for_patch(int(std::max(1.0, lowest)));
-  if (r.has("texture")) L.texture = read_texture(r.at("texture"), source, r.child("texture"), band_limit_for_patch(int(std::max(1.0, lowest))));
+  if (r.has("texture"))
+    L.texture = read_texture(r.at("texture"), source, r.child("texture"),
+                             band_limit_for_patch(int(std::max(1.0, lowest))));
   if (r.has("mask")) {
     const json& m = r.at("mask");
     if (!m.is_array()) r.fail("mask", "expected an array of shapes");
@@ -201,7 +214,8 @@ Scene scene_from_json(const json& doc, const std::string& source) {
     const json& l = r.at("layers");
     if (!l.is_array()) r.fail("layers", "expected an array of layers, front to back");
     s.layers.clear();
-    for (size_t k = 0; k < l.size(); ++k) s.layers.push_back(read_layer(l[k], source, "layers[" + std::to_string(k) + "]"));
+    for (size_t k = 0; k < l.size(); ++k)
+      s.layers.push_back(read_layer(l[k], source, "layers[" + std::to_string(k) + "]"));
   } else if (!r.has("preset")) {
     r.fail("layers", "missing: give the layers (front to back) or a \"preset\"");
   }
@@ -236,7 +250,8 @@ Scene load_scene(const std::string& path) {
 
 json scene_to_json(const Scene& s) {
   json j;
-  j["mi"] = s.grid.pitch_x == s.grid.pitch_y ? json(s.grid.pitch_x) : json::array({s.grid.pitch_x, s.grid.pitch_y});
+  j["mi"] = s.grid.pitch_x == s.grid.pitch_y ? json(s.grid.pitch_x)
+                                             : json::array({s.grid.pitch_x, s.grid.pitch_y});
   j["offset"] = {s.grid.origin_x, s.grid.origin_y};
   j["grid"] = {s.rows, s.cols};
   j["channels"] = s.channels;
@@ -264,9 +279,11 @@ json scene_to_json(const Scene& s) {
       l["mask"] = json::array();
       for (const Shape& sh : L.mask) {
         json m{{"shape", shape_name(sh.kind)}};
-        if (sh.kind == ShapeKind::Rect) m.update({{"x0", sh.x0}, {"y0", sh.y0}, {"x1", sh.x1}, {"y1", sh.y1}});
+        if (sh.kind == ShapeKind::Rect)
+          m.update({{"x0", sh.x0}, {"y0", sh.y0}, {"x1", sh.x1}, {"y1", sh.y1}});
         if (sh.kind == ShapeKind::Disc) m.update({{"cx", sh.cx}, {"cy", sh.cy}, {"r", sh.r}});
-        if (sh.kind == ShapeKind::Silhouette) m.update({{"cx", sh.cx}, {"top", sh.top}, {"height", sh.height}});
+        if (sh.kind == ShapeKind::Silhouette)
+          m.update({{"cx", sh.cx}, {"top", sh.top}, {"height", sh.height}});
         l["mask"].push_back(m);
       }
     }
