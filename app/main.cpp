@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   lfapp::register_info(app);
   lfapp::register_render(app);
+  lfapp::register_synth(app);
+  lfapp::register_bench(app);
   lfapp::register_vote(app);
   lfapp::register_depth(app);
   lfapp::register_batch(app);
