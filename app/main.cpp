@@ -6,17 +6,28 @@
 #include <new>
 
 #include "cli/commands.hpp"
+#include "gl/glfw_window.hpp"
 #include "lfview/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
                "Give FILE as 'demo' to use the embedded demo light field."};
   app.set_help_all_flag("--help-all", "Print the help of every command.");
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
   lfapp::register_info(app);
   lfapp::register_render(app);
+  lfapp::register_view(app);
+  lfapp::register_shot(app);
   try {
     app.parse(argc, argv);
+    // No command: the viewer when there is a display, else the help.
+    if (app.get_subcommands().empty()) {
+      if (!lfgl::GlfwWindow::display_available()) {
+        std::printf("%s", app.help().c_str());
+        return 0;
+      }
+      lfapp::run_default_viewer();
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -24,6 +35,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "lfview: %s (see --help)\n", e.what());
     return 2;
+  } catch (const lfapp::ExitCode& e) {
+    return e.code;
   } catch (const lf::InputError& e) {
     std::fprintf(stderr, "lfview: %s\n", e.what());
     return 2;

@@ -8,5 +8,15 @@ namespace lfapp {
 
 void register_info(CLI::App& app);
 void register_render(CLI::App& app);
+void register_view(CLI::App& app);
+void register_shot(CLI::App& app);
+
+// `lfview` without a command when a display exists: the viewer on the demo.
+void run_default_viewer();
+
+// Thrown by a command to end lfview with this exit status (after it printed why).
+struct ExitCode {
+  int code;
+};
 
 }  // namespace lfapp

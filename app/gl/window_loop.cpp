@@ -18,6 +18,7 @@ long run_window_loop(GlfwWindow& window, ImGuiDriver& driver, const std::functio
     const FrameRequest r = ui();
     driver.end_frame(o.clear_rgb[0], o.clear_rgb[1], o.clear_rgb[2]);
     window.swap_buffers();
+    if (o.after_present) o.after_present();
     ++frames;
     --frames_left;
     wake_after = r.wake_after_s;

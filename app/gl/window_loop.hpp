@@ -19,6 +19,7 @@ struct FrameRequest {
 struct WindowLoopOptions {
   int frames_after_event = 3;
   float clear_rgb[3] = {0.1f, 0.1f, 0.11f};
+  std::function<void()> after_present;  // after each swap: the frame is on its way to the screen
 };
 
 // Runs until the window is closed or ui() asks to close; returns the number of frames drawn.

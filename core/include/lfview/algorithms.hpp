@@ -27,6 +27,7 @@ struct RenderSettings {
   int block = 0;          // 0 = default (largest odd <= 3 min(w, h) / 8)
   double alpha = 0.0625;  // regularisation
   double wsp = 2.0;       // DB window size percentage (a factor >= 1)
+  bool operator==(const RenderSettings&) const = default;
 };
 
 // Default patch size when none is given: the largest odd size <= min(w, h)/5

@@ -47,6 +47,7 @@ class LensletGrid {
 struct ViewParams {
   int pov_row = 0, pov_col = 0;
   bool flip = false;
+  bool operator==(const ViewParams&) const = default;
 };
 
 // Top-left corner, inside the MI, of an n x n block centred on the PoV centre

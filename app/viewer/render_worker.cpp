@@ -1,0 +1,76 @@
+#include "viewer/render_worker.hpp"
+
+namespace lfapp {
+
+bool CancelToken::cancelled() const { return ctx_.is_group_execution_cancelled(); }
+
+RenderWorker::RenderWorker(std::function<void()> on_done) : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
+
+RenderWorker::~RenderWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    pending_.clear();
+    if (running_ctx_) running_ctx_->cancel_group_execution();
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void RenderWorker::submit(int slot, Task task) {
+  {
+    std::lock_guard lock(mutex_);
+    pending_[slot] = std::move(task);
+    if (running_slot_ == slot && running_ctx_) running_ctx_->cancel_group_execution();
+  }
+  wake_.notify_all();
+}
+
+bool RenderWorker::idle() const {
+  std::lock_guard lock(mutex_);
+  return pending_.empty() && running_slot_ < 0;
+}
+
+void RenderWorker::wait_idle() {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [&] { return pending_.empty() && running_slot_ < 0; });
+}
+
+bool RenderWorker::wait_idle_for(int ms) {
+  std::unique_lock lock(mutex_);
+  return idle_.wait_for(lock, std::chrono::milliseconds(ms), [&] { return pending_.empty() && running_slot_ < 0; });
+}
+
+void RenderWorker::run() {
+  for (;;) {
+    Task task;
+    tbb::task_group_context ctx;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || !pending_.empty(); });
+      if (stop_) return;
+      auto it = pending_.begin();
+      running_slot_ = it->first;
+      task = std::move(it->second);
+      pending_.erase(it);
+      running_ctx_ = &ctx;
+    }
+    // Parallel loops started inside the group inherit ctx and stop when it is cancelled.
+    tbb::task_group group(ctx);
+    const CancelToken token(ctx);
+    try {
+      group.run_and_wait([&] { task(token); });
+    } catch (...) {
+      // Tasks report their own errors; a stray exception must not end the worker.
+    }
+    {
+      std::lock_guard lock(mutex_);
+      running_slot_ = -1;
+      running_ctx_ = nullptr;
+    }
+    if (on_done_) on_done_();
+    idle_.notify_all();
+  }
+}
+
+}  // namespace lfapp

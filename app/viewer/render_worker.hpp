@@ -1,0 +1,58 @@
+#pragma once
+// A background thread for slow work (loading a light field, rendering a tab)
+// so the UI never waits. Work is queued by slot: a newer task for a slot
+// replaces the pending one, and cancels the running one of that slot, so the
+// newest request always wins and abandoned work stops early. Cancellation
+// reaches into lf::render through TBB: each task runs in its own
+// task_group_context, which cancels every parallel loop it started.
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <tbb/task_group.h>
+
+namespace lfapp {
+
+// What a task may ask while it runs: whether it was abandoned.
+class CancelToken {
+ public:
+  explicit CancelToken(tbb::task_group_context& ctx) : ctx_(ctx) {}
+  bool cancelled() const;
+
+ private:
+  tbb::task_group_context& ctx_;
+};
+
+class RenderWorker {
+ public:
+  using Task = std::function<void(const CancelToken&)>;
+  // `on_done` runs on the worker thread after each task (wake the UI there).
+  explicit RenderWorker(std::function<void()> on_done = nullptr);
+  ~RenderWorker();  // cancels what runs and joins
+  RenderWorker(const RenderWorker&) = delete;
+  RenderWorker& operator=(const RenderWorker&) = delete;
+
+  void submit(int slot, Task task);
+  // Nothing pending and nothing running.
+  bool idle() const;
+  void wait_idle();
+  // Waits at most `ms` milliseconds for idle; returns idle().
+  bool wait_idle_for(int ms);
+
+ private:
+  void run();
+  std::function<void()> on_done_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::map<int, Task> pending_;
+  int running_slot_ = -1;
+  tbb::task_group_context* running_ctx_ = nullptr;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace lfapp

@@ -1,0 +1,211 @@
+// The viewer's state: light fields, tabs, parameter changes, background
+// loading and rendering, and the change-to-frame timing.
+#include "viewer/viewer.hpp"
+
+#include <algorithm>
+
+#include "lfview/error.hpp"
+#include "lfview/param_ranges.hpp"
+
+namespace lfapp {
+namespace {
+
+constexpr int kLoadSlot = 0;
+int render_slot(Tab t) { return 1 + int(t); }
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Viewer::Viewer(const ViewerOptions& options, std::function<void()> wake)
+    : options_(options), wake_(std::move(wake)), worker_(std::make_unique<RenderWorker>(wake_)) {}
+
+Viewer::~Viewer() { worker_.reset(); }
+
+LightFieldEntry* Viewer::current() {
+  return selected_ >= 0 && selected_ < int(entries_.size()) ? &entries_[selected_] : nullptr;
+}
+const LightFieldEntry* Viewer::current() const { return const_cast<Viewer*>(this)->current(); }
+
+lf::RenderSettings& Viewer::settings(Tab t) { return current()->settings[int(t)]; }
+
+void Viewer::add_source(const LightFieldSource& source, bool select_it) {
+  LightFieldEntry e;
+  e.source = source;
+  e.label = source_label(source);
+  entries_.push_back(std::move(e));
+  if (select_it || selected_ < 0) select(int(entries_.size()) - 1);
+}
+
+void Viewer::select(int index) {
+  if (index < 0 || index >= int(entries_.size()))
+    throw lf::InputError("select " + std::to_string(index) + ": no such light field; valid 0.." +
+                         std::to_string(int(entries_.size()) - 1));
+  selected_ = index;
+  if (entries_[index].state == LightFieldEntry::State::Unloaded) start_load(index);
+  fit_mode_ = true;
+}
+
+void Viewer::start_load(int index) {
+  LightFieldEntry& e = entries_[index];
+  e.state = LightFieldEntry::State::Loading;
+  const LightFieldSource source = e.source;
+  worker_->submit(kLoadSlot, [this, index, source](const CancelToken&) {
+    Loaded l{index, nullptr, ""};
+    try {
+      l.lf = std::make_shared<const lf::LightField>(load_light_field(source));
+    } catch (const lf::InputError& err) {
+      l.error = err.what();
+    } catch (const std::bad_alloc&) {
+      l.error = "out of memory loading " + source.path;
+    }
+    std::lock_guard lock(mailbox_mutex_);
+    loaded_.push_back(std::move(l));
+  });
+}
+
+void Viewer::on_loaded(int index, std::shared_ptr<const lf::LightField> lf) {
+  LightFieldEntry& e = entries_[index];
+  e.lf = std::move(lf);
+  e.state = LightFieldEntry::State::Loaded;
+  for (int t = 0; t < kTabCount; ++t) e.settings[t] = lf::default_settings(e.lf->grid, tab_algorithm(Tab(t)));
+  if (index == selected_) fit_mode_ = true;
+}
+
+bool Viewer::loading() const {
+  for (const LightFieldEntry& e : entries_)
+    if (e.state == LightFieldEntry::State::Loading) return true;
+  return false;
+}
+
+void Viewer::set_tab(Tab t) {
+  tab_ = t;
+  force_tab_ = true;
+  if (is_algorithm(t) && t != Tab::DM && t != Tab::DB) overlay_tab_ = t;
+  if (compare_ && compare_tab_ == t) compare_tab_ = t == Tab::DB ? Tab::SSPB : Tab::DB;
+}
+
+void Viewer::set_compare(bool on, Tab b) {
+  compare_ = on;
+  compare_tab_ = b;
+}
+
+void Viewer::set_divider(double f) {
+  if (!(f >= 0.05 && f <= 0.95)) throw lf::InputError("divider " + std::to_string(f) + ": must be 0.05..0.95");
+  divider_ = f;
+}
+
+void Viewer::set_fullscreen(bool on) {
+  fullscreen_ = on;
+  fit_mode_ = fit_mode_ || on;
+}
+
+void Viewer::mark_changed(Tab t) {
+  if (!changed_at_[int(t)]) changed_at_[int(t)] = Clock::now();
+}
+
+void Viewer::request(Tab t) {
+  LightFieldEntry* e = current();
+  if (!e || e->state != LightFieldEntry::State::Loaded || !renders_image(t)) return;
+  TabResult& r = results_[int(t)];
+  const Key key{e->lf.get(), e->settings[int(t)], shows_depth(t)};
+  if (r.requested ? *r.requested == key : r.shown == key) return;
+  r.requested = key;
+  mark_changed(t);
+  std::shared_ptr<const lf::LightField> lf = e->lf;
+  worker_->submit(render_slot(t), [this, t, key, lf](const CancelToken& cancel) {
+    Finished f{t, key, {}, {}, "", 0};
+    const auto t0 = Clock::now();
+    try {
+      if (key.depth) {
+        progress_ = 0;
+        f.depth = compute_depth(*lf, key.settings, cancel, [this](float p) { progress_ = p; });
+        f.image = f.depth.colour;
+      } else {
+        f.image = lf::render(*lf, key.settings);
+      }
+    } catch (const lf::InputError& err) {
+      f.error = err.what();
+    } catch (const std::bad_alloc&) {
+      f.error = "out of memory rendering " + std::string(tab_label(t));
+    }
+    progress_ = -1;
+    if (cancel.cancelled()) return;  // abandoned: a newer request replaces it
+    f.render_ms = ms_since(t0);
+    std::lock_guard lock(mailbox_mutex_);
+    finished_.push_back(std::move(f));
+  });
+}
+
+void Viewer::request_renders() {
+  if (fullscreen_ || !compare_) {
+    request(tab_);
+  } else {
+    request(tab_);
+    request(compare_tab_);
+  }
+  if (compare_ && fullscreen_) request(compare_tab_);
+}
+
+void Viewer::collect_results() {
+  std::vector<Finished> finished;
+  std::vector<Loaded> loaded;
+  {
+    std::lock_guard lock(mailbox_mutex_);
+    finished.swap(finished_);
+    loaded.swap(loaded_);
+  }
+  for (Loaded& l : loaded) {
+    LightFieldEntry& e = entries_[l.index];
+    if (l.lf) {
+      on_loaded(l.index, std::move(l.lf));
+    } else {
+      e.state = LightFieldEntry::State::Failed;
+      e.error = l.error;
+      message_ = l.error;
+    }
+  }
+  for (Finished& f : finished) {
+    TabResult& r = results_[int(f.tab)];
+    if (!r.requested || !(*r.requested == f.key)) continue;  // superseded
+    r.shown = f.key;
+    r.requested.reset();
+    r.error = f.error;
+    r.render_ms = f.render_ms;
+    r.depth = std::move(f.depth);
+    const auto t0 = Clock::now();
+    if (f.error.empty()) {
+      r.image = std::move(f.image);
+      r.texture.upload(r.image);
+    } else {
+      r.image = {};
+      r.texture.reset();
+    }
+    if (changed_at_[int(f.tab)]) timing_pending_ = Timing{f.tab, f.render_ms, ms_since(t0), 0, false};
+  }
+}
+
+void Viewer::after_frame() {
+  if (!timing_pending_) return;
+  Timing t = *timing_pending_;
+  timing_pending_.reset();
+  auto& changed = changed_at_[int(t.tab)];
+  if (!changed) return;
+  t.change_to_frame_ms = ms_since(*changed);
+  t.valid = true;
+  changed.reset();
+  timing_ = t;
+}
+
+bool Viewer::busy() const {
+  if (!worker_->idle() || loading()) return true;
+  if (results_[int(tab_)].requested || (compare_ && results_[int(compare_tab_)].requested)) return true;
+  std::lock_guard lock(mailbox_mutex_);
+  return !finished_.empty() || !loaded_.empty() || timing_pending_.has_value();
+}
+
+double Viewer::wake_after() const { return progress_ >= 0 ? 0.1 : -1; }
+
+}  // namespace lfapp

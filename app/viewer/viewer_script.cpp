@@ -1,0 +1,213 @@
+#include "viewer/viewer_script.hpp"
+
+#define GLFW_INCLUDE_NONE  // key codes only
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+#include "lfview/error.hpp"
+
+namespace lfapp {
+namespace {
+
+// Words each command takes: {min, max}.
+const std::map<std::string, std::pair<int, int>>& arity() {
+  static const std::map<std::string, std::pair<int, int>> a = {
+      {"open", {1, 2}},  {"select", {1, 1}},     {"tab", {1, 1}},   {"set", {2, 2}},
+      {"grid", {1, 1}},  {"compare", {1, 2}},    {"depth", {1, 1}}, {"fullscreen", {1, 1}},
+      {"fit", {0, 0}},   {"zoom", {1, 1}},       {"pan", {2, 2}},   {"hover", {2, 2}},
+      {"wheel", {1, 1}}, {"drag", {2, 2}},       {"click", {0, 0}}, {"key", {1, 1}},
+      {"frames", {1, 1}}, {"wait", {0, 0}},      {"save", {1, 1}},  {"time-change", {2, 2}},
+      {"quit", {0, 0}}};
+  return a;
+}
+
+bool on_off(const ScriptCommand& c) {
+  const std::string& v = c.words[1];
+  if (v == "on") return true;
+  if (v == "off") return false;
+  throw lf::InputError("script line " + std::to_string(c.line) + ": " + c.words[0] + " '" + v + "': expected on or off");
+}
+
+double number(const ScriptCommand& c, size_t i) {
+  char* end = nullptr;
+  const double v = std::strtod(c.words[i].c_str(), &end);
+  if (*end || c.words[i].empty())
+    throw lf::InputError("script line " + std::to_string(c.line) + ": " + c.words[0] + " '" + c.words[i] +
+                         "': expected a number");
+  return v;
+}
+
+int key_code(const ScriptCommand& c, std::string name, bool& ctrl) {
+  static const std::map<std::string, int> keys = {
+      {"f", GLFW_KEY_F},         {"g", GLFW_KEY_G},          {"c", GLFW_KEY_C},
+      {"d", GLFW_KEY_D},         {"s", GLFW_KEY_S},          {"1", GLFW_KEY_1},
+      {"f11", GLFW_KEY_F11},     {"escape", GLFW_KEY_ESCAPE}, {"plus", GLFW_KEY_EQUAL},
+      {"minus", GLFW_KEY_MINUS}, {"[", GLFW_KEY_LEFT_BRACKET}, {"]", GLFW_KEY_RIGHT_BRACKET}};
+  ctrl = name.rfind("ctrl+", 0) == 0;
+  if (ctrl) name = name.substr(5);
+  auto it = keys.find(name);
+  if (it == keys.end())
+    throw lf::InputError("script line " + std::to_string(c.line) + ": key '" + name +
+                         "': valid f, g, c, d, 1, f11, escape, plus, minus, [, ], ctrl+s");
+  return it->second;
+}
+
+}  // namespace
+
+std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& origin) {
+  std::vector<ScriptCommand> out;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    line = line.substr(0, line.find('#'));
+    std::istringstream parts(line);
+    std::string piece;
+    while (std::getline(parts, piece, ';')) {
+      std::istringstream words(piece);
+      ScriptCommand c{{}, n};
+      for (std::string w; words >> w;) c.words.push_back(w);
+      if (c.words.empty()) continue;
+      auto it = arity().find(c.words[0]);
+      const int args = int(c.words.size()) - 1;
+      if (it == arity().end())
+        throw lf::InputError(origin + " line " + std::to_string(n) + ": unknown command '" + c.words[0] + "'");
+      if (args < it->second.first || args > it->second.second)
+        throw lf::InputError(origin + " line " + std::to_string(n) + ": '" + c.words[0] + "' takes " +
+                             std::to_string(it->second.first) +
+                             (it->second.second > it->second.first ? " to " + std::to_string(it->second.second) : "") +
+                             " values, got " + std::to_string(args));
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+ScriptRunner::ScriptRunner(std::vector<ScriptCommand> commands, bool headless)
+    : commands_(std::move(commands)), headless_(headless) {}
+
+lfgl::HeadlessInput ScriptRunner::before_frame(Viewer& v) {
+  lfgl::HeadlessInput idle;
+  idle.mouse_x = mouse_x_;
+  idle.mouse_y = mouse_y_;
+  if (!script_input_.empty()) {
+    lfgl::HeadlessInput in = script_input_.front();
+    script_input_.erase(script_input_.begin());
+    mouse_x_ = in.mouse_x, mouse_y_ = in.mouse_y;
+    return in;
+  }
+  if (frames_left_ > 0) {
+    --frames_left_;
+    return idle;
+  }
+  while (next_ < commands_.size() && frames_left_ == 0 && script_input_.empty()) {
+    if (v.busy()) {
+      if (headless_) v.wait_for_worker(100);  // no frames while nothing can change
+      return idle;
+    }
+    if (!execute(v, commands_[next_])) return idle;
+    ++next_;
+    if (quit_) break;
+  }
+  idle.mouse_x = mouse_x_;
+  idle.mouse_y = mouse_y_;
+  return idle;
+}
+
+bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
+  const std::string& cmd = c.words[0];
+  auto word = [&](size_t i) { return c.words[i]; };
+  const bool input = cmd == "hover" || cmd == "wheel" || cmd == "drag" || cmd == "click" || cmd == "key";
+  if (input && !headless_)
+    throw lf::InputError("script line " + std::to_string(c.line) + ": '" + cmd +
+                         "' works only in lfview shot; in a window the real mouse and keyboard are used");
+  if (cmd == "open") {
+    LightFieldSource s;
+    s.path = word(1);
+    if (c.words.size() > 2) s.pitch = word(2);
+    v.add_source(s, true);
+  } else if (cmd == "select") {
+    v.select(int(number(c, 1)));
+  } else if (cmd == "tab") {
+    v.set_tab(parse_tab(word(1)));
+  } else if (cmd == "set") {
+    v.set_param(word(1), word(2));
+  } else if (cmd == "grid") {
+    v.set_grid(on_off(c));
+  } else if (cmd == "compare") {
+    if (word(1) == "off") {
+      v.set_compare(false, Tab::DB);
+    } else {
+      v.set_compare(true, parse_tab(word(1)));
+      if (c.words.size() > 2) v.set_divider(number(c, 2));
+    }
+  } else if (cmd == "depth") {
+    v.set_show_depth(on_off(c));
+  } else if (cmd == "fullscreen") {
+    v.set_fullscreen(on_off(c));
+  } else if (cmd == "fit") {
+    v.fit();
+  } else if (cmd == "zoom") {
+    v.zoom_to(number(c, 1));
+  } else if (cmd == "pan") {
+    v.pan_by(number(c, 1), number(c, 2));
+  } else if (cmd == "hover") {
+    mouse_x_ = float(number(c, 1));
+    mouse_y_ = float(number(c, 2));
+  } else if (cmd == "wheel" || cmd == "click" || cmd == "drag") {
+    lfgl::HeadlessInput in;
+    in.mouse_x = mouse_x_, in.mouse_y = mouse_y_;
+    if (cmd == "wheel") {
+      in.wheel = float(number(c, 1));
+      script_input_.push_back(in);
+    } else {
+      in.mouse_down[0] = true;
+      script_input_.push_back(in);  // press
+      if (cmd == "drag") {
+        const float dx = float(number(c, 1)), dy = float(number(c, 2));
+        for (int k = 1; k <= 4; ++k) {
+          in.mouse_x = mouse_x_ + dx * k / 4, in.mouse_y = mouse_y_ + dy * k / 4;
+          script_input_.push_back(in);
+        }
+      }
+      in.mouse_down[0] = false;
+      script_input_.push_back(in);  // release where the pointer ended
+    }
+  } else if (cmd == "key") {
+    lfgl::HeadlessInput in;
+    in.mouse_x = mouse_x_, in.mouse_y = mouse_y_;
+    in.keys_down.push_back(key_code(c, word(1), in.ctrl));
+    script_input_.push_back(in);
+    in.keys_down.clear();
+    in.ctrl = false;
+    script_input_.push_back(in);  // released
+  } else if (cmd == "frames") {
+    frames_left_ = int(number(c, 1));
+  } else if (cmd == "wait") {
+    // Nothing: every command waits for idle before it runs.
+  } else if (cmd == "save") {
+    v.save(word(1));
+  } else if (cmd == "time-change") {
+    if (!time_change_.active) {
+      v.set_param(word(1), word(2));
+      time_change_ = {true, word(1) + " " + word(2)};
+      return false;  // wait for the new frame
+    }
+    const Viewer::Timing t = v.last_timing();
+    char line[256];
+    std::snprintf(line, sizeof line, "time-change %s on %s: render %.1f ms, upload %.1f ms, change to frame %.1f ms",
+                  time_change_.what.c_str(), tab_label(t.tab), t.render_ms, t.upload_ms, t.change_to_frame_ms);
+    if (print) print(line);
+    time_change_ = {};
+  } else if (cmd == "quit") {
+    quit_ = true;
+  }
+  return true;
+}
+
+}  // namespace lfapp
