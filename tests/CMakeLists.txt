@@ -3,7 +3,7 @@ include(${doctest_DIR}/doctest.cmake)
 file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support/run_command.cpp)
 target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lfview_tests PRIVATE lfview_core doctest::doctest)
+target_link_libraries(lfview_tests PRIVATE lfview_core doctest::doctest nlohmann_json::nlohmann_json)
 add_dependencies(lfview_tests lfview)
 # Paths the tests need: the binary under test, the shared data, a scratch dir.
 target_compile_definitions(lfview_tests PRIVATE
@@ -12,3 +12,4 @@ target_compile_definitions(lfview_tests PRIVATE
   LFVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LFVIEW_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 doctest_discover_tests(lfview_tests)
+include(${CMAKE_CURRENT_SOURCE_DIR}/screenshots.cmake)

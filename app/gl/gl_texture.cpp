@@ -1,5 +1,7 @@
 #include "gl/gl_texture.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -10,8 +12,6 @@
 
 namespace lfgl {
 namespace {
-
-constexpr int kStripRows = 256;  // rows converted and uploaded at a time
 
 // Sample (x, y, c) of an image as 0..255; grey and grey+alpha become grey RGB.
 struct ImageSampler {
@@ -29,14 +29,20 @@ struct ImageFSampler {
   const lf::ImageF& im;
   int value(int x, int y, int c) const {
     const int k = im.channels >= 3 ? c : 0;
-    const float v = im.at(x, y, k);
-    return int(std::lround(std::clamp(v, 0.f, 1.f) * 255.f));
+    return int(std::clamp(im.at(x, y, k), 0.f, 1.f) * 255.f + 0.5f);
   }
 };
 
 // Fills one RGBA8 texture row, averaging reduction x reduction image pixels.
 template <class Sampler>
 void texture_row(const Sampler& s, int width, int height, int reduction, int ty, uint8_t* out) {
+  if (reduction == 1) {
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 3; ++c) out[x * 4 + c] = uint8_t(s.value(x, ty, c));
+      out[x * 4 + 3] = 255;
+    }
+    return;
+  }
   const int tw = (width + reduction - 1) / reduction;
   for (int tx = 0; tx < tw; ++tx) {
     int sum[3] = {0, 0, 0}, n = 0;
@@ -80,19 +86,38 @@ void GlTexture::upload_rows(int width, int height, RowFn&& row_to_rgba8) {
   int reduction = 1;
   while ((width + reduction - 1) / reduction > max_size || (height + reduction - 1) / reduction > max_size)
     reduction *= 2;
-  const int tw = (width + reduction - 1) / reduction, th = (height + reduction - 1) / reduction;
+  int tw = (width + reduction - 1) / reduction, th = (height + reduction - 1) / reduction;
+  // Level 0 converted in parallel rows; the smaller levels are 2x2 box means
+  // computed here too: llvmpipe's glGenerateMipmap takes longer than the render.
+  std::vector<uint8_t> level(size_t(tw) * th * 4), next;
+  tbb::parallel_for(tbb::blocked_range<int>(0, th, 16), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y) row_to_rgba8(reduction, y, &level[size_t(y) * tw * 4]);
+  });
   if (!name_) glGenTextures(1, &name_);
   glBindTexture(GL_TEXTURE_2D, name_);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, tw, th, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  std::vector<uint8_t> strip(size_t(tw) * 4 * kStripRows);
-  for (int y0 = 0; y0 < th; y0 += kStripRows) {
-    const int rows = std::min(kStripRows, th - y0);
-    for (int r = 0; r < rows; ++r) row_to_rgba8(reduction, y0 + r, &strip[size_t(r) * tw * 4]);
-    extra.TexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, tw, rows, GL_RGBA, GL_UNSIGNED_BYTE, strip.data());
+  int levels = 0;
+  for (;; ++levels) {
+    glTexImage2D(GL_TEXTURE_2D, levels, GL_RGBA8, tw, th, 0, GL_RGBA, GL_UNSIGNED_BYTE, level.data());
+    if (tw == 1 && th == 1) break;
+    const int nw = std::max(1, tw / 2), nh = std::max(1, th / 2);
+    next.resize(size_t(nw) * nh * 4);
+    tbb::parallel_for(tbb::blocked_range<int>(0, nh, 16), [&](const tbb::blocked_range<int>& r) {
+      for (int y = r.begin(); y != r.end(); ++y)
+        for (int x = 0; x < nw; ++x)
+          for (int c = 0; c < 4; ++c) {
+            const int x0 = std::min(2 * x, tw - 1), x1 = std::min(2 * x + 1, tw - 1);
+            const int y0 = std::min(2 * y, th - 1), y1 = std::min(2 * y + 1, th - 1);
+            const int sum = level[(size_t(y0) * tw + x0) * 4 + c] + level[(size_t(y0) * tw + x1) * 4 + c] +
+                            level[(size_t(y1) * tw + x0) * 4 + c] + level[(size_t(y1) * tw + x1) * 4 + c];
+            next[(size_t(y) * nw + x) * 4 + c] = uint8_t((sum + 2) / 4);
+          }
+    });
+    level.swap(next);
+    tw = nw, th = nh;
   }
-  extra.GenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -1,8 +1,8 @@
 #pragma once
 // An OpenGL texture holding an lf::Image or lf::ImageF for ImGui to draw
 // (ImGui::Image / ImDrawList::AddImage take id()). Uploads convert to RGBA8
-// in strips, so a 7104x5328 light field needs no full-size temporary, and
-// build mipmaps, so the GPU shows any size at screen resolution: zoomed out it
+// (in parallel) and come with mipmaps built on the CPU, so the GPU shows any
+// size at screen resolution: zoomed out it
 // samples a smaller level, zoomed in it magnifies with nearest texels (sharp
 // pixels). An image larger than GL_MAX_TEXTURE_SIZE is box-filtered down by
 // powers of two first; uv coordinates stay 0..1 either way.

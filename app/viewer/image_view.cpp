@@ -96,9 +96,14 @@ void Viewer::draw_view(float x, float y, float w, float h) {
   if (split) {
     draw_image(dl, compare_tab_, x, y, x + w, y + h, divider_x, x + w);
     dl->AddLine(ImVec2(divider_x, y), ImVec2(divider_x, y + h), IM_COL32(255, 255, 255, 230), 2);
-    dl->AddText(ImVec2(x + 6, y + 4), IM_COL32(255, 255, 255, 255), (std::string("A: ") + tab_label(tab_)).c_str());
-    const std::string b = std::string("B: ") + tab_label(compare_tab_);
-    dl->AddText(ImVec2(x + w - 6 - ImGui::CalcTextSize(b.c_str()).x, y + 4), IM_COL32(255, 255, 255, 255), b.c_str());
+    auto tag = [&](const std::string& text, float left) {
+      const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+      dl->AddRectFilled(ImVec2(left - 4, y + 2), ImVec2(left + size.x + 4, y + size.y + 6), IM_COL32(0, 0, 0, 170));
+      dl->AddText(ImVec2(left, y + 4), IM_COL32(255, 255, 255, 255), text.c_str());
+    };
+    const std::string a = std::string("A: ") + tab_label(tab_), b = std::string("B: ") + tab_label(compare_tab_);
+    tag(a, divider_x - 8 - ImGui::CalcTextSize(a.c_str()).x);
+    tag(b, divider_x + 8);
   }
   dl->PopClipRect();
 }
@@ -145,7 +150,7 @@ void Viewer::draw_grid_overlay(ImDrawList* dl, float x0, float y0, float x1, flo
   const lf::LensletGrid& g = e->lf->grid;
   const lf::ImagePlacement pl = lf::raw_placement(g);
   const double mi_on_screen = view_.zoom;  // one scene unit = one MI
-  if (mi_on_screen < 4) return;            // lines closer than 4 px would be a grey veil
+  if (mi_on_screen < 8) return;            // closer lines would be a veil over the picture
   auto sx = [&](double image_x) { return x0 + float(view_.to_screen(pl.to_scene({image_x, 0})).x); };
   auto sy = [&](double image_y) { return y0 + float(view_.to_screen(pl.to_scene({0, image_y})).y); };
   const lf::Vec2 s0 = view_.to_scene({0, 0}), s1 = view_.to_scene({double(x1 - x0), double(y1 - y0)});

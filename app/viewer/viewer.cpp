@@ -139,6 +139,13 @@ void Viewer::request(Tab t) {
   });
 }
 
+bool Viewer::up_to_date(Tab t) const {
+  const LightFieldEntry* e = current();
+  if (!e || e->state != LightFieldEntry::State::Loaded || !renders_image(t)) return true;
+  const TabResult& r = results_[int(t)];
+  return !r.requested && r.shown == Key{e->lf.get(), e->settings[int(t)], shows_depth(t)};
+}
+
 void Viewer::request_renders() {
   if (fullscreen_ || !compare_) {
     request(tab_);
@@ -201,7 +208,7 @@ void Viewer::after_frame() {
 
 bool Viewer::busy() const {
   if (!worker_->idle() || loading()) return true;
-  if (results_[int(tab_)].requested || (compare_ && results_[int(compare_tab_)].requested)) return true;
+  if (!up_to_date(tab_) || (compare_ && !up_to_date(compare_tab_))) return true;
   std::lock_guard lock(mailbox_mutex_);
   return !finished_.empty() || !loaded_.empty() || timing_pending_.has_value();
 }

@@ -128,6 +128,8 @@ class Viewer {
   void start_load(int index);
   void on_loaded(int index, std::shared_ptr<const lf::LightField> lf);
   void request_renders();
+  // The tab shows the rendering of its current settings (nothing pending).
+  bool up_to_date(Tab t) const;
   void request(Tab t);
   void collect_results();
   Placed placed(Tab t) const;

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Re-takes the screenshot references in screenshots/ (all, or the NAMEs
+# given) from screenshots/cases.txt. A deliberate step: look at every changed
+# picture (git diff --stat screenshots/, an image viewer) before committing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh >/dev/null
+grep -E '^[a-z0-9-]+:' screenshots/cases.txt | while IFS= read -r line; do
+  name=${line%%:*}
+  args=${line#*:}
+  if [ $# -gt 0 ] && [[ ! " $* " =~ " $name " ]]; then continue; fi
+  # shellcheck disable=SC2086
+  ./build/lfview shot $args -o "build/screenshots/$name.png" --reference "screenshots/$name.png" --update
+done
