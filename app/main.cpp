@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   lfapp::register_info(app);
   lfapp::register_render(app);
+  lfapp::register_depth(app);
+  lfapp::register_batch(app);
   lfapp::register_view(app);
   lfapp::register_shot(app);
   try {

@@ -8,6 +8,8 @@ namespace lfapp {
 
 void register_info(CLI::App& app);
 void register_render(CLI::App& app);
+void register_depth(CLI::App& app);
+void register_batch(CLI::App& app);
 void register_view(CLI::App& app);
 void register_shot(CLI::App& app);
 

@@ -54,8 +54,6 @@ int IntRange::clamp(int v) const {
   return v;
 }
 
-int default_block(const LensletGrid& g) { return std::max(1, floor_to_odd(3.0 * min_side(g) / 8.0)); }
-
 int max_disparity(const LensletGrid& g, const ViewParams& v, int block) {
   const int row = g.center_row() + v.pov_row - (block - 1) / 2;
   const int col = g.center_col() + v.pov_col - (block - 1) / 2;

@@ -3,6 +3,7 @@
 // sections 1-7; thesis eq. 22-30), so that the viewer's controls can only
 // produce values the renderers accept: a slider spans exactly its range.
 #include "lfview/algorithms.hpp"
+#include "lfview/disparity.hpp"  // default_block
 
 namespace lf {
 
@@ -15,8 +16,8 @@ struct IntRange {
 };
 
 // Defaults (spec): PS the largest odd <= min(w, h)/5; block the largest odd
-// <= 3 min(w, h)/8; WS 0 = automatic (eq. 31); sigma 8, alpha 1/16, WSP 2.
-int default_block(const LensletGrid& grid);
+// <= 3 min(w, h)/8 (lf::default_block); WS 0 = automatic (eq. 31); sigma 8,
+// alpha 1/16, WSP 2.
 // Settings for `algorithm` with every default resolved to a number (window
 // stays 0, meaning automatic); always valid for the grid.
 RenderSettings default_settings(const LensletGrid& grid, Algorithm algorithm);
