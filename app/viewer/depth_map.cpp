@@ -1,28 +1,49 @@
 #include "viewer/depth_map.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <tbb/task_group.h>
 
-#include "lfview/error.hpp"
+#include <algorithm>
+
+#include "lfview/disparity_cache.hpp"
+#include "lfview/disparity_io.hpp"
 
 namespace lfapp {
 
-bool depth_available() { return false; }
-
-DepthImage compute_depth(const lf::LightField&, const lf::RenderSettings&, const CancelToken&,
-                         const std::function<void(float)>&) {
-  throw lf::InputError("disparity estimation is not in this build yet (it comes with DM and DB)");
+std::shared_ptr<const lf::DisparityMap> estimate_for_view(const lf::LightField& lf, const lf::RenderSettings& s,
+                                                          const CancelToken& cancel,
+                                                          const std::function<void(float)>& progress) {
+  lf::EstimateHooks hooks;
+  hooks.progress = [&](double p) { progress(float(p)); };
+  hooks.cancel = cancel.flag();
+  std::shared_ptr<const lf::DisparityMap> map;
+  tbb::task_group_context isolated(tbb::task_group_context::isolated);
+  tbb::task_group group(isolated);
+  for (;;) {
+    try {
+      group.run_and_wait([&] { map = lf::shared_disparity_cache().get(lf, lf::disparity_params(s), false, hooks); });
+      return map;
+    } catch (const lf::EstimationCancelled&) {
+      // Ours, or another caller's estimate of the same key that we waited for: then try again.
+      if (cancel.cancelled()) return nullptr;
+    }
+  }
 }
 
-void depth_colour(double t, float rgb[3]) {
-  // A viridis-like ramp: perceptually ordered, readable in grey scale too.
-  static const float stops[5][3] = {
-      {0.267f, 0.005f, 0.329f}, {0.230f, 0.322f, 0.546f}, {0.128f, 0.567f, 0.551f},
-      {0.369f, 0.789f, 0.383f}, {0.993f, 0.906f, 0.144f}};
-  t = std::clamp(t, 0.0, 1.0) * 4;
-  const int i = std::min(3, int(std::floor(t)));
-  const float f = float(t - i);
-  for (int c = 0; c < 3; ++c) rgb[c] = stops[i][c] + (stops[i + 1][c] - stops[i][c]) * f;
+DepthImage depth_image(const lf::DisparityMap& map) {
+  DepthImage d;
+  d.k = map.k;
+  d.colour = lf::ImageF(map.cols, map.rows, 3);
+  if (map.k.empty()) return d;
+  d.k_min = *std::min_element(map.k.begin(), map.k.end());
+  d.k_max = *std::max_element(map.k.begin(), map.k.end());
+  const double span = std::max(1, d.k_max - d.k_min);
+  for (int i = 0; i < map.rows; ++i)
+    for (int j = 0; j < map.cols; ++j) {
+      double rgb[3];
+      lf::disparity_colour((map.at(i, j) - d.k_min) / span, rgb);
+      for (int c = 0; c < 3; ++c) d.colour.at(j, i, c) = float(rgb[c]);
+    }
+  return d;
 }
 
 }  // namespace lfapp

@@ -1,8 +1,9 @@
 #pragma once
-// The disparity map K (spec section 5) as the viewer shows it: colour-mapped,
-// one pixel per micro image, with the range for the legend.
+// Disparity maps in the viewer: estimated through lf's shared cache (so DM,
+// DB and the Depth tab with the same block, alpha and PoV estimate once) with
+// progress and cancellation, and drawn colour-mapped, one pixel per MI.
 #include <functional>
-#include <string>
+#include <memory>
 #include <vector>
 
 #include "lfview/algorithms.hpp"
@@ -10,21 +11,22 @@
 
 namespace lfapp {
 
+// The map for DM/DB/Depth settings; null when the request was cancelled.
+// The estimate runs outside the task's cancellable TBB context, so a cancelled
+// render never leaves a half-estimated map in the cache; it stops through
+// lf::EstimateHooks instead. Throws lf::InputError.
+std::shared_ptr<const lf::DisparityMap> estimate_for_view(const lf::LightField& lf, const lf::RenderSettings& s,
+                                                          const CancelToken& cancel,
+                                                          const std::function<void(float)>& progress);
+
 struct DepthImage {
   lf::ImageF colour;   // cols x rows, RGB
   std::vector<int> k;  // row-major K values
   int k_min = 0, k_max = 0;
 };
 
-// Whether this build has the disparity estimator (issue 3).
-bool depth_available();
-
-// Estimates K with the settings' block, alpha and PoV and colour-maps it.
-// `progress` gets 0..1. Throws lf::InputError (also when not available).
-DepthImage compute_depth(const lf::LightField& lf, const lf::RenderSettings& s, const CancelToken& cancel,
-                         const std::function<void(float)>& progress);
-
-// The colour map of the depth view: dark blue (far, small K) to yellow (near).
-void depth_colour(double t, float rgb[3]);
+// Colour-maps K with lf::disparity_colour over the map's own range, as
+// `lfview depth` does.
+DepthImage depth_image(const lf::DisparityMap& map);
 
 }  // namespace lfapp

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lfview/disparity_io.hpp"
 #include "lfview/param_ranges.hpp"
 #include "viewer/viewer.hpp"
 
@@ -124,7 +125,7 @@ void Viewer::draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, flo
                    ImVec2(float(v.x1 / p.width), float(v.y1 / p.height)));
     }
     if (t == Tab::LightField && show_grid_) draw_grid_overlay(dl, x0, y0, x1, y1);
-    if (r.shown && r.shown->depth && t != Tab::LightField) draw_depth_legend(dl, r.depth, cx1 - 70, y0 + 28);
+    if (r.shown && r.shown->depth && t != Tab::LightField) draw_depth_legend(dl, r.depth, cx1 - 84, y1 - 176);
   }
   // What is not (yet) there, in words.
   const char* text = nullptr;
@@ -135,6 +136,9 @@ void Viewer::draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, flo
     text = "Loading ...";
   } else if (e->state == LightFieldEntry::State::Failed) {
     text = e->error.c_str();
+  } else if (t != Tab::LightField && r.requested && progress_ >= 0) {
+    owned = "Estimating disparity " + std::to_string(int(progress_ * 100)) + "% ...";
+    text = owned.c_str();
   } else if (t != Tab::LightField && r.requested) {
     text = p.texture ? nullptr : "Rendering ...";
   } else if (t != Tab::LightField && !r.error.empty()) {
@@ -191,12 +195,12 @@ void Viewer::draw_grid_overlay(ImDrawList* dl, float x0, float y0, float x1, flo
 void Viewer::draw_depth_legend(ImDrawList* dl, const DepthImage& d, float x, float y) {
   constexpr int kSteps = 32;
   constexpr float kH = 160, kW = 14;
-  dl->AddRectFilled(ImVec2(x - 6, y - 18), ImVec2(x + 64, y + kH + 22), IM_COL32(0, 0, 0, 170));
+  dl->AddRectFilled(ImVec2(x - 6, y - 18), ImVec2(x + 78, y + kH + 8), IM_COL32(0, 0, 0, 170));
   dl->AddText(ImVec2(x - 2, y - 16), IM_COL32(255, 255, 255, 255), "K");
   for (int k = 0; k < kSteps; ++k) {
-    float rgb[3];
-    depth_colour(1.0 - (k + 0.5) / kSteps, rgb);  // near (large K) on top
-    const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImVec4(rgb[0], rgb[1], rgb[2], 1));
+    double rgb[3];
+    lf::disparity_colour(1.0 - (k + 0.5) / kSteps, rgb);  // near (large K) on top
+    const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImVec4(float(rgb[0]), float(rgb[1]), float(rgb[2]), 1));
     dl->AddRectFilled(ImVec2(x, y + kH * k / kSteps), ImVec2(x + kW, y + kH * (k + 1) / kSteps), c);
   }
   const std::string hi = std::to_string(d.k_max) + " near", lo = std::to_string(d.k_min) + " far";

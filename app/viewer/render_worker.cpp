@@ -2,7 +2,10 @@
 
 namespace lfapp {
 
-bool CancelToken::cancelled() const { return ctx_.is_group_execution_cancelled(); }
+void RenderWorker::cancel_running() {
+  running_cancelled_ = true;
+  if (running_ctx_) running_ctx_->cancel_group_execution();
+}
 
 RenderWorker::RenderWorker(std::function<void()> on_done) : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
 
@@ -11,7 +14,7 @@ RenderWorker::~RenderWorker() {
     std::lock_guard lock(mutex_);
     stop_ = true;
     pending_.clear();
-    if (running_ctx_) running_ctx_->cancel_group_execution();
+    cancel_running();
   }
   wake_.notify_all();
   thread_.join();
@@ -21,7 +24,7 @@ void RenderWorker::submit(int slot, Task task) {
   {
     std::lock_guard lock(mutex_);
     pending_[slot] = std::move(task);
-    if (running_slot_ == slot && running_ctx_) running_ctx_->cancel_group_execution();
+    if (running_slot_ == slot) cancel_running();
   }
   wake_.notify_all();
 }
@@ -54,10 +57,11 @@ void RenderWorker::run() {
       task = std::move(it->second);
       pending_.erase(it);
       running_ctx_ = &ctx;
+      running_cancelled_ = false;
     }
     // Parallel loops started inside the group inherit ctx and stop when it is cancelled.
     tbb::task_group group(ctx);
-    const CancelToken token(ctx);
+    const CancelToken token(ctx, running_cancelled_);
     try {
       group.run_and_wait([&] { task(token); });
     } catch (...) {

@@ -17,14 +17,17 @@
 
 namespace lfapp {
 
-// What a task may ask while it runs: whether it was abandoned.
+// What a task may ask while it runs: whether it was abandoned. The flag is
+// for code that polls (lf::EstimateHooks::cancel); TBB loops stop by themselves.
 class CancelToken {
  public:
-  explicit CancelToken(tbb::task_group_context& ctx) : ctx_(ctx) {}
-  bool cancelled() const;
+  CancelToken(tbb::task_group_context& ctx, const std::atomic<bool>& flag) : ctx_(ctx), flag_(flag) {}
+  bool cancelled() const { return flag_.load() || ctx_.is_group_execution_cancelled(); }
+  const std::atomic<bool>* flag() const { return &flag_; }
 
  private:
   tbb::task_group_context& ctx_;
+  const std::atomic<bool>& flag_;
 };
 
 class RenderWorker {
@@ -45,12 +48,14 @@ class RenderWorker {
 
  private:
   void run();
+  void cancel_running();  // with mutex_ held
   std::function<void()> on_done_;
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
   std::map<int, Task> pending_;
   int running_slot_ = -1;
   tbb::task_group_context* running_ctx_ = nullptr;
+  std::atomic<bool> running_cancelled_{false};
   bool stop_ = false;
   std::thread thread_;
 };

@@ -119,12 +119,20 @@ void Viewer::request(Tab t) {
     Finished f{t, key, {}, {}, "", 0};
     const auto t0 = Clock::now();
     try {
-      if (key.depth) {
+      const bool estimated = key.depth || key.settings.algorithm == lf::Algorithm::DM ||
+                             key.settings.algorithm == lf::Algorithm::DB;
+      lf::RenderSettings s = key.settings;
+      if (estimated) {
         progress_ = 0;
-        f.depth = compute_depth(*lf, key.settings, cancel, [this](float p) { progress_ = p; });
+        s.disparity = estimate_for_view(*lf, s, cancel, [this](float p) { progress_ = p; });
+        progress_ = -1;
+        if (!s.disparity) return;  // cancelled: a newer request replaces it
+      }
+      if (key.depth) {
+        f.depth = depth_image(*s.disparity);
         f.image = f.depth.colour;
       } else {
-        f.image = lf::render(*lf, key.settings);
+        f.image = lf::render(*lf, s);
       }
     } catch (const lf::InputError& err) {
       f.error = err.what();

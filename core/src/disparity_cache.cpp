@@ -57,7 +57,7 @@ bool DisparityKey::operator==(const DisparityKey& o) const {
 
 std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
                                                         const DisparityParams& params,
-                                                        bool reference) {
+                                                        bool reference, const EstimateHooks& hooks) {
   const DisparityParams p = resolve(lf.grid, params);  // invalid input throws before any caching
   DisparityKey key{image_fingerprint(lf.image),
                    lf.grid.spec(),
@@ -87,7 +87,7 @@ std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
     return found.get();  // waits, outside the lock, if another caller is estimating
   try {
     auto map = std::make_shared<const DisparityMap>(reference ? reference::estimate_disparity(lf, p)
-                                                              : estimate_disparity(lf, p));
+                                                              : estimate_disparity(lf, p, hooks));
     promise.set_value(map);
     return map;
   } catch (...) {

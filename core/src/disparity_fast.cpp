@@ -142,8 +142,27 @@ class Estimator {
   int64_t D_ = 1;
 };
 
+// Progress and cancellation between rows or wavefronts (EstimateHooks).
+class Monitor {
+ public:
+  Monitor(const EstimateHooks& h, int total) : hooks_(h), total_(total) {}
+  bool cancelled() const { return hooks_.cancel && hooks_.cancel->load(std::memory_order_relaxed); }
+  void step() {
+    const int d = ++done_;
+    if (hooks_.progress) hooks_.progress(double(d) / total_);
+  }
+  void finish() const {
+    if (cancelled()) throw EstimationCancelled();
+  }
+
+ private:
+  const EstimateHooks& hooks_;
+  int total_;
+  std::atomic<int> done_{0};
+};
+
 template <class T, int C, int Cc>
-DisparityMap run(const LightField& lf, const DisparityParams& p, const T* samples) {
+DisparityMap run(const LightField& lf, const DisparityParams& p, const T* samples, const EstimateHooks& hooks) {
   const Estimator<T, C, Cc> est(lf, p, samples);
   const int rows = lf.grid.rows(), cols = lf.grid.cols();
   DisparityMap K(rows, cols);
@@ -151,15 +170,21 @@ DisparityMap run(const LightField& lf, const DisparityParams& p, const T* sample
   if (p.alpha == 0 || geo.maxd == 0) {
     // Every MI is independent; a row runs left to right so each MI can start
     // its search at its left neighbour's K.
+    Monitor monitor(hooks, rows);
     tbb::parallel_for(tbb::blocked_range<int>(0, rows, 1), [&](const tbb::blocked_range<int>& r) {
       for (int i = r.begin(); i != r.end(); ++i) {
+        if (monitor.cancelled()) return;
         int guess = 0;
         for (int j = 0; j < cols; ++j) guess = K.at(i, j) = est.estimate(i, j, -1, -1, guess);
+        monitor.step();
       }
     });
+    monitor.finish();
     return K;
   }
+  Monitor monitor(hooks, rows + cols - 1);
   for (int t = 0; t <= rows + cols - 2; ++t) {
+    if (monitor.cancelled()) break;
     const int lo = std::max(0, t - cols + 1), hi = std::min(rows - 1, t);
     tbb::parallel_for(
         tbb::blocked_range<int>(lo, hi + 1, 1), [&](const tbb::blocked_range<int>& r) {
@@ -169,25 +194,27 @@ DisparityMap run(const LightField& lf, const DisparityParams& p, const T* sample
             K.at(i, j) = est.estimate(i, j, left, top, left >= 0 ? left : std::max(top, 0));
           }
         });
+    monitor.step();
   }
+  monitor.finish();
   return K;
 }
 
 }  // namespace
 
-DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params) {
+DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params, const EstimateHooks& hooks) {
   const DisparityParams p = resolve(lf.grid, params);
   return detail::with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     switch (lf.image.channels()) {
       case 1:
-        return run<T, 1, 1>(lf, p, samples);
+        return run<T, 1, 1>(lf, p, samples, hooks);
       case 2:
-        return run<T, 2, 1>(lf, p, samples);
+        return run<T, 2, 1>(lf, p, samples, hooks);
       case 3:
-        return run<T, 3, 3>(lf, p, samples);
+        return run<T, 3, 3>(lf, p, samples, hooks);
       default:
-        return run<T, 4, 3>(lf, p, samples);
+        return run<T, 4, 3>(lf, p, samples, hooks);
     }
   });
 }

@@ -10,6 +10,9 @@
 // to the smaller d. Both implementations (fast and reference) use this one
 // comparison, so their maps are identical, and ties are decided by the spec's
 // rule rather than by rounding noise.
+#include <atomic>
+#include <exception>
+#include <functional>
 #include <vector>
 
 #include "lfview/geometry.hpp"
@@ -57,9 +60,23 @@ struct DisparityMap {
   bool operator==(const DisparityMap&) const = default;
 };
 
+// Optional hooks for a long estimation (the viewer's progress bar, and
+// abandoning an estimate whose parameters changed). `progress` gets the done
+// share 0..1, from any thread; `cancel` is polled between micro-image rows or
+// wavefronts. They never change the map: a cancelled estimate throws.
+struct EstimateHooks {
+  std::function<void(double)> progress;
+  const std::atomic<bool>* cancel = nullptr;
+};
+struct EstimationCancelled : std::exception {
+  const char* what() const noexcept override { return "disparity estimation cancelled"; }
+};
+
 // Fast, multi-threaded estimation (raster-order semantics whatever the
-// schedule). Throws InputError for invalid parameters or a 1x1 grid.
-DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params);
+// schedule). Throws InputError for invalid parameters or a 1x1 grid, and
+// EstimationCancelled when hooks.cancel was set.
+DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params,
+                                const EstimateHooks& hooks = {});
 
 // The statistics of thesis appendix B tables 43-48. The median of an even
 // count is the mean of the two middle values; the mode is the smallest of the

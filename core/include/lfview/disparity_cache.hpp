@@ -37,9 +37,11 @@ class DisparityCache {
 
   // The map for these parameters: cached, or estimated now (fast or
   // reference) and kept. Concurrent callers with one key share one estimate.
-  // Throws InputError as estimate_disparity does.
+  // Throws InputError as estimate_disparity does. `hooks` (fast path only)
+  // report progress and allow cancelling; a cancelled estimate is not kept.
+  // A caller that finds the map being estimated by another waits for it.
   std::shared_ptr<const DisparityMap> get(const LightField& lf, const DisparityParams& params,
-                                          bool reference = false);
+                                          bool reference = false, const EstimateHooks& hooks = {});
 
   // How many estimates actually ran (for tests and the viewer's status line).
   size_t estimations() const;
