@@ -9,6 +9,7 @@
 // Needs a current context and load_gl(). Alpha is ignored: textures are opaque.
 #include <cstdint>
 
+#include "gl/texture_pixels.hpp"
 #include "lfview/image.hpp"
 
 namespace lfgl {
@@ -22,6 +23,9 @@ class GlTexture {
   GlTexture(const GlTexture&) = delete;
   GlTexture& operator=(const GlTexture&) = delete;
 
+  // Prepared pixels (prepare_texture, e.g. on a worker thread): only the
+  // copy to the GPU happens here.
+  void upload(const TexturePixels& pixels);
   void upload(const lf::Image& image);
   void upload(const lf::ImageF& image);
   void reset();
@@ -35,11 +39,13 @@ class GlTexture {
   void* id() const { return reinterpret_cast<void*>(uintptr_t(name_)); }
 
  private:
-  template <class RowFn>
-  void upload_rows(int width, int height, RowFn&& row_to_rgba8);
+  void upload_too_large(const TexturePixels& pixels, int limit);
   unsigned name_ = 0;
   int width_ = 0, height_ = 0, reduction_ = 1;
 };
+
+// GL_MAX_TEXTURE_SIZE of the current context.
+int max_texture_size();
 
 // Reads the bound framebuffer (width x height from the bottom-left) into a
 // top-down 8-bit RGB image: GL rows are bottom-up, images are top-down.

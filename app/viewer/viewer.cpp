@@ -20,7 +20,10 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 Viewer::Viewer(const ViewerOptions& options, std::function<void()> wake)
-    : options_(options), wake_(std::move(wake)), worker_(std::make_unique<RenderWorker>(wake_)) {}
+    : options_(options),
+      max_texture_(lfgl::max_texture_size()),
+      wake_(std::move(wake)),
+      worker_(std::make_unique<RenderWorker>(wake_)) {}
 
 Viewer::~Viewer() { worker_.reset(); }
 
@@ -52,10 +55,12 @@ void Viewer::start_load(int index) {
   LightFieldEntry& e = entries_[index];
   e.state = LightFieldEntry::State::Loading;
   const LightFieldSource source = e.source;
-  worker_->submit(kLoadSlot, [this, index, source](const CancelToken&) {
-    Loaded l{index, nullptr, ""};
+  const int max_texture = max_texture_;
+  worker_->submit(kLoadSlot, [this, index, source, max_texture](const CancelToken&) {
+    Loaded l{index, nullptr, {}, ""};
     try {
       l.lf = std::make_shared<const lf::LightField>(load_light_field(source));
+      l.raw = lfgl::prepare_texture(l.lf->image, max_texture);
     } catch (const lf::InputError& err) {
       l.error = err.what();
     } catch (const std::bad_alloc&) {
@@ -115,8 +120,9 @@ void Viewer::request(Tab t) {
   r.requested = key;
   mark_changed(t);
   std::shared_ptr<const lf::LightField> lf = e->lf;
-  worker_->submit(render_slot(t), [this, t, key, lf](const CancelToken& cancel) {
-    Finished f{t, key, {}, {}, "", 0};
+  const int max_texture = max_texture_;
+  worker_->submit(render_slot(t), [this, t, key, lf, max_texture](const CancelToken& cancel) {
+    Finished f{t, key, {}, {}, {}, "", 0, 0};
     const auto t0 = Clock::now();
     try {
       const bool estimated = key.depth || key.settings.algorithm == lf::Algorithm::DM ||
@@ -134,6 +140,10 @@ void Viewer::request(Tab t) {
       } else {
         f.image = lf::render(*lf, s);
       }
+      f.render_ms = ms_since(t0);
+      const auto t1 = Clock::now();
+      if (!cancel.cancelled()) f.pixels = lfgl::prepare_texture(f.image, max_texture);
+      f.prepare_ms = ms_since(t1);
     } catch (const lf::InputError& err) {
       f.error = err.what();
     } catch (const std::bad_alloc&) {
@@ -141,7 +151,7 @@ void Viewer::request(Tab t) {
     }
     progress_ = -1;
     if (cancel.cancelled()) return;  // abandoned: a newer request replaces it
-    f.render_ms = ms_since(t0);
+    if (f.render_ms == 0) f.render_ms = ms_since(t0);
     std::lock_guard lock(mailbox_mutex_);
     finished_.push_back(std::move(f));
   });
@@ -175,6 +185,10 @@ void Viewer::collect_results() {
   for (Loaded& l : loaded) {
     LightFieldEntry& e = entries_[l.index];
     if (l.lf) {
+      if (l.index == selected_) {
+        raw_texture_.upload(l.raw);
+        raw_for_ = l.lf.get();
+      }
       on_loaded(l.index, std::move(l.lf));
     } else {
       e.state = LightFieldEntry::State::Failed;
@@ -193,12 +207,12 @@ void Viewer::collect_results() {
     const auto t0 = Clock::now();
     if (f.error.empty()) {
       r.image = std::move(f.image);
-      r.texture.upload(r.image);
+      r.texture.upload(f.pixels);
     } else {
       r.image = {};
       r.texture.reset();
     }
-    if (changed_at_[int(f.tab)]) timing_pending_ = Timing{f.tab, f.render_ms, ms_since(t0), 0, false};
+    if (changed_at_[int(f.tab)]) timing_pending_ = Timing{f.tab, f.render_ms, f.prepare_ms, ms_since(t0), 0, false};
   }
 }
 

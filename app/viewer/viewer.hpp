@@ -76,7 +76,9 @@ class Viewer {
   // --- Timings of the latest parameter change (milliseconds).
   struct Timing {
     Tab tab = Tab::SSPB;
-    double render_ms = 0, upload_ms = 0, change_to_frame_ms = 0;
+    // render: lf::render (and any disparity estimation); prepare: RGBA8 and
+    // mipmaps on the worker; upload: to the GPU on the UI thread.
+    double render_ms = 0, prepare_ms = 0, upload_ms = 0, change_to_frame_ms = 0;
     bool valid = false;
   };
   Timing last_timing() const { return timing_; }
@@ -102,13 +104,15 @@ class Viewer {
     Tab tab;
     Key key;
     lf::ImageF image;
+    lfgl::TexturePixels pixels;  // prepared on the worker: the UI thread only copies them to the GPU
     DepthImage depth;
     std::string error;
-    double render_ms = 0;
+    double render_ms = 0, prepare_ms = 0;
   };
   struct Loaded {
     int index;
     std::shared_ptr<const lf::LightField> lf;
+    lfgl::TexturePixels raw;  // the lenslet image's texture, prepared on the worker
     std::string error;
   };
   struct Hover {
@@ -156,6 +160,7 @@ class Viewer {
   void ensure_raw_texture();
 
   ViewerOptions options_;
+  int max_texture_ = 16384;  // of the GL context current at construction
   std::function<void()> wake_;
   std::vector<LightFieldEntry> entries_;
   int selected_ = -1;

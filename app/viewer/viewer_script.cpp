@@ -200,8 +200,10 @@ bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
     }
     const Viewer::Timing t = v.last_timing();
     char line[256];
-    std::snprintf(line, sizeof line, "time-change %s on %s: render %.1f ms, upload %.1f ms, change to frame %.1f ms",
-                  time_change_.what.c_str(), tab_label(t.tab), t.render_ms, t.upload_ms, t.change_to_frame_ms);
+    std::snprintf(line, sizeof line,
+                  "time-change %s on %s: render %.1f ms, texture %.1f + upload %.1f ms, change to frame %.1f ms",
+                  time_change_.what.c_str(), tab_label(t.tab), t.render_ms, t.prepare_ms, t.upload_ms,
+                  t.change_to_frame_ms);
     if (print) print(line);
     time_change_ = {};
   } else if (cmd == "quit") {

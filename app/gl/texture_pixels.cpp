@@ -1,0 +1,100 @@
+#include "gl/texture_pixels.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace lfgl {
+namespace {
+
+// Sample (x, y, c) of an image as 0..255; grey and grey+alpha become grey RGB.
+struct ImageSampler {
+  const lf::Image& im;
+  int value(int x, int y, int c) const {
+    const int ch = im.channels();
+    const int k = ch >= 3 ? c : 0;
+    const size_t i = (size_t(y) * im.width() + x) * ch + k;
+    if (im.bits() == 16) return (im.data16()[i] * 255 + 32767) / 65535;
+    return im.data8()[i];
+  }
+};
+
+struct ImageFSampler {
+  const lf::ImageF& im;
+  int value(int x, int y, int c) const {
+    const int k = im.channels >= 3 ? c : 0;
+    return int(std::clamp(im.at(x, y, k), 0.f, 1.f) * 255.f + 0.5f);
+  }
+};
+
+// Fills one RGBA8 texture row, averaging reduction x reduction image pixels.
+template <class Sampler>
+void texture_row(const Sampler& s, int width, int height, int reduction, int ty, uint8_t* out) {
+  if (reduction == 1) {
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 3; ++c) out[x * 4 + c] = uint8_t(s.value(x, ty, c));
+      out[x * 4 + 3] = 255;
+    }
+    return;
+  }
+  const int tw = (width + reduction - 1) / reduction;
+  for (int tx = 0; tx < tw; ++tx) {
+    int sum[3] = {0, 0, 0}, n = 0;
+    for (int y = ty * reduction; y < std::min(height, (ty + 1) * reduction); ++y)
+      for (int x = tx * reduction; x < std::min(width, (tx + 1) * reduction); ++x, ++n)
+        for (int c = 0; c < 3; ++c) sum[c] += s.value(x, y, c);
+    for (int c = 0; c < 3; ++c) out[tx * 4 + c] = uint8_t((sum[c] + n / 2) / n);
+    out[tx * 4 + 3] = 255;
+  }
+}
+
+// The next mipmap level: 2x2 box means (an odd last row/column repeats).
+TextureLevel half_level(const TextureLevel& l) {
+  TextureLevel n{std::max(1, l.width / 2), std::max(1, l.height / 2), {}};
+  n.rgba.resize(size_t(n.width) * n.height * 4);
+  auto at = [&](int x, int y, int c) {
+    return int(l.rgba[(size_t(std::min(y, l.height - 1)) * l.width + std::min(x, l.width - 1)) * 4 + c]);
+  };
+  tbb::parallel_for(tbb::blocked_range<int>(0, n.height, 16), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y)
+      for (int x = 0; x < n.width; ++x)
+        for (int c = 0; c < 4; ++c) {
+          const int sum = at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) + at(2 * x, 2 * y + 1, c) +
+                          at(2 * x + 1, 2 * y + 1, c);
+          n.rgba[(size_t(y) * n.width + x) * 4 + c] = uint8_t((sum + 2) / 4);
+        }
+  });
+  return n;
+}
+
+template <class Sampler>
+TexturePixels prepare(const Sampler& s, int width, int height, int max_size) {
+  if (width < 1 || height < 1) throw std::runtime_error("cannot make a texture of an empty image");
+  TexturePixels t;
+  t.width = width;
+  t.height = height;
+  while ((width + t.reduction - 1) / t.reduction > max_size || (height + t.reduction - 1) / t.reduction > max_size)
+    t.reduction *= 2;
+  TextureLevel l0{(width + t.reduction - 1) / t.reduction, (height + t.reduction - 1) / t.reduction, {}};
+  l0.rgba.resize(size_t(l0.width) * l0.height * 4);
+  tbb::parallel_for(tbb::blocked_range<int>(0, l0.height, 16), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y)
+      texture_row(s, width, height, t.reduction, y, &l0.rgba[size_t(y) * l0.width * 4]);
+  });
+  t.levels.push_back(std::move(l0));
+  while (t.levels.back().width > 1 || t.levels.back().height > 1) t.levels.push_back(half_level(t.levels.back()));
+  return t;
+}
+
+}  // namespace
+
+TexturePixels prepare_texture(const lf::Image& image, int max_size) {
+  return prepare(ImageSampler{image}, image.width(), image.height(), max_size);
+}
+
+TexturePixels prepare_texture(const lf::ImageF& image, int max_size) {
+  return prepare(ImageFSampler{image}, image.width, image.height, max_size);
+}
+
+}  // namespace lfgl
