@@ -9,6 +9,6 @@ grep -E '^[a-z0-9-]+:' screenshots/cases.txt | while IFS= read -r line; do
   name=${line%%:*}
   args=${line#*:}
   if [ $# -gt 0 ] && [[ ! " $* " =~ " $name " ]]; then continue; fi
-  # shellcheck disable=SC2086
-  ./build/lfview shot $args -o "build/screenshots/$name.png" --reference "screenshots/$name.png" --update
+  # The options are shell words (quotes group a --do script), as CMake's separate_arguments reads them.
+  eval "./build/lfview shot $args -o build/screenshots/$name.png --reference screenshots/$name.png --update"
 done

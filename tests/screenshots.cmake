@@ -24,7 +24,7 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME viewer.window_smoke
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:lfview> view --size 900x560
-                   --do "frames 3; tab ssp; set ps 9; frames 3; tab sspb; set ps 11; set sigma 4; frames 3; tab lightfield; frames 3; quit")
+                   --do "frames 3; tab ssp; set ps 9; frames 3; tab sspb; set ps 11; set sigma 4; frames 3; tab db; set wsp 1.5; tab lightfield; fullscreen on; frames 3; fullscreen off; frames 3; quit")
   set_tests_properties(viewer.window_smoke PROPERTIES LABELS window TIMEOUT 120)
 else()
   message(WARNING "xvfb-run not found: the windowed viewer smoke test is skipped (apt-get install xvfb xauth)")

@@ -57,7 +57,8 @@ lf::Image take_shot(const ShotOptions& o) {
     session->frame(ui, input);
     lfgl::extra.Finish();  // the frame is complete: what the change-to-frame time ends on
     viewer.after_frame();
-    if (++frames > o.max_frames) throw lf::InputError("shot: the script did not finish within the frame limit");
+    if (++frames > o.max_frames)
+      throw lf::InputError("shot: the script did not finish within the frame limit");
   }
   // Settle with the pointer where the script left it.
   input = runner.before_frame(viewer);
@@ -76,22 +77,28 @@ lf::Image take_shot(const ShotOptions& o) {
 
 void register_shot(CLI::App& app) {
   auto o = std::make_shared<ShotOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "shot", "Render the viewer's UI headless (OSMesa) into a PNG, deterministically; optionally compare it.");
+  CLI::App* cmd = app.add_subcommand("shot",
+                                     "Render the viewer's UI headless (OSMesa) into a PNG, "
+                                     "deterministically; optionally compare it.");
   add_viewer_options(cmd, o->viewer, true);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 960x600.");
   cmd->add_option("-o,--output", o->output, "Output PNG of the shot (8-bit RGB).")->required();
   cmd->add_option("--reference", o->reference,
-                  "Compare with this PNG: exit 1 if it differs beyond the tolerance, 3 if its size differs, 4 if it "
+                  "Compare with this PNG: exit 1 if it differs beyond the tolerance, 3 if its size "
+                  "differs, 4 if it "
                   "is missing or unreadable. The shot is written to -o either way.");
-  cmd->add_option("--diff", o->diff, "Where a failed comparison writes its difference image. Default: OUTPUT.diff.png.");
-  cmd->add_flag("--update", o->update,
-                "Write the shot over the --reference file instead of comparing (after looking at it!).");
+  cmd->add_option(
+      "--diff", o->diff,
+      "Where a failed comparison writes its difference image. Default: OUTPUT.diff.png.");
+  cmd->add_flag(
+      "--update", o->update,
+      "Write the shot over the --reference file instead of comparing (after looking at it!).");
   cmd->add_option("--threshold", o->tolerance.threshold,
                   "8-bit steps a sample may differ without counting. Default 1.");
   cmd->add_option("--max-share", o->tolerance.max_share_over,
                   "Share of pixels that may exceed the threshold. Default 0.0002 (0.02%).");
-  cmd->add_option("--ceiling", o->tolerance.ceiling, "8-bit steps no sample may exceed. Default 3.");
+  cmd->add_option("--ceiling", o->tolerance.ceiling,
+                  "8-bit steps no sample may exceed. Default 3.");
   cmd->callback([o] {
     const lf::Image shot = take_shot(*o);
     lf::save_png(o->output, shot);
@@ -106,26 +113,33 @@ void register_shot(CLI::App& app) {
     try {
       ref = lf::load_image(o->reference);
     } catch (const lf::InputError& e) {
-      std::fprintf(stderr, "lfview shot: reference %s is missing or unreadable (%s); the actual shot is %s\n",
-                   o->reference.c_str(), e.what(), o->output.c_str());
+      std::fprintf(
+          stderr,
+          "lfview shot: reference %s is missing or unreadable (%s); the actual shot is %s\n",
+          o->reference.c_str(), e.what(), o->output.c_str());
       throw ExitCode{4};
     }
     const lf::CompareResult r = lf::compare_images(shot, ref, o->tolerance);
     if (r.pass) {
-      std::printf("%s: matches %s (%s)\n", o->output.c_str(), o->reference.c_str(), r.summary().c_str());
+      std::printf("%s: matches %s (%s)\n", o->output.c_str(), o->reference.c_str(),
+                  r.summary().c_str());
       return;
     }
     if (!r.same_shape) {
-      std::fprintf(stderr, "lfview shot: %s is %dx%d with %d channels, reference %s is %dx%d with %d channels\n",
-                   o->output.c_str(), shot.width(), shot.height(), shot.channels(), o->reference.c_str(), ref.width(),
-                   ref.height(), ref.channels());
+      std::fprintf(
+          stderr,
+          "lfview shot: %s is %dx%d with %d channels, reference %s is %dx%d with %d channels\n",
+          o->output.c_str(), shot.width(), shot.height(), shot.channels(), o->reference.c_str(),
+          ref.width(), ref.height(), ref.channels());
       throw ExitCode{3};
     }
-    const std::string diff = o->diff.empty() ? std::filesystem::path(o->output).replace_extension(".diff.png").string()
-                                             : o->diff;
+    const std::string diff =
+        o->diff.empty() ? std::filesystem::path(o->output).replace_extension(".diff.png").string()
+                        : o->diff;
     lf::save_png(diff, lf::difference_image(shot, ref, o->tolerance.threshold));
-    std::fprintf(stderr, "lfview shot: %s differs from %s: %s; actual %s, difference %s\n", o->output.c_str(),
-                 o->reference.c_str(), r.summary().c_str(), o->output.c_str(), diff.c_str());
+    std::fprintf(stderr, "lfview shot: %s differs from %s: %s; actual %s, difference %s\n",
+                 o->output.c_str(), o->reference.c_str(), r.summary().c_str(), o->output.c_str(),
+                 diff.c_str());
     throw ExitCode{1};
   });
 }

@@ -27,7 +27,9 @@ void run_view(const ViewOptions& o) {
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
   if (!lfgl::GlfwWindow::display_available())
-    throw lf::InputError("lfview view: no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot headless");
+    throw lf::InputError(
+        "lfview view: no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot "
+        "headless");
   std::unique_ptr<lfgl::GlfwWindow> window;
   try {
     window = std::make_unique<lfgl::GlfwWindow>(lfgl::GlfwWindow::Options{w, h, "lfview", false});
@@ -44,18 +46,22 @@ void run_view(const ViewOptions& o) {
   long frames = 0;
   lfgl::WindowLoopOptions loop;
   loop.after_present = [&] { viewer.after_frame(); };
-  lfgl::run_window_loop(*window, driver, [&] {
-    const bool scripted = !runner.done();
-    if (scripted) runner.before_frame(viewer);
-    viewer.draw();
-    if (viewer.fullscreen() != window->fullscreen()) window->set_fullscreen(viewer.fullscreen());
-    lfgl::FrameRequest r;
-    ++frames;
-    r.close = runner.quit() || (o.frames > 0 && frames >= o.frames);
-    // A running script or a progress bar needs frames without input.
-    r.wake_after_s = scripted || (o.frames > 0) ? 0.0 : viewer.wake_after();
-    return r;
-  }, loop);
+  lfgl::run_window_loop(
+      *window, driver,
+      [&] {
+        const bool scripted = !runner.done();
+        if (scripted) runner.before_frame(viewer);
+        viewer.draw();
+        if (viewer.fullscreen() != window->fullscreen())
+          window->set_fullscreen(viewer.fullscreen());
+        lfgl::FrameRequest r;
+        ++frames;
+        r.close = runner.quit() || (o.frames > 0 && frames >= o.frames);
+        // A running script or a progress bar needs frames without input.
+        r.wake_after_s = scripted || (o.frames > 0) ? 0.0 : viewer.wake_after();
+        return r;
+      },
+      loop);
   std::printf("lfview view: %ld frames\n", frames);
 }
 
@@ -63,10 +69,12 @@ void run_view(const ViewOptions& o) {
 
 void register_view(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
-  CLI::App* cmd = app.add_subcommand("view", "Open the interactive viewer (GLFW + Dear ImGui) on light fields.");
+  CLI::App* cmd = app.add_subcommand(
+      "view", "Open the interactive viewer (GLFW + Dear ImGui) on light fields.");
   add_viewer_options(cmd, o->viewer, false);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 1280x800.");
-  cmd->add_option("--frames", o->frames, "Quit after this many frames (for tests). Default: run until closed.");
+  cmd->add_option("--frames", o->frames,
+                  "Quit after this many frames (for tests). Default: run until closed.");
   cmd->callback([o] { run_view(*o); });
 }
 

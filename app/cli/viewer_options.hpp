@@ -3,7 +3,6 @@
 // and the state to start in. They become a script (viewer/viewer_script.hpp)
 // that runs before any --script file, so options and scripts mean the same.
 #include <CLI/CLI.hpp>
-
 #include <string>
 #include <vector>
 

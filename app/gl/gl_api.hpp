@@ -17,7 +17,8 @@ void load_gl(GetProcAddressFn get_proc);
 
 // Functions the ImGui loader does not cover.
 struct Extra {
-  void (*TexSubImage2D)(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, const void*) = nullptr;
+  void (*TexSubImage2D)(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum,
+                        const void*) = nullptr;
   void (*GenerateMipmap)(GLenum) = nullptr;
   void (*Finish)() = nullptr;
 };

@@ -2,10 +2,10 @@
 // its imgl3wInit() would open libGL through GLX, which fails under OSMesa, so
 // we only ever call imgl3wInit2() with the context's own get-proc function.
 #define IMGL3W_IMPL
-#include "gl/gl_api.hpp"
-
 #include <stdexcept>
 #include <string>
+
+#include "gl/gl_api.hpp"
 
 namespace lfgl {
 

@@ -14,9 +14,13 @@ int max_texture_size() {
   return n;
 }
 
-GlTexture::~GlTexture() { reset(); }
+GlTexture::~GlTexture() {
+  reset();
+}
 
-GlTexture::GlTexture(GlTexture&& o) noexcept { *this = std::move(o); }
+GlTexture::GlTexture(GlTexture&& o) noexcept {
+  *this = std::move(o);
+}
 
 GlTexture& GlTexture::operator=(GlTexture&& o) noexcept {
   if (this != &o) {
@@ -39,15 +43,14 @@ void GlTexture::reset() {
 void GlTexture::upload(const TexturePixels& t) {
   if (t.empty()) throw std::runtime_error("cannot upload an empty texture");
   const int limit = max_texture_size();
-  if (t.levels[0].width > limit || t.levels[0].height > limit)
-    return upload_too_large(t, limit);
+  if (t.levels[0].width > limit || t.levels[0].height > limit) return upload_too_large(t, limit);
   if (!name_) glGenTextures(1, &name_);
   glBindTexture(GL_TEXTURE_2D, name_);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   for (size_t i = 0; i < t.levels.size(); ++i)
-    glTexImage2D(GL_TEXTURE_2D, int(i), GL_RGBA8, t.levels[i].width, t.levels[i].height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 t.levels[i].rgba.data());
+    glTexImage2D(GL_TEXTURE_2D, int(i), GL_RGBA8, t.levels[i].width, t.levels[i].height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, t.levels[i].rgba.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, int(t.levels.size()) - 1);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -66,14 +69,19 @@ void GlTexture::upload_too_large(const TexturePixels& t, int limit) {
   fitting.reduction = t.reduction;
   for (const TextureLevel& l : t.levels)
     if (l.width <= limit && l.height <= limit) {
-      if (fitting.levels.empty()) fitting.reduction = t.reduction * (t.levels[0].width / std::max(1, l.width));
+      if (fitting.levels.empty())
+        fitting.reduction = t.reduction * (t.levels[0].width / std::max(1, l.width));
       fitting.levels.push_back(l);
     }
   upload(fitting);
 }
 
-void GlTexture::upload(const lf::Image& image) { upload(prepare_texture(image, max_texture_size())); }
-void GlTexture::upload(const lf::ImageF& image) { upload(prepare_texture(image, max_texture_size())); }
+void GlTexture::upload(const lf::Image& image) {
+  upload(prepare_texture(image, max_texture_size()));
+}
+void GlTexture::upload(const lf::ImageF& image) {
+  upload(prepare_texture(image, max_texture_size()));
+}
 
 lf::Image read_framebuffer(int width, int height) {
   std::vector<uint8_t> rgba(size_t(width) * height * 4);

@@ -12,7 +12,9 @@ namespace {
 
 std::string g_last_error;
 
-void on_error(int, const char* description) { g_last_error = description; }
+void on_error(int, const char* description) {
+  g_last_error = description;
+}
 
 void on_drop_files(GLFWwindow* w, int count, const char** paths) {
   auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w));
@@ -28,9 +30,13 @@ bool GlfwWindow::display_available() {
   return (x && *x) || (wl && *wl);
 }
 
-GetProcAddressFn GlfwWindow::get_proc() { return reinterpret_cast<GetProcAddressFn>(&glfwGetProcAddress); }
+GetProcAddressFn GlfwWindow::get_proc() {
+  return reinterpret_cast<GetProcAddressFn>(&glfwGetProcAddress);
+}
 
-void GlfwWindow::wake() { glfwPostEmptyEvent(); }
+void GlfwWindow::wake() {
+  glfwPostEmptyEvent();
+}
 
 GlfwWindow::GlfwWindow(const Options& o) {
   glfwSetErrorCallback(on_error);
@@ -56,10 +62,18 @@ GlfwWindow::~GlfwWindow() {
   glfwTerminate();
 }
 
-bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_); }
-void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
-void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
-void GlfwWindow::poll_events() { glfwPollEvents(); }
+bool GlfwWindow::should_close() const {
+  return glfwWindowShouldClose(window_);
+}
+void GlfwWindow::request_close() {
+  glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
+void GlfwWindow::swap_buffers() {
+  glfwSwapBuffers(window_);
+}
+void GlfwWindow::poll_events() {
+  glfwPollEvents();
+}
 
 void GlfwWindow::wait_events(double timeout_s) {
   if (timeout_s < 0)
@@ -68,7 +82,9 @@ void GlfwWindow::wait_events(double timeout_s) {
     glfwWaitEventsTimeout(timeout_s);
 }
 
-void GlfwWindow::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+void GlfwWindow::framebuffer_size(int& width, int& height) const {
+  glfwGetFramebufferSize(window_, &width, &height);
+}
 
 void GlfwWindow::set_fullscreen(bool on) {
   if (on == fullscreen_) return;
@@ -80,7 +96,8 @@ void GlfwWindow::set_fullscreen(bool on) {
     glfwGetWindowSize(window_, &windowed_w_, &windowed_h_);
     glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
   } else {
-    glfwSetWindowMonitor(window_, nullptr, windowed_x_, windowed_y_, windowed_w_, windowed_h_, GLFW_DONT_CARE);
+    glfwSetWindowMonitor(window_, nullptr, windowed_x_, windowed_y_, windowed_w_, windowed_h_,
+                         GLFW_DONT_CARE);
   }
   fullscreen_ = on;
 }

@@ -5,7 +5,8 @@
 
 namespace lfgl {
 
-HeadlessSession::HeadlessSession(int width, int height, float frame_time_s) : context_(width, height) {
+HeadlessSession::HeadlessSession(int width, int height, float frame_time_s)
+    : context_(width, height) {
   load_gl(context_.get_proc());
   driver_ = std::make_unique<ImGuiDriver>(width, height, frame_time_s);
 }
@@ -17,7 +18,8 @@ void HeadlessSession::frame(const std::function<void()>& ui, const HeadlessInput
 }
 
 lf::Image HeadlessSession::settle(const std::function<void()>& ui, const HeadlessInput& input,
-                                  const std::function<bool()>& ready, const SettleOptions& o, int* frames) {
+                                  const std::function<bool()>& ready, const SettleOptions& o,
+                                  int* frames) {
   uint64_t previous = 0;
   int n = 0;
   for (;;) {

@@ -1,7 +1,7 @@
 #include "gl/imgui_driver.hpp"
 
 #define GLFW_INCLUDE_NONE  // GL comes from gl_api.hpp, never from GL/gl.h
-#include <GLFW/glfw3.h>  // key codes only in headless mode
+#include <GLFW/glfw3.h>    // key codes only in headless mode
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -41,17 +41,28 @@ uint64_t hash_draw_data(const ImDrawData* d) {
 // The GLFW backend's key map, so headless keys mean what they mean in a window.
 void map_keys(ImGuiIO& io) {
   const int map[][2] = {
-      {ImGuiKey_Tab, GLFW_KEY_TAB},         {ImGuiKey_LeftArrow, GLFW_KEY_LEFT},
-      {ImGuiKey_RightArrow, GLFW_KEY_RIGHT}, {ImGuiKey_UpArrow, GLFW_KEY_UP},
-      {ImGuiKey_DownArrow, GLFW_KEY_DOWN},   {ImGuiKey_PageUp, GLFW_KEY_PAGE_UP},
-      {ImGuiKey_PageDown, GLFW_KEY_PAGE_DOWN}, {ImGuiKey_Home, GLFW_KEY_HOME},
-      {ImGuiKey_End, GLFW_KEY_END},         {ImGuiKey_Insert, GLFW_KEY_INSERT},
-      {ImGuiKey_Delete, GLFW_KEY_DELETE},   {ImGuiKey_Backspace, GLFW_KEY_BACKSPACE},
-      {ImGuiKey_Space, GLFW_KEY_SPACE},     {ImGuiKey_Enter, GLFW_KEY_ENTER},
-      {ImGuiKey_Escape, GLFW_KEY_ESCAPE},   {ImGuiKey_KeyPadEnter, GLFW_KEY_KP_ENTER},
-      {ImGuiKey_A, GLFW_KEY_A},             {ImGuiKey_C, GLFW_KEY_C},
-      {ImGuiKey_V, GLFW_KEY_V},             {ImGuiKey_X, GLFW_KEY_X},
-      {ImGuiKey_Y, GLFW_KEY_Y},             {ImGuiKey_Z, GLFW_KEY_Z},
+      {ImGuiKey_Tab, GLFW_KEY_TAB},
+      {ImGuiKey_LeftArrow, GLFW_KEY_LEFT},
+      {ImGuiKey_RightArrow, GLFW_KEY_RIGHT},
+      {ImGuiKey_UpArrow, GLFW_KEY_UP},
+      {ImGuiKey_DownArrow, GLFW_KEY_DOWN},
+      {ImGuiKey_PageUp, GLFW_KEY_PAGE_UP},
+      {ImGuiKey_PageDown, GLFW_KEY_PAGE_DOWN},
+      {ImGuiKey_Home, GLFW_KEY_HOME},
+      {ImGuiKey_End, GLFW_KEY_END},
+      {ImGuiKey_Insert, GLFW_KEY_INSERT},
+      {ImGuiKey_Delete, GLFW_KEY_DELETE},
+      {ImGuiKey_Backspace, GLFW_KEY_BACKSPACE},
+      {ImGuiKey_Space, GLFW_KEY_SPACE},
+      {ImGuiKey_Enter, GLFW_KEY_ENTER},
+      {ImGuiKey_Escape, GLFW_KEY_ESCAPE},
+      {ImGuiKey_KeyPadEnter, GLFW_KEY_KP_ENTER},
+      {ImGuiKey_A, GLFW_KEY_A},
+      {ImGuiKey_C, GLFW_KEY_C},
+      {ImGuiKey_V, GLFW_KEY_V},
+      {ImGuiKey_X, GLFW_KEY_X},
+      {ImGuiKey_Y, GLFW_KEY_Y},
+      {ImGuiKey_Z, GLFW_KEY_Z},
   };
   for (const auto& m : map) io.KeyMap[m[0]] = m[1];
 }
@@ -93,7 +104,8 @@ ImGuiDriver::ImGuiDriver(int width, int height, float frame_time_s)
   io.FontGlobalScale = 1;
   io.BackendPlatformName = "lfview_headless";
   map_keys(io);
-  if (!ImGui_ImplOpenGL3_Init(kGlslVersion)) throw std::runtime_error("cannot initialise the ImGui OpenGL3 renderer");
+  if (!ImGui_ImplOpenGL3_Init(kGlslVersion))
+    throw std::runtime_error("cannot initialise the ImGui OpenGL3 renderer");
 }
 
 ImGuiDriver::~ImGuiDriver() {
@@ -127,7 +139,8 @@ void ImGuiDriver::end_frame(float r, float g, float b) {
   ImGui::Render();
   ImDrawData* d = ImGui::GetDrawData();
   hash_ = hash_draw_data(d);
-  glViewport(0, 0, int(d->DisplaySize.x * d->FramebufferScale.x), int(d->DisplaySize.y * d->FramebufferScale.y));
+  glViewport(0, 0, int(d->DisplaySize.x * d->FramebufferScale.x),
+             int(d->DisplaySize.y * d->FramebufferScale.y));
   glClearColor(r, g, b, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(d);

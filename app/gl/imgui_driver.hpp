@@ -19,7 +19,7 @@ class GlfwWindow;
 struct HeadlessInput {
   float mouse_x = -1e6f, mouse_y = -1e6f;  // far outside = no mouse
   bool mouse_down[3] = {false, false, false};
-  float wheel = 0;                           // notches, + is away from the user
+  float wheel = 0;  // notches, + is away from the user
   std::vector<int> keys_down;
   bool ctrl = false, shift = false, alt = false;
   std::string text;  // characters typed

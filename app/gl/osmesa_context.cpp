@@ -25,15 +25,15 @@ Fn symbol(void* library, const char* name) {
 
 }  // namespace
 
-OsMesaContext::OsMesaContext(int width, int height)
-    : width_(width), height_(height) {
+OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw std::runtime_error("headless framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
-                             " is outside 1..16384");
+    throw std::runtime_error("headless framebuffer size " + std::to_string(width) + "x" +
+                             std::to_string(height) + " is outside 1..16384");
   buffer_.resize(size_t(width) * height * 4);
   library_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
   if (!library_)
-    throw std::runtime_error(std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") + dlerror());
+    throw std::runtime_error(std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") +
+                             dlerror());
   try {
     auto create = symbol<CreateAttribsFn>(library_, "OSMesaCreateContextAttribs");
     auto make_current = symbol<MakeCurrentFn>(library_, "OSMesaMakeCurrent");
@@ -53,10 +53,12 @@ OsMesaContext::OsMesaContext(int width, int height)
                            0};
     context_ = create(attribs, nullptr);
     if (!context_) throw std::runtime_error("OSMesaCreateContextAttribs failed (OpenGL 3.3 core)");
-    if (!make_current(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width, height))
+    if (!make_current(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width,
+                      height))
       throw std::runtime_error("OSMesaMakeCurrent failed");
   } catch (...) {
-    if (context_) symbol<DestroyFn>(library_, "OSMesaDestroyContext")(static_cast<OSMesaContext>(context_));
+    if (context_)
+      symbol<DestroyFn>(library_, "OSMesaDestroyContext")(static_cast<OSMesaContext>(context_));
     dlclose(library_);
     throw;
   }

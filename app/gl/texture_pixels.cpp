@@ -54,17 +54,19 @@ TextureLevel half_level(const TextureLevel& l) {
   TextureLevel n{std::max(1, l.width / 2), std::max(1, l.height / 2), {}};
   n.rgba.resize(size_t(n.width) * n.height * 4);
   auto at = [&](int x, int y, int c) {
-    return int(l.rgba[(size_t(std::min(y, l.height - 1)) * l.width + std::min(x, l.width - 1)) * 4 + c]);
+    return int(
+        l.rgba[(size_t(std::min(y, l.height - 1)) * l.width + std::min(x, l.width - 1)) * 4 + c]);
   };
-  tbb::parallel_for(tbb::blocked_range<int>(0, n.height, 16), [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y != r.end(); ++y)
-      for (int x = 0; x < n.width; ++x)
-        for (int c = 0; c < 4; ++c) {
-          const int sum = at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) + at(2 * x, 2 * y + 1, c) +
-                          at(2 * x + 1, 2 * y + 1, c);
-          n.rgba[(size_t(y) * n.width + x) * 4 + c] = uint8_t((sum + 2) / 4);
-        }
-  });
+  tbb::parallel_for(tbb::blocked_range<int>(0, n.height, 16),
+                    [&](const tbb::blocked_range<int>& r) {
+                      for (int y = r.begin(); y != r.end(); ++y)
+                        for (int x = 0; x < n.width; ++x)
+                          for (int c = 0; c < 4; ++c) {
+                            const int sum = at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) +
+                                            at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c);
+                            n.rgba[(size_t(y) * n.width + x) * 4 + c] = uint8_t((sum + 2) / 4);
+                          }
+                    });
   return n;
 }
 
@@ -74,16 +76,20 @@ TexturePixels prepare(const Sampler& s, int width, int height, int max_size) {
   TexturePixels t;
   t.width = width;
   t.height = height;
-  while ((width + t.reduction - 1) / t.reduction > max_size || (height + t.reduction - 1) / t.reduction > max_size)
+  while ((width + t.reduction - 1) / t.reduction > max_size ||
+         (height + t.reduction - 1) / t.reduction > max_size)
     t.reduction *= 2;
-  TextureLevel l0{(width + t.reduction - 1) / t.reduction, (height + t.reduction - 1) / t.reduction, {}};
+  TextureLevel l0{
+      (width + t.reduction - 1) / t.reduction, (height + t.reduction - 1) / t.reduction, {}};
   l0.rgba.resize(size_t(l0.width) * l0.height * 4);
-  tbb::parallel_for(tbb::blocked_range<int>(0, l0.height, 16), [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y != r.end(); ++y)
-      texture_row(s, width, height, t.reduction, y, &l0.rgba[size_t(y) * l0.width * 4]);
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, l0.height, 16), [&](const tbb::blocked_range<int>& r) {
+        for (int y = r.begin(); y != r.end(); ++y)
+          texture_row(s, width, height, t.reduction, y, &l0.rgba[size_t(y) * l0.width * 4]);
+      });
   t.levels.push_back(std::move(l0));
-  while (t.levels.back().width > 1 || t.levels.back().height > 1) t.levels.push_back(half_level(t.levels.back()));
+  while (t.levels.back().width > 1 || t.levels.back().height > 1)
+    t.levels.push_back(half_level(t.levels.back()));
   return t;
 }
 

@@ -2,8 +2,8 @@
 
 namespace lfgl {
 
-long run_window_loop(GlfwWindow& window, ImGuiDriver& driver, const std::function<FrameRequest()>& ui,
-                     const WindowLoopOptions& o) {
+long run_window_loop(GlfwWindow& window, ImGuiDriver& driver,
+                     const std::function<FrameRequest()>& ui, const WindowLoopOptions& o) {
   long frames = 0;
   int frames_left = o.frames_after_event;
   double wake_after = -1;

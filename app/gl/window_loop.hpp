@@ -23,7 +23,8 @@ struct WindowLoopOptions {
 };
 
 // Runs until the window is closed or ui() asks to close; returns the number of frames drawn.
-long run_window_loop(GlfwWindow& window, ImGuiDriver& driver, const std::function<FrameRequest()>& ui,
+long run_window_loop(GlfwWindow& window, ImGuiDriver& driver,
+                     const std::function<FrameRequest()>& ui,
                      const WindowLoopOptions& options = {});
 
 }  // namespace lfgl

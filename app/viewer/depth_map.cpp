@@ -9,9 +9,9 @@
 
 namespace lfapp {
 
-std::shared_ptr<const lf::DisparityMap> estimate_for_view(const lf::LightField& lf, const lf::RenderSettings& s,
-                                                          const CancelToken& cancel,
-                                                          const std::function<void(float)>& progress) {
+std::shared_ptr<const lf::DisparityMap> estimate_for_view(
+    const lf::LightField& lf, const lf::RenderSettings& s, const CancelToken& cancel,
+    const std::function<void(float)>& progress) {
   lf::EstimateHooks hooks;
   hooks.progress = [&](double p) { progress(float(p)); };
   hooks.cancel = cancel.flag();
@@ -20,7 +20,9 @@ std::shared_ptr<const lf::DisparityMap> estimate_for_view(const lf::LightField& 
   tbb::task_group group(isolated);
   for (;;) {
     try {
-      group.run_and_wait([&] { map = lf::shared_disparity_cache().get(lf, lf::disparity_params(s), false, hooks); });
+      group.run_and_wait([&] {
+        map = lf::shared_disparity_cache().get(lf, lf::disparity_params(s), false, hooks);
+      });
       return map;
     } catch (const lf::EstimationCancelled&) {
       // Ours, or another caller's estimate of the same key that we waited for: then try again.

@@ -15,9 +15,9 @@ namespace lfapp {
 // The estimate runs outside the task's cancellable TBB context, so a cancelled
 // render never leaves a half-estimated map in the cache; it stops through
 // lf::EstimateHooks instead. Throws lf::InputError.
-std::shared_ptr<const lf::DisparityMap> estimate_for_view(const lf::LightField& lf, const lf::RenderSettings& s,
-                                                          const CancelToken& cancel,
-                                                          const std::function<void(float)>& progress);
+std::shared_ptr<const lf::DisparityMap> estimate_for_view(
+    const lf::LightField& lf, const lf::RenderSettings& s, const CancelToken& cancel,
+    const std::function<void(float)>& progress);
 
 struct DepthImage {
   lf::ImageF colour;   // cols x rows, RGB

@@ -53,7 +53,8 @@ Viewer::Placed Viewer::placed(Tab t) const {
   p.texture = &r.texture;
   p.width = r.texture.width();
   p.height = r.texture.height();
-  p.placement = lf::cell_placement(double(p.width) / g.cols());  // AV 1, SSP/SSPB P, DM/DB M, depth 1
+  p.placement =
+      lf::cell_placement(double(p.width) / g.cols());  // AV 1, SSP/SSPB P, DM/DB M, depth 1
   return p;
 }
 
@@ -77,7 +78,8 @@ void Viewer::draw_centre() {
 }
 
 void Viewer::draw_view(float x, float y, float w, float h) {
-  if (tab_ == Tab::LightField || (compare_ && compare_tab_ == Tab::LightField)) ensure_raw_texture();
+  if (tab_ == Tab::LightField || (compare_ && compare_tab_ == Tab::LightField))
+    ensure_raw_texture();
   const lf::Vec2 size{w, h};
   if (fit_mode_ || view_size_.x <= 0) view_ = lf::fit_view(scene_size(), size);
   view_size_ = size;
@@ -99,17 +101,20 @@ void Viewer::draw_view(float x, float y, float w, float h) {
     dl->AddLine(ImVec2(divider_x, y), ImVec2(divider_x, y + h), IM_COL32(255, 255, 255, 230), 2);
     auto tag = [&](const std::string& text, float left) {
       const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-      dl->AddRectFilled(ImVec2(left - 4, y + 2), ImVec2(left + size.x + 4, y + size.y + 6), IM_COL32(0, 0, 0, 170));
+      dl->AddRectFilled(ImVec2(left - 4, y + 2), ImVec2(left + size.x + 4, y + size.y + 6),
+                        IM_COL32(0, 0, 0, 170));
       dl->AddText(ImVec2(left, y + 4), IM_COL32(255, 255, 255, 255), text.c_str());
     };
-    const std::string a = std::string("A: ") + tab_label(tab_), b = std::string("B: ") + tab_label(compare_tab_);
+    const std::string a = std::string("A: ") + tab_label(tab_),
+                      b = std::string("B: ") + tab_label(compare_tab_);
     tag(a, divider_x - 8 - ImGui::CalcTextSize(a.c_str()).x);
     tag(b, divider_x + 8);
   }
   dl->PopClipRect();
 }
 
-void Viewer::draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, float y1, float cx0, float cx1) {
+void Viewer::draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, float y1, float cx0,
+                        float cx1) {
   dl->PushClipRect(ImVec2(cx0, y0), ImVec2(cx1, y1), true);
   const Placed p = placed(t);
   const LightFieldEntry* e = current();
@@ -120,12 +125,14 @@ void Viewer::draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, flo
     if (!v.empty()) {
       const lf::Vec2 a = view_.to_screen(p.placement.to_scene({v.x0, v.y0}));
       const lf::Vec2 b = view_.to_screen(p.placement.to_scene({v.x1, v.y1}));
-      dl->AddImage(p.texture->id(), ImVec2(x0 + float(a.x), y0 + float(a.y)), ImVec2(x0 + float(b.x), y0 + float(b.y)),
+      dl->AddImage(p.texture->id(), ImVec2(x0 + float(a.x), y0 + float(a.y)),
+                   ImVec2(x0 + float(b.x), y0 + float(b.y)),
                    ImVec2(float(v.x0 / p.width), float(v.y0 / p.height)),
                    ImVec2(float(v.x1 / p.width), float(v.y1 / p.height)));
     }
     if (t == Tab::LightField && show_grid_) draw_grid_overlay(dl, x0, y0, x1, y1);
-    if (r.shown && r.shown->depth && t != Tab::LightField) draw_depth_legend(dl, r.depth, cx1 - 84, y1 - 176);
+    if (r.shown && r.shown->depth && t != Tab::LightField)
+      draw_depth_legend(dl, r.depth, cx1 - 84, y1 - 176);
   }
   // What is not (yet) there, in words.
   const char* text = nullptr;
@@ -155,40 +162,52 @@ void Viewer::draw_grid_overlay(ImDrawList* dl, float x0, float y0, float x1, flo
   const lf::ImagePlacement pl = lf::raw_placement(g);
   const double mi_on_screen = view_.zoom;  // one scene unit = one MI
   if (mi_on_screen < 8) return;            // closer lines would be a veil over the picture
-  auto sx = [&](double image_x) { return x0 + float(view_.to_screen(pl.to_scene({image_x, 0})).x); };
-  auto sy = [&](double image_y) { return y0 + float(view_.to_screen(pl.to_scene({0, image_y})).y); };
-  const lf::Vec2 s0 = view_.to_scene({0, 0}), s1 = view_.to_scene({double(x1 - x0), double(y1 - y0)});
-  const int j0 = std::max(0, int(std::floor(s0.x)) - 1), j1 = std::min(g.cols() - 1, int(std::ceil(s1.x)) + 1);
-  const int i0 = std::max(0, int(std::floor(s0.y)) - 1), i1 = std::min(g.rows() - 1, int(std::ceil(s1.y)) + 1);
+  auto sx = [&](double image_x) {
+    return x0 + float(view_.to_screen(pl.to_scene({image_x, 0})).x);
+  };
+  auto sy = [&](double image_y) {
+    return y0 + float(view_.to_screen(pl.to_scene({0, image_y})).y);
+  };
+  const lf::Vec2 s0 = view_.to_scene({0, 0}),
+                 s1 = view_.to_scene({double(x1 - x0), double(y1 - y0)});
+  const int j0 = std::max(0, int(std::floor(s0.x)) - 1),
+            j1 = std::min(g.cols() - 1, int(std::ceil(s1.x)) + 1);
+  const int i0 = std::max(0, int(std::floor(s0.y)) - 1),
+            i1 = std::min(g.rows() - 1, int(std::ceil(s1.y)) + 1);
   if (j0 > j1 || i0 > i1) return;
   const float top = sy(g.mi_top(0)), bottom = sy(g.mi_top(g.rows() - 1) + g.mi_height());
   const float left = sx(g.mi_left(0)), right = sx(g.mi_left(g.cols() - 1) + g.mi_width());
-  // Each block's left and right edge; with an integer pitch the right edge is the next block's left.
+  // Each block's left and right edge; with an integer pitch the right edge is the next block's
+  // left.
   for (int j = j0; j <= j1; ++j) {
     const int l = g.mi_left(j), r = l + g.mi_width();
     dl->AddLine(ImVec2(sx(l), top), ImVec2(sx(l), bottom), kGridColour);
-    if (j == g.cols() - 1 || g.mi_left(j + 1) != r) dl->AddLine(ImVec2(sx(r), top), ImVec2(sx(r), bottom), kGridColour);
+    if (j == g.cols() - 1 || g.mi_left(j + 1) != r)
+      dl->AddLine(ImVec2(sx(r), top), ImVec2(sx(r), bottom), kGridColour);
   }
   for (int i = i0; i <= i1; ++i) {
     const int t = g.mi_top(i), b = t + g.mi_height();
     dl->AddLine(ImVec2(left, sy(t)), ImVec2(right, sy(t)), kGridColour);
-    if (i == g.rows() - 1 || g.mi_top(i + 1) != b) dl->AddLine(ImVec2(left, sy(b)), ImVec2(right, sy(b)), kGridColour);
+    if (i == g.rows() - 1 || g.mi_top(i + 1) != b)
+      dl->AddLine(ImVec2(left, sy(b)), ImVec2(right, sy(b)), kGridColour);
   }
   if (mi_on_screen < 40) return;
   // Zoomed in: the block the overlay tab's algorithm reads in every visible MI.
   const lf::RenderSettings& s = e->settings[int(overlay_tab_)];
   const int patch = overlay_tab_ == Tab::AV ? 1 : s.patch;
-  const int window = overlay_tab_ == Tab::SSPB ? (s.window ? s.window : lf::default_window(g, s.view, s.patch)) : 0;
+  const int window = overlay_tab_ == Tab::SSPB
+                         ? (s.window ? s.window : lf::default_window(g, s.view, s.patch))
+                         : 0;
   const lf::BlockOrigin po = lf::block_origin(g, s.view, patch);
   const lf::BlockOrigin wo = lf::block_origin(g, s.view, window);
   for (int i = i0; i <= i1; ++i)
     for (int j = j0; j <= j1; ++j) {
       const int L = g.mi_left(j), T = g.mi_top(i);
       if (window > 0)
-        dl->AddRect(ImVec2(sx(L + wo.col), sy(T + wo.row)), ImVec2(sx(L + wo.col + window), sy(T + wo.row + window)),
-                    kWindowColour);
-      dl->AddRect(ImVec2(sx(L + po.col), sy(T + po.row)), ImVec2(sx(L + po.col + patch), sy(T + po.row + patch)),
-                  kPatchColour);
+        dl->AddRect(ImVec2(sx(L + wo.col), sy(T + wo.row)),
+                    ImVec2(sx(L + wo.col + window), sy(T + wo.row + window)), kWindowColour);
+      dl->AddRect(ImVec2(sx(L + po.col), sy(T + po.row)),
+                  ImVec2(sx(L + po.col + patch), sy(T + po.row + patch)), kPatchColour);
     }
 }
 
@@ -200,7 +219,8 @@ void Viewer::draw_depth_legend(ImDrawList* dl, const DepthImage& d, float x, flo
   for (int k = 0; k < kSteps; ++k) {
     double rgb[3];
     lf::disparity_colour(1.0 - (k + 0.5) / kSteps, rgb);  // near (large K) on top
-    const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImVec4(float(rgb[0]), float(rgb[1]), float(rgb[2]), 1));
+    const ImU32 c =
+        ImGui::ColorConvertFloat4ToU32(ImVec4(float(rgb[0]), float(rgb[1]), float(rgb[2]), 1));
     dl->AddRectFilled(ImVec2(x, y + kH * k / kSteps), ImVec2(x + kW, y + kH * (k + 1) / kSteps), c);
   }
   const std::string hi = std::to_string(d.k_max) + " near", lo = std::to_string(d.k_min) + " far";
@@ -224,7 +244,8 @@ void Viewer::handle_view_input(float x, float y, float w, float h) {
   const double pitch = e && e->lf ? e->lf->grid.spec().pitch_x : 1;
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) {
     const double z = view_.zoom * std::pow(kWheelStep, io.MouseWheel);
-    view_ = lf::zoom_about(view_, mouse, z, fit_zoom / 8, 64 * pitch);  // up to 64 screen px per raw pixel
+    view_ = lf::zoom_about(view_, mouse, z, fit_zoom / 8,
+                           64 * pitch);  // up to 64 screen px per raw pixel
     fit_mode_ = false;
   }
   if (ImGui::IsItemActivated()) {

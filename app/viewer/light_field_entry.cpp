@@ -16,7 +16,8 @@ lf::LightField load_light_field(const LightFieldSource& s) {
     spec = lf.grid.spec();
   } else {
     if (s.pitch.empty())
-      throw lf::InputError("MI pitch is required for '" + s.path + "': give it as P or PxQ pixels (--mi)");
+      throw lf::InputError("MI pitch is required for '" + s.path +
+                           "': give it as P or PxQ pixels (--mi)");
     lf.image = lf::load_image(s.path, lf::LoadOptions{s.max_pixels});
   }
   if (!s.pitch.empty()) parse_pitch(s.pitch, spec.pitch_x, spec.pitch_y);
@@ -31,7 +32,8 @@ lf::LightField load_light_field(const LightFieldSource& s) {
 std::string source_label(const LightFieldSource& s) {
   if (s.path == "demo") {
     const lf::DemoSize d = s.demo_size;
-    return "demo " + std::to_string(d.mi) + " px " + std::to_string(d.cols) + "x" + std::to_string(d.rows);
+    return "demo " + std::to_string(d.mi) + " px " + std::to_string(d.cols) + "x" +
+           std::to_string(d.rows);
   }
   return std::filesystem::path(s.path).filename().string();
 }

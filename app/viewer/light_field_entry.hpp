@@ -14,10 +14,10 @@
 namespace lfapp {
 
 struct LightFieldSource {
-  std::string path;               // a file, or "demo"
-  std::string pitch;              // --mi text ("74.5x74.47"); empty for the demo
+  std::string path;   // a file, or "demo"
+  std::string pitch;  // --mi text ("74.5x74.47"); empty for the demo
   double origin_x = 0, origin_y = 0;
-  lf::DemoSize demo_size;         // for "demo"
+  lf::DemoSize demo_size;  // for "demo"
   unsigned long long max_pixels = 1ull << 28;
 };
 

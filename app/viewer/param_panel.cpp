@@ -37,10 +37,12 @@ bool int_slider(const char* id, int* v, const lf::IntRange& r) {
   return true;
 }
 
-bool double_slider(const char* id, double* v, double lo, double hi, const char* format, bool logarithmic) {
+bool double_slider(const char* id, double* v, double lo, double hi, const char* format,
+                   bool logarithmic) {
   float x = float(*v);
   ImGui::SetNextItemWidth(-1);
-  const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+  const ImGuiSliderFlags flags =
+      ImGuiSliderFlags_AlwaysClamp | (logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
   if (!ImGui::SliderFloat(id, &x, float(lo), float(hi), format, flags)) return false;
   // Keep typed-in values exactly as the user gave them, inside the range.
   const double y = std::fmin(hi, std::fmax(lo, double(x)));
@@ -88,8 +90,8 @@ void Viewer::draw_params_for(Tab t, const char* id) {
   if (t == Tab::SSP || t == Tab::SSPB) {
     // PS (eq. 24): SSP any size, SSPB odd.
     const std::string dp = std::to_string(d.patch);
-    if (heading(t == Tab::SSP ? "Patch size PS" : "Patch size PS (odd)", s.patch == d.patch, dp.c_str(),
-                label("rps")))
+    if (heading(t == Tab::SSP ? "Patch size PS" : "Patch size PS (odd)", s.patch == d.patch,
+                dp.c_str(), label("rps")))
       s.patch = d.patch;
     int_slider(label("ps"), &s.patch, lf::param_ranges(g, s).patch);
   }
@@ -110,14 +112,16 @@ void Viewer::draw_params_for(Tab t, const char* id) {
   if (t == Tab::DM || t == Tab::DB || t == Tab::Depth) {
     // Block size (eq. 28) and alpha (eq. 29) of the disparity estimation.
     const std::string db = std::to_string(d.block);
-    if (heading("Block size (odd)", s.block == d.block, db.c_str(), label("rbs"))) s.block = d.block;
+    if (heading("Block size (odd)", s.block == d.block, db.c_str(), label("rbs")))
+      s.block = d.block;
     int_slider(label("block"), &s.block, lf::param_ranges(g, s).block);
     if (heading("Alpha", s.alpha == d.alpha, num(d.alpha).c_str(), label("ral"))) s.alpha = d.alpha;
     double_slider(label("alpha"), &s.alpha, 0, lf::kAlphaMax, "%.4f", true);
   }
   if (t == Tab::DB) {
     // WSP (eq. 30): window = patch x WSP.
-    if (heading("Window size percentage", s.wsp == d.wsp, num(d.wsp).c_str(), label("rwsp"))) s.wsp = d.wsp;
+    if (heading("Window size percentage", s.wsp == d.wsp, num(d.wsp).c_str(), label("rwsp")))
+      s.wsp = d.wsp;
     double_slider(label("wsp"), &s.wsp, 1, lf::kWspMax, "%.3f", false);
   }
   if (t == Tab::SSPB || t == Tab::DB) {
@@ -128,7 +132,8 @@ void Viewer::draw_params_for(Tab t, const char* id) {
     if (heading("Sigma y", s.sigma_y == d.sigma_y, ds.c_str(), label("rsy"))) s.sigma_y = d.sigma_y;
     double_slider(label("sigma_y"), &s.sigma_y, lf::kSigmaMin, lf::kSigmaMax, "%.3g", true);
   }
-  // A reset or a change of one value can narrow another's range: repair rather than render an error.
+  // A reset or a change of one value can narrow another's range: repair rather than render an
+  // error.
   if (!(s == before) && !lf::settings_valid(g, s)) s = lf::make_valid(g, s);
 }
 
@@ -147,8 +152,9 @@ void Viewer::draw_param_panel() {
       ImGui::Text("grid %d rows x %d cols", g.rows(), g.cols());
     }
     ImGui::Checkbox("Micro-image grid (G)", &show_grid_);
-    ImGui::TextWrapped("Zoomed in, each MI also shows the block the %s tab reads (patch, and window).",
-                       tab_label(overlay_tab_));
+    ImGui::TextWrapped(
+        "Zoomed in, each MI also shows the block the %s tab reads (patch, and window).",
+        tab_label(overlay_tab_));
     return;
   }
   ImGui::Text("%s parameters", tab_label(tab_));

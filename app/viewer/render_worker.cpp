@@ -7,7 +7,8 @@ void RenderWorker::cancel_running() {
   if (running_ctx_) running_ctx_->cancel_group_execution();
 }
 
-RenderWorker::RenderWorker(std::function<void()> on_done) : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
+RenderWorker::RenderWorker(std::function<void()> on_done)
+    : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
 
 RenderWorker::~RenderWorker() {
   {
@@ -41,7 +42,8 @@ void RenderWorker::wait_idle() {
 
 bool RenderWorker::wait_idle_for(int ms) {
   std::unique_lock lock(mutex_);
-  return idle_.wait_for(lock, std::chrono::milliseconds(ms), [&] { return pending_.empty() && running_slot_ < 0; });
+  return idle_.wait_for(lock, std::chrono::milliseconds(ms),
+                        [&] { return pending_.empty() && running_slot_ < 0; });
 }
 
 void RenderWorker::run() {

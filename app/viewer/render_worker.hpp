@@ -5,6 +5,8 @@
 // newest request always wins and abandoned work stops early. Cancellation
 // reaches into lf::render through TBB: each task runs in its own
 // task_group_context, which cancels every parallel loop it started.
+#include <tbb/task_group.h>
+
 #include <atomic>
 #include <condition_variable>
 #include <functional>
@@ -13,15 +15,14 @@
 #include <mutex>
 #include <thread>
 
-#include <tbb/task_group.h>
-
 namespace lfapp {
 
 // What a task may ask while it runs: whether it was abandoned. The flag is
 // for code that polls (lf::EstimateHooks::cancel); TBB loops stop by themselves.
 class CancelToken {
  public:
-  CancelToken(tbb::task_group_context& ctx, const std::atomic<bool>& flag) : ctx_(ctx), flag_(flag) {}
+  CancelToken(tbb::task_group_context& ctx, const std::atomic<bool>& flag)
+      : ctx_(ctx), flag_(flag) {}
   bool cancelled() const { return flag_.load() || ctx_.is_group_execution_cancelled(); }
   const std::atomic<bool>* flag() const { return &flag_; }
 

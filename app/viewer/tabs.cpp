@@ -5,18 +5,24 @@
 namespace lfapp {
 namespace {
 
-constexpr const char* kLabels[kTabCount] = {"Light field", "AV", "SSP", "SSPB", "DM", "DB", "Depth"};
+constexpr const char* kLabels[kTabCount] = {"Light field", "AV", "SSP",  "SSPB",
+                                            "DM",          "DB", "Depth"};
 constexpr const char* kKeys[kTabCount] = {"lightfield", "av", "ssp", "sspb", "dm", "db", "depth"};
 
 }  // namespace
 
-const char* tab_label(Tab t) { return kLabels[int(t)]; }
-const char* tab_key(Tab t) { return kKeys[int(t)]; }
+const char* tab_label(Tab t) {
+  return kLabels[int(t)];
+}
+const char* tab_key(Tab t) {
+  return kKeys[int(t)];
+}
 
 Tab parse_tab(const std::string& key) {
   for (int i = 0; i < kTabCount; ++i)
     if (key == kKeys[i]) return Tab(i);
-  throw lf::InputError("--tab " + key + ": unknown tab; valid: lightfield, av, ssp, sspb, dm, db, depth");
+  throw lf::InputError("--tab " + key +
+                       ": unknown tab; valid: lightfield, av, ssp, sspb, dm, db, depth");
 }
 
 lf::Algorithm tab_algorithm(Tab t) {

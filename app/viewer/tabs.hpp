@@ -15,10 +15,16 @@ const char* tab_key(Tab t);    // "lightfield", "sspb", "depth": for options and
 // Throws lf::InputError naming the valid keys.
 Tab parse_tab(const std::string& key);
 
-inline bool renders_image(Tab t) { return t != Tab::LightField; }
-inline bool is_algorithm(Tab t) { return t != Tab::LightField && t != Tab::Depth; }
+inline bool renders_image(Tab t) {
+  return t != Tab::LightField;
+}
+inline bool is_algorithm(Tab t) {
+  return t != Tab::LightField && t != Tab::Depth;
+}
 // DM and DB: the all-in-focus tabs, where a click toggles the depth map.
-inline bool is_all_in_focus(Tab t) { return t == Tab::DM || t == Tab::DB; }
+inline bool is_all_in_focus(Tab t) {
+  return t == Tab::DM || t == Tab::DB;
+}
 // The algorithm whose parameters the tab edits (Depth: the estimator's, as DM).
 lf::Algorithm tab_algorithm(Tab t);
 

@@ -11,7 +11,9 @@ namespace lfapp {
 namespace {
 
 constexpr int kLoadSlot = 0;
-int render_slot(Tab t) { return 1 + int(t); }
+int render_slot(Tab t) {
+  return 1 + int(t);
+}
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -25,14 +27,20 @@ Viewer::Viewer(const ViewerOptions& options, std::function<void()> wake)
       wake_(std::move(wake)),
       worker_(std::make_unique<RenderWorker>(wake_)) {}
 
-Viewer::~Viewer() { worker_.reset(); }
+Viewer::~Viewer() {
+  worker_.reset();
+}
 
 LightFieldEntry* Viewer::current() {
   return selected_ >= 0 && selected_ < int(entries_.size()) ? &entries_[selected_] : nullptr;
 }
-const LightFieldEntry* Viewer::current() const { return const_cast<Viewer*>(this)->current(); }
+const LightFieldEntry* Viewer::current() const {
+  return const_cast<Viewer*>(this)->current();
+}
 
-lf::RenderSettings& Viewer::settings(Tab t) { return current()->settings[int(t)]; }
+lf::RenderSettings& Viewer::settings(Tab t) {
+  return current()->settings[int(t)];
+}
 
 void Viewer::add_source(const LightFieldSource& source, bool select_it) {
   LightFieldEntry e;
@@ -75,7 +83,8 @@ void Viewer::on_loaded(int index, std::shared_ptr<const lf::LightField> lf) {
   LightFieldEntry& e = entries_[index];
   e.lf = std::move(lf);
   e.state = LightFieldEntry::State::Loaded;
-  for (int t = 0; t < kTabCount; ++t) e.settings[t] = lf::default_settings(e.lf->grid, tab_algorithm(Tab(t)));
+  for (int t = 0; t < kTabCount; ++t)
+    e.settings[t] = lf::default_settings(e.lf->grid, tab_algorithm(Tab(t)));
   if (index == selected_) fit_mode_ = true;
 }
 
@@ -98,7 +107,8 @@ void Viewer::set_compare(bool on, Tab b) {
 }
 
 void Viewer::set_divider(double f) {
-  if (!(f >= 0.05 && f <= 0.95)) throw lf::InputError("divider " + std::to_string(f) + ": must be 0.05..0.95");
+  if (!(f >= 0.05 && f <= 0.95))
+    throw lf::InputError("divider " + std::to_string(f) + ": must be 0.05..0.95");
   divider_ = f;
 }
 
@@ -212,7 +222,8 @@ void Viewer::collect_results() {
       r.image = {};
       r.texture.reset();
     }
-    if (changed_at_[int(f.tab)]) timing_pending_ = Timing{f.tab, f.render_ms, f.prepare_ms, ms_since(t0), 0, false};
+    if (changed_at_[int(f.tab)])
+      timing_pending_ = Timing{f.tab, f.render_ms, f.prepare_ms, ms_since(t0), 0, false};
   }
 }
 
@@ -235,6 +246,8 @@ bool Viewer::busy() const {
   return !finished_.empty() || !loaded_.empty() || timing_pending_.has_value();
 }
 
-double Viewer::wake_after() const { return progress_ >= 0 ? 0.1 : -1; }
+double Viewer::wake_after() const {
+  return progress_ >= 0 ? 0.1 : -1;
+}
 
 }  // namespace lfapp

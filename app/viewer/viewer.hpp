@@ -104,7 +104,8 @@ class Viewer {
     Tab tab;
     Key key;
     lf::ImageF image;
-    lfgl::TexturePixels pixels;  // prepared on the worker: the UI thread only copies them to the GPU
+    lfgl::TexturePixels
+        pixels;  // prepared on the worker: the UI thread only copies them to the GPU
     DepthImage depth;
     std::string error;
     double render_ms = 0, prepare_ms = 0;
@@ -150,7 +151,8 @@ class Viewer {
   void draw_status_bar();
   void draw_centre();
   void draw_view(float x, float y, float w, float h);
-  void draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, float y1, float clip_x0, float clip_x1);
+  void draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, float y1, float clip_x0,
+                  float clip_x1);
   void draw_grid_overlay(ImDrawList* dl, float x0, float y0, float x1, float y1);
   void handle_view_input(float x, float y, float w, float h);
   void handle_keys();

@@ -1,10 +1,9 @@
 // The viewer's commands that scripts and the CLI use: parameters by name,
 // zoom and pan, and saving the rendering with its JSON sidecar.
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "lfview/error.hpp"
 #include "lfview/format.hpp"
@@ -51,19 +50,22 @@ int parse_int(const std::string& what, const std::string& text) {
 double parse_double(const std::string& what, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end || !std::isfinite(v)) throw lf::InputError(what + " '" + text + "': expected a number");
+  if (text.empty() || *end || !std::isfinite(v))
+    throw lf::InputError(what + " '" + text + "': expected a number");
   return v;
 }
 
 void check_int(const std::string& what, int v, const lf::IntRange& r) {
   if (!r.contains(v))
-    throw lf::InputError(what + " " + std::to_string(v) + ": valid here " + (r.odd ? "odd values " : "") +
-                         std::to_string(r.lo) + ".." + std::to_string(r.hi));
+    throw lf::InputError(what + " " + std::to_string(v) + ": valid here " +
+                         (r.odd ? "odd values " : "") + std::to_string(r.lo) + ".." +
+                         std::to_string(r.hi));
 }
 
 double check_double(const std::string& what, const std::string& text, double lo, double hi) {
   const double v = parse_double(what, text);
-  if (v < lo || v > hi) throw lf::InputError(what + " " + text + ": valid " + lf::fmt_num(lo) + ".." + lf::fmt_num(hi));
+  if (v < lo || v > hi)
+    throw lf::InputError(what + " " + text + ": valid " + lf::fmt_num(lo) + ".." + lf::fmt_num(hi));
   return v;
 }
 
@@ -75,22 +77,25 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
     throw lf::InputError("set " + name + ": no light field is loaded" + (e ? ": " + e->error : ""));
   const auto names = params_of(tab_);
   if (std::find(names.begin(), names.end(), name) == names.end())
-    throw lf::InputError("set " + name + ": the " + tab_label(tab_) + " tab has no such parameter; it has: " +
-                         join(names));
+    throw lf::InputError("set " + name + ": the " + tab_label(tab_) +
+                         " tab has no such parameter; it has: " + join(names));
   const lf::LensletGrid& g = e->lf->grid;
   lf::RenderSettings s = settings(tab_);
   const lf::ParamRanges r = lf::param_ranges(g, s);
   const std::string what = "set " + name;
   if (name == "pov") {
     const size_t comma = value.find(',');
-    if (comma == std::string::npos) throw lf::InputError(what + " '" + value + "': expected ROW,COL");
-    const int row = parse_int(what, value.substr(0, comma)), col = parse_int(what, value.substr(comma + 1));
+    if (comma == std::string::npos)
+      throw lf::InputError(what + " '" + value + "': expected ROW,COL");
+    const int row = parse_int(what, value.substr(0, comma)),
+              col = parse_int(what, value.substr(comma + 1));
     check_int(what + " row", row, r.pov_row);
     s.view.pov_row = row;
     check_int(what + " column", col, lf::param_ranges(g, s).pov_col);
     s.view.pov_col = col;
   } else if (name == "flip") {
-    if (value != "on" && value != "off") throw lf::InputError(what + " '" + value + "': expected on or off");
+    if (value != "on" && value != "off")
+      throw lf::InputError(what + " '" + value + "': expected on or off");
     s.view.flip = value == "on";
   } else if (name == "ps") {
     s.patch = parse_int(what, value);
@@ -116,7 +121,8 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
   } else if (name == "wsp") {
     s.wsp = check_double(what, value, 1, lf::kWspMax);
   }
-  if (!lf::settings_valid(g, s)) throw lf::InputError(what + " " + value + ": out of range with the other parameters");
+  if (!lf::settings_valid(g, s))
+    throw lf::InputError(what + " " + value + ": out of range with the other parameters");
   settings(tab_) = s;
 }
 
@@ -133,7 +139,8 @@ void Viewer::fit() {
 
 void Viewer::zoom_to(double pixel_zoom) {
   if (!(pixel_zoom >= 1.0 / 64 && pixel_zoom <= 64))
-    throw lf::InputError("zoom " + lf::fmt_num(pixel_zoom) + ": valid 1/64..64 screen pixels per image pixel");
+    throw lf::InputError("zoom " + lf::fmt_num(pixel_zoom) +
+                         ": valid 1/64..64 screen pixels per image pixel");
   pending_view_ops_.push_back([this, pixel_zoom] {
     const Placed p = placed(tab_);
     const lf::Vec2 centre{view_size_.x / 2, view_size_.y / 2};
@@ -154,7 +161,8 @@ void Viewer::save(const std::string& path) {
   const LightFieldEntry* e = current();
   const TabResult& r = results_[int(tab_)];
   if (!renders_image(tab_) || !e || !r.shown || r.image.empty())
-    throw lf::InputError("save " + path + ": the " + std::string(tab_label(tab_)) + " tab has no rendering to save");
+    throw lf::InputError("save " + path + ": the " + std::string(tab_label(tab_)) +
+                         " tab has no rendering to save");
   const lf::RenderSettings& s = r.shown->settings;
   const int bits = r.shown->depth ? 8 : e->lf->image.bits();
   lf::save_png(path, lf::quantize(r.image, bits));
@@ -175,7 +183,10 @@ void Viewer::save(const std::string& path) {
   const auto names = params_of(tab_);
   auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
   if (has("ps")) p["ps"] = s.patch;
-  if (has("ws")) p["ws"] = lf::resolve(e->lf->grid, lf::SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y}).window;
+  if (has("ws"))
+    p["ws"] =
+        lf::resolve(e->lf->grid, lf::SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y})
+            .window;
   if (has("sigma")) p["sigma"] = {s.sigma_x, s.sigma_y};
   if (has("block")) p["block"] = s.block;
   if (has("alpha")) p["alpha"] = s.alpha;

@@ -17,7 +17,8 @@ namespace {
 
 constexpr float kToolbarH = 30, kStatusH = 24, kLeftW = 210, kRightW = 270;
 constexpr ImGuiWindowFlags kPanel = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                    ImGuiWindowFlags_NoSavedSettings |
+                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
 
 bool begin_panel(const char* name, float x, float y, float w, float h, ImGuiWindowFlags extra = 0) {
   ImGui::SetNextWindowPos(ImVec2(x, y));
@@ -50,7 +51,8 @@ void Viewer::draw() {
     ImGui::End();
     ImGui::PopStyleVar();
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
-    if (begin_panel("##status", 0, ds.y - kStatusH, ds.x, kStatusH)) ImGui::TextUnformatted(status_text().c_str());
+    if (begin_panel("##status", 0, ds.y - kStatusH, ds.x, kStatusH))
+      ImGui::TextUnformatted(status_text().c_str());
     ImGui::End();
     ImGui::PopStyleVar();
   }
@@ -73,7 +75,8 @@ void Viewer::draw_toolbar() {
     ImGui::SetNextItemWidth(110);
     if (ImGui::BeginCombo("##compare_b", tab_label(compare_tab_))) {
       for (int i = 0; i < kTabCount; ++i)
-        if (Tab(i) != tab_ && ImGui::Selectable(tab_label(Tab(i)), Tab(i) == compare_tab_)) compare_tab_ = Tab(i);
+        if (Tab(i) != tab_ && ImGui::Selectable(tab_label(Tab(i)), Tab(i) == compare_tab_))
+          compare_tab_ = Tab(i);
       ImGui::EndCombo();
     }
   }
@@ -106,13 +109,14 @@ void Viewer::draw_file_panel() {
   ImGui::Separator();
   for (int i = 0; i < int(entries_.size()); ++i) {
     const LightFieldEntry& e = entries_[i];
-    const char* state = e.state == LightFieldEntry::State::Loading  ? " (loading)"
-                        : e.state == LightFieldEntry::State::Failed ? " (failed)"
+    const char* state = e.state == LightFieldEntry::State::Loading    ? " (loading)"
+                        : e.state == LightFieldEntry::State::Failed   ? " (failed)"
                         : e.state == LightFieldEntry::State::Unloaded ? " (not loaded)"
                                                                       : "";
     std::string label = e.label + state + "##lf" + std::to_string(i);
     if (ImGui::Selectable(label.c_str(), i == selected_)) select(i);
-    if (e.state == LightFieldEntry::State::Failed && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", e.error.c_str());
+    if (e.state == LightFieldEntry::State::Failed && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", e.error.c_str());
   }
   ImGui::Spacing();
   ImGui::Separator();
@@ -174,7 +178,8 @@ std::string Viewer::status_text() const {
   char buf[512];
   std::string s = tab_label(t);
   if (p.width > 0) {
-    std::snprintf(buf, sizeof buf, "  %d x %d px   zoom %.3gx", p.width, p.height, lf::pixel_zoom(view_, p.placement));
+    std::snprintf(buf, sizeof buf, "  %d x %d px   zoom %.3gx", p.width, p.height,
+                  lf::pixel_zoom(view_, p.placement));
     s += buf;
   }
   if (hover_.active && p.width > 0) {
@@ -185,7 +190,8 @@ std::string Viewer::status_text() const {
     const lf::LensletGrid& g = e->lf->grid;
     if (inside && t == Tab::LightField) {
       if (auto hit = lf::locate_mi(g, x, y)) {
-        std::snprintf(buf, sizeof buf, "   MI (%d, %d) pixel (%d, %d)", hit->row, hit->col, hit->r, hit->c);
+        std::snprintf(buf, sizeof buf, "   MI (%d, %d) pixel (%d, %d)", hit->row, hit->col, hit->r,
+                      hit->c);
         s += buf;
       } else {
         s += "   between micro images";
@@ -193,7 +199,8 @@ std::string Viewer::status_text() const {
       const lf::Image& im = e->lf->image;
       const double scale = im.max_value();
       s += im.bits() == 16 ? "   RGB16" : "   RGB";
-      for (int c = 0; c < std::min(3, im.channels()); ++c) s += " " + std::to_string(int(im.get(x, y, c) * scale + 0.5));
+      for (int c = 0; c < std::min(3, im.channels()); ++c)
+        s += " " + std::to_string(int(im.get(x, y, c) * scale + 0.5));
     } else if (inside) {
       const TabResult& r = results_[int(t)];
       const int cell = int(p.placement.scale.x);
@@ -206,13 +213,14 @@ std::string Viewer::status_text() const {
       } else if (!r.image.empty()) {
         s += "   RGB";
         for (int c = 0; c < 3; ++c)
-          s += " " + std::to_string(int(r.image.at(x, y, std::min(c, r.image.channels - 1)) * 255 + 0.5f));
+          s += " " + std::to_string(
+                         int(r.image.at(x, y, std::min(c, r.image.channels - 1)) * 255 + 0.5f));
       }
     }
   }
   if (!options_.deterministic && timing_.valid) {
-    std::snprintf(buf, sizeof buf, "   %s: render %.0f ms, change to frame %.0f ms", tab_label(timing_.tab),
-                  timing_.render_ms, timing_.change_to_frame_ms);
+    std::snprintf(buf, sizeof buf, "   %s: render %.0f ms, change to frame %.0f ms",
+                  tab_label(timing_.tab), timing_.render_ms, timing_.change_to_frame_ms);
     s += buf;
   }
   return s;

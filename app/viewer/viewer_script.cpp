@@ -16,11 +16,11 @@ namespace {
 // Words each command takes: {min, max}.
 const std::map<std::string, std::pair<int, int>>& arity() {
   static const std::map<std::string, std::pair<int, int>> a = {
-      {"open", {1, 2}},  {"select", {1, 1}},     {"tab", {1, 1}},   {"set", {2, 2}},
-      {"grid", {1, 1}},  {"compare", {1, 2}},    {"depth", {1, 1}}, {"fullscreen", {1, 1}},
-      {"fit", {0, 0}},   {"zoom", {1, 1}},       {"pan", {2, 2}},   {"hover", {2, 2}},
-      {"wheel", {1, 1}}, {"drag", {2, 2}},       {"click", {0, 0}}, {"key", {1, 1}},
-      {"frames", {1, 1}}, {"wait", {0, 0}},      {"save", {1, 1}},  {"time-change", {2, 2}},
+      {"open", {1, 2}},   {"select", {1, 1}},  {"tab", {1, 1}},   {"set", {2, 2}},
+      {"grid", {1, 1}},   {"compare", {1, 2}}, {"depth", {1, 1}}, {"fullscreen", {1, 1}},
+      {"fit", {0, 0}},    {"zoom", {1, 1}},    {"pan", {2, 2}},   {"hover", {2, 2}},
+      {"wheel", {1, 1}},  {"drag", {2, 2}},    {"click", {0, 0}}, {"key", {1, 1}},
+      {"frames", {1, 1}}, {"wait", {0, 0}},    {"save", {1, 1}},  {"time-change", {2, 2}},
       {"quit", {0, 0}}};
   return a;
 }
@@ -29,24 +29,32 @@ bool on_off(const ScriptCommand& c) {
   const std::string& v = c.words[1];
   if (v == "on") return true;
   if (v == "off") return false;
-  throw lf::InputError("script line " + std::to_string(c.line) + ": " + c.words[0] + " '" + v + "': expected on or off");
+  throw lf::InputError("script line " + std::to_string(c.line) + ": " + c.words[0] + " '" + v +
+                       "': expected on or off");
 }
 
 double number(const ScriptCommand& c, size_t i) {
   char* end = nullptr;
   const double v = std::strtod(c.words[i].c_str(), &end);
   if (*end || c.words[i].empty())
-    throw lf::InputError("script line " + std::to_string(c.line) + ": " + c.words[0] + " '" + c.words[i] +
-                         "': expected a number");
+    throw lf::InputError("script line " + std::to_string(c.line) + ": " + c.words[0] + " '" +
+                         c.words[i] + "': expected a number");
   return v;
 }
 
 int key_code(const ScriptCommand& c, std::string name, bool& ctrl) {
-  static const std::map<std::string, int> keys = {
-      {"f", GLFW_KEY_F},         {"g", GLFW_KEY_G},          {"c", GLFW_KEY_C},
-      {"d", GLFW_KEY_D},         {"s", GLFW_KEY_S},          {"1", GLFW_KEY_1},
-      {"f11", GLFW_KEY_F11},     {"escape", GLFW_KEY_ESCAPE}, {"plus", GLFW_KEY_EQUAL},
-      {"minus", GLFW_KEY_MINUS}, {"[", GLFW_KEY_LEFT_BRACKET}, {"]", GLFW_KEY_RIGHT_BRACKET}};
+  static const std::map<std::string, int> keys = {{"f", GLFW_KEY_F},
+                                                  {"g", GLFW_KEY_G},
+                                                  {"c", GLFW_KEY_C},
+                                                  {"d", GLFW_KEY_D},
+                                                  {"s", GLFW_KEY_S},
+                                                  {"1", GLFW_KEY_1},
+                                                  {"f11", GLFW_KEY_F11},
+                                                  {"escape", GLFW_KEY_ESCAPE},
+                                                  {"plus", GLFW_KEY_EQUAL},
+                                                  {"minus", GLFW_KEY_MINUS},
+                                                  {"[", GLFW_KEY_LEFT_BRACKET},
+                                                  {"]", GLFW_KEY_RIGHT_BRACKET}};
   ctrl = name.rfind("ctrl+", 0) == 0;
   if (ctrl) name = name.substr(5);
   auto it = keys.find(name);
@@ -76,11 +84,14 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
       auto it = arity().find(c.words[0]);
       const int args = int(c.words.size()) - 1;
       if (it == arity().end())
-        throw lf::InputError(origin + " line " + std::to_string(n) + ": unknown command '" + c.words[0] + "'");
+        throw lf::InputError(origin + " line " + std::to_string(n) + ": unknown command '" +
+                             c.words[0] + "'");
       if (args < it->second.first || args > it->second.second)
-        throw lf::InputError(origin + " line " + std::to_string(n) + ": '" + c.words[0] + "' takes " +
-                             std::to_string(it->second.first) +
-                             (it->second.second > it->second.first ? " to " + std::to_string(it->second.second) : "") +
+        throw lf::InputError(origin + " line " + std::to_string(n) + ": '" + c.words[0] +
+                             "' takes " + std::to_string(it->second.first) +
+                             (it->second.second > it->second.first
+                                  ? " to " + std::to_string(it->second.second)
+                                  : "") +
                              " values, got " + std::to_string(args));
       out.push_back(std::move(c));
     }
@@ -122,10 +133,12 @@ lfgl::HeadlessInput ScriptRunner::before_frame(Viewer& v) {
 bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
   const std::string& cmd = c.words[0];
   auto word = [&](size_t i) { return c.words[i]; };
-  const bool input = cmd == "hover" || cmd == "wheel" || cmd == "drag" || cmd == "click" || cmd == "key";
+  const bool input =
+      cmd == "hover" || cmd == "wheel" || cmd == "drag" || cmd == "click" || cmd == "key";
   if (input && !headless_)
-    throw lf::InputError("script line " + std::to_string(c.line) + ": '" + cmd +
-                         "' works only in lfview shot; in a window the real mouse and keyboard are used");
+    throw lf::InputError(
+        "script line " + std::to_string(c.line) + ": '" + cmd +
+        "' works only in lfview shot; in a window the real mouse and keyboard are used");
   if (cmd == "open") {
     LightFieldSource s;
     s.path = word(1);
@@ -201,9 +214,10 @@ bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
     const Viewer::Timing t = v.last_timing();
     char line[256];
     std::snprintf(line, sizeof line,
-                  "time-change %s on %s: render %.1f ms, texture %.1f + upload %.1f ms, change to frame %.1f ms",
-                  time_change_.what.c_str(), tab_label(t.tab), t.render_ms, t.prepare_ms, t.upload_ms,
-                  t.change_to_frame_ms);
+                  "time-change %s on %s: render %.1f ms, texture %.1f + upload %.1f ms, change to "
+                  "frame %.1f ms",
+                  time_change_.what.c_str(), tab_label(t.tab), t.render_ms, t.prepare_ms,
+                  t.upload_ms, t.change_to_frame_ms);
     if (print) print(line);
     time_change_ = {};
   } else if (cmd == "quit") {

@@ -36,7 +36,9 @@ class ScriptRunner {
   // Before each frame: runs commands until one needs frames to pass, and
   // returns the input for the next frame. Throws lf::InputError on bad values.
   lfgl::HeadlessInput before_frame(Viewer& viewer);
-  bool done() const { return next_ >= commands_.size() && frames_left_ == 0 && script_input_.empty(); }
+  bool done() const {
+    return next_ >= commands_.size() && frames_left_ == 0 && script_input_.empty();
+  }
   bool quit() const { return quit_; }
   // What the last command printed (time-change), for the caller to show.
   std::function<void(const std::string&)> print;

@@ -57,7 +57,8 @@ bool DisparityKey::operator==(const DisparityKey& o) const {
 
 std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
                                                         const DisparityParams& params,
-                                                        bool reference, const EstimateHooks& hooks) {
+                                                        bool reference,
+                                                        const EstimateHooks& hooks) {
   const DisparityParams p = resolve(lf.grid, params);  // invalid input throws before any caching
   DisparityKey key{image_fingerprint(lf.image),
                    lf.grid.spec(),

@@ -162,7 +162,8 @@ class Monitor {
 };
 
 template <class T, int C, int Cc>
-DisparityMap run(const LightField& lf, const DisparityParams& p, const T* samples, const EstimateHooks& hooks) {
+DisparityMap run(const LightField& lf, const DisparityParams& p, const T* samples,
+                 const EstimateHooks& hooks) {
   const Estimator<T, C, Cc> est(lf, p, samples);
   const int rows = lf.grid.rows(), cols = lf.grid.cols();
   DisparityMap K(rows, cols);
@@ -202,7 +203,8 @@ DisparityMap run(const LightField& lf, const DisparityParams& p, const T* sample
 
 }  // namespace
 
-DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params, const EstimateHooks& hooks) {
+DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params,
+                                const EstimateHooks& hooks) {
   const DisparityParams p = resolve(lf.grid, params);
   return detail::with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;

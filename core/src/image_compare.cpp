@@ -8,7 +8,8 @@
 
 namespace lf {
 
-CompareResult compare_images(const Image& actual, const Image& reference, const CompareTolerance& t) {
+CompareResult compare_images(const Image& actual, const Image& reference,
+                             const CompareTolerance& t) {
   CompareResult r;
   r.same_shape = actual.width() == reference.width() && actual.height() == reference.height() &&
                  actual.channels() == reference.channels();
@@ -37,11 +38,13 @@ CompareResult compare_images(const Image& actual, const Image& reference, const 
 std::string CompareResult::summary() const {
   if (!same_shape) return "the images differ in size or channel count";
   char line[256];
-  std::snprintf(line, sizeof line,
-                "%zu of %zu pixels (%.4f%%) over the threshold; worst at (%d, %d) channel %d: actual %s, "
-                "reference %s (difference %s 8-bit steps)",
-                pixels_over, pixels, share_over * 100, worst_x, worst_y, worst_channel, fmt_num(worst_actual).c_str(),
-                fmt_num(worst_reference).c_str(), fmt_num(worst_difference).c_str());
+  std::snprintf(
+      line, sizeof line,
+      "%zu of %zu pixels (%.4f%%) over the threshold; worst at (%d, %d) channel %d: actual %s, "
+      "reference %s (difference %s 8-bit steps)",
+      pixels_over, pixels, share_over * 100, worst_x, worst_y, worst_channel,
+      fmt_num(worst_actual).c_str(), fmt_num(worst_reference).c_str(),
+      fmt_num(worst_difference).c_str());
   return line;
 }
 
@@ -58,7 +61,8 @@ Image difference_image(const Image& actual, const Image& reference, double thres
         out.set(x, y, 1, 0);
         out.set(x, y, 2, 0);
       } else {
-        for (int c = 0; c < 3; ++c) out.set(x, y, c, reference.get(x, y, std::min(c, reference.channels() - 1)) / 4);
+        for (int c = 0; c < 3; ++c)
+          out.set(x, y, c, reference.get(x, y, std::min(c, reference.channels() - 1)) / 4);
       }
     }
   return out;

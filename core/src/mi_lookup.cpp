@@ -19,8 +19,10 @@ int find_block(double origin, double pitch, int size, int count, int p, Start st
 
 std::optional<MiHit> locate_mi(const LensletGrid& g, int x, int y) {
   const GridSpec& s = g.spec();
-  const int j = find_block(s.origin_x, s.pitch_x, g.mi_width(), g.cols(), x, [&](int k) { return g.mi_left(k); });
-  const int i = find_block(s.origin_y, s.pitch_y, g.mi_height(), g.rows(), y, [&](int k) { return g.mi_top(k); });
+  const int j = find_block(s.origin_x, s.pitch_x, g.mi_width(), g.cols(), x,
+                           [&](int k) { return g.mi_left(k); });
+  const int i = find_block(s.origin_y, s.pitch_y, g.mi_height(), g.rows(), y,
+                           [&](int k) { return g.mi_top(k); });
   if (i < 0 || j < 0) return std::nullopt;
   return MiHit{i, j, y - g.mi_top(i), x - g.mi_left(j)};
 }

@@ -6,7 +6,9 @@
 namespace lf {
 namespace {
 
-int min_side(const LensletGrid& g) { return std::min(g.mi_width(), g.mi_height()); }
+int min_side(const LensletGrid& g) {
+  return std::min(g.mi_width(), g.mi_height());
+}
 
 // An n x n block anchored at centre - n/2 (block_origin) lies inside the MI.
 bool block_fits(const LensletGrid& g, const ViewParams& v, int n) {
@@ -15,11 +17,14 @@ bool block_fits(const LensletGrid& g, const ViewParams& v, int n) {
   return o.row >= 0 && o.col >= 0 && o.row + n <= g.mi_height() && o.col + n <= g.mi_width();
 }
 
-bool sigma_ok(double s) { return std::isfinite(s) && s > 0; }
+bool sigma_ok(double s) {
+  return std::isfinite(s) && s > 0;
+}
 
 // The contiguous run of values around s.*field that keeps s valid.
 template <class Field>
-IntRange scan(const LensletGrid& g, RenderSettings s, Field field, int lo_limit, int hi_limit, bool odd) {
+IntRange scan(const LensletGrid& g, RenderSettings s, Field field, int lo_limit, int hi_limit,
+              bool odd) {
   const int v = s.*field, step = odd ? 2 : 1;
   IntRange r{v, v, odd};
   auto valid_at = [&](int x) {
@@ -73,15 +78,19 @@ bool settings_valid(const LensletGrid& g, const RenderSettings& s) {
     case Algorithm::SSPB: {
       if (s.patch % 2 == 0 || !block_fits(g, v, s.patch)) return false;
       const int w = s.window ? s.window : default_window(g, v, s.patch);
-      return w % 2 != 0 && w >= s.patch && block_fits(g, v, w) && sigma_ok(s.sigma_x) && sigma_ok(s.sigma_y);
+      return w % 2 != 0 && w >= s.patch && block_fits(g, v, w) && sigma_ok(s.sigma_x) &&
+             sigma_ok(s.sigma_y);
     }
     case Algorithm::DM:
     case Algorithm::DB: {
-      if (s.block % 2 == 0 || !block_fits(g, v, s.block) || !(s.alpha >= 0) || !std::isfinite(s.alpha)) return false;
+      if (s.block % 2 == 0 || !block_fits(g, v, s.block) || !(s.alpha >= 0) ||
+          !std::isfinite(s.alpha))
+        return false;
       int p = std::max(1, max_disparity(g, v, s.block));
       if (s.algorithm == Algorithm::DB) {
         if (p % 2 == 0) ++p;
-        if (!(s.wsp >= 1) || !std::isfinite(s.wsp) || !sigma_ok(s.sigma_x) || !sigma_ok(s.sigma_y)) return false;
+        if (!(s.wsp >= 1) || !std::isfinite(s.wsp) || !sigma_ok(s.sigma_x) || !sigma_ok(s.sigma_y))
+          return false;
       }
       return block_fits(g, v, p);
     }

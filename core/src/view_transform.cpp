@@ -15,7 +15,8 @@ ViewTransform fit_view(Vec2 scene, Vec2 view) {
   return t;
 }
 
-ViewTransform zoom_about(const ViewTransform& t, Vec2 p, double zoom, double min_zoom, double max_zoom) {
+ViewTransform zoom_about(const ViewTransform& t, Vec2 p, double zoom, double min_zoom,
+                         double max_zoom) {
   ViewTransform r;
   r.zoom = std::clamp(zoom, min_zoom, max_zoom);
   const Vec2 s = t.to_scene(p);  // this scene point stays under p
@@ -39,9 +40,12 @@ ImagePlacement raw_placement(const LensletGrid& g) {
   return {{g.spec().pitch_x, g.spec().pitch_y}, {g.spec().origin_x, g.spec().origin_y}};
 }
 
-ImagePlacement cell_placement(double cell) { return {{cell, cell}, {0, 0}}; }
+ImagePlacement cell_placement(double cell) {
+  return {{cell, cell}, {0, 0}};
+}
 
-Rect visible_image_rect(const ViewTransform& t, const ImagePlacement& p, Vec2 view, int width, int height) {
+Rect visible_image_rect(const ViewTransform& t, const ImagePlacement& p, Vec2 view, int width,
+                        int height) {
   const Vec2 a = p.to_image(t.to_scene({0, 0})), b = p.to_image(t.to_scene(view));
   Rect r{std::max(0.0, std::min(a.x, b.x)), std::max(0.0, std::min(a.y, b.y)),
          std::min(double(width), std::max(a.x, b.x)), std::min(double(height), std::max(a.y, b.y))};

@@ -38,10 +38,10 @@ TEST_CASE("locate_mi agrees with the rounded block positions of a fractional gri
 
 TEST_CASE("locate_mi: gaps between blocks, the origin margin and outside pixels hit nothing") {
   const lf::LensletGrid g(400, 300, lf::GridSpec{74.5, 74.5, 2, 2});
-  CHECK_FALSE(lf::locate_mi(g, 0, 10));   // left of the origin
-  CHECK_FALSE(lf::locate_mi(g, 10, 1));   // above it
-  CHECK_FALSE(lf::locate_mi(g, -1, -1));  // outside the image
-  CHECK_FALSE(lf::locate_mi(g, 399, 10)); // right of the last whole MI
+  CHECK_FALSE(lf::locate_mi(g, 0, 10));    // left of the origin
+  CHECK_FALSE(lf::locate_mi(g, 10, 1));    // above it
+  CHECK_FALSE(lf::locate_mi(g, -1, -1));   // outside the image
+  CHECK_FALSE(lf::locate_mi(g, 399, 10));  // right of the last whole MI
   // Block 0 covers columns 2..75, block 1 starts at floor(2 + 74.5 + 0.5) = 77: column 76 is a gap.
   CHECK(lf::locate_mi(g, 75, 10));
   CHECK_FALSE(lf::locate_mi(g, 76, 10));

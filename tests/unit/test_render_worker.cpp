@@ -1,7 +1,6 @@
 // The viewer's background worker: the newest request of a slot wins, a
 // running one is cancelled (through its TBB context and its flag).
 #include <doctest/doctest.h>
-
 #include <tbb/parallel_for.h>
 
 #include <atomic>

@@ -57,7 +57,8 @@ TEST_CASE("keep_in_view stops the scene from being panned out of sight") {
   const lf::ViewTransform k = lf::keep_in_view(t, {10, 10}, {400, 300}, 20);
   CHECK(k.pan.x == doctest::Approx(20 - 100));  // 20 px of the scene still visible at the left
   CHECK(k.pan.y == doctest::Approx(300 - 20));  // and at the bottom
-  const lf::ViewTransform ok = lf::keep_in_view(lf::fit_view({10, 10}, {400, 300}), {10, 10}, {400, 300}, 20);
+  const lf::ViewTransform ok =
+      lf::keep_in_view(lf::fit_view({10, 10}, {400, 300}), {10, 10}, {400, 300}, 20);
   CHECK(ok.pan.x == doctest::Approx(lf::fit_view({10, 10}, {400, 300}).pan.x));
 }
 

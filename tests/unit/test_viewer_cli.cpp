@@ -2,11 +2,10 @@
 // exit codes, scripts and saving, and of `lfview` without a command.
 #include <doctest/doctest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "lfview/image_io.hpp"
@@ -17,7 +16,8 @@ using lftest::run_lfview;
 
 TEST_CASE("shot: a missing reference fails with exit 4 and leaves the actual picture") {
   const std::string dir = lftest::scratch_dir("shot_missing");
-  const auto r = run_lfview({"shot", "--size", "320x200", "-o", dir + "/a.png", "--reference", dir + "/none.png"});
+  const auto r = run_lfview(
+      {"shot", "--size", "320x200", "-o", dir + "/a.png", "--reference", dir + "/none.png"});
   CHECK(r.exit_code == 4);
   CHECK(r.err.find("missing") != std::string::npos);
   CHECK(fs::exists(dir + "/a.png"));
@@ -26,10 +26,11 @@ TEST_CASE("shot: a missing reference fails with exit 4 and leaves the actual pic
 TEST_CASE("shot: a different picture fails with exit 1, names the worst pixel and writes a diff") {
   const std::string dir = lftest::scratch_dir("shot_differs");
   REQUIRE(run_lfview({"shot", "--size", "320x200", "-o", dir + "/ref.png"}).exit_code == 0);
-  const auto same = run_lfview({"shot", "--size", "320x200", "-o", dir + "/same.png", "--reference", dir + "/ref.png"});
+  const auto same = run_lfview(
+      {"shot", "--size", "320x200", "-o", dir + "/same.png", "--reference", dir + "/ref.png"});
   CHECK(same.exit_code == 0);  // deterministic: the same state gives the same picture
-  const auto r = run_lfview(
-      {"shot", "--size", "320x200", "--ps", "11", "-o", dir + "/b.png", "--reference", dir + "/ref.png"});
+  const auto r = run_lfview({"shot", "--size", "320x200", "--ps", "11", "-o", dir + "/b.png",
+                             "--reference", dir + "/ref.png"});
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("worst at (") != std::string::npos);
   CHECK(r.err.find("reference ") != std::string::npos);
@@ -40,14 +41,15 @@ TEST_CASE("shot: a different picture fails with exit 1, names the worst pixel an
 TEST_CASE("shot: a reference of another size fails with exit 3") {
   const std::string dir = lftest::scratch_dir("shot_size");
   REQUIRE(run_lfview({"shot", "--size", "320x200", "-o", dir + "/ref.png"}).exit_code == 0);
-  const auto r = run_lfview({"shot", "--size", "320x240", "-o", dir + "/b.png", "--reference", dir + "/ref.png"});
+  const auto r = run_lfview(
+      {"shot", "--size", "320x240", "-o", dir + "/b.png", "--reference", dir + "/ref.png"});
   CHECK(r.exit_code == 3);
 }
 
 TEST_CASE("shot: --update writes the reference") {
   const std::string dir = lftest::scratch_dir("shot_update");
-  const auto r =
-      run_lfview({"shot", "--size", "320x200", "-o", dir + "/a.png", "--reference", dir + "/ref.png", "--update"});
+  const auto r = run_lfview({"shot", "--size", "320x200", "-o", dir + "/a.png", "--reference",
+                             dir + "/ref.png", "--update"});
   CHECK(r.exit_code == 0);
   CHECK(lf::load_image(dir + "/ref.png").width() == 320);
 }
@@ -73,8 +75,8 @@ TEST_CASE("shot: out-of-range parameters are refused with the valid range, exit 
 
 TEST_CASE("shot: a script saves the rendering with a JSON sidecar of its parameters") {
   const std::string dir = lftest::scratch_dir("shot_save");
-  const auto r = run_lfview({"shot", "--size", "320x200", "--tab", "sspb", "--ps", "9", "--sigma", "3", "--do",
-                             "save " + dir + "/r.png", "-o", dir + "/a.png"});
+  const auto r = run_lfview({"shot", "--size", "320x200", "--tab", "sspb", "--ps", "9", "--sigma",
+                             "3", "--do", "save " + dir + "/r.png", "-o", dir + "/a.png"});
   REQUIRE(r.exit_code == 0);
   const lf::Image im = lf::load_image(dir + "/r.png");
   CHECK(im.width() == 32 * 9);
@@ -90,8 +92,8 @@ TEST_CASE("shot: a script saves the rendering with a JSON sidecar of its paramet
 
 TEST_CASE("shot: time-change reports the time from a parameter change to the new frame") {
   const std::string dir = lftest::scratch_dir("shot_time");
-  const auto r = run_lfview({"shot", "--size", "320x200", "--tab", "ssp", "--do", "time-change ps 9", "-o",
-                             dir + "/a.png"});
+  const auto r = run_lfview({"shot", "--size", "320x200", "--tab", "ssp", "--do",
+                             "time-change ps 9", "-o", dir + "/a.png"});
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("time-change ps 9 on SSP: render ") != std::string::npos);
   CHECK(r.out.find("change to frame ") != std::string::npos);
@@ -110,4 +112,37 @@ TEST_CASE("lfview without a command and without a display prints the help") {
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("Subcommands:") != std::string::npos);
   CHECK(r.out.find("view") != std::string::npos);
+}
+
+TEST_CASE("shot: light fields open from files, by option and by the script's open command") {
+  const std::string dir = lftest::scratch_dir("shot_open");
+  // SSP with PS = the MI size copies every MI whole: the demo's lenslet image itself.
+  REQUIRE(run_lfview({"render", "demo", "--algo", "ssp", "--ps", "37", "-o", dir + "/raw.png"})
+              .exit_code == 0);
+  auto r = run_lfview({"shot", dir + "/raw.png", "--mi", "37", "--tab", "lightfield", "--hover",
+                       "450,300", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 0);
+  r = run_lfview({"shot", "--do",
+                  "open " + dir + "/raw.png 37; tab ssp; set ps 9; save " + dir + "/b.png", "-o",
+                  dir + "/c.png"});
+  CHECK(r.exit_code == 0);
+  CHECK(lf::load_image(dir + "/b.png").width() == 32 * 9);
+  // A missing file shows its error in the viewer; using it from a script is an error naming it.
+  r = run_lfview({"shot", "--do", "open " + dir + "/none.png 37; set ps 9", "-o", dir + "/d.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("none.png") != std::string::npos);
+  r = run_lfview({"shot", dir + "/raw.png", "-o", dir + "/e.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--mi is required") != std::string::npos);
+}
+
+TEST_CASE("view without a display is an error that points to shot") {
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  unsetenv("DISPLAY");
+  const auto r = run_lfview({"view", "--frames", "1"});
+  if (display) setenv("DISPLAY", saved.c_str(), 1);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("no display") != std::string::npos);
+  CHECK(r.err.find("lfview shot") != std::string::npos);
 }

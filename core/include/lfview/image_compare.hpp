@@ -28,7 +28,8 @@ struct CompareResult {
   std::string summary() const;
 };
 
-CompareResult compare_images(const Image& actual, const Image& reference, const CompareTolerance& tolerance = {});
+CompareResult compare_images(const Image& actual, const Image& reference,
+                             const CompareTolerance& tolerance = {});
 
 // A picture of the differences for a failing test: the reference dimmed to a
 // quarter, samples within the threshold kept dim, pixels over it in red
