@@ -8,8 +8,10 @@ namespace lfapp {
 
 void register_info(CLI::App& app);
 void register_render(CLI::App& app);
+void register_vote(CLI::App& app);
 void register_depth(CLI::App& app);
 void register_batch(CLI::App& app);
+void register_analyze(CLI::App& app);
 void register_view(CLI::App& app);
 void register_shot(CLI::App& app);
 

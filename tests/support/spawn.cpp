@@ -1,0 +1,116 @@
+#include "support/spawn.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+namespace lftest {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Spawned spawn_lfview(const std::vector<std::string>& args) { return spawn_lfview_env(args, {}); }
+
+Spawned spawn_lfview_env(const std::vector<std::string>& args, const std::vector<std::string>& env_extra) {
+  static int counter = 0;
+  std::filesystem::create_directories(LFVIEW_SCRATCH_DIR);
+  Spawned s;
+  const std::string base = std::string(LFVIEW_SCRATCH_DIR) + "/spawn-" + std::to_string(getpid()) + "-" +
+                           std::to_string(counter++);
+  s.out_path = base + ".out";
+  s.err_path = base + ".err";
+  std::vector<std::string> argv_s = {LFVIEW_BINARY};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, s.out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, s.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> env_s;
+  for (char** e = environ; *e; ++e) env_s.push_back(*e);
+  env_s.insert(env_s.end(), env_extra.begin(), env_extra.end());
+  std::vector<char*> envp;
+  for (auto& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  if (posix_spawn(&s.pid, argv[0], &fa, nullptr, argv.data(), envp.data()) != 0) s.pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return s;
+}
+
+bool wait_for_output(const Spawned& s, const std::string& text, double limit_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (read_text(s.out_path).find(text) != std::string::npos) return true;
+    int status = 0;
+    if (waitpid(s.pid, &status, WNOHANG) == s.pid) return read_text(s.out_path).find(text) != std::string::npos;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+int kill_and_reap(const Spawned& s, int signal) {
+  ::kill(s.pid, signal);
+  int status = 0;
+  waitpid(s.pid, &status, 0);
+  return status;
+}
+
+}  // namespace lftest
+
+namespace lftest {
+
+VirtualDisplay::VirtualDisplay() {
+  const char* xvfb = "/usr/bin/Xvfb";
+  if (access(xvfb, X_OK) != 0) return;
+  std::filesystem::create_directories(LFVIEW_SCRATCH_DIR);
+  const std::string fd_file = std::string(LFVIEW_SCRATCH_DIR) + "/xvfb-" + std::to_string(getpid()) + ".display";
+  std::vector<std::string> argv_s = {xvfb, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"};
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 3, fd_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (posix_spawn(&pid_, xvfb, &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  // Xvfb writes the display number once it accepts connections.
+  for (int i = 0; i < 2000 && pid_ > 0; ++i) {
+    const std::string n = read_text(fd_file);
+    if (!n.empty() && n.back() == '\n') {
+      display_ = n.substr(0, n.size() - 1);
+      display_.insert(0, 1, ':');
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::filesystem::remove(fd_file);
+}
+
+VirtualDisplay::~VirtualDisplay() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGTERM);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+}
+
+}  // namespace lftest
