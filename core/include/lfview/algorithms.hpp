@@ -35,6 +35,7 @@ struct RenderSettings {
   // through shared_disparity_cache(), so rendering again with another WSP,
   // sigma or flip never estimates again.
   std::shared_ptr<const DisparityMap> disparity;
+  bool operator==(const RenderSettings&) const = default;
 };
 
 // The estimation parameters of DM/DB settings (block, alpha, PoV, limit).
