@@ -15,3 +15,4 @@ target_compile_definitions(lfview_tests PRIVATE
   LFVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LFVIEW_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 doctest_discover_tests(lfview_tests)
+include(${CMAKE_CURRENT_SOURCE_DIR}/screenshots.cmake)

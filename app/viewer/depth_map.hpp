@@ -1,0 +1,32 @@
+#pragma once
+// Disparity maps in the viewer: estimated through lf's shared cache (so DM,
+// DB and the Depth tab with the same block, alpha and PoV estimate once) with
+// progress and cancellation, and drawn colour-mapped, one pixel per MI.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "lfview/algorithms.hpp"
+#include "viewer/render_worker.hpp"
+
+namespace lfapp {
+
+// The map for DM/DB/Depth settings; null when the request was cancelled.
+// The estimate runs outside the task's cancellable TBB context, so a cancelled
+// render never leaves a half-estimated map in the cache; it stops through
+// lf::EstimateHooks instead. Throws lf::InputError.
+std::shared_ptr<const lf::DisparityMap> estimate_for_view(
+    const lf::LightField& lf, const lf::RenderSettings& s, const CancelToken& cancel,
+    const std::function<void(float)>& progress);
+
+struct DepthImage {
+  lf::ImageF colour;   // cols x rows, RGB
+  std::vector<int> k;  // row-major K values
+  int k_min = 0, k_max = 0;
+};
+
+// Colour-maps K with lf::disparity_colour over the map's own range, as
+// `lfview depth` does.
+DepthImage depth_image(const lf::DisparityMap& map);
+
+}  // namespace lfapp
