@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lfview/error.hpp"
 #include "lfview/image_io.hpp"
 #include "lfview/schedule.hpp"
 #include "lfview/session.hpp"
@@ -96,7 +97,11 @@ TEST_CASE("crash safety: killed at any moment, the file holds only whole rows an
     const auto rows = lf::read_votes_file(f.votes_path);  // throws on a torn row
     CHECK(rows.size() >= before + size_t(k));
     CHECK(lftest::read_text(f.votes_path).back() == '\n');
-    CHECK(resume_point(f) == rows.size());
+    // The kill may land after the last vote: then there is nothing to resume.
+    if (rows.size() < 20)
+      CHECK(resume_point(f) == rows.size());
+    else
+      CHECK_THROWS_WITH_AS(resume_point(f), doctest::Contains("has already voted all 20"), lf::InputError);
     for (size_t i = 0; i < rows.size(); ++i) CHECK(rows[i].trial == std::to_string(i + 1));
     before = rows.size();
     if (before >= 20) break;
