@@ -124,12 +124,15 @@ void register_synth(CLI::App& app) {
       ->expected(2);
   cmd->add_option("--seed", o->seed,
                   "Seed of the noise; it also offsets every texture seed (1 keeps them as "
-                  "written). Default 1.");
+                  "written). Default 1.")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--noise", o->noise,
-                  "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0.");
+                  "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0.")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--vignetting", o->vignetting,
                   "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI "
-                  "centre. Default 0.");
+                  "centre. Default 0.")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--dead", o->dead,
                   "A dead micro image ROW,COL, set to black; repeat for more. Default none.");
   cmd->add_flag("--flip", o->flip,

@@ -82,6 +82,8 @@ TEST_CASE("synth cli: bad input exits 2 with one line and writes nothing") {
            {"synth", "plane", "--mi", "abc", "-o", dir + "/a.png"},
            {"synth", "plane", "--dead", "99,99", "-o", dir + "/a.png"},
            {"synth", "plane", "--vignetting", "2", "-o", dir + "/a.png"},
+           {"synth", "plane", "--noise", "-1", "-o", dir + "/a.png"},
+           {"synth", "plane", "--seed", "-3", "-o", dir + "/a.png"},
            {"synth", "plane", "-o", dir + "/a.jpg"},
            {"synth", "plane"}}) {
     auto r = lftest::run_lfview(args);
