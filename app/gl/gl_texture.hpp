@@ -1,14 +1,15 @@
 #pragma once
 // An OpenGL texture holding an lf::Image or lf::ImageF for ImGui to draw
 // (ImGui::Image / ImDrawList::AddImage take id()). Uploads convert to RGBA8
-// in strips, so a 7104x5328 light field needs no full-size temporary, and
-// build mipmaps, so the GPU shows any size at screen resolution: zoomed out it
+// (in parallel) and come with mipmaps built on the CPU, so the GPU shows any
+// size at screen resolution: zoomed out it
 // samples a smaller level, zoomed in it magnifies with nearest texels (sharp
 // pixels). An image larger than GL_MAX_TEXTURE_SIZE is box-filtered down by
 // powers of two first; uv coordinates stay 0..1 either way.
 // Needs a current context and load_gl(). Alpha is ignored: textures are opaque.
 #include <cstdint>
 
+#include "gl/texture_pixels.hpp"
 #include "lfview/image.hpp"
 
 namespace lfgl {
@@ -22,6 +23,9 @@ class GlTexture {
   GlTexture(const GlTexture&) = delete;
   GlTexture& operator=(const GlTexture&) = delete;
 
+  // Prepared pixels (prepare_texture, e.g. on a worker thread): only the
+  // copy to the GPU happens here.
+  void upload(const TexturePixels& pixels);
   void upload(const lf::Image& image);
   void upload(const lf::ImageF& image);
   void reset();
@@ -35,11 +39,13 @@ class GlTexture {
   void* id() const { return reinterpret_cast<void*>(uintptr_t(name_)); }
 
  private:
-  template <class RowFn>
-  void upload_rows(int width, int height, RowFn&& row_to_rgba8);
+  void upload_too_large(const TexturePixels& pixels, int limit);
   unsigned name_ = 0;
   int width_ = 0, height_ = 0, reduction_ = 1;
 };
+
+// GL_MAX_TEXTURE_SIZE of the current context.
+int max_texture_size();
 
 // Reads the bound framebuffer (width x height from the bottom-left) into a
 // top-down 8-bit RGB image: GL rows are bottom-up, images are top-down.
