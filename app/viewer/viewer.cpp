@@ -46,7 +46,8 @@ void Viewer::add_source(const LightFieldSource& source, bool select_it) {
   LightFieldEntry e;
   e.source = source;
   e.label = source_label(source);
-  if (!source.pitch.empty()) pitch_input_ = source.pitch;  // the next file opened likely has the same camera
+  if (!source.pitch.empty())
+    pitch_input_ = source.pitch;  // the next file opened likely has the same camera
   entries_.push_back(std::move(e));
   if (select_it || selected_ < 0) select(int(entries_.size()) - 1);
 }
