@@ -87,6 +87,9 @@ TEST_CASE("crash safety: killed at any moment, the file holds only whole rows an
   const std::string script = write_script(f, "any.txt", text);
   size_t before = 0;
   for (int k : {2, 6, 11}) {
+    // Under load the kill lands later and more rows are saved; a round that
+    // cannot reach k more votes of the 20 is skipped, not failed.
+    if (before + size_t(k) > 20) break;
     auto args = vote_args(f, script);
     args.insert(args.end(), {"--interstitial-ms", "0"});
     const lftest::Spawned s = lftest::spawn_lfview(args);

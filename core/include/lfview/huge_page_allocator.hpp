@@ -2,8 +2,8 @@
 // An allocator for large pixel buffers that asks the kernel for transparent
 // huge pages. On the virtual machines this project runs on, a first touch of
 // a 4 KiB page costs ~20 us, so zero-filling a 52 MB render target took 290 ms
-// with 4 KiB pages and 4 ms with 2 MiB pages (measured here). Small buffers
-// use the ordinary heap.
+// with 4 KiB pages and 4 ms with 2 MiB pages (measured here). Buffers under
+// 256 KiB use the ordinary heap.
 #include <cstddef>
 #include <new>
 #include <vector>
@@ -13,7 +13,10 @@ namespace lf {
 namespace detail {
 void* huge_page_allocate(std::size_t bytes);
 void huge_page_deallocate(void* p, std::size_t bytes) noexcept;
-constexpr std::size_t kHugePageThreshold = std::size_t(1) << 21;  // 2 MiB
+constexpr std::size_t kHugePage = std::size_t(1) << 21;  // 2 MiB
+// Buffers from this size up get whole huge pages: one 2 MiB fault (~0.2 ms)
+// beats the ~500 faults of 4 KiB (~10 ms) that glibc's own mmap would take.
+constexpr std::size_t kHugePageThreshold = std::size_t(1) << 18;  // 256 KiB
 }  // namespace detail
 
 template <class T>
