@@ -13,6 +13,7 @@
 #include "lfview/error.hpp"
 #include "lfview/image_io.hpp"
 #include "lfview/resize.hpp"
+#include "lfview/synth.hpp"
 
 namespace lf {
 namespace {
@@ -53,6 +54,7 @@ json manifest_json(const Plan& plan, const std::map<std::string, std::string>& f
 
 LightField load_content(const PlanContent& c) {
   if (c.kind == "demo") return make_demo_light_field(c.demo);
+  if (c.kind == "preset") return synth::generate(content_scene(c)).lf;
   LightField lf;
   lf.image = load_image(c.path);
   lf.grid = LensletGrid(lf.image.width(), lf.image.height(), c.grid);

@@ -9,6 +9,7 @@
 #include "lfview/format.hpp"
 #include "lfview/image_io.hpp"
 #include "lfview/plan.hpp"
+#include "lfview/synth.hpp"
 
 namespace lf {
 namespace {
@@ -135,6 +136,14 @@ class Expander {
             c.demo.cols > 200)
           p_.add(place + ".demo", "mi must be 8..200 pixels and rows, cols 2..200");
       }
+    } else if (j.contains("preset")) {
+      only_keys(j, {"preset", "mi", "rows", "cols", "seed", "flip"}, place, p_);
+      c.kind = "preset";
+      c.preset = j.value("preset", "");
+      if (j.contains("mi") && j["mi"].is_number()) c.preset_mi = j["mi"].get<double>();
+      c.preset_rows = j.value("rows", c.preset_rows);
+      c.preset_cols = j.value("cols", c.preset_cols);
+      if (j.contains("seed") && j["seed"].is_number_unsigned()) c.preset_seed = j["seed"].get<uint64_t>();
     } else if (j.contains("file")) {
       only_keys(j, {"file", "mi", "offset", "flip"}, place, p_);
       c.kind = "file";
@@ -163,7 +172,7 @@ class Expander {
         }
       }
     } else {
-      p_.add(place, "needs \"demo\": {mi, rows, cols} or \"file\": PATH");
+      p_.add(place, "needs \"demo\": {mi, rows, cols}, \"preset\": NAME (lfview synth's) or \"file\": PATH");
       return;
     }
     try {
@@ -414,7 +423,19 @@ const PlanImage& Plan::image(const std::string& id) const {
   throw std::out_of_range("no image " + id);
 }
 
+synth::Scene content_scene(const PlanContent& c) {
+  synth::Scene scene = synth::make_preset(c.preset, synth::PresetSize{c.preset_mi, c.preset_rows, c.preset_cols});
+  scene.seed = c.preset_seed;
+  scene.flip = c.flip;
+  synth::validate(scene);
+  return scene;
+}
+
 LensletGrid content_grid(const PlanContent& c) {
+  if (c.kind == "preset") {
+    const synth::Scene scene = content_scene(c);
+    return LensletGrid(synth::image_width(scene), synth::image_height(scene), scene.grid);
+  }
   if (c.kind == "demo") return LensletGrid(c.demo.cols * c.demo.mi, c.demo.rows * c.demo.mi, {double(c.demo.mi), double(c.demo.mi), 0, 0});
   const ImageHeader h = probe_image(c.path);
   return LensletGrid(h.width, h.height, c.grid);

@@ -17,14 +17,17 @@ namespace {
 json tiny_plan() {
   return json::parse(R"({
     "lfview_plan": 1, "name": "tiny", "seed": 7, "image_height": 60,
-    "contents": { "demo": { "demo": { "mi": 15, "rows": 4, "cols": 5 } } },
+    "contents": { "demo": { "demo": { "mi": 15, "rows": 4, "cols": 5 } },
+                  "two": { "preset": "two-planes", "mi": 15, "rows": 4, "cols": 5, "seed": 3 } },
     "tests": [
       { "id": "t1", "rule": "against", "a": { "algorithm": "ssp" }, "b": { "algorithm": "sspb" },
         "cases": [ { "content": "demo", "ps": 3 }, { "content": "demo", "ps": 5 } ], "groups": 2 },
       { "id": "t2", "rule": "combinations",
         "images": [ { "content": "demo", "algorithm": "sspb", "ps": 3 },
                     { "content": "demo", "algorithm": "sspb", "ps": 5 },
-                    { "content": "demo", "algorithm": "sspb", "ps": 7 } ], "groups": 3 }
+                    { "content": "demo", "algorithm": "sspb", "ps": 7 } ], "groups": 3 },
+      { "id": "t3", "rule": "against", "a": { "algorithm": "dm" }, "b": { "algorithm": "db" },
+        "cases": [ { "content": "two", "alpha": 0 } ] }
     ],
     "versions": 3 })");
 }
@@ -35,11 +38,12 @@ std::filesystem::file_time_type mtime(const std::string& p) { return std::filesy
 
 TEST_CASE("plan: rules expand to pairs, shared images are unique, groups and versions follow table 8") {
   const lf::Plan plan = lf::parse_plan(tiny_plan(), "tiny.json", ".");
-  REQUIRE(plan.tests.size() == 2);
+  REQUIRE(plan.tests.size() == 3);
   CHECK(plan.tests[0].pairs.size() == 2);
   CHECK(plan.tests[1].pairs.size() == 3);  // C(3, 2)
   // t1's SSPB images are t2's first two: 2 SSP + 3 SSPB images in all.
-  CHECK(plan.images.size() == 5);
+  CHECK(plan.images.size() == 7);  // and a DM and a DB image of the synthetic preset
+  CHECK(plan.tests[2].pairs[0].a == "two-dm-a0");
   CHECK(plan.tests[0].pairs[0].a == "demo-ssp-ps3");
   CHECK(plan.tests[0].pairs[0].b == "demo-sspb-ps3-ws3");
   CHECK(plan.tests[1].pairs[2].a == "demo-sspb-ps5-ws7");
@@ -53,8 +57,9 @@ TEST_CASE("plan: rules expand to pairs, shared images are unique, groups and ver
   CHECK(plan.versions[2].at("t2") == "C");
   const json session = lf::session_json(plan);
   CHECK(session["lfview_session"] == 1);
-  CHECK(session["images"].size() == 5);
+  CHECK(session["images"].size() == 7);
   CHECK(session["versions"][1]["groups"]["t2"] == "B");
+  CHECK(session["versions"][1]["groups"]["t3"] == "A");
 }
 
 TEST_CASE("plan: every problem is reported before rendering, with its place") {
@@ -88,31 +93,31 @@ TEST_CASE("batch: renders once, re-running renders nothing, a changed parameter 
   auto r = lftest::run_lfview({"batch", plan_path, "-o", dir + "/out"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(r.out.find("5 images: 5 rendered, 0 unchanged kept") != std::string::npos);
+  CHECK(r.out.find("7 images: 7 rendered, 0 unchanged kept") != std::string::npos);
   const lf::Image first = lf::load_image(dir + "/out/images/demo-sspb-ps5-ws7.png");
   CHECK(first.height() == 60);
   CHECK(first.width() == 75);  // 5 x 4 MIs at any patch size: 5:4 kept
   const auto kept_time = mtime(dir + "/out/images/demo-ssp-ps3.png");
 
   r = lftest::run_lfview({"batch", plan_path, "-o", dir + "/out"});
-  CHECK(r.out.find("5 images: 0 rendered, 5 unchanged kept") != std::string::npos);
+  CHECK(r.out.find("7 images: 0 rendered, 7 unchanged kept") != std::string::npos);
 
   // A wider window for the PS 7 image: exactly that image changes.
   p["tests"][1]["images"][2]["ws"] = 11;
   std::ofstream(plan_path) << p.dump(2);
   r = lftest::run_lfview({"batch", plan_path, "-o", dir + "/out"});
-  CHECK(r.out.find("5 images: 1 rendered, 4 unchanged kept, 1 stale removed") != std::string::npos);
+  CHECK(r.out.find("7 images: 1 rendered, 6 unchanged kept, 1 stale removed") != std::string::npos);
   CHECK(std::filesystem::exists(dir + "/out/images/demo-sspb-ps7-ws11.png"));
   CHECK_FALSE(std::filesystem::exists(dir + "/out/images/demo-sspb-ps7-ws9.png"));
   CHECK(mtime(dir + "/out/images/demo-ssp-ps3.png") == kept_time);
 
-  // A changed content (its size) re-renders everything of it.
+  // A changed content (its size) re-renders everything of it, and only that.
   p["contents"]["demo"]["demo"]["rows"] = 5;
   std::ofstream(plan_path) << p.dump(2);
   r = lftest::run_lfview({"batch", plan_path, "-o", dir + "/out"});
-  CHECK(r.out.find("5 images: 5 rendered, 0 unchanged kept") != std::string::npos);
+  CHECK(r.out.find("7 images: 5 rendered, 2 unchanged kept") != std::string::npos);
   const json session = json::parse(std::ifstream(dir + "/out/session.json"));
-  CHECK(session["images"].size() == 5);
+  CHECK(session["images"].size() == 7);
   CHECK(session["tests"][1]["pairs"].size() == 3);
 }
 

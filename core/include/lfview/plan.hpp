@@ -18,9 +18,13 @@ namespace lf {
 // A light field a plan renders: the embedded demo (at any size) or a file.
 struct PlanContent {
   std::string id;
-  std::string kind;  // "demo" or "file"
+  std::string kind;  // "demo", "preset" (lfview synth's presets) or "file"
   nlohmann::json spec = nlohmann::json::object();  // as written, for change detection
   DemoSize demo;                                   // kind "demo"
+  std::string preset;                              // kind "preset": its name, size and seed
+  double preset_mi = 37;
+  int preset_rows = 24, preset_cols = 32;
+  uint64_t preset_seed = 1;
   std::string path;                                // kind "file", resolved
   GridSpec grid;                                   // kind "file"
   bool flip = false;
@@ -63,6 +67,14 @@ struct Plan {
 // one InputError lists them all, a line each: "SOURCE: PLACE: problem".
 Plan parse_plan(const nlohmann::json& json, const std::string& source, const std::string& base_dir);
 Plan load_plan(const std::string& path);
+
+// The synthetic scene of a "preset" content.
+}  // namespace lf
+namespace lf::synth {
+struct Scene;
+}
+namespace lf {
+synth::Scene content_scene(const PlanContent& content);
 
 // The grid a content will have, without rendering or decoding it.
 LensletGrid content_grid(const PlanContent& content);
