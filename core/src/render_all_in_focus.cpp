@@ -107,21 +107,33 @@ WindowTaps window_taps(int cells, int M, int S, double sigma) {
 
 }  // namespace
 
+namespace {
+
+// Top-left sample, in the lenslet image, of each MI's block of sizes[q]
+// centred on the PoV (q = i * cols + j).
+void block_corners(const LensletGrid& g, const ViewParams& view, const std::vector<int>& sizes,
+                   std::vector<int>& top, std::vector<int>& left) {
+  top.resize(sizes.size());
+  left.resize(sizes.size());
+  for (int i = 0; i < g.rows(); ++i)
+    for (int j = 0; j < g.cols(); ++j) {
+      const size_t q = size_t(i) * g.cols() + j;
+      const BlockOrigin o = block_origin(g, view, sizes[q]);
+      top[q] = g.mi_top(i) + o.row;
+      left[q] = g.mi_left(j) + o.col;
+    }
+}
+
+}  // namespace
+
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
   const DmLayout L = dm_layout(lf.grid, k, p);
   const LensletGrid& g = lf.grid;
   const int M = L.M, cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
   const auto tables = lerp_tables(L.patch, M);
-  // Top-left sample of each MI's patch in the lenslet image.
-  std::vector<int> top(L.patch.size()), left(L.patch.size());
-  for (int i = 0; i < g.rows(); ++i)
-    for (int j = 0; j < cols; ++j) {
-      const size_t q = size_t(i) * cols + j;
-      const BlockOrigin o = block_origin(g, p.view, L.patch[q]);
-      top[q] = g.mi_top(i) + o.row;
-      left[q] = g.mi_left(j) + o.col;
-    }
+  std::vector<int> top, left;
+  block_corners(g, p.view, L.patch, top, left);
   ImageF out(cols * M, g.rows() * M, Cn);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
@@ -154,14 +166,8 @@ ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p)
   const int M = L.M, S = L.S, cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
   const auto tables = lerp_tables(L.window, S);
-  std::vector<int> top(L.window.size()), left(L.window.size());
-  for (int i = 0; i < g.rows(); ++i)
-    for (int j = 0; j < cols; ++j) {
-      const size_t q = size_t(i) * cols + j;
-      const BlockOrigin o = block_origin(g, p.view, L.window[q]);
-      top[q] = g.mi_top(i) + o.row;
-      left[q] = g.mi_left(j) + o.col;
-    }
+  std::vector<int> top, left;
+  block_corners(g, p.view, L.window, top, left);
   const WindowTaps ty = window_taps(g.rows(), M, S, p.sigma_y),
                    tx = window_taps(cols, M, S, p.sigma_x);
   auto mirrored = [&](int u) { return p.view.flip ? S - 1 - u : u; };
