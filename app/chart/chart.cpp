@@ -1,27 +1,45 @@
 #include "chart/chart.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 
+#include "lfview/atomic_file.hpp"
 #include "lfview/error.hpp"
 
 namespace lfapp::chart {
 namespace {
 
-// A string as a gnuplot double-quoted literal.
+// Every string reaches gnuplot as single-quoted literals: gnuplot does no
+// backquote (shell command) substitution, macro (@) expansion or backslash
+// processing inside single quotes. A quote inside is joined on as "'" (a
+// double-quoted string holding nothing but the quote): gnuplot 5.4's tokenizer
+// mis-reads doubled quotes that touch ('a''''b'). Control characters (a
+// newline would end the command) become spaces. Enhanced text is off
+// (terminal option noenhanced), so '_' and '^' are drawn as written.
 std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      out += ' ';
+    else if (c == '\'')
+      out += "'.\"'\".'";
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+// A label inside an inline data block: data, never code (gnuplot substitutes
+// nothing in data lines), in double quotes, which data lines understand; a
+// double quote in the label becomes a single one, control characters spaces.
+std::string data_label(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    out += (u < 0x20 || u == 0x7f) ? ' ' : c == '"' ? '\'' : c;
   }
   return out + "\"";
 }
@@ -33,8 +51,10 @@ std::string number(double v) {
   return buf;
 }
 
-void preamble(std::ostringstream& s, const std::string& path, int w, int h, const std::string& title) {
-  s << "set terminal pngcairo size " << w << "," << h << " enhanced font 'sans,11' background '#ffffff'\n";
+void preamble(std::ostringstream& s, const std::string& path, int w, int h,
+              const std::string& title) {
+  s << "set terminal pngcairo size " << w << "," << h
+    << " noenhanced font 'sans,11' background '#ffffff'\n";
   s << "set output " << quoted(path) << "\n";
   s << "set encoding utf8\n";
   if (!title.empty()) s << "set title " << quoted(title) << "\n";
@@ -42,22 +62,22 @@ void preamble(std::ostringstream& s, const std::string& path, int w, int h, cons
 }
 
 void run_gnuplot(const std::string& script, const std::string& path) {
-  const std::string tmp = path + ".tmp-" + std::to_string(getpid()) + ".png";
+  // gnuplot opens its output by name: it draws into a private folder (mode
+  // 0700, nobody can plant a link there) and the chart is renamed into place
+  // on success, so there is never a partial chart.
+  lf::PrivateTempDir tmp(path);
   std::string body = script;
-  // Draw into a temporary file, renamed on success: never a partial chart.
   const std::string marker = "set output " + quoted(path);
-  body.replace(body.find(marker), marker.size(), "set output " + quoted(tmp));
+  body.replace(body.find(marker), marker.size(), "set output " + quoted(tmp.file()));
   FILE* pipe = popen("gnuplot 2>&1", "w");
-  if (!pipe) throw lf::InputError("cannot run gnuplot to draw '" + path + "' (install gnuplot-nox: scripts/setup.sh)");
+  if (!pipe)
+    throw lf::InputError("cannot run gnuplot to draw '" + path +
+                         "' (install gnuplot-nox: scripts/setup.sh)");
   std::fwrite(body.data(), 1, body.size(), pipe);
-  const int status = pclose(pipe);
-  std::error_code ec;
-  if (status != 0 || !std::filesystem::exists(tmp) || std::filesystem::file_size(tmp, ec) == 0) {
-    std::filesystem::remove(tmp, ec);
-    throw lf::InputError("gnuplot failed to draw '" + path + "' (is gnuplot-nox installed? scripts/setup.sh)");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw lf::InputError("cannot write '" + path + "': " + ec.message());
+  if (pclose(pipe) != 0)
+    throw lf::InputError("gnuplot failed to draw '" + path +
+                         "' (is gnuplot-nox installed? scripts/setup.sh)");
+  tmp.publish();
 }
 
 }  // namespace
@@ -87,8 +107,8 @@ std::string gnuplot_script(const XYChart& c, const std::string& path, int w, int
       if (i < sr.y_error.size()) lo = sr.y[i] - sr.y_error[i], hi = sr.y[i] + sr.y_error[i];
       if (i < sr.y_low.size()) lo = sr.y_low[i];
       if (i < sr.y_high.size()) hi = sr.y_high[i];
-      s << number(sr.x[i]) << " " << number(sr.y[i]) << " " << number(lo) << " " << number(hi) << " "
-        << quoted(i < sr.labels.size() ? sr.labels[i] : "") << "\n";
+      s << number(sr.x[i]) << " " << number(sr.y[i]) << " " << number(lo) << " " << number(hi)
+        << " " << data_label(i < sr.labels.size() ? sr.labels[i] : "") << "\n";
     }
     s << "EOD\n";
   }
@@ -102,16 +122,23 @@ std::string gnuplot_script(const XYChart& c, const std::string& path, int w, int
     s << (first ? "" : ", \\\n     ");
     first = false;
     switch (sr.style) {
-      case Style::Points: s << data << " using 1:2 with points pt 7 ps 1.3 " << colour << title; break;
-      case Style::Lines: s << data << " using 1:2 with lines lw 2 " << colour << title; break;
-      case Style::LinesPoints: s << data << " using 1:2 with linespoints pt 7 lw 2 " << colour << title; break;
+      case Style::Points:
+        s << data << " using 1:2 with points pt 7 ps 1.3 " << colour << title;
+        break;
+      case Style::Lines:
+        s << data << " using 1:2 with lines lw 2 " << colour << title;
+        break;
+      case Style::LinesPoints:
+        s << data << " using 1:2 with linespoints pt 7 lw 2 " << colour << title;
+        break;
       case Style::ErrorBars:
         s << data << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lw 1.5 " << colour << title;
         break;
     }
     // Labels in dark grey, whatever the series colour.
     if (!sr.labels.empty())
-      s << ", \\\n     " << data << " using 1:2:5 with labels offset 0.8,0.6 left font 'sans,8' tc rgb '#333333' notitle";
+      s << ", \\\n     " << data
+        << " using 1:2:5 with labels offset 0.8,0.6 left font 'sans,8' tc rgb '#333333' notitle";
   }
   s << "\n";
   return s.str();
@@ -121,11 +148,12 @@ std::string gnuplot_script(const BarChart& c, const std::string& path, int w, in
   std::ostringstream s;
   preamble(s, path, w, h, c.title);
   s << "set ylabel " << quoted(c.y_label) << "\n";
-  s << "set style data histogram\nset style histogram clustered gap 1\nset style fill solid 0.85 border -1\n";
+  s << "set style data histogram\nset style histogram clustered gap 1\nset style fill solid 0.85 "
+       "border -1\n";
   s << "set boxwidth 0.9\nset yrange [0:*]\nset xtics rotate by -30\n";
   s << "$bars << EOD\n";
   for (size_t i = 0; i < c.categories.size(); ++i) {
-    s << quoted(c.categories[i]);
+    s << data_label(c.categories[i]);
     for (const auto& v : c.values) s << " " << number(i < v.size() ? v[i] : NAN);
     s << "\n";
   }

@@ -13,6 +13,7 @@
 #include "lfview/error.hpp"
 #include "lfview/image_io.hpp"
 #include "lfview/resize.hpp"
+#include "lfview/session.hpp"
 #include "lfview/synth.hpp"
 
 namespace lf {
@@ -21,20 +22,45 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string image_path(const PlanImage& im) { return "images/" + im.id + ".png"; }
+std::string image_path(const PlanImage& im) {
+  return "images/" + im.id + ".png";
+}
 
-// The manifest of an earlier run: image id -> key of what was rendered.
-std::map<std::string, std::string> read_manifest(const fs::path& path) {
+// The manifest of an earlier run: image id -> key of what was rendered. A
+// manifest is input like any other file: an id that is not an identifier
+// (a plan id never contains '/', so "../x" is forged or corrupt) makes the
+// whole manifest untrusted, and then nothing is kept or removed.
+std::map<std::string, std::string> read_manifest(const fs::path& path, std::string& warning) {
   std::map<std::string, std::string> keys;
   std::ifstream in(path);
   if (!in) return keys;
   try {
     const json j = json::parse(in);
-    for (const json& im : j.at("images")) keys[im.at("id").get<std::string>()] = im.at("key").get<std::string>();
+    for (const json& im : j.at("images")) {
+      const std::string id = im.at("id").get<std::string>();
+      if (!is_identifier(id)) {
+        warning = "ignoring '" + path.string() + "': image id \"" + id +
+                  "\" is not an identifier (letters, digits, '_', '-', '.'); every image is "
+                  "rendered again";
+        return {};
+      }
+      keys[id] = im.at("key").get<std::string>();
+    }
   } catch (const std::exception&) {
+    warning = "ignoring unreadable '" + path.string() + "'; every image is rendered again";
     return {};  // unreadable: render everything again
   }
   return keys;
+}
+
+// Removes images/<id>.png of an earlier run, only where it is a plain file in
+// the real images/ folder of this output (never through a link).
+bool remove_stale_image(const fs::path& out, const std::string& id) {
+  std::error_code ec;
+  if (!is_identifier(id) || !fs::is_directory(fs::symlink_status(out / "images", ec))) return false;
+  const fs::path file = out / "images" / (id + ".png");
+  if (!fs::is_regular_file(fs::symlink_status(file, ec))) return false;
+  return fs::remove(file, ec);
 }
 
 json manifest_json(const Plan& plan, const std::map<std::string, std::string>& finished) {
@@ -78,11 +104,13 @@ json session_json(const Plan& plan) {
     tests.push_back({{"id", t.id}, {"title", t.title}, {"pairs", pairs}, {"groups", t.groups}});
   }
   json versions = json::array();
-  for (size_t v = 0; v < plan.versions.size(); ++v) versions.push_back({{"version", v + 1}, {"groups", plan.versions[v]}});
+  for (size_t v = 0; v < plan.versions.size(); ++v)
+    versions.push_back({{"version", v + 1}, {"groups", plan.versions[v]}});
   json presentation = plan.presentation;
   presentation["image_height"] = plan.image_height;
-  return {{"lfview_session", 1}, {"name", plan.name},   {"seed", plan.seed},     {"presentation", presentation},
-          {"images", images},    {"tests", tests},      {"versions", versions}};
+  return {{"lfview_session", 1},          {"name", plan.name}, {"seed", plan.seed},
+          {"presentation", presentation}, {"images", images},  {"tests", tests},
+          {"versions", versions}};
 }
 
 BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
@@ -95,7 +123,8 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
   BatchReport report;
   report.images = int(plan.images.size());
   std::map<std::string, std::string> finished;  // id -> key, images on disk and current
-  const std::map<std::string, std::string> previous = read_manifest(out / "manifest.json");
+  const std::map<std::string, std::string> previous =
+      read_manifest(out / "manifest.json", report.warning);
   std::vector<const PlanImage*> todo;
   for (const PlanImage& im : plan.images) {
     auto it = previous.find(im.id);
@@ -110,10 +139,13 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
   for (const auto& [id, key] : previous) {
     bool used = false;
     for (const PlanImage& im : plan.images) used = used || im.id == id;
-    if (!used && fs::remove(out / ("images/" + id + ".png"), ec)) ++report.removed;
+    if (!used && remove_stale_image(out, id)) ++report.removed;
   }
   std::mutex mutex;  // guards finished, the manifest file and progress
-  auto save_manifest = [&] { save_text_atomically((out / "manifest.json").string(), manifest_json(plan, finished).dump(2) + "\n"); };
+  auto save_manifest = [&] {
+    save_text_atomically((out / "manifest.json").string(),
+                         manifest_json(plan, finished).dump(2) + "\n");
+  };
   save_manifest();
 
   // Contents are loaded once, by the first image that needs them, and dropped
@@ -125,7 +157,9 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
   for (const auto& [id, n] : pending) once[id] = std::make_unique<std::once_flag>();
 
   std::unique_ptr<tbb::global_control> limit;
-  if (options.jobs > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, options.jobs);
+  if (options.jobs > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  options.jobs);
   int done = 0;
   std::string first_error;
   tbb::parallel_for_each(todo.begin(), todo.end(), [&](const PlanImage* im) {
@@ -153,7 +187,8 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
         BatchProgress p;
         p.done = done;
         p.total = int(todo.size());
-        p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        p.elapsed_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         p.remaining_s = p.elapsed_s / done * (p.total - done);
         p.last_image = im->id;
         options.progress(p);

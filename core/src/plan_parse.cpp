@@ -9,6 +9,7 @@
 #include "lfview/format.hpp"
 #include "lfview/image_io.hpp"
 #include "lfview/plan.hpp"
+#include "lfview/session.hpp"
 #include "lfview/synth.hpp"
 
 namespace lf {
@@ -46,12 +47,6 @@ bool only_keys(const json& j, const std::set<std::string>& allowed, const std::s
   return ok;
 }
 
-bool is_id(const std::string& s) {
-  if (s.empty() || s.size() > 64) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
-  return true;
-}
 
 // A compact, identifier-safe number: 7, 0.0625, 1.5, 1e-06.
 std::string id_number(double v) { return fmt_num(v); }
@@ -112,7 +107,7 @@ class Expander {
 
  private:
   void content(const std::string& id, const json& j, const std::string& place) {
-    if (!is_id(id)) p_.add(place, "content ids are 1..64 letters, digits, '_', '-' or '.'");
+    if (!is_identifier(id)) p_.add(place, "content ids are 1..64 letters, digits, '_', '-' or '.'");
     if (!j.is_object()) {
       p_.add(place, "must be an object with \"demo\" or \"file\"");
       return;
@@ -279,7 +274,7 @@ class Expander {
     if (s.view.flip) params["flip"] = true;
     for (const PlanImage& im : plan_.images)
       if (im.id == id) return id;  // the same image, rendered once
-    if (!is_id(id)) id = id.substr(0, 48) + "-" + std::to_string(plan_.images.size());
+    if (!is_identifier(id)) id = id.substr(0, 48) + "-" + std::to_string(plan_.images.size());
     PlanImage im{id, content_id, s, params, ""};
     // Everything that changes the pixels: the content as written, the full
     // settings and the presentation height.
@@ -313,7 +308,7 @@ class Expander {
     PlanTest t;
     t.id = j.value("id", "");
     t.title = j.value("title", t.id);
-    if (!is_id(t.id)) p_.add(place + ".id", "required: an identifier (letters, digits, '_', '-', '.')");
+    if (!is_identifier(t.id)) p_.add(place + ".id", "required: an identifier (letters, digits, '_', '-', '.')");
     for (const PlanTest& other : plan_.tests)
       if (other.id == t.id) p_.add(place + ".id", "'" + t.id + "' is used by another test");
     const std::string rule = j.value("rule", "");
@@ -454,7 +449,7 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
             problems);
   if (j.value("lfview_plan", 0) != 1) problems.add("lfview_plan", "required: the format version, 1");
   plan.name = j.value("name", "");
-  if (!is_id(plan.name)) problems.add("name", "required: an identifier (letters, digits, '_', '-', '.')");
+  if (!is_identifier(plan.name)) problems.add("name", "required: an identifier (letters, digits, '_', '-', '.')");
   if (j.contains("seed") && !j["seed"].is_number_unsigned()) problems.add("seed", "must be a whole number >= 0");
   plan.seed = j.value("seed", uint64_t(1));
   if (j.contains("image_height")) {

@@ -23,7 +23,13 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-std::string shared_path(const std::string& relative) { return std::string(LFVIEW_SHARED_DIR) + "/" + relative; }
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string shared_path(const std::string& relative) {
+  return std::string(LFVIEW_SHARED_DIR) + "/" + relative;
+}
 
 CommandResult run_lfview(const std::vector<std::string>& args) {
   const Spawned s = spawn_lfview(args);  // the one place that starts processes

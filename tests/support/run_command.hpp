@@ -20,6 +20,9 @@ std::string scratch_dir(const std::string& name);
 // A whole file's bytes ("" when it cannot be read).
 std::string read_text(const std::string& path);
 
+// Writes a whole file (truncating it).
+void write_text(const std::string& path, const std::string& text);
+
 // Path to a file in ../shared (the real data), and whether it exists.
 std::string shared_path(const std::string& relative);
 

@@ -32,11 +32,14 @@ json tiny_plan() {
     "versions": 3 })");
 }
 
-std::filesystem::file_time_type mtime(const std::string& p) { return std::filesystem::last_write_time(p); }
+std::filesystem::file_time_type mtime(const std::string& p) {
+  return std::filesystem::last_write_time(p);
+}
 
 }  // namespace
 
-TEST_CASE("plan: rules expand to pairs, shared images are unique, groups and versions follow table 8") {
+TEST_CASE(
+    "plan: rules expand to pairs, shared images are unique, groups and versions follow table 8") {
   const lf::Plan plan = lf::parse_plan(tiny_plan(), "tiny.json", ".");
   REQUIRE(plan.tests.size() == 3);
   CHECK(plan.tests[0].pairs.size() == 2);
@@ -65,10 +68,10 @@ TEST_CASE("plan: rules expand to pairs, shared images are unique, groups and ver
 TEST_CASE("plan: every problem is reported before rendering, with its place") {
   json p = tiny_plan();
   p["tests"][0]["a"]["algorithm"] = "foo";
-  p["tests"][1]["images"][1]["ps"] = 4;                // even SSPB patch
-  p["tests"][1]["images"][2]["ws"] = 17;               // larger than the 15-pixel MI
-  p["tests"][1]["images"][0]["content"] = "missing";   // no such content
-  p["tests"][1]["images"][0]["colour"] = 1;            // unknown key
+  p["tests"][1]["images"][1]["ps"] = 4;               // even SSPB patch
+  p["tests"][1]["images"][2]["ws"] = 17;              // larger than the 15-pixel MI
+  p["tests"][1]["images"][0]["content"] = "missing";  // no such content
+  p["tests"][1]["images"][0]["colour"] = 1;           // unknown key
   p["contents"]["file"] = {{"file", "no-such-file.png"}, {"mi", 10}};
   try {
     lf::parse_plan(p, "bad.json", ".");
@@ -85,7 +88,9 @@ TEST_CASE("plan: every problem is reported before rendering, with its place") {
   }
 }
 
-TEST_CASE("batch: renders once, re-running renders nothing, a changed parameter re-renders only its images") {
+TEST_CASE(
+    "batch: renders once, re-running renders nothing, a changed parameter re-renders only its "
+    "images") {
   const std::string dir = lftest::scratch_dir("batch_incremental");
   const std::string plan_path = dir + "/plan.json";
   json p = tiny_plan();
@@ -132,4 +137,39 @@ TEST_CASE("batch: a bad plan exits 2 and renders nothing") {
   CHECK_FALSE(std::filesystem::exists(dir + "/out"));
   std::ofstream(dir + "/broken.json") << "{ \"lfview_plan\": 1, ";
   CHECK(lftest::run_lfview({"batch", dir + "/broken.json", "-o", dir + "/out"}).exit_code == 2);
+}
+
+// Security: a manifest is input. Its ids must not reach outside images/.
+TEST_CASE("batch: a forged manifest id with ../ deletes nothing outside the output folder") {
+  const std::string dir = lftest::scratch_dir("batch_manifest_forged");
+  std::filesystem::create_directories(dir + "/a/b/out/images");
+  lftest::write_text(dir + "/a/victim.png", "keep");
+  lftest::write_text(dir + "/a/b/out/images/stale.png", "old");
+  std::filesystem::create_symlink(dir + "/a/victim.png", dir + "/a/b/out/images/link.png");
+  const json forged = {{"lfview_manifest", 1},
+                       {"images", json::array({{{"id", "../../victim"}, {"key", "k"}},
+                                               {{"id", "stale"}, {"key", "k"}}})}};
+  lftest::write_text(dir + "/a/b/out/manifest.json", forged.dump());
+  json p = tiny_plan();
+  p["tests"] = json::array({p["tests"][0]});
+  lftest::write_text(dir + "/plan.json", p.dump());
+  auto r = lftest::run_lfview({"batch", dir + "/plan.json", "-o", dir + "/a/b/out", "-q"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("\"../../victim\" is not an identifier") != std::string::npos);
+  CHECK(lftest::read_text(dir + "/a/victim.png") == "keep");
+  CHECK(std::filesystem::exists(
+      dir + "/a/b/out/images/stale.png"));  // untrusted manifest: nothing removed
+
+  // A valid manifest naming a link: the link is not a stale image of ours.
+  const json linked = {
+      {"lfview_manifest", 1},
+      {"images", json::array({{{"id", "link"}, {"key", "k"}}, {{"id", "stale"}, {"key", "k"}}})}};
+  lftest::write_text(dir + "/a/b/out/manifest.json", linked.dump());
+  r = lftest::run_lfview({"batch", dir + "/plan.json", "-o", dir + "/a/b/out", "-q"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("1 stale removed") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/a/b/out/images/stale.png"));
+  CHECK(std::filesystem::is_symlink(dir + "/a/b/out/images/link.png"));
+  CHECK(lftest::read_text(dir + "/a/victim.png") == "keep");
 }

@@ -165,3 +165,22 @@ TEST_CASE("cli analyze: reads the session files that lfview batch writes") {
   CHECK(md.find("| ps=3, ws=3 |") != std::string::npos);
   CHECK(md.find("## Test 2: SSPB: patch size") != std::string::npos);
 }
+
+// Security: the votes' session column becomes a chart title, which gnuplot
+// used to receive in double quotes, where `...` runs a shell command.
+TEST_CASE("cli analyze: a session name with backquotes runs no command") {
+  const std::string dir = lftest::scratch_dir("analyze-inject");
+  const std::string victim = dir + "/PWNED";
+  std::string votes = slurp(kExample + "votes.csv");
+  const std::string evil = ",x`touch$IFS" + victim + "`,";
+  for (size_t at = votes.find(",analysis-example,"); at != std::string::npos;
+       at = votes.find(",analysis-example,", at + evil.size()))
+    votes.replace(at, std::string(",analysis-example,").size(), evil);
+  write(dir + "/votes.csv", votes);
+  const auto r = lftest::run_lfview(
+      {"analyze", dir + "/votes.csv", "-o", dir + "/report", "--bootstrap", "500"});
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(std::filesystem::exists(dir + "/report/report.md"));
+  CHECK_FALSE(std::filesystem::exists(victim));
+}

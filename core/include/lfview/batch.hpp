@@ -28,6 +28,7 @@ struct BatchReport {
   int kept = 0;      // finished earlier, unchanged
   int removed = 0;   // stale images of an earlier plan
   double seconds = 0;
+  std::string warning;  // an earlier manifest that was ignored, and why
 };
 
 BatchReport run_batch(const Plan& plan, const BatchOptions& options);
