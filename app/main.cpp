@@ -7,7 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"

@@ -1,6 +1,11 @@
 # Unit and end-to-end tests (doctest), each test case registered with CTest.
 include(${doctest_DIR}/doctest.cmake)
-file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+# One folder per room of core (image, render, view, synth, study, analysis),
+# app/ for the binary's own parts, e2e/ for tests that run the lfview binary.
+file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
 add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support/run_command.cpp
   support/light_fields.cpp support/vote_fixture.cpp support/spawn.cpp)
 target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

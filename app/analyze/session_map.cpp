@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lfview/csv.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/csv.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "lfview/csv.hpp"
+#include "lfview/util/csv.hpp"
 
 namespace lfapp::report {
 std::string format_number(const char* fmt, double v) {

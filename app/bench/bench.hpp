@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "lfview/algorithms.hpp"
-#include "lfview/synth.hpp"
+#include "lfview/render/algorithms.hpp"
+#include "lfview/synth/synth.hpp"
 
 namespace lfapp::bench {
 

@@ -1,7 +1,7 @@
 #include <algorithm>
 
 #include "bench/bench.hpp"
-#include "lfview/format.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lfapp::bench {
 namespace {

@@ -2,7 +2,7 @@
 // (sigma, alpha, WSP, noise, constant/saturated/16-bit/grey/RGBA images).
 #include "bench/probe.hpp"
 #include "bench/stress_harness.hpp"
-#include "lfview/format.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lfapp::bench {
 namespace {

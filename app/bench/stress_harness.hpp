@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "bench/bench.hpp"
-#include "lfview/measures.hpp"
+#include "lfview/image/measures.hpp"
 
 namespace lfapp::bench::stress {
 

@@ -3,7 +3,7 @@
 // output: the memory floor of `lfview bench`.
 #include <cstddef>
 
-#include "lfview/algorithms.hpp"
+#include "lfview/render/algorithms.hpp"
 
 namespace lfapp::bench {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "lfview/atomic_file.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/atomic_file.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp::chart {
 namespace {

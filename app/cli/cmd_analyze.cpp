@@ -8,7 +8,7 @@
 #include "cli/commands.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 namespace {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "lfview/batch.hpp"
+#include "lfview/study/batch.hpp"
 
 namespace lfapp {
 namespace {

@@ -6,8 +6,8 @@
 #include "bench/bench.hpp"
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
-#include "lfview/error.hpp"
-#include "lfview/scene_json.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/synth/scene_json.hpp"
 
 namespace lfapp {
 namespace {

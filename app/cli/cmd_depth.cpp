@@ -6,11 +6,11 @@
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
-#include "lfview/disparity_cache.hpp"
-#include "lfview/disparity_io.hpp"
-#include "lfview/error.hpp"
-#include "lfview/image_io.hpp"
-#include "lfview/reference.hpp"
+#include "lfview/render/disparity_cache.hpp"
+#include "lfview/render/disparity_io.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/image/image_io.hpp"
+#include "lfview/render/reference.hpp"
 
 namespace lfapp {
 namespace {

@@ -6,11 +6,11 @@
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
-#include "lfview/algorithms.hpp"
-#include "lfview/disparity_io.hpp"
-#include "lfview/error.hpp"
-#include "lfview/format.hpp"
-#include "lfview/image_io.hpp"
+#include "lfview/render/algorithms.hpp"
+#include "lfview/render/disparity_io.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
+#include "lfview/image/image_io.hpp"
 
 namespace lfapp {
 namespace {

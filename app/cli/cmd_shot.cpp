@@ -10,9 +10,9 @@
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/headless_session.hpp"
-#include "lfview/error.hpp"
-#include "lfview/image_compare.hpp"
-#include "lfview/image_io.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/image/image_compare.hpp"
+#include "lfview/image/image_io.hpp"
 
 namespace lfapp {
 namespace {

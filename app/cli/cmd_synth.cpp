@@ -7,10 +7,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
-#include "lfview/error.hpp"
-#include "lfview/image_io.hpp"
-#include "lfview/scene_json.hpp"
-#include "lfview/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/image/image_io.hpp"
+#include "lfview/synth/scene_json.hpp"
+#include "lfview/synth/synth.hpp"
 
 namespace lfapp {
 namespace {

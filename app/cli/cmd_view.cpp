@@ -9,7 +9,7 @@
 #include "gl/glfw_window.hpp"
 #include "gl/imgui_driver.hpp"
 #include "gl/window_loop.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
-#include "lfview/error.hpp"
-#include "lfview/vote_session.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/study/vote_session.hpp"
 #include "vote/vote_input.hpp"
 #include "vote/vote_runners.hpp"
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "lfview/demo.hpp"
-#include "lfview/error.hpp"
-#include "lfview/image_io.hpp"
+#include "lfview/synth/demo.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/image/image_io.hpp"
 
 namespace lfapp {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "lfview/geometry.hpp"
+#include "lfview/render/geometry.hpp"
 
 namespace lfapp {
 

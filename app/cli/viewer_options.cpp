@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 

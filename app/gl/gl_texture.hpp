@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "gl/texture_pixels.hpp"
-#include "lfview/image.hpp"
+#include "lfview/image/image.hpp"
 
 namespace lfgl {
 

@@ -8,7 +8,7 @@
 
 #include "gl/imgui_driver.hpp"
 #include "gl/osmesa_context.hpp"
-#include "lfview/image.hpp"
+#include "lfview/image/image.hpp"
 
 namespace lfgl {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "lfview/image.hpp"
+#include "lfview/image/image.hpp"
 
 namespace lfgl {
 

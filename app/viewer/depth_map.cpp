@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "lfview/disparity_cache.hpp"
-#include "lfview/disparity_io.hpp"
+#include "lfview/render/disparity_cache.hpp"
+#include "lfview/render/disparity_io.hpp"
 
 namespace lfapp {
 

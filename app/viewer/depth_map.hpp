@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "lfview/algorithms.hpp"
+#include "lfview/render/algorithms.hpp"
 #include "viewer/render_worker.hpp"
 
 namespace lfapp {

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lfview/disparity_io.hpp"
-#include "lfview/param_ranges.hpp"
+#include "lfview/render/disparity_io.hpp"
+#include "lfview/render/param_ranges.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "lfview/param_ranges.hpp"
+#include "lfview/render/param_ranges.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {

@@ -1,6 +1,6 @@
 #include "viewer/tabs.hpp"
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 namespace {

@@ -3,7 +3,7 @@
 // disparity (depth) map.
 #include <string>
 
-#include "lfview/algorithms.hpp"
+#include "lfview/render/algorithms.hpp"
 
 namespace lfapp {
 

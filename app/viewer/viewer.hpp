@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "gl/gl_texture.hpp"
-#include "lfview/view_transform.hpp"
+#include "lfview/view/view_transform.hpp"
 #include "viewer/depth_map.hpp"
 #include "viewer/light_field_entry.hpp"
 #include "viewer/render_worker.hpp"

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "lfview/error.hpp"
-#include "lfview/format.hpp"
-#include "lfview/image_io.hpp"
-#include "lfview/param_ranges.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
+#include "lfview/image/image_io.hpp"
+#include "lfview/render/param_ranges.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {

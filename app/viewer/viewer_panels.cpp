@@ -8,8 +8,8 @@
 
 #include <cstdio>
 
-#include "lfview/error.hpp"
-#include "lfview/mi_lookup.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/view/mi_lookup.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {

@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 namespace {

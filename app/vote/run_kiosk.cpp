@@ -6,7 +6,7 @@
 #include "gl/glfw_window.hpp"
 #include "gl/imgui_driver.hpp"
 #include "gl/window_loop.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 #include "vote/vote_app.hpp"
 #include "vote/vote_input.hpp"
 #include "vote/vote_runners.hpp"

@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "gl/headless_session.hpp"
-#include "lfview/error.hpp"
-#include "lfview/image_io.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/image/image_io.hpp"
 #include "vote/vote_app.hpp"
 #include "vote/vote_runners.hpp"
 #include "vote/vote_script.hpp"

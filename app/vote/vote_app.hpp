@@ -9,9 +9,9 @@
 #include <string>
 
 #include "gl/gl_texture.hpp"
-#include "lfview/kiosk.hpp"
-#include "lfview/prefetch.hpp"
-#include "lfview/vote_session.hpp"
+#include "lfview/study/kiosk.hpp"
+#include "lfview/study/prefetch.hpp"
+#include "lfview/study/vote_session.hpp"
 #include "vote/vote_style.hpp"
 
 namespace lfapp::vote {

@@ -5,7 +5,7 @@
 // or retries. Leaving needs the chord Ctrl+Shift+Q; Esc alone does nothing.
 #include <string>
 
-#include "lfview/kiosk.hpp"
+#include "lfview/study/kiosk.hpp"
 
 namespace lfapp::vote {
 

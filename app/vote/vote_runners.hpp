@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "lfview/vote_session.hpp"
+#include "lfview/study/vote_session.hpp"
 #include "vote/vote_script.hpp"
 
 namespace lfapp::vote {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp::vote {
 namespace {

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "lfview/votes_file.hpp"
+#include "lfview/study/votes_file.hpp"
 #include "vote/vote_input.hpp"
 
 namespace lfapp::vote {

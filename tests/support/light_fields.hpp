@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-#include "lfview/geometry.hpp"
+#include "lfview/render/geometry.hpp"
 
 namespace lftest {
 

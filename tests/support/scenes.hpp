@@ -5,8 +5,8 @@
 #include <functional>
 #include <random>
 
-#include "lfview/demo.hpp"
-#include "lfview/geometry.hpp"
+#include "lfview/synth/demo.hpp"
+#include "lfview/render/geometry.hpp"
 
 namespace lftest {
 

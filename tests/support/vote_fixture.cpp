@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "lfview/image.hpp"
-#include "lfview/image_io.hpp"
+#include "lfview/image/image.hpp"
+#include "lfview/image/image_io.hpp"
 #include "support/run_command.hpp"
 
 namespace lftest {

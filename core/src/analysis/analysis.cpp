@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 #include "unit_helpers.hpp"
 
 namespace lf::analysis {

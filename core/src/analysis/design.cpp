@@ -5,7 +5,7 @@
 #include <numeric>
 #include <set>
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lf::analysis {
 namespace {

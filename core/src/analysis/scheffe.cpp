@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "lfview/analysis/distributions.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lf::analysis {
 namespace {

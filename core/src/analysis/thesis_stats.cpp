@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lf::analysis {
 

@@ -6,7 +6,7 @@
 #include "lfview/analysis/distributions.hpp"
 #include "lfview/analysis/optimize.hpp"
 #include "lfview/analysis/thurstone.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lf::analysis {
 

@@ -4,9 +4,9 @@
 #include <set>
 #include <tuple>
 
-#include "lfview/csv.hpp"
-#include "lfview/vote_row.hpp"
-#include "lfview/error.hpp"
+#include "lfview/util/csv.hpp"
+#include "lfview/study/vote_row.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lf::analysis {
 namespace {

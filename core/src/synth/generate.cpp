@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "lfview/synth.hpp"
+#include "lfview/synth/synth.hpp"
 #include "synth/model.hpp"
 
 namespace lf::synth {

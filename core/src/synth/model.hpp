@@ -4,7 +4,7 @@
 // layer, how much of the layer covers it there, and the composite colour.
 #include <vector>
 
-#include "lfview/synth.hpp"
+#include "lfview/synth/synth.hpp"
 
 namespace lf::synth::detail {
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lfview/error.hpp"
-#include "lfview/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/synth/synth.hpp"
 
 namespace lf::synth {
 namespace {

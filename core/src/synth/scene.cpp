@@ -2,8 +2,8 @@
 #include <cmath>
 #include <string>
 
-#include "lfview/error.hpp"
-#include "lfview/format.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 #include "synth/model.hpp"
 
 namespace lf::synth {

@@ -1,11 +1,11 @@
 // Scene files parsed strictly: every field checked, unknown keys refused.
-#include "lfview/scene_json.hpp"
+#include "lfview/synth/scene_json.hpp"
 
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include "lfview/error.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lf::synth {
 namespace {

@@ -1,6 +1,6 @@
 // Scenes written out as JSON: every field, so that scene_from_json gives
 // the same scene back (the sidecar of `lfview synth`).
-#include "lfview/scene_json.hpp"
+#include "lfview/synth/scene_json.hpp"
 
 namespace lf::synth {
 namespace {

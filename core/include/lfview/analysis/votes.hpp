@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "lfview/vote_row.hpp"
+#include "lfview/study/vote_row.hpp"
 
 namespace lf::analysis {
 

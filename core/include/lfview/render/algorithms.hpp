@@ -1,0 +1,57 @@
+#pragma once
+// One entry point for every renderer, by name, with all its parameters: what
+// the CLI, the viewer, the benchmark and the batch generator call.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lfview/render/all_in_focus.hpp"
+#include "lfview/render/disparity.hpp"
+#include "lfview/render/render.hpp"
+
+namespace lf {
+
+enum class Algorithm { AV, SSP, SSPB, DM, DB };
+
+// "av", "ssp", "sspb", "dm", "db"; parse throws InputError naming the valid ones.
+std::string algorithm_name(Algorithm a);
+Algorithm parse_algorithm(const std::string& name);
+const std::vector<std::string>& algorithm_names();
+
+enum class Implementation { Fast, Reference };
+
+struct RenderSettings {
+  Algorithm algorithm = Algorithm::SSPB;
+  ViewParams view;
+  int patch = 0;   // SSP/SSPB; 0 = default_patch()
+  int window = 0;  // SSPB; 0 = default (eq. 31)
+  double sigma_x = kDefaultSigma, sigma_y = kDefaultSigma;  // SSPB, DB
+  // Disparity estimation and DM/DB (spec sections 5-7).
+  int block = 0;          // 0 = default (largest odd <= 3 min(w, h) / 8)
+  double alpha = kDefaultAlpha;  // regularisation
+  double wsp = kDefaultWsp;      // DB window size percentage (a factor >= 1)
+  int max_disparity = -1;        // < 0: every candidate (the spec); >= 0 changes the map
+  // DM/DB: a given map (e.g. from --kmap), used as it is. Null: estimate it
+  // through shared_disparity_cache(), so rendering again with another WSP,
+  // sigma or flip never estimates again.
+  std::shared_ptr<const DisparityMap> disparity;
+  bool operator==(const RenderSettings&) const = default;
+};
+
+// The estimation parameters of DM/DB settings (block, alpha, PoV, limit).
+DisparityParams disparity_params(const RenderSettings& settings);
+
+// The map DM/DB with these settings render from: the given one, or the
+// cached estimate (estimated now if needed).
+std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const RenderSettings& settings,
+                                                  Implementation implementation = Implementation::Fast);
+
+// Default patch size when none is given: the largest odd size <= min(w, h)/5
+// (13 for the thesis's 74-pixel MIs, 7 for the demo's 37).
+int default_patch(const LensletGrid& grid);
+
+// Renders with the fast or the reference implementation.
+ImageF render(const LightField& lf, const RenderSettings& settings,
+              Implementation implementation = Implementation::Fast);
+
+}  // namespace lf

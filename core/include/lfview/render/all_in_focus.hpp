@@ -1,0 +1,53 @@
+#pragma once
+// The all-in-focus renderers DM and DB (spec sections 6-7): a patch size per
+// micro image from a disparity map, patches resized to a common size by
+// bilinear interpolation and tiled (DM) or blended with Gaussian windows (DB).
+// Fast implementations here, references in lfview/reference.hpp.
+#include <vector>
+
+#include "lfview/render/disparity.hpp"
+#include "lfview/render/render.hpp"
+
+namespace lf {
+
+constexpr double kDefaultWsp = 2.0;  // the thesis's SSPB-vs-DB setting
+
+struct DmParams {
+  ViewParams view;
+};
+
+struct DbParams {
+  ViewParams view;
+  double wsp = kDefaultWsp;  // window size percentage, a factor >= 1
+  double sigma_x = kDefaultSigma, sigma_y = kDefaultSigma;
+};
+
+// Per-MI sizes resolved from a map, shared by the fast and reference paths.
+// Throws InputError when the map does not match the grid or a patch or
+// window would leave its micro image (naming the MI, its K and the PoV).
+struct DmLayout {
+  int M = 1;               // output cell size: max P
+  std::vector<int> patch;  // P(i, j) = max(1, K), row-major
+};
+DmLayout dm_layout(const LensletGrid& grid, const DisparityMap& k, const DmParams& p);
+
+struct DbLayout {
+  int M = 1;                // output cell size: max odd P
+  int S = 1;                // output window size: M * WSP rounded down to odd, >= M
+  std::vector<int> patch;   // odd P(i, j)
+  std::vector<int> window;  // Wn(i, j)
+};
+// Throws InputError for a WSP outside 1..64 or a sigma that is not > 0.
+void validate(const DbParams& p);
+DbLayout db_layout(const LensletGrid& grid, const DisparityMap& k, const DbParams& p);
+
+// Source coordinate of output pixel x when an n-pixel line is resized to m
+// pixels with pixel-centre alignment: (x + 0.5) * n / m - 0.5, clamped to
+// [0, n - 1] (OpenCV's INTER_LINEAR).
+double resize_source(int x, int n, int m);
+
+// Fast, multi-threaded. Output rows*M x cols*M, float in [0, 1].
+ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p);
+ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p);
+
+}  // namespace lf

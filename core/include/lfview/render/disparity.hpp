@@ -1,0 +1,92 @@
+#pragma once
+// Patch-size (disparity) estimation, plain and alpha-regularised
+// (shared/spec/algorithms.md section 5, thesis 3.3.1-3.3.2).
+//
+// Costs are decided exactly. The data term of a candidate is the sum of
+// squared differences of the native 8/16-bit samples, an exact integer S; its
+// normalised mean is S / D with D = B*B*channels*maxvalue^2. Two candidates
+// are compared as the real numbers S/D + alpha*|d - n|/maxd (alpha taken as
+// the exact binary value of the double), without rounding, and exact ties go
+// to the smaller d. Both implementations (fast and reference) use this one
+// comparison, so their maps are identical, and ties are decided by the spec's
+// rule rather than by rounding noise.
+#include <atomic>
+#include <exception>
+#include <functional>
+#include <vector>
+
+#include "lfview/render/geometry.hpp"
+
+namespace lf {
+
+constexpr double kDefaultAlpha = 0.0625;  // the thesis's best (appendix B)
+
+struct DisparityParams {
+  ViewParams view;  // PoV offsets; flip does not change the estimate (spec 5)
+  int block = 0;    // odd block size B; 0 = default_block()
+  double alpha = kDefaultAlpha;
+  // < 0: every candidate (the spec). >= 0 limits the candidate disparities to
+  // 0..max_disparity: faster, but it CHANGES the map wherever the scene has
+  // larger disparities (those micro images get a wrong, smaller K).
+  int max_disparity = -1;
+};
+
+// The largest odd size <= 3*min(w, h)/8 (27 for 74-pixel MIs, 13 for 37).
+int default_block(const LensletGrid& grid);
+
+// Validates (InputError naming the option) and resolves block == 0.
+DisparityParams resolve(const LensletGrid& grid, DisparityParams params);
+
+// Where the reference block and its candidates lie (resolved parameters).
+struct DisparityGeometry {
+  int block = 0;            // B
+  int row = 0, col = 0;     // top-left of the reference block inside the MI
+  int maxd = 0;             // eq. 19: min(row, col, h-1-row, w-1-col)
+  int max_dh = 0;           // largest horizontal candidate disparity considered
+  int max_dv = 0;           // largest vertical one
+  int colour_channels = 0;  // all channels except an alpha channel
+};
+DisparityGeometry disparity_geometry(const LightField& lf, const DisparityParams& resolved);
+
+// The rows x cols integer map K, row-major.
+struct DisparityMap {
+  int rows = 0, cols = 0;
+  std::vector<int> k;
+
+  DisparityMap() = default;
+  DisparityMap(int r, int c, int value = 0) : rows(r), cols(c), k(size_t(r) * c, value) {}
+  int& at(int i, int j) { return k[size_t(i) * cols + j]; }
+  int at(int i, int j) const { return k[size_t(i) * cols + j]; }
+  bool operator==(const DisparityMap&) const = default;
+};
+
+// Optional hooks for a long estimation (the viewer's progress bar, and
+// abandoning an estimate whose parameters changed). `progress` gets the done
+// share 0..1, from any thread; `cancel` is polled between micro-image rows or
+// wavefronts. They never change the map: a cancelled estimate throws.
+struct EstimateHooks {
+  std::function<void(double)> progress;
+  const std::atomic<bool>* cancel = nullptr;
+};
+struct EstimationCancelled : std::exception {
+  const char* what() const noexcept override { return "disparity estimation cancelled"; }
+};
+
+// Fast, multi-threaded estimation (raster-order semantics whatever the
+// schedule). Throws InputError for invalid parameters or a 1x1 grid, and
+// EstimationCancelled when hooks.cancel was set.
+DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params,
+                                const EstimateHooks& hooks = {});
+
+// The statistics of thesis appendix B tables 43-48. The median of an even
+// count is the mean of the two middle values; the mode is the smallest of the
+// most frequent values; std is the population standard deviation.
+struct DisparityStats {
+  int min = 0, max = 0;
+  double mean = 0, median = 0;
+  int mode = 0;
+  double std = 0;
+};
+DisparityStats disparity_stats(const DisparityMap& map);
+
+}  // namespace lf

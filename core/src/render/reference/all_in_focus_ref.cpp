@@ -1,0 +1,117 @@
+// Reference DM and DB: spec sections 6-7 literally, in double. Each patch or
+// window is cut out (rotated when flipped), resized on its own, then tiled or
+// blended.
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "lfview/render/reference.hpp"
+
+namespace lf::reference {
+namespace {
+
+// An n x n block of MI (i, j) with top-left (r0, c0), rotated by 180 degrees
+// when flipped, as doubles in [0, 1]: index (u * n + v) * C + ch.
+std::vector<double> cut_block(const LightField& lf, int i, int j, int r0, int c0, int n,
+                              bool flip) {
+  const int C = lf.image.channels();
+  std::vector<double> block(size_t(n) * n * C);
+  for (int u = 0; u < n; ++u)
+    for (int v = 0; v < n; ++v)
+      for (int ch = 0; ch < C; ++ch)
+        block[(size_t(u) * n + v) * C + ch] =
+            lf.image.get(lf.grid.mi_left(j) + c0 + flip_offset(v, n, flip),
+                         lf.grid.mi_top(i) + r0 + flip_offset(u, n, flip), ch);
+  return block;
+}
+
+// Bilinear resize of an n x n block to m x m with pixel-centre alignment.
+std::vector<double> resize_block(const std::vector<double>& src, int n, int m, int C) {
+  std::vector<double> dst(size_t(m) * m * C);
+  auto at = [&](int u, int v, int ch) { return src[(size_t(u) * n + v) * C + ch]; };
+  for (int y = 0; y < m; ++y)
+    for (int x = 0; x < m; ++x) {
+      const double sy = resize_source(y, n, m), sx = resize_source(x, n, m);
+      const int y0 = int(std::floor(sy)), x0 = int(std::floor(sx));
+      const int y1 = std::min(y0 + 1, n - 1), x1 = std::min(x0 + 1, n - 1);
+      const double ty = sy - y0, tx = sx - x0;
+      for (int ch = 0; ch < C; ++ch)
+        dst[(size_t(y) * m + x) * C + ch] =
+            (1 - ty) * ((1 - tx) * at(y0, x0, ch) + tx * at(y0, x1, ch)) +
+            ty * ((1 - tx) * at(y1, x0, ch) + tx * at(y1, x1, ch));
+    }
+  return dst;
+}
+
+double log_gauss(double d, double sigma) {
+  const double t = d / sigma;
+  return -0.5 * t * t;
+}
+
+}  // namespace
+
+ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
+  const DmLayout L = dm_layout(lf.grid, k, p);
+  const LensletGrid& g = lf.grid;
+  const int M = L.M, C = lf.image.channels();
+  ImageF out(g.cols() * M, g.rows() * M, C);
+  for (int i = 0; i < g.rows(); ++i)
+    for (int j = 0; j < g.cols(); ++j) {
+      const int P = L.patch[size_t(i) * g.cols() + j];
+      const BlockOrigin o = block_origin(g, p.view, P);
+      const std::vector<double> patch =
+          resize_block(cut_block(lf, i, j, o.row, o.col, P, p.view.flip), P, M, C);
+      for (int u = 0; u < M; ++u)
+        for (int v = 0; v < M; ++v)
+          for (int ch = 0; ch < C; ++ch)
+            out.at(j * M + v, i * M + u, ch) = float(patch[(size_t(u) * M + v) * C + ch]);
+    }
+  return out;
+}
+
+ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p) {
+  const DbLayout L = db_layout(lf.grid, k, p);
+  const LensletGrid& g = lf.grid;
+  const int M = L.M, S = L.S, m = (S - 1) / 2, C = lf.image.channels();
+  const int out_w = g.cols() * M, out_h = g.rows() * M;
+  // Where window pixel (u, v) of MI (i, j) lands, as SSPB with patch M, window S.
+  auto for_each_contribution = [&](auto&& visit) {
+    for (int i = 0; i < g.rows(); ++i)
+      for (int j = 0; j < g.cols(); ++j)
+        for (int u = 0; u < S; ++u)
+          for (int v = 0; v < S; ++v) {
+            const int y = i * M + (M - 1) / 2 - m + u, x = j * M + (M - 1) / 2 - m + v;
+            if (y < 0 || y >= out_h || x < 0 || x >= out_w) continue;
+            visit(i, j, u, v, x, y, log_gauss(u - m, p.sigma_y) + log_gauss(v - m, p.sigma_x));
+          }
+  };
+  // Pass 1: the largest log-weight per output pixel, to renormalise against.
+  std::vector<double> max_lw(size_t(out_w) * out_h, -std::numeric_limits<double>::infinity());
+  for_each_contribution([&](int, int, int, int, int x, int y, double lw) {
+    double& best = max_lw[size_t(y) * out_w + x];
+    if (lw > best) best = lw;
+  });
+  // Pass 2: each MI's window resized to S x S, blended as eq. 11.
+  std::vector<double> sum(size_t(out_w) * out_h * C, 0.0), wsum(size_t(out_w) * out_h, 0.0);
+  int ci = -1, cj = -1;
+  std::vector<double> window;
+  for_each_contribution([&](int i, int j, int u, int v, int x, int y, double lw) {
+    if (i != ci || j != cj) {
+      const int W = L.window[size_t(i) * g.cols() + j];
+      const BlockOrigin o = block_origin(g, p.view, W);
+      window = resize_block(cut_block(lf, i, j, o.row, o.col, W, p.view.flip), W, S, C);
+      ci = i;
+      cj = j;
+    }
+    const size_t q = size_t(y) * out_w + x;
+    const double w = std::exp(lw - max_lw[q]);
+    for (int ch = 0; ch < C; ++ch) sum[q * C + ch] += w * window[(size_t(u) * S + v) * C + ch];
+    wsum[q] += w;
+  });
+  ImageF out(out_w, out_h, C);
+  for (size_t q = 0; q < wsum.size(); ++q)
+    for (int ch = 0; ch < C; ++ch) out.pixels[q * C + ch] = float(sum[q * C + ch] / wsum[q]);
+  return out;
+}
+
+}  // namespace lf::reference

@@ -1,0 +1,32 @@
+#pragma once
+// Typed access to an Image's native samples for the fast paths: the kernels
+// are templates over the sample type, dispatched once per call.
+#include <cstdint>
+
+#include "lfview/image/image.hpp"
+
+namespace lf::detail {
+
+template <class T>
+constexpr float kUnit = sizeof(T) == 2 ? 1.f / 65535.f : 1.f / 255.f;
+
+// Calls f(const T* samples) with T = uint8_t or uint16_t.
+template <class F>
+decltype(auto) with_samples(const Image& image, F&& f) {
+  if (image.bits() == 16) return f(image.data16());
+  return f(image.data8());
+}
+
+// Calls f(std::integral_constant<int, C>) for C = 1..4, so the innermost loops
+// over channels have a compile-time trip count.
+template <class F>
+decltype(auto) with_channels(int channels, F&& f) {
+  switch (channels) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    default: return f(std::integral_constant<int, 4>{});
+  }
+}
+
+}  // namespace lf::detail

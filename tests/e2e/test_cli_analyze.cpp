@@ -1,0 +1,186 @@
+// `lfview analyze` end to end: the example session, bad rows, reproducible
+// bootstrap, and the votes-only mode.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "lfview/util/csv.hpp"
+#include "lfview/image/image_io.hpp"
+#include "support/run_command.hpp"
+
+namespace {
+
+const std::string kExample = std::string(LFVIEW_SOURCE_DIR) + "/examples/analysis/";
+
+std::string slurp(const std::string& p) {
+  return lf::read_text_file(p);
+}
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+}  // namespace
+
+TEST_CASE("cli analyze: the example session gives the report, its CSV tables and charts") {
+  const std::string dir = lftest::scratch_dir("analyze-example") + "/report";
+  const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session",
+                                     kExample + "session.json", "-o", dir, "--bootstrap", "500"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = slurp(dir + "/report.md");
+  for (const char* heading :
+       {"## Observer screening", "## Test 1: SSP vs SSPB", "### Individual analysis",
+        "### Group analysis", "## Test 2: SSPB: patch size", "#### bike",
+        "### Average over contents: all contents", "### Scheffe's paired comparison",
+        "### Quality scales in JOD", "Yardstick (Tukey HSD"})
+    CHECK_MESSAGE(md.find(heading) != std::string::npos, heading);
+  // The two simulated misfits are flagged.
+  CHECK(md.find("| P07 |") != std::string::npos);
+  CHECK(md.find("inconsistent, outlier |") != std::string::npos);
+  // Every table has its CSV; charts are real PNGs.
+  CHECK(std::filesystem::exists(dir + "/tables/t1-individual.csv"));
+  CHECK(std::filesystem::exists(dir + "/tables/t3-average-all-contents.csv"));
+  CHECK(std::filesystem::exists(dir + "/tables/screening.csv"));
+  for (const char* chart : {"t1-winning-groups.png", "t3-winning-pairs.png", "t3-jod.png"}) {
+    const lf::Image img = lf::load_image(dir + "/charts/" + chart);
+    CHECK(img.width() >= 900);
+  }
+  const auto csv = lf::parse_csv(slurp(dir + "/tables/t1-individual.csv"));
+  REQUIRE(csv.size() == 5);  // header, ssp, sspb, Draw, Total
+  CHECK(csv[0].fields[0] == "Winner");
+  CHECK(csv[4].fields[1] == "12");
+}
+
+TEST_CASE("cli analyze: the same seed gives the same JOD intervals") {
+  const std::string base = lftest::scratch_dir("analyze-seed");
+  for (const char* name : {"a", "b"}) {
+    const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session",
+                                       kExample + "session.json", "-o", base + "/" + name,
+                                       "--bootstrap", "500", "--seed", "7", "--no-charts"});
+    REQUIRE(r.exit_code == 0);
+  }
+  CHECK(slurp(base + "/a/tables/t3-jod-fredo.csv") == slurp(base + "/b/tables/t3-jod-fredo.csv"));
+  CHECK_FALSE(std::filesystem::exists(base + "/a/charts"));
+}
+
+TEST_CASE("cli analyze: malformed rows are refused with file and line, or skipped and counted") {
+  const std::string dir = lftest::scratch_dir("analyze-bad");
+  std::string text = slurp(kExample + "votes.csv");
+  std::istringstream in(text);
+  std::string line, out;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n == 3) line = "P01,analysis-example,1,2,x,XY,a.png";  // wrong column count
+    out += line + "\n";
+    if (n == 6)
+      out +=
+          "P99,analysis-example,1,1,ssp-sspb-bike-9,XY,stimuli/bike-ssp-9.png,"
+          "stimuli/bike-sspb-9-13.png,5,100,2026-12-15T10:00:00.000Z\n";  // line 7: score
+    if (n == 8)
+      out +=
+          "P99,analysis-example,1,1,ssp-sspb-bike-7,RL,stimuli/bike-ssp-7.png,"
+          "stimuli/bike-sspb-7-9.png,1,100,2026-12-15T10:00:00.000Z\n";  // line 10: order
+  }
+  write(dir + "/bad.csv", out);
+  const auto refused =
+      lftest::run_lfview({"analyze", dir + "/bad.csv", "--session", kExample + "session.json", "-o",
+                          dir + "/r", "--no-charts"});
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.find("bad.csv:3: 7 columns, expected 11") != std::string::npos);
+  CHECK(refused.err.find("bad.csv:7: score '5' is not an integer in -3..3") != std::string::npos);
+  CHECK(refused.err.find("bad.csv:10: order 'RL' is not XY or YX") != std::string::npos);
+  CHECK(refused.err.find("3 malformed row(s)") != std::string::npos);
+  CHECK(refused.err.find("--skip-bad-rows") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/r/report.md"));
+  const auto skipped =
+      lftest::run_lfview({"analyze", dir + "/bad.csv", "--session", kExample + "session.json", "-o",
+                          dir + "/r", "--no-charts", "--skip-bad-rows", "--bootstrap", "500"});
+  INFO(skipped.err);
+  REQUIRE(skipped.exit_code == 0);
+  CHECK(skipped.err.find("skipped 3 malformed row(s)") != std::string::npos);
+  CHECK(slurp(dir + "/r/report.md").find("**3 malformed rows were skipped**") != std::string::npos);
+  CHECK(slurp(dir + "/r/tables/bad-rows.csv").find("bad.csv,7,score '5'") != std::string::npos);
+}
+
+TEST_CASE("cli analyze: votes alone, and the errors of its options") {
+  const std::string dir = lftest::scratch_dir("analyze-votes-only");
+  const auto r = lftest::run_lfview(
+      {"analyze", kExample + "votes.csv", "-o", dir + "/r", "--no-charts", "--bootstrap", "500"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = slurp(dir + "/r/report.md");
+  CHECK(md.find("no session file: image paths name the conditions") != std::string::npos);
+  CHECK(md.find("| image A (-) |") != std::string::npos);
+  const auto few = lftest::run_lfview(
+      {"analyze", kExample + "votes.csv", "-o", dir + "/x", "--bootstrap", "100"});
+  CHECK(few.exit_code == 2);
+  CHECK(few.err.find("--bootstrap 100 is too few resamples") != std::string::npos);
+  write(dir + "/header.csv", "who,what\n");
+  const auto header = lftest::run_lfview({"analyze", dir + "/header.csv", "-o", dir + "/y"});
+  CHECK(header.exit_code == 2);
+  CHECK(header.err.find("header.csv:1: the header is 'who,what'") != std::string::npos);
+  const auto wrong = lftest::run_lfview(
+      {"analyze", kExample + "votes.csv", "--session", dir + "/header.csv", "-o", dir + "/z"});
+  CHECK(wrong.exit_code == 2);
+  CHECK(wrong.err.find("not valid JSON") != std::string::npos);
+}
+
+TEST_CASE("cli analyze: reads the session files that lfview batch writes") {
+  const std::string dir = lftest::scratch_dir("analyze-batch");
+  const auto batch =
+      lftest::run_lfview({"batch", std::string(LFVIEW_SOURCE_DIR) + "/examples/tiny-plan.json",
+                          "-o", dir + "/stimuli", "-q"});
+  REQUIRE(batch.exit_code == 0);
+  const auto session = nlohmann::json::parse(slurp(dir + "/stimuli/session.json"));
+  std::map<std::string, std::string> path;
+  for (const auto& im : session["images"]) path[im["id"]] = im["path"];
+  std::string votes =
+      "participant,session,version,trial,pair_id,order,left,right,score,rt_ms,time_utc\n";
+  int trial = 0;
+  for (int p = 1; p <= 3; ++p)
+    for (const auto& t : session["tests"])
+      for (const auto& pr : t["pairs"]) {
+        const std::string a = path[pr["a"]], b = path[pr["b"]], id = pr["id"];
+        // B (larger patch size or SSPB) is preferred, a little less in YX.
+        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id +
+                 ",XY," + a + "," + b + ",2,800,2026-12-15T10:00:00.000Z\n";
+        votes += "P" + std::to_string(p) + ",tiny,1," + std::to_string(++trial) + "," + id +
+                 ",YX," + b + "," + a + "," + std::to_string(p == 3 ? 1 : -1) +
+                 ",800,2026-12-15T10:00:00.000Z\n";
+      }
+  write(dir + "/votes.csv", votes);
+  const auto r =
+      lftest::run_lfview({"analyze", dir + "/votes.csv", "--session", dir + "/stimuli/session.json",
+                          "-o", dir + "/report", "--no-charts", "--bootstrap", "500"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = slurp(dir + "/report/report.md");
+  CHECK(md.find("## Test 1: SSP vs SSPB") != std::string::npos);
+  CHECK(md.find("| sspb (+) | 4 |") !=
+        std::string::npos);  // 2 pairs x 2 orders, all won by SSPB (P3 dissents in YX)
+  CHECK(md.find("| ps=3, ws=3 |") != std::string::npos);
+  CHECK(md.find("## Test 2: SSPB: patch size") != std::string::npos);
+}
+
+// Security: the votes' session column becomes a chart title, which gnuplot
+// used to receive in double quotes, where `...` runs a shell command.
+TEST_CASE("cli analyze: a session name with backquotes runs no command") {
+  const std::string dir = lftest::scratch_dir("analyze-inject");
+  const std::string victim = dir + "/PWNED";
+  std::string votes = slurp(kExample + "votes.csv");
+  const std::string evil = ",x`touch$IFS" + victim + "`,";
+  for (size_t at = votes.find(",analysis-example,"); at != std::string::npos;
+       at = votes.find(",analysis-example,", at + evil.size()))
+    votes.replace(at, std::string(",analysis-example,").size(), evil);
+  write(dir + "/votes.csv", votes);
+  const auto r = lftest::run_lfview(
+      {"analyze", dir + "/votes.csv", "-o", dir + "/report", "--bootstrap", "500"});
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(std::filesystem::exists(dir + "/report/report.md"));
+  CHECK_FALSE(std::filesystem::exists(victim));
+}

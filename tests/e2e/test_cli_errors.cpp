@@ -1,0 +1,100 @@
+// Every invalid input of `lfview info` / `lfview render` gives one line on
+// stderr naming the parameter, the value and the valid range, exit status 2,
+// and no output file.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "lfview/synth/demo.hpp"
+#include "lfview/image/image_io.hpp"
+#include "support/run_command.hpp"
+
+namespace {
+
+struct BadCase {
+  std::vector<std::string> args;
+  std::vector<std::string> message_has;  // each must appear in stderr
+};
+
+void check_rejected(const BadCase& c, const std::string& out_path) {
+  std::string cmdline;
+  for (const auto& a : c.args) cmdline += a + " ";
+  INFO("lfview " << cmdline);
+  std::filesystem::remove(out_path);
+  const auto r = lftest::run_lfview(c.args);
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);  // exactly one line
+  for (const auto& s : c.message_has) CHECK(r.err.find(s) != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out_path));
+}
+
+}  // namespace
+
+TEST_CASE("render: invalid parameters are one-line errors with exit status 2") {
+  const std::string dir = lftest::scratch_dir("cli_errors");
+  const std::string out = dir + "/out.png";
+  const std::string png = dir + "/lf.png";
+  lf::save_png(png, lf::make_demo_light_field({10, 3, 4}).image);  // 40x30, 10-pixel MIs
+  const std::vector<BadCase> cases = {
+      {{"render", "demo", "--algo", "sspb", "--ps", "8", "-o", out}, {"--ps 8", "odd", "1..37"}},
+      {{"render", "demo", "--algo", "ssp", "--ps", "40", "-o", out}, {"--ps 40", "1..37"}},
+      {{"render", "demo", "--algo", "ssp", "--ps", "0", "-o", out}, {"--ps 0", ">= 1"}},
+      {{"render", "demo", "--algo", "ssp", "--ps", "-3", "-o", out}, {"--ps -3", ">= 1"}},
+      {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "8", "-o", out}, {"--ws 8", "odd", "7 (the patch"}},
+      {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "5", "-o", out}, {"--ws 5", "7 (the patch", "37"}},
+      {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "39", "-o", out}, {"--ws 39"}},
+      {{"render", "demo", "--algo", "sspb", "--sigma", "0", "-o", out}, {"--sigma-x 0", "> 0"}},
+      {{"render", "demo", "--algo", "sspb", "--sigma-y", "-2", "-o", out}, {"--sigma-y -2", "> 0"}},
+      {{"render", "demo", "--algo", "sspb", "--sigma-x", "0", "-o", out}, {"--sigma-x 0", "> 0"}},
+      {{"render", "demo", "--algo", "sspb", "--sigma", "nan", "-o", out}, {"--sigma", "nan"}},
+      {{"render", "demo", "--algo", "ssp", "--ps", "7", "--pov", "16,0", "-o", out},
+       {"--pov 16,0", "leaves the micro image", "valid rows -15..15"}},
+      {{"render", "demo", "--algo", "av", "--pov", "0,-19", "-o", out}, {"--pov 0,-19", "columns -18..18"}},
+      {{"render", "demo", "--algo", "foo", "-o", out}, {"--algo foo", "av, ssp, sspb, dm, db"}},
+      {{"render", "demo", "--mi", "2000", "-o", out}, {"--mi 2000", "no whole micro image fits", "1184x888"}},
+      {{"render", "demo", "--mi", "abc", "-o", out}, {"--mi 'abc'", "P or PxQ"}},
+      {{"render", "demo", "--mi", "0.5", "-o", out}, {"--mi '0.5'", ">= 1"}},
+      {{"render", "demo", "--offset", "-1,0", "-o", out}, {"--offset -1,0", ">= 0"}},
+      {{"render", "demo", "--bits", "12", "-o", out}, {"--bits", "12"}},
+      {{"render", png, "-o", out}, {"--mi is required", png}},
+      {{"render", png, "--mi", "11", "--algo", "ssp", "--ps", "12", "-o", out}, {"--ps 12", "1..11"}},
+      {{"render", dir + "/missing.png", "--mi", "10", "-o", out}, {"cannot open", dir + "/missing.png"}},
+      {{"render", "demo", "-o", dir + "/no/such/dir/x.png"}, {"cannot write", dir + "/no/such/dir/x.png"}},
+      {{"render", "demo", "--algo", "sspb"}, {"--output"}},
+      {{"info", dir + "/missing.png", "--mi", "10"}, {"cannot open"}},
+  };
+  for (const auto& c : cases) check_rejected(c, out);
+  CHECK_FALSE(std::filesystem::exists(dir + "/no"));
+
+  // A truncated and a corrupt file.
+  std::ifstream in(png, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(dir + "/truncated.png", std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+  check_rejected({{"render", dir + "/truncated.png", "--mi", "10", "-o", out}, {dir + "/truncated.png", "PNG"}}, out);
+  bytes[bytes.size() / 2] ^= 0x5A;
+  std::ofstream(dir + "/corrupt.png", std::ios::binary) << bytes;
+  check_rejected({{"render", dir + "/corrupt.png", "--mi", "10", "-o", out}, {dir + "/corrupt.png"}}, out);
+}
+
+TEST_CASE("render and info succeed on valid input") {
+  const std::string dir = lftest::scratch_dir("cli_ok");
+  auto r = lftest::run_lfview({"render", "demo", "--algo", "sspb", "--ps", "7", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 0);
+  const lf::Image a = lf::load_image(dir + "/a.png");
+  CHECK(a.width() == 32 * 7);
+  CHECK(a.height() == 24 * 7);
+  r = lftest::run_lfview({"render", "demo", "--algo", "ssp", "--ps", "6", "--bits", "16", "--flip", "--pov", "-2,3",
+                          "-o", dir + "/b.png"});
+  CHECK(r.exit_code == 0);
+  CHECK(lf::load_image(dir + "/b.png").bits() == 16);
+  r = lftest::run_lfview({"info", "demo"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("24 rows x 32 cols") != std::string::npos);
+  CHECK(r.out.find("37 x 37") != std::string::npos);
+  r = lftest::run_lfview({"info", dir + "/a.png", "--mi", "10.5x9.25", "--offset", "1,2"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("18 rows x 21 cols") != std::string::npos);  // 224x168 with 10.5x9.25 from (1, 2)
+}

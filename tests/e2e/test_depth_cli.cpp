@@ -1,0 +1,142 @@
+// End to end: `lfview depth` and `lfview render --algo dm|db`, their outputs
+// and their one-line errors with exit status 2.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "lfview/render/disparity_io.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/image/image_io.hpp"
+#include "support/scenes.hpp"
+#include "support/run_command.hpp"
+
+namespace {
+
+std::string slurp(const std::string& path) { return lftest::read_text(path); }
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// A small light field file: 4 x 5 MIs of 11 pixels, constant disparity 2.
+std::string small_light_field(const std::string& dir) {
+  const std::string path = dir + "/lf.png";
+  lf::save_png(path, lftest::shifted_scene(4, 5, 11, 2).image);
+  return path;
+}
+
+void check_input_error(const std::vector<std::string>& args, const std::string& mentions) {
+  CAPTURE(mentions);
+  const lftest::CommandResult r = lftest::run_lfview(args);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(mentions) != std::string::npos);
+  CHECK(r.err.find('\n') == r.err.size() - 1);  // exactly one line
+}
+
+}  // namespace
+
+TEST_CASE("lfview depth demo: CSV, colour picture and raw 16-bit agree, statistics printed") {
+  const std::string dir = lftest::scratch_dir("depth_demo");
+  const auto csv = lftest::run_lfview({"depth", "demo", "--block", "7", "-o", dir + "/k.csv"});
+  REQUIRE(csv.exit_code == 0);
+  for (const char* word : {"min", "max", "mean", "median", "mode", "std"})
+    CHECK(csv.out.find(word) != std::string::npos);
+  const lf::DisparityMap k = lf::load_disparity_csv(dir + "/k.csv");
+  CHECK(k.rows == 24);
+  CHECK(k.cols == 32);
+  CHECK(k.at(0, 0) == 7);
+  REQUIRE(lftest::run_lfview({"depth", "demo", "--block", "7", "-o", dir + "/raw.png", "--raw"})
+              .exit_code == 0);
+  const lf::Image raw = lf::load_image(dir + "/raw.png");
+  CHECK(raw.bits() == 16);
+  CHECK(raw.channels() == 1);
+  REQUIRE(raw.width() == 32);
+  for (size_t q = 0; q < k.k.size(); ++q) CHECK(raw.data16()[q] == k.k[q]);
+  REQUIRE(lftest::run_lfview({"depth", "demo", "--block", "7", "-o", dir + "/k.png"}).exit_code ==
+          0);
+  const lf::Image pic = lf::load_image(dir + "/k.png");
+  CHECK(pic.channels() == 3);
+  CHECK(pic.width() > 32 * 10);  // cells plus a legend
+}
+
+TEST_CASE("lfview render --kmap: renders from a saved map exactly as from the estimate") {
+  const std::string dir = lftest::scratch_dir("render_kmap");
+  const std::string file = small_light_field(dir);
+  REQUIRE(lftest::run_lfview({"depth", file, "--mi", "11", "--block", "3", "-o", dir + "/k.csv"})
+              .exit_code == 0);
+  CHECK(slurp(dir + "/k.csv") == "2,2,2,2,2\n2,2,2,2,2\n2,2,2,2,2\n2,2,2,2,2\n");
+  for (const char* algo : {"dm", "db"}) {
+    const auto a = lftest::run_lfview({"render", file, "--mi", "11", "--algo", algo, "--block", "3",
+                                       "--wsp", "1.5", "-o", dir + "/a.png"});
+    const auto b = lftest::run_lfview({"render", file, "--mi", "11", "--algo", algo, "--kmap",
+                                       dir + "/k.csv", "--wsp", "1.5", "-o", dir + "/b.png"});
+    REQUIRE(a.exit_code == 0);
+    REQUIRE(b.exit_code == 0);
+    CHECK(slurp(dir + "/a.png") == slurp(dir + "/b.png"));
+  }
+}
+
+TEST_CASE("lfview depth and render dm/db: invalid input is one line on stderr and exit status 2") {
+  const std::string dir = lftest::scratch_dir("depth_errors");
+  const std::string file = small_light_field(dir);
+  const std::vector<std::string> lf = {file, "--mi", "11"};
+  auto with = [&](std::vector<std::string> head, std::vector<std::string> tail) {
+    head.insert(head.end(), lf.begin(), lf.end());
+    head.insert(head.end(), tail.begin(), tail.end());
+    return head;
+  };
+  check_input_error(with({"depth"}, {"--block", "4", "-o", dir + "/k.csv"}), "--block 4");
+  check_input_error(with({"depth"}, {"--block", "0", "-o", dir + "/k.csv"}), "--block 0");
+  check_input_error(with({"depth"}, {"--alpha", "-1", "-o", dir + "/k.csv"}), "--alpha");
+  check_input_error(with({"depth"}, {"--alpha", "nan", "-o", dir + "/k.csv"}), "--alpha");
+  check_input_error(with({"depth"}, {"--pov", "0,5", "-o", dir + "/k.csv"}), "--pov 0,5");
+  check_input_error(with({"depth"}, {"-o", dir + "/k.txt"}), ".csv");
+  check_input_error(with({"depth"}, {"--raw", "-o", dir + "/k.csv"}), "--raw");
+  check_input_error(with({"render"}, {"--algo", "db", "--wsp", "0.5", "-o", dir + "/o.png"}),
+                    "--wsp 0.5");
+  check_input_error(with({"render"}, {"--algo", "dm", "--block", "6", "-o", dir + "/o.png"}),
+                    "--block 6");
+  check_input_error(with({"render"}, {"--algo", "dm", "--alpha", "-0.1", "-o", dir + "/o.png"}),
+                    "--alpha");
+  write(dir + "/small.csv", "1,1,1\n1,1,1\n");
+  check_input_error(
+      with({"render"}, {"--algo", "dm", "--kmap", dir + "/small.csv", "-o", dir + "/o.png"}),
+      "small.csv");
+  write(dir + "/bad.csv", "1,1,1,1,1\n1,1,x,1,1\n1,1,1,1,1\n1,1,1,1,1\n");
+  check_input_error(
+      with({"render"}, {"--algo", "db", "--kmap", dir + "/bad.csv", "-o", dir + "/o.png"}),
+      "line 2");
+  write(dir + "/ragged.csv", "1,1,1,1,1\n1,1,1,1\n");
+  check_input_error(
+      with({"render"}, {"--algo", "db", "--kmap", dir + "/ragged.csv", "-o", dir + "/o.png"}),
+      "line 2");
+  write(dir + "/big.csv", "1,1,1,1,1\n1,1,1,1,1\n1,1,1,20,1\n1,1,1,1,1\n");
+  check_input_error(
+      with({"render"}, {"--algo", "dm", "--kmap", dir + "/big.csv", "-o", dir + "/o.png"}),
+      "micro image (2, 3) has K 20");
+  check_input_error(
+      with({"render"}, {"--algo", "dm", "--kmap", dir + "/missing.csv", "-o", dir + "/o.png"}),
+      "missing.csv");
+  // A single micro image has no neighbours to estimate from...
+  lf::save_png(dir + "/one.png", lftest::random_scene(1, 1, 11, 3, 8, 1).image);
+  check_input_error({"depth", dir + "/one.png", "--mi", "11", "-o", dir + "/k.csv"}, "1x1");
+  // ...but renders from a given map.
+  write(dir + "/one.csv", "3\n");
+  CHECK(lftest::run_lfview({"render", dir + "/one.png", "--mi", "11", "--algo", "db", "--kmap",
+                            dir + "/one.csv", "-o", dir + "/one-db.png"})
+            .exit_code == 0);
+  // No partial output after an error.
+  CHECK_FALSE(std::ifstream(dir + "/o.png").good());
+}
+
+TEST_CASE("disparity CSV parsing: whitespace and CRLF tolerated, malformed text refused") {
+  const lf::DisparityMap k = lf::parse_disparity_csv("1, 2 ,3\r\n4,5,6\r\n\n", "k.csv");
+  CHECK(k.rows == 2);
+  CHECK(k.cols == 3);
+  CHECK(k.k == std::vector<int>{1, 2, 3, 4, 5, 6});
+  CHECK(lf::parse_disparity_csv(lf::disparity_csv(k), "k.csv") == k);
+  for (const char* bad :
+       {"", "\n\n", "1,2\n3\n", "1,,2\n", "1,2,\n", "1,-2\n", "1.5\n", "1\n\n2\n", "9999999999\n"})
+    CHECK_THROWS_AS(lf::parse_disparity_csv(bad, "k.csv"), lf::InputError);
+}

@@ -1,0 +1,148 @@
+// End-to-end tests of `lfview shot` (the headless viewer) and its comparison
+// exit codes, scripts and saving, and of `lfview` without a command.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "lfview/image/image_io.hpp"
+#include "support/run_command.hpp"
+
+namespace fs = std::filesystem;
+using lftest::run_lfview;
+
+TEST_CASE("shot: a missing reference fails with exit 4 and leaves the actual picture") {
+  const std::string dir = lftest::scratch_dir("shot_missing");
+  const auto r = run_lfview(
+      {"shot", "--size", "320x200", "-o", dir + "/a.png", "--reference", dir + "/none.png"});
+  CHECK(r.exit_code == 4);
+  CHECK(r.err.find("missing") != std::string::npos);
+  CHECK(fs::exists(dir + "/a.png"));
+}
+
+TEST_CASE("shot: a different picture fails with exit 1, names the worst pixel and writes a diff") {
+  const std::string dir = lftest::scratch_dir("shot_differs");
+  REQUIRE(run_lfview({"shot", "--size", "320x200", "-o", dir + "/ref.png"}).exit_code == 0);
+  const auto same = run_lfview(
+      {"shot", "--size", "320x200", "-o", dir + "/same.png", "--reference", dir + "/ref.png"});
+  CHECK(same.exit_code == 0);  // deterministic: the same state gives the same picture
+  const auto r = run_lfview({"shot", "--size", "320x200", "--ps", "11", "-o", dir + "/b.png",
+                             "--reference", dir + "/ref.png"});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("worst at (") != std::string::npos);
+  CHECK(r.err.find("reference ") != std::string::npos);
+  CHECK(fs::exists(dir + "/b.png"));
+  CHECK(fs::exists(dir + "/b.diff.png"));
+}
+
+TEST_CASE("shot: a reference of another size fails with exit 3") {
+  const std::string dir = lftest::scratch_dir("shot_size");
+  REQUIRE(run_lfview({"shot", "--size", "320x200", "-o", dir + "/ref.png"}).exit_code == 0);
+  const auto r = run_lfview(
+      {"shot", "--size", "320x240", "-o", dir + "/b.png", "--reference", dir + "/ref.png"});
+  CHECK(r.exit_code == 3);
+}
+
+TEST_CASE("shot: --update writes the reference") {
+  const std::string dir = lftest::scratch_dir("shot_update");
+  const auto r = run_lfview({"shot", "--size", "320x200", "-o", dir + "/a.png", "--reference",
+                             dir + "/ref.png", "--update"});
+  CHECK(r.exit_code == 0);
+  CHECK(lf::load_image(dir + "/ref.png").width() == 320);
+}
+
+TEST_CASE("shot: out-of-range parameters are refused with the valid range, exit 2") {
+  const std::string dir = lftest::scratch_dir("shot_bad");
+  auto r = run_lfview({"shot", "--tab", "sspb", "--ps", "8", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("set ps 8: valid here odd values 1..") != std::string::npos);
+  r = run_lfview({"shot", "--tab", "ssp", "--ws", "9", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("has no such parameter") != std::string::npos);
+  r = run_lfview({"shot", "--tab", "sspb", "--pov", "30,0", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("set pov row 30") != std::string::npos);
+  r = run_lfview({"shot", "--do", "frobnicate", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("unknown command 'frobnicate'") != std::string::npos);
+  r = run_lfview({"shot", "--tab", "nope", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 2);
+  CHECK_FALSE(fs::exists(dir + "/a.png"));
+}
+
+TEST_CASE("shot: a script saves the rendering with a JSON sidecar of its parameters") {
+  const std::string dir = lftest::scratch_dir("shot_save");
+  const auto r = run_lfview({"shot", "--size", "320x200", "--tab", "sspb", "--ps", "9", "--sigma",
+                             "3", "--do", "save " + dir + "/r.png", "-o", dir + "/a.png"});
+  REQUIRE(r.exit_code == 0);
+  const lf::Image im = lf::load_image(dir + "/r.png");
+  CHECK(im.width() == 32 * 9);
+  CHECK(im.height() == 24 * 9);
+  std::ifstream in(dir + "/r.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["algorithm"] == "sspb");
+  CHECK(j["parameters"]["ps"] == 9);
+  CHECK(j["parameters"]["ws"] == 13);
+  CHECK(j["parameters"]["sigma"][0] == 3.0);
+  CHECK(j["source"] == "demo");
+}
+
+TEST_CASE("shot: time-change reports the time from a parameter change to the new frame") {
+  const std::string dir = lftest::scratch_dir("shot_time");
+  const auto r = run_lfview({"shot", "--size", "320x200", "--tab", "ssp", "--do",
+                             "time-change ps 9", "-o", dir + "/a.png"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("time-change ps 9 on SSP: render ") != std::string::npos);
+  CHECK(r.out.find("change to frame ") != std::string::npos);
+}
+
+TEST_CASE("lfview without a command and without a display prints the help") {
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  unsetenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  const std::string saved_wl = wayland ? wayland : "";
+  unsetenv("WAYLAND_DISPLAY");
+  const auto r = run_lfview({});
+  if (display) setenv("DISPLAY", saved.c_str(), 1);
+  if (wayland) setenv("WAYLAND_DISPLAY", saved_wl.c_str(), 1);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("Subcommands:") != std::string::npos);
+  CHECK(r.out.find("view") != std::string::npos);
+}
+
+TEST_CASE("shot: light fields open from files, by option and by the script's open command") {
+  const std::string dir = lftest::scratch_dir("shot_open");
+  // SSP with PS = the MI size copies every MI whole: the demo's lenslet image itself.
+  REQUIRE(run_lfview({"render", "demo", "--algo", "ssp", "--ps", "37", "-o", dir + "/raw.png"})
+              .exit_code == 0);
+  auto r = run_lfview({"shot", dir + "/raw.png", "--mi", "37", "--tab", "lightfield", "--hover",
+                       "450,300", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 0);
+  r = run_lfview({"shot", "--do",
+                  "open " + dir + "/raw.png 37; tab ssp; set ps 9; save " + dir + "/b.png", "-o",
+                  dir + "/c.png"});
+  CHECK(r.exit_code == 0);
+  CHECK(lf::load_image(dir + "/b.png").width() == 32 * 9);
+  // A missing file shows its error in the viewer; using it from a script is an error naming it.
+  r = run_lfview({"shot", "--do", "open " + dir + "/none.png 37; set ps 9", "-o", dir + "/d.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("none.png") != std::string::npos);
+  r = run_lfview({"shot", dir + "/raw.png", "-o", dir + "/e.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--mi is required") != std::string::npos);
+}
+
+TEST_CASE("view without a display is an error that points to shot") {
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  unsetenv("DISPLAY");
+  const auto r = run_lfview({"view", "--frames", "1"});
+  if (display) setenv("DISPLAY", saved.c_str(), 1);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("no display") != std::string::npos);
+  CHECK(r.err.find("lfview shot") != std::string::npos);
+}

@@ -1,0 +1,89 @@
+// The disparity-map cache: estimate once per estimation parameters, reuse for
+// every DM/DB rendering parameter.
+#include <doctest/doctest.h>
+#include <tbb/parallel_for.h>
+
+#include "lfview/render/algorithms.hpp"
+#include "lfview/render/disparity_cache.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/render/reference.hpp"
+#include "support/scenes.hpp"
+
+TEST_CASE("disparity cache: one estimate per key, shared by every caller") {
+  lf::LightField lf = lftest::shifted_scene(4, 5, 13, 2);
+  lf::DisparityCache cache;
+  lf::DisparityParams p;
+  p.block = 5;
+  const auto a = cache.get(lf, p);
+  const auto b = cache.get(lf, p);
+  CHECK(a == b);
+  CHECK(cache.estimations() == 1);
+  CHECK(*a == lf::estimate_disparity(lf, p));
+  lf::DisparityParams flipped = p;
+  flipped.view.flip = true;  // flip does not change the estimate
+  CHECK(cache.get(lf, flipped) == a);
+  p.block = 0;  // the default for 13-pixel MIs is 3: a different key once resolved
+  cache.get(lf, p);
+  CHECK(cache.estimations() == 2);
+  p.block = 5;
+  p.alpha = 0.25;
+  cache.get(lf, p);
+  p.view.pov_col = 1;
+  cache.get(lf, p);
+  p.max_disparity = 1;
+  cache.get(lf, p);
+  CHECK(cache.estimations() == 5);
+  CHECK(*cache.get(lf, p, true) == *cache.get(lf, p));  // reference: its own entry, the same map
+  CHECK(cache.estimations() == 6);
+  lf.image.data8()[100] ^= 1;  // other content: never a stale map
+  cache.get(lf, p);
+  CHECK(cache.estimations() == 7);
+}
+
+TEST_CASE("disparity cache: concurrent callers share one estimate") {
+  const lf::LightField lf = lftest::random_scene(6, 6, 11, 3, 8, 2);
+  lf::DisparityCache cache;
+  lf::DisparityParams p;
+  p.block = 5;
+  tbb::parallel_for(0, 8, [&](int) { cache.get(lf, p); });
+  CHECK(cache.estimations() == 1);
+}
+
+TEST_CASE("disparity cache: invalid parameters throw and cache nothing") {
+  const lf::LightField lf = lftest::random_scene(3, 3, 9, 3, 8, 2);
+  lf::DisparityCache cache;
+  lf::DisparityParams p;
+  p.block = 4;
+  CHECK_THROWS_AS(cache.get(lf, p), lf::InputError);
+  CHECK(cache.estimations() == 0);
+}
+
+TEST_CASE("lf::render DM/DB: re-rendering with other WSP, sigma or flip never re-estimates") {
+  const lf::LightField lf = lftest::shifted_scene(4, 5, 13, 3);
+  lf::RenderSettings s;
+  s.algorithm = lf::Algorithm::DB;
+  s.block = 5;
+  s.alpha = 0.03125;
+  const size_t before = lf::shared_disparity_cache().estimations();
+  const lf::ImageF first = lf::render(lf, s);
+  CHECK(lf::shared_disparity_cache().estimations() == before + 1);
+  s.wsp = 1.5;
+  s.sigma_x = s.sigma_y = 2;
+  lf::render(lf, s);
+  s.view.flip = true;
+  lf::render(lf, s);
+  s.algorithm = lf::Algorithm::DM;
+  const lf::ImageF dm = lf::render(lf, s);
+  CHECK(lf::shared_disparity_cache().estimations() == before + 1);
+  CHECK(dm.width == 5 * 3);  // K = 3 everywhere
+  // A given map is used as it is, without estimating.
+  s.disparity = std::make_shared<const lf::DisparityMap>(4, 5, 2);
+  CHECK(lf::render(lf, s).width == 5 * 2);
+  CHECK(lf::shared_disparity_cache().estimations() == before + 1);
+  // The reference path agrees with the fast one through lf::render.
+  s.disparity.reset();
+  s.algorithm = lf::Algorithm::DB;
+  s.view.flip = false;
+  CHECK(lf::max_abs_difference(lf::render(lf, s),
+                               lf::render(lf, s, lf::Implementation::Reference)) <= 0.5 / 255);
+}

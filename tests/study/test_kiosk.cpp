@@ -1,0 +1,186 @@
+// The kiosk state machine on a simulated clock: the flow of screens, the
+// scale, the interstitial's length and deaf input, and saving before going on.
+#include <doctest/doctest.h>
+
+#include "lfview/study/kiosk.hpp"
+#include "support/vote_fixture.hpp"
+
+namespace {
+
+// Remembers rows; fails while `failing` is set.
+class MemorySink : public lf::VoteSink {
+ public:
+  std::vector<lf::VoteRow> rows;
+  bool failing = false;
+  bool save(const lf::VoteRow& r) override {
+    pending_ = r;
+    has_pending_ = true;
+    return retry();
+  }
+  bool retry() override {
+    if (!has_pending_) return true;
+    if (failing) {
+      error_ = "No space left on device";
+      return false;
+    }
+    rows.push_back(pending_);
+    has_pending_ = false;
+    return true;
+  }
+  bool pending() const override { return has_pending_; }
+  const std::string& error() const override { return error_; }
+
+ private:
+  lf::VoteRow pending_;
+  bool has_pending_ = false;
+  std::string error_;
+};
+
+struct Rig {
+  lf::Session session = lf::parse_session(lftest::vote_fixture_json(), "s.json", "");
+  MemorySink sink;
+  lf::SimulatedClock clock;
+  std::vector<lf::Trial> schedule = lf::build_schedule(session, 1, "P007");
+  lf::Kiosk kiosk;
+
+  explicit Rig(size_t first = 0, int interstitial_ms = 500)
+      : kiosk(schedule, first, sink, clock, {"P007", "fixture", 1, interstitial_ms, 1000}) {}
+
+  // Advances to the deadline, as the app's loop does.
+  void wait(int64_t ms) {
+    const int64_t end = clock.now_ms() + ms;
+    while (auto d = kiosk.next_deadline()) {
+      if (*d > end) break;
+      clock.set(std::max(*d, clock.now_ms()));
+      kiosk.tick();
+    }
+    clock.set(end);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("kiosk: start, training, training done, test trials, end") {
+  Rig r;
+  auto& k = r.kiosk;
+  CHECK(k.state() == lf::KioskState::Start);
+  CHECK_FALSE(k.vote());
+  CHECK(k.start());
+  CHECK(k.state() == lf::KioskState::Trial);
+  CHECK(k.current()->training);
+  r.wait(800);
+  CHECK(k.select(2));
+  CHECK(k.vote());
+  CHECK(k.state() == lf::KioskState::Interstitial);
+  r.wait(500);
+  CHECK(k.state() == lf::KioskState::TrainingDone);
+  CHECK(k.start());
+  for (int i = 1; i <= 4; ++i) {
+    REQUIRE(k.state() == lf::KioskState::Trial);
+    CHECK(k.current()->label == std::to_string(i));
+    r.wait(1000 + i);
+    k.nudge(-1);
+    k.vote();
+    r.wait(500);
+  }
+  CHECK(k.state() == lf::KioskState::End);
+  REQUIRE(r.sink.rows.size() == 5);
+  CHECK(r.sink.rows[0].trial == "T1");
+  CHECK(r.sink.rows[0].score == 2);
+  CHECK(r.sink.rows[0].rt_ms == 800);
+  CHECK(r.sink.rows[0].time_utc == "2000-01-01T00:00:00.800Z");
+  CHECK(r.sink.rows[1].trial == "1");
+  CHECK(r.sink.rows[1].score == -1);
+  CHECK(r.sink.rows[4].rt_ms == 1004);
+  CHECK(r.sink.rows[1].participant == "P007");
+  CHECK(r.sink.rows[1].session == "fixture");
+  CHECK(r.sink.rows[1].left == r.schedule[1].left->path);
+}
+
+TEST_CASE("kiosk: the scale starts at 0 for every pair and stays in -3..3") {
+  Rig r;
+  auto& k = r.kiosk;
+  k.start();
+  CHECK(k.score() == 0);
+  for (int i = 0; i < 5; ++i) k.nudge(+1);
+  CHECK(k.score() == 3);
+  CHECK_FALSE(k.select(4));
+  CHECK(k.select(-3));
+  CHECK_FALSE(k.nudge(-1));
+  k.vote();
+  r.wait(500);
+  k.start();
+  CHECK(k.score() == 0);
+  CHECK(std::string(lf::score_label(-3)) == "Much Worse");
+  CHECK(std::string(lf::score_label(0)) == "The Same");
+  CHECK(std::string(lf::score_label(3)) == "Much Better");
+}
+
+TEST_CASE("kiosk: the interstitial lasts exactly the configured time and ignores input") {
+  for (int ms : {500, 250, 0}) {
+    Rig r(1, ms);
+    auto& k = r.kiosk;
+    k.start();
+    r.wait(300);
+    k.vote();
+    const int64_t voted = r.clock.now_ms();
+    for (int64_t t = voted; t < voted + ms; ++t) {
+      r.clock.set(t);
+      CHECK_FALSE(k.tick());
+      CHECK(k.state() == lf::KioskState::Interstitial);
+      CHECK_FALSE(k.select(2));
+      CHECK_FALSE(k.nudge(1));
+      CHECK_FALSE(k.vote());
+      CHECK_FALSE(k.start());
+    }
+    r.clock.set(voted + ms);
+    CHECK(k.tick());
+    CHECK(k.state() == lf::KioskState::Trial);
+    CHECK(k.shown_at() == voted + ms);
+    CHECK(k.score() == 0);
+    CHECK(r.sink.rows.size() == 1);
+  }
+}
+
+TEST_CASE("kiosk: a failed save holds the session until the vote is saved") {
+  Rig r;
+  auto& k = r.kiosk;
+  k.start();
+  k.select(-2);
+  r.sink.failing = true;
+  k.vote();
+  CHECK(k.state() == lf::KioskState::SaveFailed);
+  CHECK(k.save_error() == "No space left on device");
+  CHECK(k.current()->label == "T1");
+  CHECK_FALSE(k.select(1));  // the vote is in flight: no changing it
+  CHECK_FALSE(k.vote());
+  r.wait(5000);  // automatic retries keep failing
+  CHECK(k.state() == lf::KioskState::SaveFailed);
+  CHECK(r.sink.rows.empty());
+  r.sink.failing = false;
+  r.wait(999);
+  CHECK(k.state() == lf::KioskState::SaveFailed);  // next automatic retry not yet due
+  CHECK(k.retry());                                 // a manual retry goes at once
+  CHECK(k.state() == lf::KioskState::Interstitial);
+  REQUIRE(r.sink.rows.size() == 1);
+  CHECK(r.sink.rows[0].score == -2);
+  CHECK(r.sink.rows[0].rt_ms == 0);  // the reaction time is the vote's, not the save's
+}
+
+TEST_CASE("kiosk: resuming starts at the given trial; the upcoming trial is known for decoding ahead") {
+  Rig r(3);
+  auto& k = r.kiosk;
+  std::vector<std::string> log;
+  k.on_change = [&](const lf::Kiosk& kk) {
+    const size_t u = kk.upcoming();
+    log.push_back(lf::state_name(kk.state()) + (u < kk.schedule().size() ? ":" + kk.schedule()[u].label : ""));
+  };
+  CHECK(k.schedule()[k.upcoming()].label == "3");
+  k.start();
+  k.vote();
+  r.wait(500);
+  k.vote();
+  r.wait(500);
+  CHECK(log == std::vector<std::string>{"trial:4", "interstitial:4", "trial", "interstitial", "end"});
+  CHECK(r.sink.rows.front().trial == "3");
+}
