@@ -14,9 +14,10 @@ target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest PkgConfig
 add_dependencies(lfview_tests lfview)
 set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 # Paths the tests need: the binary under test, the shared data, a scratch dir.
+set(LFVIEW_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data (../shared of the checkout)")
 target_compile_definitions(lfview_tests PRIVATE
   LFVIEW_BINARY="$<TARGET_FILE:lfview>"
-  LFVIEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  LFVIEW_SHARED_DIR="${LFVIEW_SHARED_DIR}"
   LFVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LFVIEW_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 doctest_discover_tests(lfview_tests)

@@ -11,6 +11,7 @@ file(MAKE_DIRECTORY ${LFVIEW_SHOT_DIR})
 foreach(line IN LISTS LFVIEW_SHOT_CASES)
   string(REGEX MATCH "^[a-z0-9-]+" name "${line}")
   string(REGEX REPLACE "^[a-z0-9-]+:[ ]*" "" args "${line}")
+  string(REPLACE "@SHARED@" "${LFVIEW_SHARED_DIR}" args "${args}")
   separate_arguments(args UNIX_COMMAND "${args}")
   add_test(NAME screenshot.${name}
            COMMAND lfview shot ${args} -o ${LFVIEW_SHOT_DIR}/${name}.png

@@ -34,6 +34,7 @@ lf::LightField crop_light_field(const lf::LightField& lf, int rows, int cols) {
       src.bits() == 16 ? reinterpret_cast<uint8_t*>(out.image.data16()) : out.image.data8();
   for (int y = 0; y < h; ++y) std::memcpy(d + y * row_bytes, s + y * src_stride, row_bytes);
   out.grid = lf::LensletGrid(w, h, g.spec());
+  out.flip = lf.flip;
   return out;
 }
 

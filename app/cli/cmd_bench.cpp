@@ -5,7 +5,7 @@
 
 #include "bench/bench.hpp"
 #include "cli/commands.hpp"
-#include "cli/light_field_options.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/synth/scene_json.hpp"
 
@@ -51,7 +51,7 @@ bench::Options resolve(const BenchCli& c) {
   const bool stress = o.mode == bench::Mode::Stress;
   lf::synth::PresetSize size{stress ? 37.0 : 74.0, stress ? 12 : 24, stress ? 16 : 32};
   double py = 0;
-  if (!c.mi.empty()) parse_pitch(c.mi, size.mi, py);
+  if (!c.mi.empty()) lf::parse_pitch(c.mi, size.mi, py);
   char tail = 0;
   if (!c.grid.empty() &&
       (std::sscanf(c.grid.c_str(), "%dx%d%c", &size.rows, &size.cols, &tail) != 2 ||

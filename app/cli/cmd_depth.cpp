@@ -6,6 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/param_options.hpp"
+#include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
@@ -17,8 +19,7 @@ namespace {
 
 struct DepthOptions {
   LightFieldOptions lf;
-  int block = 0, max_disparity = -1;
-  double alpha = lf::kDefaultAlpha;
+  ParamOptions params;  // the estimator's rows of the parameter table
   bool raw = false, reference = false;
   std::string output;
 };
@@ -35,18 +36,7 @@ void register_depth(CLI::App& app) {
                                      "Estimate the patch-size (disparity) map K, one integer per "
                                      "micro image, and print its statistics.");
   add_light_field_options(cmd, o->lf);
-  cmd->add_option("--block", o->block,
-                  "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
-                  "odd size <= 3/8 "
-                  "of the MI (27 for 74-pixel MIs).");
-  cmd->add_option(
-      "--alpha", o->alpha,
-      "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. 16); 0 is the plain "
-      "model. Default 0.0625.");
-  cmd->add_option(
-      "--max-disparity", o->max_disparity,
-      "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-      "disparities. Default: every candidate (the spec).");
+  add_param_options(cmd, o->params, [](const lf::ParamDef& d) { return d.estimator; });
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
@@ -57,25 +47,17 @@ void register_depth(CLI::App& app) {
                   "map with a "
                   "legend of patch sizes; see --raw).")
       ->required();
-  cmd->callback([o, cmd] {
+  cmd->callback([o] {
     const bool csv = ends_with(o->output, ".csv"), png = ends_with(o->output, ".png");
     if (!csv && !png)
       throw lf::InputError("-o '" + o->output +
                            "': the output must end in .csv (the map) or .png (a picture)");
     if (o->raw && !png) throw lf::InputError("--raw: applies to a .png output only");
-    if (cmd->count("--block") && o->block < 1)
-      throw lf::InputError("--block " + std::to_string(o->block) +
-                           ": the block size must be odd and >= 1");
-    if (cmd->count("--max-disparity") && o->max_disparity < 0)
-      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) +
-                           ": must be >= 0");
+    lf::RenderSettings settings;
+    settings.algorithm = lf::Algorithm::DM;  // the estimator's parameters are DM's
+    apply_param_options(o->params, settings);
     const lf::LightField lf = open_light_field(o->lf);
-    lf::DisparityParams p;
-    p.view = view_params(o->lf);
-    p.block = o->block;
-    p.alpha = o->alpha;
-    p.max_disparity = o->max_disparity;
-    p = lf::resolve(lf.grid, p);
+    const lf::DisparityParams p = lf::resolve(lf.grid, lf::disparity_params(settings));
     const auto t0 = std::chrono::steady_clock::now();
     const lf::DisparityMap k =
         o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p);

@@ -10,11 +10,11 @@ namespace lfapp {
 void register_info(CLI::App& app) {
   auto opts = std::make_shared<LightFieldOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Print the image size, bit depth and micro-image grid of a light field.");
-  add_light_field_options(cmd, *opts, false);
+  add_light_field_options(cmd, *opts);
   cmd->callback([opts] {
     const lf::LightField lf = open_light_field(*opts);
     const lf::LensletGrid& g = lf.grid;
-    std::printf("file:        %s\n", opts->file.c_str());
+    std::printf("file:        %s\n", opts->source.path.c_str());
     std::printf("size:        %d x %d pixels\n", lf.image.width(), lf.image.height());
     std::printf("channels:    %d\n", lf.image.channels());
     std::printf("bit depth:   %d\n", lf.image.bits());
@@ -22,6 +22,7 @@ void register_info(CLI::App& app) {
                 g.mi_width(), g.mi_height());
     std::printf("grid origin: %.4g, %.4g\n", g.spec().origin_x, g.spec().origin_y);
     std::printf("grid:        %d rows x %d cols\n", g.rows(), g.cols());
+    std::printf("flip:        %s\n", lf.flip ? "on (Keplerian)" : "off");
     std::printf("unused:      %d px right, %d px bottom\n", g.margin_right(), g.margin_bottom());
   });
 }

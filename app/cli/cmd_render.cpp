@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/param_options.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
@@ -18,13 +19,9 @@ namespace {
 struct RenderOptions {
   LightFieldOptions lf;
   std::string algo = "sspb";
-  int patch = 0, window = 0;
-  double sigma = lf::kDefaultSigma, sigma_x = 0, sigma_y = 0;
+  ParamOptions params;
   int bits = 0;
   bool reference = false;
-  // DM / DB
-  int block = 0, max_disparity = -1;
-  double alpha = lf::kDefaultAlpha, wsp = lf::kDefaultWsp;
   std::string kmap;
   std::string output;
 };
@@ -35,59 +32,26 @@ void register_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render a light field to a 2D image with one of the thesis's algorithms.");
   add_light_field_options(cmd, o->lf);
-  cmd->add_option("--algo", o->algo, "Algorithm: av, ssp, sspb, dm or db. Default sspb.")->capture_default_str();
-  CLI::Option* ps = cmd->add_option("--ps", o->patch,
-                  "Patch size PS (SSP: 1..MI size; SSPB: odd). Default the largest odd size <= MI/5.");
-  CLI::Option* ws = cmd->add_option("--ws", o->window,
-                  "SSPB window size WS, odd, PS..MI size. Default PS x 1.5 rounded down to odd (eq. 31).");
-  cmd->add_option("--sigma", o->sigma, "Gaussian sigma of the blending window, both axes. Default 8.");
-  CLI::Option* sx = cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma).");
-  CLI::Option* sy = cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma).");
-  cmd->add_option("--block", o->block,
-                  "DM/DB: odd block size B of the disparity estimation, 1..MI size. Default the largest odd "
-                  "size <= 3/8 of the MI (27 for 74-pixel MIs).");
-  cmd->add_option("--alpha", o->alpha,
-                  "DM/DB: regularisation alpha >= 0 of the estimation (eq. 16); 0 is the plain model. Default 0.0625.");
-  cmd->add_option("--wsp", o->wsp,
-                  "DB: window size percentage, a factor 1..64: each window is its patch size times WSP, rounded "
-                  "down to odd. Default 2.");
+  cmd->add_option("--algo", o->algo, "Algorithm: av, ssp, sspb, dm or db. Default sspb.")->type_name("NAME");
+  add_param_options(cmd, o->params);
   cmd->add_option("--kmap", o->kmap,
                   "DM/DB: render from this patch-size map (CSV from `lfview depth`) instead of estimating; "
-                  "--block, --alpha and --max-disparity are then unused.");
-  cmd->add_option("--max-disparity", o->max_disparity,
-                  "DM/DB: search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-                  "disparities. Default: every candidate (the spec).");
-  cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")->check(CLI::IsMember({8, 16}));
+                  "--block, --alpha and --max-disparity are then unused.")
+      ->type_name("FILE");
+  cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")
+      ->check(CLI::IsMember({8, 16}))
+      ->type_name("8|16");
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
-  cmd->add_option("-o,--output", o->output, "Output PNG file.")->required();
-  cmd->callback([o, cmd, ps, ws, sx, sy] {
+  cmd->add_option("-o,--output", o->output, "Output PNG file.")->required()->type_name("FILE");
+  cmd->callback([o] {
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
-    const lf::LightField lf = open_light_field(o->lf);
-    s.view = view_params(o->lf);
-    s.patch = o->patch;
-    s.window = o->window;
-    s.sigma_x = sx->count() ? o->sigma_x : o->sigma;
-    s.sigma_y = sy->count() ? o->sigma_y : o->sigma;
-    // 0 means "default" inside RenderSettings; a 0 the user typed is an error.
-    if (ps->count() && o->patch < 1)
-      throw lf::InputError("--ps " + std::to_string(o->patch) + ": the patch size must be >= 1, at most the MI size");
-    if (ws->count() && o->window < 1)
-      throw lf::InputError("--ws " + std::to_string(o->window) + ": the window size must be >= 1, at most the MI size");
-    s.block = o->block;
-    s.alpha = o->alpha;
-    s.wsp = o->wsp;
-    s.max_disparity = o->max_disparity;
-    if (cmd->count("--block") && (o->block < 1 || o->block % 2 == 0))
-      throw lf::InputError("--block " + std::to_string(o->block) + ": the block size must be odd and >= 1");
-    if (!std::isfinite(o->alpha) || o->alpha < 0)
-      throw lf::InputError("--alpha " + lf::fmt_num(o->alpha) + ": must be a finite number >= 0 (default 0.0625)");
-    if (cmd->count("--max-disparity") && o->max_disparity < 0)
-      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) + ": must be >= 0");
+    apply_param_options(o->params, s);  // bad or inapplicable values fail before decoding
     const bool all_in_focus = s.algorithm == lf::Algorithm::DM || s.algorithm == lf::Algorithm::DB;
     if (!o->kmap.empty() && !all_in_focus)
       throw lf::InputError("--kmap '" + o->kmap + "': a patch-size map applies to --algo dm and db only");
+    const lf::LightField lf = open_light_field(o->lf);
     if (!o->kmap.empty()) {
       s.disparity = std::make_shared<const lf::DisparityMap>(lf::load_disparity_csv(o->kmap));
       if (s.disparity->rows != lf.grid.rows() || s.disparity->cols != lf.grid.cols())

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/light_field_options.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/synth/scene_json.hpp"
@@ -58,7 +58,7 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
   const auto& names = lf::synth::preset_names();
   const bool preset = std::find(names.begin(), names.end(), o.scene) != names.end();
   double px = 0, py = 0;
-  if (!o.mi.empty()) parse_pitch(o.mi, px, py);
+  if (!o.mi.empty()) lf::parse_pitch(o.mi, px, py);
   int rows = 0, cols = 0;
   if (!o.grid.empty()) parse_grid(o.grid, rows, cols);
   if (preset) {

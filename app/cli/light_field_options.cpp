@@ -1,78 +1,50 @@
 #include "cli/light_field_options.hpp"
 
-#include <cmath>
-#include <cstdlib>
-
-#include "lfview/synth/demo.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/image/image_io.hpp"
 
 namespace lfapp {
 
-void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view) {
-  cmd->add_option("FILE", o.file, "Lenslet image (PNG 8/16-bit, JPEG, BMP, TGA), or 'demo' for the embedded one.")
-      ->required();
-  cmd->add_option("--mi", o.mi,
-                  "Micro-image pitch in pixels, P or PxQ (x by y), fractional allowed (74.5x74.47). "
-                  "Required for files; the demo's is 37.");
-  cmd->add_option("--offset", o.offset, "Grid origin X,Y in pixels: top-left of MI (0,0), >= 0. Default 0,0.")
-      ->delimiter(',')
-      ->expected(2);
-  cmd->add_option("--max-pixels", o.max_pixels, "Refuse images with more pixels than this. Default 2^28.")
-      ->capture_default_str();
-  if (!with_view) return;
-  cmd->add_option("--pov", o.pov, "Point of view R,C: offsets from the MI centre (0,0 is the middle). Default 0,0.")
-      ->delimiter(',')
-      ->expected(2);
-  cmd->add_flag("--flip", o.flip, "Rotate every patch by 180 degrees (Keplerian cameras). Default off.");
+void add_camera_options(CLI::App* cmd, LightFieldOptions& o, const std::string& whose) {
+  cmd->add_option("--camera", o.source.camera_file,
+                  "Camera file (docs/camera-format.md) of " + whose +
+                      ". Default: NAME.camera.json beside the image when it exists.")
+      ->type_name("FILE");
+  cmd->add_option("--mi", o.source.pitch,
+                  "Micro-image pitch of " + whose +
+                      " in pixels, P or PxQ (x by y), fractional allowed (74.56x74.47). Required "
+                      "unless a camera file gives it; the demo's is its MI size.")
+      ->type_name("P|PxQ");
+  cmd->add_option("--offset", o.source.origin,
+                  "Grid origin X,Y in pixels of " + whose +
+                      ": top-left of MI (0,0), >= 0. Default the camera file's, or 0,0.")
+      ->type_name("X,Y");
+  cmd->add_flag("--flip", o.flip,
+                "Keplerian camera: every MI upside down (patches rotated 180 degrees), for every "
+                "algorithm. Default the camera file's, or off.");
+  cmd->add_flag("--no-flip", o.no_flip, "Not flipped, whatever the camera file says.");
+  cmd->add_option("--max-pixels", o.source.max_pixels,
+                  "Refuse images with more pixels than this. Default 2^28.")
+      ->type_name("N");
 }
 
-void parse_pitch(const std::string& text, double& px, double& py) {
-  auto bad = [&] {
-    return lf::InputError("--mi '" + text + "': expected a pitch P or PxQ in pixels, each >= 1 (e.g. 74 or 74.5x74.47)");
-  };
-  const size_t x = text.find_first_of("xX");
-  auto number = [&](const std::string& s) {
-    char* end = nullptr;
-    double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v) || v < 1) throw bad();
-    return v;
-  };
-  if (x == std::string::npos) {
-    px = py = number(text);
-  } else {
-    px = number(text.substr(0, x));
-    py = number(text.substr(x + 1));
-  }
+void add_light_field_options(CLI::App* cmd, LightFieldOptions& o) {
+  cmd->add_option("FILE", o.source.path,
+                  "Lenslet image (PNG 8/16-bit, JPEG, BMP, TGA), or 'demo' for the embedded one.")
+      ->required()
+      ->type_name("");
+  add_camera_options(cmd, o, "the light field");
+}
+
+lf::LightFieldSource light_field_source(const LightFieldOptions& o) {
+  if (o.flip && o.no_flip) throw lf::InputError("--flip and --no-flip: give one of them");
+  lf::LightFieldSource s = o.source;
+  if (o.flip) s.flip = true;
+  if (o.no_flip) s.flip = false;
+  return s;
 }
 
 lf::LightField open_light_field(const LightFieldOptions& o) {
-  lf::LightField lf;
-  lf::GridSpec spec;
-  if (o.file == "demo") {
-    lf = lf::make_demo_light_field();
-    spec = lf.grid.spec();
-  } else {
-    if (o.mi.empty()) throw lf::InputError("--mi is required for '" + o.file + "': the micro-image pitch in pixels (P or PxQ)");
-    lf.image = lf::load_image(o.file, lf::LoadOptions{o.max_pixels});
-  }
-  if (!o.mi.empty()) parse_pitch(o.mi, spec.pitch_x, spec.pitch_y);
-  if (o.offset.size() == 2) {
-    spec.origin_x = o.offset[0];
-    spec.origin_y = o.offset[1];
-  }
-  lf.grid = lf::LensletGrid(lf.image.width(), lf.image.height(), spec);
-  return lf;
-}
-
-lf::ViewParams view_params(const LightFieldOptions& o) {
-  lf::ViewParams v;
-  if (o.pov.size() == 2) {
-    v.pov_row = o.pov[0];
-    v.pov_col = o.pov[1];
-  }
-  v.flip = o.flip;
-  return v;
+  return lf::open_light_field(light_field_source(o));
 }
 
 }  // namespace lfapp

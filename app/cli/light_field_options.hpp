@@ -1,32 +1,28 @@
 #pragma once
-// The options every command that reads a light field shares:
-// FILE (or 'demo'), --mi, --offset, --pov, --flip, --max-pixels.
+// The options every command that reads a light field shares: FILE (or
+// 'demo') and its camera: --camera, --mi, --offset, --flip/--no-flip, over
+// the camera file NAME.camera.json beside the image; and --max-pixels.
 #include <CLI/CLI.hpp>
 
 #include <string>
-#include <vector>
 
-#include "lfview/render/geometry.hpp"
+#include "lfview/render/light_field_source.hpp"
 
 namespace lfapp {
 
 struct LightFieldOptions {
-  std::string file;
-  std::string mi;               // "74", "74.5" or "74.56x74.47"; required unless FILE is demo
-  std::vector<double> offset;   // grid origin x,y
-  std::vector<int> pov;         // PoV offsets row,col
-  bool flip = false;
-  unsigned long long max_pixels = 1ull << 28;
+  lf::LightFieldSource source;
+  bool flip = false, no_flip = false;
 };
 
-// Adds FILE and the grid options; `with_view` adds --pov and --flip as well.
-void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view = true);
+// Adds FILE and the camera options.
+void add_light_field_options(CLI::App* cmd, LightFieldOptions& o);
+// The camera options alone (the viewer's, for every FILE it lists).
+void add_camera_options(CLI::App* cmd, LightFieldOptions& o, const std::string& whose);
 
-// Loads the file (or the demo) and resolves its grid; throws lf::InputError.
+// The source the options describe (their --flip/--no-flip resolved).
+lf::LightFieldSource light_field_source(const LightFieldOptions& o);
+// Loads the file (or the demo) with its camera; throws lf::InputError.
 lf::LightField open_light_field(const LightFieldOptions& o);
-lf::ViewParams view_params(const LightFieldOptions& o);
-
-// Parses "P" or "PxQ" (pitch in pixels, maybe fractional); throws lf::InputError.
-void parse_pitch(const std::string& text, double& px, double& py);
 
 }  // namespace lfapp

@@ -11,39 +11,15 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
   cmd->add_option(
       "FILE", o.files,
       "Lenslet images to list on the left (PNG, JPEG, BMP, TGA), or 'demo'. Default: the demo.");
-  cmd->add_option(
-      "--mi", o.mi,
-      "Micro-image pitch of the files in pixels, P or PxQ (74.5x74.47). Required for files.");
-  cmd->add_option("--offset", o.offset, "Grid origin X,Y in pixels for the files. Default 0,0.")
-      ->delimiter(',')
-      ->expected(2);
+  add_camera_options(cmd, o.camera, "the files");
   cmd->add_option(
          "--demo-size", o.demo_size,
          "Size of the demo: MI pixels, rows, columns. Default 37,24,32; the thesis's is 74,72,96.")
       ->delimiter(',')
       ->expected(3);
-  cmd->add_option("--max-pixels", o.max_pixels,
-                  "Refuse images with more pixels than this. Default 2^28.");
   cmd->add_option("--tab", o.tab,
                   "Tab to show: lightfield, av, ssp, sspb, dm, db or depth. Default sspb.");
-  cmd->add_option("--pov", o.pov,
-                  "Point of view R,C of the tab: offsets from the MI centre. Default 0,0.")
-      ->delimiter(',')
-      ->expected(2);
-  cmd->add_flag("--flip", o.flip, "Rotate every patch of the tab by 180 degrees. Default off.");
-  cmd->add_option("--ps", o.ps,
-                  "Patch size PS of the tab (SSP, SSPB). Default the largest odd size <= MI/5.");
-  cmd->add_option("--ws", o.ws,
-                  "SSPB window size WS, odd, or 'auto' (PS x 1.5, eq. 31). Default auto.");
-  cmd->add_option("--sigma", o.sigma,
-                  "Gaussian sigma of the blending, both axes (SSPB, DB). Default 8.");
-  cmd->add_option("--sigma-x", o.sigma_x, "Horizontal sigma (SSPB, DB). Default 8.");
-  cmd->add_option("--sigma-y", o.sigma_y, "Vertical sigma (SSPB, DB). Default 8.");
-  cmd->add_option("--block", o.block,
-                  "Disparity block size, odd (DM, DB, depth). Default largest odd <= 3 MI/8.");
-  cmd->add_option("--alpha", o.alpha,
-                  "Disparity regularisation alpha >= 0 (DM, DB, depth). Default 0.0625.");
-  cmd->add_option("--wsp", o.wsp, "DB window size percentage, a factor >= 1. Default 2.");
+  add_param_options(cmd, o.params, [](const lf::ParamDef& d) { return d.viewer; });
   cmd->add_option("--grid", o.grid,
                   "Micro-image grid overlay in the light field tab: on or off. Default on.")
       ->check(CLI::IsMember({"on", "off"}));
@@ -73,24 +49,22 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
   cmd->add_option("--do", o.script_text, "Run these commands, separated by ';', after --script.");
 }
 
-std::vector<LightFieldSource> viewer_sources(const ViewerCliOptions& o) {
+std::vector<lf::LightFieldSource> viewer_sources(const ViewerCliOptions& o) {
   std::vector<std::string> files = o.files.empty() ? std::vector<std::string>{"demo"} : o.files;
-  std::vector<LightFieldSource> out;
+  std::vector<lf::LightFieldSource> out;
   for (const std::string& f : files) {
-    LightFieldSource s;
+    lf::LightFieldSource s = light_field_source(o.camera);
     s.path = f;
-    s.max_pixels = o.max_pixels;
     if (f != "demo") {
-      if (o.mi.empty())
-        throw lf::InputError("--mi is required for '" + f +
-                             "': the micro-image pitch in pixels (P or PxQ)");
-      s.pitch = o.mi;
-      if (o.offset.size() == 2) s.origin_x = o.offset[0], s.origin_y = o.offset[1];
-    } else if (o.demo_size.size() == 3) {
-      for (int v : o.demo_size)
-        if (v < 3 || v > 4096)
-          throw lf::InputError("--demo-size: each of MI, rows and columns must be 3..4096");
-      s.demo_size = lf::DemoSize{o.demo_size[0], o.demo_size[1], o.demo_size[2]};
+      lf::source_camera(s);  // a missing pitch or a bad value fails before the window opens
+    } else {
+      s.camera_file.clear(), s.pitch.clear(), s.origin.clear();  // the demo keeps --flip
+      if (o.demo_size.size() == 3) {
+        for (int v : o.demo_size)
+          if (v < 3 || v > 4096)
+            throw lf::InputError("--demo-size: each of MI, rows and columns must be 3..4096");
+        s.demo_size = lf::DemoSize{o.demo_size[0], o.demo_size[1], o.demo_size[2]};
+      }
     }
     out.push_back(s);
   }
@@ -101,17 +75,7 @@ std::vector<ScriptCommand> viewer_script(const ViewerCliOptions& o) {
   std::ostringstream s;
   s << "select 0\n";
   if (!o.tab.empty()) s << "tab " << o.tab << "\n";
-  if (o.pov.size() == 2) s << "set pov " << o.pov[0] << "," << o.pov[1] << "\n";
-  if (o.flip) s << "set flip on\n";
-  for (auto [name, value] : {std::pair{"ps", &o.ps},
-                             {"ws", &o.ws},
-                             {"sigma", &o.sigma},
-                             {"sigma-x", &o.sigma_x},
-                             {"sigma-y", &o.sigma_y},
-                             {"block", &o.block},
-                             {"alpha", &o.alpha},
-                             {"wsp", &o.wsp}})
-    if (!value->empty()) s << "set " << name << " " << *value << "\n";
+  for (const auto& [name, value] : given_params(o.params)) s << "set " << name << " " << value << "\n";
   if (!o.grid.empty()) s << "grid " << o.grid << "\n";
   if (!o.compare.empty()) s << "compare " << o.compare << " " << o.divider << "\n";
   if (!o.depth.empty()) s << "depth " << o.depth << "\n";

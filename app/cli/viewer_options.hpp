@@ -6,20 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "cli/light_field_options.hpp"
+#include "cli/param_options.hpp"
 #include "viewer/viewer_script.hpp"
 
 namespace lfapp {
 
 struct ViewerCliOptions {
   std::vector<std::string> files;  // default: the demo
-  std::string mi;                  // pitch for every file
-  std::vector<double> offset;
-  std::vector<int> demo_size;  // MI,ROWS,COLS
-  unsigned long long max_pixels = 1ull << 28;
+  LightFieldOptions camera;        // for every file (over each one's camera file)
+  std::vector<int> demo_size;      // MI,ROWS,COLS
   std::string tab, grid, compare, fullscreen, depth;
-  std::vector<int> pov;
-  bool flip = false;
-  std::string ps, ws, sigma, sigma_x, sigma_y, block, alpha, wsp;
+  ParamOptions params;  // of the first tab, from the parameter table
   double divider = 0.5;
   double zoom = 0;
   std::vector<double> pan, hover;
@@ -33,6 +31,6 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless);
 std::vector<ScriptCommand> viewer_script(const ViewerCliOptions& o);
 
 // Light field sources for the files (the demo when none is given).
-std::vector<LightFieldSource> viewer_sources(const ViewerCliOptions& o);
+std::vector<lf::LightFieldSource> viewer_sources(const ViewerCliOptions& o);
 
 }  // namespace lfapp

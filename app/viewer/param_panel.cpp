@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lfview/render/camera.hpp"
 #include "lfview/render/param_ranges.hpp"
+#include "lfview/util/error.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {
@@ -59,6 +61,11 @@ std::string num(double v) {
 
 }  // namespace
 
+const std::vector<std::string>& panel_controls() {
+  static const std::vector<std::string> names = {"pov", "ps", "ws", "sigma", "block", "alpha", "wsp"};
+  return names;
+}
+
 void Viewer::draw_params_for(Tab t, const char* id) {
   LightFieldEntry* e = current();
   if (!e || e->state != LightFieldEntry::State::Loaded) {
@@ -74,67 +81,107 @@ void Viewer::draw_params_for(Tab t, const char* id) {
     std::snprintf(buf, sizeof buf, "##%s_%s", name, id);
     return buf;
   };
-
-  // PoV (thesis eq. 22-23): offsets from the MI centre, limited so every block stays inside the MI.
-  const lf::ParamRanges r = lf::param_ranges(g, s);
-  if (heading("PoV row", s.view.pov_row == 0, "0", label("rpov"))) s.view.pov_row = 0;
-  int_slider(label("pov_row"), &s.view.pov_row, r.pov_row);
-  if (heading("PoV column", s.view.pov_col == 0, "0", label("rpoc"))) s.view.pov_col = 0;
-  int_slider(label("pov_col"), &s.view.pov_col, lf::param_ranges(g, s).pov_col);
-  ImGui::Checkbox(label("flip"), &s.view.flip);
-  ImGui::SameLine();
-  ImGui::TextUnformatted("Flip 180 deg");
-  ImGui::SameLine();
-  ImGui::TextDisabled("(default off)");
-
-  if (t == Tab::SSP || t == Tab::SSPB) {
-    // PS (eq. 24): SSP any size, SSPB odd.
-    const std::string dp = std::to_string(d.patch);
-    if (heading(t == Tab::SSP ? "Patch size PS" : "Patch size PS (odd)", s.patch == d.patch,
-                dp.c_str(), label("rps")))
-      s.patch = d.patch;
-    int_slider(label("ps"), &s.patch, lf::param_ranges(g, s).patch);
-  }
-  if (t == Tab::SSPB) {
-    // WS (eq. 25): automatic = PS x 1.5 rounded down to odd (eq. 31), or a given odd size >= PS.
-    bool automatic = s.window == 0;
-    if (heading("Window size WS (odd)", automatic, "auto", label("rws"))) s.window = 0;
-    if (ImGui::Checkbox(label("wsauto"), &automatic))
-      s.window = automatic ? 0 : lf::default_window(g, s.view, s.patch);
-    ImGui::SameLine();
-    if (automatic) {
-      ImGui::Text("automatic: %d (PS x 1.5, eq. 31)", lf::default_window(g, s.view, s.patch));
+  // One control per row of the parameter table that applies to the tab, in the table's order.
+  for (const lf::ParamDef* def : tab_params(t)) {
+    const std::string& name = def->name;
+    if (name == "pov") {
+      // PoV (thesis eq. 22-23): offsets from the MI centre, limited so every block stays inside.
+      const lf::ParamRanges r = lf::param_ranges(g, s);
+      if (heading("PoV row", s.view.pov_row == 0, "0", label("rpov"))) s.view.pov_row = 0;
+      int_slider(label("pov_row"), &s.view.pov_row, r.pov_row);
+      if (heading("PoV column", s.view.pov_col == 0, "0", label("rpoc"))) s.view.pov_col = 0;
+      int_slider(label("pov_col"), &s.view.pov_col, lf::param_ranges(g, s).pov_col);
+    } else if (name == "ps") {
+      // PS (eq. 24): SSP any size, SSPB odd.
+      const std::string dp = std::to_string(d.patch);
+      if (heading(t == Tab::SSP ? "Patch size PS" : "Patch size PS (odd)", s.patch == d.patch,
+                  dp.c_str(), label("rps")))
+        s.patch = d.patch;
+      int_slider(label("ps"), &s.patch, lf::param_ranges(g, s).patch);
+    } else if (name == "ws") {
+      // WS (eq. 25): automatic = PS x 1.5 rounded down to odd (eq. 31), or a given odd size >= PS.
+      bool automatic = s.window == 0;
+      if (heading("Window size WS (odd)", automatic, "auto", label("rws"))) s.window = 0;
+      if (ImGui::Checkbox(label("wsauto"), &automatic))
+        s.window = automatic ? 0 : lf::default_window(g, s.view, s.patch);
+      ImGui::SameLine();
+      if (automatic) {
+        ImGui::Text("automatic: %d (PS x 1.5, eq. 31)", lf::default_window(g, s.view, s.patch));
+      } else {
+        ImGui::SetNextItemWidth(-1);
+        int_slider(label("ws"), &s.window, lf::param_ranges(g, s).window);
+      }
+    } else if (name == "block") {
+      // Block size (eq. 28) of the disparity estimation.
+      const std::string db = std::to_string(d.block);
+      if (heading("Block size (odd)", s.block == d.block, db.c_str(), label("rbs")))
+        s.block = d.block;
+      int_slider(label("block"), &s.block, lf::param_ranges(g, s).block);
+    } else if (name == "alpha") {
+      // Alpha (eq. 29), the estimation's regularisation.
+      if (heading("Alpha", s.alpha == d.alpha, num(d.alpha).c_str(), label("ral"))) s.alpha = d.alpha;
+      double_slider(label("alpha"), &s.alpha, 0, lf::kAlphaMax, "%.4f", true);
+    } else if (name == "wsp") {
+      // WSP (eq. 30): window = patch x WSP.
+      if (heading("Window size percentage", s.wsp == d.wsp, num(d.wsp).c_str(), label("rwsp")))
+        s.wsp = d.wsp;
+      double_slider(label("wsp"), &s.wsp, 1, lf::kWspMax, "%.3f", false);
+    } else if (name == "sigma") {
+      // Sigma x / y (eq. 26-27): any value > 0; the slider is logarithmic.
+      const std::string ds = num(lf::kDefaultSigma);
+      if (heading("Sigma x", s.sigma_x == d.sigma_x, ds.c_str(), label("rsx"))) s.sigma_x = d.sigma_x;
+      double_slider(label("sigma_x"), &s.sigma_x, lf::kSigmaMin, lf::kSigmaMax, "%.3g", true);
+      if (heading("Sigma y", s.sigma_y == d.sigma_y, ds.c_str(), label("rsy"))) s.sigma_y = d.sigma_y;
+      double_slider(label("sigma_y"), &s.sigma_y, lf::kSigmaMin, lf::kSigmaMax, "%.3g", true);
     } else {
-      ImGui::SetNextItemWidth(-1);
-      int_slider(label("ws"), &s.window, lf::param_ranges(g, s).window);
+      ImGui::TextDisabled("%s: no control", name.c_str());  // panel_controls() lacks it: a test fails
     }
   }
-  if (t == Tab::DM || t == Tab::DB || t == Tab::Depth) {
-    // Block size (eq. 28) and alpha (eq. 29) of the disparity estimation.
-    const std::string db = std::to_string(d.block);
-    if (heading("Block size (odd)", s.block == d.block, db.c_str(), label("rbs")))
-      s.block = d.block;
-    int_slider(label("block"), &s.block, lf::param_ranges(g, s).block);
-    if (heading("Alpha", s.alpha == d.alpha, num(d.alpha).c_str(), label("ral"))) s.alpha = d.alpha;
-    double_slider(label("alpha"), &s.alpha, 0, lf::kAlphaMax, "%.4f", true);
-  }
-  if (t == Tab::DB) {
-    // WSP (eq. 30): window = patch x WSP.
-    if (heading("Window size percentage", s.wsp == d.wsp, num(d.wsp).c_str(), label("rwsp")))
-      s.wsp = d.wsp;
-    double_slider(label("wsp"), &s.wsp, 1, lf::kWspMax, "%.3f", false);
-  }
-  if (t == Tab::SSPB || t == Tab::DB) {
-    // Sigma x / y (eq. 26-27): any value > 0; the slider is logarithmic.
-    const std::string ds = num(lf::kDefaultSigma);
-    if (heading("Sigma x", s.sigma_x == d.sigma_x, ds.c_str(), label("rsx"))) s.sigma_x = d.sigma_x;
-    double_slider(label("sigma_x"), &s.sigma_x, lf::kSigmaMin, lf::kSigmaMax, "%.3g", true);
-    if (heading("Sigma y", s.sigma_y == d.sigma_y, ds.c_str(), label("rsy"))) s.sigma_y = d.sigma_y;
-    double_slider(label("sigma_y"), &s.sigma_y, lf::kSigmaMin, lf::kSigmaMax, "%.3g", true);
-  }
+  ImGui::TextDisabled("Flip %s: the camera's", e->lf->flip ? "on" : "off");
   // A reset or a change of one value can narrow another's range: repair rather than render an
   // error.
   if (!(s == before) && !lf::settings_valid(g, s)) s = lf::make_valid(g, s);
+}
+
+void Viewer::draw_camera_editor() {
+  LightFieldEntry* e = current();
+  if (!e || !e->lf) return;
+  if (camera_for_ != e->lf.get()) {  // another light field, or its camera changed
+    camera_pitch_ = lf::pitch_text(e->lf->grid.spec());
+    camera_origin_ = lf::origin_text(e->lf->grid.spec());
+    camera_for_ = e->lf.get();
+  }
+  lf::Camera c = lf::camera_of(*e->lf);
+  bool apply = false;
+  ImGui::TextUnformatted("Camera (every tab)");
+  ImGui::TextUnformatted("MI pitch");
+  ImGui::SameLine(90);
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputText("##camera_pitch", &camera_pitch_);
+  apply |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::TextUnformatted("Origin");
+  ImGui::SameLine(90);
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputText("##camera_origin", &camera_origin_);
+  apply |= ImGui::IsItemDeactivatedAfterEdit();
+  apply |= ImGui::Checkbox("Flip 180 deg (Keplerian)", &c.flip);
+  if (apply) {
+    try {
+      lf::parse_pitch(camera_pitch_, c.grid.pitch_x, c.grid.pitch_y, "MI pitch");
+      lf::parse_origin(camera_origin_, c.grid.origin_x, c.grid.origin_y, "origin");
+      apply_camera(c);
+    } catch (const lf::InputError& err) {
+      message_ = err.what();
+      camera_for_ = nullptr;  // show the camera as it is
+    }
+  }
+  if (e->source.path != "demo" && ImGui::SmallButton("Save camera file")) {
+    try {
+      save_camera("");
+    } catch (const lf::InputError& err) {
+      message_ = err.what();
+    }
+  }
 }
 
 void Viewer::draw_param_panel() {
@@ -146,10 +193,11 @@ void Viewer::draw_param_panel() {
       const lf::LensletGrid& g = e->lf->grid;
       const lf::Image& im = e->lf->image;
       ImGui::Text("%d x %d px, %d ch, %d-bit", im.width(), im.height(), im.channels(), im.bits());
-      ImGui::Text("MI pitch %g x %g px", g.spec().pitch_x, g.spec().pitch_y);
       ImGui::Text("MI block %d x %d px", g.mi_width(), g.mi_height());
-      ImGui::Text("grid origin %g, %g", g.spec().origin_x, g.spec().origin_y);
       ImGui::Text("grid %d rows x %d cols", g.rows(), g.cols());
+      ImGui::Spacing();
+      draw_camera_editor();
+      ImGui::Spacing();
     }
     ImGui::Checkbox("Micro-image grid (G)", &show_grid_);
     ImGui::TextWrapped(

@@ -43,4 +43,13 @@ lf::Algorithm tab_algorithm(Tab t) {
   return lf::Algorithm::SSPB;
 }
 
+std::vector<const lf::ParamDef*> tab_params(Tab t) {
+  std::vector<const lf::ParamDef*> out;
+  if (!renders_image(t)) return out;
+  for (const lf::ParamDef& d : lf::param_table())
+    if (d.viewer && d.applies_to(tab_algorithm(t)) && (t != Tab::Depth || d.estimator))
+      out.push_back(&d);
+  return out;
+}
+
 }  // namespace lfapp

@@ -3,7 +3,9 @@
 // disparity (depth) map.
 #include <string>
 
-#include "lfview/render/algorithms.hpp"
+#include <vector>
+
+#include "lfview/render/param_table.hpp"
 
 namespace lfapp {
 
@@ -27,5 +29,10 @@ inline bool is_all_in_focus(Tab t) {
 }
 // The algorithm whose parameters the tab edits (Depth: the estimator's, as DM).
 lf::Algorithm tab_algorithm(Tab t);
+// The parameters the tab has, in the table's order: the rows of
+// lf::param_table() for its algorithm that the viewer shows.
+std::vector<const lf::ParamDef*> tab_params(Tab t);
+// The parameter names the right-hand panel has a control for (param_panel.cpp).
+const std::vector<std::string>& panel_controls();
 
 }  // namespace lfapp

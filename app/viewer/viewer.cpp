@@ -42,12 +42,15 @@ lf::RenderSettings& Viewer::settings(Tab t) {
   return current()->settings[int(t)];
 }
 
-void Viewer::add_source(const LightFieldSource& source, bool select_it) {
+void Viewer::add_source(const lf::LightFieldSource& source, bool select_it) {
   LightFieldEntry e;
   e.source = source;
   e.label = source_label(source);
-  if (!source.pitch.empty())
-    pitch_input_ = source.pitch;  // the next file opened likely has the same camera
+  if (!source.pitch.empty()) {  // the next file opened likely has the same camera
+    pitch_input_ = source.pitch;
+    origin_input_ = source.origin;
+    flip_input_ = source.flip.value_or(false);
+  }
   entries_.push_back(std::move(e));
   if (select_it || selected_ < 0) select(int(entries_.size()) - 1);
 }
@@ -64,12 +67,12 @@ void Viewer::select(int index) {
 void Viewer::start_load(int index) {
   LightFieldEntry& e = entries_[index];
   e.state = LightFieldEntry::State::Loading;
-  const LightFieldSource source = e.source;
+  const lf::LightFieldSource source = e.source;
   const int max_texture = max_texture_;
   worker_->submit(kLoadSlot, [this, index, source, max_texture](const CancelToken&) {
     Loaded l{index, nullptr, {}, ""};
     try {
-      l.lf = std::make_shared<const lf::LightField>(load_light_field(source));
+      l.lf = std::make_shared<const lf::LightField>(lf::open_light_field(source));
       l.raw = lfgl::prepare_texture(l.lf->image, max_texture);
     } catch (const lf::InputError& err) {
       l.error = err.what();
@@ -167,6 +170,46 @@ void Viewer::request(Tab t) {
     std::lock_guard lock(mailbox_mutex_);
     finished_.push_back(std::move(f));
   });
+}
+
+void Viewer::apply_camera(const lf::Camera& camera) {
+  LightFieldEntry* e = current();
+  if (!e || e->state != LightFieldEntry::State::Loaded)
+    throw lf::InputError("camera: no light field is loaded" + (e ? ": " + e->error : ""));
+  if (camera == lf::camera_of(*e->lf)) return;
+  auto lf = std::make_shared<const lf::LightField>(lf::with_camera(*e->lf, camera));
+  if (raw_for_ == e->lf.get()) raw_for_ = lf.get();  // the same image: the texture stays
+  e->lf = std::move(lf);
+  // Every tab re-renders from the new camera, its parameters kept where they still fit.
+  for (int t = 0; t < kTabCount; ++t) e->settings[t] = lf::make_valid(e->lf->grid, e->settings[t]);
+  fit_mode_ = true;
+}
+
+void Viewer::set_camera(const std::string& key, const std::string& value) {
+  const LightFieldEntry* e = current();
+  if (!e || !e->lf) throw lf::InputError("camera " + key + ": no light field is loaded");
+  lf::Camera c = lf::camera_of(*e->lf);
+  if (key == "mi") {
+    lf::parse_pitch(value, c.grid.pitch_x, c.grid.pitch_y, "camera mi");
+  } else if (key == "offset") {
+    lf::parse_origin(value, c.grid.origin_x, c.grid.origin_y, "camera offset");
+  } else if (key == "flip") {
+    if (value != "on" && value != "off")
+      throw lf::InputError("camera flip '" + value + "': expected on or off");
+    c.flip = value == "on";
+  } else {
+    throw lf::InputError("camera " + key + ": valid: mi, offset, flip");
+  }
+  apply_camera(c);
+}
+
+void Viewer::save_camera(const std::string& path) {
+  const LightFieldEntry* e = current();
+  if (!e || !e->lf || e->source.path == "demo")
+    throw lf::InputError("camera save: no light field file is loaded");
+  const std::string to = path.empty() ? lf::camera_file_for(e->source.path) : path;
+  lf::save_camera_file(to, lf::camera_of(*e->lf));
+  message_ = "saved " + to;
 }
 
 bool Viewer::up_to_date(Tab t) const {

@@ -36,13 +36,23 @@ class Viewer {
   ~Viewer();
 
   // --- Commands (the UI, the CLI and scripts); bad values throw lf::InputError.
-  void add_source(const LightFieldSource& source, bool select = true);
+  void add_source(const lf::LightFieldSource& source, bool select = true);
   void select(int index);
   void set_tab(Tab tab);
-  // Sets a parameter of the current tab: pov, ps, ws (a size or "auto"),
-  // sigma, sigma-x, sigma-y, flip, block, alpha, wsp. Out-of-range values are
-  // refused with the valid range, as the UI's controls cannot reach them.
+  // Sets a parameter of the current tab by its name in lf::param_table()
+  // (old spellings too, with a note in the status bar). Out-of-range values
+  // are refused with the valid range, as the UI's controls cannot reach them.
   void set_param(const std::string& name, const std::string& value);
+  // The current light field's camera (one per light field: every tab
+  // re-renders from it): "mi" (P or PxQ), "offset" (X,Y), "flip" (on/off).
+  void set_camera(const std::string& key, const std::string& value);
+  // Writes the current light field's camera file (docs/camera-format.md);
+  // empty path: NAME.camera.json beside the image.
+  void save_camera(const std::string& path);
+  // The Open panel's fields, as the user types them: "path", "mi", "offset",
+  // "flip" (on/off); then open_from_panel() as its Open button does.
+  void set_open_field(const std::string& key, const std::string& value);
+  void open_from_panel();
   void set_grid(bool on) { show_grid_ = on; }
   void set_compare(bool on, Tab b);
   void set_divider(double fraction);
@@ -69,7 +79,7 @@ class Viewer {
   // Seconds until the UI wants another frame without input (-1: none).
   double wake_after() const;
   bool fullscreen() const { return fullscreen_; }
-  // Files dropped on the window: opened with the pitch in the MI field.
+  // Files dropped on the window: opened with the camera in the Open panel's fields.
   void drop_files(const std::vector<std::string>& paths);
   bool close_requested() const { return close_requested_; }
 
@@ -159,6 +169,8 @@ class Viewer {
   std::string status_text() const;
   void save_from_ui();
   void open_from_ui(const std::string& path);
+  void apply_camera(const lf::Camera& camera);
+  void draw_camera_editor();
   void ensure_raw_texture();
 
   ViewerOptions options_;
@@ -186,7 +198,12 @@ class Viewer {
   bool dragged_ = false;
   Hover hover_;
 
-  std::string path_input_, pitch_input_ = "74", save_input_ = "lfview-rendering.png", message_;
+  std::string path_input_, pitch_input_, origin_input_, save_input_ = "lfview-rendering.png",
+      message_;
+  bool flip_input_ = false;
+  // The Light field tab's camera editor, applied on Enter or when a field is left.
+  std::string camera_pitch_, camera_origin_;
+  const lf::LightField* camera_for_ = nullptr;  // whose camera the editor's texts show
 
   // Results and loads from the worker (guarded by mailbox_mutex_).
   mutable std::mutex mailbox_mutex_;

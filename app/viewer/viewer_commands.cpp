@@ -1,58 +1,24 @@
 // The viewer's commands that scripts and the CLI use: parameters by name,
 // zoom and pan, and saving the rendering with its JSON sidecar.
-#include <cmath>
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/render/param_ranges.hpp"
+#include "lfview/render/param_table.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {
 namespace {
 
-// The parameters each tab has, in the order the panel shows them.
-std::vector<std::string> params_of(Tab t) {
-  switch (t) {
-    case Tab::LightField:
-      return {};
-    case Tab::AV:
-      return {"pov", "flip"};
-    case Tab::SSP:
-      return {"pov", "flip", "ps"};
-    case Tab::SSPB:
-      return {"pov", "flip", "ps", "ws", "sigma", "sigma-x", "sigma-y"};
-    case Tab::DM:
-    case Tab::Depth:
-      return {"pov", "flip", "block", "alpha"};
-    case Tab::DB:
-      return {"pov", "flip", "block", "alpha", "wsp", "sigma", "sigma-x", "sigma-y"};
-  }
-  return {};
-}
-
-std::string join(const std::vector<std::string>& v) {
+std::string join(const std::vector<const lf::ParamDef*>& v) {
   std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (const auto* d : v) s += (s.empty() ? "" : ", ") + d->name;
   return s.empty() ? "none" : s;
-}
-
-int parse_int(const std::string& what, const std::string& text) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end) throw lf::InputError(what + " '" + text + "': expected an integer");
-  return int(v);
-}
-
-double parse_double(const std::string& what, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end || !std::isfinite(v))
-    throw lf::InputError(what + " '" + text + "': expected a number");
-  return v;
 }
 
 void check_int(const std::string& what, int v, const lf::IntRange& r) {
@@ -62,11 +28,10 @@ void check_int(const std::string& what, int v, const lf::IntRange& r) {
                          std::to_string(r.hi));
 }
 
-double check_double(const std::string& what, const std::string& text, double lo, double hi) {
-  const double v = parse_double(what, text);
+void check_slider(const std::string& what, double v, double lo, double hi) {
   if (v < lo || v > hi)
-    throw lf::InputError(what + " " + text + ": valid " + lf::fmt_num(lo) + ".." + lf::fmt_num(hi));
-  return v;
+    throw lf::InputError(what + " " + lf::fmt_num(v) + ": valid in the viewer " + lf::fmt_num(lo) +
+                         ".." + lf::fmt_num(hi));
 }
 
 }  // namespace
@@ -75,51 +40,46 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
   LightFieldEntry* e = current();
   if (!e || e->state != LightFieldEntry::State::Loaded)
     throw lf::InputError("set " + name + ": no light field is loaded" + (e ? ": " + e->error : ""));
-  const auto names = params_of(tab_);
-  if (std::find(names.begin(), names.end(), name) == names.end())
+  if (name == "flip")
+    throw lf::InputError("set flip: the flip belongs to the camera, the same for every tab: use "
+                         "'camera flip on' (or the Light field tab)");
+  const auto defs = tab_params(tab_);
+  const lf::OldSpelling* old = nullptr;
+  const lf::ParamDef* def = lf::find_param(name, &old);
+  if (!def || std::find(defs.begin(), defs.end(), def) == defs.end())
     throw lf::InputError("set " + name + ": the " + tab_label(tab_) +
-                         " tab has no such parameter; it has: " + join(names));
+                         " tab has no such parameter; it has: " + join(defs));
   const lf::LensletGrid& g = e->lf->grid;
   lf::RenderSettings s = settings(tab_);
   const lf::ParamRanges r = lf::param_ranges(g, s);
   const std::string what = "set " + name;
-  if (name == "pov") {
-    const size_t comma = value.find(',');
-    if (comma == std::string::npos)
-      throw lf::InputError(what + " '" + value + "': expected ROW,COL");
-    const int row = parse_int(what, value.substr(0, comma)),
-              col = parse_int(what, value.substr(comma + 1));
-    check_int(what + " row", row, r.pov_row);
-    s.view.pov_row = row;
-    check_int(what + " column", col, lf::param_ranges(g, s).pov_col);
-    s.view.pov_col = col;
-  } else if (name == "flip") {
-    if (value != "on" && value != "off")
-      throw lf::InputError(what + " '" + value + "': expected on or off");
-    s.view.flip = value == "on";
-  } else if (name == "ps") {
-    s.patch = parse_int(what, value);
+  if (old) {
+    old->read(s, value, what);
+    message_ = what + " is " + old->note;
+  } else {
+    def->read(s, value, what);
+  }
+  // The table checked the value's form; the grid and the viewer's controls limit it further.
+  if (def->name == "pov") {
+    check_int(what + " row", s.view.pov_row, r.pov_row);
+    lf::RenderSettings row_only = settings(tab_);
+    row_only.view.pov_row = s.view.pov_row;
+    check_int(what + " column", s.view.pov_col, lf::param_ranges(g, row_only).pov_col);
+  } else if (def->name == "ps") {
     check_int(what, s.patch, r.patch);
-  } else if (name == "ws") {
-    if (value == "auto") {
-      s.window = 0;
-    } else {
-      s.window = parse_int(what, value);
-      lf::RenderSettings probe = s;
-      probe.window = lf::default_window(g, s.view, s.patch);
-      check_int(what, s.window, lf::param_ranges(g, probe).window);
-    }
-  } else if (name == "sigma" || name == "sigma-x" || name == "sigma-y") {
-    const double v = check_double(what, value, lf::kSigmaMin, lf::kSigmaMax);
-    if (name != "sigma-y") s.sigma_x = v;
-    if (name != "sigma-x") s.sigma_y = v;
-  } else if (name == "block") {
-    s.block = parse_int(what, value);
+  } else if (def->name == "ws" && s.window != 0) {
+    lf::RenderSettings probe = s;
+    probe.window = lf::default_window(g, s.view, s.patch);
+    check_int(what, s.window, lf::param_ranges(g, probe).window);
+  } else if (def->name == "sigma") {
+    check_slider(what, s.sigma_x, lf::kSigmaMin, lf::kSigmaMax);
+    check_slider(what, s.sigma_y, lf::kSigmaMin, lf::kSigmaMax);
+  } else if (def->name == "block") {
     check_int(what, s.block, r.block);
-  } else if (name == "alpha") {
-    s.alpha = check_double(what, value, 0, lf::kAlphaMax);
-  } else if (name == "wsp") {
-    s.wsp = check_double(what, value, 1, lf::kWspMax);
+  } else if (def->name == "alpha") {
+    check_slider(what, s.alpha, 0, lf::kAlphaMax);
+  } else if (def->name == "wsp") {
+    check_slider(what, s.wsp, 1, lf::kWspMax);
   }
   if (!lf::settings_valid(g, s))
     throw lf::InputError(what + " " + value + ": out of range with the other parameters");
@@ -171,26 +131,12 @@ void Viewer::save(const std::string& path) {
   j["source"] = e->source.path;
   j["content"] = r.shown->depth ? "depth" : "rendering";
   j["algorithm"] = tab_ == Tab::Depth ? "depth" : lf::algorithm_name(s.algorithm);
-  const lf::GridSpec& g = e->lf->grid.spec();
-  j["mi_pitch"] = {g.pitch_x, g.pitch_y};
-  j["grid_origin"] = {g.origin_x, g.origin_y};
+  j["camera"] = lf::camera_to_json(lf::camera_of(*e->lf));
   j["width"] = r.image.width;
   j["height"] = r.image.height;
   j["bits"] = bits;
   nlohmann::json p;
-  p["pov"] = {s.view.pov_row, s.view.pov_col};
-  p["flip"] = s.view.flip;
-  const auto names = params_of(tab_);
-  auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-  if (has("ps")) p["ps"] = s.patch;
-  if (has("ws"))
-    p["ws"] =
-        lf::resolve(e->lf->grid, lf::SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y})
-            .window;
-  if (has("sigma")) p["sigma"] = {s.sigma_x, s.sigma_y};
-  if (has("block")) p["block"] = s.block;
-  if (has("alpha")) p["alpha"] = s.alpha;
-  if (has("wsp")) p["wsp"] = s.wsp;
+  for (const lf::ParamDef* d : tab_params(tab_)) p[d->json_key] = d->write(s, e->lf->grid);
   j["parameters"] = p;
   std::filesystem::path sidecar(path);
   sidecar.replace_extension(".json");

@@ -94,10 +94,36 @@ void Viewer::draw_toolbar() {
 
 void Viewer::open_from_ui(const std::string& path) {
   if (path.empty()) return;
-  LightFieldSource s;
+  lf::LightFieldSource s;
   s.path = path;
-  s.pitch = path == "demo" ? "" : pitch_input_;
+  if (path != "demo") {  // empty fields: the camera file beside the image
+    s.pitch = pitch_input_;
+    s.origin = origin_input_;
+    if (flip_input_) s.flip = true;
+  }
   add_source(s, true);
+}
+
+void Viewer::set_open_field(const std::string& key, const std::string& value) {
+  if (key == "path") {
+    path_input_ = value;
+  } else if (key == "mi") {
+    pitch_input_ = value;
+  } else if (key == "offset") {
+    origin_input_ = value;
+  } else if (key == "flip") {
+    if (value != "on" && value != "off")
+      throw lf::InputError("open-field flip '" + value + "': expected on or off");
+    flip_input_ = value == "on";
+  } else {
+    throw lf::InputError("open-field " + key + ": valid: path, mi, offset, flip");
+  }
+}
+
+void Viewer::open_from_panel() {
+  if (path_input_.empty()) throw lf::InputError("open: the Open panel's path is empty");
+  open_from_ui(path_input_);
+  path_input_.clear();
 }
 
 void Viewer::drop_files(const std::vector<std::string>& paths) {
@@ -124,15 +150,19 @@ void Viewer::draw_file_panel() {
   ImGui::SetNextItemWidth(-1);
   const bool enter = ImGui::InputText("##path", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::TextUnformatted("MI pitch");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(-60);
+  ImGui::SameLine(70);
+  ImGui::SetNextItemWidth(-1);
   ImGui::InputText("##pitch", &pitch_input_);
+  ImGui::TextUnformatted("Origin");
+  ImGui::SameLine(70);
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputText("##origin", &origin_input_);
+  ImGui::Checkbox("Flip 180 deg", &flip_input_);
   ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !path_input_.empty()) {
-    open_from_ui(path_input_);
-    path_input_.clear();
-  }
-  ImGui::TextDisabled("P or PxQ pixels, e.g. 74.5");
+  if ((ImGui::Button("Open") || enter) && !path_input_.empty()) open_from_panel();
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Pitch P or PxQ, origin X,Y pixels; empty: the image's NAME.camera.json");
+  ImGui::PopStyleColor();
 }
 
 void Viewer::save_from_ui() {

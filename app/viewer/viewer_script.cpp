@@ -16,7 +16,7 @@ namespace {
 // Words each command takes: {min, max}.
 const std::map<std::string, std::pair<int, int>>& arity() {
   static const std::map<std::string, std::pair<int, int>> a = {
-      {"open", {1, 2}},   {"select", {1, 1}},  {"tab", {1, 1}},   {"set", {2, 2}},
+      {"open", {1, 4}},   {"camera", {1, 2}}, {"open-field", {2, 2}},   {"select", {1, 1}},  {"tab", {1, 1}},   {"set", {2, 2}},
       {"grid", {1, 1}},   {"compare", {1, 2}}, {"depth", {1, 1}}, {"fullscreen", {1, 1}},
       {"fit", {0, 0}},    {"zoom", {1, 1}},    {"pan", {2, 2}},   {"hover", {2, 2}},
       {"wheel", {1, 1}},  {"drag", {2, 2}},    {"click", {0, 0}}, {"key", {1, 1}},
@@ -140,10 +140,28 @@ bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
         "script line " + std::to_string(c.line) + ": '" + cmd +
         "' works only in lfview shot; in a window the real mouse and keyboard are used");
   if (cmd == "open") {
-    LightFieldSource s;
-    s.path = word(1);
-    if (c.words.size() > 2) s.pitch = word(2);
-    v.add_source(s, true);
+    // open PATH [mi=P] [offset=X,Y] [flip=on|off]: the Open panel's fields, then its button.
+    v.set_open_field("path", word(1));
+    for (size_t i = 2; i < c.words.size(); ++i) {
+      const std::string& w = c.words[i];
+      const size_t eq = w.find('=');
+      if (eq == std::string::npos)
+        v.set_open_field("mi", w);  // open PATH PITCH, as before
+      else
+        v.set_open_field(w.substr(0, eq), w.substr(eq + 1));
+    }
+    v.open_from_panel();
+  } else if (cmd == "open-field") {
+    v.set_open_field(word(1), word(2));
+  } else if (cmd == "camera") {
+    // camera mi P | offset X,Y | flip on|off | save [PATH]
+    if (word(1) == "save")
+      v.save_camera(c.words.size() > 2 ? word(2) : "");
+    else if (c.words.size() < 3)
+      throw lf::InputError("script line " + std::to_string(c.line) + ": camera " + word(1) +
+                           ": expected a value (camera mi P, offset X,Y, flip on|off, save [PATH])");
+    else
+      v.set_camera(word(1), word(2));
   } else if (cmd == "select") {
     v.select(int(number(c, 1)));
   } else if (cmd == "tab") {

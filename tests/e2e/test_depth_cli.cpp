@@ -67,10 +67,14 @@ TEST_CASE("lfview render --kmap: renders from a saved map exactly as from the es
               .exit_code == 0);
   CHECK(slurp(dir + "/k.csv") == "2,2,2,2,2\n2,2,2,2,2\n2,2,2,2,2\n2,2,2,2,2\n");
   for (const char* algo : {"dm", "db"}) {
-    const auto a = lftest::run_lfview({"render", file, "--mi", "11", "--algo", algo, "--block", "3",
-                                       "--wsp", "1.5", "-o", dir + "/a.png"});
-    const auto b = lftest::run_lfview({"render", file, "--mi", "11", "--algo", algo, "--kmap",
-                                       dir + "/k.csv", "--wsp", "1.5", "-o", dir + "/b.png"});
+    const std::vector<std::string> wsp = std::string(algo) == "db" ? std::vector<std::string>{"--wsp", "1.5"}
+                                                                  : std::vector<std::string>{};
+    std::vector<std::string> ca = {"render", file, "--mi", "11", "--algo", algo, "--block", "3", "-o", dir + "/a.png"};
+    std::vector<std::string> cb = {"render", file, "--mi", "11", "--algo", algo, "--kmap", dir + "/k.csv", "-o", dir + "/b.png"};
+    ca.insert(ca.end(), wsp.begin(), wsp.end());
+    cb.insert(cb.end(), wsp.begin(), wsp.end());
+    const auto a = lftest::run_lfview(ca);
+    const auto b = lftest::run_lfview(cb);
     REQUIRE(a.exit_code == 0);
     REQUIRE(b.exit_code == 0);
     CHECK(slurp(dir + "/a.png") == slurp(dir + "/b.png"));

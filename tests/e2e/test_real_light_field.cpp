@@ -44,7 +44,7 @@ struct RealFixture {
     lf::RenderSettings s;
     s.algorithm = lf::Algorithm::SSP;
     s.patch = 9;
-    s.view.flip = flip;
+    lf.flip = flip;  // the camera's
     return seam_ratio(lf::render(lf, s), 9);
   }
 };
@@ -60,7 +60,7 @@ TEST_CASE("real lenslet image: SSPB with --flip and the fractional pitch renders
   lf::RenderSettings s;
   s.algorithm = lf::Algorithm::SSPB;
   s.patch = 9;
-  s.view.flip = true;
+  f.lf.flip = true;
   const lf::ImageF out = lf::render(f.lf, s);
   CHECK(out.width == 35 * 9);
   CHECK(out.height == 38 * 9);

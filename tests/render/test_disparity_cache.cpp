@@ -70,8 +70,9 @@ TEST_CASE("lf::render DM/DB: re-rendering with other WSP, sigma or flip never re
   s.wsp = 1.5;
   s.sigma_x = s.sigma_y = 2;
   lf::render(lf, s);
-  s.view.flip = true;
-  lf::render(lf, s);
+  lf::LightField flipped = lf;  // the camera's flip: the same image, the same map
+  flipped.flip = true;
+  lf::render(flipped, s);
   s.algorithm = lf::Algorithm::DM;
   const lf::ImageF dm = lf::render(lf, s);
   CHECK(lf::shared_disparity_cache().estimations() == before + 1);
@@ -83,7 +84,6 @@ TEST_CASE("lf::render DM/DB: re-rendering with other WSP, sigma or flip never re
   // The reference path agrees with the fast one through lf::render.
   s.disparity.reset();
   s.algorithm = lf::Algorithm::DB;
-  s.view.flip = false;
   CHECK(lf::max_abs_difference(lf::render(lf, s),
                                lf::render(lf, s, lf::Implementation::Reference)) <= 0.5 / 255);
 }

@@ -41,7 +41,9 @@ std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const Re
   return shared_disparity_cache().get(lf, disparity_params(s), impl == Implementation::Reference);
 }
 
-ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl) {
+ImageF render(const LightField& lf, const RenderSettings& settings, Implementation impl) {
+  RenderSettings s = settings;
+  s.view.flip = lf.flip;  // the camera's, the same for every algorithm
   const bool ref = impl == Implementation::Reference;
   const int patch = s.patch > 0 ? s.patch : default_patch(lf.grid);
   switch (s.algorithm) {

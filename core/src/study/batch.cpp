@@ -1,4 +1,5 @@
 #include "lfview/study/batch.hpp"
+#include "lfview/render/light_field_source.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for_each.h>
@@ -83,8 +84,7 @@ LightField load_content(const PlanContent& c) {
   if (c.kind == "preset") return synth::generate(content_scene(c)).lf;
   LightField lf;
   lf.image = load_image(c.path);
-  lf.grid = LensletGrid(lf.image.width(), lf.image.height(), c.grid);
-  return lf;
+  return with_camera(std::move(lf), c.camera);
 }
 
 }  // namespace

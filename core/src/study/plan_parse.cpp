@@ -8,6 +8,7 @@
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/param_table.hpp"
 #include "lfview/study/plan.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
@@ -51,8 +52,10 @@ bool only_keys(const json& j, const std::set<std::string>& allowed, const std::s
 // A compact, identifier-safe number: 7, 0.0625, 1.5, 1e-06.
 std::string id_number(double v) { return fmt_num(v); }
 
-// The parameters an image spec may set, in the order they appear in ids.
-const std::set<std::string> kParameterKeys = {"ps", "ws", "sigma", "sigma_x", "sigma_y", "block", "alpha", "wsp", "pov"};
+const std::vector<Algorithm>& all_algorithms() {
+  static const std::vector<Algorithm> all = {Algorithm::AV, Algorithm::SSP, Algorithm::SSPB, Algorithm::DM, Algorithm::DB};
+  return all;
+}
 
 // Merges layers of image specs (later ones win), e.g. a rule's "a" and a case.
 json merged(std::initializer_list<const json*> layers) {
@@ -106,6 +109,49 @@ class Expander {
   }
 
  private:
+  std::string resolved(const std::string& file) const {
+    const std::filesystem::path path = file;
+    return path.is_absolute() ? path.string() : (std::filesystem::path(plan_.base_dir) / path).string();
+  }
+
+  void note(const std::string& place, const std::string& what) {
+    plan_.notes.push_back(plan_.source + ": " + place + ": " + what);
+  }
+
+  // A file content's camera: its camera file (the image's NAME.camera.json, or
+  // "camera": FILE), then mi_pitch, grid_origin and flip written in the plan.
+  bool file_camera(const json& j, const std::string& place, PlanContent& c) {
+    json written = json::object();
+    for (const std::string& k : camera_keys())
+      if (j.contains(k)) written[k] = j[k];
+    for (auto [old, key] : {std::pair{"mi", "mi_pitch"}, std::pair{"offset", "grid_origin"}})
+      if (j.contains(old)) {
+        note(place + "." + old, std::string("deprecated: use \"") + key + "\" (docs/camera-format.md)");
+        if (!written.contains(key)) written[key] = j[old];
+      }
+    try {
+      std::string file;
+      if (j.contains("camera")) {
+        if (!j["camera"].is_string()) throw InputError("camera: must be the path of a camera file");
+        file = resolved(j["camera"].get<std::string>());
+      } else {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(camera_file_for(c.path), ec)) file = camera_file_for(c.path);
+      }
+      const bool from_file = !file.empty();
+      if (from_file) c.camera = load_camera_file(file);
+      const Camera w = camera_from_json(written, "", !from_file);
+      if (written.contains("mi_pitch")) c.camera.grid.pitch_x = w.grid.pitch_x, c.camera.grid.pitch_y = w.grid.pitch_y;
+      if (written.contains("grid_origin")) c.camera.grid.origin_x = w.grid.origin_x, c.camera.grid.origin_y = w.grid.origin_y;
+      if (written.contains("flip")) c.camera.flip = w.flip;
+      c.flip = c.camera.flip;
+    } catch (const InputError& e) {
+      p_.add(place, e.what());
+      return false;
+    }
+    return true;
+  }
+
   void content(const std::string& id, const json& j, const std::string& place) {
     if (!is_identifier(id)) p_.add(place, "content ids are 1..64 letters, digits, '_', '-' or '.'");
     if (!j.is_object()) {
@@ -116,7 +162,7 @@ class Expander {
     c.id = id;
     c.spec = j;
     if (j.contains("flip") && !j["flip"].is_boolean()) p_.add(place + ".flip", "must be true or false");
-    c.flip = j.value("flip", false);
+    else c.flip = j.value("flip", false);
     if (j.contains("demo")) {
       only_keys(j, {"demo", "flip"}, place, p_);
       c.kind = "demo";
@@ -140,32 +186,14 @@ class Expander {
       c.preset_cols = j.value("cols", c.preset_cols);
       if (j.contains("seed") && j["seed"].is_number_unsigned()) c.preset_seed = j["seed"].get<uint64_t>();
     } else if (j.contains("file")) {
-      only_keys(j, {"file", "mi", "offset", "flip"}, place, p_);
+      only_keys(j, {"file", "camera", "mi_pitch", "grid_origin", "flip", "mi", "offset"}, place, p_);
       c.kind = "file";
       if (!j["file"].is_string()) {
         p_.add(place + ".file", "must be a path (relative to the plan's folder)");
         return;
       }
-      std::filesystem::path path = j["file"].get<std::string>();
-      c.path = path.is_absolute() ? path.string() : (std::filesystem::path(plan_.base_dir) / path).string();
-      const json mi = j.value("mi", json());
-      if (mi.is_number() && mi.get<double>() >= 1) {
-        c.grid.pitch_x = c.grid.pitch_y = mi.get<double>();
-      } else if (mi.is_array() && mi.size() == 2 && mi[0].is_number() && mi[1].is_number()) {
-        c.grid.pitch_x = mi[0].get<double>();
-        c.grid.pitch_y = mi[1].get<double>();
-      } else {
-        p_.add(place + ".mi", "required: the micro-image pitch in pixels, a number or [x, y] (e.g. 74 or [74.56, 74.47])");
-      }
-      if (j.contains("offset")) {
-        const json& o = j["offset"];
-        if (o.is_array() && o.size() == 2 && o[0].is_number() && o[1].is_number()) {
-          c.grid.origin_x = o[0].get<double>();
-          c.grid.origin_y = o[1].get<double>();
-        } else {
-          p_.add(place + ".offset", "must be [x, y] in pixels, each >= 0");
-        }
-      }
+      c.path = resolved(j["file"].get<std::string>());
+      if (!file_camera(j, place, c)) return;
     } else {
       p_.add(place, "needs \"demo\": {mi, rows, cols}, \"preset\": NAME (lfview synth's) or \"file\": PATH");
       return;
@@ -184,51 +212,62 @@ class Expander {
       p_.add(place, "must be an object {content, algorithm, ps, ws, sigma, block, alpha, wsp, pov}");
       return "";
     }
-    std::set<std::string> allowed = kParameterKeys;
-    allowed.insert({"content", "algorithm"});
-    if (!only_keys(spec, allowed, place, p_)) return "";
-    const std::string content_id = spec.value("content", "");
+    // Every other key is a parameter of lf::param_table() (by its JSON key) or an old spelling.
+    bool ok = true;
+    for (auto it = spec.begin(); it != spec.end(); ++it) {
+      if (it.key() == "content" || it.key() == "algorithm") continue;
+      const OldSpelling* old = nullptr;
+      const ParamDef* def = find_param(it.key(), &old);
+      if (!def || (!old && def->json_key != it.key())) {
+        std::string valid = "content, algorithm";
+        for (const ParamDef& d : param_table()) valid += ", " + d.json_key;
+        p_.add(place + "." + it.key(), "unknown key; valid: " + valid);
+        ok = false;
+      }
+    }
+    if (!ok) return "";
+    if (!spec.contains("content") || !spec["content"].is_string() || !spec.contains("algorithm") ||
+        !spec["algorithm"].is_string()) {
+      p_.add(place, "needs \"content\" and \"algorithm\", each a string");
+      return "";
+    }
+    const std::string content_id = spec["content"].get<std::string>();
     auto grid = grids_.find(content_id);
-    if (content_id.empty() || !plan_has_content(content_id)) {
+    if (!plan_has_content(content_id)) {
       p_.add(place + ".content", "'" + content_id + "' is not one of the plan's contents");
       return "";
     }
     RenderSettings s;
     try {
-      s.algorithm = parse_algorithm(spec.value("algorithm", ""));
+      s.algorithm = parse_algorithm(spec["algorithm"].get<std::string>());
     } catch (const InputError&) {
-      p_.add(place + ".algorithm", "'" + spec.value("algorithm", "") + "': valid: av, ssp, sspb, dm, db");
+      p_.add(place + ".algorithm", "'" + spec["algorithm"].get<std::string>() + "': valid: " + algorithm_list(all_algorithms()));
       return "";
     }
-    auto integer = [&](const char* key, int& out) {
-      if (!spec.contains(key)) return;
-      if (!spec[key].is_number_integer()) p_.add(place + "." + key, "must be a whole number");
-      else out = spec[key].get<int>();
-    };
-    auto real = [&](const char* key, double& out) {
-      if (!spec.contains(key)) return;
-      if (!spec[key].is_number()) p_.add(place + "." + key, "must be a number");
-      else out = spec[key].get<double>();
-    };
-    integer("ps", s.patch);
-    integer("ws", s.window);
-    integer("block", s.block);
-    double sigma = kDefaultSigma;
-    real("sigma", sigma);
-    s.sigma_x = s.sigma_y = sigma;
-    real("sigma_x", s.sigma_x);
-    real("sigma_y", s.sigma_y);
-    real("alpha", s.alpha);
-    real("wsp", s.wsp);
-    if (spec.contains("pov")) {
-      const json& v = spec["pov"];
-      if (v.is_array() && v.size() == 2 && v[0].is_number_integer() && v[1].is_number_integer()) {
-        s.view.pov_row = v[0].get<int>();
-        s.view.pov_col = v[1].get<int>();
-      } else {
-        p_.add(place + ".pov", "must be [row, col] offsets from the MI centre");
+    for (auto it = spec.begin(); it != spec.end(); ++it) {
+      const ParamDef* def = it.key() == "content" || it.key() == "algorithm" ? nullptr : find_param(it.key());
+      if (def && !def->applies_to(s.algorithm)) {
+        p_.add(place + "." + it.key(), def->not_applicable(s.algorithm, it.key()));
+        ok = false;
       }
     }
+    if (!ok) return "";
+    auto read = [&](const std::string& key, auto reader) {
+      if (!spec.contains(key)) return;
+      try {
+        reader(s, json_param_text(spec[key], key), key);
+      } catch (const InputError& e) {
+        p_.add(place, e.what());
+        ok = false;
+      }
+    };
+    for (const ParamDef& d : param_table()) read(d.json_key, d.read);
+    for (const OldSpelling& o : old_spellings())
+      if (spec.contains(o.old_name)) {
+        note(place + "." + o.old_name, o.note);
+        read(o.old_name, o.read);
+      }
+    if (!ok) return "";
     s.view.flip = plan_.content(content_id).flip;
     if (grid == grids_.end()) return "";  // the content itself is broken: reported there
     try {
@@ -433,7 +472,7 @@ LensletGrid content_grid(const PlanContent& c) {
   }
   if (c.kind == "demo") return LensletGrid(c.demo.cols * c.demo.mi, c.demo.rows * c.demo.mi, {double(c.demo.mi), double(c.demo.mi), 0, 0});
   const ImageHeader h = probe_image(c.path);
-  return LensletGrid(h.width, h.height, c.grid);
+  return LensletGrid(h.width, h.height, c.camera.grid);
 }
 
 Plan parse_plan(const json& j, const std::string& source, const std::string& base_dir) {

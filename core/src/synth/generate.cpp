@@ -87,6 +87,7 @@ SynthResult generate(const Scene& scene) {
   const int colour = detail::colour_channels(C);
   out.lf.image = Image(W, H, C, scene.bits);
   out.lf.grid = LensletGrid(W, H, scene.grid);
+  out.lf.flip = scene.flip;
   const LensletGrid& g = out.lf.grid;
   const int w = g.mi_width(), h = g.mi_height();
   const double sigma = scene.noise / 255.0;

@@ -50,7 +50,8 @@ std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const Re
 // (13 for the thesis's 74-pixel MIs, 7 for the demo's 37).
 int default_patch(const LensletGrid& grid);
 
-// Renders with the fast or the reference implementation.
+// Renders with the fast or the reference implementation. The flip is the
+// light field's camera's (lf.flip); settings.view.flip is ignored here.
 ImageF render(const LightField& lf, const RenderSettings& settings,
               Implementation implementation = Implementation::Fast);
 

@@ -68,9 +68,12 @@ int largest_odd_block(const LensletGrid& grid, const ViewParams& view);
 int floor_to_odd(double x);
 
 // A lenslet image together with its grid.
+// A lenslet image together with its camera: the grid (pitch, origin) and the
+// flip. lf::render takes the flip from here, never from a tab's settings.
 struct LightField {
   Image image;
   LensletGrid grid;
+  bool flip = false;  // Keplerian camera: every patch rotated 180 degrees
 };
 
 }  // namespace lf

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lfview/render/algorithms.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/synth/demo.hpp"
 
 namespace lf {
@@ -26,8 +27,8 @@ struct PlanContent {
   int preset_rows = 24, preset_cols = 32;
   uint64_t preset_seed = 1;
   std::string path;                                // kind "file", resolved
-  GridSpec grid;                                   // kind "file"
-  bool flip = false;
+  Camera camera;  // kind "file": its camera file, "camera", or mi_pitch/grid_origin/flip
+  bool flip = false;  // the flip of every kind (camera.flip for files)
 };
 
 // One image to render; shared by every pair that uses it.
@@ -58,6 +59,7 @@ struct Plan {
   std::vector<PlanImage> images;  // unique, in first-use order
   std::vector<PlanTest> tests;
   std::vector<std::map<std::string, std::string>> versions;  // version k+1: test -> group
+  std::vector<std::string> notes;  // deprecated spellings read: "SOURCE: PLACE: note"
 
   const PlanContent& content(const std::string& id) const;
   const PlanImage& image(const std::string& id) const;

@@ -1,0 +1,55 @@
+#pragma once
+// The camera of a light field (docs/camera-format.md): where the micro images
+// lie (pitch and origin) and how each is oriented (flip). It belongs to the
+// light field, not to an algorithm: every command, the viewer, plans,
+// sidecars and the camera file NAME.camera.json read and write it the same way.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "lfview/render/geometry.hpp"
+
+namespace lf {
+
+struct Camera {
+  GridSpec grid;      // MI pitch (x, y) and grid origin, fractional pixels
+  bool flip = false;  // Keplerian: every MI upside down (patches rotated 180 degrees)
+  // Issue 13 adds here: layout (rectangular, hexagonal), rotation, lens types.
+  bool operator==(const Camera& o) const {
+    return grid.pitch_x == o.grid.pitch_x && grid.pitch_y == o.grid.pitch_y &&
+           grid.origin_x == o.grid.origin_x && grid.origin_y == o.grid.origin_y && flip == o.flip;
+  }
+};
+
+// The camera of a loaded light field (its grid's spec and its flip).
+inline Camera camera_of(const LightField& lf) { return {lf.grid.spec(), lf.flip}; }
+
+// "P" or "PxQ" (pitch x by y in pixels, fractional, each 1..1e6); throws
+// InputError naming `what` ("--mi").
+void parse_pitch(const std::string& text, double& px, double& py, const std::string& what = "--mi");
+// "X,Y" (grid origin in pixels, each 0..1e6); throws InputError naming `what`.
+void parse_origin(const std::string& text, double& x, double& y,
+                  const std::string& what = "--offset");
+// "74.56x74.47" / "74" and "1.25,71": the texts parse_pitch and parse_origin read.
+std::string pitch_text(const GridSpec& g);
+std::string origin_text(const GridSpec& g);
+
+// The camera as JSON: {"mi_pitch": [x, y], "grid_origin": [x, y], "flip": b}.
+nlohmann::json camera_to_json(const Camera& camera);
+// Reads those keys from an object (a camera file, a plan content, a sidecar);
+// keys it does not know are left to the caller. "mi_pitch" may be one number.
+// Throws InputError "WHEREKEY: problem" (`where` is a prefix: "plan.json: contents.a."). A missing pitch is an error unless
+// `pitch_required` is false (then it stays 0).
+Camera camera_from_json(const nlohmann::json& j, const std::string& where,
+                        bool pitch_required = true);
+// The keys camera_from_json reads.
+const std::vector<std::string>& camera_keys();
+
+// The camera file beside an image: DIR/NAME.camera.json for DIR/NAME.EXT.
+std::string camera_file_for(const std::string& image_path);
+// A camera file: {"lfview_camera": 1, ...camera_to_json}. Throws InputError.
+Camera load_camera_file(const std::string& path);
+void save_camera_file(const std::string& path, const Camera& camera);
+
+}  // namespace lf
