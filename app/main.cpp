@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
+#include "gl/platform_error.hpp"
 #include "lfview/util/error.hpp"
 
 int main(int argc, char** argv) {
@@ -46,12 +47,15 @@ int main(int argc, char** argv) {
   } catch (const lf::InputError& e) {
     std::fprintf(stderr, "lfview: %s\n", e.what());
     return 2;
+  } catch (const lfgl::PlatformError& e) {
+    std::fprintf(stderr, "lfview: platform unavailable: %s\n", e.what());
+    return lfapp::kExitPlatform;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "lfview: out of memory (lower the image size or --max-pixels)\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lfview: internal error: %s\n", e.what());
-    return 1;
+    return lfapp::kExitInternal;
   }
   return 0;
 }

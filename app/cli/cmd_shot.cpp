@@ -38,11 +38,7 @@ lf::Image take_shot(const ShotOptions& o) {
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
   std::unique_ptr<lfgl::HeadlessSession> session;
-  try {
-    session = std::make_unique<lfgl::HeadlessSession>(w, h);
-  } catch (const std::runtime_error& e) {
-    throw lf::InputError(std::string("headless OpenGL: ") + e.what());
-  }
+  session = std::make_unique<lfgl::HeadlessSession>(w, h);  // lfgl::PlatformError: exit 3
   ViewerOptions vo;
   vo.deterministic = true;
   Viewer viewer(vo, nullptr);
@@ -84,8 +80,7 @@ void register_shot(CLI::App& app) {
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 960x600.");
   cmd->add_option("-o,--output", o->output, "Output PNG of the shot (8-bit RGB).")->required();
   cmd->add_option("--reference", o->reference,
-                  "Compare with this PNG: exit 1 if it differs beyond the tolerance, 3 if its size "
-                  "differs, 4 if it "
+                  "Compare with this PNG: exit 1 if it differs beyond the tolerance or in size, 2 if it "
                   "is missing or unreadable. The shot is written to -o either way.");
   cmd->add_option(
       "--diff", o->diff,
@@ -117,7 +112,7 @@ void register_shot(CLI::App& app) {
           stderr,
           "lfview shot: reference %s is missing or unreadable (%s); the actual shot is %s\n",
           o->reference.c_str(), e.what(), o->output.c_str());
-      throw ExitCode{4};
+      throw ExitCode{kExitBadInput};
     }
     const lf::CompareResult r = lf::compare_images(shot, ref, o->tolerance);
     if (r.pass) {
@@ -131,7 +126,7 @@ void register_shot(CLI::App& app) {
           "lfview shot: %s is %dx%d with %d channels, reference %s is %dx%d with %d channels\n",
           o->output.c_str(), shot.width(), shot.height(), shot.channels(), o->reference.c_str(),
           ref.width(), ref.height(), ref.channels());
-      throw ExitCode{3};
+      throw ExitCode{kExitDiffers};
     }
     const std::string diff =
         o->diff.empty() ? std::filesystem::path(o->output).replace_extension(".diff.png").string()
@@ -140,7 +135,7 @@ void register_shot(CLI::App& app) {
     std::fprintf(stderr, "lfview shot: %s differs from %s: %s; actual %s, difference %s\n",
                  o->output.c_str(), o->reference.c_str(), r.summary().c_str(), o->output.c_str(),
                  diff.c_str());
-    throw ExitCode{1};
+    throw ExitCode{kExitDiffers};
   });
 }
 

@@ -8,6 +8,7 @@
 #include "gl/gl_api.hpp"
 #include "gl/glfw_window.hpp"
 #include "gl/imgui_driver.hpp"
+#include "gl/platform_error.hpp"
 #include "gl/window_loop.hpp"
 #include "lfview/util/error.hpp"
 
@@ -27,16 +28,11 @@ void run_view(const ViewOptions& o) {
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
   if (!lfgl::GlfwWindow::display_available())
-    throw lf::InputError(
-        "lfview view: no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot "
-        "headless");
-  std::unique_ptr<lfgl::GlfwWindow> window;
-  try {
-    window = std::make_unique<lfgl::GlfwWindow>(lfgl::GlfwWindow::Options{w, h, "lfview", false});
-    lfgl::load_gl(lfgl::GlfwWindow::get_proc());
-  } catch (const std::runtime_error& e) {
-    throw lf::InputError(std::string("lfview view: ") + e.what());
-  }
+    throw lfgl::PlatformError(
+        "no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot headless");
+  auto window =
+      std::make_unique<lfgl::GlfwWindow>(lfgl::GlfwWindow::Options{w, h, "lfview", false});
+  lfgl::load_gl(lfgl::GlfwWindow::get_proc());
   lfgl::ImGuiDriver driver(*window);
   Viewer viewer(ViewerOptions{}, [] { lfgl::GlfwWindow::wake(); });
   for (size_t i = 0; i < sources.size(); ++i) viewer.add_source(sources[i], i == 0);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "gl/platform_error.hpp"
 #include "gl/glfw_window.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/study/vote_session.hpp"
@@ -91,8 +92,8 @@ void register_vote(CLI::App& app) {
       req.file_calls = run.faults;
     }
     if (run.script.empty() && !o->print_schedule && !lfgl::GlfwWindow::display_available())
-      throw lf::InputError("lfview vote: no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
-                           "headless run");
+      throw lfgl::PlatformError("no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
+                                "headless run");
     // A file-size limit must make write() fail (EFBIG), not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);
     lf::PreparedVote prepared = lf::prepare_vote(req);  // every check happens here, before any screen

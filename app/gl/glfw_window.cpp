@@ -2,6 +2,7 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include "gl/platform_error.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
@@ -40,7 +41,7 @@ void GlfwWindow::wake() {
 
 GlfwWindow::GlfwWindow(const Options& o) {
   glfwSetErrorCallback(on_error);
-  if (!glfwInit()) throw std::runtime_error("cannot open a window: " + g_last_error);
+  if (!glfwInit()) throw PlatformError("cannot open a window: " + g_last_error);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -48,7 +49,7 @@ GlfwWindow::GlfwWindow(const Options& o) {
   window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
   if (!window_) {
     glfwTerminate();
-    throw std::runtime_error("cannot create an OpenGL 3.3 window: " + g_last_error);
+    throw PlatformError("cannot create an OpenGL 3.3 window: " + g_last_error);
   }
   glfwSetWindowUserPointer(window_, this);
   glfwSetDropCallback(window_, on_drop_files);

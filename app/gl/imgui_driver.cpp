@@ -2,6 +2,7 @@
 
 #define GLFW_INCLUDE_NONE  // GL comes from gl_api.hpp, never from GL/gl.h
 #include <GLFW/glfw3.h>    // key codes only in headless mode
+#include "gl/platform_error.hpp"
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -92,7 +93,7 @@ void ImGuiDriver::init_common() {
 ImGuiDriver::ImGuiDriver(GlfwWindow& window) : window_(&window) {
   init_common();
   if (!ImGui_ImplGlfw_InitForOpenGL(window.handle(), true) || !ImGui_ImplOpenGL3_Init(kGlslVersion))
-    throw std::runtime_error("cannot initialise the ImGui OpenGL3 renderer");
+    throw PlatformError("cannot initialise the ImGui OpenGL3 renderer");
 }
 
 ImGuiDriver::ImGuiDriver(int width, int height, float frame_time_s)
@@ -105,7 +106,7 @@ ImGuiDriver::ImGuiDriver(int width, int height, float frame_time_s)
   io.BackendPlatformName = "lfview_headless";
   map_keys(io);
   if (!ImGui_ImplOpenGL3_Init(kGlslVersion))
-    throw std::runtime_error("cannot initialise the ImGui OpenGL3 renderer");
+    throw PlatformError("cannot initialise the ImGui OpenGL3 renderer");
 }
 
 ImGuiDriver::~ImGuiDriver() {

@@ -1,6 +1,7 @@
 // OSMesa through dlopen. This TU includes GL/osmesa.h (and so GL/gl.h) for
 // its constants and types only, and never gl_api.hpp: the two clash.
 #include "gl/osmesa_context.hpp"
+#include "gl/platform_error.hpp"
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
@@ -19,7 +20,7 @@ using DestroyFn = void (*)(OSMesaContext);
 template <class Fn>
 Fn symbol(void* library, const char* name) {
   void* p = dlsym(library, name);
-  if (!p) throw std::runtime_error(std::string("libOSMesa.so.8 lacks ") + name);
+  if (!p) throw PlatformError(std::string("libOSMesa.so.8 lacks ") + name);
   return reinterpret_cast<Fn>(p);
 }
 
@@ -32,7 +33,7 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
   buffer_.resize(size_t(width) * height * 4);
   library_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
   if (!library_)
-    throw std::runtime_error(std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") +
+    throw PlatformError(std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") +
                              dlerror());
   try {
     auto create = symbol<CreateAttribsFn>(library_, "OSMesaCreateContextAttribs");
@@ -52,10 +53,10 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
                            3,
                            0};
     context_ = create(attribs, nullptr);
-    if (!context_) throw std::runtime_error("OSMesaCreateContextAttribs failed (OpenGL 3.3 core)");
+    if (!context_) throw PlatformError("OSMesaCreateContextAttribs failed (OpenGL 3.3 core)");
     if (!make_current(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width,
                       height))
-      throw std::runtime_error("OSMesaMakeCurrent failed");
+      throw PlatformError("OSMesaMakeCurrent failed");
   } catch (...) {
     if (context_)
       symbol<DestroyFn>(library_, "OSMesaDestroyContext")(static_cast<OSMesaContext>(context_));

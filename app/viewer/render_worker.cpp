@@ -7,8 +7,8 @@ void RenderWorker::cancel_running() {
   if (running_ctx_) running_ctx_->cancel_group_execution();
 }
 
-RenderWorker::RenderWorker(std::function<void()> on_done)
-    : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
+RenderWorker::RenderWorker(std::function<void()> on_done, OnError on_error)
+    : on_done_(std::move(on_done)), on_error_(std::move(on_error)), thread_([this] { run(); }) {}
 
 RenderWorker::~RenderWorker() {
   {
@@ -49,13 +49,14 @@ bool RenderWorker::wait_idle_for(int ms) {
 void RenderWorker::run() {
   for (;;) {
     Task task;
+    int slot = -1;
     tbb::task_group_context ctx;
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || !pending_.empty(); });
       if (stop_) return;
       auto it = pending_.begin();
-      running_slot_ = it->first;
+      running_slot_ = slot = it->first;
       task = std::move(it->second);
       pending_.erase(it);
       running_ctx_ = &ctx;
@@ -64,11 +65,17 @@ void RenderWorker::run() {
     // Parallel loops started inside the group inherit ctx and stop when it is cancelled.
     tbb::task_group group(ctx);
     const CancelToken token(ctx, running_cancelled_);
+    // A stray exception must neither end the worker nor vanish: it is reported,
+    // so that the UI never waits for a result that will not come.
+    std::string error;
     try {
       group.run_and_wait([&] { task(token); });
+    } catch (const std::exception& e) {
+      error = e.what();
     } catch (...) {
-      // Tasks report their own errors; a stray exception must not end the worker.
+      error = "unknown exception";
     }
+    if (!error.empty() && !token.cancelled() && on_error_) on_error_(slot, error);
     {
       std::lock_guard lock(mutex_);
       running_slot_ = -1;

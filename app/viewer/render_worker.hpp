@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 namespace lfapp {
@@ -34,8 +35,11 @@ class CancelToken {
 class RenderWorker {
  public:
   using Task = std::function<void(const CancelToken&)>;
+  // Called on the worker thread when a task ends in an exception it did not
+  // catch (a task that was not cancelled): the slot and a one-line message.
+  using OnError = std::function<void(int slot, const std::string& what)>;
   // `on_done` runs on the worker thread after each task (wake the UI there).
-  explicit RenderWorker(std::function<void()> on_done = nullptr);
+  explicit RenderWorker(std::function<void()> on_done = nullptr, OnError on_error = nullptr);
   ~RenderWorker();  // cancels what runs and joins
   RenderWorker(const RenderWorker&) = delete;
   RenderWorker& operator=(const RenderWorker&) = delete;
@@ -51,6 +55,7 @@ class RenderWorker {
   void run();
   void cancel_running();  // with mutex_ held
   std::function<void()> on_done_;
+  OnError on_error_;
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
   std::map<int, Task> pending_;

@@ -25,7 +25,10 @@ Viewer::Viewer(const ViewerOptions& options, std::function<void()> wake)
     : options_(options),
       max_texture_(lfgl::max_texture_size()),
       wake_(std::move(wake)),
-      worker_(std::make_unique<RenderWorker>(wake_)) {}
+      worker_(std::make_unique<RenderWorker>(wake_, [this](int slot, const std::string& what) {
+        std::lock_guard lock(mailbox_mutex_);
+        failed_.push_back({slot, what});
+      })) {}
 
 Viewer::~Viewer() {
   worker_.reset();
@@ -78,6 +81,8 @@ void Viewer::start_load(int index) {
       l.error = err.what();
     } catch (const std::bad_alloc&) {
       l.error = "out of memory loading " + source.path;
+    } catch (const std::exception& err) {
+      l.error = "internal error loading " + source.path + ": " + err.what();
     }
     std::lock_guard lock(mailbox_mutex_);
     loaded_.push_back(std::move(l));
@@ -163,6 +168,8 @@ void Viewer::request(Tab t) {
       f.error = err.what();
     } catch (const std::bad_alloc&) {
       f.error = "out of memory rendering " + std::string(tab_label(t));
+    } catch (const std::exception& err) {
+      f.error = "internal error rendering " + std::string(tab_label(t)) + ": " + err.what();
     }
     progress_ = -1;
     if (cancel.cancelled()) return;  // abandoned: a newer request replaces it
@@ -232,10 +239,32 @@ void Viewer::request_renders() {
 void Viewer::collect_results() {
   std::vector<Finished> finished;
   std::vector<Loaded> loaded;
+  std::vector<std::pair<int, std::string>> failed;
   {
     std::lock_guard lock(mailbox_mutex_);
     finished.swap(finished_);
     loaded.swap(loaded_);
+    failed.swap(failed_);
+  }
+  // A task that ended in an exception it did not catch: its tab shows the
+  // error (and stops waiting), a load marks the light field failed.
+  for (const auto& [slot, what] : failed) {
+    message_ = "internal error: " + what;
+    if (slot == kLoadSlot) {
+      for (LightFieldEntry& e : entries_)
+        if (e.state == LightFieldEntry::State::Loading) {
+          e.state = LightFieldEntry::State::Failed;
+          e.error = message_;
+        }
+      continue;
+    }
+    TabResult& r = results_[slot - 1];
+    if (!r.requested) continue;
+    r.shown = r.requested;  // as shown, with its error: not requested again
+    r.requested.reset();
+    r.error = message_;
+    r.image = {};
+    r.texture.reset();
   }
   for (Loaded& l : loaded) {
     LightFieldEntry& e = entries_[l.index];

@@ -209,6 +209,7 @@ class Viewer {
   mutable std::mutex mailbox_mutex_;
   std::vector<Finished> finished_;
   std::vector<Loaded> loaded_;
+  std::vector<std::pair<int, std::string>> failed_;  // worker slot, message: a task's stray exception
 
   // Change-to-frame timing.
   using Clock = std::chrono::steady_clock;

@@ -207,6 +207,8 @@ std::string Viewer::status_text() const {
   const Placed p = placed(t);
   char buf[512];
   std::string s = tab_label(t);
+  if (renders_image(t) && !results_[int(t)].error.empty())
+    return s + ": " + results_[int(t)].error;  // every failure reaches the status bar
   if (p.width > 0) {
     std::snprintf(buf, sizeof buf, "  %d x %d px   zoom %.3gx", p.width, p.height,
                   lf::pixel_zoom(view_, p.placement));

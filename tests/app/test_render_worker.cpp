@@ -54,3 +54,21 @@ TEST_CASE("RenderWorker: a newer task cancels the running one of its slot") {
   CHECK(iterations < (1 << 20));
   CHECK(second);
 }
+
+TEST_CASE("RenderWorker: an exception a task did not catch is reported with its slot, and the worker goes on") {
+  std::mutex m;
+  std::vector<std::pair<int, std::string>> errors;
+  lfapp::RenderWorker worker(nullptr, [&](int slot, const std::string& what) {
+    std::lock_guard lock(m);
+    errors.push_back({slot, what});
+  });
+  worker.submit(4, [](const lfapp::CancelToken&) { throw std::runtime_error("boom"); });
+  worker.wait_idle();
+  std::atomic<bool> ran{false};
+  worker.submit(5, [&](const lfapp::CancelToken&) { ran = true; });
+  worker.wait_idle();
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].first == 4);
+  CHECK(errors[0].second == "boom");
+  CHECK(ran);
+}

@@ -2,6 +2,8 @@
 // exit codes, scripts and saving, and of `lfview` without a command.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,11 +16,11 @@
 namespace fs = std::filesystem;
 using lftest::run_lfview;
 
-TEST_CASE("shot: a missing reference fails with exit 4 and leaves the actual picture") {
+TEST_CASE("shot: a missing reference fails with exit 2 and leaves the actual picture") {
   const std::string dir = lftest::scratch_dir("shot_missing");
   const auto r = run_lfview(
       {"shot", "--size", "320x200", "-o", dir + "/a.png", "--reference", dir + "/none.png"});
-  CHECK(r.exit_code == 4);
+  CHECK(r.exit_code == 2);
   CHECK(r.err.find("missing") != std::string::npos);
   CHECK(fs::exists(dir + "/a.png"));
 }
@@ -38,12 +40,12 @@ TEST_CASE("shot: a different picture fails with exit 1, names the worst pixel an
   CHECK(fs::exists(dir + "/b.diff.png"));
 }
 
-TEST_CASE("shot: a reference of another size fails with exit 3") {
+TEST_CASE("shot: a reference of another size fails with exit 1") {
   const std::string dir = lftest::scratch_dir("shot_size");
   REQUIRE(run_lfview({"shot", "--size", "320x200", "-o", dir + "/ref.png"}).exit_code == 0);
   const auto r = run_lfview(
       {"shot", "--size", "320x240", "-o", dir + "/b.png", "--reference", dir + "/ref.png"});
-  CHECK(r.exit_code == 3);
+  CHECK(r.exit_code == 1);
 }
 
 TEST_CASE("shot: --update writes the reference") {
@@ -136,13 +138,14 @@ TEST_CASE("shot: light fields open from files, by option and by the script's ope
   CHECK(r.err.find("--mi is required") != std::string::npos);
 }
 
-TEST_CASE("view without a display is an error that points to shot") {
+TEST_CASE("view without a display is 'platform unavailable' (exit 3), one line that points to shot") {
   const char* display = std::getenv("DISPLAY");
   const std::string saved = display ? display : "";
   unsetenv("DISPLAY");
   const auto r = run_lfview({"view", "--frames", "1"});
   if (display) setenv("DISPLAY", saved.c_str(), 1);
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("no display") != std::string::npos);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find("lfview: platform unavailable: no display") == 0);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.err.find("lfview shot") != std::string::npos);
 }

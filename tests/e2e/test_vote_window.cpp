@@ -27,13 +27,13 @@ TEST_CASE("vote window: the full-screen kiosk opens on a display and draws its s
   CHECK(lftest::read_text(s.out_path).find("participant P001, version 1, presentation 1 of 5") != std::string::npos);
 }
 
-TEST_CASE("vote window: without a display the kiosk says so (exit 2) and creates nothing") {
+TEST_CASE("vote window: without a display the kiosk says so (platform unavailable, exit 3) and creates nothing") {
   const auto f = lftest::make_vote_fixture("window-none");
   const lftest::Spawned s = lftest::spawn_lfview_env({"vote", f.session_path}, {"DISPLAY=", "WAYLAND_DISPLAY="});
   int status = 0;
   waitpid(s.pid, &status, 0);
-  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 2));
-  CHECK(lftest::read_text(s.err_path).find("no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script") !=
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 3));
+  CHECK(lftest::read_text(s.err_path).find("lfview: platform unavailable: no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script") !=
         std::string::npos);
   CHECK_FALSE(std::filesystem::exists(f.votes_path));
 }
