@@ -1,8 +1,8 @@
 # Unit and end-to-end tests (doctest), each test case registered with CTest.
 include(${doctest_DIR}/doctest.cmake)
-# One folder per room of core (image, render, view, synth, study, analysis),
+# One folder per room of core (util, image, render, view, synth, study, analysis),
 # app/ for the binary's own parts, e2e/ for tests that run the lfview binary.
-file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
+file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)

@@ -64,14 +64,14 @@ TEST_CASE("session: every mistake names the file, the place and what is valid") 
   };
   const Case cases[] = {
       {[](json& j) { j["lfview_session"] = 2; }, "s.json: lfview_session: format version 2 is not supported"},
-      {[](json& j) { j.erase("seed"); }, "s.json: missing \"seed\""},
-      {[](json& j) { j["seed"] = -1; }, "s.json: seed: expected an unsigned 64-bit integer"},
+      {[](json& j) { j.erase("seed"); }, "s.json: seed: missing"},
+      {[](json& j) { j["seed"] = -1; }, "s.json: seed: expected an integer 0..18446744073709551615, got -1"},
       {[](json& j) { j["name"] = "a b"; }, "s.json: name: \"a b\" is not an identifier"},
-      {[](json& j) { j["colour"] = 1; }, "s.json: unknown key \"colour\""},
+      {[](json& j) { j["colour"] = 1; }, "s.json: colour: unknown key (valid: lfview_session, name, seed"},
       {[](json& j) { j["images"][1]["id"] = "img-a"; }, "s.json: images[1].id: image id \"img-a\" is used twice"},
       {[](json& j) { j["images"][2]["path"] = "a,b.png"; }, "s.json: images[2].path: \"a,b.png\" contains a comma"},
       {[](json& j) { j["images"][0]["parameters"]["ps"] = json::object(); }, "s.json: images[0].parameters.ps:"},
-      {[](json& j) { j["images"][0].erase("content"); }, "s.json: images[0]: missing \"content\""},
+      {[](json& j) { j["images"][0].erase("content"); }, "s.json: images[0].content: missing"},
       {[](json& j) { j["tests"][0]["pairs"][1]["b"] = "nope"; }, "s.json: tests[0].pairs[1].b: unknown image \"nope\""},
       {[](json& j) { j["tests"][0]["pairs"][1]["b"] = "img-a"; }, "tests[0].pairs[1].b: a pair needs two different"},
       {[](json& j) { j["tests"][1]["pairs"][0]["id"] = "p1"; }, "tests[1].pairs[0].id: pair id \"p1\" is used twice"},
@@ -84,10 +84,17 @@ TEST_CASE("session: every mistake names the file, the place and what is valid") 
        "versions[1].groups.t1: test \"t1\" has no group \"C\" (valid: A, B)"},
       {[](json& j) { j["versions"][1]["groups"]["t9"] = "A"; }, "versions[1].groups.t9: unknown test \"t9\""},
       {[](json& j) { j["versions"][1]["version"] = 1; }, "versions[1].version: version 1 is defined twice"},
-      {[](json& j) { j["presentation"]["interstitial_ms"] = 20000; }, "presentation.interstitial_ms: 20000 is out of"},
+      {[](json& j) { j["presentation"]["interstitial_ms"] = 20000; }, "presentation.interstitial_ms: expected an integer 0..10000, got 20000"},
       {[](json& j) { j["presentation"]["order"] = "random"; }, "presentation.order: \"random\" is not an order"},
       {[](json& j) { j["training"][0]["order"] = "ZZ"; }, "training[0].order: \"ZZ\" is not an order (valid: XY, YX)"},
-      {[](json& j) { j["tests"] = json::array(); }, "s.json: tests: the list is empty"},
+      {[](json& j) { j["tests"] = json::array(); }, "s.json: tests: expected a non-empty array, got an empty array"},
+      {[](json& j) { j["presentation"]["image_height"] = 720.5; },
+       "s.json: presentation.image_height: expected an integer 16..16384, got 720.5"},
+      {[](json& j) { j["lfview_session"] = 1e20; },
+       "s.json: lfview_session: expected an integer 1..1000000, got 1e+20"},
+      {[](json& j) { j["versions"][0]["version"] = 4294967297.0; },
+       "s.json: versions[0].version: expected an integer 1..1000000, got 4294967297.0"},
+      {[](json& j) { j["name"] = 5; }, "s.json: name: expected a string, got 5"},
   };
   for (const Case& c : cases) {
     json j = valid();
@@ -106,7 +113,7 @@ TEST_CASE("session: a file that is not JSON names the line and column") {
     FAIL("no error");
   } catch (const lf::InputError& e) {
     const std::string m = e.what();
-    CHECK(m.find("bad.json: not valid JSON: parse error at line 3, column 3") != std::string::npos);
+    CHECK(m.find("bad.json: not valid JSON: line 3, column 3: syntax error") != std::string::npos);
   }
   CHECK_THROWS_WITH_AS(lf::load_session(dir + "/missing.json"), doctest::Contains("cannot open session file"),
                        lf::InputError);

@@ -97,7 +97,7 @@ TEST_CASE("vote session: every problem is reported before the session starts, wi
   }
   SUBCASE("a malformed session file") {
     const auto f = lftest::make_vote_fixture("prep-bad", [](nlohmann::json& j) { j["tests"][0]["pairs"][0].erase("b"); });
-    CHECK(error_of({f.session_path, "", {}, "", {}, nullptr}).find(f.session_path + ": tests[0].pairs[0]: missing \"b\"") !=
+    CHECK(error_of({f.session_path, "", {}, "", {}, nullptr}).find(f.session_path + ": tests[0].pairs[0].b: missing") !=
           std::string::npos);
   }
   SUBCASE("an unknown version, a bad participant id, a foreign votes file") {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lfview/util/error.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lf {
 
@@ -49,19 +50,7 @@ const SessionPair* Session::find_pair(const std::string& pair_id, const SessionT
 }
 
 Session load_session(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open session file '" + path + "': " + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
-  json root;
-  try {
-    root = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-    std::string what = e.what();
-    const size_t at = what.find("parse error");
-    throw InputError(path + ": not valid JSON: " + (at == std::string::npos ? what : what.substr(at)));
-  }
+  const json root = load_json_file(path, "session file");
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   return parse_session(root, path, dir.string());
 }

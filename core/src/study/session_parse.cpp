@@ -5,17 +5,16 @@
 
 #include "lfview/util/error.hpp"
 #include "lfview/study/session.hpp"
-#include "study/session_json.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lf {
 
-using detail::JsonPlace;
 using nlohmann::json;
 
 namespace {
 
 std::string identifier(const JsonPlace& place) {
-  const std::string s = place.string();
+  const std::string s = *place.string();
   if (!is_identifier(s))
     place.fail("\"" + s + "\" is not an identifier (1 to 64 letters, digits, '_', '-' or '.')");
   return s;
@@ -23,7 +22,7 @@ std::string identifier(const JsonPlace& place) {
 
 // Paths go unquoted into the votes CSV, so they may not hold CSV syntax.
 std::string image_path(const JsonPlace& place) {
-  const std::string s = place.string();
+  const std::string s = *place.string();
   if (s.empty()) place.fail("the path is empty");
   if (s.find_first_of(",\"\r\n") != std::string::npos)
     place.fail("\"" + s + "\" contains a comma, quote or line break, which the votes CSV cannot hold");
@@ -37,23 +36,28 @@ void check_parameter(const JsonPlace& place) {
     ok = true;
     for (const auto& e : v) ok = ok && e.is_number();
   }
-  if (!ok) place.fail("a parameter must be a number, string, boolean or array of numbers, got " + place.type_name());
+  if (!ok) place.fail("a parameter must be a number, string, boolean or array of numbers, got " + place.got());
 }
 
+}  // namespace
+
+// Also checks a plan's presentation (batch), so every check here must work on
+// collected problems too: a bad value is reported and the default kept.
 Presentation parse_presentation(const JsonPlace& place) {
-  place.object({"image_height", "interstitial_ms", "order"});
   Presentation p;
-  if (place.has("image_height")) p.image_height = int(place["image_height"].integer(16, 16384));
-  if (place.has("interstitial_ms")) p.interstitial_ms = int(place["interstitial_ms"].integer(0, 10000));
-  if (place.has("order")) {
-    const std::string o = place["order"].string();
-    if (o == "shuffle-within-tests") p.order = OrderMode::ShuffleWithinTests;
-    else if (o == "shuffle-all") p.order = OrderMode::ShuffleAll;
-    else if (o == "fixed") p.order = OrderMode::Fixed;
-    else place["order"].fail("\"" + o + "\" is not an order (valid: shuffle-within-tests, shuffle-all, fixed)");
+  place.object({"image_height", "interstitial_ms", "order"});
+  if (auto v = place.member("image_height").integer(16, 16384)) p.image_height = int(*v);
+  if (auto v = place.member("interstitial_ms").integer(0, 10000)) p.interstitial_ms = int(*v);
+  if (auto o = place.member("order").string()) {
+    if (*o == "shuffle-within-tests") p.order = OrderMode::ShuffleWithinTests;
+    else if (*o == "shuffle-all") p.order = OrderMode::ShuffleAll;
+    else if (*o == "fixed") p.order = OrderMode::Fixed;
+    else place["order"].fail("\"" + *o + "\" is not an order (valid: shuffle-within-tests, shuffle-all, fixed)");
   }
   return p;
 }
+
+namespace {
 
 SessionImage parse_image(const JsonPlace& place, const std::string& base_dir) {
   place.object({"id", "path", "content", "algorithm", "parameters"});
@@ -67,7 +71,7 @@ SessionImage parse_image(const JsonPlace& place, const std::string& base_dir) {
   // Parameters are free-form (any key); only their values are checked.
   if (place.has("parameters")) {
     const JsonPlace params = place["parameters"];
-    if (!params.value().is_object()) params.fail("expected an object, got " + params.type_name());
+    if (!params.value().is_object()) params.fail("expected an object, got " + params.got());
     for (auto it = params.value().begin(); it != params.value().end(); ++it)
       check_parameter(params.member(it.key()));
     im.parameters = params.value();
@@ -85,24 +89,21 @@ class SessionParser {
   SessionParser(const std::string& source, const std::string& base_dir) : source_(source), base_dir_(base_dir) {}
 
   Session parse(const json& root_json) {
-    const JsonPlace root(root_json, source_, "");
+    JsonProblems problems(source_);
+    const JsonPlace root(root_json, problems);
     root.object({"lfview_session", "name", "seed", "presentation", "images", "training", "tests", "versions"});
-    const int64_t format = root["lfview_session"].integer(1, 1000000);
+    const int64_t format = *root["lfview_session"].integer(1, 1000000);
     if (format != kSessionFormatVersion)
       root["lfview_session"].fail("format version " + std::to_string(format) + " is not supported (this lfview reads " +
                                   std::to_string(kSessionFormatVersion) + ")");
     Session s;
     s.source = source_;
     s.name = identifier(root["name"]);
-    const JsonPlace seed = root["seed"];
-    const bool non_negative = seed.value().is_number_unsigned() ||
-                              (seed.value().is_number_integer() && seed.value().get<int64_t>() >= 0);
-    if (!non_negative) seed.fail("expected an unsigned 64-bit integer, got " + seed.type_name());
-    s.seed = seed.value().get<uint64_t>();
+    s.seed = *root["seed"].unsigned_integer();
     if (root.has("presentation")) s.presentation = parse_presentation(root["presentation"]);
 
     const JsonPlace images = root["images"];
-    for (size_t i = 0; i < images.array(false).size(); ++i) {
+    for (size_t i = 0; i < images.array(1).value_or(0); ++i) {
       SessionImage im = parse_image(images[i], base_dir_);
       if (!image_ids_.insert(im.id).second) images[i]["id"].fail("image id \"" + im.id + "\" is used twice");
       s.images.push_back(std::move(im));
@@ -110,18 +111,18 @@ class SessionParser {
     session_ = &s;
     if (root.has("training")) {
       const JsonPlace training = root["training"];
-      for (size_t i = 0; i < training.array(true).size(); ++i) s.training.push_back(parse_pair(training[i], true));
+      for (size_t i = 0; i < training.array().value_or(0); ++i) s.training.push_back(parse_pair(training[i], true));
     }
     const JsonPlace tests = root["tests"];
     std::set<std::string> test_ids;
-    for (size_t i = 0; i < tests.array(false).size(); ++i) {
+    for (size_t i = 0; i < tests.array(1).value_or(0); ++i) {
       SessionTest t = parse_test(tests[i]);
       if (!test_ids.insert(t.id).second) tests[i]["id"].fail("test id \"" + t.id + "\" is used twice");
       s.tests.push_back(std::move(t));
     }
     if (root.has("versions")) {
       const JsonPlace versions = root["versions"];
-      for (size_t i = 0; i < versions.array(false).size(); ++i) {
+      for (size_t i = 0; i < versions.array(1).value_or(0); ++i) {
         SessionVersion v = parse_version(versions[i], s);
         if (s.find_version(v.number))
           versions[i]["version"].fail("version " + std::to_string(v.number) + " is defined twice");
@@ -154,7 +155,7 @@ class SessionParser {
       place.fail("images \"" + a.id + "\" (content " + a.content + ") and \"" + b.id + "\" (content " + b.content +
                  ") show different contents; a pair compares two renderings of one content");
     if (training && place.has("order")) {
-      const std::string o = place["order"].string();
+      const std::string o = *place["order"].string();
       if (o != "XY" && o != "YX") place["order"].fail("\"" + o + "\" is not an order (valid: XY, YX)");
       p.training_order = o == "XY" ? PairOrder::XY : PairOrder::YX;
     }
@@ -162,7 +163,7 @@ class SessionParser {
   }
 
   std::string image_ref(const JsonPlace& place) {
-    const std::string id = place.string();
+    const std::string id = *place.string();
     if (!image_ids_.count(id)) place.fail("unknown image \"" + id + "\" (not in images[])");
     return id;
   }
@@ -171,10 +172,10 @@ class SessionParser {
     place.object({"id", "title", "pairs", "groups"});
     SessionTest t;
     t.id = identifier(place["id"]);
-    if (place.has("title")) t.title = place["title"].string();
+    if (place.has("title")) t.title = *place["title"].string();
     const JsonPlace pairs = place["pairs"];
     std::set<std::string> own;
-    for (size_t i = 0; i < pairs.array(false).size(); ++i) {
+    for (size_t i = 0; i < pairs.array(1).value_or(0); ++i) {
       t.pairs.push_back(parse_pair(pairs[i], false));
       own.insert(t.pairs.back().id);
     }
@@ -189,8 +190,8 @@ class SessionParser {
       const JsonPlace g = groups.member(it.key());
       if (!is_identifier(it.key())) g.fail("\"" + it.key() + "\" is not an identifier");
       std::set<std::string> seen;
-      for (size_t i = 0; i < g.array(false).size(); ++i) {
-        const std::string id = g[i].string();
+      for (size_t i = 0; i < g.array(1).value_or(0); ++i) {
+        const std::string id = *g[i].string();
         if (!own.count(id)) g[i].fail("\"" + id + "\" is not a pair of test \"" + t.id + "\"");
         if (!seen.insert(id).second) g[i].fail("pair \"" + id + "\" is listed twice in this group");
         grouped.insert(id);
@@ -205,7 +206,7 @@ class SessionParser {
   static SessionVersion parse_version(const JsonPlace& place, const Session& s) {
     place.object({"version", "groups"});
     SessionVersion v;
-    v.number = int(place["version"].integer(1, 1000000));
+    v.number = int(*place["version"].integer(1, 1000000));
     const JsonPlace groups = place["groups"];
     if (!groups.value().is_object() || groups.value().empty())
       groups.fail("expected an object: test id -> group name or list of group names");
@@ -217,9 +218,9 @@ class SessionParser {
       if (!test) g.fail("unknown test \"" + it.key() + "\"");
       std::vector<std::string> names;
       if (g.value().is_string())
-        names.push_back(g.string());
+        names.push_back(*g.string());
       else
-        for (size_t i = 0; i < g.array(false).size(); ++i) names.push_back(g[i].string());
+        for (size_t i = 0; i < g.array(1).value_or(0); ++i) names.push_back(*g[i].string());
       for (const auto& n : names) {
         if (!test->groups.count(n)) {
           std::string valid;

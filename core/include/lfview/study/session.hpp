@@ -72,6 +72,10 @@ struct Session {
 // Parses and checks a session; `source` names it in messages and `base_dir`
 // resolves relative image paths. Throws InputError "SOURCE: PLACE: problem".
 Session parse_session(const nlohmann::json& json, const std::string& source, const std::string& base_dir);
+class JsonPlace;
+// A "presentation" object (docs/session-format.md): also how batch checks a
+// plan's, so that batch refuses what vote would refuse.
+Presentation parse_presentation(const JsonPlace& place);
 // Reads a session file (JSON syntax errors name the line and column).
 Session load_session(const std::string& path);
 
