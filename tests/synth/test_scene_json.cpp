@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "lfview/util/error.hpp"
 #include "lfview/synth/scene_json.hpp"
+#include "lfview/util/error.hpp"
 
 using namespace lf::synth;
 
@@ -90,6 +90,41 @@ TEST_CASE("scene json: errors name the file and the field") {
   CHECK(error_of(R"({"preset": "moon"})").find("preset 'moon'") != std::string::npos);
   CHECK(error_of(R"({"layers": [{"patch_left": 3}]})").find("patch_right") != std::string::npos);
   CHECK_THROWS_AS(load_scene("/nonexistent/scene.json"), lf::InputError);
+}
+
+TEST_CASE("scene json: numbers are range-checked before any conversion, with their place") {
+  // Each of these was undefined behaviour (a double cast to int) or a silent wrap.
+  CHECK(error_of(R"({"layers": [{"patch": 1e20}]})") ==
+        "s.json: layers[0].patch: expected an integer 1..4096, got 1e+20");
+  CHECK(error_of(R"({"layers": [{"patch": 3.5}]})") ==
+        "s.json: layers[0].patch: expected an integer 1..4096, got 3.5");
+  CHECK(error_of(R"({"layers": [{"patch_left": 1e300, "patch_right": 3}]})") ==
+        "s.json: layers[0].patch_left: expected a number 1..4096, got 1e+300");
+  CHECK(error_of(R"({"grid": [1e20, 4], "layers": [{"patch": 3}]})") ==
+        "s.json: grid[0]: expected an integer 1..100000, got 1e+20");
+  CHECK(error_of(R"({"channels": 4294967299, "layers": [{"patch": 3}]})") ==
+        "s.json: channels: expected an integer 1..4, got 4294967299");
+  CHECK(error_of(R"({"dead": [[1, 1e300]], "layers": [{"patch": 3}]})") ==
+        "s.json: dead[0][1]: expected an integer 0..100000, got 1e+300");
+  CHECK(error_of(R"({"seed": -1, "layers": [{"patch": 3}]})") ==
+        "s.json: seed: expected an integer 0..18446744073709551615, got -1");
+  CHECK(error_of(R"({"preset": "plane", "mi": 1e300})") ==
+        "s.json: mi: expected a number 1..4096, got 1e+300");
+  CHECK(error_of(R"({"preset": "plane", "mi": [1e300, 3]})").find("mi 1e+300") !=
+        std::string::npos);
+  CHECK(error_of(R"({"seed": 1e400, "layers": [{"patch": 3}]})")
+            .find("s.json: seed: the number 1e400 is too large") == 0);
+  CHECK(error_of(R"({"flip": null, "layers": [{"patch": 3}]})") ==
+        "s.json: flip: expected true or false, got null");
+  // One number type: an integral 3.0 is the integer 3, as in sessions and plans.
+  CHECK(parse_scene(R"({"layers": [{"patch": 3.0}]})", "s.json").layers[0].patch == 3);
+}
+
+TEST_CASE("scene json: a preset's size is checked before its patch sizes are derived") {
+  CHECK_THROWS_WITH_AS(make_preset("plane", PresetSize{1e300, 4, 4}),
+                       doctest::Contains("the micro-image pitch must be 1..4096"), lf::InputError);
+  CHECK_THROWS_WITH_AS(make_preset("plane", PresetSize{37, 0, 4}),
+                       doctest::Contains("rows and cols must be 1..100000"), lf::InputError);
 }
 
 TEST_CASE("scene json: the examples of docs/scene-format.md parse") {

@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lfview/util/error.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lf::synth {
 namespace {
@@ -98,6 +99,13 @@ const std::string& preset_description(const std::string& name) {
 
 Scene make_preset(const std::string& name, const PresetSize& size) {
   preset_description(name);  // throws for unknown names
+  // Checked before preset_patch converts fractions of the pitch to int.
+  if (!std::isfinite(size.mi) || size.mi < 1 || size.mi > 4096)
+    throw InputError("preset '" + name + "': mi " + fmt_num(size.mi) +
+                     ": the micro-image pitch must be 1..4096 pixels");
+  if (size.rows < 1 || size.cols < 1 || size.rows > 100000 || size.cols > 100000)
+    throw InputError("preset '" + name + "': grid " + std::to_string(size.rows) + "x" +
+                     std::to_string(size.cols) + ": rows and cols must be 1..100000");
   if (name == "demo") return demo(size);
   Scene s = base(size);
   const double R = size.rows, C = size.cols, mi = size.mi;

@@ -1,88 +1,71 @@
 // Scene files parsed strictly: every field checked, unknown keys refused.
 #include "lfview/synth/scene_json.hpp"
 
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "lfview/util/error.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lf::synth {
 namespace {
 
 using nlohmann::json;
 
-// Reads one JSON object strictly, with the path of every field for errors.
+// One object of a scene file, read through the strict reader: unknown keys
+// are errors (they are usually typos), reported by finish().
 class Reader {
  public:
-  Reader(const json& obj, std::string source, std::string path)
-      : obj_(obj), source_(std::move(source)), path_(std::move(path)) {
-    if (!obj.is_object()) fail("", "expected a JSON object");
+  explicit Reader(const JsonPlace& place) : place_(place) {
+    if (!place.value().is_object()) place.fail("expected an object, got " + place.got());
   }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    std::string field = path_.empty() ? key : key.empty() ? path_ : path_ + "." + key;
-    throw InputError(source_ + ": " + (field.empty() ? "" : field + ": ") + what);
+    (key.empty() ? place_ : place_.member(key)).fail(what);
+    throw InputError(what);  // not reached: the problems throw at the first
   }
   bool has(const std::string& key) {
     seen_.insert(key);
-    return obj_.contains(key);
+    return place_.has(key);
   }
-  const json& at(const std::string& key) { return obj_.at(key); }
-  double number(const std::string& key, double fallback) {
-    if (!has(key)) return fallback;
-    const json& v = obj_.at(key);
-    if (!v.is_number()) fail(key, "expected a number, got " + v.dump());
-    return v.get<double>();
+  JsonPlace at(const std::string& key) {
+    seen_.insert(key);
+    return place_.member(key);
   }
-  long long integer(const std::string& key, long long fallback) {
-    if (!has(key)) return fallback;
-    const json& v = obj_.at(key);
-    if (!v.is_number_integer() &&
-        !(v.is_number_float() && v.get<double>() == std::floor(v.get<double>())))
-      fail(key, "expected an integer, got " + v.dump());
-    return v.get<long long>();
+  double number(const std::string& key, double fallback, double lo = -1e300, double hi = 1e300) {
+    return has(key) ? *place_.member(key).number(lo, hi) : fallback;
+  }
+  int64_t integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi) {
+    return has(key) ? *place_.member(key).integer(lo, hi) : fallback;
+  }
+  uint64_t unsigned_integer(const std::string& key, uint64_t fallback) {
+    return has(key) ? *place_.member(key).unsigned_integer() : fallback;
   }
   bool boolean(const std::string& key, bool fallback) {
-    if (!has(key)) return fallback;
-    const json& v = obj_.at(key);
-    if (!v.is_boolean()) fail(key, "expected true or false, got " + v.dump());
-    return v.get<bool>();
+    return has(key) ? *place_.member(key).boolean() : fallback;
   }
   std::string text(const std::string& key, const std::string& fallback) {
-    if (!has(key)) return fallback;
-    const json& v = obj_.at(key);
-    if (!v.is_string()) fail(key, "expected a string, got " + v.dump());
-    return v.get<std::string>();
+    return has(key) ? *place_.member(key).string() : fallback;
   }
-  // A number or an array of exactly n numbers.
+  // An array of exactly n numbers.
   std::vector<double> numbers(const std::string& key, size_t n) {
-    const json& v = obj_.at(key);
-    if (!v.is_array() || v.size() != n)
-      fail(key, "expected an array of " + std::to_string(n) + " numbers, got " + v.dump());
+    const JsonPlace v = at(key);
+    v.array(n, n);
     std::vector<double> out;
-    for (const json& e : v) {
-      if (!e.is_number()) fail(key, "expected numbers, got " + v.dump());
-      out.push_back(e.get<double>());
-    }
+    for (size_t i = 0; i < n; ++i) out.push_back(*v[i].number());
     return out;
   }
-  void finish() const {  // unknown keys are errors: they are usually typos
-    for (auto it = obj_.begin(); it != obj_.end(); ++it)
-      if (!seen_.count(it.key())) fail(it.key(), "unknown key (see docs/scene-format.md)");
+  void finish() const {
+    std::vector<std::string> keys(seen_.begin(), seen_.end());
+    place_.object(keys);
   }
-  std::string child(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
-  const std::string& source() const { return source_; }
+  const JsonPlace& place() const { return place_; }
 
  private:
-  const json& obj_;
-  std::string source_, path_;
+  JsonPlace place_;
   std::set<std::string> seen_;
 };
 
-Shape read_shape(const json& j, const std::string& source, const std::string& path) {
-  Reader r(j, source, path);
+Shape read_shape(const JsonPlace& place) {
+  Reader r(place);
   Shape s;
   const std::string kind = r.text("shape", "");
   if (kind == "rect") {
@@ -102,14 +85,12 @@ Shape read_shape(const json& j, const std::string& source, const std::string& pa
   return s;
 }
 
-Texture read_texture(const json& j, const std::string& source, const std::string& path,
-                     double band_limit) {
-  Reader r(j, source, path);
+Texture read_texture(const JsonPlace& place, double band_limit) {
+  Reader r(place);
   Texture t;
-  t.kind = parse_texture_kind(r.text("kind", "noise"), source + ": " + r.child("kind"));
-  const long long seed = r.integer("seed", 1);
-  if (seed < 0) r.fail("seed", "must be >= 0");
-  t.seed = uint64_t(seed);
+  t.kind = parse_texture_kind(r.text("kind", "noise"),
+                              place.problems().source() + ": " + place.member("kind").where());
+  t.seed = r.unsigned_integer("seed", 1);
   t.max_frequency = r.number("max_frequency", band_limit);
   if (r.has("tint")) {
     const auto v = r.numbers("tint", 3);
@@ -119,8 +100,8 @@ Texture read_texture(const json& j, const std::string& source, const std::string
   return t;
 }
 
-Layer read_layer(const json& j, const std::string& source, const std::string& path) {
-  Reader r(j, source, path);
+Layer read_layer(const JsonPlace& place) {
+  Reader r(place);
   Layer L;
   const bool fronto = r.has("patch"), slanted = r.has("patch_left") || r.has("patch_right");
   if (fronto == slanted)
@@ -128,28 +109,22 @@ Layer read_layer(const json& j, const std::string& source, const std::string& pa
            "give either \"patch\" or both \"patch_left\" and \"patch_right\" (a slanted layer)");
   double lowest = 1;
   if (fronto) {
-    const long long p = r.integer("patch", 0);
-    if (p < 1 || p > 4096)
-      r.fail("patch", std::to_string(p) + ": a patch size is an integer 1..4096");
-    L.patch = int(p);
-    lowest = p;
+    L.patch = int(r.integer("patch", 0, 1, 4096));
+    lowest = L.patch;
   } else {
     if (!r.has("patch_left") || !r.has("patch_right"))
       r.fail("", "a slanted layer needs both patch_left and patch_right");
     L.slanted = true;
-    L.patch_left = r.number("patch_left", 0);
-    L.patch_right = r.number("patch_right", 0);
+    L.patch_left = r.number("patch_left", 0, 1, 4096);
+    L.patch_right = r.number("patch_right", 0, 1, 4096);
     lowest = std::min(L.patch_left, L.patch_right);
   }
-  L.texture.max_frequency = band_limit_for_patch(int(std::max(1.0, lowest)));
-  if (r.has("texture"))
-    L.texture = read_texture(r.at("texture"), source, r.child("texture"),
-                             band_limit_for_patch(int(std::max(1.0, lowest))));
+  L.texture.max_frequency = band_limit_for_patch(int(lowest));
+  if (r.has("texture")) L.texture = read_texture(r.at("texture"), L.texture.max_frequency);
   if (r.has("mask")) {
-    const json& m = r.at("mask");
-    if (!m.is_array()) r.fail("mask", "expected an array of shapes");
-    for (size_t k = 0; k < m.size(); ++k)
-      L.mask.push_back(read_shape(m[k], source, r.child("mask[" + std::to_string(k) + "]")));
+    const JsonPlace m = r.at("mask");
+    const size_t n = m.array().value_or(0);
+    for (size_t k = 0; k < n; ++k) L.mask.push_back(read_shape(m[k]));
   }
   L.invert = r.boolean("invert", false);
   const std::string edge = r.text("edge", "soft");
@@ -162,17 +137,17 @@ Layer read_layer(const json& j, const std::string& source, const std::string& pa
 }  // namespace
 
 Scene scene_from_json(const json& doc, const std::string& source) {
-  Reader r(doc, source, "");
+  JsonProblems problems(source);
+  Reader r{JsonPlace(doc, problems)};
+  // Ranges at reading, before any conversion; validate() gives the exact rules.
   PresetSize size;
-  if (r.has("mi")) {
-    const json& v = r.at("mi");
-    size.mi = v.is_array() ? r.numbers("mi", 2)[0] : r.number("mi", 37);
-  }
+  const bool pitch_pair = r.has("mi") && r.at("mi").value().is_array();
+  if (r.has("mi")) size.mi = pitch_pair ? r.numbers("mi", 2)[0] : r.number("mi", 37, 1, 4096);
   if (r.has("grid")) {
-    const auto g = r.numbers("grid", 2);
-    size.rows = int(g[0]), size.cols = int(g[1]);
-    if (g[0] != size.rows || g[1] != size.cols || size.rows < 1 || size.cols < 1)
-      r.fail("grid", "expected [rows, cols], integers >= 1");
+    const JsonPlace g = r.at("grid");
+    g.array(2, 2);
+    size.rows = int(*g[0].integer(1, 100000));
+    size.cols = int(*g[1].integer(1, 100000));
   }
   Scene s;
   if (r.has("preset")) {
@@ -181,7 +156,7 @@ Scene scene_from_json(const json& doc, const std::string& source) {
     s.grid = {size.mi, size.mi, 0, 0};
     s.rows = size.rows, s.cols = size.cols;
   }
-  if (r.has("mi") && r.at("mi").is_array()) {
+  if (pitch_pair) {
     const auto p = r.numbers("mi", 2);
     s.grid.pitch_x = p[0], s.grid.pitch_y = p[1];
   }
@@ -189,30 +164,26 @@ Scene scene_from_json(const json& doc, const std::string& source) {
     const auto o = r.numbers("offset", 2);
     s.grid.origin_x = o[0], s.grid.origin_y = o[1];
   }
-  s.channels = int(r.integer("channels", s.channels));
-  s.bits = int(r.integer("bits", s.bits));
+  s.channels = int(r.integer("channels", s.channels, 1, 4));
+  s.bits = int(r.integer("bits", s.bits, 1, 64));
   s.flip = r.boolean("flip", s.flip);
-  const long long seed = r.integer("seed", (long long)s.seed);
-  if (seed < 0) r.fail("seed", "must be >= 0");
-  s.seed = uint64_t(seed);
+  s.seed = r.unsigned_integer("seed", s.seed);
   s.noise = r.number("noise", s.noise);
   s.vignetting = r.number("vignetting", s.vignetting);
   if (r.has("dead")) {
-    const json& d = r.at("dead");
-    if (!d.is_array()) r.fail("dead", "expected an array of [row, col] pairs");
+    const JsonPlace d = r.at("dead");
+    const size_t n = d.array().value_or(0);
     s.dead.clear();
-    for (const json& e : d) {
-      if (!e.is_array() || e.size() != 2 || !e[0].is_number_integer() || !e[1].is_number_integer())
-        r.fail("dead", "expected [row, col] integer pairs, got " + e.dump());
-      s.dead.emplace_back(e[0].get<int>(), e[1].get<int>());
+    for (size_t k = 0; k < n; ++k) {
+      d[k].array(2, 2);
+      s.dead.emplace_back(int(*d[k][0].integer(0, 100000)), int(*d[k][1].integer(0, 100000)));
     }
   }
   if (r.has("layers")) {
-    const json& l = r.at("layers");
-    if (!l.is_array()) r.fail("layers", "expected an array of layers, front to back");
+    const JsonPlace l = r.at("layers");
+    const size_t n = l.array().value_or(0);
     s.layers.clear();
-    for (size_t k = 0; k < l.size(); ++k)
-      s.layers.push_back(read_layer(l[k], source, "layers[" + std::to_string(k) + "]"));
+    for (size_t k = 0; k < n; ++k) s.layers.push_back(read_layer(l[k]));
   } else if (!r.has("preset")) {
     r.fail("layers", "missing: give the layers (front to back) or a \"preset\"");
   }
@@ -227,22 +198,11 @@ Scene scene_from_json(const json& doc, const std::string& source) {
 }
 
 Scene parse_scene(const std::string& text, const std::string& source) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string msg = e.what();
-    throw InputError(source + ": not valid JSON (" + msg.substr(msg.find(']') + 2) + ")");
-  }
-  return scene_from_json(doc, source);
+  return scene_from_json(parse_json(text, source), source);
 }
 
 Scene load_scene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), path);
+  return scene_from_json(load_json_file(path, "scene file"), path);
 }
 
 }  // namespace lf::synth
