@@ -7,6 +7,7 @@
 
 #include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lfapp {
 namespace {
@@ -34,12 +35,7 @@ std::string value_text(const json& v) {
 }  // namespace
 
 lf::analysis::SessionMap read_session_map(const std::string& path) {
-  json j;
-  try {
-    j = json::parse(lf::read_text_file(path));
-  } catch (const json::parse_error& e) {
-    throw lf::InputError(path + ": not valid JSON: " + e.what());
-  }
+  const json j = lf::load_json_file(path, "session file");
   lf::analysis::SessionMap s;
   s.name = string_at(j, "name", "session", path);
   std::map<std::string, std::string> path_of;
@@ -69,6 +65,8 @@ lf::analysis::SessionMap read_session_map(const std::string& path) {
     if (!path_of.count(b)) throw lf::InputError(path + ": " + where + ".b: no image '" + b + "'");
     return std::make_pair(path_of[a], path_of[b]);
   };
+  if (j.contains("training") && !j.at("training").is_array())
+    throw lf::InputError(path + ": training: must be an array");
   if (j.contains("training"))
     for (size_t i = 0; i < j.at("training").size(); ++i)
       s.training_pair_ids.push_back(
@@ -84,6 +82,7 @@ lf::analysis::SessionMap read_session_map(const std::string& path) {
                      ? tests[t].at("title").get<std::string>()
                      : test.id;
     const json& pairs = member(tests[t], "pairs", where, path);
+    if (!pairs.is_array()) throw lf::InputError(path + ": " + where + ".pairs: must be an array");
     for (size_t p = 0; p < pairs.size(); ++p) {
       const std::string pw = where + ".pairs[" + std::to_string(p) + "]";
       const std::string id = string_at(pairs[p], "id", pw, path);

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lfview/image/image_io.hpp"
 #include "lfview/study/batch.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/image/image_io.hpp"
 #include "support/run_command.hpp"
 
 using nlohmann::json;
@@ -86,6 +86,93 @@ TEST_CASE("plan: every problem is reported before rendering, with its place") {
     CHECK(m.find("contents.file: cannot open") != std::string::npos);
     CHECK(std::count(m.begin(), m.end(), '\n') >= 4);  // one line per problem
   }
+}
+
+namespace {
+
+std::string plan_error(const json& p) {
+  try {
+    lf::parse_plan(p, "plan.json", ".");
+  } catch (const lf::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("plan: wrong types and out-of-range numbers join the problem list, before conversions") {
+  struct Case {
+    void (*edit)(json&);
+    const char* expected;
+  };
+  const Case cases[] = {
+      {[](json& p) { p["name"] = 5; }, "plan.json: name: expected a string, got 5"},
+      {[](json& p) { p["tests"][0]["rule"] = 7; },
+       "plan.json: tests[0].rule: expected a string, got 7"},
+      {[](json& p) { p["contents"]["demo"]["flip"] = nullptr; },
+       "plan.json: contents.demo.flip: expected true or false, got null"},
+      {[](json& p) {
+         p["tests"][1]["rule"] = "pairs";
+         p["tests"][1]["pairs"] = json::array({json::array({"x", "y"})});
+       },
+       "plan.json: tests[1].images: expected an object name -> image, got an array"},
+      {[](json& p) { p["lfview_plan"] = 1e20; },
+       "plan.json: lfview_plan: expected an integer 1..1, got 1e+20"},
+      {[](json& p) { p["contents"]["demo"]["demo"]["mi"] = 1e300; },
+       "plan.json: contents.demo.demo.mi: expected an integer 8..200, got 1e+300"},
+      // It wrapped to 9 and rendered silently.
+      {[](json& p) { p["contents"]["demo"]["demo"]["mi"] = 4294967305u; },
+       "plan.json: contents.demo.demo.mi: expected an integer 8..200, got 4294967305"},
+      {[](json& p) { p["contents"]["two"]["mi"] = 1e300; },
+       "plan.json: contents.two.mi: expected a number 1..4096, got 1e+300"},
+      {[](json& p) { p["contents"]["two"]["rows"] = 1e20; },
+       "plan.json: contents.two.rows: expected an integer 1..100000, got 1e+20"},
+      {[](json& p) {
+         p["contents"]["f"] = {{"file", "x.png"}, {"mi", 1e300}};
+       },
+       "plan.json: contents.f.mi: expected a number 1..4096, got 1e+300"},
+      {[](json& p) { p["tests"][1]["images"][0]["ps"] = 3.5; },
+       "plan.json: tests[1].images[0].ps: expected an integer 0..4096, got 3.5"},
+      {[](json& p) { p["tests"][1]["images"][0]["ps"] = 1e20; },
+       "plan.json: tests[1].images[0].ps: expected an integer 0..4096, got 1e+20"},
+      {[](json& p) { p["tests"][0]["groups"] = 1e300; },
+       "plan.json: tests[0].groups: expected an integer 1..26, got 1e+300"},
+      {[](json& p) { p["image_height"] = 1e300; },
+       "plan.json: image_height: expected an integer 16..4320, got 1e+300"},
+      {[](json& p) { p["seed"] = -1; }, "plan.json: seed: expected an integer 0.."},
+      // Refused up front with its bound, not after running out of memory.
+      {[](json& p) { p["versions"] = 100000000; },
+       "plan.json: versions: expected an integer 1..1000, got 100000000"},
+      // Refused exactly as lfview vote refuses it in the session batch writes.
+      {[](json& p) {
+         p["presentation"] = {{"colour", "red"}};
+       },
+       "plan.json: presentation.colour: unknown key (valid: image_height, interstitial_ms"},
+      {[](json& p) {
+         p["presentation"] = {{"interstitial_ms", 1e20}};
+       },
+       "plan.json: presentation.interstitial_ms: expected an integer 0..10000, got 1e+20"},
+  };
+  for (const Case& c : cases) {
+    json p = tiny_plan();
+    c.edit(p);
+    const std::string e = plan_error(p);
+    INFO("expected: " << c.expected << "\ngot: " << e);
+    CHECK(e.find(c.expected) != std::string::npos);
+    CHECK(e.find("json.exception") == std::string::npos);
+  }
+  // Several wrong types at once: all of them, one line each.
+  json p = tiny_plan();
+  p["name"] = 5;
+  p["tests"][0]["rule"] = 7;
+  p["contents"]["demo"]["flip"] = nullptr;
+  const std::string all = plan_error(p);
+  CHECK(std::count(all.begin(), all.end(), '\n') == 2);
+  // An integral 3.0 is the integer 3, as in sessions and scenes.
+  p = tiny_plan();
+  p["tests"][1]["images"][0]["ps"] = 3.0;
+  CHECK(plan_error(p).empty());
 }
 
 TEST_CASE(

@@ -4,9 +4,9 @@
 
 #include <fstream>
 
-#include "lfview/util/error.hpp"
 #include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
+#include "lfview/util/error.hpp"
 #include "support/run_command.hpp"
 #include "support/vote_fixture.hpp"
 
@@ -23,7 +23,9 @@ std::string error_of(const json& j) {
   return "";
 }
 
-json valid() { return lftest::vote_fixture_json(); }
+json valid() {
+  return lftest::vote_fixture_json();
+}
 
 }  // namespace
 
@@ -63,31 +65,49 @@ TEST_CASE("session: every mistake names the file, the place and what is valid") 
     const char* expected;
   };
   const Case cases[] = {
-      {[](json& j) { j["lfview_session"] = 2; }, "s.json: lfview_session: format version 2 is not supported"},
+      {[](json& j) { j["lfview_session"] = 2; },
+       "s.json: lfview_session: format version 2 is not supported"},
       {[](json& j) { j.erase("seed"); }, "s.json: seed: missing"},
-      {[](json& j) { j["seed"] = -1; }, "s.json: seed: expected an integer 0..18446744073709551615, got -1"},
+      {[](json& j) { j["seed"] = -1; },
+       "s.json: seed: expected an integer 0..18446744073709551615, got -1"},
       {[](json& j) { j["name"] = "a b"; }, "s.json: name: \"a b\" is not an identifier"},
-      {[](json& j) { j["colour"] = 1; }, "s.json: colour: unknown key (valid: lfview_session, name, seed"},
-      {[](json& j) { j["images"][1]["id"] = "img-a"; }, "s.json: images[1].id: image id \"img-a\" is used twice"},
-      {[](json& j) { j["images"][2]["path"] = "a,b.png"; }, "s.json: images[2].path: \"a,b.png\" contains a comma"},
-      {[](json& j) { j["images"][0]["parameters"]["ps"] = json::object(); }, "s.json: images[0].parameters.ps:"},
+      {[](json& j) { j["colour"] = 1; },
+       "s.json: colour: unknown key (valid: lfview_session, name, seed"},
+      {[](json& j) { j["images"][1]["id"] = "img-a"; },
+       "s.json: images[1].id: image id \"img-a\" is used twice"},
+      {[](json& j) { j["images"][2]["path"] = "a,b.png"; },
+       "s.json: images[2].path: \"a,b.png\" contains a comma"},
+      {[](json& j) { j["images"][0]["parameters"]["ps"] = json::object(); },
+       "s.json: images[0].parameters.ps:"},
       {[](json& j) { j["images"][0].erase("content"); }, "s.json: images[0].content: missing"},
-      {[](json& j) { j["tests"][0]["pairs"][1]["b"] = "nope"; }, "s.json: tests[0].pairs[1].b: unknown image \"nope\""},
-      {[](json& j) { j["tests"][0]["pairs"][1]["b"] = "img-a"; }, "tests[0].pairs[1].b: a pair needs two different"},
-      {[](json& j) { j["tests"][1]["pairs"][0]["id"] = "p1"; }, "tests[1].pairs[0].id: pair id \"p1\" is used twice"},
-      {[](json& j) { j["training"][0]["id"] = "p1"; }, "tests[0].pairs[0].id: pair id \"p1\" is used twice"},
-      {[](json& j) { j["images"][4]["content"] = "other"; }, "tests[1].pairs[0]: images \"img-d\" (content flat) and"},
+      {[](json& j) { j["tests"][0]["pairs"][1]["b"] = "nope"; },
+       "s.json: tests[0].pairs[1].b: unknown image \"nope\""},
+      {[](json& j) { j["tests"][0]["pairs"][1]["b"] = "img-a"; },
+       "tests[0].pairs[1].b: a pair needs two different"},
+      {[](json& j) { j["tests"][1]["pairs"][0]["id"] = "p1"; },
+       "tests[1].pairs[0].id: pair id \"p1\" is used twice"},
+      {[](json& j) { j["training"][0]["id"] = "p1"; },
+       "tests[0].pairs[0].id: pair id \"p1\" is used twice"},
+      {[](json& j) { j["images"][4]["content"] = "other"; },
+       "tests[1].pairs[0]: images \"img-d\" (content flat) and"},
       {[](json& j) { j["tests"][0]["groups"]["B"] = json::array({"p9"}); },
        "tests[0].groups.B[0]: \"p9\" is not a pair of test \"t1\""},
-      {[](json& j) { j["tests"][0]["groups"].erase("B"); }, "tests[0].groups: pair \"p2\" is in no group"},
+      {[](json& j) { j["tests"][0]["groups"].erase("B"); },
+       "tests[0].groups: pair \"p2\" is in no group"},
       {[](json& j) { j["versions"][1]["groups"]["t1"] = "C"; },
        "versions[1].groups.t1: test \"t1\" has no group \"C\" (valid: A, B)"},
-      {[](json& j) { j["versions"][1]["groups"]["t9"] = "A"; }, "versions[1].groups.t9: unknown test \"t9\""},
-      {[](json& j) { j["versions"][1]["version"] = 1; }, "versions[1].version: version 1 is defined twice"},
-      {[](json& j) { j["presentation"]["interstitial_ms"] = 20000; }, "presentation.interstitial_ms: expected an integer 0..10000, got 20000"},
-      {[](json& j) { j["presentation"]["order"] = "random"; }, "presentation.order: \"random\" is not an order"},
-      {[](json& j) { j["training"][0]["order"] = "ZZ"; }, "training[0].order: \"ZZ\" is not an order (valid: XY, YX)"},
-      {[](json& j) { j["tests"] = json::array(); }, "s.json: tests: expected a non-empty array, got an empty array"},
+      {[](json& j) { j["versions"][1]["groups"]["t9"] = "A"; },
+       "versions[1].groups.t9: unknown test \"t9\""},
+      {[](json& j) { j["versions"][1]["version"] = 1; },
+       "versions[1].version: version 1 is defined twice"},
+      {[](json& j) { j["presentation"]["interstitial_ms"] = 20000; },
+       "presentation.interstitial_ms: expected an integer 0..10000, got 20000"},
+      {[](json& j) { j["presentation"]["order"] = "random"; },
+       "presentation.order: \"random\" is not an order"},
+      {[](json& j) { j["training"][0]["order"] = "ZZ"; },
+       "training[0].order: \"ZZ\" is not an order (valid: XY, YX)"},
+      {[](json& j) { j["tests"] = json::array(); },
+       "s.json: tests: expected a non-empty array, got an empty array"},
       {[](json& j) { j["presentation"]["image_height"] = 720.5; },
        "s.json: presentation.image_height: expected an integer 16..16384, got 720.5"},
       {[](json& j) { j["lfview_session"] = 1e20; },
@@ -115,12 +135,13 @@ TEST_CASE("session: a file that is not JSON names the line and column") {
     const std::string m = e.what();
     CHECK(m.find("bad.json: not valid JSON: line 3, column 3: syntax error") != std::string::npos);
   }
-  CHECK_THROWS_WITH_AS(lf::load_session(dir + "/missing.json"), doctest::Contains("cannot open session file"),
-                       lf::InputError);
+  CHECK_THROWS_WITH_AS(lf::load_session(dir + "/missing.json"),
+                       doctest::Contains("cannot open session file"), lf::InputError);
 }
 
 TEST_CASE("session: the example session of the README is valid") {
-  const lf::Session s = lf::load_session(std::string(LFVIEW_SOURCE_DIR) + "/examples/vote-demo/session.json");
+  const lf::Session s =
+      lf::load_session(std::string(LFVIEW_SOURCE_DIR) + "/examples/vote-demo/session.json");
   CHECK(s.tests.size() == 3);
   CHECK(s.versions.size() == 2);
   CHECK(s.training.size() == 1);

@@ -10,11 +10,12 @@
 #include <memory>
 #include <mutex>
 
-#include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/image/resize.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lf {
 namespace {
@@ -32,10 +33,10 @@ std::string image_path(const PlanImage& im) {
 // whole manifest untrusted, and then nothing is kept or removed.
 std::map<std::string, std::string> read_manifest(const fs::path& path, std::string& warning) {
   std::map<std::string, std::string> keys;
-  std::ifstream in(path);
-  if (!in) return keys;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return keys;
   try {
-    const json j = json::parse(in);
+    const json j = load_json_file(path.string(), "manifest");
     for (const json& im : j.at("images")) {
       const std::string id = im.at("id").get<std::string>();
       if (!is_identifier(id)) {

@@ -5,54 +5,30 @@
 #include <set>
 #include <sstream>
 
-#include "lfview/util/error.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/study/plan.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lf {
 namespace {
 
 using nlohmann::json;
 
-// Collects every problem with its place in the file; throws them together.
-class Problems {
- public:
-  explicit Problems(std::string source) : source_(std::move(source)) {}
-  void add(const std::string& place, const std::string& what) { lines_.push_back(source_ + ": " + place + ": " + what); }
-  bool any() const { return !lines_.empty(); }
-  void throw_if_any() const {
-    if (lines_.empty()) return;
-    std::string all;
-    for (size_t i = 0; i < lines_.size(); ++i) all += (i ? "\n" : "") + lines_[i];
-    throw InputError(all);
-  }
-
- private:
-  std::string source_;
-  std::vector<std::string> lines_;
-};
-
-bool only_keys(const json& j, const std::set<std::string>& allowed, const std::string& place, Problems& p) {
-  bool ok = true;
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!allowed.count(it.key())) {
-      std::string valid;
-      for (const auto& k : allowed) valid += (valid.empty() ? "" : ", ") + k;
-      p.add(place + "." + it.key(), "unknown key; valid: " + valid);
-      ok = false;
-    }
-  return ok;
-}
-
+// A plan lists all its problems at once, each with its place in the file.
+using Problems = JsonProblems;
 
 // A compact, identifier-safe number: 7, 0.0625, 1.5, 1e-06.
-std::string id_number(double v) { return fmt_num(v); }
+std::string id_number(double v) {
+  return fmt_num(v);
+}
 
 // The parameters an image spec may set, in the order they appear in ids.
-const std::set<std::string> kParameterKeys = {"ps", "ws", "sigma", "sigma_x", "sigma_y", "block", "alpha", "wsp", "pov"};
+const std::set<std::string> kParameterKeys = {"ps",    "ws",    "sigma", "sigma_x", "sigma_y",
+                                              "block", "alpha", "wsp",   "pov"};
 
 // Merges layers of image specs (later ones win), e.g. a rule's "a" and a case.
 json merged(std::initializer_list<const json*> layers) {
@@ -68,30 +44,27 @@ class Expander {
  public:
   Expander(Plan& plan, Problems& problems) : plan_(plan), p_(problems) {}
 
-  void contents(const json& j) {
-    if (!j.is_object() || j.empty()) {
+  void contents(const JsonPlace& j) {
+    if (j.missing()) return;  // reported as missing
+    if (!j.value().is_object() || j.value().empty()) {
       p_.add("contents", "must be an object of content id -> content (at least one)");
       return;
     }
-    for (auto it = j.begin(); it != j.end(); ++it) content(it.key(), it.value(), "contents." + it.key());
+    for (const std::string& id : j.keys()) content(id, j.member(id));
   }
 
-  void tests(const json& j) {
-    if (!j.is_array() || j.empty()) {
-      p_.add("tests", "must be a list of at least one test");
-      return;
-    }
-    for (size_t t = 0; t < j.size(); ++t) test(j[t], "tests[" + std::to_string(t) + "]");
+  void tests(const JsonPlace& j) {
+    const size_t n = j.array(1).value_or(0);
+    for (size_t t = 0; t < n; ++t) test(j[t]);
   }
 
-  void versions(const json* j) {
+  // Refused up front with its bound: a plan's versions are all expanded here.
+  void versions(const JsonPlace& j) {
     size_t count = 1;
-    if (j) {
-      if (!j->is_number_unsigned() || j->get<int64_t>() < 1) {
-        p_.add("versions", "must be a whole number >= 1 (version v shows group (v-1) mod G of each test, thesis table 8)");
-        return;
-      }
-      count = j->get<size_t>();
+    if (!j.missing()) {
+      const auto v = j.integer(1, kMaxVersions);
+      if (!v) return;
+      count = size_t(*v);
     }
     // Thesis table 8: version v shows group (v-1) mod (number of groups).
     for (size_t v = 0; v < count; ++v) {
@@ -105,110 +78,143 @@ class Expander {
     }
   }
 
+  static constexpr int64_t kMaxVersions = 1000;
+
  private:
-  void content(const std::string& id, const json& j, const std::string& place) {
-    if (!is_identifier(id)) p_.add(place, "content ids are 1..64 letters, digits, '_', '-' or '.'");
-    if (!j.is_object()) {
-      p_.add(place, "must be an object with \"demo\" or \"file\"");
+  // A pitch: a number, or [x, y].
+  static bool pitch(const JsonPlace& mi, GridSpec& grid) {
+    if (mi.value().is_array()) {
+      if (!mi.array(2, 2)) return false;
+      const auto x = mi[0].number(1, 4096), y = mi[1].number(1, 4096);
+      if (!x || !y) return false;
+      grid.pitch_x = *x, grid.pitch_y = *y;
+      return true;
+    }
+    const auto v = mi.number(1, 4096);
+    if (v) grid.pitch_x = grid.pitch_y = *v;
+    return v.has_value();
+  }
+
+  void content(const std::string& id, const JsonPlace& j) {
+    if (!is_identifier(id)) j.fail("content ids are 1..64 letters, digits, '_', '-' or '.'");
+    if (!j.value().is_object()) {
+      j.fail("must be an object with \"demo\", \"preset\" or \"file\"");
       return;
     }
     PlanContent c;
     c.id = id;
-    c.spec = j;
-    if (j.contains("flip") && !j["flip"].is_boolean()) p_.add(place + ".flip", "must be true or false");
-    c.flip = j.value("flip", false);
-    if (j.contains("demo")) {
-      only_keys(j, {"demo", "flip"}, place, p_);
+    c.spec = j.value();
+    c.flip = j.member("flip").boolean().value_or(false);
+    bool ok = true;
+    auto take = [](const auto& value, auto& out) {
+      if (value) out = std::decay_t<decltype(out)>(*value);
+    };
+    if (j.has("demo")) {
+      j.object({"demo", "flip"});
       c.kind = "demo";
-      const json& d = j["demo"];
-      if (!d.is_object() || !only_keys(d, {"mi", "rows", "cols"}, place + ".demo", p_)) {
-        p_.add(place + ".demo", "must be an object {mi, rows, cols}");
+      const JsonPlace d = j.member("demo");
+      if (d.object({"mi", "rows", "cols"})) {
+        const JsonPlace mi = d.member("mi"), rows = d.member("rows"), cols = d.member("cols");
+        const auto m = mi.integer(8, 200), r = rows.integer(2, 200), k = cols.integer(2, 200);
+        if ((!mi.missing() && !m) || (!rows.missing() && !r) || (!cols.missing() && !k)) ok = false;
+        take(m, c.demo.mi), take(r, c.demo.rows), take(k, c.demo.cols);
       } else {
-        c.demo.mi = d.value("mi", c.demo.mi);
-        c.demo.rows = d.value("rows", c.demo.rows);
-        c.demo.cols = d.value("cols", c.demo.cols);
-        if (c.demo.mi < 8 || c.demo.mi > 200 || c.demo.rows < 2 || c.demo.cols < 2 || c.demo.rows > 200 ||
-            c.demo.cols > 200)
-          p_.add(place + ".demo", "mi must be 8..200 pixels and rows, cols 2..200");
+        ok = false;
       }
-    } else if (j.contains("preset")) {
-      only_keys(j, {"preset", "mi", "rows", "cols", "seed", "flip"}, place, p_);
+    } else if (j.has("preset")) {
+      j.object({"preset", "mi", "rows", "cols", "seed", "flip"});
       c.kind = "preset";
-      c.preset = j.value("preset", "");
-      if (j.contains("mi") && j["mi"].is_number()) c.preset_mi = j["mi"].get<double>();
-      c.preset_rows = j.value("rows", c.preset_rows);
-      c.preset_cols = j.value("cols", c.preset_cols);
-      if (j.contains("seed") && j["seed"].is_number_unsigned()) c.preset_seed = j["seed"].get<uint64_t>();
-    } else if (j.contains("file")) {
-      only_keys(j, {"file", "mi", "offset", "flip"}, place, p_);
+      c.preset = j.member("preset").string().value_or("");
+      const JsonPlace mi = j.member("mi"), rows = j.member("rows"), cols = j.member("cols"),
+                      seed = j.member("seed");
+      const auto m = mi.number(1, 4096);
+      const auto r = rows.integer(1, 100000), k = cols.integer(1, 100000);
+      const auto sd = seed.unsigned_integer();
+      if ((!mi.missing() && !m) || (!rows.missing() && !r) || (!cols.missing() && !k) ||
+          (!seed.missing() && !sd))
+        ok = false;
+      take(m, c.preset_mi), take(r, c.preset_rows), take(k, c.preset_cols), take(sd, c.preset_seed);
+    } else if (j.has("file")) {
+      j.object({"file", "mi", "offset", "flip"});
       c.kind = "file";
-      if (!j["file"].is_string()) {
-        p_.add(place + ".file", "must be a path (relative to the plan's folder)");
-        return;
-      }
-      std::filesystem::path path = j["file"].get<std::string>();
-      c.path = path.is_absolute() ? path.string() : (std::filesystem::path(plan_.base_dir) / path).string();
-      const json mi = j.value("mi", json());
-      if (mi.is_number() && mi.get<double>() >= 1) {
-        c.grid.pitch_x = c.grid.pitch_y = mi.get<double>();
-      } else if (mi.is_array() && mi.size() == 2 && mi[0].is_number() && mi[1].is_number()) {
-        c.grid.pitch_x = mi[0].get<double>();
-        c.grid.pitch_y = mi[1].get<double>();
-      } else {
-        p_.add(place + ".mi", "required: the micro-image pitch in pixels, a number or [x, y] (e.g. 74 or [74.56, 74.47])");
-      }
-      if (j.contains("offset")) {
-        const json& o = j["offset"];
-        if (o.is_array() && o.size() == 2 && o[0].is_number() && o[1].is_number()) {
-          c.grid.origin_x = o[0].get<double>();
-          c.grid.origin_y = o[1].get<double>();
-        } else {
-          p_.add(place + ".offset", "must be [x, y] in pixels, each >= 0");
-        }
+      const auto file = j.member("file").string();
+      if (!file) return;
+      std::filesystem::path path = *file;
+      c.path = path.is_absolute() ? path.string()
+                                  : (std::filesystem::path(plan_.base_dir) / path).string();
+      const JsonPlace mi = j.member("mi");
+      if (mi.missing())
+        mi.fail(
+            "required: the micro-image pitch in pixels, a number or [x, y] (e.g. 74 or [74.56, "
+            "74.47])");
+      else if (!pitch(mi, c.grid))
+        ok = false;
+      const JsonPlace o = j.member("offset");
+      if (!o.missing()) {
+        const bool pair = o.array(2, 2).has_value();
+        const auto x = o[0].number(0, 1e5), y = o[1].number(0, 1e5);
+        if (pair && x && y)
+          c.grid.origin_x = *x, c.grid.origin_y = *y;
+        else
+          ok = false;
       }
     } else {
-      p_.add(place, "needs \"demo\": {mi, rows, cols}, \"preset\": NAME (lfview synth's) or \"file\": PATH");
+      j.fail(
+          "needs \"demo\": {mi, rows, cols}, \"preset\": NAME (lfview synth's) or \"file\": PATH");
       return;
     }
-    try {
-      grids_[id] = content_grid(c);
-    } catch (const InputError& e) {
-      p_.add(place, e.what());
+    if (ok) {
+      try {
+        grids_[id] = content_grid(c);
+      } catch (const InputError& e) {
+        j.fail(e.what());
+      }
     }
     plan_.contents.push_back(std::move(c));
   }
 
   // Resolves one image spec into a unique PlanImage; returns its id ("" on error).
-  std::string image(const json& spec, const std::string& place) {
-    if (!spec.is_object()) {
-      p_.add(place, "must be an object {content, algorithm, ps, ws, sigma, block, alpha, wsp, pov}");
+  std::string image(const JsonPlace& spec) {
+    if (!spec.value().is_object()) {
+      spec.fail("must be an object {content, algorithm, ps, ws, sigma, block, alpha, wsp, pov}");
       return "";
     }
-    std::set<std::string> allowed = kParameterKeys;
-    allowed.insert({"content", "algorithm"});
-    if (!only_keys(spec, allowed, place, p_)) return "";
-    const std::string content_id = spec.value("content", "");
+    std::vector<std::string> allowed(kParameterKeys.begin(), kParameterKeys.end());
+    allowed.insert(allowed.end(), {"content", "algorithm"});
+    if (!spec.object(allowed)) return "";
+    const std::string content_id = spec.member("content").string().value_or("");
     auto grid = grids_.find(content_id);
     if (content_id.empty() || !plan_has_content(content_id)) {
-      p_.add(place + ".content", "'" + content_id + "' is not one of the plan's contents");
+      spec.member("content").fail("'" + content_id + "' is not one of the plan's contents");
       return "";
     }
     RenderSettings s;
+    const auto algorithm = spec.required("algorithm").string();
+    if (!algorithm) return "";
     try {
-      s.algorithm = parse_algorithm(spec.value("algorithm", ""));
+      s.algorithm = parse_algorithm(*algorithm);
     } catch (const InputError&) {
-      p_.add(place + ".algorithm", "'" + spec.value("algorithm", "") + "': valid: av, ssp, sspb, dm, db");
+      spec.member("algorithm").fail("'" + *algorithm + "': valid: av, ssp, sspb, dm, db");
       return "";
     }
+    bool ok = true;
+    // Sizes are bounded here only so that they fit an int; validate_settings
+    // gives each one's real range for this content.
     auto integer = [&](const char* key, int& out) {
-      if (!spec.contains(key)) return;
-      if (!spec[key].is_number_integer()) p_.add(place + "." + key, "must be a whole number");
-      else out = spec[key].get<int>();
+      const JsonPlace v = spec.member(key);
+      if (v.missing()) return;
+      if (const auto i = v.integer(0, 4096))
+        out = int(*i);
+      else
+        ok = false;
     };
     auto real = [&](const char* key, double& out) {
-      if (!spec.contains(key)) return;
-      if (!spec[key].is_number()) p_.add(place + "." + key, "must be a number");
-      else out = spec[key].get<double>();
+      const JsonPlace v = spec.member(key);
+      if (v.missing()) return;
+      if (const auto d = v.number())
+        out = *d;
+      else
+        ok = false;
     };
     integer("ps", s.patch);
     integer("ws", s.window);
@@ -220,24 +226,27 @@ class Expander {
     real("sigma_y", s.sigma_y);
     real("alpha", s.alpha);
     real("wsp", s.wsp);
-    if (spec.contains("pov")) {
-      const json& v = spec["pov"];
-      if (v.is_array() && v.size() == 2 && v[0].is_number_integer() && v[1].is_number_integer()) {
-        s.view.pov_row = v[0].get<int>();
-        s.view.pov_col = v[1].get<int>();
-      } else {
-        p_.add(place + ".pov", "must be [row, col] offsets from the MI centre");
-      }
+    const JsonPlace pov = spec.member("pov");
+    if (!pov.missing()) {
+      const bool pair = pov.array(2, 2).has_value();
+      const auto r = pov[0].integer(-4096, 4096), c = pov[1].integer(-4096, 4096);
+      if (pair && r && c)
+        s.view.pov_row = int(*r), s.view.pov_col = int(*c);
+      else
+        ok = false;
     }
     s.view.flip = plan_.content(content_id).flip;
-    if (grid == grids_.end()) return "";  // the content itself is broken: reported there
+    if (!ok || grid == grids_.end()) return "";  // a broken content is reported there
     try {
       if (s.patch == 0 && (s.algorithm == Algorithm::SSP || s.algorithm == Algorithm::SSPB))
         s.patch = default_patch(grid->second);
-      if (s.algorithm == Algorithm::SSPB) s.window = resolve(grid->second, SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y}).window;
+      if (s.algorithm == Algorithm::SSPB)
+        s.window =
+            resolve(grid->second, SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y})
+                .window;
       validate_settings(grid->second, s);
     } catch (const InputError& e) {
-      p_.add(place, e.what());
+      spec.fail(e.what());
       return "";
     }
     return add_image(content_id, s);
@@ -265,7 +274,8 @@ class Expander {
       params["sigma_x"] = s.sigma_x;
       params["sigma_y"] = s.sigma_y;
       if (s.sigma_x != kDefaultSigma || s.sigma_y != kDefaultSigma)
-        id += "-s" + id_number(s.sigma_x) + (s.sigma_y != s.sigma_x ? "x" + id_number(s.sigma_y) : "");
+        id += "-s" + id_number(s.sigma_x) +
+              (s.sigma_y != s.sigma_x ? "x" + id_number(s.sigma_y) : "");
     }
     if (s.view.pov_row || s.view.pov_col) {
       params["pov"] = {s.view.pov_row, s.view.pov_col};
@@ -281,8 +291,9 @@ class Expander {
     const json key = {{"format", 1},
                       {"content", plan_.content(content_id).spec},
                       {"algorithm", algorithm_name(s.algorithm)},
-                      {"settings", {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
-                                    s.view.pov_row, s.view.pov_col, s.view.flip}},
+                      {"settings",
+                       {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
+                        s.view.pov_row, s.view.pov_col, s.view.flip}},
                       {"height", plan_.image_height}};
     uint64_t h = 14695981039346656037ull;  // FNV-1a of the canonical JSON
     for (unsigned char c : key.dump()) h = (h ^ c) * 1099511628211ull;
@@ -299,70 +310,86 @@ class Expander {
     return false;
   }
 
-  void test(const json& j, const std::string& place) {
-    if (!j.is_object()) {
-      p_.add(place, "must be an object {id, title, rule, ...}");
+  void test(const JsonPlace& j) {
+    if (!j.value().is_object()) {
+      j.fail("must be an object {id, title, rule, ...}");
       return;
     }
-    only_keys(j, {"id", "title", "rule", "images", "pairs", "a", "b", "cases", "groups"}, place, p_);
+    j.object({"id", "title", "rule", "images", "pairs", "a", "b", "cases", "groups"});
     PlanTest t;
-    t.id = j.value("id", "");
-    t.title = j.value("title", t.id);
-    if (!is_identifier(t.id)) p_.add(place + ".id", "required: an identifier (letters, digits, '_', '-', '.')");
+    const JsonPlace id = j.required("id");
+    t.id = id.string().value_or("");
+    if (!t.id.empty() && !is_identifier(t.id))
+      id.fail("'" + t.id + "' is not an identifier (letters, digits, '_', '-', '.')");
+    t.title = j.member("title").string().value_or(t.id);
     for (const PlanTest& other : plan_.tests)
-      if (other.id == t.id) p_.add(place + ".id", "'" + t.id + "' is used by another test");
-    const std::string rule = j.value("rule", "");
+      if (!t.id.empty() && other.id == t.id) id.fail("'" + t.id + "' is used by another test");
+    const JsonPlace rule_place = j.required("rule");
+    const std::optional<std::string> rule = rule_place.string();
+    if (!rule) return;
     std::vector<std::pair<std::string, std::string>> pairs;
-    if (rule == "combinations") {
+    if (*rule == "combinations") {
       // All pairs of images of the same content (thesis tests 2, 3 and 5).
       std::vector<std::string> ids;
-      const json images = j.value("images", json::array());
-      if (!images.is_array() || images.size() < 2) p_.add(place + ".images", "needs a list of at least two images");
-      for (size_t i = 0; i < images.size(); ++i) ids.push_back(image(images[i], place + ".images[" + std::to_string(i) + "]"));
+      const JsonPlace images = j.required("images");
+      const size_t n = images.array(2).value_or(0);
+      for (size_t i = 0; i < n; ++i) ids.push_back(image(images[i]));
       for (size_t a = 0; a < ids.size(); ++a)
         for (size_t b = a + 1; b < ids.size(); ++b)
-          if (!ids[a].empty() && !ids[b].empty() && plan_.image(ids[a]).content == plan_.image(ids[b]).content)
+          if (!ids[a].empty() && !ids[b].empty() &&
+              plan_.image(ids[a]).content == plan_.image(ids[b]).content)
             pairs.push_back({ids[a], ids[b]});
-    } else if (rule == "against") {
+    } else if (*rule == "against") {
       // Algorithm a against b, case by case (thesis tests 1, 4 and 6).
-      const json a = j.value("a", json::object()), b = j.value("b", json::object());
-      const json cases = j.value("cases", json::array());
-      if (!cases.is_array() || cases.empty()) p_.add(place + ".cases", "needs a list of at least one case {content, ...}");
-      for (size_t k = 0; k < cases.size(); ++k) {
-        const std::string cp = place + ".cases[" + std::to_string(k) + "]";
-        const json* ca = cases[k].contains("a") ? &cases[k]["a"] : nullptr;
-        const json* cb = cases[k].contains("b") ? &cases[k]["b"] : nullptr;
-        const std::string ia = image(merged({&a, &cases[k], ca}), cp + " (a)");
-        const std::string ib = image(merged({&b, &cases[k], cb}), cp + " (b)");
-        if (!ia.empty() && !ib.empty()) pairs.push_back({ia, ib});
-      }
-    } else if (rule == "pairs") {
-      // Named images and explicit pairs.
-      const json images = j.value("images", json::object());
-      std::map<std::string, std::string> named;
-      if (!images.is_object() || images.empty()) p_.add(place + ".images", "needs an object name -> image");
-      for (auto it = images.begin(); it != images.end(); ++it)
-        named[it.key()] = image(it.value(), place + ".images." + it.key());
-      const json list = j.value("pairs", json::array());
-      if (!list.is_array() || list.empty()) p_.add(place + ".pairs", "needs a list of [name, name] pairs");
-      for (size_t k = 0; k < list.size(); ++k) {
-        const std::string pp = place + ".pairs[" + std::to_string(k) + "]";
-        if (!list[k].is_array() || list[k].size() != 2 || !list[k][0].is_string() || !list[k][1].is_string()) {
-          p_.add(pp, "must be [name, name] of two images of this test");
+      const JsonPlace a = j.member("a"), b = j.member("b");
+      for (const JsonPlace& side : {a, b})
+        if (!side.missing() && !side.value().is_object())
+          side.fail("expected an object (an image spec without content), got " + side.got());
+      const JsonPlace cases = j.required("cases");
+      const size_t n = cases.array(1).value_or(0);
+      for (size_t k = 0; k < n; ++k) {
+        const JsonPlace c = cases[k];
+        if (!c.value().is_object()) {
+          c.fail("must be an object {content, ...} with optional \"a\" and \"b\"");
           continue;
         }
-        const std::string na = list[k][0], nb = list[k][1];
-        for (const std::string& n : {na, nb})
-          if (!named.count(n)) p_.add(pp, "'" + n + "' is not one of this test's images");
+        const json* ca = c.has("a") ? &c.value()["a"] : nullptr;
+        const json* cb = c.has("b") ? &c.value()["b"] : nullptr;
+        const json spec_a = merged({&a.value(), &c.value(), ca}),
+                   spec_b = merged({&b.value(), &c.value(), cb});
+        const std::string ia = image(JsonPlace(spec_a, p_, c.where() + " (a)"));
+        const std::string ib = image(JsonPlace(spec_b, p_, c.where() + " (b)"));
+        if (!ia.empty() && !ib.empty()) pairs.push_back({ia, ib});
+      }
+    } else if (*rule == "pairs") {
+      // Named images and explicit pairs.
+      const JsonPlace images = j.required("images");
+      std::map<std::string, std::string> named;
+      if (!images.missing() && (!images.value().is_object() || images.value().empty()))
+        images.fail("expected an object name -> image, got " +
+                    (images.value().is_object() ? std::string("an empty object") : images.got()));
+      for (const std::string& name : images.keys()) named[name] = image(images.member(name));
+      const JsonPlace list = j.required("pairs");
+      const size_t n = list.array(1).value_or(0);
+      for (size_t k = 0; k < n; ++k) {
+        const JsonPlace pp = list[k];
+        if (!pp.value().is_array() || pp.value().size() != 2 || !pp.value()[0].is_string() ||
+            !pp.value()[1].is_string()) {
+          pp.fail("must be [name, name] of two images of this test");
+          continue;
+        }
+        const std::string na = pp.value()[0], nb = pp.value()[1];
+        for (const std::string& name : {na, nb})
+          if (!named.count(name)) pp.fail("'" + name + "' is not one of this test's images");
         if (named.count(na) && named.count(nb) && !named[na].empty() && !named[nb].empty()) {
           if (plan_.image(named[na]).content != plan_.image(named[nb]).content)
-            p_.add(pp, "both images of a pair must show the same content");
+            pp.fail("both images of a pair must show the same content");
           else
             pairs.push_back({named[na], named[nb]});
         }
       }
     } else {
-      p_.add(place + ".rule", "'" + rule + "': valid: combinations, against, pairs");
+      rule_place.fail("'" + *rule + "': valid: combinations, against, pairs");
       return;
     }
     for (size_t k = 0; k < pairs.size(); ++k) {
@@ -370,27 +397,22 @@ class Expander {
       std::snprintf(num, sizeof num, "%02zu", k + 1);
       t.pairs.push_back({t.id + "-" + num, pairs[k].first, pairs[k].second});
     }
-    if (pairs.empty() && !p_.any()) p_.add(place, "the rule gives no pairs");
-    groups(j, t, place);
+    if (pairs.empty() && !p_.any()) j.fail("the rule gives no pairs");
+    groups(j, t);
     plan_.tests.push_back(std::move(t));
   }
 
   // "groups": N splits the pairs into N consecutive blocks A, B, ... (thesis
   // 5.7: "divided into two groups A and B").
-  void groups(const json& j, PlanTest& t, const std::string& place) {
-    int n = 1;
-    if (j.contains("groups")) {
-      if (!j["groups"].is_number_integer() || j["groups"].get<int>() < 1 || j["groups"].get<int>() > 26)
-        p_.add(place + ".groups", "must be a whole number of groups, 1..26");
-      else
-        n = j["groups"].get<int>();
-    }
+  void groups(const JsonPlace& j, PlanTest& t) {
+    const JsonPlace g = j.member("groups");
+    int n = int(g.integer(1, 26).value_or(1));
     if (t.pairs.empty()) {
       t.groups["A"] = {};
       return;
     }
     if (size_t(n) > t.pairs.size()) {
-      p_.add(place + ".groups", std::to_string(n) + " groups for " + std::to_string(t.pairs.size()) + " pairs");
+      g.fail(std::to_string(n) + " groups for " + std::to_string(t.pairs.size()) + " pairs");
       n = int(t.pairs.size());
     }
     for (size_t k = 0; k < t.pairs.size(); ++k) {
@@ -419,7 +441,8 @@ const PlanImage& Plan::image(const std::string& id) const {
 }
 
 synth::Scene content_scene(const PlanContent& c) {
-  synth::Scene scene = synth::make_preset(c.preset, synth::PresetSize{c.preset_mi, c.preset_rows, c.preset_cols});
+  synth::Scene scene =
+      synth::make_preset(c.preset, synth::PresetSize{c.preset_mi, c.preset_rows, c.preset_cols});
   scene.seed = c.preset_seed;
   scene.flip = c.flip;
   synth::validate(scene);
@@ -431,60 +454,74 @@ LensletGrid content_grid(const PlanContent& c) {
     const synth::Scene scene = content_scene(c);
     return LensletGrid(synth::image_width(scene), synth::image_height(scene), scene.grid);
   }
-  if (c.kind == "demo") return LensletGrid(c.demo.cols * c.demo.mi, c.demo.rows * c.demo.mi, {double(c.demo.mi), double(c.demo.mi), 0, 0});
+  if (c.kind == "demo")
+    return LensletGrid(c.demo.cols * c.demo.mi, c.demo.rows * c.demo.mi,
+                       {double(c.demo.mi), double(c.demo.mi), 0, 0});
   const ImageHeader h = probe_image(c.path);
   return LensletGrid(h.width, h.height, c.grid);
 }
 
 Plan parse_plan(const json& j, const std::string& source, const std::string& base_dir) {
-  Problems problems(source);
+  Problems problems(source, Problems::Mode::Collect);
   Plan plan;
   plan.source = source;
   plan.base_dir = base_dir;
+  const JsonPlace root(j, problems);
   if (!j.is_object()) {
-    problems.add("(top)", "a plan is a JSON object (docs/plan-format.md)");
+    root.fail("a plan is a JSON object (docs/plan-format.md), got " + root.got());
     problems.throw_if_any();
   }
-  only_keys(j, {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests", "versions"}, "(top)",
-            problems);
-  if (j.value("lfview_plan", 0) != 1) problems.add("lfview_plan", "required: the format version, 1");
-  plan.name = j.value("name", "");
-  if (!is_identifier(plan.name)) problems.add("name", "required: an identifier (letters, digits, '_', '-', '.')");
-  if (j.contains("seed") && !j["seed"].is_number_unsigned()) problems.add("seed", "must be a whole number >= 0");
-  plan.seed = j.value("seed", uint64_t(1));
-  if (j.contains("image_height")) {
-    if (!j["image_height"].is_number_integer() || j["image_height"].get<int>() < 16 || j["image_height"].get<int>() > 4320)
-      problems.add("image_height", "must be a whole number of pixels, 16..4320 (default 720)");
-    else
-      plan.image_height = j["image_height"].get<int>();
+  root.object({"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests",
+               "versions"});
+  const JsonPlace format = root.member("lfview_plan");
+  if (format.missing())
+    format.fail("required: the format version, 1");
+  else
+    format.integer(1, 1);
+  const JsonPlace name = root.required("name");
+  plan.name = name.string().value_or("");
+  if (!plan.name.empty() && !is_identifier(plan.name))
+    name.fail("'" + plan.name + "' is not an identifier (letters, digits, '_', '-', '.')");
+  plan.seed = root.member("seed").unsigned_integer().value_or(1);
+  plan.image_height =
+      int(root.member("image_height").integer(16, 4320).value_or(plan.image_height));
+  // Checked as vote will check the session's, so batch never writes a
+  // session that vote refuses.
+  const JsonPlace presentation = root.member("presentation");
+  if (!presentation.missing()) {
+    parse_presentation(presentation);
+    if (presentation.value().is_object()) plan.presentation = presentation.value();
   }
-  plan.presentation = j.value("presentation", json::object());
   Expander x(plan, problems);
-  x.contents(j.value("contents", json()));
-  x.tests(j.value("tests", json()));
-  if (!problems.any()) x.versions(j.contains("versions") ? &j["versions"] : nullptr);
+  x.contents(root.required("contents"));
+  x.tests(root.required("tests"));
+  const JsonPlace versions = root.member("versions");
+  if (!problems.any())
+    x.versions(versions);
+  else if (!versions.missing())
+    versions.integer(1, Expander::kMaxVersions);
   problems.throw_if_any();
   return plan;
 }
 
 Plan load_plan(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open plan '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
+  const json j = load_json_file(path, "plan");
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return parse_plan(j, path, dir.empty() ? "." : dir);
 }
 
 void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
   switch (s.algorithm) {
-    case Algorithm::AV: validate(grid, AvParams{s.view}); return;
-    case Algorithm::SSP: validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)}); return;
-    case Algorithm::SSPB: resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x, s.sigma_y}); return;
+    case Algorithm::AV:
+      validate(grid, AvParams{s.view});
+      return;
+    case Algorithm::SSP:
+      validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)});
+      return;
+    case Algorithm::SSPB:
+      resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x,
+                               s.sigma_y});
+      return;
     case Algorithm::DM:
     case Algorithm::DB:
       // The estimator's and DB's own checks; whether each MI's patch fits

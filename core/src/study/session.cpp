@@ -15,7 +15,9 @@ namespace lf {
 
 using nlohmann::json;
 
-std::string order_name(PairOrder order) { return order == PairOrder::XY ? "XY" : "YX"; }
+std::string order_name(PairOrder order) {
+  return order == PairOrder::XY ? "XY" : "YX";
+}
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || s.size() > 64) return false;

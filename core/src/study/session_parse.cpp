@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <set>
 
-#include "lfview/util/error.hpp"
 #include "lfview/study/session.hpp"
+#include "lfview/util/error.hpp"
 #include "lfview/util/json_reader.hpp"
 
 namespace lf {
@@ -25,7 +25,8 @@ std::string image_path(const JsonPlace& place) {
   const std::string s = *place.string();
   if (s.empty()) place.fail("the path is empty");
   if (s.find_first_of(",\"\r\n") != std::string::npos)
-    place.fail("\"" + s + "\" contains a comma, quote or line break, which the votes CSV cannot hold");
+    place.fail("\"" + s +
+               "\" contains a comma, quote or line break, which the votes CSV cannot hold");
   return s;
 }
 
@@ -36,7 +37,9 @@ void check_parameter(const JsonPlace& place) {
     ok = true;
     for (const auto& e : v) ok = ok && e.is_number();
   }
-  if (!ok) place.fail("a parameter must be a number, string, boolean or array of numbers, got " + place.got());
+  if (!ok)
+    place.fail("a parameter must be a number, string, boolean or array of numbers, got " +
+               place.got());
 }
 
 }  // namespace
@@ -49,10 +52,15 @@ Presentation parse_presentation(const JsonPlace& place) {
   if (auto v = place.member("image_height").integer(16, 16384)) p.image_height = int(*v);
   if (auto v = place.member("interstitial_ms").integer(0, 10000)) p.interstitial_ms = int(*v);
   if (auto o = place.member("order").string()) {
-    if (*o == "shuffle-within-tests") p.order = OrderMode::ShuffleWithinTests;
-    else if (*o == "shuffle-all") p.order = OrderMode::ShuffleAll;
-    else if (*o == "fixed") p.order = OrderMode::Fixed;
-    else place["order"].fail("\"" + *o + "\" is not an order (valid: shuffle-within-tests, shuffle-all, fixed)");
+    if (*o == "shuffle-within-tests")
+      p.order = OrderMode::ShuffleWithinTests;
+    else if (*o == "shuffle-all")
+      p.order = OrderMode::ShuffleAll;
+    else if (*o == "fixed")
+      p.order = OrderMode::Fixed;
+    else
+      place["order"].fail("\"" + *o +
+                          "\" is not an order (valid: shuffle-within-tests, shuffle-all, fixed)");
   }
   return p;
 }
@@ -65,7 +73,9 @@ SessionImage parse_image(const JsonPlace& place, const std::string& base_dir) {
   im.id = identifier(place["id"]);
   im.path = image_path(place["path"]);
   const std::filesystem::path p(im.path);
-  im.resolved_path = p.is_absolute() || base_dir.empty() ? im.path : (std::filesystem::path(base_dir) / p).string();
+  im.resolved_path = p.is_absolute() || base_dir.empty()
+                         ? im.path
+                         : (std::filesystem::path(base_dir) / p).string();
   im.content = identifier(place["content"]);
   im.algorithm = identifier(place["algorithm"]);
   // Parameters are free-form (any key); only their values are checked.
@@ -81,20 +91,22 @@ SessionImage parse_image(const JsonPlace& place, const std::string& base_dir) {
 
 }  // namespace
 
-
 namespace {
 
 class SessionParser {
  public:
-  SessionParser(const std::string& source, const std::string& base_dir) : source_(source), base_dir_(base_dir) {}
+  SessionParser(const std::string& source, const std::string& base_dir)
+      : source_(source), base_dir_(base_dir) {}
 
   Session parse(const json& root_json) {
     JsonProblems problems(source_);
     const JsonPlace root(root_json, problems);
-    root.object({"lfview_session", "name", "seed", "presentation", "images", "training", "tests", "versions"});
+    root.object({"lfview_session", "name", "seed", "presentation", "images", "training", "tests",
+                 "versions"});
     const int64_t format = *root["lfview_session"].integer(1, 1000000);
     if (format != kSessionFormatVersion)
-      root["lfview_session"].fail("format version " + std::to_string(format) + " is not supported (this lfview reads " +
+      root["lfview_session"].fail("format version " + std::to_string(format) +
+                                  " is not supported (this lfview reads " +
                                   std::to_string(kSessionFormatVersion) + ")");
     Session s;
     s.source = source_;
@@ -105,19 +117,22 @@ class SessionParser {
     const JsonPlace images = root["images"];
     for (size_t i = 0; i < images.array(1).value_or(0); ++i) {
       SessionImage im = parse_image(images[i], base_dir_);
-      if (!image_ids_.insert(im.id).second) images[i]["id"].fail("image id \"" + im.id + "\" is used twice");
+      if (!image_ids_.insert(im.id).second)
+        images[i]["id"].fail("image id \"" + im.id + "\" is used twice");
       s.images.push_back(std::move(im));
     }
     session_ = &s;
     if (root.has("training")) {
       const JsonPlace training = root["training"];
-      for (size_t i = 0; i < training.array().value_or(0); ++i) s.training.push_back(parse_pair(training[i], true));
+      for (size_t i = 0; i < training.array().value_or(0); ++i)
+        s.training.push_back(parse_pair(training[i], true));
     }
     const JsonPlace tests = root["tests"];
     std::set<std::string> test_ids;
     for (size_t i = 0; i < tests.array(1).value_or(0); ++i) {
       SessionTest t = parse_test(tests[i]);
-      if (!test_ids.insert(t.id).second) tests[i]["id"].fail("test id \"" + t.id + "\" is used twice");
+      if (!test_ids.insert(t.id).second)
+        tests[i]["id"].fail("test id \"" + t.id + "\" is used twice");
       s.tests.push_back(std::move(t));
     }
     if (root.has("versions")) {
@@ -152,11 +167,13 @@ class SessionParser {
     const SessionImage& a = session_->image(p.a);
     const SessionImage& b = session_->image(p.b);
     if (a.content != b.content)
-      place.fail("images \"" + a.id + "\" (content " + a.content + ") and \"" + b.id + "\" (content " + b.content +
+      place.fail("images \"" + a.id + "\" (content " + a.content + ") and \"" + b.id +
+                 "\" (content " + b.content +
                  ") show different contents; a pair compares two renderings of one content");
     if (training && place.has("order")) {
       const std::string o = *place["order"].string();
-      if (o != "XY" && o != "YX") place["order"].fail("\"" + o + "\" is not an order (valid: XY, YX)");
+      if (o != "XY" && o != "YX")
+        place["order"].fail("\"" + o + "\" is not an order (valid: XY, YX)");
       p.training_order = o == "XY" ? PairOrder::XY : PairOrder::YX;
     }
     return p;
@@ -184,7 +201,8 @@ class SessionParser {
       return t;
     }
     const JsonPlace groups = place["groups"];
-    if (!groups.value().is_object() || groups.value().empty()) groups.fail("expected an object of groups (name -> pair ids)");
+    if (!groups.value().is_object() || groups.value().empty())
+      groups.fail("expected an object of groups (name -> pair ids)");
     std::set<std::string> grouped;
     for (auto it = groups.value().begin(); it != groups.value().end(); ++it) {
       const JsonPlace g = groups.member(it.key());
@@ -199,7 +217,8 @@ class SessionParser {
       }
     }
     for (const auto& p : t.pairs)
-      if (!grouped.count(p.id)) groups.fail("pair \"" + p.id + "\" is in no group, so no version would show it");
+      if (!grouped.count(p.id))
+        groups.fail("pair \"" + p.id + "\" is in no group, so no version would show it");
     return t;
   }
 
@@ -224,11 +243,13 @@ class SessionParser {
       for (const auto& n : names) {
         if (!test->groups.count(n)) {
           std::string valid;
-          for (const auto& [name, pairs] : test->groups) valid += (valid.empty() ? "" : ", ") + name;
+          for (const auto& [name, pairs] : test->groups)
+            valid += (valid.empty() ? "" : ", ") + name;
           g.fail("test \"" + test->id + "\" has no group \"" + n + "\" (valid: " + valid + ")");
         }
         auto& list = v.groups[test->id];
-        if (std::find(list.begin(), list.end(), n) != list.end()) g.fail("group \"" + n + "\" is named twice");
+        if (std::find(list.begin(), list.end(), n) != list.end())
+          g.fail("group \"" + n + "\" is named twice");
         list.push_back(n);
       }
     }

@@ -5,11 +5,10 @@
 // `lfview batch`.
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace lf {
 
@@ -30,7 +29,7 @@ std::string order_name(PairOrder order);
 
 struct SessionPair {
   std::string id;
-  std::string a, b;  // image ids
+  std::string a, b;                          // image ids
   PairOrder training_order = PairOrder::XY;  // training pairs only
 };
 
@@ -66,12 +65,14 @@ struct Session {
   const SessionImage& image(const std::string& id) const;  // throws std::out_of_range
   const SessionVersion* find_version(int number) const;
   // The pair with this id (training or test) and its test (nullptr for training).
-  const SessionPair* find_pair(const std::string& pair_id, const SessionTest** test = nullptr) const;
+  const SessionPair* find_pair(const std::string& pair_id,
+                               const SessionTest** test = nullptr) const;
 };
 
 // Parses and checks a session; `source` names it in messages and `base_dir`
 // resolves relative image paths. Throws InputError "SOURCE: PLACE: problem".
-Session parse_session(const nlohmann::json& json, const std::string& source, const std::string& base_dir);
+Session parse_session(const nlohmann::json& json, const std::string& source,
+                      const std::string& base_dir);
 class JsonPlace;
 // A "presentation" object (docs/session-format.md): also how batch checks a
 // plan's, so that batch refuses what vote would refuse.
