@@ -2,7 +2,7 @@
 include(${doctest_DIR}/doctest.cmake)
 # One folder per room of core (image, render, view, synth, study, analysis),
 # app/ for the binary's own parts, e2e/ for tests that run the lfview binary.
-file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
+file(GLOB LFVIEW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)

@@ -1,11 +1,13 @@
 // `lfview analyze`: the statistics of paired-comparison votes (thesis
 // chapter 6 and beyond), written as a report with tables and charts.
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "analyze/report.hpp"
 #include "analyze/session_map.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/util/error.hpp"
@@ -91,19 +93,19 @@ void register_analyze(CLI::App& app) {
   cmd->add_flag("--skip-bad-rows", o->skip_bad_rows,
                 "Skip malformed rows (listed on stderr and in the report) instead of refusing; "
                 "default: refuse.");
-  cmd->add_option(
+  integer_in(cmd->add_option(
       "--bootstrap", o->bootstrap,
       "Bootstrap resamples of participants for the 95 % JOD confidence intervals, at least 500; "
-      "default 1000.");
-  cmd->add_option("--seed", o->seed,
-                  "Seed of the bootstrap (the report is reproducible from it); default 1.");
-  cmd->add_option(
+      "default 1000."), 500, 1000000);
+  integer_in(cmd->add_option("--seed", o->seed,
+                  "Seed of the bootstrap (the report is reproducible from it); default 1."), 0, std::numeric_limits<long long>::max());
+  number_in(cmd->add_option(
       "--min-consistency", o->min_consistency,
       "Flag participants whose XY/YX consistency (share of pairs voted with the same sign in both "
-      "orders) is below this, 0..1; default 0.5.");
-  cmd->add_option(
+      "orders) is below this, 0..1; default 0.5."), {0, 1});
+  number_in(cmd->add_option(
       "--outlier-dist", o->outlier_dist,
-      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5.");
+      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."), {0, HUGE_VAL});
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "lfview/study/batch.hpp"
 
 namespace lfapp {
@@ -26,8 +27,7 @@ void register_batch(CLI::App& app) {
                   "Stimuli folder: images/, manifest.json and session.json are written there. "
                   "Running again keeps finished images and renders only what changed.")
       ->required();
-  cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core.")
-      ->check(CLI::Range(0, 256));
+  integer_in(cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core."), 0, 256);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines.");
   cmd->callback([o] {
     const lf::Plan plan =

@@ -5,6 +5,7 @@
 
 #include "bench/bench.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/synth/scene_json.hpp"
@@ -101,9 +102,8 @@ void register_bench(CLI::App& app) {
                   "Micro-image grid of the presets, ROWSxCOLS. Default 24x32; --stress 12x16.");
   cmd->add_option("--algo", c->algos,
                   "Comma-separated algorithms to bench (av,ssp,sspb,dm,db). Default: all.");
-  cmd->add_option("--repeats", c->repeats,
-                  "Timed runs per case (the median is reported). Default 5, --quick 3.")
-      ->check(CLI::Range(1, 1000));
+  integer_in(cmd->add_option("--repeats", c->repeats,
+                  "Timed runs per case (the median is reported). Default 5, --quick 3."), 1, 1000);
   cmd->add_option("--ref-crop", c->ref_crop,
                   "Rows,cols of micro images the reference implementation runs on. Default 4,6.")
       ->delimiter(',')

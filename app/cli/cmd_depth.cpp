@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
@@ -35,18 +36,18 @@ void register_depth(CLI::App& app) {
                                      "Estimate the patch-size (disparity) map K, one integer per "
                                      "micro image, and print its statistics.");
   add_light_field_options(cmd, o->lf);
-  cmd->add_option("--block", o->block,
+  integer_in(cmd->add_option("--block", o->block,
                   "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
                   "odd size <= 3/8 "
-                  "of the MI (27 for 74-pixel MIs).");
-  cmd->add_option(
+                  "of the MI (27 for 74-pixel MIs)."), 1, kMaxPixelSize);
+  number_in(cmd->add_option(
       "--alpha", o->alpha,
       "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. 16); 0 is the plain "
-      "model. Default 0.0625.");
-  cmd->add_option(
+      "model. Default 0.0625."), {0, HUGE_VAL});
+  integer_in(cmd->add_option(
       "--max-disparity", o->max_disparity,
       "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-      "disparities. Default: every candidate (the spec).");
+      "disparities. Default: every candidate (the spec)."), 0, kMaxPixelSize);
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");

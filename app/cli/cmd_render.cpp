@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/number_options.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
@@ -36,32 +37,33 @@ void register_render(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render a light field to a 2D image with one of the thesis's algorithms.");
   add_light_field_options(cmd, o->lf);
   cmd->add_option("--algo", o->algo, "Algorithm: av, ssp, sspb, dm or db. Default sspb.")->capture_default_str();
-  CLI::Option* ps = cmd->add_option("--ps", o->patch,
-                  "Patch size PS (SSP: 1..MI size; SSPB: odd). Default the largest odd size <= MI/5.");
-  CLI::Option* ws = cmd->add_option("--ws", o->window,
-                  "SSPB window size WS, odd, PS..MI size. Default PS x 1.5 rounded down to odd (eq. 31).");
-  cmd->add_option("--sigma", o->sigma, "Gaussian sigma of the blending window, both axes. Default 8.");
-  CLI::Option* sx = cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma).");
-  CLI::Option* sy = cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma).");
-  cmd->add_option("--block", o->block,
+  integer_in(cmd->add_option("--ps", o->patch,
+                  "Patch size PS (SSP: 1..MI size; SSPB: odd). Default the largest odd size <= MI/5."), 1, kMaxPixelSize);
+  integer_in(cmd->add_option("--ws", o->window,
+                  "SSPB window size WS, odd, PS..MI size. Default PS x 1.5 rounded down to odd (eq. 31)."), 1, kMaxPixelSize);
+  number_in(cmd->add_option("--sigma", o->sigma, "Gaussian sigma of the blending window, both axes. Default 8."), kPositive);
+  CLI::Option* sx = number_in(cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma)."), kPositive);
+  CLI::Option* sy = number_in(cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma)."), kPositive);
+  integer_in(cmd->add_option("--block", o->block,
                   "DM/DB: odd block size B of the disparity estimation, 1..MI size. Default the largest odd "
-                  "size <= 3/8 of the MI (27 for 74-pixel MIs).");
-  cmd->add_option("--alpha", o->alpha,
-                  "DM/DB: regularisation alpha >= 0 of the estimation (eq. 16); 0 is the plain model. Default 0.0625.");
-  cmd->add_option("--wsp", o->wsp,
+                  "size <= 3/8 of the MI (27 for 74-pixel MIs)."), 1, kMaxPixelSize);
+  number_in(cmd->add_option("--alpha", o->alpha,
+                  "DM/DB: regularisation alpha >= 0 of the estimation (eq. 16); 0 is the plain model. Default 0.0625."),
+            {0, HUGE_VAL});
+  number_in(cmd->add_option("--wsp", o->wsp,
                   "DB: window size percentage, a factor 1..64: each window is its patch size times WSP, rounded "
-                  "down to odd. Default 2.");
+                  "down to odd. Default 2."), {1, 64});
   cmd->add_option("--kmap", o->kmap,
                   "DM/DB: render from this patch-size map (CSV from `lfview depth`) instead of estimating; "
                   "--block, --alpha and --max-disparity are then unused.");
-  cmd->add_option("--max-disparity", o->max_disparity,
+  integer_in(cmd->add_option("--max-disparity", o->max_disparity,
                   "DM/DB: search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-                  "disparities. Default: every candidate (the spec).");
+                  "disparities. Default: every candidate (the spec)."), 0, kMaxPixelSize);
   cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")->check(CLI::IsMember({8, 16}));
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
   cmd->add_option("-o,--output", o->output, "Output PNG file.")->required();
-  cmd->callback([o, cmd, ps, ws, sx, sy] {
+  cmd->callback([o, cmd, sx, sy] {
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     const lf::LightField lf = open_light_field(o->lf);
@@ -70,21 +72,12 @@ void register_render(CLI::App& app) {
     s.window = o->window;
     s.sigma_x = sx->count() ? o->sigma_x : o->sigma;
     s.sigma_y = sy->count() ? o->sigma_y : o->sigma;
-    // 0 means "default" inside RenderSettings; a 0 the user typed is an error.
-    if (ps->count() && o->patch < 1)
-      throw lf::InputError("--ps " + std::to_string(o->patch) + ": the patch size must be >= 1, at most the MI size");
-    if (ws->count() && o->window < 1)
-      throw lf::InputError("--ws " + std::to_string(o->window) + ": the window size must be >= 1, at most the MI size");
     s.block = o->block;
     s.alpha = o->alpha;
     s.wsp = o->wsp;
     s.max_disparity = o->max_disparity;
     if (cmd->count("--block") && (o->block < 1 || o->block % 2 == 0))
       throw lf::InputError("--block " + std::to_string(o->block) + ": the block size must be odd and >= 1");
-    if (!std::isfinite(o->alpha) || o->alpha < 0)
-      throw lf::InputError("--alpha " + lf::fmt_num(o->alpha) + ": must be a finite number >= 0 (default 0.0625)");
-    if (cmd->count("--max-disparity") && o->max_disparity < 0)
-      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) + ": must be >= 0");
     const bool all_in_focus = s.algorithm == lf::Algorithm::DM || s.algorithm == lf::Algorithm::DB;
     if (!o->kmap.empty() && !all_in_focus)
       throw lf::InputError("--kmap '" + o->kmap + "': a patch-size map applies to --algo dm and db only");

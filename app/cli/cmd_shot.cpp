@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/headless_session.hpp"
@@ -93,12 +94,12 @@ void register_shot(CLI::App& app) {
   cmd->add_flag(
       "--update", o->update,
       "Write the shot over the --reference file instead of comparing (after looking at it!).");
-  cmd->add_option("--threshold", o->tolerance.threshold,
-                  "8-bit steps a sample may differ without counting. Default 1.");
-  cmd->add_option("--max-share", o->tolerance.max_share_over,
-                  "Share of pixels that may exceed the threshold. Default 0.0002 (0.02%).");
-  cmd->add_option("--ceiling", o->tolerance.ceiling,
-                  "8-bit steps no sample may exceed. Default 3.");
+  number_in(cmd->add_option("--threshold", o->tolerance.threshold,
+                  "8-bit steps a sample may differ without counting. Default 1."), {0, 65535});
+  number_in(cmd->add_option("--max-share", o->tolerance.max_share_over,
+                  "Share of pixels that may exceed the threshold. Default 0.0002 (0.02%)."), {0, 1});
+  number_in(cmd->add_option("--ceiling", o->tolerance.ceiling,
+                  "8-bit steps no sample may exceed. Default 3."), {0, 65535});
   cmd->callback([o] {
     const lf::Image shot = take_shot(*o);
     lf::save_png(o->output, shot);

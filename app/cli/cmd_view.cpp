@@ -1,9 +1,11 @@
 // `lfview view`: the interactive viewer in a GLFW window. Also what `lfview`
 // runs without a command when a display exists.
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/glfw_window.hpp"
@@ -73,8 +75,8 @@ void register_view(CLI::App& app) {
       "view", "Open the interactive viewer (GLFW + Dear ImGui) on light fields.");
   add_viewer_options(cmd, o->viewer, false);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 1280x800.");
-  cmd->add_option("--frames", o->frames,
-                  "Quit after this many frames (for tests). Default: run until closed.");
+  integer_in(cmd->add_option("--frames", o->frames,
+                  "Quit after this many frames (for tests). Default: run until closed."), 1, std::numeric_limits<long>::max());
   cmd->callback([o] { run_view(*o); });
 }
 

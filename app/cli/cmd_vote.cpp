@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "gl/glfw_window.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/study/vote_session.hpp"
@@ -51,16 +52,16 @@ void register_vote(CLI::App& app) {
   cmd->add_option("--participant", o->participant,
                   "Participant ID (letters, digits, _ - .). Default: the first of P001, P002, ... not yet in the "
                   "votes file. The same ID resumes after its last recorded vote.");
-  cmd->add_option("--version", o->version,
+  integer_in(cmd->add_option("--version", o->version,
                   "Test version (thesis table 8). Default: the participant's recorded one, or the versions in turn "
-                  "for new participants.");
+                  "for new participants."), 1, 1000000);
   cmd->add_option("--votes", o->votes,
                   "Votes file (CSV) to append to; created with its header if missing. Default SESSION-votes.csv "
                   "beside the session file.");
   cmd->add_flag("--windowed", o->windowed, "Run in a window instead of full screen (for trying a session out).");
-  cmd->add_option("--interstitial-ms", o->interstitial_ms,
+  integer_in(cmd->add_option("--interstitial-ms", o->interstitial_ms,
                   "Length of the mid-gray screen after each vote, 0..10000 ms. Default: the session's "
-                  "presentation.interstitial_ms, or 500.");
+                  "presentation.interstitial_ms, or 500."), 0, 10000);
   cmd->add_option("--script", o->script,
                   "Run headless (OSMesa) with input from this script file and a simulated clock, printing every "
                   "state change; for tests and dry runs (commands in app/vote/vote_script.hpp).");

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "lfview/synth/demo.hpp"
+#include "cli/number_options.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
 
@@ -18,10 +19,10 @@ void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view
   cmd->add_option("--offset", o.offset, "Grid origin X,Y in pixels: top-left of MI (0,0), >= 0. Default 0,0.")
       ->delimiter(',')
       ->expected(2);
-  cmd->add_option("--max-pixels", o.max_pixels, "Refuse images with more pixels than this. Default 2^28.")
+  integer_in(cmd->add_option("--max-pixels", o.max_pixels, "Refuse images with more pixels than this. Default 2^28."), 1, 1000000000000)
       ->capture_default_str();
   if (!with_view) return;
-  cmd->add_option("--pov", o.pov, "Point of view R,C: offsets from the MI centre (0,0 is the middle). Default 0,0.")
+  integer_in(cmd->add_option("--pov", o.pov, "Point of view R,C: offsets from the MI centre (0,0 is the middle). Default 0,0."), -kMaxPixelSize, kMaxPixelSize)
       ->delimiter(',')
       ->expected(2);
   cmd->add_flag("--flip", o.flip, "Rotate every patch by 180 degrees (Keplerian cameras). Default off.");
@@ -29,13 +30,13 @@ void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view
 
 void parse_pitch(const std::string& text, double& px, double& py) {
   auto bad = [&] {
-    return lf::InputError("--mi '" + text + "': expected a pitch P or PxQ in pixels, each >= 1 (e.g. 74 or 74.5x74.47)");
+    return lf::InputError("--mi '" + text + "': expected a pitch P or PxQ in pixels, each 1.." + std::to_string(kMaxPixelSize) + " (e.g. 74 or 74.5x74.47)");
   };
   const size_t x = text.find_first_of("xX");
   auto number = [&](const std::string& s) {
     char* end = nullptr;
     double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v) || v < 1) throw bad();
+    if (s.empty() || *end != '\0' || !(v >= 1 && v <= kMaxPixelSize)) throw bad();
     return v;
   };
   if (x == std::string::npos) {

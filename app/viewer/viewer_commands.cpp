@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lfview/util/error.hpp"
+#include "lfview/util/numbers.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/param_ranges.hpp"
@@ -40,19 +41,9 @@ std::string join(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
+// Through lf::parse_number, before any conversion: "set ps 3e9" is an error.
 int parse_int(const std::string& what, const std::string& text) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end) throw lf::InputError(what + " '" + text + "': expected an integer");
-  return int(v);
-}
-
-double parse_double(const std::string& what, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end || !std::isfinite(v))
-    throw lf::InputError(what + " '" + text + "': expected a number");
-  return v;
+  return int(lf::parse_integer(what, text, -(1 << 30), 1 << 30));
 }
 
 void check_int(const std::string& what, int v, const lf::IntRange& r) {
@@ -63,10 +54,7 @@ void check_int(const std::string& what, int v, const lf::IntRange& r) {
 }
 
 double check_double(const std::string& what, const std::string& text, double lo, double hi) {
-  const double v = parse_double(what, text);
-  if (v < lo || v > hi)
-    throw lf::InputError(what + " " + text + ": valid " + lf::fmt_num(lo) + ".." + lf::fmt_num(hi));
-  return v;
+  return lf::parse_number(what, text, {lo, hi});
 }
 
 }  // namespace

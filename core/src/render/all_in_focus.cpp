@@ -8,9 +8,11 @@
 
 #include <cmath>
 #include <type_traits>
+#include <limits>
 #include <vector>
 
 #include "lfview/render/all_in_focus.hpp"
+#include "render/relative_gauss.hpp"
 #include "render/sample_access.hpp"
 
 namespace lf {
@@ -64,7 +66,8 @@ inline float bilerp(const T* row0, const T* row1, const Lerp& cx, float ty, int 
 
 // SSPB's per-axis taps for cell size M and window S (spec section 4):
 // for output coordinate x, `taps` slots of (cell, window pixel, weight), the
-// weights renormalised against the largest so that sigma -> 0 never gives 0/0.
+// weights relative to the nearest window centre as SSPB's, so that no sigma
+// gives 0/0 and sigma -> 0 tends to that nearest contribution.
 struct WindowTaps {
   int taps = 0;
   std::vector<int> cell, pixel;
@@ -78,24 +81,25 @@ WindowTaps window_taps(int cells, int M, int S, double sigma) {
   t.cell.assign(size_t(n) * t.taps, 0);
   t.pixel.assign(size_t(n) * t.taps, 0);
   t.weight.assign(size_t(n) * t.taps, 0.f);
+  std::vector<long> q(t.taps);
   std::vector<double> lw(t.taps);
   for (int x = 0; x < n; ++x) {
     const int home = x / M;
     int used = 0;
-    double best = -INFINITY;
+    long q_min = std::numeric_limits<long>::max();
     const size_t base = size_t(x) * t.taps;
     for (int k = home - reach; k <= home + reach; ++k) {
       const int u = x - (k * M + (M - 1) / 2 - m);
       if (k < 0 || k >= cells || u < 0 || u >= S) continue;
-      const double d = double(u - m) / sigma;
-      lw[used] = -0.5 * d * d;
-      best = std::max(best, lw[used]);
+      q[used] = long(u - m) * (u - m);
+      q_min = std::min(q_min, q[used]);
       t.cell[base + used] = k;
       t.pixel[base + used] = u;
       ++used;
     }
     double total = 0;
-    for (int s = 0; s < used; ++s) total += (lw[s] = std::exp(lw[s] - best));
+    for (int s = 0; s < used; ++s)
+      total += (lw[s] = std::exp(detail::relative_log_gauss(q[s] - q_min, sigma)));
     for (int s = 0; s < used; ++s) t.weight[base + s] = float(lw[s] / total);
     for (int s = used; s < t.taps; ++s) {  // unused slots: a valid address, weight 0
       t.cell[base + s] = t.cell[base];

@@ -6,6 +6,7 @@
 #include "lfview/render/all_in_focus.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
+#include "lfview/util/numbers.hpp"
 
 namespace lf {
 namespace {
@@ -68,11 +69,11 @@ void validate(const DbParams& p) {
   // WSP above 64 only magnifies windows far beyond the output: refused so the
   // output window stays a sane size (the thesis uses 1.16 .. 2).
   if (!std::isfinite(p.wsp) || p.wsp < 1 || p.wsp > 64)
-    throw InputError("--wsp " + fmt_num(p.wsp) +
+    throw InputError("--wsp " + fmt_exact(p.wsp) +
                      ": the window size percentage must be a factor 1..64 (default 2)");
   for (auto [name, s] : {std::pair{"--sigma-x", p.sigma_x}, std::pair{"--sigma-y", p.sigma_y}})
     if (!(s > 0) || !std::isfinite(s))
-      throw InputError(std::string(name) + " " + fmt_num(s) +
+      throw InputError(std::string(name) + " " + fmt_exact(s) +
                        ": sigma must be a finite number > 0 (default 8)");
 }
 

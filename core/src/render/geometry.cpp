@@ -5,18 +5,28 @@
 
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
+#include "lfview/util/numbers.hpp"
 
 namespace lf {
 
 LensletGrid::LensletGrid(int image_width, int image_height, const GridSpec& spec)
     : spec_(spec), image_w_(image_width), image_h_(image_height) {
-  auto finite = [](double v) { return std::isfinite(v); };
-  if (!finite(spec.pitch_x) || !finite(spec.pitch_y) || spec.pitch_x < 1 || spec.pitch_y < 1)
-    throw InputError("--mi " + fmt_num(spec.pitch_x) + "x" + fmt_num(spec.pitch_y) +
-                     ": the micro-image pitch must be a number >= 1 (pixels)");
-  if (!finite(spec.origin_x) || !finite(spec.origin_y) || spec.origin_x < 0 || spec.origin_y < 0)
-    throw InputError("--offset " + fmt_num(spec.origin_x) + "," + fmt_num(spec.origin_y) +
-                     ": the grid origin must be >= 0 in both axes");
+  // Every check happens on the doubles, before any conversion to int: a
+  // pitch or origin beyond the image would overflow it (3e9, 1e300).
+  const std::string mi = "--mi " + fmt_exact(spec.pitch_x) +
+                         (spec.pitch_y == spec.pitch_x ? "" : "x" + fmt_exact(spec.pitch_y));
+  const std::string size = std::to_string(image_width) + "x" + std::to_string(image_height);
+  if (!(spec.pitch_x >= 1 && spec.pitch_x <= image_width && spec.pitch_y >= 1 &&
+        spec.pitch_y <= image_height))
+    throw InputError(mi + ": the micro-image pitch must be 1.." + std::to_string(image_width) + " x 1.." +
+                     std::to_string(image_height) + " pixels (at most the " + size + " image)");
+  const double max_x = image_width - std::floor(spec.pitch_x), max_y = image_height - std::floor(spec.pitch_y);
+  // MI (0, 0) starts at the nearest pixel of the origin.
+  if (!(spec.origin_x >= 0 && std::floor(spec.origin_x + 0.5) <= max_x && spec.origin_y >= 0 &&
+        std::floor(spec.origin_y + 0.5) <= max_y))
+    throw InputError("--offset " + fmt_exact(spec.origin_x) + "," + fmt_exact(spec.origin_y) +
+                     ": the grid origin must be 0.." + fmt_exact(max_x) + ", 0.." + fmt_exact(max_y) + " with " +
+                     mi + " so that one whole micro image fits in the " + size + " image");
   mi_w_ = int(std::floor(spec.pitch_x));
   mi_h_ = int(std::floor(spec.pitch_y));
   // Count the MIs whose whole block lies inside the image.

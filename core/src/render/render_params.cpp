@@ -3,6 +3,7 @@
 
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
+#include "lfview/util/numbers.hpp"
 #include "lfview/render/render.hpp"
 
 namespace lf {
@@ -35,7 +36,7 @@ SspbParams resolve(const LensletGrid& grid, SspbParams p) {
   require_block_fits(grid, p.view, p.window, ws);
   for (auto [name, s] : {std::pair{"--sigma-x", p.sigma_x}, std::pair{"--sigma-y", p.sigma_y}})
     if (!(s > 0) || !std::isfinite(s))
-      throw InputError(std::string(name) + " " + fmt_num(s) + ": sigma must be a finite number > 0 (default 8)");
+      throw InputError(std::string(name) + " " + fmt_exact(s) + ": sigma must be a finite number > 0 (default 8)");
   return p;
 }
 

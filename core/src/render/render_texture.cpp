@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lfview/render/render.hpp"
+#include "render/relative_gauss.hpp"
 #include "render/sample_access.hpp"
 
 namespace lf {
@@ -124,7 +125,7 @@ AxisTaps axis_taps(int cells, int P, int W, int origin, bool flip, double sigma,
     // the squared offsets compared as integers: sigma -> 0 tends to SSP and no
     // sigma gives 0/0 (spec section 4).
     for (int s = 0; s < used; ++s)
-      lw[s] = q[s] == q_min ? 0.0 : -double(q[s] - q_min) / (2 * sigma * sigma);
+      lw[s] = detail::relative_log_gauss(q[s] - q_min, sigma);
     double total = 0;
     for (int s = 0; s < used; ++s) total += (lw[s] = std::exp(lw[s]));
     for (int s = 0; s < t.taps; ++s) {

@@ -1,11 +1,13 @@
 // Reference DM and DB: spec sections 6-7 literally, in double. Each patch or
 // window is cut out (rotated when flipped), resized on its own, then tiled or
 // blended.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "lfview/render/reference.hpp"
+#include "render/relative_gauss.hpp"
 
 namespace lf::reference {
 namespace {
@@ -43,11 +45,6 @@ std::vector<double> resize_block(const std::vector<double>& src, int n, int m, i
   return dst;
 }
 
-double log_gauss(double d, double sigma) {
-  const double t = d / sigma;
-  return -0.5 * t * t;
-}
-
 }  // namespace
 
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
@@ -82,20 +79,24 @@ ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p)
           for (int v = 0; v < S; ++v) {
             const int y = i * M + (M - 1) / 2 - m + u, x = j * M + (M - 1) / 2 - m + v;
             if (y < 0 || y >= out_h || x < 0 || x >= out_w) continue;
-            visit(i, j, u, v, x, y, log_gauss(u - m, p.sigma_y) + log_gauss(v - m, p.sigma_x));
+            visit(i, j, u, v, x, y, long(u - m) * (u - m), long(v - m) * (v - m));
           }
   };
-  // Pass 1: the largest log-weight per output pixel, to renormalise against.
-  std::vector<double> max_lw(size_t(out_w) * out_h, -std::numeric_limits<double>::infinity());
-  for_each_contribution([&](int, int, int, int, int x, int y, double lw) {
-    double& best = max_lw[size_t(y) * out_w + x];
-    if (lw > best) best = lw;
+  // Pass 1: the nearest window centre reaching every output pixel, per axis,
+  // to take the weights relative to (spec section 4, numerical limits; the
+  // contributions are rows x columns of windows as in SSPB).
+  const long kFar = std::numeric_limits<long>::max();
+  std::vector<long> min_qy(size_t(out_w) * out_h, kFar), min_qx(size_t(out_w) * out_h, kFar);
+  for_each_contribution([&](int, int, int, int, int x, int y, long qy, long qx) {
+    const size_t q = size_t(y) * out_w + x;
+    min_qy[q] = std::min(min_qy[q], qy);
+    min_qx[q] = std::min(min_qx[q], qx);
   });
   // Pass 2: each MI's window resized to S x S, blended as eq. 11.
   std::vector<double> sum(size_t(out_w) * out_h * C, 0.0), wsum(size_t(out_w) * out_h, 0.0);
   int ci = -1, cj = -1;
   std::vector<double> window;
-  for_each_contribution([&](int i, int j, int u, int v, int x, int y, double lw) {
+  for_each_contribution([&](int i, int j, int u, int v, int x, int y, long qy, long qx) {
     if (i != ci || j != cj) {
       const int W = L.window[size_t(i) * g.cols() + j];
       const BlockOrigin o = block_origin(g, p.view, W);
@@ -104,7 +105,8 @@ ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p)
       cj = j;
     }
     const size_t q = size_t(y) * out_w + x;
-    const double w = std::exp(lw - max_lw[q]);
+    const double w = std::exp(detail::relative_log_gauss(qy - min_qy[q], p.sigma_y) +
+                              detail::relative_log_gauss(qx - min_qx[q], p.sigma_x));
     for (int ch = 0; ch < C; ++ch) sum[q * C + ch] += w * window[(size_t(u) * S + v) * C + ch];
     wsum[q] += w;
   });

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lfview/render/reference.hpp"
+#include "render/relative_gauss.hpp"
 
 namespace lf::reference {
 namespace {
@@ -13,12 +14,6 @@ namespace {
 double mi_pixel(const LightField& lf, int i, int j, int r, int c, int ch) {
   return lf.image.get(lf.grid.mi_left(j) + c, lf.grid.mi_top(i) + r, ch);
 }
-
-// Log of the Gaussian weight of eq. 10 relative to the largest weight, for a
-// squared offset dq = (u-m)^2 - (u*-m)^2 >= 0 beyond the nearest one. Written
-// so that no sigma gives 0/0 or inf - inf: dq == 0 is exactly 0, a tiny sigma
-// gives -inf (weight 0), a huge one -0 (weight 1).
-double relative_log_gauss(long dq, double sigma) { return dq == 0 ? 0.0 : -double(dq) / (2 * sigma * sigma); }
 
 }  // namespace
 
@@ -84,7 +79,8 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
   for_each_contribution([&](int i, int j, int u, int v, int x, int y, long qy, long qx) {
     const size_t k = size_t(y) * out_w + x;
     const double w =
-        std::exp(relative_log_gauss(qy - min_qy[k], p.sigma_y) + relative_log_gauss(qx - min_qx[k], p.sigma_x));
+        std::exp(detail::relative_log_gauss(qy - min_qy[k], p.sigma_y) +
+                 detail::relative_log_gauss(qx - min_qx[k], p.sigma_x));
     const int r = o.row + flip_offset(u, W, p.view.flip), c = o.col + flip_offset(v, W, p.view.flip);
     for (int ch = 0; ch < C; ++ch) sum[k * C + ch] += w * mi_pixel(lf, i, j, r, c, ch);
     wsum[k] += w;
