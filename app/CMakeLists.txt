@@ -14,3 +14,5 @@ target_compile_options(lfview_app PRIVATE $<$<CONFIG:Release>:-O2>)
 
 add_executable(lfview main.cpp)
 target_link_libraries(lfview PRIVATE lfview_app)
+# `lfview --version` prints the version of project() in the top CMakeLists.txt.
+target_compile_definitions(lfview PRIVATE LFVIEW_VERSION="${PROJECT_VERSION}")

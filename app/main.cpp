@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <vector>
 
+#include "cli/command_names.hpp"
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
 #include "lfview/util/error.hpp"
@@ -13,6 +16,7 @@ int main(int argc, char** argv) {
   CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
                "Give FILE as 'demo' to use the embedded demo light field."};
   app.set_help_all_flag("--help-all", "Print the help of every command.");
+  app.set_version_flag("--version", "lfview " LFVIEW_VERSION, "Print the version and exit.");
   app.require_subcommand(0, 1);
   lfapp::register_info(app);
   lfapp::register_render(app);
@@ -24,6 +28,19 @@ int main(int argc, char** argv) {
   lfapp::register_analyze(app);
   lfapp::register_view(app);
   lfapp::register_shot(app);
+  std::vector<std::string> commands;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(c->get_name());
+  // Every message has one prefix: "lfview render: ...", or "lfview: ..." outside a command.
+  const std::string command = lfapp::command_in(argc, argv, commands);
+  const std::string prefix = command.empty() ? "lfview" : "lfview " + command;
+  auto say = [&](std::string message, const char* tail = "") {
+    message = lfapp::without_prefix(lfapp::without_library_tag(message));
+    std::fprintf(stderr, "%s: %s%s\n", prefix.c_str(), message.c_str(), tail);
+  };
+  if (const std::string unknown = lfapp::unknown_command_message(argc, argv, commands); !unknown.empty()) {
+    say(unknown);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
     // No command: the viewer when there is a display, else the help.
@@ -38,19 +55,21 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "lfview: %s (see --help)\n", e.what());
+    say(e.what(), " (see --help)");
     return 2;
   } catch (const lfapp::ExitCode& e) {
     return e.code;
   } catch (const lf::InputError& e) {
-    std::fprintf(stderr, "lfview: %s\n", e.what());
+    say(e.what());
     return 2;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "lfview: out of memory (lower the image size or --max-pixels)\n");
+    say("out of memory (lower the image size or --max-pixels)");
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "lfview: internal error: %s\n", e.what());
+    say(std::string("internal error: ") + e.what());
     return 1;
   }
   return 0;

@@ -44,7 +44,7 @@ void run(const AnalyzeOptions& o) {
       throw lf::InputError(std::to_string(votes.bad.size()) +
                            " malformed row(s) in the votes (first: " + votes.bad.front().message() +
                            "); fix them or give --skip-bad-rows to skip them");
-    std::fprintf(stderr, "lfview: skipped %zu malformed row(s)\n", votes.bad.size());
+    std::fprintf(stderr, "lfview analyze: skipped %zu malformed row(s)\n", votes.bad.size());
   }
   la::SessionMap session;
   if (!o.session.empty()) session = read_session_map(o.session);

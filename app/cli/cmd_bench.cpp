@@ -122,7 +122,7 @@ void register_bench(CLI::App& app) {
       const int bad = bench::run_stress(o, md);
       std::fputs(md.c_str(), stdout);
       if (bad > 0) {
-        std::fprintf(stderr, "lfview: bench --stress found %d NaN/Inf values\n", bad);
+        std::fprintf(stderr, "lfview bench: --stress found %d NaN/Inf values\n", bad);
         std::exit(1);
       }
       return;

@@ -30,14 +30,14 @@ void run_view(const ViewOptions& o) {
   const auto sources = viewer_sources(o.viewer);
   if (!lfgl::GlfwWindow::display_available())
     throw lf::InputError(
-        "lfview view: no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot "
+        "no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot "
         "headless");
   std::unique_ptr<lfgl::GlfwWindow> window;
   try {
     window = std::make_unique<lfgl::GlfwWindow>(lfgl::GlfwWindow::Options{w, h, "lfview", false});
     lfgl::load_gl(lfgl::GlfwWindow::get_proc());
   } catch (const std::runtime_error& e) {
-    throw lf::InputError(std::string("lfview view: ") + e.what());
+    throw lf::InputError(e.what());
   }
   lfgl::ImGuiDriver driver(*window);
   Viewer viewer(ViewerOptions{}, [] { lfgl::GlfwWindow::wake(); });

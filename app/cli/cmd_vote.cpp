@@ -92,7 +92,7 @@ void register_vote(CLI::App& app) {
       req.file_calls = run.faults;
     }
     if (run.script.empty() && !o->print_schedule && !lfgl::GlfwWindow::display_available())
-      throw lf::InputError("lfview vote: no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
+      throw lf::InputError("no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
                            "headless run");
     // A file-size limit must make write() fail (EFBIG), not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);

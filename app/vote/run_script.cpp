@@ -146,7 +146,7 @@ int run_script(lf::PreparedVote& prepared, const RunOptions& options) {
 int finish(const lf::PreparedVote& p, int votes_saved) {
   std::printf("%d votes saved in this run to %s\n", votes_saved, p.votes_path.c_str());
   if (p.votes && p.votes->pending()) {
-    std::fprintf(stderr, "lfview: a vote could not be saved (%s); here it is, to add to %s by hand:\n%s",
+    std::fprintf(stderr, "lfview vote: a vote could not be saved (%s); here it is, to add to %s by hand:\n%s",
                  p.votes->error().c_str(), p.votes_path.c_str(), p.votes->pending_text().c_str());
     return 1;
   }

@@ -129,7 +129,7 @@ TEST_CASE("vote cli: problems are reported before the first pair, with the file 
     std::ofstream(f.session_path) << "{ \"lfview_session\": 1,\n  \"name\": \"x\" \"seed\": 1 }\n";
     const auto r = lftest::run_lfview({"vote", f.session_path, "--script", "/dev/null"});
     CHECK(r.exit_code == 2);
-    CHECK(r.err.find("lfview: " + f.session_path + ": not valid JSON: parse error at line 2, column 20") !=
+    CHECK(r.err.find("lfview vote: " + f.session_path + ": not valid JSON: parse error at line 2, column 20") !=
           std::string::npos);
     CHECK_FALSE(std::filesystem::exists(f.votes_path));
   }

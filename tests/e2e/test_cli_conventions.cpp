@@ -1,0 +1,51 @@
+// The command line's conventions (issue 16; as tev, f3d, ImageMagick): a
+// version flag, a suggestion for a mistyped command, one prefix per message.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "cli/command_names.hpp"
+#include "support/run_command.hpp"
+
+TEST_CASE("lfview --version prints the version of CMake's project()") {
+  const std::string cmake = lftest::read_text(std::string(LFVIEW_SOURCE_DIR) + "/CMakeLists.txt");
+  std::smatch m;
+  REQUIRE(std::regex_search(cmake, m, std::regex(R"(project\(lfview VERSION ([0-9.]+))")));
+  const auto r = lftest::run_lfview({"--version"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.out == "lfview " + m[1].str() + "\n");
+}
+
+TEST_CASE("an unknown command suggests the nearest one, exit status 2") {
+  auto r = lftest::run_lfview({"rendr", "demo", "-o", "x.png"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "lfview: unknown command 'rendr'; did you mean 'render'?\n");
+  r = lftest::run_lfview({"analyse"});
+  CHECK(r.err == "lfview: unknown command 'analyse'; did you mean 'analyze'?\n");
+  r = lftest::run_lfview({"xyzzy"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("lfview: unknown command 'xyzzy'; the commands are info, render,") == 0);
+}
+
+TEST_CASE("every message carries one prefix, the command's") {
+  const std::string dir = lftest::scratch_dir("cli_prefix");
+  auto r = lftest::run_lfview({"render", "demo", "--ps", "3e9", "-o", dir + "/x.png"});
+  CHECK(r.err == "lfview render: --ps 3e9: must be an integer 1..65535\n");
+  // A command's own "lfview vote: " is not doubled.
+  lftest::write_text(dir + "/s.json", "{}");
+  r = lftest::run_lfview({"vote", dir + "/s.json"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind("lfview vote: ", 0) == 0);
+  CHECK(r.err.find("lfview: ") == std::string::npos);
+  CHECK(r.err.find("lfview vote: lfview") == std::string::npos);
+}
+
+TEST_CASE("messages carry no library's exception tag") {
+  CHECK(lfapp::without_library_tag("s.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1") ==
+        "s.json: not valid JSON: parse error at line 1");
+  CHECK(lfapp::without_library_tag("[json.exception.out_of_range.406] number overflow") == "number overflow");
+  CHECK(lfapp::without_prefix("lfview: lfview vote: no display") == "no display");
+  CHECK(lfapp::without_prefix("--ps 3: lfview") == "--ps 3: lfview");
+}
