@@ -11,6 +11,7 @@
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {
@@ -26,12 +27,8 @@ struct AnalyzeOptions {
 
 void run(const AnalyzeOptions& o) {
   namespace la = lf::analysis;
-  if (o.bootstrap < 500)
-    throw lf::InputError("--bootstrap " + std::to_string(o.bootstrap) +
-                         " is too few resamples: give 500 or more");
-  if (!(o.min_consistency >= 0 && o.min_consistency <= 1))
-    throw lf::InputError("--min-consistency must be in 0..1");
-  if (!(o.outlier_dist > 0)) throw lf::InputError("--outlier-dist must be positive");
+  if (!o.session.empty()) lf::require_input_file("--session", o.session);
+  lf::require_output_folder("-o", o.output);
   la::VoteTable votes = la::read_votes(o.votes);
   if (!votes.bad.empty()) {
     const size_t shown = std::min<size_t>(votes.bad.size(), 20);
@@ -105,7 +102,7 @@ void register_analyze(CLI::App& app) {
       "orders) is below this, 0..1; default 0.5."), {0, 1});
   number_in(cmd->add_option(
       "--outlier-dist", o->outlier_dist,
-      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."), {0, HUGE_VAL});
+      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."), kPositive);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "lfview/util/paths.hpp"
 #include "cli/number_options.hpp"
 #include "lfview/study/batch.hpp"
 
@@ -30,6 +31,8 @@ void register_batch(CLI::App& app) {
   integer_in(cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core."), 0, 256);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines.");
   cmd->callback([o] {
+    lf::require_input_file("PLAN", o->plan);
+    lf::require_output_folder("-o", o->out_dir);
     const lf::Plan plan =
         lf::load_plan(o->plan);  // every problem of the plan is reported here, before rendering
     std::printf("plan %s: %zu contents, %zu tests, %zu unique images, %zu versions\n",

@@ -8,6 +8,7 @@
 #include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/synth/scene_json.hpp"
 
 namespace lfapp {
@@ -116,6 +117,7 @@ void register_bench(CLI::App& app) {
                 "Do not draw the charts (no gnuplot needed). Default: draw them.");
   cmd->add_flag("--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
   cmd->callback([c] {
+    lf::require_output_folder("--out", c->out);
     const bench::Options o = resolve(*c);
     if (o.mode == bench::Mode::Stress) {
       std::string md;

@@ -10,6 +10,7 @@
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/reference.hpp"
 
@@ -64,6 +65,7 @@ void register_depth(CLI::App& app) {
       throw lf::InputError("-o '" + o->output +
                            "': the output must end in .csv (the map) or .png (a picture)");
     if (o->raw && !png) throw lf::InputError("--raw: applies to a .png output only");
+    lf::require_output_file("-o", o->output);
     if (cmd->count("--block") && o->block < 1)
       throw lf::InputError("--block " + std::to_string(o->block) +
                            ": the block size must be odd and >= 1");

@@ -10,6 +10,7 @@
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 
@@ -66,6 +67,8 @@ void register_render(CLI::App& app) {
   cmd->callback([o, cmd, sx, sy] {
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
+    lf::require_output_file("-o", o->output);
+    if (!o->kmap.empty()) lf::require_input_file("--kmap", o->kmap);
     const lf::LightField lf = open_light_field(o->lf);
     s.view = view_params(o->lf);
     s.patch = o->patch;

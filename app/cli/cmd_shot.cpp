@@ -12,6 +12,7 @@
 #include "gl/gl_api.hpp"
 #include "gl/headless_session.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/image/image_compare.hpp"
 #include "lfview/image/image_io.hpp"
 
@@ -101,6 +102,8 @@ void register_shot(CLI::App& app) {
   number_in(cmd->add_option("--ceiling", o->tolerance.ceiling,
                   "8-bit steps no sample may exceed. Default 3."), {0, 65535});
   cmd->callback([o] {
+    lf::require_output_file("-o", o->output);
+    if (!o->diff.empty()) lf::require_output_file("--diff", o->diff);
     const lf::Image shot = take_shot(*o);
     lf::save_png(o->output, shot);
     std::printf("%s: %dx%d shot\n", o->output.c_str(), shot.width(), shot.height());

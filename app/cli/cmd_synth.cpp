@@ -10,6 +10,7 @@
 #include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/synth/synth.hpp"
@@ -74,6 +75,7 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
       throw lf::InputError("SCENE '" + o.scene +
                            "': neither a preset (plane, two-planes, portrait, slanted, demo) "
                            "nor an existing scene file");
+    lf::require_input_file("SCENE", o.scene);
     s = lf::synth::load_scene(o.scene);
     if (px > 0) s.grid.pitch_x = px, s.grid.pitch_y = py;
     if (rows > 0) s.rows = rows, s.cols = cols;
@@ -155,6 +157,7 @@ void register_synth(CLI::App& app) {
       throw lf::InputError("SCENE is required: a preset name (see --list) or a scene file");
     if (o->output.empty()) throw lf::InputError("-o is required: the lenslet PNG to write");
     const std::string base = stem(o->output);
+    lf::require_output_file("-o", o->output);
     const lf::synth::Scene scene = resolve_scene(*o);
     const int scale = o->scale > 0 ? o->scale : lf::synth::max_patch(scene);
     const lf::synth::SynthResult r = lf::synth::generate(scene);

@@ -4,11 +4,13 @@
 #include <limits>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
 #include "gl/glfw_window.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/study/vote_session.hpp"
 #include "vote/vote_input.hpp"
 #include "vote/vote_runners.hpp"
@@ -25,9 +27,12 @@ struct VoteOptions {
 };
 
 void print_schedule(const lf::PreparedVote& p) {
-  std::printf("# session %s, participant %s, version %d, shuffle seed 0x%016llx, resumes at %zu of %zu\n",
-              p.session->name.c_str(), p.participant.c_str(), p.version, (unsigned long long)p.seed, p.first + 1,
-              p.schedule.size());
+  const std::string progress = p.first == p.schedule.size()
+                                   ? "finished (all " + std::to_string(p.schedule.size()) + " voted)"
+                                   : "resumes at " + std::to_string(p.first + 1) + " of " +
+                                         std::to_string(p.schedule.size());
+  std::printf("# session %s, participant %s, version %d, shuffle seed 0x%016llx, %s\n", p.session->name.c_str(),
+              p.participant.c_str(), p.version, (unsigned long long)p.seed, progress.c_str());
   std::printf("trial,test,pair_id,order,left,right\n");
   for (const auto& t : p.schedule)
     std::printf("%s,%s,%s,%s,%s,%s\n", t.label.c_str(), t.training ? "training" : t.test_id.c_str(),
@@ -71,6 +76,8 @@ void register_vote(CLI::App& app) {
   cmd->add_flag("--print-schedule", o->print_schedule,
                 "Check everything, print the participant's presentation order as CSV and exit (creates no file).");
   cmd->callback([o] {
+    lf::require_input_file("SESSION", o->session);
+    if (!o->script.empty()) lf::require_input_file("--script", o->script);
     lf::VoteRequest req;
     req.session_path = o->session;
     req.participant = o->participant;
@@ -91,9 +98,13 @@ void register_vote(CLI::App& app) {
       run.faults = std::make_shared<vote::ScriptedFaults>();
       req.file_calls = run.faults;
     }
-    if (run.script.empty() && !o->print_schedule && !lfgl::GlfwWindow::display_available())
+    if (run.script.empty() && !o->print_schedule && !lfgl::GlfwWindow::display_available()) {
+      lf::VoteRequest check = req;  // a bad session is reported before the missing display
+      check.dry_run = true;
+      lf::prepare_vote(check);
       throw lf::InputError("no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
                            "headless run");
+    }
     // A file-size limit must make write() fail (EFBIG), not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);
     lf::PreparedVote prepared = lf::prepare_vote(req);  // every check happens here, before any screen

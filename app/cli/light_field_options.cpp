@@ -6,6 +6,7 @@
 #include "lfview/synth/demo.hpp"
 #include "cli/number_options.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
 
 namespace lfapp {
@@ -54,6 +55,7 @@ lf::LightField open_light_field(const LightFieldOptions& o) {
     lf = lf::make_demo_light_field();
     spec = lf.grid.spec();
   } else {
+    lf::require_input_file("FILE", o.file);
     if (o.mi.empty()) throw lf::InputError("--mi is required for '" + o.file + "': the micro-image pitch in pixels (P or PxQ)");
     lf.image = lf::load_image(o.file, lf::LoadOptions{o.max_pixels});
   }

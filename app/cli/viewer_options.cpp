@@ -5,6 +5,7 @@
 
 #include "cli/number_options.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 
@@ -82,6 +83,7 @@ std::vector<LightFieldSource> viewer_sources(const ViewerCliOptions& o) {
     s.path = f;
     s.max_pixels = o.max_pixels;
     if (f != "demo") {
+      lf::require_input_file("FILE", f);
       if (o.mi.empty())
         throw lf::InputError("--mi is required for '" + f +
                              "': the micro-image pitch in pixels (P or PxQ)");
@@ -122,6 +124,7 @@ std::vector<ScriptCommand> viewer_script(const ViewerCliOptions& o) {
   if (o.hover.size() == 2) s << "hover " << o.hover[0] << " " << o.hover[1] << "\n";
   std::vector<ScriptCommand> commands = parse_script(s.str(), "options");
   if (!o.script_file.empty()) {
+    lf::require_input_file("--script", o.script_file);
     std::ifstream in(o.script_file);
     if (!in) throw lf::InputError("--script " + o.script_file + ": cannot read the file");
     std::stringstream text;

@@ -5,9 +5,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
 #include <set>
 
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lf {
 
@@ -114,10 +118,18 @@ PreparedVote prepare_vote(const VoteRequest& req) {
   p.votes_path = req.votes_path.empty() ? default_votes_path(req.session_path) : req.votes_path;
   const std::string& votes_path = p.votes_path;
   std::vector<VoteRow> dry_rows;
-  if (!req.dry_run)
+  if (!req.dry_run) {
     p.votes = std::make_unique<VotesFile>(votes_path, req.file_calls);
-  else if (std::filesystem::exists(votes_path))
-    dry_rows = read_votes_file(votes_path);
+  } else {
+    // What opening it for real would refuse: a directory, a missing folder,
+    // no write permission (the file, or the folder it would be made in).
+    require_output_file("--votes", votes_path);
+    const bool exists = std::filesystem::exists(votes_path);
+    const std::string target = exists ? votes_path : std::filesystem::path(votes_path).parent_path().string();
+    if (::access(target.empty() ? "." : target.c_str(), W_OK) != 0)
+      throw InputError("--votes '" + votes_path + "': cannot write: " + std::strerror(errno));
+    if (exists) dry_rows = read_votes_file(votes_path);
+  }
   const std::vector<VoteRow>& rows = p.votes ? p.votes->rows() : dry_rows;
   p.participant = req.participant.empty() ? next_free_participant(rows) : req.participant;
   p.version = choose_version(p, rows, req);
@@ -126,7 +138,7 @@ PreparedVote prepare_vote(const VoteRequest& req) {
   if (p.schedule.empty())
     throw InputError(s.source + ": version " + std::to_string(p.version) + " shows no pair");
   p.first = resume_point(rows, votes_path, s.name, p.participant, p.version, p.schedule);
-  if (p.first == p.schedule.size())
+  if (p.first == p.schedule.size() && !req.dry_run)  // a dry run prints a finished schedule
     throw InputError("participant " + p.participant + " has already voted all " + std::to_string(p.schedule.size()) +
                      " presentations of session " + s.name + " in " + votes_path + "; choose another --participant");
   return p;

@@ -24,7 +24,9 @@ struct VoteRequest {
   std::string votes_path;       // empty: default_votes_path(session_path)
   LoadOptions load;
   std::shared_ptr<FileSystemCalls> file_calls;  // tests inject failures here
-  bool dry_run = false;  // read the votes file if it exists, create and lock nothing
+  // Check everything (the votes file can be written too), read the votes file
+  // if it exists, create and lock nothing; a finished participant is no error.
+  bool dry_run = false;
 };
 
 struct ImageSize {
