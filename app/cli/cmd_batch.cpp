@@ -3,6 +3,8 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "lfview/util/paths.hpp"
+#include "cli/number_options.hpp"
 #include "lfview/study/batch.hpp"
 
 namespace lfapp {
@@ -26,10 +28,11 @@ void register_batch(CLI::App& app) {
                   "Stimuli folder: images/, manifest.json and session.json are written there. "
                   "Running again keeps finished images and renders only what changed.")
       ->required();
-  cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core.")
-      ->check(CLI::Range(0, 256));
+  integer_in(cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core."), 0, 256);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines.");
   cmd->callback([o] {
+    lf::require_input_file("PLAN", o->plan);
+    lf::require_output_folder("-o", o->out_dir);
     const lf::Plan plan =
         lf::load_plan(o->plan);  // every problem of the plan is reported here, before rendering
     std::printf("plan %s: %zu contents, %zu tests, %zu unique images, %zu versions\n",

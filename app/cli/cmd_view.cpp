@@ -1,9 +1,11 @@
 // `lfview view`: the interactive viewer in a GLFW window. Also what `lfview`
 // runs without a command when a display exists.
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/glfw_window.hpp"
@@ -28,14 +30,14 @@ void run_view(const ViewOptions& o) {
   const auto sources = viewer_sources(o.viewer);
   if (!lfgl::GlfwWindow::display_available())
     throw lf::InputError(
-        "lfview view: no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot "
+        "no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot "
         "headless");
   std::unique_ptr<lfgl::GlfwWindow> window;
   try {
     window = std::make_unique<lfgl::GlfwWindow>(lfgl::GlfwWindow::Options{w, h, "lfview", false});
     lfgl::load_gl(lfgl::GlfwWindow::get_proc());
   } catch (const std::runtime_error& e) {
-    throw lf::InputError(std::string("lfview view: ") + e.what());
+    throw lf::InputError(e.what());
   }
   lfgl::ImGuiDriver driver(*window);
   Viewer viewer(ViewerOptions{}, [] { lfgl::GlfwWindow::wake(); });
@@ -73,8 +75,8 @@ void register_view(CLI::App& app) {
       "view", "Open the interactive viewer (GLFW + Dear ImGui) on light fields.");
   add_viewer_options(cmd, o->viewer, false);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 1280x800.");
-  cmd->add_option("--frames", o->frames,
-                  "Quit after this many frames (for tests). Default: run until closed.");
+  integer_in(cmd->add_option("--frames", o->frames,
+                  "Quit after this many frames (for tests). Default: run until closed."), 1, std::numeric_limits<long>::max());
   cmd->callback([o] { run_view(*o); });
 }
 
