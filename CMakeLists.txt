@@ -13,6 +13,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_compile_options(-Wall -Wextra)
+include(cmake/sanitizers.cmake)
 
 include(third_party/dependencies.cmake)
 
@@ -22,4 +23,7 @@ add_subdirectory(app)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(LFVIEW_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/thread_limit.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   lfapp::register_view(app);
   lfapp::register_shot(app);
   try {
+    const auto thread_limit = lf::thread_limit_from_environment();
     app.parse(argc, argv);
     // No command: the viewer when there is a display, else the help.
     if (app.get_subcommands().empty()) {

@@ -1,11 +1,18 @@
-// The one translation unit that defines the ImGui GL loader (IMGL3W_IMPL):
-// its imgl3wInit() would open libGL through GLX, which fails under OSMesa, so
-// we only ever call imgl3wInit2() with the context's own get-proc function.
-#define IMGL3W_IMPL
+// Loads the GL functions the ImGui OpenGL3 backend calls (through the
+// imgl3wProcs table its loader header declares) and the few the app adds.
+//
+// We define imgl3wProcs ourselves and fill it member by member instead of
+// compiling the header's own implementation (IMGL3W_IMPL): Debian's imgui 1.86
+// header lists 54 function names but declares `GL3WglProc ptr[53]`, so its
+// load_procs() writes ptr[53], past the array (UBSan/ASan abort every GL test).
+// Its imgl3wInit() would also open libGL through GLX, which fails under OSMesa.
 #include <stdexcept>
 #include <string>
 
 #include "gl/gl_api.hpp"
+
+// The one definition of the table the backend's gl* macros read.
+union GL3WProcs imgl3wProcs;
 
 namespace lfgl {
 
@@ -19,13 +26,36 @@ void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
   if (!fn) throw std::runtime_error(std::string("OpenGL function ") + name + " is missing");
 }
 
+// Every member of GL3WProcs::gl, in the header's order.
+#define LFGL_IMGUI_FUNCTIONS(X)                                                                    \
+  X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindSampler) X(BindTexture)                     \
+  X(BindVertexArray) X(BlendEquation) X(BlendEquationSeparate) X(BlendFuncSeparate)                \
+  X(BufferData) X(BufferSubData) X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram)          \
+  X(CreateShader) X(DeleteBuffers) X(DeleteProgram) X(DeleteShader) X(DeleteTextures)              \
+  X(DeleteVertexArrays) X(DetachShader) X(Disable) X(DrawElements) X(DrawElementsBaseVertex)       \
+  X(Enable) X(EnableVertexAttribArray) X(GenBuffers) X(GenTextures) X(GenVertexArrays)             \
+  X(GetAttribLocation) X(GetError) X(GetIntegerv) X(GetProgramInfoLog) X(GetProgramiv)             \
+  X(GetShaderInfoLog) X(GetShaderiv) X(GetString) X(GetStringi) X(GetUniformLocation)              \
+  X(IsEnabled) X(LinkProgram) X(PixelStorei) X(PolygonMode) X(ReadPixels) X(Scissor)               \
+  X(ShaderSource) X(TexImage2D) X(TexParameteri) X(Uniform1i) X(UniformMatrix4fv) X(UseProgram)    \
+  X(VertexAttribPointer) X(Viewport)
+
+#define LFGL_COUNT(name) +1
+constexpr int kImguiFunctions = 0 LFGL_IMGUI_FUNCTIONS(LFGL_COUNT);
+#undef LFGL_COUNT
+// A header with another set of functions must be looked at, not half loaded.
+static_assert(sizeof(imgl3wProcs.gl) == kImguiFunctions * sizeof(GL3WglProc),
+              "the ImGui loader header's function table changed: update LFGL_IMGUI_FUNCTIONS");
+
 }  // namespace
 
 void load_gl(GetProcAddressFn get_proc) {
-  if (imgl3wInit2(reinterpret_cast<GL3WGetProcAddressProc>(get_proc)) != GL3W_OK)
-    throw std::runtime_error("OpenGL 3.3 is not available in this context");
-  for (GL3WglProc p : imgl3wProcs.ptr)
-    if (!p) throw std::runtime_error("the OpenGL context lacks a function the ImGui backend needs");
+#define LFGL_LOAD(name) load_one(imgl3wProcs.gl.name, get_proc, "gl" #name);
+  LFGL_IMGUI_FUNCTIONS(LFGL_LOAD)
+#undef LFGL_LOAD
+  GLint major = 0;
+  imgl3wProcs.gl.GetIntegerv(GL_MAJOR_VERSION, &major);
+  if (major < 3) throw std::runtime_error("OpenGL 3.3 is not available in this context");
   load_one(extra.TexSubImage2D, get_proc, "glTexSubImage2D");
   load_one(extra.GenerateMipmap, get_proc, "glGenerateMipmap");
   load_one(extra.Finish, get_proc, "glFinish");

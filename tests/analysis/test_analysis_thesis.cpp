@@ -130,7 +130,8 @@ TEST_CASE("thesis: an inconclusive group still has its mean confidence and score
   CHECK(t.inconclusive_groups == 1);
   // Same winner in both orders: that winner.
   const Dataset d2 = dataset(one_pair({1, 2, 1, -1}, {1, 3, 1, 1}));
-  const GroupStats& g2 = test_tables(d2, 0).groups[0].stats;
+  // Copies: test_tables() returns a temporary that dies at the end of the line.
+  const GroupStats g2 = test_tables(d2, 0).groups[0].stats;
   CHECK(g2.winner == GroupWinner::B);
   CHECK(g2.confidence == doctest::Approx((75 + 100) / 2.0));
   // Only one order voted so far: inconclusive, from that presentation.
