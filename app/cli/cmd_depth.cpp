@@ -11,6 +11,7 @@
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/reference.hpp"
 
@@ -56,6 +57,7 @@ void register_depth(CLI::App& app) {
     lf::RenderSettings settings;
     settings.algorithm = lf::Algorithm::DM;  // the estimator's parameters are DM's
     apply_param_options(o->params, settings);
+    lf::require_output_file("-o", o->output);
     const lf::LightField lf = open_light_field(o->lf);
     const lf::DisparityParams p = lf::resolve(lf.grid, lf::disparity_params(settings));
     const auto t0 = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 
@@ -48,6 +49,8 @@ void register_render(CLI::App& app) {
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     apply_param_options(o->params, s);  // bad or inapplicable values fail before decoding
+    lf::require_output_file("-o", o->output);
+    if (!o->kmap.empty()) lf::require_input_file("--kmap", o->kmap);
     const bool all_in_focus = s.algorithm == lf::Algorithm::DM || s.algorithm == lf::Algorithm::DB;
     if (!o->kmap.empty() && !all_in_focus)
       throw lf::InputError("--kmap '" + o->kmap + "': a patch-size map applies to --algo dm and db only");

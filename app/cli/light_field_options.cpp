@@ -1,5 +1,6 @@
 #include "cli/light_field_options.hpp"
 
+#include "cli/number_options.hpp"
 #include "lfview/util/error.hpp"
 
 namespace lfapp {
@@ -22,8 +23,9 @@ void add_camera_options(CLI::App* cmd, LightFieldOptions& o, const std::string& 
                 "Keplerian camera: every MI upside down (patches rotated 180 degrees), for every "
                 "algorithm. Default the camera file's, or off.");
   cmd->add_flag("--no-flip", o.no_flip, "Not flipped, whatever the camera file says.");
-  cmd->add_option("--max-pixels", o.source.max_pixels,
-                  "Refuse images with more pixels than this. Default 2^28.")
+  integer_in(cmd->add_option("--max-pixels", o.source.max_pixels,
+                             "Refuse images with more pixels than this. Default 2^28."),
+             1, 1000000000000)
       ->type_name("N");
 }
 

@@ -3,7 +3,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/number_options.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 
@@ -12,9 +14,9 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
       "FILE", o.files,
       "Lenslet images to list on the left (PNG, JPEG, BMP, TGA), or 'demo'. Default: the demo.");
   add_camera_options(cmd, o.camera, "the files");
-  cmd->add_option(
+  integer_in(cmd->add_option(
          "--demo-size", o.demo_size,
-         "Size of the demo: MI pixels, rows, columns. Default 37,24,32; the thesis's is 74,72,96.")
+         "Size of the demo: MI pixels, rows, columns. Default 37,24,32; the thesis's is 74,72,96."), 3, 4096)
       ->delimiter(',')
       ->expected(3);
   cmd->add_option("--tab", o.tab,
@@ -25,23 +27,23 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--compare", o.compare,
                   "Split the view between the tab (A) and this tab (B). Default off.");
-  cmd->add_option("--divider", o.divider,
-                  "Where the A/B divider sits, 0.05..0.95 of the view width. Default 0.5.");
+  number_in(cmd->add_option("--divider", o.divider,
+                  "Where the A/B divider sits, 0.05..0.95 of the view width. Default 0.5."), {0.05, 0.95});
   cmd->add_option("--depth", o.depth,
                   "Show the depth map in the DM and DB tabs: on or off. Default off.")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--fullscreen", o.fullscreen,
                   "Start in full screen (only the view): on or off. Default off.")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--zoom", o.zoom,
-                  "Zoom in screen pixels per image pixel of the tab, 1/64..64. Default: fit.");
-  cmd->add_option("--pan", o.pan,
-                  "Pan the view by DX,DY screen pixels after the zoom. Default 0,0.")
+  number_in(cmd->add_option("--zoom", o.zoom,
+                  "Zoom in screen pixels per image pixel of the tab, 1/64..64. Default: fit."), {1.0 / 64, 64});
+  number_in(cmd->add_option("--pan", o.pan,
+                  "Pan the view by DX,DY screen pixels after the zoom. Default 0,0."), {-1e6, 1e6})
       ->delimiter(',')
       ->expected(2);
   if (headless)
-    cmd->add_option("--hover", o.hover,
-                    "Put the mouse at X,Y (window pixels), as for the status bar. Default: none.")
+    number_in(cmd->add_option("--hover", o.hover,
+                    "Put the mouse at X,Y (window pixels), as for the status bar. Default: none."), {-1e6, 1e6})
         ->delimiter(',')
         ->expected(2);
   cmd->add_option("--script", o.script_file,
@@ -56,6 +58,7 @@ std::vector<lf::LightFieldSource> viewer_sources(const ViewerCliOptions& o) {
     lf::LightFieldSource s = light_field_source(o.camera);
     s.path = f;
     if (f != "demo") {
+      lf::require_input_file("FILE", f);
       lf::source_camera(s);  // a missing pitch or a bad value fails before the window opens
     } else {
       s.camera_file.clear(), s.pitch.clear(), s.origin.clear();  // the demo keeps --flip
@@ -85,6 +88,7 @@ std::vector<ScriptCommand> viewer_script(const ViewerCliOptions& o) {
   if (o.hover.size() == 2) s << "hover " << o.hover[0] << " " << o.hover[1] << "\n";
   std::vector<ScriptCommand> commands = parse_script(s.str(), "options");
   if (!o.script_file.empty()) {
+    lf::require_input_file("--script", o.script_file);
     std::ifstream in(o.script_file);
     if (!in) throw lf::InputError("--script " + o.script_file + ": cannot read the file");
     std::stringstream text;

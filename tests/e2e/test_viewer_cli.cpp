@@ -145,7 +145,7 @@ TEST_CASE("view without a display is 'platform unavailable' (exit 3), one line t
   const auto r = run_lfview({"view", "--frames", "1"});
   if (display) setenv("DISPLAY", saved.c_str(), 1);
   CHECK(r.exit_code == 3);
-  CHECK(r.err.find("lfview: platform unavailable: no display") == 0);
+  CHECK(r.err.find("lfview view: platform unavailable: no display") == 0);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.err.find("lfview shot") != std::string::npos);
 }

@@ -33,7 +33,7 @@ TEST_CASE("vote window: without a display the kiosk says so (platform unavailabl
   int status = 0;
   waitpid(s.pid, &status, 0);
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 3));
-  CHECK(lftest::read_text(s.err_path).find("lfview: platform unavailable: no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script") !=
+  CHECK(lftest::read_text(s.err_path).find("lfview vote: platform unavailable: no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script") !=
         std::string::npos);
   CHECK_FALSE(std::filesystem::exists(f.votes_path));
 }

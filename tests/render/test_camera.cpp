@@ -35,12 +35,12 @@ TEST_CASE("camera: pitch and origin texts, and JSON, round-trip; bad values name
   CHECK(px == 37);
   CHECK(py == 37);
   CHECK(error_of([&] { lf::parse_pitch("0.5", px, py); }).find("--mi '0.5'") == 0);
-  CHECK(error_of([&] { lf::parse_pitch("3e9", px, py); }).find("1..1e6") != std::string::npos);
+  CHECK(error_of([&] { lf::parse_pitch("3e9", px, py); }).find("1..65535") != std::string::npos);
   double ox = 0, oy = 0;
   lf::parse_origin("1.25,71", ox, oy);
   CHECK(ox == 1.25);
   CHECK(oy == 71);
-  CHECK(error_of([&] { lf::parse_origin("-1,0", ox, oy); }).find("0..1e6") != std::string::npos);
+  CHECK(error_of([&] { lf::parse_origin("1,x", ox, oy); }).find("--offset '1,x'") == 0);
 
   const lf::Camera c{{74.56, 74.47, 1.25, 71}, true};
   CHECK(lf::pitch_text(c.grid) == "74.56x74.47");

@@ -114,7 +114,7 @@ TEST_CASE("param table: old spellings still load in plans, with a deprecation no
   CHECK(p.images[0].settings.sigma_y == lf::kDefaultSigma);
   CHECK(plan_with(lf::Algorithm::SSPB, "sigma", nlohmann::json::array({3, 4})).images[0].settings.sigma_y == 4);
   // The file content's old "mi"/"offset" are read as the camera's mi_pitch/grid_origin.
-  CHECK(plan_error(lf::Algorithm::SSPB, "sigma", nlohmann::json::array({3, 0})).find("sigma 3,0: sigma must be") !=
+  CHECK(plan_error(lf::Algorithm::SSPB, "sigma", nlohmann::json::array({3, 0})).find("sigma 0: must be a number > 0") !=
         std::string::npos);
 }
 

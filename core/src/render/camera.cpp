@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <algorithm>
 
 #include "lfview/image/image_io.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kMaxPixels = 1e6;  // no image is a million pixels wide
+constexpr double kMaxPixels = 65535;  // the largest image side lfview accepts
 
 // A finite number in [lo, hi], or nothing.
 bool number_in(const std::string& s, double lo, double hi, double& out) {
@@ -45,15 +46,16 @@ void parse_pitch(const std::string& text, double& px, double& py, const std::str
                             number_in(text.substr(x + 1), 1, kMaxPixels, py);
   if (!ok)
     throw InputError(what + " '" + text +
-                     "': expected a pitch P or PxQ in pixels, each 1..1e6 (e.g. 74 or 74.56x74.47)");
+                     "': expected a pitch P or PxQ in pixels, each 1..65535 (e.g. 74 or 74.56x74.47)");
 }
 
 void parse_origin(const std::string& text, double& x, double& y, const std::string& what) {
+  // Any finite numbers: the grid checks them against the image, naming the valid range.
   const size_t comma = text.find(',');
-  if (comma == std::string::npos || !number_in(text.substr(0, comma), 0, kMaxPixels, x) ||
-      !number_in(text.substr(comma + 1), 0, kMaxPixels, y))
-    throw InputError(what + " '" + text +
-                     "': expected the grid origin X,Y in pixels, each 0..1e6 (e.g. 1.25,71)");
+  const double big = std::numeric_limits<double>::max();
+  if (comma == std::string::npos || !number_in(text.substr(0, comma), -big, big, x) ||
+      !number_in(text.substr(comma + 1), -big, big, y))
+    throw InputError(what + " '" + text + "': expected the grid origin X,Y in pixels (e.g. 1.25,71)");
 }
 
 std::string pitch_text(const GridSpec& g) {
@@ -87,7 +89,7 @@ Camera camera_from_json(const json& j, const std::string& where, bool pitch_requ
                               json_number_in(p[0], 1, kMaxPixels, c.grid.pitch_x) &&
                               json_number_in(p[1], 1, kMaxPixels, c.grid.pitch_y);
     if (!ok)
-      throw InputError(at + "mi_pitch: must be a pitch in pixels 1..1e6, a number or [x, y] "
+      throw InputError(at + "mi_pitch: must be a pitch in pixels 1..65535, a number or [x, y] "
                             "(e.g. [74.56, 74.47])");
   } else if (pitch_required) {
     throw InputError(at + "mi_pitch: required: the micro-image pitch in pixels, [x, y]");
@@ -96,7 +98,7 @@ Camera camera_from_json(const json& j, const std::string& where, bool pitch_requ
     const json& o = j["grid_origin"];
     if (!(o.is_array() && o.size() == 2 && json_number_in(o[0], 0, kMaxPixels, c.grid.origin_x) &&
           json_number_in(o[1], 0, kMaxPixels, c.grid.origin_y)))
-      throw InputError(at + "grid_origin: must be [x, y] in pixels, each 0..1e6");
+      throw InputError(at + "grid_origin: must be [x, y] in pixels, each 0..65535");
   }
   if (j.contains("flip")) {
     if (!j["flip"].is_boolean()) throw InputError(at + "flip: must be true or false");

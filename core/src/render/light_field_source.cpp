@@ -5,6 +5,7 @@
 
 #include "lfview/image/image_io.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lf {
 
@@ -49,7 +50,7 @@ LightField open_light_field(const LightFieldSource& s) {
   if (s.path == "demo")
     lf = make_demo_light_field(s.demo_size);
   else
-    lf.image = load_image(s.path, LoadOptions{s.max_pixels});
+    lf.image = (require_input_file("FILE", s.path), load_image(s.path, LoadOptions{s.max_pixels}));
   return with_camera(std::move(lf), camera);
 }
 

@@ -2,13 +2,13 @@
 // parameter's name, key, algorithms, default, range, help and check, once.
 #include "lfview/render/param_table.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
 #include "lfview/render/disparity.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
+#include "lfview/util/numbers.hpp"
 
 namespace lf {
 namespace {
@@ -20,25 +20,6 @@ using A = Algorithm;
   throw InputError(what + " " + text + ": " + why);
 }
 
-// A whole number in [lo, hi] (no "3.0", no overflow), or nothing.
-bool whole(const std::string& s, long long lo, long long hi, int& out) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi) return false;
-  out = int(v);
-  return true;
-}
-
-// A finite number, or nothing.
-bool real(const std::string& s, double& out) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v)) return false;
-  out = v;
-  return true;
-}
-
 // "A,B" split at the comma; false without one.
 bool two(const std::string& s, std::string& a, std::string& b) {
   const size_t comma = s.find(',');
@@ -48,65 +29,57 @@ bool two(const std::string& s, std::string& a, std::string& b) {
   return true;
 }
 
-constexpr int kMaxSize = 1 << 20;  // larger than any MI
+// Every number goes through lf::parse_number (one message style for every
+// command: "--ps 0: must be an integer 1..65535"); sizes are bounded by the
+// largest image side lfview accepts.
+constexpr long long kMaxSize = 65535;
+const NumberRange kPositive{0, HUGE_VAL, false, true};
 
-const char* kSigmaRule = "sigma must be a finite number > 0, S (both axes) or SX,SY";
-double sigma_value(const std::string& what, const std::string& whole_text, const std::string& s) {
-  double v = 0;
-  if (!real(s, v) || !(v > 0)) fail(what, whole_text, kSigmaRule);
-  return v;
+int size_in(const std::string& what, const std::string& t) {
+  return int(parse_integer(what, t, 1, kMaxSize));
 }
 
 void read_pov(RenderSettings& s, const std::string& t, const std::string& what) {
   std::string a, b;
-  if (!two(t, a, b) || !whole(a, -kMaxSize, kMaxSize, s.view.pov_row) ||
-      !whole(b, -kMaxSize, kMaxSize, s.view.pov_col))
-    fail(what, t, "expected the point of view R,C: whole offsets from the MI centre (0,0 is the middle)");
+  if (!two(t, a, b))
+    fail(what, t, "expected the point of view R,C: offsets from the MI centre (0,0 is the middle)");
+  s.view.pov_row = int(parse_integer(what, a, -kMaxSize, kMaxSize));
+  s.view.pov_col = int(parse_integer(what, b, -kMaxSize, kMaxSize));
 }
 void read_ps(RenderSettings& s, const std::string& t, const std::string& what) {
-  if (!whole(t, 1, kMaxSize, s.patch))
-    fail(what, t, "the patch size must be a whole number >= 1, at most the MI size");
+  s.patch = size_in(what, t);
 }
 void read_ws(RenderSettings& s, const std::string& t, const std::string& what) {
-  if (t == "auto") {
-    s.window = 0;
-    return;
-  }
-  if (!whole(t, 1, kMaxSize, s.window) || s.window % 2 == 0)
-    fail(what, t, "the window size must be odd and >= 1 (at least PS, at most the MI size), or auto");
+  // Odd and PS..MI size: checked against the grid, where the message can give the range.
+  s.window = t == "auto" ? 0 : size_in(what, t);
 }
 void read_sigma(RenderSettings& s, const std::string& t, const std::string& what) {
   std::string a, b;
   if (two(t, a, b)) {
-    s.sigma_x = sigma_value(what, t, a);
-    s.sigma_y = sigma_value(what, t, b);
+    s.sigma_x = parse_number(what, a, kPositive);
+    s.sigma_y = parse_number(what, b, kPositive);
   } else {
-    s.sigma_x = s.sigma_y = sigma_value(what, t, t);
+    s.sigma_x = s.sigma_y = parse_number(what, t, kPositive);
   }
 }
 void read_sigma_x(RenderSettings& s, const std::string& t, const std::string& what) {
-  s.sigma_x = sigma_value(what, t, t);
+  s.sigma_x = parse_number(what, t, kPositive);
 }
 void read_sigma_y(RenderSettings& s, const std::string& t, const std::string& what) {
-  s.sigma_y = sigma_value(what, t, t);
+  s.sigma_y = parse_number(what, t, kPositive);
 }
 void read_block(RenderSettings& s, const std::string& t, const std::string& what) {
-  if (!whole(t, 1, kMaxSize, s.block) || s.block % 2 == 0)
-    fail(what, t, "the block size must be odd and >= 1, at most the MI size");
+  s.block = size_in(what, t);
+  if (s.block % 2 == 0) fail(what, t, "the block size must be odd and >= 1, at most the MI size");
 }
 void read_alpha(RenderSettings& s, const std::string& t, const std::string& what) {
-  if (!real(t, s.alpha) || s.alpha < 0) fail(what, t, "alpha must be a finite number >= 0");
+  s.alpha = parse_number(what, t, {0, HUGE_VAL});
 }
 void read_wsp(RenderSettings& s, const std::string& t, const std::string& what) {
-  if (!real(t, s.wsp) || s.wsp < 1 || s.wsp > 64) fail(what, t, "WSP must be a factor 1..64");
+  s.wsp = parse_number(what, t, {1, 64});
 }
 void read_max_disparity(RenderSettings& s, const std::string& t, const std::string& what) {
-  if (t == "all") {
-    s.max_disparity = -1;
-    return;
-  }
-  if (!whole(t, 0, kMaxSize, s.max_disparity))
-    fail(what, t, "the largest disparity searched must be a whole number >= 0, or all");
+  s.max_disparity = t == "all" ? -1 : int(parse_integer(what, t, 0, kMaxSize));
 }
 
 int patch_of(const RenderSettings& s, const LensletGrid& g) {

@@ -5,57 +5,29 @@
 #include <set>
 #include <sstream>
 
-#include "lfview/util/error.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/param_table.hpp"
 #include "lfview/study/plan.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lf {
 namespace {
 
 using nlohmann::json;
 
-// Collects every problem with its place in the file; throws them together.
-class Problems {
- public:
-  explicit Problems(std::string source) : source_(std::move(source)) {}
-  void add(const std::string& place, const std::string& what) { lines_.push_back(source_ + ": " + place + ": " + what); }
-  bool any() const { return !lines_.empty(); }
-  void throw_if_any() const {
-    if (lines_.empty()) return;
-    std::string all;
-    for (size_t i = 0; i < lines_.size(); ++i) all += (i ? "\n" : "") + lines_[i];
-    throw InputError(all);
-  }
-
- private:
-  std::string source_;
-  std::vector<std::string> lines_;
-};
-
-bool only_keys(const json& j, const std::set<std::string>& allowed, const std::string& place, Problems& p) {
-  bool ok = true;
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!allowed.count(it.key())) {
-      std::string valid;
-      for (const auto& k : allowed) valid += (valid.empty() ? "" : ", ") + k;
-      p.add(place + "." + it.key(), "unknown key; valid: " + valid);
-      ok = false;
-    }
-  return ok;
-}
-
+// A plan lists all its problems at once, each with its place in the file.
+using Problems = JsonProblems;
 
 // A compact, identifier-safe number: 7, 0.0625, 1.5, 1e-06.
-std::string id_number(double v) { return fmt_num(v); }
-
-const std::vector<Algorithm>& all_algorithms() {
-  static const std::vector<Algorithm> all = {Algorithm::AV, Algorithm::SSP, Algorithm::SSPB, Algorithm::DM, Algorithm::DB};
-  return all;
+std::string id_number(double v) {
+  return fmt_num(v);
 }
+
+
 
 // Merges layers of image specs (later ones win), e.g. a rule's "a" and a case.
 json merged(std::initializer_list<const json*> layers) {
@@ -71,30 +43,27 @@ class Expander {
  public:
   Expander(Plan& plan, Problems& problems) : plan_(plan), p_(problems) {}
 
-  void contents(const json& j) {
-    if (!j.is_object() || j.empty()) {
+  void contents(const JsonPlace& j) {
+    if (j.missing()) return;  // reported as missing
+    if (!j.value().is_object() || j.value().empty()) {
       p_.add("contents", "must be an object of content id -> content (at least one)");
       return;
     }
-    for (auto it = j.begin(); it != j.end(); ++it) content(it.key(), it.value(), "contents." + it.key());
+    for (const std::string& id : j.keys()) content(id, j.member(id));
   }
 
-  void tests(const json& j) {
-    if (!j.is_array() || j.empty()) {
-      p_.add("tests", "must be a list of at least one test");
-      return;
-    }
-    for (size_t t = 0; t < j.size(); ++t) test(j[t], "tests[" + std::to_string(t) + "]");
+  void tests(const JsonPlace& j) {
+    const size_t n = j.array(1).value_or(0);
+    for (size_t t = 0; t < n; ++t) test(j[t]);
   }
 
-  void versions(const json* j) {
+  // Refused up front with its bound: a plan's versions are all expanded here.
+  void versions(const JsonPlace& j) {
     size_t count = 1;
-    if (j) {
-      if (!j->is_number_unsigned() || j->get<int64_t>() < 1) {
-        p_.add("versions", "must be a whole number >= 1 (version v shows group (v-1) mod G of each test, thesis table 8)");
-        return;
-      }
-      count = j->get<size_t>();
+    if (!j.missing()) {
+      const auto v = j.integer(1, kMaxVersions);
+      if (!v) return;
+      count = size_t(*v);
     }
     // Thesis table 8: version v shows group (v-1) mod (number of groups).
     for (size_t v = 0; v < count; ++v) {
@@ -108,175 +77,179 @@ class Expander {
     }
   }
 
+  static constexpr int64_t kMaxVersions = 1000;
+
  private:
   std::string resolved(const std::string& file) const {
     const std::filesystem::path path = file;
     return path.is_absolute() ? path.string() : (std::filesystem::path(plan_.base_dir) / path).string();
   }
 
-  void note(const std::string& place, const std::string& what) {
-    plan_.notes.push_back(plan_.source + ": " + place + ": " + what);
+  void note(const std::string& where, const std::string& what) {
+    plan_.notes.push_back(plan_.source + ": " + where + ": " + what);
   }
 
-  // A file content's camera: its camera file (the image's NAME.camera.json, or
-  // "camera": FILE), then mi_pitch, grid_origin and flip written in the plan.
-  bool file_camera(const json& j, const std::string& place, PlanContent& c) {
+  // A file content's camera (docs/camera-format.md): its camera file (the
+  // image's NAME.camera.json, or "camera": FILE), then mi_pitch, grid_origin
+  // and flip written in the plan; the old "mi" and "offset" with a note.
+  bool file_camera(const JsonPlace& j, PlanContent& c) {
     json written = json::object();
     for (const std::string& k : camera_keys())
-      if (j.contains(k)) written[k] = j[k];
+      if (j.has(k)) written[k] = j.value()[k];
     for (auto [old, key] : {std::pair{"mi", "mi_pitch"}, std::pair{"offset", "grid_origin"}})
-      if (j.contains(old)) {
-        note(place + "." + old, std::string("deprecated: use \"") + key + "\" (docs/camera-format.md)");
-        if (!written.contains(key)) written[key] = j[old];
+      if (j.has(old)) {
+        note(j.member(old).where(), std::string("deprecated: use \"") + key + "\" (docs/camera-format.md)");
+        if (!written.contains(key)) written[key] = j.value()[old];
       }
+    std::string file;
+    if (j.has("camera")) {
+      const auto f = j.member("camera").string();
+      if (!f) return false;
+      file = resolved(*f);
+    } else {
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(camera_file_for(c.path), ec)) file = camera_file_for(c.path);
+    }
     try {
-      std::string file;
-      if (j.contains("camera")) {
-        if (!j["camera"].is_string()) throw InputError("camera: must be the path of a camera file");
-        file = resolved(j["camera"].get<std::string>());
-      } else {
-        std::error_code ec;
-        if (std::filesystem::is_regular_file(camera_file_for(c.path), ec)) file = camera_file_for(c.path);
-      }
-      const bool from_file = !file.empty();
-      if (from_file) c.camera = load_camera_file(file);
-      const Camera w = camera_from_json(written, "", !from_file);
+      if (!file.empty()) c.camera = load_camera_file(file);
+      const Camera w = camera_from_json(written, "", file.empty());
       if (written.contains("mi_pitch")) c.camera.grid.pitch_x = w.grid.pitch_x, c.camera.grid.pitch_y = w.grid.pitch_y;
       if (written.contains("grid_origin")) c.camera.grid.origin_x = w.grid.origin_x, c.camera.grid.origin_y = w.grid.origin_y;
       if (written.contains("flip")) c.camera.flip = w.flip;
-      c.flip = c.camera.flip;
     } catch (const InputError& e) {
-      p_.add(place, e.what());
+      j.fail(e.what());
       return false;
     }
+    c.flip = c.camera.flip;
     return true;
   }
 
-  void content(const std::string& id, const json& j, const std::string& place) {
-    if (!is_identifier(id)) p_.add(place, "content ids are 1..64 letters, digits, '_', '-' or '.'");
-    if (!j.is_object()) {
-      p_.add(place, "must be an object with \"demo\" or \"file\"");
+  void content(const std::string& id, const JsonPlace& j) {
+    if (!is_identifier(id)) j.fail("content ids are 1..64 letters, digits, '_', '-' or '.'");
+    if (!j.value().is_object()) {
+      j.fail("must be an object with \"demo\", \"preset\" or \"file\"");
       return;
     }
     PlanContent c;
     c.id = id;
-    c.spec = j;
-    if (j.contains("flip") && !j["flip"].is_boolean()) p_.add(place + ".flip", "must be true or false");
-    else c.flip = j.value("flip", false);
-    if (j.contains("demo")) {
-      only_keys(j, {"demo", "flip"}, place, p_);
+    c.spec = j.value();
+    c.flip = j.member("flip").boolean().value_or(false);
+    bool ok = true;
+    auto take = [](const auto& value, auto& out) {
+      if (value) out = std::decay_t<decltype(out)>(*value);
+    };
+    if (j.has("demo")) {
+      j.object({"demo", "flip"});
       c.kind = "demo";
-      const json& d = j["demo"];
-      if (!d.is_object() || !only_keys(d, {"mi", "rows", "cols"}, place + ".demo", p_)) {
-        p_.add(place + ".demo", "must be an object {mi, rows, cols}");
+      const JsonPlace d = j.member("demo");
+      if (d.object({"mi", "rows", "cols"})) {
+        const JsonPlace mi = d.member("mi"), rows = d.member("rows"), cols = d.member("cols");
+        const auto m = mi.integer(8, 200), r = rows.integer(2, 200), k = cols.integer(2, 200);
+        if ((!mi.missing() && !m) || (!rows.missing() && !r) || (!cols.missing() && !k)) ok = false;
+        take(m, c.demo.mi), take(r, c.demo.rows), take(k, c.demo.cols);
       } else {
-        c.demo.mi = d.value("mi", c.demo.mi);
-        c.demo.rows = d.value("rows", c.demo.rows);
-        c.demo.cols = d.value("cols", c.demo.cols);
-        if (c.demo.mi < 8 || c.demo.mi > 200 || c.demo.rows < 2 || c.demo.cols < 2 || c.demo.rows > 200 ||
-            c.demo.cols > 200)
-          p_.add(place + ".demo", "mi must be 8..200 pixels and rows, cols 2..200");
+        ok = false;
       }
-    } else if (j.contains("preset")) {
-      only_keys(j, {"preset", "mi", "rows", "cols", "seed", "flip"}, place, p_);
+    } else if (j.has("preset")) {
+      j.object({"preset", "mi", "rows", "cols", "seed", "flip"});
       c.kind = "preset";
-      c.preset = j.value("preset", "");
-      if (j.contains("mi") && j["mi"].is_number()) c.preset_mi = j["mi"].get<double>();
-      c.preset_rows = j.value("rows", c.preset_rows);
-      c.preset_cols = j.value("cols", c.preset_cols);
-      if (j.contains("seed") && j["seed"].is_number_unsigned()) c.preset_seed = j["seed"].get<uint64_t>();
-    } else if (j.contains("file")) {
-      only_keys(j, {"file", "camera", "mi_pitch", "grid_origin", "flip", "mi", "offset"}, place, p_);
+      c.preset = j.member("preset").string().value_or("");
+      const JsonPlace mi = j.member("mi"), rows = j.member("rows"), cols = j.member("cols"),
+                      seed = j.member("seed");
+      const auto m = mi.number(1, 4096);
+      const auto r = rows.integer(1, 100000), k = cols.integer(1, 100000);
+      const auto sd = seed.unsigned_integer();
+      if ((!mi.missing() && !m) || (!rows.missing() && !r) || (!cols.missing() && !k) ||
+          (!seed.missing() && !sd))
+        ok = false;
+      take(m, c.preset_mi), take(r, c.preset_rows), take(k, c.preset_cols), take(sd, c.preset_seed);
+    } else if (j.has("file")) {
+      j.object({"file", "camera", "mi_pitch", "grid_origin", "flip", "mi", "offset"});
       c.kind = "file";
-      if (!j["file"].is_string()) {
-        p_.add(place + ".file", "must be a path (relative to the plan's folder)");
-        return;
-      }
-      c.path = resolved(j["file"].get<std::string>());
-      if (!file_camera(j, place, c)) return;
+      const auto file = j.member("file").string();
+      if (!file) return;
+      c.path = resolved(*file);
+      if (!file_camera(j, c)) ok = false;
     } else {
-      p_.add(place, "needs \"demo\": {mi, rows, cols}, \"preset\": NAME (lfview synth's) or \"file\": PATH");
+      j.fail(
+          "needs \"demo\": {mi, rows, cols}, \"preset\": NAME (lfview synth's) or \"file\": PATH");
       return;
     }
-    try {
-      grids_[id] = content_grid(c);
-    } catch (const InputError& e) {
-      p_.add(place, e.what());
+    if (ok) {
+      try {
+        grids_[id] = content_grid(c);
+      } catch (const InputError& e) {
+        j.fail(e.what());
+      }
     }
     plan_.contents.push_back(std::move(c));
   }
 
   // Resolves one image spec into a unique PlanImage; returns its id ("" on error).
-  std::string image(const json& spec, const std::string& place) {
-    if (!spec.is_object()) {
-      p_.add(place, "must be an object {content, algorithm, ps, ws, sigma, block, alpha, wsp, pov}");
+  std::string image(const JsonPlace& spec) {
+    if (!spec.value().is_object()) {
+      spec.fail("must be an object {content, algorithm, ps, ws, sigma, block, alpha, wsp, pov}");
       return "";
     }
-    // Every other key is a parameter of lf::param_table() (by its JSON key) or an old spelling.
-    bool ok = true;
-    for (auto it = spec.begin(); it != spec.end(); ++it) {
-      if (it.key() == "content" || it.key() == "algorithm") continue;
-      const OldSpelling* old = nullptr;
-      const ParamDef* def = find_param(it.key(), &old);
-      if (!def || (!old && def->json_key != it.key())) {
-        std::string valid = "content, algorithm";
-        for (const ParamDef& d : param_table()) valid += ", " + d.json_key;
-        p_.add(place + "." + it.key(), "unknown key; valid: " + valid);
-        ok = false;
-      }
-    }
-    if (!ok) return "";
-    if (!spec.contains("content") || !spec["content"].is_string() || !spec.contains("algorithm") ||
-        !spec["algorithm"].is_string()) {
-      p_.add(place, "needs \"content\" and \"algorithm\", each a string");
-      return "";
-    }
-    const std::string content_id = spec["content"].get<std::string>();
+    // The keys: content, algorithm, and the parameter table's (or an old spelling).
+    std::vector<std::string> allowed = {"content", "algorithm"};
+    for (const ParamDef& d : param_table()) allowed.push_back(d.json_key);
+    for (const OldSpelling& o : old_spellings())
+      if (o.old_name.find('_') != std::string::npos) allowed.push_back(o.old_name);
+    if (!spec.object(allowed)) return "";
+    const std::string content_id = spec.member("content").string().value_or("");
     auto grid = grids_.find(content_id);
-    if (!plan_has_content(content_id)) {
-      p_.add(place + ".content", "'" + content_id + "' is not one of the plan's contents");
+    if (content_id.empty() || !plan_has_content(content_id)) {
+      spec.member("content").fail("'" + content_id + "' is not one of the plan's contents");
       return "";
     }
     RenderSettings s;
+    const auto algorithm = spec.required("algorithm").string();
+    if (!algorithm) return "";
     try {
-      s.algorithm = parse_algorithm(spec["algorithm"].get<std::string>());
+      s.algorithm = parse_algorithm(*algorithm);
     } catch (const InputError&) {
-      p_.add(place + ".algorithm", "'" + spec["algorithm"].get<std::string>() + "': valid: " + algorithm_list(all_algorithms()));
+      spec.member("algorithm").fail("'" + *algorithm + "': valid: av, ssp, sspb, dm, db");
       return "";
     }
-    for (auto it = spec.begin(); it != spec.end(); ++it) {
-      const ParamDef* def = it.key() == "content" || it.key() == "algorithm" ? nullptr : find_param(it.key());
+    bool ok = true;
+    for (const std::string& key : spec.keys()) {
+      const ParamDef* def = key == "content" || key == "algorithm" ? nullptr : find_param(key);
       if (def && !def->applies_to(s.algorithm)) {
-        p_.add(place + "." + it.key(), def->not_applicable(s.algorithm, it.key()));
+        spec.member(key).fail(def->not_applicable(s.algorithm, key));
         ok = false;
       }
     }
     if (!ok) return "";
+    // Each value through its row's one check (old spellings after, as on the command line).
     auto read = [&](const std::string& key, auto reader) {
-      if (!spec.contains(key)) return;
+      const JsonPlace v = spec.member(key);
+      if (v.missing()) return;
       try {
-        reader(s, json_param_text(spec[key], key), key);
+        reader(s, json_param_text(v.value(), key), key);
       } catch (const InputError& e) {
-        p_.add(place, e.what());
+        v.fail(e.what());
         ok = false;
       }
     };
     for (const ParamDef& d : param_table()) read(d.json_key, d.read);
     for (const OldSpelling& o : old_spellings())
-      if (spec.contains(o.old_name)) {
-        note(place + "." + o.old_name, o.note);
+      if (spec.has(o.old_name)) {
+        note(spec.member(o.old_name).where(), o.note);
         read(o.old_name, o.read);
       }
-    if (!ok) return "";
     s.view.flip = plan_.content(content_id).flip;
-    if (grid == grids_.end()) return "";  // the content itself is broken: reported there
+    if (!ok || grid == grids_.end()) return "";  // a broken content is reported there
     try {
       if (s.patch == 0 && (s.algorithm == Algorithm::SSP || s.algorithm == Algorithm::SSPB))
         s.patch = default_patch(grid->second);
-      if (s.algorithm == Algorithm::SSPB) s.window = resolve(grid->second, SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y}).window;
+      if (s.algorithm == Algorithm::SSPB)
+        s.window =
+            resolve(grid->second, SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y})
+                .window;
       validate_settings(grid->second, s);
     } catch (const InputError& e) {
-      p_.add(place, e.what());
+      spec.fail(e.what());
       return "";
     }
     return add_image(content_id, s);
@@ -304,7 +277,8 @@ class Expander {
       params["sigma_x"] = s.sigma_x;
       params["sigma_y"] = s.sigma_y;
       if (s.sigma_x != kDefaultSigma || s.sigma_y != kDefaultSigma)
-        id += "-s" + id_number(s.sigma_x) + (s.sigma_y != s.sigma_x ? "x" + id_number(s.sigma_y) : "");
+        id += "-s" + id_number(s.sigma_x) +
+              (s.sigma_y != s.sigma_x ? "x" + id_number(s.sigma_y) : "");
     }
     if (s.view.pov_row || s.view.pov_col) {
       params["pov"] = {s.view.pov_row, s.view.pov_col};
@@ -320,8 +294,9 @@ class Expander {
     const json key = {{"format", 1},
                       {"content", plan_.content(content_id).spec},
                       {"algorithm", algorithm_name(s.algorithm)},
-                      {"settings", {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
-                                    s.view.pov_row, s.view.pov_col, s.view.flip}},
+                      {"settings",
+                       {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
+                        s.view.pov_row, s.view.pov_col, s.view.flip}},
                       {"height", plan_.image_height}};
     uint64_t h = 14695981039346656037ull;  // FNV-1a of the canonical JSON
     for (unsigned char c : key.dump()) h = (h ^ c) * 1099511628211ull;
@@ -338,70 +313,86 @@ class Expander {
     return false;
   }
 
-  void test(const json& j, const std::string& place) {
-    if (!j.is_object()) {
-      p_.add(place, "must be an object {id, title, rule, ...}");
+  void test(const JsonPlace& j) {
+    if (!j.value().is_object()) {
+      j.fail("must be an object {id, title, rule, ...}");
       return;
     }
-    only_keys(j, {"id", "title", "rule", "images", "pairs", "a", "b", "cases", "groups"}, place, p_);
+    j.object({"id", "title", "rule", "images", "pairs", "a", "b", "cases", "groups"});
     PlanTest t;
-    t.id = j.value("id", "");
-    t.title = j.value("title", t.id);
-    if (!is_identifier(t.id)) p_.add(place + ".id", "required: an identifier (letters, digits, '_', '-', '.')");
+    const JsonPlace id = j.required("id");
+    t.id = id.string().value_or("");
+    if (!t.id.empty() && !is_identifier(t.id))
+      id.fail("'" + t.id + "' is not an identifier (letters, digits, '_', '-', '.')");
+    t.title = j.member("title").string().value_or(t.id);
     for (const PlanTest& other : plan_.tests)
-      if (other.id == t.id) p_.add(place + ".id", "'" + t.id + "' is used by another test");
-    const std::string rule = j.value("rule", "");
+      if (!t.id.empty() && other.id == t.id) id.fail("'" + t.id + "' is used by another test");
+    const JsonPlace rule_place = j.required("rule");
+    const std::optional<std::string> rule = rule_place.string();
+    if (!rule) return;
     std::vector<std::pair<std::string, std::string>> pairs;
-    if (rule == "combinations") {
+    if (*rule == "combinations") {
       // All pairs of images of the same content (thesis tests 2, 3 and 5).
       std::vector<std::string> ids;
-      const json images = j.value("images", json::array());
-      if (!images.is_array() || images.size() < 2) p_.add(place + ".images", "needs a list of at least two images");
-      for (size_t i = 0; i < images.size(); ++i) ids.push_back(image(images[i], place + ".images[" + std::to_string(i) + "]"));
+      const JsonPlace images = j.required("images");
+      const size_t n = images.array(2).value_or(0);
+      for (size_t i = 0; i < n; ++i) ids.push_back(image(images[i]));
       for (size_t a = 0; a < ids.size(); ++a)
         for (size_t b = a + 1; b < ids.size(); ++b)
-          if (!ids[a].empty() && !ids[b].empty() && plan_.image(ids[a]).content == plan_.image(ids[b]).content)
+          if (!ids[a].empty() && !ids[b].empty() &&
+              plan_.image(ids[a]).content == plan_.image(ids[b]).content)
             pairs.push_back({ids[a], ids[b]});
-    } else if (rule == "against") {
+    } else if (*rule == "against") {
       // Algorithm a against b, case by case (thesis tests 1, 4 and 6).
-      const json a = j.value("a", json::object()), b = j.value("b", json::object());
-      const json cases = j.value("cases", json::array());
-      if (!cases.is_array() || cases.empty()) p_.add(place + ".cases", "needs a list of at least one case {content, ...}");
-      for (size_t k = 0; k < cases.size(); ++k) {
-        const std::string cp = place + ".cases[" + std::to_string(k) + "]";
-        const json* ca = cases[k].contains("a") ? &cases[k]["a"] : nullptr;
-        const json* cb = cases[k].contains("b") ? &cases[k]["b"] : nullptr;
-        const std::string ia = image(merged({&a, &cases[k], ca}), cp + " (a)");
-        const std::string ib = image(merged({&b, &cases[k], cb}), cp + " (b)");
-        if (!ia.empty() && !ib.empty()) pairs.push_back({ia, ib});
-      }
-    } else if (rule == "pairs") {
-      // Named images and explicit pairs.
-      const json images = j.value("images", json::object());
-      std::map<std::string, std::string> named;
-      if (!images.is_object() || images.empty()) p_.add(place + ".images", "needs an object name -> image");
-      for (auto it = images.begin(); it != images.end(); ++it)
-        named[it.key()] = image(it.value(), place + ".images." + it.key());
-      const json list = j.value("pairs", json::array());
-      if (!list.is_array() || list.empty()) p_.add(place + ".pairs", "needs a list of [name, name] pairs");
-      for (size_t k = 0; k < list.size(); ++k) {
-        const std::string pp = place + ".pairs[" + std::to_string(k) + "]";
-        if (!list[k].is_array() || list[k].size() != 2 || !list[k][0].is_string() || !list[k][1].is_string()) {
-          p_.add(pp, "must be [name, name] of two images of this test");
+      const JsonPlace a = j.member("a"), b = j.member("b");
+      for (const JsonPlace& side : {a, b})
+        if (!side.missing() && !side.value().is_object())
+          side.fail("expected an object (an image spec without content), got " + side.got());
+      const JsonPlace cases = j.required("cases");
+      const size_t n = cases.array(1).value_or(0);
+      for (size_t k = 0; k < n; ++k) {
+        const JsonPlace c = cases[k];
+        if (!c.value().is_object()) {
+          c.fail("must be an object {content, ...} with optional \"a\" and \"b\"");
           continue;
         }
-        const std::string na = list[k][0], nb = list[k][1];
-        for (const std::string& n : {na, nb})
-          if (!named.count(n)) p_.add(pp, "'" + n + "' is not one of this test's images");
+        const json* ca = c.has("a") ? &c.value()["a"] : nullptr;
+        const json* cb = c.has("b") ? &c.value()["b"] : nullptr;
+        const json spec_a = merged({&a.value(), &c.value(), ca}),
+                   spec_b = merged({&b.value(), &c.value(), cb});
+        const std::string ia = image(JsonPlace(spec_a, p_, c.where() + " (a)"));
+        const std::string ib = image(JsonPlace(spec_b, p_, c.where() + " (b)"));
+        if (!ia.empty() && !ib.empty()) pairs.push_back({ia, ib});
+      }
+    } else if (*rule == "pairs") {
+      // Named images and explicit pairs.
+      const JsonPlace images = j.required("images");
+      std::map<std::string, std::string> named;
+      if (!images.missing() && (!images.value().is_object() || images.value().empty()))
+        images.fail("expected an object name -> image, got " +
+                    (images.value().is_object() ? std::string("an empty object") : images.got()));
+      for (const std::string& name : images.keys()) named[name] = image(images.member(name));
+      const JsonPlace list = j.required("pairs");
+      const size_t n = list.array(1).value_or(0);
+      for (size_t k = 0; k < n; ++k) {
+        const JsonPlace pp = list[k];
+        if (!pp.value().is_array() || pp.value().size() != 2 || !pp.value()[0].is_string() ||
+            !pp.value()[1].is_string()) {
+          pp.fail("must be [name, name] of two images of this test");
+          continue;
+        }
+        const std::string na = pp.value()[0], nb = pp.value()[1];
+        for (const std::string& name : {na, nb})
+          if (!named.count(name)) pp.fail("'" + name + "' is not one of this test's images");
         if (named.count(na) && named.count(nb) && !named[na].empty() && !named[nb].empty()) {
           if (plan_.image(named[na]).content != plan_.image(named[nb]).content)
-            p_.add(pp, "both images of a pair must show the same content");
+            pp.fail("both images of a pair must show the same content");
           else
             pairs.push_back({named[na], named[nb]});
         }
       }
     } else {
-      p_.add(place + ".rule", "'" + rule + "': valid: combinations, against, pairs");
+      rule_place.fail("'" + *rule + "': valid: combinations, against, pairs");
       return;
     }
     for (size_t k = 0; k < pairs.size(); ++k) {
@@ -409,27 +400,22 @@ class Expander {
       std::snprintf(num, sizeof num, "%02zu", k + 1);
       t.pairs.push_back({t.id + "-" + num, pairs[k].first, pairs[k].second});
     }
-    if (pairs.empty() && !p_.any()) p_.add(place, "the rule gives no pairs");
-    groups(j, t, place);
+    if (pairs.empty() && !p_.any()) j.fail("the rule gives no pairs");
+    groups(j, t);
     plan_.tests.push_back(std::move(t));
   }
 
   // "groups": N splits the pairs into N consecutive blocks A, B, ... (thesis
   // 5.7: "divided into two groups A and B").
-  void groups(const json& j, PlanTest& t, const std::string& place) {
-    int n = 1;
-    if (j.contains("groups")) {
-      if (!j["groups"].is_number_integer() || j["groups"].get<int>() < 1 || j["groups"].get<int>() > 26)
-        p_.add(place + ".groups", "must be a whole number of groups, 1..26");
-      else
-        n = j["groups"].get<int>();
-    }
+  void groups(const JsonPlace& j, PlanTest& t) {
+    const JsonPlace g = j.member("groups");
+    int n = int(g.integer(1, 26).value_or(1));
     if (t.pairs.empty()) {
       t.groups["A"] = {};
       return;
     }
     if (size_t(n) > t.pairs.size()) {
-      p_.add(place + ".groups", std::to_string(n) + " groups for " + std::to_string(t.pairs.size()) + " pairs");
+      g.fail(std::to_string(n) + " groups for " + std::to_string(t.pairs.size()) + " pairs");
       n = int(t.pairs.size());
     }
     for (size_t k = 0; k < t.pairs.size(); ++k) {
@@ -458,7 +444,8 @@ const PlanImage& Plan::image(const std::string& id) const {
 }
 
 synth::Scene content_scene(const PlanContent& c) {
-  synth::Scene scene = synth::make_preset(c.preset, synth::PresetSize{c.preset_mi, c.preset_rows, c.preset_cols});
+  synth::Scene scene =
+      synth::make_preset(c.preset, synth::PresetSize{c.preset_mi, c.preset_rows, c.preset_cols});
   scene.seed = c.preset_seed;
   scene.flip = c.flip;
   synth::validate(scene);
@@ -470,60 +457,74 @@ LensletGrid content_grid(const PlanContent& c) {
     const synth::Scene scene = content_scene(c);
     return LensletGrid(synth::image_width(scene), synth::image_height(scene), scene.grid);
   }
-  if (c.kind == "demo") return LensletGrid(c.demo.cols * c.demo.mi, c.demo.rows * c.demo.mi, {double(c.demo.mi), double(c.demo.mi), 0, 0});
+  if (c.kind == "demo")
+    return LensletGrid(c.demo.cols * c.demo.mi, c.demo.rows * c.demo.mi,
+                       {double(c.demo.mi), double(c.demo.mi), 0, 0});
   const ImageHeader h = probe_image(c.path);
   return LensletGrid(h.width, h.height, c.camera.grid);
 }
 
 Plan parse_plan(const json& j, const std::string& source, const std::string& base_dir) {
-  Problems problems(source);
+  Problems problems(source, Problems::Mode::Collect);
   Plan plan;
   plan.source = source;
   plan.base_dir = base_dir;
+  const JsonPlace root(j, problems);
   if (!j.is_object()) {
-    problems.add("(top)", "a plan is a JSON object (docs/plan-format.md)");
+    root.fail("a plan is a JSON object (docs/plan-format.md), got " + root.got());
     problems.throw_if_any();
   }
-  only_keys(j, {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests", "versions"}, "(top)",
-            problems);
-  if (j.value("lfview_plan", 0) != 1) problems.add("lfview_plan", "required: the format version, 1");
-  plan.name = j.value("name", "");
-  if (!is_identifier(plan.name)) problems.add("name", "required: an identifier (letters, digits, '_', '-', '.')");
-  if (j.contains("seed") && !j["seed"].is_number_unsigned()) problems.add("seed", "must be a whole number >= 0");
-  plan.seed = j.value("seed", uint64_t(1));
-  if (j.contains("image_height")) {
-    if (!j["image_height"].is_number_integer() || j["image_height"].get<int>() < 16 || j["image_height"].get<int>() > 4320)
-      problems.add("image_height", "must be a whole number of pixels, 16..4320 (default 720)");
-    else
-      plan.image_height = j["image_height"].get<int>();
+  root.object({"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests",
+               "versions"});
+  const JsonPlace format = root.member("lfview_plan");
+  if (format.missing())
+    format.fail("required: the format version, 1");
+  else
+    format.integer(1, 1);
+  const JsonPlace name = root.required("name");
+  plan.name = name.string().value_or("");
+  if (!plan.name.empty() && !is_identifier(plan.name))
+    name.fail("'" + plan.name + "' is not an identifier (letters, digits, '_', '-', '.')");
+  plan.seed = root.member("seed").unsigned_integer().value_or(1);
+  plan.image_height =
+      int(root.member("image_height").integer(16, 4320).value_or(plan.image_height));
+  // Checked as vote will check the session's, so batch never writes a
+  // session that vote refuses.
+  const JsonPlace presentation = root.member("presentation");
+  if (!presentation.missing()) {
+    parse_presentation(presentation);
+    if (presentation.value().is_object()) plan.presentation = presentation.value();
   }
-  plan.presentation = j.value("presentation", json::object());
   Expander x(plan, problems);
-  x.contents(j.value("contents", json()));
-  x.tests(j.value("tests", json()));
-  if (!problems.any()) x.versions(j.contains("versions") ? &j["versions"] : nullptr);
+  x.contents(root.required("contents"));
+  x.tests(root.required("tests"));
+  const JsonPlace versions = root.member("versions");
+  if (!problems.any())
+    x.versions(versions);
+  else if (!versions.missing())
+    versions.integer(1, Expander::kMaxVersions);
   problems.throw_if_any();
   return plan;
 }
 
 Plan load_plan(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open plan '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
+  const json j = load_json_file(path, "plan");
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return parse_plan(j, path, dir.empty() ? "." : dir);
 }
 
 void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
   switch (s.algorithm) {
-    case Algorithm::AV: validate(grid, AvParams{s.view}); return;
-    case Algorithm::SSP: validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)}); return;
-    case Algorithm::SSPB: resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x, s.sigma_y}); return;
+    case Algorithm::AV:
+      validate(grid, AvParams{s.view});
+      return;
+    case Algorithm::SSP:
+      validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)});
+      return;
+    case Algorithm::SSPB:
+      resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x,
+                               s.sigma_y});
+      return;
     case Algorithm::DM:
     case Algorithm::DB:
       // The estimator's and DB's own checks; whether each MI's patch fits

@@ -25,10 +25,11 @@ struct Camera {
 // The camera of a loaded light field (its grid's spec and its flip).
 inline Camera camera_of(const LightField& lf) { return {lf.grid.spec(), lf.flip}; }
 
-// "P" or "PxQ" (pitch x by y in pixels, fractional, each 1..1e6); throws
+// "P" or "PxQ" (pitch x by y in pixels, fractional, each 1..65535); throws
 // InputError naming `what` ("--mi").
 void parse_pitch(const std::string& text, double& px, double& py, const std::string& what = "--mi");
-// "X,Y" (grid origin in pixels, each 0..1e6); throws InputError naming `what`.
+// "X,Y" (grid origin in pixels, any finite numbers: the grid checks them
+// against the image); throws InputError naming `what`.
 void parse_origin(const std::string& text, double& x, double& y,
                   const std::string& what = "--offset");
 // "74.56x74.47" / "74" and "1.25,71": the texts parse_pitch and parse_origin read.
