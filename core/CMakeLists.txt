@@ -3,6 +3,9 @@
 file(GLOB_RECURSE LFVIEW_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(lfview_core STATIC ${LFVIEW_CORE_SOURCES})
 target_include_directories(lfview_core PUBLIC include PRIVATE src)
+# TBB is PUBLIC only because a public header needs it (util/thread_limit.hpp
+# returns a tbb::global_control); nlohmann_json: camera, plan and parameter
+# table headers take JSON.
 target_link_libraries(lfview_core
   PUBLIC TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::STB PkgConfig::SPNG)

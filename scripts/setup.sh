@@ -4,9 +4,10 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
-  libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev libglm-dev doctest-dev
+  libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev doctest-dev
   libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core
+  clang-format-14
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -113,9 +113,11 @@ void register_bench(CLI::App& app) {
                   "Folder for bench.csv, bench.md and the charts (stress.csv, stress.md). Default "
                   "bench-out.")
       ->capture_default_str();
-  cmd->add_flag("--no-chart", c->no_chart,
+  // The same names as analyze and batch: --no-charts, -q/--quiet (--no-chart still works).
+  cmd->add_flag("--no-charts", c->no_chart,
                 "Do not draw the charts (no gnuplot needed). Default: draw them.");
-  cmd->add_flag("--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
+  cmd->add_flag("--no-chart", c->no_chart)->group("");
+  cmd->add_flag("-q,--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
   cmd->callback([c] {
     lf::require_output_folder("--out", c->out);
     const bench::Options o = resolve(*c);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/size_option.hpp"
 #include "cli/number_options.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
@@ -28,15 +29,11 @@ struct ShotOptions {
   long max_frames = 20000;
 };
 
-void parse_size(const std::string& text, int& w, int& h) {
-  if (std::sscanf(text.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
-    throw lf::InputError("--size " + text + ": expected WxH, each 64..8192 pixels (e.g. 960x600)");
-}
 
 // Runs the script and settles; returns the final picture.
 lf::Image take_shot(const ShotOptions& o) {
   int w = 0, h = 0;
-  parse_size(o.size, w, h);
+  parse_size(o.size, {64, 64}, w, h, "960x600");
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
   std::unique_ptr<lfgl::HeadlessSession> session;

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/size_option.hpp"
 #include "cli/number_options.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
@@ -25,8 +26,7 @@ struct ViewOptions {
 
 void run_view(const ViewOptions& o) {
   int w = 0, h = 0;
-  if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w < 320 || h < 240)
-    throw lf::InputError("--size " + o.size + ": expected WxH, at least 320x240 (e.g. 1280x800)");
+  parse_size(o.size, {320, 240}, w, h, "1280x800");
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
   if (!lfgl::GlfwWindow::display_available())

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/size_option.hpp"
 #include "gl/platform_error.hpp"
 #include "cli/number_options.hpp"
 #include "gl/glfw_window.hpp"
@@ -40,11 +41,6 @@ void print_schedule(const lf::PreparedVote& p) {
                 t.pair_id.c_str(), lf::order_name(t.order).c_str(), t.left->path.c_str(), t.right->path.c_str());
 }
 
-void parse_size(const std::string& text, int& w, int& h) {
-  char x = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 || w > 8192 || h > 8192)
-    throw lf::InputError("--size " + text + ": expected WxH with 320x240 <= WxH <= 8192x8192, e.g. 1920x1080");
-}
 
 }  // namespace
 
@@ -87,7 +83,7 @@ void register_vote(CLI::App& app) {
     req.dry_run = o->print_schedule;
     vote::RunOptions run;
     if (!o->size.empty())
-      parse_size(o->size, run.width, run.height);
+      parse_size(o->size, {320, 240}, run.width, run.height, "1920x1080");
     else if (o->windowed)
       run.width = 1280, run.height = 800;
     if (o->interstitial_ms != -1 && (o->interstitial_ms < 0 || o->interstitial_ms > 10000))

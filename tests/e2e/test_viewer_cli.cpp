@@ -149,3 +149,14 @@ TEST_CASE("view without a display is 'platform unavailable' (exit 3), one line t
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.err.find("lfview shot") != std::string::npos);
 }
+
+TEST_CASE("--size: one parser for view, shot and vote, each with its range, one message") {
+  const std::string dir = lftest::scratch_dir("size_parser");
+  for (const auto& args : {std::vector<std::string>{"shot", "--size", "10x10", "-o", dir + "/a.png"},
+                           std::vector<std::string>{"shot", "--size", "3e9x200", "-o", dir + "/a.png"},
+                           std::vector<std::string>{"view", "--size", "100x100"}}) {
+    const auto r = run_lfview(args);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("--size " + args[2] + ": expected WxH, W ") != std::string::npos);
+  }
+}
