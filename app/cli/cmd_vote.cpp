@@ -96,6 +96,8 @@ void register_vote(CLI::App& app) {
     // A file-size limit must make write() fail (EFBIG), not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);
     lf::PreparedVote prepared = lf::prepare_vote(req);  // every check happens here, before any screen
+    if (prepared.votes && !prepared.votes->repair_note().empty())
+      std::fprintf(stderr, "lfview: %s\n", prepared.votes->repair_note().c_str());
     run.interstitial_ms = o->interstitial_ms >= 0 ? o->interstitial_ms : prepared.session->presentation.interstitial_ms;
     if (o->print_schedule) {
       print_schedule(prepared);

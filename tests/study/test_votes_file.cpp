@@ -1,7 +1,6 @@
 // The votes file: exact CSV, append-only, checked when opened, and a failed
 // write that keeps the vote and finishes it on retry without doubling it.
 #include <doctest/doctest.h>
-
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -10,20 +9,22 @@
 #include <fstream>
 #include <sstream>
 
+#include "lfview/study/votes_file.hpp"
 #include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/study/votes_file.hpp"
 #include "support/run_command.hpp"
 
 namespace {
 
-std::string slurp(const std::string& path) { return lftest::read_text(path); }
+std::string slurp(const std::string& path) {
+  return lftest::read_text(path);
+}
 
 lf::VoteRow row(int n, int score) {
   std::string pair = "p";
   pair += std::to_string(n);  // not "p" + ...: GCC 12's -Wrestrict false positive
-  return {"P001", "s", 1, std::to_string(n), pair, "XY", "a.png", "b.png", score, 1234,
-          "2000-01-01T00:00:01.234Z"};
+  return {"P001",  "s",   1,    std::to_string(n),         pair, "XY", "a.png",
+          "b.png", score, 1234, "2000-01-01T00:00:01.234Z"};
 }
 
 const std::string kHeader = std::string(lf::kVotesHeader) + "\n";
@@ -32,7 +33,7 @@ const std::string kHeader = std::string(lf::kVotesHeader) + "\n";
 // the first of them), and the next `fail_syncs` fsyncs.
 class FaultyCalls : public lf::FileSystemCalls {
  public:
-  int fail_writes = 0, fail_syncs = 0;
+  int fail_writes = 0, fail_syncs = 0, fail_truncates = 0;
   size_t short_bytes = 0;
   int writes = 0, syncs = 0;
   ssize_t write(int fd, const void* data, size_t size) override {
@@ -58,14 +59,33 @@ class FaultyCalls : public lf::FileSystemCalls {
     }
     return lf::FileSystemCalls::fsync(fd);
   }
+  int ftruncate(int fd, off_t length) override {
+    if (fail_truncates > 0) {
+      --fail_truncates;
+      errno = EIO;
+      return -1;
+    }
+    return lf::FileSystemCalls::ftruncate(fd, length);
+  }
 };
+
+// The files PATH.torn-* beside a votes file.
+std::vector<std::string> torn_files(const std::string& path) {
+  std::vector<std::string> out;
+  const std::filesystem::path p(path);
+  for (const auto& e : std::filesystem::directory_iterator(p.parent_path()))
+    if (e.path().filename().string().rfind(p.filename().string() + ".torn-", 0) == 0)
+      out.push_back(e.path().string());
+  return out;
+}
 
 }  // namespace
 
 TEST_CASE("votes file: the exact header and row format") {
   CHECK(std::string(lf::kVotesHeader) ==
         "participant,session,version,trial,pair_id,order,left,right,score,rt_ms,time_utc");
-  CHECK(lf::format_vote_row(row(3, -2)) == "P001,s,1,3,p3,XY,a.png,b.png,-2,1234,2000-01-01T00:00:01.234Z\n");
+  CHECK(lf::format_vote_row(row(3, -2)) ==
+        "P001,s,1,3,p3,XY,a.png,b.png,-2,1234,2000-01-01T00:00:01.234Z\n");
   CHECK(lf::format_utc(0) == "1970-01-01T00:00:00.000Z");
   CHECK(lf::format_utc(1781519430123) == "2026-06-15T10:30:30.123Z");
 }
@@ -89,7 +109,8 @@ TEST_CASE("votes file: a new file gets the header, rows are appended and read ba
   CHECK(lf::read_votes_file(path).size() == 3);
 }
 
-TEST_CASE("votes file: an empty existing file gets the header; a foreign or damaged file is refused") {
+TEST_CASE(
+    "votes file: an empty existing file gets the header; a foreign or damaged file is refused") {
   const std::string dir = lftest::scratch_dir("votes-check");
   std::ofstream(dir + "/empty.csv").close();
   lf::VotesFile{dir + "/empty.csv"};
@@ -100,11 +121,11 @@ TEST_CASE("votes file: an empty existing file gets the header; a foreign or dama
   };
   const Case cases[] = {
       {"a,b,c\n1,2,3\n", "bad.csv:1: the header is 'a,b,c', expected 'participant,session,"},
-      {kHeader + "P1,s,1,1,p1,XY,a,b,2,10,t\nP1,s,1,2,p2,XY,a,b,2,10\n", "bad.csv:3: 10 columns, expected 11"},
+      {kHeader + "P1,s,1,1,p1,XY,a,b,2,10,t\nP1,s,1,2,p2,XY,a,b,2,10\n",
+       "bad.csv:3: 10 columns, expected 11"},
       {kHeader + "P1,s,1,1,p1,ZZ,a,b,2,10,t\n", "bad.csv:2: order 'ZZ' is not XY or YX"},
       {kHeader + "P1,s,1,1,p1,XY,a,b,4,10,t\n", "bad.csv:2: score '4' is not an integer in -3..3"},
       {kHeader + "P1,s,x,1,p1,XY,a,b,1,10,t\n", "bad.csv:2: version 'x' is not a number >= 1"},
-      {kHeader + "P1,s,1,1,p1,XY,a,b,1,10,t", "bad.csv:2: the last row has no line break"},
       {kHeader + "P1,s,1,1,p1,XY,\"a,b,1,10,t\n", "bad.csv:2: a quoted field is never closed"},
   };
   for (const auto& c : cases) {
@@ -120,33 +141,41 @@ TEST_CASE("votes file: an empty existing file gets the header; a foreign or dama
     CHECK(message.find(c.expected) != std::string::npos);
     CHECK(slurp(path) == c.text);  // never modified
   }
-  CHECK_THROWS_WITH_AS(lf::VotesFile{dir + "/no/such/dir/v.csv"},
-                       doctest::Contains(("cannot open votes file '" + dir + "/no/such/dir/v.csv' for appending").c_str()),
+  CHECK_THROWS_WITH_AS(
+      lf::VotesFile{dir + "/no/such/dir/v.csv"},
+      doctest::Contains(
+          ("cannot open votes file '" + dir + "/no/such/dir/v.csv' for appending").c_str()),
+      lf::InputError);
+  CHECK_THROWS_WITH_AS(lf::VotesFile{dir}, doctest::Contains("for appending: Is a directory"),
                        lf::InputError);
-  CHECK_THROWS_WITH_AS(lf::VotesFile{dir}, doctest::Contains("for appending: Is a directory"), lf::InputError);
 }
 
 TEST_CASE("votes file: a read-only file is refused before anything is written") {
   if (geteuid() == 0) {
-    MESSAGE("running as root: file permissions do not apply, skipped (the fsize-limit test covers real failures)");
+    MESSAGE(
+        "running as root: file permissions do not apply, skipped (the fsize-limit test covers real "
+        "failures)");
     return;
   }
   const std::string dir = lftest::scratch_dir("votes-ro");
   std::ofstream(dir + "/v.csv") << kHeader;
   chmod((dir + "/v.csv").c_str(), 0444);
-  CHECK_THROWS_WITH_AS(lf::VotesFile{dir + "/v.csv"}, doctest::Contains("Permission denied"), lf::InputError);
+  CHECK_THROWS_WITH_AS(lf::VotesFile{dir + "/v.csv"}, doctest::Contains("Permission denied"),
+                       lf::InputError);
 }
 
 TEST_CASE("votes file: one kiosk per file") {
   const std::string path = lftest::scratch_dir("votes-lock") + "/v.csv";
   lf::VotesFile first(path);
-  CHECK_THROWS_WITH_AS(lf::VotesFile{path}, doctest::Contains("is in use by another lfview vote"), lf::InputError);
+  CHECK_THROWS_WITH_AS(lf::VotesFile{path}, doctest::Contains("is in use by another lfview vote"),
+                       lf::InputError);
 }
 
 TEST_CASE("votes file: lenient reading collects bad rows with their lines") {
   std::vector<std::string> problems;
-  const auto rows = lf::parse_votes(kHeader + "P1,s,1,1,p1,XY,a,b,2,10,t\nP1,s,1,2,p2,XY,a,b,9,10,t\n"
-                                              "\"P,2\",s,1,3,p3,YX,\"a \"\"q\"\"\",b,-1,10,t\n",
+  const auto rows = lf::parse_votes(kHeader +
+                                        "P1,s,1,1,p1,XY,a,b,2,10,t\nP1,s,1,2,p2,XY,a,b,9,10,t\n"
+                                        "\"P,2\",s,1,3,p3,YX,\"a \"\"q\"\"\",b,-1,10,t\n",
                                     "v.csv", &problems);
   REQUIRE(rows.size() == 2);
   CHECK(rows[1].participant == "P,2");
@@ -169,25 +198,74 @@ TEST_CASE("votes file: a failed write keeps the vote; retrying saves it exactly 
     CHECK_FALSE(f.retry());
     CHECK(f.retry());
   }
-  SUBCASE("a short write, then a failure: the rest of the row is appended on retry") {
+  SUBCASE("a short write, then a full disk: cut back at once, the whole row written on retry") {
     calls->short_bytes = 7;
     calls->fail_writes = 1;
     CHECK_FALSE(f.save(row(2, 2)));
-    CHECK(slurp(path).size() == kHeader.size() + lf::format_vote_row(row(1, 1)).size() + 7);
+    // No partial row is left for a kill or a quit on the "save failed" screen.
+    CHECK(slurp(path) == kHeader + lf::format_vote_row(row(1, 1)));
+    CHECK(f.ends_clean());
     CHECK(f.retry());
   }
-  SUBCASE("fsync fails: the row is not counted as saved until fsync succeeds") {
+  SUBCASE("a failed cut-back is done before the retry writes anything") {
+    calls->short_bytes = 7;
+    calls->fail_writes = 1;
+    calls->fail_truncates = 1;
+    CHECK_FALSE(f.save(row(2, 2)));
+    CHECK(slurp(path).size() == kHeader.size() + lf::format_vote_row(row(1, 1)).size() + 7);
+    CHECK_FALSE(f.ends_clean());
+    CHECK(f.retry());  // truncates first, then writes the whole row once
+  }
+  SUBCASE("fsync fails: the row is not counted as saved, and is written anew on retry") {
     calls->fail_syncs = 1;
     CHECK_FALSE(f.save(row(2, 2)));
     CHECK(f.error() == "cannot flush to disk: Input/output error");
     CHECK(f.rows().size() == 1);
-    const int writes = calls->writes;
+    CHECK(slurp(path) == kHeader + lf::format_vote_row(row(1, 1)));
     CHECK(f.retry());
-    CHECK(calls->writes == writes);  // the bytes were written once; only fsync was repeated
   }
   CHECK_FALSE(f.pending());
   CHECK(f.rows().size() == 2);
   CHECK(slurp(path) == kHeader + lf::format_vote_row(row(1, 1)) + lf::format_vote_row(row(2, 2)));
+}
+
+TEST_CASE("votes file: a torn tail is repaired on start, its bytes kept beside the file") {
+  const std::string dir = lftest::scratch_dir("votes-torn");
+  const std::string path = dir + "/v.csv";
+  const std::string saved = kHeader + lf::format_vote_row(row(1, 1));
+  struct Case {
+    std::string text, kept_from, note;
+  };
+  const Case cases[] = {
+      // A full disk: 8 of 11 columns, no line break.
+      {saved + "P001,s,1,2,p2,XY,a.png,b.png", saved, "its last row was cut short"},
+      // Every byte but the line break: still not a saved vote.
+      {saved + lf::format_vote_row(row(2, 2)).substr(0, 40), saved, "its last row was cut short"},
+      // A header cut short by a file-size limit.
+      {kHeader.substr(0, 30), "", "its header was cut short"},
+  };
+  for (const Case& c : cases) {
+    for (const auto& f : torn_files(path)) std::filesystem::remove(f);
+    lftest::write_text(path, c.text);
+    INFO(c.text);
+    lf::VotesFile f(path);
+    CHECK(f.repair_note().find(c.note) != std::string::npos);
+    const auto kept = torn_files(path);
+    REQUIRE(kept.size() == 1);
+    CHECK(slurp(kept[0]) == c.text.substr(c.kept_from.size()));
+    CHECK(f.repair_note().find("kept in " + kept[0]) != std::string::npos);
+    const std::string repaired = c.kept_from.empty() ? kHeader : c.kept_from;
+    CHECK(slurp(path) == repaired);
+    CHECK(f.rows().size() == (c.kept_from.empty() ? 0u : 1u));
+    CHECK(f.save(row(2, 2)));  // the session goes on
+    CHECK(slurp(path) == repaired + lf::format_vote_row(row(2, 2)));
+  }
+  // A clean file is left as it is, with no note.
+  for (const auto& f : torn_files(path)) std::filesystem::remove(f);
+  lftest::write_text(path, saved);
+  lf::VotesFile clean(path);
+  CHECK(clean.repair_note().empty());
+  CHECK(torn_files(path).empty());
 }
 
 TEST_CASE("csv: quoting round-trips") {

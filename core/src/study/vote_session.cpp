@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <set>
 
+#include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
 
 namespace lf {
@@ -45,8 +46,10 @@ std::map<std::string, ImageSize> check_images(const Session& s, const LoadOption
   std::map<std::string, ImageSize> out;
   for (size_t i = 0; i < s.images.size(); ++i) {
     if (!errors[i].empty()) {
-      const auto more = std::count_if(errors.begin() + long(i) + 1, errors.end(), [](auto& e) { return !e.empty(); });
-      throw InputError(s.source + ": images[" + std::to_string(i) + "] \"" + s.images[i].id + "\": " + errors[i] +
+      const auto more = std::count_if(errors.begin() + long(i) + 1, errors.end(),
+                                      [](auto& e) { return !e.empty(); });
+      throw InputError(s.source + ": images[" + std::to_string(i) + "] \"" + s.images[i].id +
+                       "\": " + errors[i] +
                        (more ? " (and " + std::to_string(more) + " more images fail)" : ""));
     }
     out[s.images[i].id] = sizes[i];
@@ -62,15 +65,17 @@ std::vector<const VoteRow*> rows_of(const std::vector<VoteRow>& rows, const std:
   return out;
 }
 
-int choose_version(const PreparedVote& p, const std::vector<VoteRow>& rows, const VoteRequest& req) {
+int choose_version(const PreparedVote& p, const std::vector<VoteRow>& rows,
+                   const VoteRequest& req) {
   const Session& s = *p.session;
   const auto mine = rows_of(rows, s.name, p.participant);
   if (!mine.empty()) {
     const int recorded = mine.front()->version;
     if (req.version && *req.version != recorded)
-      throw InputError("--version " + std::to_string(*req.version) + ": participant " + p.participant +
-                       " already voted in version " + std::to_string(recorded) + " of session " + s.name + " (" +
-                       p.votes_path + ":" + std::to_string(mine.front()->line) + ")");
+      throw InputError("--version " + std::to_string(*req.version) + ": participant " +
+                       p.participant + " already voted in version " + std::to_string(recorded) +
+                       " of session " + s.name + " (" + p.votes_path + ":" +
+                       std::to_string(mine.front()->line) + ")");
     return recorded;
   }
   if (req.version) return *req.version;
@@ -83,20 +88,25 @@ int choose_version(const PreparedVote& p, const std::vector<VoteRow>& rows, cons
 
 }  // namespace
 
-size_t resume_point(const std::vector<VoteRow>& rows, const std::string& votes_path, const std::string& session_name,
-                    const std::string& participant, int version, const std::vector<Trial>& schedule) {
+size_t resume_point(const std::vector<VoteRow>& rows, const std::string& votes_path,
+                    const std::string& session_name, const std::string& participant, int version,
+                    const std::vector<Trial>& schedule) {
   const auto mine = rows_of(rows, session_name, participant);
   for (size_t i = 0; i < mine.size(); ++i) {
     const VoteRow& r = *mine[i];
-    const std::string where = votes_path + ":" + std::to_string(r.line) + ": participant " + participant + ", ";
+    const std::string where =
+        votes_path + ":" + std::to_string(r.line) + ": participant " + participant + ", ";
     if (r.version != version)
-      throw InputError(where + "version " + std::to_string(r.version) + " after version " + std::to_string(version));
+      throw InputError(where + "version " + std::to_string(r.version) + " after version " +
+                       std::to_string(version));
     if (i >= schedule.size())
-      throw InputError(where + "more rows than the " + std::to_string(schedule.size()) + " trials of the schedule");
+      throw InputError(where + "more rows than the " + std::to_string(schedule.size()) +
+                       " trials of the schedule");
     const Trial& t = schedule[i];
     if (r.trial != t.label || r.pair_id != t.pair_id || r.order != order_name(t.order))
-      throw InputError(where + "trial " + r.trial + " is pair " + r.pair_id + " " + r.order + ", but the schedule's " +
-                       std::to_string(i + 1) + "th presentation is trial " + t.label + ", pair " + t.pair_id + " " +
+      throw InputError(where + "trial " + r.trial + " is pair " + r.pair_id + " " + r.order +
+                       ", but the schedule's " + std::to_string(i + 1) +
+                       "th presentation is trial " + t.label + ", pair " + t.pair_id + " " +
                        order_name(t.order) + " (was the session file changed?)");
   }
   return mine.size();
@@ -110,14 +120,19 @@ PreparedVote prepare_vote(const VoteRequest& req) {
   if (!req.participant.empty() && !is_identifier(req.participant))
     throw InputError("--participant \"" + req.participant +
                      "\": not an identifier (1 to 64 letters, digits, '_', '-' or '.')");
-  if (req.version && !s.find_version(*req.version)) build_schedule(s, *req.version, "");  // throws the message
+  if (req.version && !s.find_version(*req.version))
+    build_schedule(s, *req.version, "");  // throws the message
   p.votes_path = req.votes_path.empty() ? default_votes_path(req.session_path) : req.votes_path;
   const std::string& votes_path = p.votes_path;
   std::vector<VoteRow> dry_rows;
   if (!req.dry_run)
     p.votes = std::make_unique<VotesFile>(votes_path, req.file_calls);
-  else if (std::filesystem::exists(votes_path))
-    dry_rows = read_votes_file(votes_path);
+  else if (std::filesystem::exists(votes_path)) {
+    // As the kiosk will read it once it has cut off a torn tail.
+    const std::string text = read_text_file(votes_path);
+    const size_t keep = complete_length(text);
+    if (keep > 0) dry_rows = parse_votes(text.substr(0, keep), votes_path);
+  }
   const std::vector<VoteRow>& rows = p.votes ? p.votes->rows() : dry_rows;
   p.participant = req.participant.empty() ? next_free_participant(rows) : req.participant;
   p.version = choose_version(p, rows, req);
@@ -127,8 +142,9 @@ PreparedVote prepare_vote(const VoteRequest& req) {
     throw InputError(s.source + ": version " + std::to_string(p.version) + " shows no pair");
   p.first = resume_point(rows, votes_path, s.name, p.participant, p.version, p.schedule);
   if (p.first == p.schedule.size())
-    throw InputError("participant " + p.participant + " has already voted all " + std::to_string(p.schedule.size()) +
-                     " presentations of session " + s.name + " in " + votes_path + "; choose another --participant");
+    throw InputError("participant " + p.participant + " has already voted all " +
+                     std::to_string(p.schedule.size()) + " presentations of session " + s.name +
+                     " in " + votes_path + "; choose another --participant");
   return p;
 }
 

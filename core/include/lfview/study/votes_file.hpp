@@ -22,7 +22,8 @@ std::string format_utc(int64_t unix_ms);
 std::vector<VoteRow> parse_votes(const std::string& text, const std::string& source,
                                  std::vector<std::string>* problems = nullptr);
 // Reads and parses a votes file.
-std::vector<VoteRow> read_votes_file(const std::string& path, std::vector<std::string>* problems = nullptr);
+std::vector<VoteRow> read_votes_file(const std::string& path,
+                                     std::vector<std::string>* problems = nullptr);
 
 // Where the kiosk saves votes.
 class VoteSink {
@@ -43,15 +44,23 @@ class FileSystemCalls {
   virtual ~FileSystemCalls() = default;
   virtual ssize_t write(int fd, const void* data, size_t size);
   virtual int fsync(int fd);
+  virtual int ftruncate(int fd, off_t length);
 };
+
+// The length of `text` up to and including its last line break: what is left
+// of a votes file once a torn tail (a row or header a write did not finish)
+// is cut off. Rows hold no line breaks, so every complete one ends in '\n'.
+size_t complete_length(const std::string& text);
 
 class VotesFile final : public VoteSink {
  public:
-  // Opens PATH for appending (never truncating), creating it with the header
-  // when it is missing or empty, takes an exclusive lock (one kiosk per file)
-  // and reads the rows already there. Throws InputError naming the file and
-  // the reason: cannot be created or written, in use, wrong header, a
-  // malformed or incomplete row.
+  // Opens PATH for appending, creating it with the header when it is missing
+  // or empty, takes an exclusive lock (one kiosk per file) and reads the rows
+  // already there. A torn tail (the partial row or header of a write that did
+  // not finish: never an acknowledged vote) is repaired: its bytes are kept in
+  // PATH.torn-TIME beside it and cut off, and repair_note() says so. Throws
+  // InputError naming the file and the reason: cannot be created or written,
+  // in use, wrong header, a malformed row.
   explicit VotesFile(const std::string& path, std::shared_ptr<FileSystemCalls> calls = nullptr);
   ~VotesFile() override;
   VotesFile(const VotesFile&) = delete;
@@ -65,9 +74,14 @@ class VotesFile final : public VoteSink {
   bool pending() const override { return !pending_text_.empty(); }
   const std::string& error() const override { return error_; }
   const std::string& pending_text() const { return pending_text_; }  // the unsaved row
+  // True when the file ends at its last saved row (a failed write was cut back).
+  bool ends_clean() const { return !dirty_; }
+  // What opening repaired, for the terminal ("" when nothing was torn).
+  const std::string& repair_note() const { return repair_note_; }
 
  private:
   bool flush_pending();
+  void repair_torn_tail(const std::string& text, size_t keep);
 
   std::string path_;
   std::shared_ptr<FileSystemCalls> calls_;
@@ -76,8 +90,9 @@ class VotesFile final : public VoteSink {
   VoteRow pending_row_;
   std::string pending_text_;
   bool pending_is_row_ = false;  // false while the header is being written
-  size_t written_ = 0;  // bytes of pending_text_ already in the file
-  std::string error_;
+  off_t saved_size_ = 0;         // the file's length up to its last saved row
+  bool dirty_ = false;           // bytes beyond saved_size_ may be in the file
+  std::string error_, repair_note_;
 };
 
 }  // namespace lf
