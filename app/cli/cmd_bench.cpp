@@ -5,8 +5,10 @@
 
 #include "bench/bench.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/synth/scene_json.hpp"
 
 namespace lfapp {
@@ -101,9 +103,8 @@ void register_bench(CLI::App& app) {
                   "Micro-image grid of the presets, ROWSxCOLS. Default 24x32; --stress 12x16.");
   cmd->add_option("--algo", c->algos,
                   "Comma-separated algorithms to bench (av,ssp,sspb,dm,db). Default: all.");
-  cmd->add_option("--repeats", c->repeats,
-                  "Timed runs per case (the median is reported). Default 5, --quick 3.")
-      ->check(CLI::Range(1, 1000));
+  integer_in(cmd->add_option("--repeats", c->repeats,
+                  "Timed runs per case (the median is reported). Default 5, --quick 3."), 1, 1000);
   cmd->add_option("--ref-crop", c->ref_crop,
                   "Rows,cols of micro images the reference implementation runs on. Default 4,6.")
       ->delimiter(',')
@@ -116,13 +117,14 @@ void register_bench(CLI::App& app) {
                 "Do not draw the charts (no gnuplot needed). Default: draw them.");
   cmd->add_flag("--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
   cmd->callback([c] {
+    lf::require_output_folder("--out", c->out);
     const bench::Options o = resolve(*c);
     if (o.mode == bench::Mode::Stress) {
       std::string md;
       const int bad = bench::run_stress(o, md);
       std::fputs(md.c_str(), stdout);
       if (bad > 0) {
-        std::fprintf(stderr, "lfview: bench --stress found %d NaN/Inf values\n", bad);
+        std::fprintf(stderr, "lfview bench: --stress found %d NaN/Inf values\n", bad);
         std::exit(1);
       }
       return;

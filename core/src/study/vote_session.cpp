@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
 #include <set>
 
 #include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lf {
 
@@ -125,13 +129,22 @@ PreparedVote prepare_vote(const VoteRequest& req) {
   p.votes_path = req.votes_path.empty() ? default_votes_path(req.session_path) : req.votes_path;
   const std::string& votes_path = p.votes_path;
   std::vector<VoteRow> dry_rows;
-  if (!req.dry_run)
+  if (!req.dry_run) {
     p.votes = std::make_unique<VotesFile>(votes_path, req.file_calls);
-  else if (std::filesystem::exists(votes_path)) {
-    // As the kiosk will read it once it has cut off a torn tail.
-    const std::string text = read_text_file(votes_path);
-    const size_t keep = complete_length(text);
-    if (keep > 0) dry_rows = parse_votes(text.substr(0, keep), votes_path);
+  } else {
+    // What opening it for real would refuse: a directory, a missing folder,
+    // no write permission (the file, or the folder it would be made in).
+    require_output_file("--votes", votes_path);
+    const bool exists = std::filesystem::exists(votes_path);
+    const std::string target = exists ? votes_path : std::filesystem::path(votes_path).parent_path().string();
+    if (::access(target.empty() ? "." : target.c_str(), W_OK) != 0)
+      throw InputError("--votes '" + votes_path + "': cannot write: " + std::strerror(errno));
+    if (exists) {
+      // As the kiosk will read it once it has cut off a torn tail.
+      const std::string text = read_text_file(votes_path);
+      const size_t keep = complete_length(text);
+      if (keep > 0) dry_rows = parse_votes(text.substr(0, keep), votes_path);
+    }
   }
   const std::vector<VoteRow>& rows = p.votes ? p.votes->rows() : dry_rows;
   p.participant = req.participant.empty() ? next_free_participant(rows) : req.participant;
@@ -141,10 +154,9 @@ PreparedVote prepare_vote(const VoteRequest& req) {
   if (p.schedule.empty())
     throw InputError(s.source + ": version " + std::to_string(p.version) + " shows no pair");
   p.first = resume_point(rows, votes_path, s.name, p.participant, p.version, p.schedule);
-  if (p.first == p.schedule.size())
-    throw InputError("participant " + p.participant + " has already voted all " +
-                     std::to_string(p.schedule.size()) + " presentations of session " + s.name +
-                     " in " + votes_path + "; choose another --participant");
+  if (p.first == p.schedule.size() && !req.dry_run)  // a dry run prints a finished schedule
+    throw InputError("participant " + p.participant + " has already voted all " + std::to_string(p.schedule.size()) +
+                     " presentations of session " + s.name + " in " + votes_path + "; choose another --participant");
   return p;
 }
 
