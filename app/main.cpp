@@ -10,10 +10,12 @@
 #include "cli/command_names.hpp"
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
+#include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/thread_limit.hpp"
 
 int main(int argc, char** argv) {
+  lf::remove_temporaries_on_interrupt();  // an interrupted write leaves no temporary
   CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
                "Give FILE as 'demo' to use the embedded demo light field."};
   app.set_help_all_flag("--help-all", "Print the help of every command.");

@@ -13,6 +13,7 @@
 #include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/synth/scene_json.hpp"
+#include "lfview/util/atomic_file.hpp"
 #include "lfview/synth/synth.hpp"
 
 namespace lfapp {
@@ -184,12 +185,15 @@ void register_synth(CLI::App& app) {
         {"ground_truth", name(base + "-gt.png")},
         {"ground_truth_scale", scale},
     };
+    // The five files appear together or not at all (also when interrupted).
+    lf::PublishGroup outputs;
     lf::save_png(o->output, r.lf.image);
     lf::save_text_atomically(base + "-k.csv", lf::synth::format_map_csv(gt.rows, gt.cols, gt.k));
     lf::save_text_atomically(base + "-textured.csv",
                              lf::synth::format_map_csv(gt.rows, gt.cols, textured));
     lf::save_png(base + "-gt.png", lf::quantize(truth, scene.bits));
     lf::save_text_atomically(base + ".json", side.dump(2) + "\n");
+    outputs.publish();
     std::printf(
         "%s: %dx%d, %d channels, %d-bit, %dx%d micro images of %gx%g px, %zu layers, K %d..%d, "
         "%d of %d reference blocks textured; ground truth %dx%d at scale %d\n",

@@ -1,9 +1,13 @@
 #include "lfview/util/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <limits.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +18,58 @@
 
 namespace lf {
 namespace {
+
+// The registry of live temporaries, read by the signal handler: fixed slots
+// of plain memory and atomics only (async-signal-safe). A slot's path is
+// written only while the slot is Creating, with the interrupting signals
+// blocked in that thread; the handler waits out a slot that another thread
+// is creating or publishing (a few system calls), so no temporary it could
+// miss exists.
+enum SlotState : int { kFree, kCreating, kLive, kPublishing };
+constexpr int kSlots = 256;
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+struct Slot {
+  std::atomic<int> state{kFree};
+  char path[PATH_MAX];
+};
+Slot g_slots[kSlots];
+static_assert(std::atomic<int>::is_always_lock_free);
+
+void on_interrupt(int sig) {
+  for (Slot& slot : g_slots) {
+    for (long spins = 0; spins < 100000000; ++spins) {
+      const int st = slot.state.load(std::memory_order_acquire);
+      if (st != kCreating && st != kPublishing) break;
+    }
+    if (slot.state.load(std::memory_order_acquire) == kLive) unlink(slot.path);
+  }
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  sigemptyset(&dfl.sa_mask);
+  sigaction(sig, &dfl, nullptr);
+  raise(sig);  // delivered with the default action once this handler returns
+}
+
+// Holds the interrupting signals off in this thread for a scope.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : kSignals) sigaddset(&set, sig);
+    pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+ private:
+  sigset_t old_;
+};
+
+void release(int slot) {
+  if (slot >= 0) g_slots[slot].state.store(kFree, std::memory_order_release);
+}
+
+thread_local PublishGroup* t_group = nullptr;
 
 // "dir/.name.tmp-XXXXXX": hidden, in the target's folder (rename stays on one
 // file system), with mkstemp's random suffix.
@@ -47,23 +103,44 @@ void refuse_directory(const std::string& path) {
 
 AtomicFile::AtomicFile(const std::string& path) : path_(path), tmp_(temp_template(path)) {
   refuse_directory(path);
-  std::vector<char> name(tmp_.begin(), tmp_.end());
-  name.push_back('\0');
-  const int fd = mkstemp(name.data());
-  if (fd < 0) fail(path, errno);
-  tmp_ = name.data();
+  int fd = -1, err = 0;
+  {
+    const SignalsHeld held;
+    for (int i = 0; i < kSlots && slot_ < 0 && tmp_.size() < PATH_MAX; ++i) {
+      int expected = kFree;
+      if (g_slots[i].state.compare_exchange_strong(expected, kCreating)) slot_ = i;
+    }
+    // With every slot taken (or a path too long for one) the temporary is
+    // still made, only not removed by an interrupt.
+    std::vector<char> local(tmp_.begin(), tmp_.end());
+    local.push_back('\0');
+    char* name = slot_ >= 0 ? g_slots[slot_].path : local.data();
+    if (slot_ >= 0) std::memcpy(name, local.data(), local.size());
+    fd = mkstemp(name);
+    err = errno;
+    if (fd >= 0) tmp_ = name;
+    if (slot_ >= 0) {
+      g_slots[slot_].state.store(fd >= 0 ? kLive : kFree, std::memory_order_release);
+      if (fd < 0) slot_ = -1;
+    }
+  }
+  if (fd < 0) fail(path, err);
   file_ = fdopen(fd, "wb");
   if (!file_) {
-    const int err = errno;
+    const int e = errno;
     close(fd);
     unlink(tmp_.c_str());
-    fail(path, err);
+    release(slot_);
+    fail(path, e);
   }
 }
 
 AtomicFile::~AtomicFile() {
   if (file_) std::fclose(file_);
-  if (!committed_) unlink(tmp_.c_str());
+  if (!committed_) {
+    unlink(tmp_.c_str());
+    release(slot_);
+  }
 }
 
 void AtomicFile::commit() {
@@ -74,8 +151,53 @@ void AtomicFile::commit() {
   if (std::fclose(file_) != 0 && !err) err = errno;
   file_ = nullptr;
   if (err) fail(path_, err);
+  if (t_group) {  // renamed with the rest of the group; the group owns it now
+    t_group->staged_.push_back({tmp_, path_, slot_});
+    committed_ = true;
+    return;
+  }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail(path_, errno);
   committed_ = true;
+  release(slot_);
+}
+
+void remove_temporaries_on_interrupt() {
+  for (int sig : kSignals) {
+    struct sigaction act {};
+    act.sa_handler = on_interrupt;
+    sigemptyset(&act.sa_mask);
+    for (int other : kSignals) sigaddset(&act.sa_mask, other);
+    sigaction(sig, &act, nullptr);
+  }
+}
+
+PublishGroup::PublishGroup() : outer_(t_group) { t_group = this; }
+
+PublishGroup::~PublishGroup() {
+  t_group = outer_;
+  for (const Staged& s : staged_) {
+    unlink(s.tmp.c_str());
+    release(s.slot);
+  }
+}
+
+void PublishGroup::publish() {
+  std::vector<Staged> staged;
+  staged.swap(staged_);
+  const SignalsHeld held;
+  for (const Staged& s : staged)
+    if (s.slot >= 0) g_slots[s.slot].state.store(kPublishing, std::memory_order_release);
+  std::string failed;
+  int err = 0;
+  for (const Staged& s : staged) {
+    if (failed.empty() && std::rename(s.tmp.c_str(), s.target.c_str()) != 0) {
+      failed = s.target;
+      err = errno;
+    }
+    if (!failed.empty()) unlink(s.tmp.c_str());  // this one and the rest
+    release(s.slot);
+  }
+  if (!failed.empty()) fail(failed, err);
 }
 
 PrivateTempDir::PrivateTempDir(const std::string& target) : target_(target) {

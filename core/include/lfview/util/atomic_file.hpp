@@ -6,8 +6,12 @@
 // followed; the bytes are fsynced, the target's mode is kept when it exists,
 // and the temporary is renamed over the target. Until commit() the target is
 // untouched; a destroyed, uncommitted AtomicFile removes its temporary.
+//
+// Interrupted, nothing partial stays: every live temporary is in a registry
+// that the handler of remove_temporaries_on_interrupt() unlinks.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace lf {
 
@@ -20,12 +24,46 @@ class AtomicFile {
 
   FILE* get() { return file_; }
   const std::string& temporary_path() const { return tmp_; }
-  void commit();  // throws lf::InputError naming the target on any failure
+  // Flushes, fsyncs and renames over the target; within a PublishGroup on
+  // this thread the rename waits for the group's publish(). Throws
+  // lf::InputError naming the target on any failure.
+  void commit();
 
  private:
   std::string path_, tmp_;
   FILE* file_ = nullptr;
+  int slot_ = -1;  // in the registry of live temporaries
   bool committed_ = false;
+};
+
+// Makes SIGINT, SIGTERM and SIGHUP first unlink every live temporary (an
+// async-signal-safe handler), then take their default action again, so the
+// process ends as it would have. lfview's main() calls it at start; a
+// program with its own handlers for these signals should not.
+void remove_temporaries_on_interrupt();
+
+// Outputs that appear together or not at all (synth's lenslet image, maps,
+// ground truth and sidecar): while a group is alive, AtomicFile::commit() on
+// its thread writes and fsyncs the temporary but leaves it unrenamed;
+// publish() renames them all with SIGINT/SIGTERM/SIGHUP held off (a signal
+// then waits for the whole set). A group destroyed unpublished removes them.
+class PublishGroup {
+ public:
+  PublishGroup();
+  ~PublishGroup();
+  PublishGroup(const PublishGroup&) = delete;
+  PublishGroup& operator=(const PublishGroup&) = delete;
+
+  void publish();  // throws lf::InputError naming the target that failed
+
+ private:
+  friend class AtomicFile;
+  struct Staged {
+    std::string tmp, target;
+    int slot;
+  };
+  std::vector<Staged> staged_;
+  PublishGroup* outer_;
 };
 
 // A private folder (mode 0700, made by mkdtemp) beside `target`, for a helper
