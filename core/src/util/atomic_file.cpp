@@ -171,7 +171,9 @@ void remove_temporaries_on_interrupt() {
   }
 }
 
-PublishGroup::PublishGroup() : outer_(t_group) { t_group = this; }
+PublishGroup::PublishGroup() : outer_(t_group) {
+  t_group = this;
+}
 
 PublishGroup::~PublishGroup() {
   t_group = outer_;
