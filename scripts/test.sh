@@ -3,6 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
-# A test that fails is run once more: two timing-sensitive process tests
-# (crash safety, kills under load) have failed once each on a loaded machine.
-ctest --test-dir build --output-on-failure -j "$(nproc)" --repeat until-pass:2
+# No retries: a test that fails under load is fixed (it waits for events,
+# never for times), not run again.
+ctest --test-dir build --output-on-failure -j "$(nproc)"

@@ -19,5 +19,6 @@ target_compile_definitions(lfview_tests PRIVATE
   LFVIEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   LFVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LFVIEW_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
-doctest_discover_tests(lfview_tests)
+# A test that cannot test here (support/skip.hpp) is reported as skipped.
+doctest_discover_tests(lfview_tests PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 include(${CMAKE_CURRENT_SOURCE_DIR}/screenshots.cmake)

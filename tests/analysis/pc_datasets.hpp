@@ -19,7 +19,7 @@ struct Choice {
 };
 
 // Whether the outside data set is there (../shared is not part of the repo;
-// the tests that need it say so and pass without it, as the real-image tests).
+// the tests that need it are reported as skipped without it: LFTEST_SKIP).
 inline bool present(const std::string& file) {
   return std::filesystem::exists(lftest::shared_path("data/pc/" + file));
 }

@@ -9,6 +9,7 @@
 #include "lfview/analysis/votes.hpp"
 #include "lfview/util/error.hpp"
 #include "analysis/pc_datasets.hpp"
+#include "support/skip.hpp"
 
 using namespace lf::analysis;
 
@@ -42,8 +43,7 @@ void check_term(const ScheffeResult& r, const std::string& name, double ss, int 
 
 TEST_CASE("scheffe: outside check, Ura's variation on Marui's example") {
   if (!pctest::present("scheffe_graded_examples.csv")) {
-    MESSAGE("skipped: ../shared/data/pc/scheffe_graded_examples.csv is missing");
-    return;
+    LFTEST_SKIP("../shared/data/pc/scheffe_graded_examples.csv is missing");
   }
   int n = 0;
   const auto data = example("ura", &n);
@@ -73,8 +73,7 @@ TEST_CASE("scheffe: outside check, Ura's variation on Marui's example") {
 
 TEST_CASE("scheffe: outside check, Nakaya's variation on Marui's example") {
   if (!pctest::present("scheffe_graded_examples.csv")) {
-    MESSAGE("skipped: ../shared/data/pc/scheffe_graded_examples.csv is missing");
-    return;
+    LFTEST_SKIP("../shared/data/pc/scheffe_graded_examples.csv is missing");
   }
   int n = 0;
   const auto data = example("nakaya", &n);
@@ -140,8 +139,7 @@ TEST_CASE(
     "scheffe: Marui's examples as votes files give the published analysis through lfview's "
     "pipeline") {
   if (!pctest::present("scheffe_graded_examples.csv")) {
-    MESSAGE("skipped: ../shared/data/pc/scheffe_graded_examples.csv is missing");
-    return;
+    LFTEST_SKIP("../shared/data/pc/scheffe_graded_examples.csv is missing");
   }
   for (const std::string name : {"ura", "nakaya"}) {
     CAPTURE(name);

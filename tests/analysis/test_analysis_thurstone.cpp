@@ -11,6 +11,7 @@
 #include "lfview/analysis/thurstone.hpp"
 #include "lfview/util/error.hpp"
 #include "analysis/pc_datasets.hpp"
+#include "support/skip.hpp"
 
 using namespace lf::analysis;
 
@@ -168,8 +169,7 @@ TEST_CASE("thurstone: the bootstrap is reproducible from its seed and significan
 TEST_CASE(
     "thurstone: outside check, pwcmp tone-mapping data: the outlier analysis finds bab and M02") {
   if (!pctest::present("pwcmp_ex3_tmo_cmp_data.csv")) {
-    MESSAGE("skipped: ../shared/data/pc/pwcmp_ex3_tmo_cmp_data.csv is missing");
-    return;
+    LFTEST_SKIP("../shared/data/pc/pwcmp_ex3_tmo_cmp_data.csv is missing");
   }
   const auto choices = pctest::tone_mapping_choices();
   const auto conds =
@@ -213,8 +213,7 @@ TEST_CASE(
 TEST_CASE(
     "thurstone: outside check, sureal's sharpening data: classical Thurstone scores to 1e-5") {
   if (!pctest::present("lukas_sharpening_pc.csv")) {
-    MESSAGE("skipped: ../shared/data/pc/lukas_sharpening_pc.csv is missing");
-    return;
+    LFTEST_SKIP("../shared/data/pc/lukas_sharpening_pc.csv is missing");
   }
   const auto choices = pctest::sharpening_choices();
   REQUIRE(choices.size() == 2128);

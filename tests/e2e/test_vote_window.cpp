@@ -9,12 +9,12 @@
 
 #include "support/spawn.hpp"
 #include "support/vote_fixture.hpp"
+#include "support/skip.hpp"
 
 TEST_CASE("vote window: the full-screen kiosk opens on a display and draws its start screen") {
   lftest::VirtualDisplay x;
   if (x.display().empty()) {
-    MESSAGE("Xvfb is not available: skipped");
-    return;
+    LFTEST_SKIP("Xvfb is not available");
   }
   const auto f = lftest::make_vote_fixture("window-smoke");
   const lftest::Spawned s = lftest::spawn_lfview_env({"vote", f.session_path}, {"DISPLAY=" + x.display()});

@@ -13,6 +13,7 @@
 #include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
 #include "support/run_command.hpp"
+#include "support/skip.hpp"
 
 namespace {
 
@@ -152,10 +153,7 @@ TEST_CASE(
 
 TEST_CASE("votes file: a read-only file is refused before anything is written") {
   if (geteuid() == 0) {
-    MESSAGE(
-        "running as root: file permissions do not apply, skipped (the fsize-limit test covers real "
-        "failures)");
-    return;
+    LFTEST_SKIP("running as root: file permissions do not apply (the fsize-limit test covers real failures)");
   }
   const std::string dir = lftest::scratch_dir("votes-ro");
   std::ofstream(dir + "/v.csv") << kHeader;
