@@ -45,8 +45,8 @@ TEST_CASE("RenderWorker: a newer task cancels the running one of its slot") {
     });
     saw_cancel = token.cancelled();
   });
-  while (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // The event: the loop is running (it would take about a minute to finish).
+  while (!started || iterations == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   std::atomic<bool> second{false};
   worker.submit(3, [&](const lfapp::CancelToken& token) { second = !token.cancelled(); });
   worker.wait_idle();

@@ -98,15 +98,16 @@ VirtualDisplay::VirtualDisplay() {
       std::string(LFVIEW_SCRATCH_DIR) + "/xvfb-" + std::to_string(getpid()) + ".display";
   pid_ = spawn_process({xvfb, "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
                        "", "", {}, fd_file);
-  // Xvfb writes the display number once it accepts connections.
-  for (int i = 0; i < 2000 && pid_ > 0; ++i) {
+  // Xvfb writes the display number once it accepts connections: the event
+  // waited for (the limit only guards against a hang, as in wait_until).
+  const Spawned xvfb_process{pid_, "", ""};
+  const bool ready = pid_ > 0 && wait_until(xvfb_process, [&] {
     const std::string n = read_text(fd_file);
-    if (!n.empty() && n.back() == '\n') {
-      display_ = n.substr(0, n.size() - 1);
-      display_.insert(0, 1, ':');
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return !n.empty() && n.back() == '\n';
+  });
+  if (ready) {
+    const std::string n = read_text(fd_file);
+    display_ = ":" + n.substr(0, n.size() - 1);
   }
   std::filesystem::remove(fd_file);
 }
