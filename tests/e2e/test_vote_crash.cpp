@@ -103,12 +103,9 @@ TEST_CASE(
     const auto rows = lf::read_votes_file(f.votes_path);  // throws on a torn row
     CHECK(rows.size() >= before + size_t(k));
     CHECK(lftest::read_text(f.votes_path).back() == '\n');
-    // The kill may land after the last vote: then there is nothing to resume.
-    if (rows.size() < 20)
-      CHECK(resume_point(f) == rows.size());
-    else
-      CHECK_THROWS_WITH_AS(resume_point(f), doctest::Contains("has already voted all 20"),
-                           lf::InputError);
+    // Under load the kill may land after the last vote: then the (dry-run)
+    // resume point is the end of the schedule, 20.
+    CHECK(resume_point(f) == rows.size());
     for (size_t i = 0; i < rows.size(); ++i) CHECK(rows[i].trial == std::to_string(i + 1));
     before = rows.size();
     if (before >= 20) break;
