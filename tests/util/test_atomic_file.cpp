@@ -59,7 +59,7 @@ TEST_CASE("publish group: a group left unpublished (an error midway) leaves noth
 }
 
 TEST_CASE(
-    "interrupted: SIGTERM or SIGINT during a write removes the temporary, then ends as before") {
+    "interrupted: SIGTERM or SIGINT during a write removes the temporaries, then ends as before") {
   for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
     const std::string dir = lftest::scratch_dir("interrupt-" + std::to_string(sig));
     const pid_t child = fork();
@@ -73,6 +73,10 @@ TEST_CASE(
         lf::AtomicFile open(dir + "/open.txt");
         std::fputs("partial", open.get());
         std::fflush(open.get());
+        lf::PrivateTempDir helper(dir + "/chart.png");  // a helper program's folder
+        std::FILE* by_helper = std::fopen(helper.file().c_str(), "wb");
+        std::fputs("partial", by_helper);
+        std::fclose(by_helper);
         raise(sig);
       }
       _exit(0);  // not reached

@@ -30,19 +30,26 @@ constexpr int kSlots = 256;
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct Slot {
   std::atomic<int> state{kFree};
+  bool directory = false;  // removed after the files (rmdir)
   char path[PATH_MAX];
 };
 Slot g_slots[kSlots];
 static_assert(std::atomic<int>::is_always_lock_free);
 
 void on_interrupt(int sig) {
-  for (Slot& slot : g_slots) {
-    for (long spins = 0; spins < 100000000; ++spins) {
-      const int st = slot.state.load(std::memory_order_acquire);
-      if (st != kCreating && st != kPublishing) break;
+  for (bool directories : {false, true})
+    for (Slot& slot : g_slots) {
+      for (long spins = 0; spins < 100000000; ++spins) {
+        const int st = slot.state.load(std::memory_order_acquire);
+        if (st != kCreating && st != kPublishing) break;
+      }
+      if (slot.state.load(std::memory_order_acquire) != kLive || slot.directory != directories)
+        continue;
+      if (directories)
+        rmdir(slot.path);
+      else
+        unlink(slot.path);
     }
-    if (slot.state.load(std::memory_order_acquire) == kLive) unlink(slot.path);
-  }
   struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
   sigemptyset(&dfl.sa_mask);
@@ -65,6 +72,42 @@ class SignalsHeld {
   sigset_t old_;
 };
 
+// Runs make(name) (mkstemp or mkdtemp, which fill in the name's XXXXXX) on a
+// name held in a registry slot, so that the temporary is never unlisted while
+// it exists. Returns the slot, or -1 when none is free or the name is too long
+// (the temporary is then made all the same, only not removed by a signal);
+// `name` becomes the temporary's name, `ok` whether make succeeded.
+template <class Make>
+int make_registered(std::string& name, bool directory, Make make, bool& ok, int& err) {
+  const SignalsHeld held;
+  int slot = -1;
+  for (int i = 0; i < kSlots && slot < 0 && name.size() < PATH_MAX; ++i) {
+    int expected = kFree;
+    if (g_slots[i].state.compare_exchange_strong(expected, kCreating)) slot = i;
+  }
+  std::vector<char> local(name.begin(), name.end());
+  local.push_back('\0');
+  char* buffer = slot >= 0 ? g_slots[slot].path : local.data();
+  if (slot >= 0) {
+    std::memcpy(buffer, local.data(), local.size());
+    g_slots[slot].directory = directory;
+  }
+  ok = make(buffer);
+  err = errno;
+  if (ok) name = buffer;
+  if (slot >= 0) g_slots[slot].state.store(ok ? kLive : kFree, std::memory_order_release);
+  return ok ? slot : -1;
+}
+
+// Lists a path that another program will create (gnuplot's output).
+int register_path(const std::string& path) {
+  std::string name = path;
+  bool ok = false;
+  int err = 0;
+  return make_registered(
+      name, false, [](char*) { return true; }, ok, err);
+}
+
 void release(int slot) {
   if (slot >= 0) g_slots[slot].state.store(kFree, std::memory_order_release);
 }
@@ -77,7 +120,10 @@ std::string temp_template(const std::string& path) {
   const std::filesystem::path p(path);
   const std::filesystem::path dir =
       p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-  return (dir / ("." + p.filename().string() + ".tmp-XXXXXX")).string();
+  std::string name = ".";  // appended, not "." + ...: GCC 12's -Wrestrict false positive
+  name += p.filename().string();
+  name += ".tmp-XXXXXX";
+  return (dir / name).string();
 }
 
 [[noreturn]] void fail(const std::string& path, int err) {
@@ -104,26 +150,9 @@ void refuse_directory(const std::string& path) {
 AtomicFile::AtomicFile(const std::string& path) : path_(path), tmp_(temp_template(path)) {
   refuse_directory(path);
   int fd = -1, err = 0;
-  {
-    const SignalsHeld held;
-    for (int i = 0; i < kSlots && slot_ < 0 && tmp_.size() < PATH_MAX; ++i) {
-      int expected = kFree;
-      if (g_slots[i].state.compare_exchange_strong(expected, kCreating)) slot_ = i;
-    }
-    // With every slot taken (or a path too long for one) the temporary is
-    // still made, only not removed by an interrupt.
-    std::vector<char> local(tmp_.begin(), tmp_.end());
-    local.push_back('\0');
-    char* name = slot_ >= 0 ? g_slots[slot_].path : local.data();
-    if (slot_ >= 0) std::memcpy(name, local.data(), local.size());
-    fd = mkstemp(name);
-    err = errno;
-    if (fd >= 0) tmp_ = name;
-    if (slot_ >= 0) {
-      g_slots[slot_].state.store(fd >= 0 ? kLive : kFree, std::memory_order_release);
-      if (fd < 0) slot_ = -1;
-    }
-  }
+  bool made = false;
+  slot_ = make_registered(
+      tmp_, false, [&fd](char* name) { return (fd = mkstemp(name)) >= 0; }, made, err);
   if (fd < 0) fail(path, err);
   file_ = fdopen(fd, "wb");
   if (!file_) {
@@ -204,17 +233,21 @@ void PublishGroup::publish() {
 
 PrivateTempDir::PrivateTempDir(const std::string& target) : target_(target) {
   refuse_directory(target);
-  std::string tmpl = temp_template(target);
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  if (!mkdtemp(name.data())) fail(target, errno);
-  dir_ = name.data();
+  dir_ = temp_template(target);
+  bool made = false;
+  int err = 0;
+  dir_slot_ = make_registered(
+      dir_, true, [](char* name) { return mkdtemp(name) != nullptr; }, made, err);
+  if (!made) fail(target, err);
   file_ = dir_ + "/" + std::filesystem::path(target).filename().string();
+  file_slot_ = register_path(file_);
 }
 
 PrivateTempDir::~PrivateTempDir() {
   std::error_code ec;
   std::filesystem::remove_all(dir_, ec);
+  release(file_slot_);
+  release(dir_slot_);
 }
 
 void PrivateTempDir::publish() {

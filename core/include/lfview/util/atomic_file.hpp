@@ -84,6 +84,7 @@ class PrivateTempDir {
 
  private:
   std::string target_, dir_, file_;
+  int dir_slot_ = -1, file_slot_ = -1;  // in the registry of live temporaries
 };
 
 }  // namespace lf
