@@ -13,10 +13,14 @@ target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest PkgConfig::STB)
 add_dependencies(lfview_tests lfview)
 set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+# The shared data (never in the repo): ../shared beside the checkout, or set
+# LFVIEW_SHARED_DIR for a checkout elsewhere (a git worktree). Tests that need
+# it fail or are reported as skipped without it.
+set(LFVIEW_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder (data/real, data/pc)")
 # Paths the tests need: the binary under test, the shared data, a scratch dir.
 target_compile_definitions(lfview_tests PRIVATE
   LFVIEW_BINARY="$<TARGET_FILE:lfview>"
-  LFVIEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  LFVIEW_SHARED_DIR="${LFVIEW_SHARED_DIR}"
   LFVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LFVIEW_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 # A test that cannot test here (support/skip.hpp) is reported as skipped.
