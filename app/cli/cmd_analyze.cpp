@@ -10,6 +10,7 @@
 #include "cli/number_options.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
+#include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 
@@ -60,7 +61,9 @@ void run(const AnalyzeOptions& o) {
   in.data = &data;
   in.analysis = &analysis;
   in.charts = !o.no_charts;
+  lf::PublishGroup outputs;  // the report, its tables and charts appear together
   const report::ReportFiles files = report::write_report(in, o.output);
+  outputs.publish();
   std::printf("wrote %s/report.md, %zu tables (CSV) and %zu charts (PNG)\n", o.output.c_str(),
               files.tables.size(), files.charts.size());
 }

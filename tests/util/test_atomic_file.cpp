@@ -39,6 +39,17 @@ TEST_CASE("publish group: files committed in a group appear together on publish(
     group.publish();
   }
   CHECK(names_in(dir) == std::vector<std::string>{"a.txt", "b.txt"});
+  {
+    // A helper program's output (gnuplot's chart) joins the group too.
+    lf::PublishGroup group;
+    lf::PrivateTempDir helper(dir + "/chart.png");
+    lftest::write_text(helper.file(), "png");
+    helper.publish();
+    CHECK_FALSE(fs::exists(dir + "/chart.png"));
+    group.publish();
+  }
+  CHECK(lftest::read_text(dir + "/chart.png") == "png");
+  CHECK(names_in(dir) == std::vector<std::string>{"a.txt", "b.txt", "chart.png"});
   CHECK(lftest::read_text(dir + "/b.txt") == "b");
   // Outside a group a commit renames at once, as before.
   lf::save_text_atomically(dir + "/c.txt", "c");

@@ -255,6 +255,25 @@ void PrivateTempDir::publish() {
   if (lstat(file_.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0)
     throw InputError("cannot write '" + target_ + "': nothing was written");
   if (chmod(file_.c_str(), mode_for(target_)) != 0) fail(target_, errno);
+  if (t_group) {
+    // Within a group: moved over a registered temporary beside the target
+    // (made by mkstemp, so no planted link is followed), renamed with the rest.
+    std::string staged = temp_template(target_);
+    int fd = -1, err = 0;
+    bool made = false;
+    const int slot = make_registered(
+        staged, false, [&fd](char* name) { return (fd = mkstemp(name)) >= 0; }, made, err);
+    if (!made) fail(target_, err);
+    close(fd);
+    if (std::rename(file_.c_str(), staged.c_str()) != 0) {
+      err = errno;
+      unlink(staged.c_str());
+      release(slot);
+      fail(target_, err);
+    }
+    t_group->staged_.push_back({staged, target_, slot});
+    return;
+  }
   if (std::rename(file_.c_str(), target_.c_str()) != 0) fail(target_, errno);
 }
 

@@ -43,8 +43,9 @@ class AtomicFile {
 void remove_temporaries_on_interrupt();
 
 // Outputs that appear together or not at all (synth's lenslet image, maps,
-// ground truth and sidecar): while a group is alive, AtomicFile::commit() on
-// its thread writes and fsyncs the temporary but leaves it unrenamed;
+// ground truth and sidecar; analyze's report): while a group is alive,
+// AtomicFile::commit() and PrivateTempDir::publish() on its thread leave the
+// finished temporary beside its target, unrenamed;
 // publish() renames them all with SIGINT/SIGTERM/SIGHUP held off (a signal
 // then waits for the whole set). A group destroyed unpublished removes them.
 class PublishGroup {
@@ -58,6 +59,7 @@ class PublishGroup {
 
  private:
   friend class AtomicFile;
+  friend class PrivateTempDir;
   struct Staged {
     std::string tmp, target;
     int slot;
