@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/progress.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
@@ -21,7 +22,7 @@ struct DepthOptions {
   LightFieldOptions lf;
   int block = 0, max_disparity = -1;
   double alpha = lf::kDefaultAlpha;
-  bool raw = false, reference = false;
+  bool raw = false, reference = false, quiet = false;
   std::string output;
 };
 
@@ -52,6 +53,7 @@ void register_depth(CLI::App& app) {
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->add_flag("--reference", o->reference,
                 "Use the slow reference estimator (for checking; the map is identical).");
   cmd->add_option("-o,--output", o->output,
@@ -59,19 +61,13 @@ void register_depth(CLI::App& app) {
                   "map with a "
                   "legend of patch sizes; see --raw).")
       ->required();
-  cmd->callback([o, cmd] {
+  cmd->callback([o] {
     const bool csv = ends_with(o->output, ".csv"), png = ends_with(o->output, ".png");
     if (!csv && !png)
       throw lf::InputError("-o '" + o->output +
                            "': the output must end in .csv (the map) or .png (a picture)");
     if (o->raw && !png) throw lf::InputError("--raw: applies to a .png output only");
     lf::require_output_file("-o", o->output);
-    if (cmd->count("--block") && o->block < 1)
-      throw lf::InputError("--block " + std::to_string(o->block) +
-                           ": the block size must be odd and >= 1");
-    if (cmd->count("--max-disparity") && o->max_disparity < 0)
-      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) +
-                           ": must be >= 0");
     const lf::LightField lf = open_light_field(o->lf);
     lf::DisparityParams p;
     p.view = view_params(o->lf);
@@ -80,8 +76,14 @@ void register_depth(CLI::App& app) {
     p.max_disparity = o->max_disparity;
     p = lf::resolve(lf.grid, p);
     const auto t0 = std::chrono::steady_clock::now();
+    Progress progress("depth", o->quiet);
+    progress.stage("estimating " + std::to_string(lf.grid.rows()) + "x" + std::to_string(lf.grid.cols()) +
+                   " micro images");
+    lf::EstimateHooks hooks;
+    hooks.progress = progress.share();
     const lf::DisparityMap k =
-        o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p);
+        o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p, hooks);
+    progress.done();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (csv)

@@ -4,14 +4,29 @@
 
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
+#include "lfview/image/image_io.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 
 void register_info(CLI::App& app) {
   auto opts = std::make_shared<LightFieldOptions>();
-  CLI::App* cmd = app.add_subcommand("info", "Print the image size, bit depth and micro-image grid of a light field.");
+  CLI::App* cmd = app.add_subcommand("info", "Print the image size, channels and bit depth of a light field, and with --mi its micro-image grid.");
   add_light_field_options(cmd, *opts, false);
   cmd->callback([opts] {
+    if (opts->file != "demo" && opts->mi.empty()) {
+      // Without --mi there is no grid: the image's header says the rest.
+      lf::require_input_file("FILE", opts->file);
+      if (!opts->offset.empty()) throw lf::InputError("--offset: applies with --mi only (the grid's origin)");
+      const lf::ImageHeader h = lf::probe_image(opts->file);
+      std::printf("file:        %s\n", opts->file.c_str());
+      std::printf("size:        %d x %d pixels\n", h.width, h.height);
+      std::printf("channels:    %d\n", h.channels);
+      std::printf("bit depth:   %d\n", h.bits);
+      std::printf("grid:        give --mi P (the micro-image pitch) for the grid\n");
+      return;
+    }
     const lf::LightField lf = open_light_field(*opts);
     const lf::LensletGrid& g = lf.grid;
     std::printf("file:        %s\n", opts->file.c_str());

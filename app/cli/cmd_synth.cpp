@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/progress.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
@@ -25,7 +26,7 @@ struct SynthOptions {
   std::vector<std::string> dead;
   long long seed = -1;
   double noise = -1, vignetting = -1;
-  bool flip = false, list = false;
+  bool flip = false, list = false, quiet = false;
   int bits = 0, channels = 0, scale = 0;
   std::string output;
 };
@@ -116,6 +117,7 @@ void register_synth(CLI::App& app) {
       "A preset (plane, two-planes, portrait, slanted, demo; see --list) or a scene file (.json, "
       "docs/scene-format.md).");
   cmd->add_flag("--list", o->list, "List the presets and exit.");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->add_option("--mi", o->mi,
                   "Micro-image pitch in pixels, P or PxQ. Presets scale their patch sizes with it. "
                   "Default: 37 for "
@@ -160,8 +162,13 @@ void register_synth(CLI::App& app) {
     lf::require_output_file("-o", o->output);
     const lf::synth::Scene scene = resolve_scene(*o);
     const int scale = o->scale > 0 ? o->scale : lf::synth::max_patch(scene);
-    const lf::synth::SynthResult r = lf::synth::generate(scene);
-    const lf::ImageF truth = lf::synth::render_all_in_focus(scene, scale);
+    Progress progress("synth", o->quiet);
+    progress.stage("lenslet image " + std::to_string(lf::synth::image_width(scene)) + "x" +
+                   std::to_string(lf::synth::image_height(scene)));
+    const lf::synth::SynthResult r = lf::synth::generate(scene, progress.share());
+    progress.stage("ground truth at scale " + std::to_string(scale));
+    const lf::ImageF truth = lf::synth::render_all_in_focus(scene, scale, progress.share());
+    progress.stage("writing " + o->output + " and its ground truth");
     const lf::synth::GroundTruth& gt = r.truth;
     std::vector<int> textured(gt.textured.begin(), gt.textured.end());
     const int textured_count = int(std::count(textured.begin(), textured.end(), 1));
@@ -190,6 +197,7 @@ void register_synth(CLI::App& app) {
                              lf::synth::format_map_csv(gt.rows, gt.cols, textured));
     lf::save_png(base + "-gt.png", lf::quantize(truth, scene.bits));
     lf::save_text_atomically(base + ".json", side.dump(2) + "\n");
+    progress.done();
     std::printf(
         "%s: %dx%d, %d channels, %d-bit, %dx%d micro images of %gx%g px, %zu layers, K %d..%d, "
         "%d of %d reference blocks textured; ground truth %dx%d at scale %d\n",

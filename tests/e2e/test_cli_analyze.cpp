@@ -118,7 +118,7 @@ TEST_CASE("cli analyze: votes alone, and the errors of its options") {
   const auto few = lftest::run_lfview(
       {"analyze", kExample + "votes.csv", "-o", dir + "/x", "--bootstrap", "100"});
   CHECK(few.exit_code == 2);
-  CHECK(few.err.find("--bootstrap 100 is too few resamples") != std::string::npos);
+  CHECK(few.err.find("--bootstrap 100: must be an integer 500..1000000") != std::string::npos);
   write(dir + "/header.csv", "who,what\n");
   const auto header = lftest::run_lfview({"analyze", dir + "/header.csv", "-o", dir + "/y"});
   CHECK(header.exit_code == 2);

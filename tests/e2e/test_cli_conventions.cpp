@@ -49,3 +49,35 @@ TEST_CASE("messages carry no library's exception tag") {
   CHECK(lfapp::without_prefix("lfview: lfview vote: no display") == "no display");
   CHECK(lfapp::without_prefix("--ps 3: lfview") == "--ps 3: lfview");
 }
+
+TEST_CASE("info FILE without --mi prints the image's size, channels and depth") {
+  const std::string dir = lftest::scratch_dir("cli_info_plain");
+  REQUIRE(lftest::run_lfview({"render", "demo", "--algo", "ssp", "--ps", "5", "--bits", "16", "-o", dir + "/a.png"})
+              .exit_code == 0);
+  const auto r = lftest::run_lfview({"info", dir + "/a.png"});
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("size:        160 x 120 pixels\n") != std::string::npos);
+  CHECK(r.out.find("channels:    3\n") != std::string::npos);
+  CHECK(r.out.find("bit depth:   16\n") != std::string::npos);
+  CHECK(r.out.find("rows x") == std::string::npos);  // no grid without a pitch
+  const auto offset = lftest::run_lfview({"info", dir + "/a.png", "--offset", "1,1"});
+  CHECK(offset.exit_code == 2);
+  CHECK(offset.err == "lfview info: --offset: applies with --mi only (the grid's origin)\n");
+}
+
+TEST_CASE("long commands report progress on stderr, and -q silences it") {
+  const std::string dir = lftest::scratch_dir("cli_progress");
+  auto r = lftest::run_lfview({"synth", "plane", "-o", dir + "/a.png"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("lfview synth: lenslet image 1184x888\n") != std::string::npos);
+  CHECK(r.err.find("lfview synth: ground truth at scale 9\n") != std::string::npos);
+  CHECK(r.err.find("lfview synth: done in ") != std::string::npos);
+  r = lftest::run_lfview({"synth", "plane", "-q", "-o", dir + "/b.png"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  r = lftest::run_lfview({"depth", "demo", "-o", dir + "/k.csv"});
+  CHECK(r.err.find("lfview depth: estimating 24x32 micro images\n") != std::string::npos);
+  r = lftest::run_lfview({"depth", "demo", "--quiet", "-o", dir + "/k.csv"});
+  CHECK(r.err.empty());
+}

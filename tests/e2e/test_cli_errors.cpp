@@ -71,7 +71,7 @@ TEST_CASE("render: invalid parameters are one-line errors with exit status 2") {
       {{"render", "demo", "--algo", "db", "--wsp", "64.0000001", "-o", out}, {"--wsp 64.0000001: must be a number 1..64"}},
       {{"render", "demo", "--algo", "db", "--sigma", "1e400", "-o", out}, {"--sigma 1e400: must be a number > 0"}},
       {{"render", "demo", "--alpha", "inf", "-o", out}, {"--alpha inf: must be a number >= 0"}},
-      {{"render", "demo", "--max-pixels", "-1", "-o", out}, {"--max-pixels -1", "1..1e+12"}},
+      {{"render", "demo", "--max-pixels", "-1", "-o", out}, {"--max-pixels -1", "1..1000000000000"}},
       {{"render", png, "-o", out}, {"--mi is required", png}},
       {{"render", png, "--mi", "11", "--algo", "ssp", "--ps", "12", "-o", out}, {"--ps 12", "1..11"}},
       {{"render", dir + "/missing.png", "--mi", "10", "-o", out}, {"cannot open", dir + "/missing.png"}},

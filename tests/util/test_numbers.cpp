@@ -61,3 +61,10 @@ TEST_CASE("fmt_exact prints the shortest text that reads back exactly") {
   CHECK(lf::fmt_exact(NAN) == "nan");
   CHECK(lf::fmt_exact(-INFINITY) == "-inf");
 }
+
+TEST_CASE("integer ranges are described in full") {
+  CHECK(lf::NumberRange{500, 1e6, true}.describe() == "an integer 500..1000000");
+  CHECK(lf::NumberRange{0, 1e4}.describe() == "a number 0..10000");
+  CHECK(lf::NumberRange{0, HUGE_VAL, false, true}.describe() == "a number > 0");
+  CHECK(lf::NumberRange{-HUGE_VAL, HUGE_VAL}.describe() == "a number");
+}

@@ -1,6 +1,7 @@
 // The lenslet image and its ground truth (shared/spec/synthetic.md).
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -79,7 +80,7 @@ GroundTruth ground_truth(const Scene& scene) {
   return gt;
 }
 
-SynthResult generate(const Scene& scene) {
+SynthResult generate(const Scene& scene, const std::function<void(double)>& progress) {
   SynthResult out;
   out.truth = ground_truth(scene);  // validates
   const detail::Model model(scene);
@@ -97,6 +98,7 @@ SynthResult generate(const Scene& scene) {
     for (int c = 0; c < w; ++c)
       vig[size_t(r) * w + c] = vignetting_factor(scene.vignetting, w, h, r, c);
   Image& img = out.lf.image;
+  std::atomic<int> rows_done{0};
   tbb::parallel_for(0, scene.rows, [&](int i) {
     double v[4];
     for (int j = 0; j < scene.cols; ++j) {
@@ -120,15 +122,17 @@ SynthResult generate(const Scene& scene) {
           }
         }
     }
+    if (progress) progress(double(++rows_done) / scene.rows);
   });
   return out;
 }
 
-ImageF render_all_in_focus(const Scene& scene, int scale) {
+ImageF render_all_in_focus(const Scene& scene, int scale, const std::function<void(double)>& progress) {
   validate(scene);
   const detail::Model model(scene);
   const int S = std::max(1, scale), C = scene.channels;
   ImageF out(scene.cols * S, scene.rows * S, C);
+  std::atomic<int> rows_done{0};
   tbb::parallel_for(0, out.height, [&](int y) {
     double v[4];
     const double wy = detail::world(y / S, y % S, S);
@@ -136,6 +140,7 @@ ImageF render_all_in_focus(const Scene& scene, int scale) {
       detail::to_channels(model.world_point(detail::world(x / S, x % S, S), wy), C, v);
       for (int ch = 0; ch < C; ++ch) out.at(x, y, ch) = float(std::clamp(v[ch], 0.0, 1.0));
     }
+    if (progress) progress(double(++rows_done) / out.height);
   });
   return out;
 }

@@ -23,6 +23,10 @@ bool NumberRange::contains(double v) const {
 
 std::string NumberRange::describe() const {
   const std::string kind = integer ? "an integer " : "a number ";
+  // Integer bounds in full ("1000000", not "1e+06").
+  auto fmt_exact = [this](double v) {
+    return integer && std::abs(v) < 9e18 ? std::to_string(static_cast<long long>(v)) : lf::fmt_exact(v);
+  };
   if (std::isinf(hi) && std::isinf(lo)) return integer ? "an integer" : "a number";
   if (std::isinf(hi)) return kind + (lo_open ? "> " : ">= ") + fmt_exact(lo);
   if (lo_open) return kind + "> " + fmt_exact(lo) + " and <= " + fmt_exact(hi);

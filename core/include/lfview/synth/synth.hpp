@@ -4,6 +4,7 @@
 // back; each layer has a patch size (its disparity), a procedural texture and
 // a coverage mask in world units (one unit = one micro-image pitch).
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,13 +85,15 @@ struct SynthResult {
 
 // The lenslet image by the forward model (multi-threaded, deterministic: the
 // same scene gives the same bytes on any schedule) and its ground truth.
-SynthResult generate(const Scene& scene);
+// `progress`, when given, gets the done share 0..1 from any thread.
+SynthResult generate(const Scene& scene, const std::function<void(double)>& progress = {});
 GroundTruth ground_truth(const Scene& scene);
 
 // The all-in-focus ground truth at `scale` output pixels per MI, float [0, 1],
 // the scene's channels, (cols * scale) x (rows * scale). No noise, no
 // vignetting, no dead MIs: the ideal image the renderers aim for.
-ImageF render_all_in_focus(const Scene& scene, int scale);
+ImageF render_all_in_focus(const Scene& scene, int scale,
+                           const std::function<void(double)>& progress = {});
 
 // The largest patch size that ground truth K can take in the scene.
 int max_patch(const Scene& scene);
