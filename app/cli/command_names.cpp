@@ -33,7 +33,8 @@ std::string command_in(int argc, char** argv, const std::vector<std::string>& co
   return "";
 }
 
-std::string unknown_command_message(int argc, char** argv, const std::vector<std::string>& commands) {
+std::string unknown_command_message(int argc, char** argv,
+                                    const std::vector<std::string>& commands) {
   if (argc < 2) return "";
   const std::string word = argv[1];
   if (word.empty() || word[0] == '-' || is_command(word, commands)) return "";

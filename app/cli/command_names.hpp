@@ -12,7 +12,8 @@ std::string command_in(int argc, char** argv, const std::vector<std::string>& co
 // When argv[1] is neither an option nor a command: "unknown command 'rendr';
 // did you mean 'render'?" (or the list of commands when none is close).
 // Empty when argv[1] is fine.
-std::string unknown_command_message(int argc, char** argv, const std::vector<std::string>& commands);
+std::string unknown_command_message(int argc, char** argv,
+                                    const std::vector<std::string>& commands);
 
 // A message without a library's bracketed tag ("[json.exception.parse_error.101] parse
 // error at line 1" -> "parse error at line 1"), wherever the tag sits.

@@ -3,7 +3,6 @@
 // so they run on the text as typed, before CLI11 converts it: the checking
 // itself is lf::parse_number (core), the one place every command uses.
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 
 #include "lfview/util/numbers.hpp"

@@ -7,7 +7,9 @@
 namespace lfapp {
 
 Progress::Progress(std::string command, bool quiet)
-    : prefix_("lfview " + std::move(command) + ": "), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) != 0) {}
+    : prefix_("lfview " + std::move(command) + ": "),
+      quiet_(quiet),
+      terminal_(::isatty(STDERR_FILENO) != 0) {}
 
 void Progress::stage(const std::string& what) {
   if (quiet_) return;
@@ -37,7 +39,8 @@ void Progress::done() {
   if (quiet_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "%s%sdone in %.1f s\n", terminal_ && !stage_.empty() ? "\n" : "", prefix_.c_str(), s);
+  std::fprintf(stderr, "%s%sdone in %.1f s\n", terminal_ && !stage_.empty() ? "\n" : "",
+               prefix_.c_str(), s);
   stage_.clear();
 }
 

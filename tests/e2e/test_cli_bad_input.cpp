@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void check_one_line_error(const std::vector<std::string>& args, const std::vector<std::string>& message_has) {
+void check_one_line_error(const std::vector<std::string>& args,
+                          const std::vector<std::string>& message_has) {
   std::string cmdline;
   for (const auto& a : args) cmdline += a + " ";
   INFO("lfview " << cmdline);
@@ -37,8 +38,10 @@ TEST_CASE("a directory given as an input file is named as such") {
   check_one_line_error({"synth", d, "-o", out}, {"SCENE '" + d + "': is a directory"});
   check_one_line_error({"vote", d, "--print-schedule"}, {"SESSION '" + d + "': is a directory"});
   check_one_line_error({"batch", d, "-o", dir + "/stimuli"}, {"PLAN '" + d + "': is a directory"});
-  check_one_line_error({"render", "demo", "--algo", "dm", "--kmap", d, "-o", out}, {"--kmap '" + d + "'"});
-  check_one_line_error({"shot", "--script", d, "-o", out}, {"--script '" + d + "': is a directory"});
+  check_one_line_error({"render", "demo", "--algo", "dm", "--kmap", d, "-o", out},
+                       {"--kmap '" + d + "'"});
+  check_one_line_error({"shot", "--script", d, "-o", out},
+                       {"--script '" + d + "': is a directory"});
   CHECK_FALSE(fs::exists(out));
   CHECK_FALSE(fs::exists(dir + "/stimuli"));
 }
@@ -47,15 +50,18 @@ TEST_CASE("a directory as -o is refused before the work, and so is a missing fol
   const std::string dir = lftest::scratch_dir("bad_input_out");
   const std::string d = dir + "/d.png";
   fs::create_directory(d);
-  check_one_line_error({"render", "demo", "-o", d}, {"-o '" + d + "': cannot write: it is a directory"});
+  check_one_line_error({"render", "demo", "-o", d},
+                       {"-o '" + d + "': cannot write: it is a directory"});
   check_one_line_error({"synth", "plane", "-o", d}, {"-o '" + d + "'", "is a directory"});
   fs::create_directory(dir + "/d.csv");
   check_one_line_error({"depth", "demo", "-o", dir + "/d.csv"}, {"is a directory"});
   check_one_line_error({"shot", "-o", d}, {"-o '" + d + "'", "is a directory"});
-  check_one_line_error({"render", "demo", "-o", dir + "/nodir/x.png"}, {"the folder '" + dir + "/nodir' does not exist"});
+  check_one_line_error({"render", "demo", "-o", dir + "/nodir/x.png"},
+                       {"the folder '" + dir + "/nodir' does not exist"});
   check_one_line_error({"synth", "plane", "-o", dir + "/nodir/x.png"}, {"does not exist"});
   lftest::write_text(dir + "/file", "x");
-  check_one_line_error({"analyze", std::string(LFVIEW_SOURCE_DIR) + "/examples/analysis/votes.csv", "-o", dir + "/file"},
+  check_one_line_error({"analyze", std::string(LFVIEW_SOURCE_DIR) + "/examples/analysis/votes.csv",
+                        "-o", dir + "/file"},
                        {"-o '" + dir + "/file': cannot write: it is a file; expected a folder"});
   CHECK(fs::is_empty(d));
   CHECK_FALSE(fs::exists(dir + "/x-k.csv"));
@@ -64,12 +70,17 @@ TEST_CASE("a directory as -o is refused before the work, and so is a missing fol
 TEST_CASE("synth: nan, inf and 0 are refused with the valid range") {
   const std::string dir = lftest::scratch_dir("bad_input_synth");
   const std::string out = dir + "/s.png";
-  check_one_line_error({"synth", "plane", "--noise", "nan", "-o", out}, {"--noise nan: must be a number 0..10000"});
-  check_one_line_error({"synth", "plane", "--noise", "inf", "-o", out}, {"--noise inf: must be a number 0..10000"});
+  check_one_line_error({"synth", "plane", "--noise", "nan", "-o", out},
+                       {"--noise nan: must be a number 0..10000"});
+  check_one_line_error({"synth", "plane", "--noise", "inf", "-o", out},
+                       {"--noise inf: must be a number 0..10000"});
   check_one_line_error({"synth", "plane", "--noise", "-1", "-o", out}, {"--noise -1"});
-  check_one_line_error({"synth", "plane", "--vignetting", "nan", "-o", out}, {"--vignetting nan: must be a number 0..1"});
-  check_one_line_error({"synth", "plane", "--scale", "0", "-o", out}, {"--scale 0: must be an integer 1..4096"});
-  check_one_line_error({"synth", "plane", "--seed", "1e30", "-o", out}, {"--seed 1e30: must be an integer"});
+  check_one_line_error({"synth", "plane", "--vignetting", "nan", "-o", out},
+                       {"--vignetting nan: must be a number 0..1"});
+  check_one_line_error({"synth", "plane", "--scale", "0", "-o", out},
+                       {"--scale 0: must be an integer 1..4096"});
+  check_one_line_error({"synth", "plane", "--seed", "1e30", "-o", out},
+                       {"--seed 1e30: must be an integer"});
   check_one_line_error({"synth", "plane", "--mi", "1e300", "-o", out}, {"--mi '1e300'"});
   CHECK_FALSE(fs::exists(out));
   // The message stays short: no 300-digit number.
@@ -98,10 +109,12 @@ TEST_CASE("vote: the session is checked before the display") {
 
 TEST_CASE("vote --print-schedule checks the votes file's folder") {
   const auto f = lftest::make_vote_fixture("bad-input-vote-nodir");
-  check_one_line_error({"vote", f.session_path, "--print-schedule", "--votes", f.dir + "/nodir/votes.csv"},
-                       {"--votes '" + f.dir + "/nodir/votes.csv'", "does not exist"});
+  check_one_line_error(
+      {"vote", f.session_path, "--print-schedule", "--votes", f.dir + "/nodir/votes.csv"},
+      {"--votes '" + f.dir + "/nodir/votes.csv'", "does not exist"});
   fs::create_directory(f.dir + "/v.csv");
-  check_one_line_error({"vote", f.session_path, "--print-schedule", "--votes", f.dir + "/v.csv"}, {"is a directory"});
+  check_one_line_error({"vote", f.session_path, "--print-schedule", "--votes", f.dir + "/v.csv"},
+                       {"is a directory"});
   CHECK_FALSE(fs::exists(f.dir + "/nodir"));
 }
 
@@ -110,17 +123,19 @@ TEST_CASE("vote --print-schedule prints the schedule of a finished participant")
   {
     lf::PreparedVote p = lf::prepare_vote({f.session_path, "ann", {}, "", {}, nullptr});
     for (const lf::Trial& t : p.schedule)
-      REQUIRE(p.votes->save({p.participant, p.session->name, p.version, t.label, t.pair_id, lf::order_name(t.order),
-                             t.left->path, t.right->path, 1, 100, "x"}));
+      REQUIRE(p.votes->save({p.participant, p.session->name, p.version, t.label, t.pair_id,
+                             lf::order_name(t.order), t.left->path, t.right->path, 1, 100, "x"}));
   }
-  const auto r = lftest::run_lfview({"vote", f.session_path, "--participant", "ann", "--print-schedule"});
+  const auto r =
+      lftest::run_lfview({"vote", f.session_path, "--participant", "ann", "--print-schedule"});
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("participant ann, version 1") != std::string::npos);
   CHECK(r.out.find("finished (all 5 voted)") != std::string::npos);
   CHECK(r.out.find("trial,test,pair_id,order,left,right\n") != std::string::npos);
   // Voting itself still refuses: there is nothing left to vote.
-  const auto v = lftest::run_lfview({"vote", f.session_path, "--participant", "ann", "--script", "/dev/null"});
+  const auto v =
+      lftest::run_lfview({"vote", f.session_path, "--participant", "ann", "--script", "/dev/null"});
   CHECK(v.exit_code == 2);
   CHECK(v.err.find("has already voted all 5") != std::string::npos);
 }

@@ -43,16 +43,19 @@ TEST_CASE("every message carries one prefix, the command's") {
 }
 
 TEST_CASE("messages carry no library's exception tag") {
-  CHECK(lfapp::without_library_tag("s.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1") ==
+  CHECK(lfapp::without_library_tag(
+            "s.json: not valid JSON: [json.exception.parse_error.101] parse error at line 1") ==
         "s.json: not valid JSON: parse error at line 1");
-  CHECK(lfapp::without_library_tag("[json.exception.out_of_range.406] number overflow") == "number overflow");
+  CHECK(lfapp::without_library_tag("[json.exception.out_of_range.406] number overflow") ==
+        "number overflow");
   CHECK(lfapp::without_prefix("lfview: lfview vote: no display") == "no display");
   CHECK(lfapp::without_prefix("--ps 3: lfview") == "--ps 3: lfview");
 }
 
 TEST_CASE("info FILE without --mi prints the image's size, channels and depth") {
   const std::string dir = lftest::scratch_dir("cli_info_plain");
-  REQUIRE(lftest::run_lfview({"render", "demo", "--algo", "ssp", "--ps", "5", "--bits", "16", "-o", dir + "/a.png"})
+  REQUIRE(lftest::run_lfview({"render", "demo", "--algo", "ssp", "--ps", "5", "--bits", "16", "-o",
+                              dir + "/a.png"})
               .exit_code == 0);
   const auto r = lftest::run_lfview({"info", dir + "/a.png"});
   INFO(r.err);

@@ -113,3 +113,18 @@ TEST_CASE("render and info succeed on valid input") {
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("18 rows x 21 cols") != std::string::npos);  // 224x168 with 10.5x9.25 from (1, 2)
 }
+
+TEST_CASE("render --algo db with a tiny sigma is the sigma -> 0 limit, not a black picture") {
+  // Issue 16, finding 6: DB gave NaN (written as black) below sigma ~1e-154.
+  const std::string dir = lftest::scratch_dir("cli_db_sigma");
+  for (const char* s : {"1e-160", "1e-300", "1e-6"}) {
+    const auto r = lftest::run_lfview({"render", "demo", "--algo", "db", "--sigma", s, "-o", dir + "/" + s + ".png"});
+    INFO(s << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+  }
+  const lf::ImageF limit = lf::to_float(lf::load_image(dir + "/1e-6.png"));
+  for (const char* s : {"1e-160", "1e-300"}) {
+    INFO(s);
+    CHECK(lf::max_abs_difference(lf::to_float(lf::load_image(dir + "/" + s + ".png")), limit) <= 1.0 / 255);
+  }
+}

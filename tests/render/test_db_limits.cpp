@@ -14,7 +14,8 @@
 
 namespace {
 
-constexpr double kSigmas[] = {1e-300, 1e-160, 1e-154, 1e-12, 1e-6, 1e-3, 0.1, 1.0, 8.0, 1e3, 1e6, 1e12, 1e160, 1e300};
+constexpr double kSigmas[] = {1e-300, 1e-160, 1e-154, 1e-12, 1e-6, 1e-3,  0.1,
+                              1.0,    8.0,    1e3,    1e6,   1e12, 1e160, 1e300};
 
 bool all_finite(const lf::ImageF& im) {
   for (float v : im.pixels)
@@ -65,8 +66,8 @@ TEST_CASE("DB tends to DM as sigma -> 0 and to the plain mean as sigma -> inf") 
   // the nearest contribution of every output pixel is its own MI's (DM), and
   // with equal weights a pixel is the plain mean of the MIs reaching it.
   const int rows = 3, cols = 4;
-  const lf::LightField lf = lftest::scene_from(rows, cols, 15, 1, 8,
-                                               [](int i, int j, int, int, int) { return 20 + 60 * i + 15 * j; });
+  const lf::LightField lf = lftest::scene_from(
+      rows, cols, 15, 1, 8, [](int i, int j, int, int, int) { return 20 + 60 * i + 15 * j; });
   lf::DisparityMap k = random_map(rows, cols, 3, 5);
   for (int& v : k.k) v = 2 * v + 1;  // odd: DB's cell size (max odd P) is then DM's (max P)
   const lf::ImageF dm = lf::reference::render_dm(lf, k, {});

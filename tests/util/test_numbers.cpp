@@ -33,8 +33,8 @@ TEST_CASE("parse_number accepts numbers in range, as typed") {
 
 TEST_CASE("parse_number refuses nan, inf, overflow, junk and out-of-range values with the range") {
   const lf::NumberRange r{0, 10};
-  for (const char* bad : {"nan", "-nan", "inf", "-inf", "infinity", "1e400", "", " 1", "1 ", "1x", "0x1p3", "abc",
-                          "-1", "10.0000001", "3e9"}) {
+  for (const char* bad : {"nan", "-nan", "inf", "-inf", "infinity", "1e400", "", " 1", "1 ", "1x",
+                          "0x1p3", "abc", "-1", "10.0000001", "3e9"}) {
     INFO(bad);
     const std::string e = error_of(bad, r);
     CHECK(e == std::string("--x ") + bad + ": must be a number 0..10");
@@ -47,10 +47,14 @@ TEST_CASE("parse_number refuses nan, inf, overflow, junk and out-of-range values
 TEST_CASE("parse_integer converts only values that are in range") {
   CHECK(lf::parse_integer("--x", "7", 1, 9) == 7);
   CHECK(lf::parse_integer("--x", "1e3", 1, 4096) == 1000);
-  CHECK(lf::parse_integer("--x", "9223372036854775807", 0, 9223372036854775807LL) == 9223372036854775807LL);
-  for (const char* bad : {"3e9", "2147483648", "1e300", "99999999999999999999", "0", "1.5", "nan", "inf", "0x10"}) {
+  CHECK(lf::parse_integer("--x", "9223372036854775807", 0, 9223372036854775807LL) ==
+        9223372036854775807LL);
+  for (const char* bad :
+       {"3e9", "2147483648", "1e300", "99999999999999999999", "0", "1.5", "nan", "inf", "0x10"}) {
     INFO(bad);
-    CHECK_THROWS_WITH_AS(lf::parse_integer("--x", bad, 1, 4096), (std::string("--x ") + bad + ": must be an integer 1..4096").c_str(), lf::InputError);
+    CHECK_THROWS_WITH_AS(lf::parse_integer("--x", bad, 1, 4096),
+                         (std::string("--x ") + bad + ": must be an integer 1..4096").c_str(),
+                         lf::InputError);
   }
 }
 

@@ -18,14 +18,16 @@ std::string fmt_exact(double value) {
 }
 
 bool NumberRange::contains(double v) const {
-  return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi && (!integer || v == std::floor(v));
+  return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi &&
+         (!integer || v == std::floor(v));
 }
 
 std::string NumberRange::describe() const {
   const std::string kind = integer ? "an integer " : "a number ";
   // Integer bounds in full ("1000000", not "1e+06").
   auto fmt_exact = [this](double v) {
-    return integer && std::abs(v) < 9e18 ? std::to_string(static_cast<long long>(v)) : lf::fmt_exact(v);
+    return integer && std::abs(v) < 9e18 ? std::to_string(static_cast<long long>(v))
+                                         : lf::fmt_exact(v);
   };
   if (std::isinf(hi) && std::isinf(lo)) return integer ? "an integer" : "a number";
   if (std::isinf(hi)) return kind + (lo_open ? "> " : ">= ") + fmt_exact(lo);
@@ -47,7 +49,8 @@ double parse_number(const std::string& option, const std::string& text, const Nu
   return v;
 }
 
-long long parse_integer(const std::string& option, const std::string& text, long long lo, long long hi) {
+long long parse_integer(const std::string& option, const std::string& text, long long lo,
+                        long long hi) {
   const NumberRange range{double(lo), double(hi), true};
   // Plain digits are read exactly (seeds go beyond 2^53); "1e3" goes through
   // parse_number and is converted only once it is known to be in range.
@@ -61,7 +64,8 @@ long long parse_integer(const std::string& option, const std::string& text, long
   if (r.ec == std::errc::result_out_of_range)
     throw InputError(option + " " + text + ": must be " + range.describe());
   const double d = parse_number(option, text, range);
-  if (d < -9.2e18 || d > 9.2e18) throw InputError(option + " " + text + ": must be " + range.describe());
+  if (d < -9.2e18 || d > 9.2e18)
+    throw InputError(option + " " + text + ": must be " + range.describe());
   return static_cast<long long>(d);
 }
 

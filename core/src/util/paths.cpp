@@ -29,7 +29,8 @@ void require_input_file(const std::string& what, const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (!fs::exists(st)) throw InputError(what + " '" + path + "': cannot open: no such file");
-  if (fs::is_directory(st)) throw InputError(what + " '" + path + "': is a directory; expected a file");
+  if (fs::is_directory(st))
+    throw InputError(what + " '" + path + "': is a directory; expected a file");
 }
 
 void require_output_file(const std::string& what, const std::string& path) {

@@ -25,7 +25,8 @@ struct NumberRange {
 double parse_number(const std::string& option, const std::string& text, const NumberRange& range);
 
 // parse_number for integer ranges, converted once the range is checked.
-long long parse_integer(const std::string& option, const std::string& text, long long lo, long long hi);
+long long parse_integer(const std::string& option, const std::string& text, long long lo,
+                        long long hi);
 
 // Shortest text that reads back as exactly `value` ("64.0000001", "1e-160"):
 // how messages print a number the user typed.
