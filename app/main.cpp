@@ -1,6 +1,5 @@
 // lfview: render, inspect and test focused-plenoptic (plenoptic 2.0) light fields.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -30,7 +29,8 @@ int main(int argc, char** argv) {
   lfapp::register_view(app);
   lfapp::register_shot(app);
   std::vector<std::string> commands;
-  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(c->get_name());
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
+    commands.push_back(c->get_name());
   // Every message has one prefix: "lfview render: ...", or "lfview: ..." outside a command.
   const std::string command = lfapp::command_in(argc, argv, commands);
   const std::string prefix = command.empty() ? "lfview" : "lfview " + command;
@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
     message = lfapp::without_prefix(lfapp::without_library_tag(message));
     std::fprintf(stderr, "%s: %s%s\n", prefix.c_str(), message.c_str(), tail);
   };
-  if (const std::string unknown = lfapp::unknown_command_message(argc, argv, commands); !unknown.empty()) {
+  if (const std::string unknown = lfapp::unknown_command_message(argc, argv, commands);
+      !unknown.empty()) {
     say(unknown);
     return 2;
   }

@@ -90,19 +90,25 @@ void register_analyze(CLI::App& app) {
   cmd->add_flag("--skip-bad-rows", o->skip_bad_rows,
                 "Skip malformed rows (listed on stderr and in the report) instead of refusing; "
                 "default: refuse.");
-  integer_in(cmd->add_option(
-      "--bootstrap", o->bootstrap,
-      "Bootstrap resamples of participants for the 95 % JOD confidence intervals, at least 500; "
-      "default 1000."), 500, 1000000);
-  integer_in(cmd->add_option("--seed", o->seed,
-                  "Seed of the bootstrap (the report is reproducible from it); default 1."), 0, std::numeric_limits<long long>::max());
-  number_in(cmd->add_option(
-      "--min-consistency", o->min_consistency,
-      "Flag participants whose XY/YX consistency (share of pairs voted with the same sign in both "
-      "orders) is below this, 0..1; default 0.5."), {0, 1});
-  number_in(cmd->add_option(
-      "--outlier-dist", o->outlier_dist,
-      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."), kPositive);
+  integer_in(cmd->add_option("--bootstrap", o->bootstrap,
+                             "Bootstrap resamples of participants for the 95 % JOD confidence "
+                             "intervals, at least 500; "
+                             "default 1000."),
+             500, 1000000);
+  integer_in(
+      cmd->add_option("--seed", o->seed,
+                      "Seed of the bootstrap (the report is reproducible from it); default 1."),
+      0, std::numeric_limits<long long>::max());
+  number_in(cmd->add_option("--min-consistency", o->min_consistency,
+                            "Flag participants whose XY/YX consistency (share of pairs voted with "
+                            "the same sign in both "
+                            "orders) is below this, 0..1; default 0.5."),
+            {0, 1});
+  number_in(
+      cmd->add_option(
+          "--outlier-dist", o->outlier_dist,
+          "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."),
+      kPositive);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });

@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "lfview/util/paths.hpp"
 #include "cli/number_options.hpp"
 #include "lfview/study/batch.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {
@@ -28,7 +28,9 @@ void register_batch(CLI::App& app) {
                   "Stimuli folder: images/, manifest.json and session.json are written there. "
                   "Running again keeps finished images and renders only what changed.")
       ->required();
-  integer_in(cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core."), 0, 256);
+  integer_in(
+      cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core."),
+      0, 256);
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines.");
   cmd->callback([o] {
     lf::require_input_file("PLAN", o->plan);

@@ -5,11 +5,11 @@
 
 #include "bench/bench.hpp"
 #include "cli/commands.hpp"
-#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/number_options.hpp"
+#include "lfview/synth/scene_json.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
-#include "lfview/synth/scene_json.hpp"
 
 namespace lfapp {
 namespace {
@@ -104,7 +104,8 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--algo", c->algos,
                   "Comma-separated algorithms to bench (av,ssp,sspb,dm,db). Default: all.");
   integer_in(cmd->add_option("--repeats", c->repeats,
-                  "Timed runs per case (the median is reported). Default 5, --quick 3."), 1, 1000);
+                             "Timed runs per case (the median is reported). Default 5, --quick 3."),
+             1, 1000);
   cmd->add_option("--ref-crop", c->ref_crop,
                   "Rows,cols of micro images the reference implementation runs on. Default 4,6.")
       ->delimiter(',')

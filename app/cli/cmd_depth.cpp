@@ -5,15 +5,15 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/number_options.hpp"
 #include "cli/progress.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
+#include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
-#include "lfview/image/image_io.hpp"
-#include "lfview/render/reference.hpp"
 
 namespace lfapp {
 namespace {
@@ -38,18 +38,23 @@ void register_depth(CLI::App& app) {
                                      "Estimate the patch-size (disparity) map K, one integer per "
                                      "micro image, and print its statistics.");
   add_light_field_options(cmd, o->lf);
-  integer_in(cmd->add_option("--block", o->block,
-                  "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
-                  "odd size <= 3/8 "
-                  "of the MI (27 for 74-pixel MIs)."), 1, kMaxPixelSize);
-  number_in(cmd->add_option(
-      "--alpha", o->alpha,
-      "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. 16); 0 is the plain "
-      "model. Default 0.0625."), {0, HUGE_VAL});
   integer_in(cmd->add_option(
-      "--max-disparity", o->max_disparity,
-      "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-      "disparities. Default: every candidate (the spec)."), 0, kMaxPixelSize);
+                 "--block", o->block,
+                 "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
+                 "odd size <= 3/8 "
+                 "of the MI (27 for 74-pixel MIs)."),
+             1, kMaxPixelSize);
+  number_in(cmd->add_option("--alpha", o->alpha,
+                            "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. "
+                            "16); 0 is the plain "
+                            "model. Default 0.0625."),
+            {0, HUGE_VAL});
+  integer_in(
+      cmd->add_option(
+          "--max-disparity", o->max_disparity,
+          "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
+          "disparities. Default: every candidate (the spec)."),
+      0, kMaxPixelSize);
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
@@ -77,12 +82,12 @@ void register_depth(CLI::App& app) {
     p = lf::resolve(lf.grid, p);
     const auto t0 = std::chrono::steady_clock::now();
     Progress progress("depth", o->quiet);
-    progress.stage("estimating " + std::to_string(lf.grid.rows()) + "x" + std::to_string(lf.grid.cols()) +
-                   " micro images");
+    progress.stage("estimating " + std::to_string(lf.grid.rows()) + "x" +
+                   std::to_string(lf.grid.cols()) + " micro images");
     lf::EstimateHooks hooks;
     hooks.progress = progress.share();
-    const lf::DisparityMap k =
-        o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p, hooks);
+    const lf::DisparityMap k = o->reference ? lf::reference::estimate_disparity(lf, p)
+                                            : lf::estimate_disparity(lf, p, hooks);
     progress.done();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

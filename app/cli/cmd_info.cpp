@@ -12,13 +12,16 @@ namespace lfapp {
 
 void register_info(CLI::App& app) {
   auto opts = std::make_shared<LightFieldOptions>();
-  CLI::App* cmd = app.add_subcommand("info", "Print the image size, channels and bit depth of a light field, and with --mi its micro-image grid.");
+  CLI::App* cmd = app.add_subcommand("info",
+                                     "Print the image size, channels and bit depth of a light "
+                                     "field, and with --mi its micro-image grid.");
   add_light_field_options(cmd, *opts, false);
   cmd->callback([opts] {
     if (opts->file != "demo" && opts->mi.empty()) {
       // Without --mi there is no grid: the image's header says the rest.
       lf::require_input_file("FILE", opts->file);
-      if (!opts->offset.empty()) throw lf::InputError("--offset: applies with --mi only (the grid's origin)");
+      if (!opts->offset.empty())
+        throw lf::InputError("--offset: applies with --mi only (the grid's origin)");
       const lf::ImageHeader h = lf::probe_image(opts->file);
       std::printf("file:        %s\n", opts->file.c_str());
       std::printf("size:        %d x %d pixels\n", h.width, h.height);

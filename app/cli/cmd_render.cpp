@@ -7,12 +7,12 @@
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
 #include "cli/number_options.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/util/paths.hpp"
 #include "lfview/util/format.hpp"
-#include "lfview/image/image_io.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {
@@ -38,28 +38,45 @@ void register_render(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render a light field to a 2D image with one of the thesis's algorithms.");
   add_light_field_options(cmd, o->lf);
   cmd->add_option("--algo", o->algo, "Algorithm: av, ssp, sspb, dm or db. Default sspb.")->capture_default_str();
-  integer_in(cmd->add_option("--ps", o->patch,
-                  "Patch size PS (SSP: 1..MI size; SSPB: odd). Default the largest odd size <= MI/5."), 1, kMaxPixelSize);
-  integer_in(cmd->add_option("--ws", o->window,
-                  "SSPB window size WS, odd, PS..MI size. Default PS x 1.5 rounded down to odd (eq. 31)."), 1, kMaxPixelSize);
-  number_in(cmd->add_option("--sigma", o->sigma, "Gaussian sigma of the blending window, both axes. Default 8."), kPositive);
-  CLI::Option* sx = number_in(cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma)."), kPositive);
-  CLI::Option* sy = number_in(cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma)."), kPositive);
+  integer_in(
+      cmd->add_option(
+          "--ps", o->patch,
+          "Patch size PS (SSP: 1..MI size; SSPB: odd). Default the largest odd size <= MI/5."),
+      1, kMaxPixelSize);
+  integer_in(
+      cmd->add_option(
+          "--ws", o->window,
+          "SSPB window size WS, odd, PS..MI size. Default PS x 1.5 rounded down to odd (eq. 31)."),
+      1, kMaxPixelSize);
+  number_in(cmd->add_option("--sigma", o->sigma,
+                            "Gaussian sigma of the blending window, both axes. Default 8."),
+            kPositive);
+  CLI::Option* sx = number_in(
+      cmd->add_option("--sigma-x", o->sigma_x, "Horizontal sigma (overrides --sigma)."), kPositive);
+  CLI::Option* sy = number_in(
+      cmd->add_option("--sigma-y", o->sigma_y, "Vertical sigma (overrides --sigma)."), kPositive);
   integer_in(cmd->add_option("--block", o->block,
-                  "DM/DB: odd block size B of the disparity estimation, 1..MI size. Default the largest odd "
-                  "size <= 3/8 of the MI (27 for 74-pixel MIs)."), 1, kMaxPixelSize);
+                             "DM/DB: odd block size B of the disparity estimation, 1..MI size. "
+                             "Default the largest odd "
+                             "size <= 3/8 of the MI (27 for 74-pixel MIs)."),
+             1, kMaxPixelSize);
   number_in(cmd->add_option("--alpha", o->alpha,
-                  "DM/DB: regularisation alpha >= 0 of the estimation (eq. 16); 0 is the plain model. Default 0.0625."),
+                            "DM/DB: regularisation alpha >= 0 of the estimation (eq. 16); 0 is the "
+                            "plain model. Default 0.0625."),
             {0, HUGE_VAL});
   number_in(cmd->add_option("--wsp", o->wsp,
-                  "DB: window size percentage, a factor 1..64: each window is its patch size times WSP, rounded "
-                  "down to odd. Default 2."), {1, 64});
+                            "DB: window size percentage, a factor 1..64: each window is its patch "
+                            "size times WSP, rounded "
+                            "down to odd. Default 2."),
+            {1, 64});
   cmd->add_option("--kmap", o->kmap,
                   "DM/DB: render from this patch-size map (CSV from `lfview depth`) instead of estimating; "
                   "--block, --alpha and --max-disparity are then unused.");
   integer_in(cmd->add_option("--max-disparity", o->max_disparity,
-                  "DM/DB: search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-                  "disparities. Default: every candidate (the spec)."), 0, kMaxPixelSize);
+                             "DM/DB: search disparities 0..N only. Faster, but CHANGES the map "
+                             "wherever the scene has larger "
+                             "disparities. Default: every candidate (the spec)."),
+             0, kMaxPixelSize);
   cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")->check(CLI::IsMember({8, 16}));
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
@@ -80,7 +97,8 @@ void register_render(CLI::App& app) {
     s.wsp = o->wsp;
     s.max_disparity = o->max_disparity;
     if (cmd->count("--block") && (o->block < 1 || o->block % 2 == 0))
-      throw lf::InputError("--block " + std::to_string(o->block) + ": the block size must be odd and >= 1");
+      throw lf::InputError("--block " + std::to_string(o->block) +
+                           ": the block size must be odd and >= 1");
     const bool all_in_focus = s.algorithm == lf::Algorithm::DM || s.algorithm == lf::Algorithm::DB;
     if (!o->kmap.empty() && !all_in_focus)
       throw lf::InputError("--kmap '" + o->kmap + "': a patch-size map applies to --algo dm and db only");

@@ -11,10 +11,10 @@
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/headless_session.hpp"
-#include "lfview/util/error.hpp"
-#include "lfview/util/paths.hpp"
 #include "lfview/image/image_compare.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {
@@ -96,11 +96,15 @@ void register_shot(CLI::App& app) {
       "--update", o->update,
       "Write the shot over the --reference file instead of comparing (after looking at it!).");
   number_in(cmd->add_option("--threshold", o->tolerance.threshold,
-                  "8-bit steps a sample may differ without counting. Default 1."), {0, 65535});
-  number_in(cmd->add_option("--max-share", o->tolerance.max_share_over,
-                  "Share of pixels that may exceed the threshold. Default 0.0002 (0.02%)."), {0, 1});
+                            "8-bit steps a sample may differ without counting. Default 1."),
+            {0, 65535});
+  number_in(
+      cmd->add_option("--max-share", o->tolerance.max_share_over,
+                      "Share of pixels that may exceed the threshold. Default 0.0002 (0.02%)."),
+      {0, 1});
   number_in(cmd->add_option("--ceiling", o->tolerance.ceiling,
-                  "8-bit steps no sample may exceed. Default 3."), {0, 65535});
+                            "8-bit steps no sample may exceed. Default 3."),
+            {0, 65535});
   cmd->callback([o] {
     lf::require_output_file("-o", o->output);
     if (!o->diff.empty()) lf::require_output_file("--diff", o->diff);

@@ -7,14 +7,14 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/number_options.hpp"
 #include "cli/progress.hpp"
-#include "lfview/util/error.hpp"
-#include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {
@@ -128,14 +128,19 @@ void register_synth(CLI::App& app) {
                   "Grid origin X,Y in pixels (top-left of MI (0,0)). Default 0,0.")
       ->delimiter(',')
       ->expected(2);
-  integer_in(cmd->add_option("--seed", o->seed,
-                  "Seed of the noise; it also offsets every texture seed (1 keeps them as "
-                  "written). Default 1."), 0, std::numeric_limits<long long>::max());
+  integer_in(
+      cmd->add_option("--seed", o->seed,
+                      "Seed of the noise; it also offsets every texture seed (1 keeps them as "
+                      "written). Default 1."),
+      0, std::numeric_limits<long long>::max());
   number_in(cmd->add_option("--noise", o->noise,
-                  "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0."), {0, 1e4});
-  number_in(cmd->add_option("--vignetting", o->vignetting,
-                  "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI "
-                  "centre. Default 0."), {0, 1});
+                            "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0."),
+            {0, 1e4});
+  number_in(
+      cmd->add_option("--vignetting", o->vignetting,
+                      "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI "
+                      "centre. Default 0."),
+      {0, 1});
   cmd->add_option("--dead", o->dead,
                   "A dead micro image ROW,COL, set to black; repeat for more. Default none.");
   cmd->add_flag("--flip", o->flip,
@@ -144,11 +149,14 @@ void register_synth(CLI::App& app) {
                   "Bit depth of the lenslet and ground-truth PNGs, 8 or 16. Default 8.")
       ->check(CLI::IsMember({8, 16}));
   integer_in(cmd->add_option("--channels", o->channels,
-                  "Channels: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA. Default 3."), 1, 4);
-  integer_in(cmd->add_option("--scale", o->scale,
-                  "Ground-truth scale S, output pixels per micro image (1..4096). Default: the "
-                  "largest patch size "
-                  "in the scene (what DM and DB render at)."), 1, 4096);
+                             "Channels: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA. Default 3."),
+             1, 4);
+  integer_in(
+      cmd->add_option("--scale", o->scale,
+                      "Ground-truth scale S, output pixels per micro image (1..4096). Default: the "
+                      "largest patch size "
+                      "in the scene (what DM and DB render at)."),
+      1, 4096);
   cmd->add_option(
       "-o,--output", o->output,
       "Lenslet PNG to write; beside it go NAME-k.csv (K_true), NAME-textured.csv (1 = textured "

@@ -76,7 +76,8 @@ void register_view(CLI::App& app) {
   add_viewer_options(cmd, o->viewer, false);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 1280x800.");
   integer_in(cmd->add_option("--frames", o->frames,
-                  "Quit after this many frames (for tests). Default: run until closed."), 1, std::numeric_limits<long>::max());
+                             "Quit after this many frames (for tests). Default: run until closed."),
+             1, std::numeric_limits<long>::max());
   cmd->callback([o] { run_view(*o); });
 }
 

@@ -1,17 +1,17 @@
 // `lfview vote`: the paired-comparison kiosk (spec voting.md, docs/session-format.md).
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <cstdio>
 #include <memory>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
 #include "gl/glfw_window.hpp"
+#include "lfview/study/vote_session.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
-#include "lfview/study/vote_session.hpp"
 #include "vote/vote_input.hpp"
 #include "vote/vote_runners.hpp"
 
@@ -27,12 +27,14 @@ struct VoteOptions {
 };
 
 void print_schedule(const lf::PreparedVote& p) {
-  const std::string progress = p.first == p.schedule.size()
-                                   ? "finished (all " + std::to_string(p.schedule.size()) + " voted)"
-                                   : "resumes at " + std::to_string(p.first + 1) + " of " +
-                                         std::to_string(p.schedule.size());
-  std::printf("# session %s, participant %s, version %d, shuffle seed 0x%016llx, %s\n", p.session->name.c_str(),
-              p.participant.c_str(), p.version, (unsigned long long)p.seed, progress.c_str());
+  const std::string progress =
+      p.first == p.schedule.size()
+          ? "finished (all " + std::to_string(p.schedule.size()) + " voted)"
+          : "resumes at " + std::to_string(p.first + 1) + " of " +
+                std::to_string(p.schedule.size());
+  std::printf("# session %s, participant %s, version %d, shuffle seed 0x%016llx, %s\n",
+              p.session->name.c_str(), p.participant.c_str(), p.version, (unsigned long long)p.seed,
+              progress.c_str());
   std::printf("trial,test,pair_id,order,left,right\n");
   for (const auto& t : p.schedule)
     std::printf("%s,%s,%s,%s,%s,%s\n", t.label.c_str(), t.training ? "training" : t.test_id.c_str(),
@@ -58,15 +60,20 @@ void register_vote(CLI::App& app) {
                   "Participant ID (letters, digits, _ - .). Default: the first of P001, P002, ... not yet in the "
                   "votes file. The same ID resumes after its last recorded vote.");
   integer_in(cmd->add_option("--version", o->version,
-                  "Test version (thesis table 8). Default: the participant's recorded one, or the versions in turn "
-                  "for new participants."), 1, 1000000);
+                             "Test version (thesis table 8). Default: the participant's recorded "
+                             "one, or the versions in turn "
+                             "for new participants."),
+             1, 1000000);
   cmd->add_option("--votes", o->votes,
                   "Votes file (CSV) to append to; created with its header if missing. Default SESSION-votes.csv "
                   "beside the session file.");
   cmd->add_flag("--windowed", o->windowed, "Run in a window instead of full screen (for trying a session out).");
-  integer_in(cmd->add_option("--interstitial-ms", o->interstitial_ms,
-                  "Length of the mid-gray screen after each vote, 0..10000 ms. Default: the session's "
-                  "presentation.interstitial_ms, or 500."), 0, 10000);
+  integer_in(
+      cmd->add_option(
+          "--interstitial-ms", o->interstitial_ms,
+          "Length of the mid-gray screen after each vote, 0..10000 ms. Default: the session's "
+          "presentation.interstitial_ms, or 500."),
+      0, 10000);
   cmd->add_option("--script", o->script,
                   "Run headless (OSMesa) with input from this script file and a simulated clock, printing every "
                   "state change; for tests and dry runs (commands in app/vote/vote_script.hpp).");
@@ -102,8 +109,9 @@ void register_vote(CLI::App& app) {
       lf::VoteRequest check = req;  // a bad session is reported before the missing display
       check.dry_run = true;
       lf::prepare_vote(check);
-      throw lf::InputError("no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
-                           "headless run");
+      throw lf::InputError(
+          "no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
+          "headless run");
     }
     // A file-size limit must make write() fail (EFBIG), not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "lfview/synth/demo.hpp"
 #include "cli/number_options.hpp"
+#include "lfview/image/image_io.hpp"
+#include "lfview/synth/demo.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
-#include "lfview/image/image_io.hpp"
 
 namespace lfapp {
 
@@ -20,10 +20,15 @@ void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view
   cmd->add_option("--offset", o.offset, "Grid origin X,Y in pixels: top-left of MI (0,0), >= 0. Default 0,0.")
       ->delimiter(',')
       ->expected(2);
-  integer_in(cmd->add_option("--max-pixels", o.max_pixels, "Refuse images with more pixels than this. Default 2^28."), 1, 1000000000000)
+  integer_in(cmd->add_option("--max-pixels", o.max_pixels,
+                             "Refuse images with more pixels than this. Default 2^28."),
+             1, 1000000000000)
       ->capture_default_str();
   if (!with_view) return;
-  integer_in(cmd->add_option("--pov", o.pov, "Point of view R,C: offsets from the MI centre (0,0 is the middle). Default 0,0."), -kMaxPixelSize, kMaxPixelSize)
+  integer_in(cmd->add_option(
+                 "--pov", o.pov,
+                 "Point of view R,C: offsets from the MI centre (0,0 is the middle). Default 0,0."),
+             -kMaxPixelSize, kMaxPixelSize)
       ->delimiter(',')
       ->expected(2);
   cmd->add_flag("--flip", o.flip, "Rotate every patch by 180 degrees (Keplerian cameras). Default off.");
@@ -31,7 +36,8 @@ void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view
 
 void parse_pitch(const std::string& text, double& px, double& py) {
   auto bad = [&] {
-    return lf::InputError("--mi '" + text + "': expected a pitch P or PxQ in pixels, each 1.." + std::to_string(kMaxPixelSize) + " (e.g. 74 or 74.5x74.47)");
+    return lf::InputError("--mi '" + text + "': expected a pitch P or PxQ in pixels, each 1.." +
+                          std::to_string(kMaxPixelSize) + " (e.g. 74 or 74.5x74.47)");
   };
   const size_t x = text.find_first_of("xX");
   auto number = [&](const std::string& s) {

@@ -19,17 +19,21 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
   cmd->add_option("--offset", o.offset, "Grid origin X,Y in pixels for the files. Default 0,0.")
       ->delimiter(',')
       ->expected(2);
-  integer_in(cmd->add_option(
-         "--demo-size", o.demo_size,
-         "Size of the demo: MI pixels, rows, columns. Default 37,24,32; the thesis's is 74,72,96."), 3, 4096)
+  integer_in(cmd->add_option("--demo-size", o.demo_size,
+                             "Size of the demo: MI pixels, rows, columns. Default 37,24,32; the "
+                             "thesis's is 74,72,96."),
+             3, 4096)
       ->delimiter(',')
       ->expected(3);
   integer_in(cmd->add_option("--max-pixels", o.max_pixels,
-                  "Refuse images with more pixels than this. Default 2^28."), 1, 1000000000000);
+                             "Refuse images with more pixels than this. Default 2^28."),
+             1, 1000000000000);
   cmd->add_option("--tab", o.tab,
                   "Tab to show: lightfield, av, ssp, sspb, dm, db or depth. Default sspb.");
-  integer_in(cmd->add_option("--pov", o.pov,
-                  "Point of view R,C of the tab: offsets from the MI centre. Default 0,0."), -kMaxPixelSize, kMaxPixelSize)
+  integer_in(
+      cmd->add_option("--pov", o.pov,
+                      "Point of view R,C of the tab: offsets from the MI centre. Default 0,0."),
+      -kMaxPixelSize, kMaxPixelSize)
       ->delimiter(',')
       ->expected(2);
   cmd->add_flag("--flip", o.flip, "Rotate every patch of the tab by 180 degrees. Default off.");
@@ -51,23 +55,30 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--compare", o.compare,
                   "Split the view between the tab (A) and this tab (B). Default off.");
-  number_in(cmd->add_option("--divider", o.divider,
-                  "Where the A/B divider sits, 0.05..0.95 of the view width. Default 0.5."), {0.05, 0.95});
+  number_in(
+      cmd->add_option("--divider", o.divider,
+                      "Where the A/B divider sits, 0.05..0.95 of the view width. Default 0.5."),
+      {0.05, 0.95});
   cmd->add_option("--depth", o.depth,
                   "Show the depth map in the DM and DB tabs: on or off. Default off.")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--fullscreen", o.fullscreen,
                   "Start in full screen (only the view): on or off. Default off.")
       ->check(CLI::IsMember({"on", "off"}));
-  number_in(cmd->add_option("--zoom", o.zoom,
-                  "Zoom in screen pixels per image pixel of the tab, 1/64..64. Default: fit."), {1.0 / 64, 64});
+  number_in(
+      cmd->add_option("--zoom", o.zoom,
+                      "Zoom in screen pixels per image pixel of the tab, 1/64..64. Default: fit."),
+      {1.0 / 64, 64});
   number_in(cmd->add_option("--pan", o.pan,
-                  "Pan the view by DX,DY screen pixels after the zoom. Default 0,0."), {-1e6, 1e6})
+                            "Pan the view by DX,DY screen pixels after the zoom. Default 0,0."),
+            {-1e6, 1e6})
       ->delimiter(',')
       ->expected(2);
   if (headless)
-    number_in(cmd->add_option("--hover", o.hover,
-                    "Put the mouse at X,Y (window pixels), as for the status bar. Default: none."), {-1e6, 1e6})
+    number_in(cmd->add_option(
+                  "--hover", o.hover,
+                  "Put the mouse at X,Y (window pixels), as for the status bar. Default: none."),
+              {-1e6, 1e6})
         ->delimiter(',')
         ->expected(2);
   cmd->add_option("--script", o.script_file,

@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "lfview/util/error.hpp"
-#include "lfview/util/numbers.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/param_ranges.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
+#include "lfview/util/numbers.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {

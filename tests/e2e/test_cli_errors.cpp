@@ -43,8 +43,10 @@ TEST_CASE("render: invalid parameters are one-line errors with exit status 2") {
       {{"render", "demo", "--algo", "ssp", "--ps", "40", "-o", out}, {"--ps 40", "1..37"}},
       {{"render", "demo", "--algo", "ssp", "--ps", "0", "-o", out}, {"--ps 0", "1..65535"}},
       {{"render", "demo", "--algo", "ssp", "--ps", "-3", "-o", out}, {"--ps -3", "1..65535"}},
-      {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "8", "-o", out}, {"--ws 8", "odd", "7 (the patch"}},
-      {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "5", "-o", out}, {"--ws 5", "7 (the patch", "37"}},
+      {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "8", "-o", out},
+       {"--ws 8", "odd", "7 (the patch"}},
+      {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "5", "-o", out},
+       {"--ws 5", "7 (the patch", "37"}},
       {{"render", "demo", "--algo", "sspb", "--ps", "7", "--ws", "39", "-o", out}, {"--ws 39"}},
       {{"render", "demo", "--algo", "sspb", "--sigma", "0", "-o", out}, {"--sigma 0", "> 0"}},
       {{"render", "demo", "--algo", "sspb", "--sigma-y", "-2", "-o", out}, {"--sigma-y -2", "> 0"}},
@@ -52,9 +54,11 @@ TEST_CASE("render: invalid parameters are one-line errors with exit status 2") {
       {{"render", "demo", "--algo", "sspb", "--sigma", "nan", "-o", out}, {"--sigma", "nan"}},
       {{"render", "demo", "--algo", "ssp", "--ps", "7", "--pov", "16,0", "-o", out},
        {"--pov 16,0", "leaves the micro image", "valid rows -15..15"}},
-      {{"render", "demo", "--algo", "av", "--pov", "0,-19", "-o", out}, {"--pov 0,-19", "columns -18..18"}},
+      {{"render", "demo", "--algo", "av", "--pov", "0,-19", "-o", out},
+       {"--pov 0,-19", "columns -18..18"}},
       {{"render", "demo", "--algo", "foo", "-o", out}, {"--algo foo", "av, ssp, sspb, dm, db"}},
-      {{"render", "demo", "--mi", "2000", "-o", out}, {"--mi 2000:", "1..1184 x 1..888", "1184x888 image"}},
+      {{"render", "demo", "--mi", "2000", "-o", out},
+       {"--mi 2000:", "1..1184 x 1..888", "1184x888 image"}},
       {{"render", "demo", "--mi", "abc", "-o", out}, {"--mi 'abc'", "P or PxQ"}},
       {{"render", "demo", "--mi", "0.5", "-o", out}, {"--mi '0.5'", "1..65535"}},
       {{"render", "demo", "--offset", "-1,0", "-o", out}, {"--offset -1,0", "0..1147, 0..851"}},
@@ -66,16 +70,23 @@ TEST_CASE("render: invalid parameters are one-line errors with exit status 2") {
       {{"render", "demo", "--mi", "1500", "-o", out}, {"--mi 1500:", "1..1184 x 1..888"}},
       {{"render", "demo", "--offset", "3e9,0", "-o", out}, {"--offset 3e+09,0", "0..1147"}},
       {{"render", "demo", "--ps", "3e9", "-o", out}, {"--ps 3e9: must be an integer 1..65535"}},
-      {{"render", "demo", "--ps", "2147483648", "-o", out}, {"--ps 2147483648: must be an integer 1..65535"}},
+      {{"render", "demo", "--ps", "2147483648", "-o", out},
+       {"--ps 2147483648: must be an integer 1..65535"}},
       {{"render", "demo", "--pov", "0,3e9", "-o", out}, {"--pov 3e9", "-65535..65535"}},
-      {{"render", "demo", "--algo", "db", "--wsp", "64.0000001", "-o", out}, {"--wsp 64.0000001: must be a number 1..64"}},
-      {{"render", "demo", "--algo", "db", "--sigma", "1e400", "-o", out}, {"--sigma 1e400: must be a number > 0"}},
+      {{"render", "demo", "--algo", "db", "--wsp", "64.0000001", "-o", out},
+       {"--wsp 64.0000001: must be a number 1..64"}},
+      {{"render", "demo", "--algo", "db", "--sigma", "1e400", "-o", out},
+       {"--sigma 1e400: must be a number > 0"}},
       {{"render", "demo", "--alpha", "inf", "-o", out}, {"--alpha inf: must be a number >= 0"}},
-      {{"render", "demo", "--max-pixels", "-1", "-o", out}, {"--max-pixels -1", "1..1000000000000"}},
+      {{"render", "demo", "--max-pixels", "-1", "-o", out},
+       {"--max-pixels -1", "1..1000000000000"}},
       {{"render", png, "-o", out}, {"--mi is required", png}},
-      {{"render", png, "--mi", "11", "--algo", "ssp", "--ps", "12", "-o", out}, {"--ps 12", "1..11"}},
-      {{"render", dir + "/missing.png", "--mi", "10", "-o", out}, {"cannot open", dir + "/missing.png"}},
-      {{"render", "demo", "-o", dir + "/no/such/dir/x.png"}, {"cannot write", dir + "/no/such/dir/x.png"}},
+      {{"render", png, "--mi", "11", "--algo", "ssp", "--ps", "12", "-o", out},
+       {"--ps 12", "1..11"}},
+      {{"render", dir + "/missing.png", "--mi", "10", "-o", out},
+       {"cannot open", dir + "/missing.png"}},
+      {{"render", "demo", "-o", dir + "/no/such/dir/x.png"},
+       {"cannot write", dir + "/no/such/dir/x.png"}},
       {{"render", "demo", "--algo", "sspb"}, {"--output"}},
       {{"info", dir + "/missing.png", "--mi", "10"}, {"cannot open"}},
       {{"info", "demo", "--mi", "9", "--offset", "3e9,0"}, {"--offset 3e+09,0", "0..1175"}},
@@ -118,13 +129,15 @@ TEST_CASE("render --algo db with a tiny sigma is the sigma -> 0 limit, not a bla
   // Issue 16, finding 6: DB gave NaN (written as black) below sigma ~1e-154.
   const std::string dir = lftest::scratch_dir("cli_db_sigma");
   for (const char* s : {"1e-160", "1e-300", "1e-6"}) {
-    const auto r = lftest::run_lfview({"render", "demo", "--algo", "db", "--sigma", s, "-o", dir + "/" + s + ".png"});
+    const auto r = lftest::run_lfview(
+        {"render", "demo", "--algo", "db", "--sigma", s, "-o", dir + "/" + s + ".png"});
     INFO(s << ": " << r.err);
     REQUIRE(r.exit_code == 0);
   }
   const lf::ImageF limit = lf::to_float(lf::load_image(dir + "/1e-6.png"));
   for (const char* s : {"1e-160", "1e-300"}) {
     INFO(s);
-    CHECK(lf::max_abs_difference(lf::to_float(lf::load_image(dir + "/" + s + ".png")), limit) <= 1.0 / 255);
+    CHECK(lf::max_abs_difference(lf::to_float(lf::load_image(dir + "/" + s + ".png")), limit) <=
+          1.0 / 255);
   }
 }

@@ -4,14 +4,15 @@
 // coordinate tables, and DB's separable Gaussian weights are precomputed per
 // axis as in SSPB. A 180-degree flip before resizing equals resizing and then
 // reading the mirrored output pixel, which is what the flip does here.
+#include "lfview/render/all_in_focus.hpp"
+
 #include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <type_traits>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
-#include "lfview/render/all_in_focus.hpp"
 #include "render/relative_gauss.hpp"
 #include "render/sample_access.hpp"
 

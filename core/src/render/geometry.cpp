@@ -18,15 +18,18 @@ LensletGrid::LensletGrid(int image_width, int image_height, const GridSpec& spec
   const std::string size = std::to_string(image_width) + "x" + std::to_string(image_height);
   if (!(spec.pitch_x >= 1 && spec.pitch_x <= image_width && spec.pitch_y >= 1 &&
         spec.pitch_y <= image_height))
-    throw InputError(mi + ": the micro-image pitch must be 1.." + std::to_string(image_width) + " x 1.." +
-                     std::to_string(image_height) + " pixels (at most the " + size + " image)");
-  const double max_x = image_width - std::floor(spec.pitch_x), max_y = image_height - std::floor(spec.pitch_y);
+    throw InputError(mi + ": the micro-image pitch must be 1.." + std::to_string(image_width) +
+                     " x 1.." + std::to_string(image_height) + " pixels (at most the " + size +
+                     " image)");
+  const double max_x = image_width - std::floor(spec.pitch_x),
+               max_y = image_height - std::floor(spec.pitch_y);
   // MI (0, 0) starts at the nearest pixel of the origin.
   if (!(spec.origin_x >= 0 && std::floor(spec.origin_x + 0.5) <= max_x && spec.origin_y >= 0 &&
         std::floor(spec.origin_y + 0.5) <= max_y))
     throw InputError("--offset " + fmt_exact(spec.origin_x) + "," + fmt_exact(spec.origin_y) +
-                     ": the grid origin must be 0.." + fmt_exact(max_x) + ", 0.." + fmt_exact(max_y) + " with " +
-                     mi + " so that one whole micro image fits in the " + size + " image");
+                     ": the grid origin must be 0.." + fmt_exact(max_x) + ", 0.." +
+                     fmt_exact(max_y) + " with " + mi +
+                     " so that one whole micro image fits in the " + size + " image");
   mi_w_ = int(std::floor(spec.pitch_x));
   mi_h_ = int(std::floor(spec.pitch_y));
   // Count the MIs whose whole block lies inside the image.

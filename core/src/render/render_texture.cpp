@@ -124,8 +124,7 @@ AxisTaps axis_taps(int cells, int P, int W, int origin, bool flip, double sigma,
     // Weights relative to the largest one (the nearest window centre), with
     // the squared offsets compared as integers: sigma -> 0 tends to SSP and no
     // sigma gives 0/0 (spec section 4).
-    for (int s = 0; s < used; ++s)
-      lw[s] = detail::relative_log_gauss(q[s] - q_min, sigma);
+    for (int s = 0; s < used; ++s) lw[s] = detail::relative_log_gauss(q[s] - q_min, sigma);
     double total = 0;
     for (int s = 0; s < used; ++s) total += (lw[s] = std::exp(lw[s]));
     for (int s = 0; s < t.taps; ++s) {

@@ -1,13 +1,13 @@
 #include "lfview/study/vote_session.hpp"
 
 #include <tbb/parallel_for.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <filesystem>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
-#include <unistd.h>
+#include <filesystem>
 #include <set>
 
 #include "lfview/util/error.hpp"
@@ -125,7 +125,8 @@ PreparedVote prepare_vote(const VoteRequest& req) {
     // no write permission (the file, or the folder it would be made in).
     require_output_file("--votes", votes_path);
     const bool exists = std::filesystem::exists(votes_path);
-    const std::string target = exists ? votes_path : std::filesystem::path(votes_path).parent_path().string();
+    const std::string target =
+        exists ? votes_path : std::filesystem::path(votes_path).parent_path().string();
     if (::access(target.empty() ? "." : target.c_str(), W_OK) != 0)
       throw InputError("--votes '" + votes_path + "': cannot write: " + std::strerror(errno));
     if (exists) dry_rows = read_votes_file(votes_path);

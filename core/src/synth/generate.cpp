@@ -127,7 +127,8 @@ SynthResult generate(const Scene& scene, const std::function<void(double)>& prog
   return out;
 }
 
-ImageF render_all_in_focus(const Scene& scene, int scale, const std::function<void(double)>& progress) {
+ImageF render_all_in_focus(const Scene& scene, int scale,
+                           const std::function<void(double)>& progress) {
   validate(scene);
   const detail::Model model(scene);
   const int S = std::max(1, scale), C = scene.channels;

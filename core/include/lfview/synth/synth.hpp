@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "lfview/render/geometry.hpp"
 #include "lfview/image/image.hpp"
+#include "lfview/render/geometry.hpp"
 #include "lfview/synth/texture.hpp"
 
 namespace lf::synth {

@@ -78,9 +78,8 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
   PixelVector<double> sum(size_t(out_w) * out_h * C, 0.0), wsum(size_t(out_w) * out_h, 0.0);
   for_each_contribution([&](int i, int j, int u, int v, int x, int y, long qy, long qx) {
     const size_t k = size_t(y) * out_w + x;
-    const double w =
-        std::exp(detail::relative_log_gauss(qy - min_qy[k], p.sigma_y) +
-                 detail::relative_log_gauss(qx - min_qx[k], p.sigma_x));
+    const double w = std::exp(detail::relative_log_gauss(qy - min_qy[k], p.sigma_y) +
+                              detail::relative_log_gauss(qx - min_qx[k], p.sigma_x));
     const int r = o.row + flip_offset(u, W, p.view.flip), c = o.col + flip_offset(v, W, p.view.flip);
     for (int ch = 0; ch < C; ++ch) sum[k * C + ch] += w * mi_pixel(lf, i, j, r, c, ch);
     wsum[k] += w;
