@@ -2,7 +2,6 @@
 // what is wrong, exit status 2, checked before any work and leaving no file.
 #include <doctest/doctest.h>
 
-#include <algorithm>
 #include <filesystem>
 
 #include "lfview/study/vote_session.hpp"
@@ -13,15 +12,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// One line, exit 2, the command's prefix and every given part of the message.
 void check_one_line_error(const std::vector<std::string>& args,
                           const std::vector<std::string>& message_has) {
-  std::string cmdline;
-  for (const auto& a : args) cmdline += a + " ";
-  INFO("lfview " << cmdline);
-  const auto r = lftest::run_lfview(args);
+  const auto r = lftest::run_lfview_expecting_one_line_error(args);
   INFO("stderr: " << r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.err.rfind("lfview " + args[0] + ": ", 0) == 0);
   for (const auto& s : message_has) CHECK(r.err.find(s) != std::string::npos);
 }

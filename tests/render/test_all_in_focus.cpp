@@ -15,14 +15,6 @@ namespace {
 
 constexpr double kHalfStep = 0.5 / 255;  // half an 8-bit step
 
-lf::DisparityMap random_map(int rows, int cols, int kmax, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> dist(0, kmax);
-  lf::DisparityMap k(rows, cols);
-  for (int& v : k.k) v = dist(rng);
-  return k;
-}
-
 bool all_finite(const lf::ImageF& im) {
   for (float v : im.pixels)
     if (!std::isfinite(v)) return false;
@@ -77,7 +69,7 @@ TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random 
       const lf::LightField lf = lftest::random_scene(4, 6, 13, c.channels, c.bits, seed++);
       const lf::ViewParams v = view(1, 2, flip);
       const int fit = lf::largest_odd_block(lf.grid, v);
-      const lf::DisparityMap k = random_map(4, 6, fit - 1, seed++);
+      const lf::DisparityMap k = lftest::random_map(4, 6, fit - 1, seed++);
       const lf::DmParams dm{v};
       const lf::ImageF dm_fast = lf::render_dm(lf, k, dm);
       CHECK(lf::max_abs_difference(dm_fast, lf::reference::render_dm(lf, k, dm)) <= kHalfStep);
@@ -184,7 +176,7 @@ TEST_CASE("DB layout: odd patches, windows P*WSP rounded down to odd within the 
 TEST_CASE("DM and DB: fast within half a step of the reference on a fractional grid") {
   lf::LightField lf = lftest::random_scene(1, 1, 64, 3, 8, 32);
   lf.grid = lf::LensletGrid(64, 64, lf::GridSpec{11.5, 12.25, 0.5, 1.0});
-  const lf::DisparityMap k = random_map(lf.grid.rows(), lf.grid.cols(), 10, 5);
+  const lf::DisparityMap k = lftest::random_map(lf.grid.rows(), lf.grid.cols(), 10, 5);
   CHECK(lf::max_abs_difference(lf::render_dm(lf, k, {}), lf::reference::render_dm(lf, k, {})) <= kHalfStep);
   CHECK(lf::max_abs_difference(lf::render_db(lf, k, {}), lf::reference::render_db(lf, k, {})) <= kHalfStep);
 }

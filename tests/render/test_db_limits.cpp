@@ -23,19 +23,11 @@ bool all_finite(const lf::ImageF& im) {
   return true;
 }
 
-lf::DisparityMap random_map(int rows, int cols, int kmax, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> dist(0, kmax);
-  lf::DisparityMap k(rows, cols);
-  for (int& v : k.k) v = dist(rng);
-  return k;
-}
-
 }  // namespace
 
 TEST_CASE("DB stays finite for sigma from 1e-300 to 1e300, fast and reference alike") {
   const lf::LightField lf = lftest::random_scene(4, 5, 15, 3, 8, 7);
-  const lf::DisparityMap k = random_map(4, 5, 6, 11);
+  const lf::DisparityMap k = lftest::random_map(4, 5, 6, 11);
   for (double s : kSigmas) {
     INFO("sigma " << s);
     for (const lf::DbParams& p : {lf::DbParams{{}, 2.0, s, s}, lf::DbParams{{}, 2.0, s, 1.0 / s}}) {
@@ -68,7 +60,7 @@ TEST_CASE("DB tends to DM as sigma -> 0 and to the plain mean as sigma -> inf") 
   const int rows = 3, cols = 4;
   const lf::LightField lf = lftest::scene_from(
       rows, cols, 15, 1, 8, [](int i, int j, int, int, int) { return 20 + 60 * i + 15 * j; });
-  lf::DisparityMap k = random_map(rows, cols, 3, 5);
+  lf::DisparityMap k = lftest::random_map(rows, cols, 3, 5);
   for (int& v : k.k) v = 2 * v + 1;  // odd: DB's cell size (max odd P) is then DM's (max P)
   const lf::ImageF dm = lf::reference::render_dm(lf, k, {});
   for (double s : {1e-300, 1e-160, 1e-6, 0.05}) {

@@ -1,7 +1,9 @@
 #include "support/run_command.hpp"
 
+#include <doctest/doctest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +11,18 @@
 #include "support/spawn.hpp"
 
 namespace lftest {
+
+CommandResult run_lfview_expecting_one_line_error(const std::vector<std::string>& args) {
+  std::string cmdline;
+  for (const auto& a : args) cmdline += a + " ";
+  const CommandResult r = run_lfview(args);
+  INFO("lfview " << cmdline);
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  return r;
+}
+
 std::string scratch_dir(const std::string& name) {
   std::filesystem::path dir = std::filesystem::path(LFVIEW_SCRATCH_DIR) / name;
   std::filesystem::remove_all(dir);

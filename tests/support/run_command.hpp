@@ -14,6 +14,11 @@ struct CommandResult {
 // Runs `lfview ARGS...` (no shell: arguments are passed as they are).
 CommandResult run_lfview(const std::vector<std::string>& args);
 
+// Runs `lfview ARGS...` expecting bad input: checks (doctest CHECKs, with the
+// command line and stderr as context) exit status 2 and exactly one line on
+// stderr, and returns the result for the message's own checks.
+CommandResult run_lfview_expecting_one_line_error(const std::vector<std::string>& args);
+
 // A fresh, empty scratch directory for one test, under the build tree.
 std::string scratch_dir(const std::string& name);
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "lfview/synth/demo.hpp"
+#include "lfview/render/disparity.hpp"
 #include "lfview/render/geometry.hpp"
 
 namespace lftest {
@@ -66,6 +67,15 @@ inline lf::LightField shifted_scene(int rows, int cols, int n, int shift, int ch
 
 inline lf::LightField flat_scene(int rows, int cols, int n, int value = 128) {
   return scene_from(rows, cols, n, 3, 8, [&](int, int, int, int, int) { return value; });
+}
+
+// A rows x cols patch-size map with every K drawn uniformly from 0..kmax.
+inline lf::DisparityMap random_map(int rows, int cols, int kmax, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> dist(0, kmax);
+  lf::DisparityMap k(rows, cols);
+  for (int& v : k.k) v = dist(rng);
+  return k;
 }
 
 }  // namespace lftest
