@@ -41,9 +41,14 @@ std::string join(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
-// Through lf::parse_number, before any conversion: "set ps 3e9" is an error.
+// Through lf::parse_integer, before any conversion: "set ps 3e9" is an
+// error; the range that is valid here is check_int's to name.
 int parse_int(const std::string& what, const std::string& text) {
-  return int(lf::parse_integer(what, text, -(1 << 30), 1 << 30));
+  try {
+    return int(lf::parse_integer(what, text, -(1 << 30), 1 << 30));
+  } catch (const lf::InputError&) {
+    throw lf::InputError(what + " " + text + ": expected an integer of magnitude at most 2^30");
+  }
 }
 
 void check_int(const std::string& what, int v, const lf::IntRange& r) {
