@@ -10,6 +10,7 @@
 #include "cli/number_options.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
+#include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 
@@ -60,7 +61,9 @@ void run(const AnalyzeOptions& o) {
   in.data = &data;
   in.analysis = &analysis;
   in.charts = !o.no_charts;
+  lf::PublishGroup outputs;  // the report, its tables and charts appear together
   const report::ReportFiles files = report::write_report(in, o.output);
+  outputs.publish();
   std::printf("wrote %s/report.md, %zu tables (CSV) and %zu charts (PNG)\n", o.output.c_str(),
               files.tables.size(), files.charts.size());
 }
@@ -90,19 +93,25 @@ void register_analyze(CLI::App& app) {
   cmd->add_flag("--skip-bad-rows", o->skip_bad_rows,
                 "Skip malformed rows (listed on stderr and in the report) instead of refusing; "
                 "default: refuse.");
-  integer_in(cmd->add_option(
-      "--bootstrap", o->bootstrap,
-      "Bootstrap resamples of participants for the 95 % JOD confidence intervals, at least 500; "
-      "default 1000."), 500, 1000000);
-  integer_in(cmd->add_option("--seed", o->seed,
-                  "Seed of the bootstrap (the report is reproducible from it); default 1."), 0, std::numeric_limits<long long>::max());
-  number_in(cmd->add_option(
-      "--min-consistency", o->min_consistency,
-      "Flag participants whose XY/YX consistency (share of pairs voted with the same sign in both "
-      "orders) is below this, 0..1; default 0.5."), {0, 1});
-  number_in(cmd->add_option(
-      "--outlier-dist", o->outlier_dist,
-      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."), kPositive);
+  integer_in(cmd->add_option("--bootstrap", o->bootstrap,
+                             "Bootstrap resamples of participants for the 95 % JOD confidence "
+                             "intervals, at least 500; "
+                             "default 1000."),
+             500, 1000000);
+  integer_in(
+      cmd->add_option("--seed", o->seed,
+                      "Seed of the bootstrap (the report is reproducible from it); default 1."),
+      0, std::numeric_limits<long long>::max());
+  number_in(cmd->add_option("--min-consistency", o->min_consistency,
+                            "Flag participants whose XY/YX consistency (share of pairs voted with "
+                            "the same sign in both "
+                            "orders) is below this, 0..1; default 0.5."),
+            {0, 1});
+  number_in(
+      cmd->add_option(
+          "--outlier-dist", o->outlier_dist,
+          "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."),
+      kPositive);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });

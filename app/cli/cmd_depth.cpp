@@ -8,12 +8,13 @@
 #include "cli/light_field_options.hpp"
 #include "cli/param_options.hpp"
 #include "lfview/render/algorithms.hpp"
+#include "cli/progress.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
+#include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
-#include "lfview/image/image_io.hpp"
-#include "lfview/render/reference.hpp"
 
 namespace lfapp {
 namespace {
@@ -21,7 +22,7 @@ namespace {
 struct DepthOptions {
   LightFieldOptions lf;
   ParamOptions params;  // the estimator's rows of the parameter table
-  bool raw = false, reference = false;
+  bool raw = false, reference = false, quiet = false;
   std::string output;
 };
 
@@ -41,6 +42,7 @@ void register_depth(CLI::App& app) {
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->add_flag("--reference", o->reference,
                 "Use the slow reference estimator (for checking; the map is identical).");
   cmd->add_option("-o,--output", o->output,
@@ -61,8 +63,14 @@ void register_depth(CLI::App& app) {
     const lf::LightField lf = open_light_field(o->lf);
     const lf::DisparityParams p = lf::resolve(lf.grid, lf::disparity_params(settings));
     const auto t0 = std::chrono::steady_clock::now();
-    const lf::DisparityMap k =
-        o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p);
+    Progress progress("depth", o->quiet);
+    progress.stage("estimating " + std::to_string(lf.grid.rows()) + "x" +
+                   std::to_string(lf.grid.cols()) + " micro images");
+    lf::EstimateHooks hooks;
+    hooks.progress = progress.share();
+    const lf::DisparityMap k = o->reference ? lf::reference::estimate_disparity(lf, p)
+                                            : lf::estimate_disparity(lf, p, hooks);
+    progress.done();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (csv)

@@ -7,12 +7,12 @@
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
 #include "cli/param_options.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/util/paths.hpp"
 #include "lfview/util/format.hpp"
-#include "lfview/image/image_io.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {

@@ -27,23 +27,30 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--compare", o.compare,
                   "Split the view between the tab (A) and this tab (B). Default off.");
-  number_in(cmd->add_option("--divider", o.divider,
-                  "Where the A/B divider sits, 0.05..0.95 of the view width. Default 0.5."), {0.05, 0.95});
+  number_in(
+      cmd->add_option("--divider", o.divider,
+                      "Where the A/B divider sits, 0.05..0.95 of the view width. Default 0.5."),
+      {0.05, 0.95});
   cmd->add_option("--depth", o.depth,
                   "Show the depth map in the DM and DB tabs: on or off. Default off.")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--fullscreen", o.fullscreen,
                   "Start in full screen (only the view): on or off. Default off.")
       ->check(CLI::IsMember({"on", "off"}));
-  number_in(cmd->add_option("--zoom", o.zoom,
-                  "Zoom in screen pixels per image pixel of the tab, 1/64..64. Default: fit."), {1.0 / 64, 64});
+  number_in(
+      cmd->add_option("--zoom", o.zoom,
+                      "Zoom in screen pixels per image pixel of the tab, 1/64..64. Default: fit."),
+      {1.0 / 64, 64});
   number_in(cmd->add_option("--pan", o.pan,
-                  "Pan the view by DX,DY screen pixels after the zoom. Default 0,0."), {-1e6, 1e6})
+                            "Pan the view by DX,DY screen pixels after the zoom. Default 0,0."),
+            {-1e6, 1e6})
       ->delimiter(',')
       ->expected(2);
   if (headless)
-    number_in(cmd->add_option("--hover", o.hover,
-                    "Put the mouse at X,Y (window pixels), as for the status bar. Default: none."), {-1e6, 1e6})
+    number_in(cmd->add_option(
+                  "--hover", o.hover,
+                  "Put the mouse at X,Y (window pixels), as for the status bar. Default: none."),
+              {-1e6, 1e6})
         ->delimiter(',')
         ->expected(2);
   cmd->add_option("--script", o.script_file,

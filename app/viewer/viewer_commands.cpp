@@ -10,6 +10,9 @@
 #include "lfview/render/camera.hpp"
 #include "lfview/render/param_ranges.hpp"
 #include "lfview/render/param_table.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
+#include "lfview/util/numbers.hpp"
 #include "viewer/viewer.hpp"
 
 namespace lfapp {

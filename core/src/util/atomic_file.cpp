@@ -1,9 +1,13 @@
 #include "lfview/util/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <limits.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -15,13 +19,111 @@
 namespace lf {
 namespace {
 
+// The registry of live temporaries, read by the signal handler: fixed slots
+// of plain memory and atomics only (async-signal-safe). A slot's path is
+// written only while the slot is Creating, with the interrupting signals
+// blocked in that thread; the handler waits out a slot that another thread
+// is creating or publishing (a few system calls), so no temporary it could
+// miss exists.
+enum SlotState : int { kFree, kCreating, kLive, kPublishing };
+constexpr int kSlots = 256;
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+struct Slot {
+  std::atomic<int> state{kFree};
+  bool directory = false;  // removed after the files (rmdir)
+  char path[PATH_MAX];
+};
+Slot g_slots[kSlots];
+static_assert(std::atomic<int>::is_always_lock_free);
+
+void on_interrupt(int sig) {
+  for (bool directories : {false, true})
+    for (Slot& slot : g_slots) {
+      for (long spins = 0; spins < 100000000; ++spins) {
+        const int st = slot.state.load(std::memory_order_acquire);
+        if (st != kCreating && st != kPublishing) break;
+      }
+      if (slot.state.load(std::memory_order_acquire) != kLive || slot.directory != directories)
+        continue;
+      if (directories)
+        rmdir(slot.path);
+      else
+        unlink(slot.path);
+    }
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  sigemptyset(&dfl.sa_mask);
+  sigaction(sig, &dfl, nullptr);
+  raise(sig);  // delivered with the default action once this handler returns
+}
+
+// Holds the interrupting signals off in this thread for a scope.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : kSignals) sigaddset(&set, sig);
+    pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+ private:
+  sigset_t old_;
+};
+
+// Runs make(name) (mkstemp or mkdtemp, which fill in the name's XXXXXX) on a
+// name held in a registry slot, so that the temporary is never unlisted while
+// it exists. Returns the slot, or -1 when none is free or the name is too long
+// (the temporary is then made all the same, only not removed by a signal);
+// `name` becomes the temporary's name, `ok` whether make succeeded.
+template <class Make>
+int make_registered(std::string& name, bool directory, Make make, bool& ok, int& err) {
+  const SignalsHeld held;
+  int slot = -1;
+  for (int i = 0; i < kSlots && slot < 0 && name.size() < PATH_MAX; ++i) {
+    int expected = kFree;
+    if (g_slots[i].state.compare_exchange_strong(expected, kCreating)) slot = i;
+  }
+  std::vector<char> local(name.begin(), name.end());
+  local.push_back('\0');
+  char* buffer = slot >= 0 ? g_slots[slot].path : local.data();
+  if (slot >= 0) {
+    std::memcpy(buffer, local.data(), local.size());
+    g_slots[slot].directory = directory;
+  }
+  ok = make(buffer);
+  err = errno;
+  if (ok) name = buffer;
+  if (slot >= 0) g_slots[slot].state.store(ok ? kLive : kFree, std::memory_order_release);
+  return ok ? slot : -1;
+}
+
+// Lists a path that another program will create (gnuplot's output).
+int register_path(const std::string& path) {
+  std::string name = path;
+  bool ok = false;
+  int err = 0;
+  return make_registered(
+      name, false, [](char*) { return true; }, ok, err);
+}
+
+void release(int slot) {
+  if (slot >= 0) g_slots[slot].state.store(kFree, std::memory_order_release);
+}
+
+thread_local PublishGroup* t_group = nullptr;
+
 // "dir/.name.tmp-XXXXXX": hidden, in the target's folder (rename stays on one
 // file system), with mkstemp's random suffix.
 std::string temp_template(const std::string& path) {
   const std::filesystem::path p(path);
   const std::filesystem::path dir =
       p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-  return (dir / ("." + p.filename().string() + ".tmp-XXXXXX")).string();
+  std::string name = ".";  // appended, not "." + ...: GCC 12's -Wrestrict false positive
+  name += p.filename().string();
+  name += ".tmp-XXXXXX";
+  return (dir / name).string();
 }
 
 [[noreturn]] void fail(const std::string& path, int err) {
@@ -47,23 +149,27 @@ void refuse_directory(const std::string& path) {
 
 AtomicFile::AtomicFile(const std::string& path) : path_(path), tmp_(temp_template(path)) {
   refuse_directory(path);
-  std::vector<char> name(tmp_.begin(), tmp_.end());
-  name.push_back('\0');
-  const int fd = mkstemp(name.data());
-  if (fd < 0) fail(path, errno);
-  tmp_ = name.data();
+  int fd = -1, err = 0;
+  bool made = false;
+  slot_ = make_registered(
+      tmp_, false, [&fd](char* name) { return (fd = mkstemp(name)) >= 0; }, made, err);
+  if (fd < 0) fail(path, err);
   file_ = fdopen(fd, "wb");
   if (!file_) {
-    const int err = errno;
+    const int e = errno;
     close(fd);
     unlink(tmp_.c_str());
-    fail(path, err);
+    release(slot_);
+    fail(path, e);
   }
 }
 
 AtomicFile::~AtomicFile() {
   if (file_) std::fclose(file_);
-  if (!committed_) unlink(tmp_.c_str());
+  if (!committed_) {
+    unlink(tmp_.c_str());
+    release(slot_);
+  }
 }
 
 void AtomicFile::commit() {
@@ -74,23 +180,74 @@ void AtomicFile::commit() {
   if (std::fclose(file_) != 0 && !err) err = errno;
   file_ = nullptr;
   if (err) fail(path_, err);
+  if (t_group) {  // renamed with the rest of the group; the group owns it now
+    t_group->staged_.push_back({tmp_, path_, slot_});
+    committed_ = true;
+    return;
+  }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail(path_, errno);
   committed_ = true;
+  release(slot_);
+}
+
+void remove_temporaries_on_interrupt() {
+  for (int sig : kSignals) {
+    struct sigaction act {};
+    act.sa_handler = on_interrupt;
+    sigemptyset(&act.sa_mask);
+    for (int other : kSignals) sigaddset(&act.sa_mask, other);
+    sigaction(sig, &act, nullptr);
+  }
+}
+
+PublishGroup::PublishGroup() : outer_(t_group) {
+  t_group = this;
+}
+
+PublishGroup::~PublishGroup() {
+  t_group = outer_;
+  for (const Staged& s : staged_) {
+    unlink(s.tmp.c_str());
+    release(s.slot);
+  }
+}
+
+void PublishGroup::publish() {
+  std::vector<Staged> staged;
+  staged.swap(staged_);
+  const SignalsHeld held;
+  for (const Staged& s : staged)
+    if (s.slot >= 0) g_slots[s.slot].state.store(kPublishing, std::memory_order_release);
+  std::string failed;
+  int err = 0;
+  for (const Staged& s : staged) {
+    if (failed.empty() && std::rename(s.tmp.c_str(), s.target.c_str()) != 0) {
+      failed = s.target;
+      err = errno;
+    }
+    if (!failed.empty()) unlink(s.tmp.c_str());  // this one and the rest
+    release(s.slot);
+  }
+  if (!failed.empty()) fail(failed, err);
 }
 
 PrivateTempDir::PrivateTempDir(const std::string& target) : target_(target) {
   refuse_directory(target);
-  std::string tmpl = temp_template(target);
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  if (!mkdtemp(name.data())) fail(target, errno);
-  dir_ = name.data();
+  dir_ = temp_template(target);
+  bool made = false;
+  int err = 0;
+  dir_slot_ = make_registered(
+      dir_, true, [](char* name) { return mkdtemp(name) != nullptr; }, made, err);
+  if (!made) fail(target, err);
   file_ = dir_ + "/" + std::filesystem::path(target).filename().string();
+  file_slot_ = register_path(file_);
 }
 
 PrivateTempDir::~PrivateTempDir() {
   std::error_code ec;
   std::filesystem::remove_all(dir_, ec);
+  release(file_slot_);
+  release(dir_slot_);
 }
 
 void PrivateTempDir::publish() {
@@ -98,6 +255,25 @@ void PrivateTempDir::publish() {
   if (lstat(file_.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0)
     throw InputError("cannot write '" + target_ + "': nothing was written");
   if (chmod(file_.c_str(), mode_for(target_)) != 0) fail(target_, errno);
+  if (t_group) {
+    // Within a group: moved over a registered temporary beside the target
+    // (made by mkstemp, so no planted link is followed), renamed with the rest.
+    std::string staged = temp_template(target_);
+    int fd = -1, err = 0;
+    bool made = false;
+    const int slot = make_registered(
+        staged, false, [&fd](char* name) { return (fd = mkstemp(name)) >= 0; }, made, err);
+    if (!made) fail(target_, err);
+    close(fd);
+    if (std::rename(file_.c_str(), staged.c_str()) != 0) {
+      err = errno;
+      unlink(staged.c_str());
+      release(slot);
+      fail(target_, err);
+    }
+    t_group->staged_.push_back({staged, target_, slot});
+    return;
+  }
   if (std::rename(file_.c_str(), target_.c_str()) != 0) fail(target_, errno);
 }
 
