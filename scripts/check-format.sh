@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLANG_FORMAT=${CLANG_FORMAT:-clang-format-14}
-mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h' '*.cc')
+# gl_loader.cpp: clang-format 14 does not reach a fixed point on its X-macro table.
+mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h' '*.cc' ':!app/gl/gl_loader.cpp')
 if [ "${1:-}" = "--fix" ]; then
   "$CLANG_FORMAT" -i "${files[@]}"
   exit 0

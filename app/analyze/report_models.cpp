@@ -71,7 +71,8 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
     for (const auto& term : r.terms)
       av.add({text(term_label(term.name)), number(term.ss, 4), count(term.df),
               term.name == "total" ? missing("") : number(term.ms, 4), number(term.f, 4),
-              std::isfinite(term.p) ? Cell{p_text(term.p), format_number("%.10g", term.p)} : missing("")});
+              std::isfinite(term.p) ? Cell{p_text(term.p), format_number("%.10g", term.p)}
+                                    : missing("")});
     put(s, av);
     if (ura && su.subject_participants.size() == static_cast<size_t>(r.subjects)) {
       // The individual order effects: who favours the left (or right) image.
@@ -93,9 +94,9 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
           "is the "
           "paired t-test), and the yardstick uses the main x subjects mean square.\n\n";
     if (std::isfinite(r.yardstick_05)) {
-      s.markdown +=
-          "Yardstick (Tukey HSD on the main effects): Y(0.05) = " + format_number("%.4f", r.yardstick_05) +
-          ", Y(0.01) = " + format_number("%.4f", r.yardstick_01) + ".";
+      s.markdown += "Yardstick (Tukey HSD on the main effects): Y(0.05) = " +
+                    format_number("%.4f", r.yardstick_05) +
+                    ", Y(0.01) = " + format_number("%.4f", r.yardstick_01) + ".";
       std::string diff;
       for (size_t i = 0; i < u.conditions.size(); ++i)
         for (size_t j = i + 1; j < u.conditions.size(); ++j)

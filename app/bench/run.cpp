@@ -11,10 +11,10 @@
 #include "bench/bench.hpp"
 #include "bench/probe.hpp"
 #include "bench/traffic.hpp"
-#include "lfview/util/error.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/measures.hpp"
 #include "lfview/render/reference.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lfapp::bench {
 

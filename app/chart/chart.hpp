@@ -11,7 +11,7 @@ namespace lfapp::chart {
 enum class Style { Points, Lines, LinesPoints, ErrorBars };
 
 struct Series {
-  std::string name;             // legend entry; empty = no legend entry
+  std::string name;  // legend entry; empty = no legend entry
   Style style = Style::Points;
   std::vector<double> x, y;
   std::vector<double> y_error;  // ErrorBars: half-widths (or give y_low/y_high)

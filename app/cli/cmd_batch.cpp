@@ -37,7 +37,8 @@ void register_batch(CLI::App& app) {
     lf::require_output_folder("-o", o->out_dir);
     const lf::Plan plan =
         lf::load_plan(o->plan);  // every problem of the plan is reported here, before rendering
-    for (const std::string& note : plan.notes) std::fprintf(stderr, "lfview: note: %s\n", note.c_str());
+    for (const std::string& note : plan.notes)
+      std::fprintf(stderr, "lfview: note: %s\n", note.c_str());
     std::printf("plan %s: %zu contents, %zu tests, %zu unique images, %zu versions\n",
                 plan.name.c_str(), plan.contents.size(), plan.tests.size(), plan.images.size(),
                 plan.versions.size());

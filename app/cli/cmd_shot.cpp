@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/size_option.hpp"
 #include "cli/number_options.hpp"
+#include "cli/size_option.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/headless_session.hpp"
@@ -28,7 +28,6 @@ struct ShotOptions {
   lf::CompareTolerance tolerance;
   long max_frames = 20000;
 };
-
 
 // Runs the script and settles; returns the final picture.
 lf::Image take_shot(const ShotOptions& o) {
@@ -78,9 +77,10 @@ void register_shot(CLI::App& app) {
   add_viewer_options(cmd, o->viewer, true);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 960x600.");
   cmd->add_option("-o,--output", o->output, "Output PNG of the shot (8-bit RGB).")->required();
-  cmd->add_option("--reference", o->reference,
-                  "Compare with this PNG: exit 1 if it differs beyond the tolerance or in size, 2 if it "
-                  "is missing or unreadable. The shot is written to -o either way.");
+  cmd->add_option(
+      "--reference", o->reference,
+      "Compare with this PNG: exit 1 if it differs beyond the tolerance or in size, 2 if it "
+      "is missing or unreadable. The shot is written to -o either way.");
   cmd->add_option(
       "--diff", o->diff,
       "Where a failed comparison writes its difference image. Default: OUTPUT.diff.png.");

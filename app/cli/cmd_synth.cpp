@@ -8,11 +8,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
-#include "lfview/render/camera.hpp"
-#include "lfview/util/error.hpp"
-#include "lfview/util/paths.hpp"
 #include "cli/progress.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/synth/synth.hpp"
 #include "lfview/util/atomic_file.hpp"

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/size_option.hpp"
 #include "cli/number_options.hpp"
+#include "cli/size_option.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/glfw_window.hpp"

@@ -23,10 +23,10 @@ void run_default_viewer();
 // lfview's exit statuses (README, "Exit status"): one table for every command.
 enum ExitStatus : int {
   kExitOk = 0,
-  kExitDiffers = 1,    // shot: the picture differs from its reference; bench --stress: NaN/Inf
-  kExitBadInput = 2,   // lf::InputError: one line naming what is wrong and what is valid
-  kExitPlatform = 3,   // lfgl::PlatformError: no display, OSMesa, EGL or OpenGL 3.3
-  kExitInternal = 4,   // a bug: any other exception
+  kExitDiffers = 1,   // shot: the picture differs from its reference; bench --stress: NaN/Inf
+  kExitBadInput = 2,  // lf::InputError: one line naming what is wrong and what is valid
+  kExitPlatform = 3,  // lfgl::PlatformError: no display, OSMesa, EGL or OpenGL 3.3
+  kExitInternal = 4,  // a bug: any other exception
 };
 
 // Thrown by a command to end lfview with this exit status (after it printed why).

@@ -3,7 +3,6 @@
 // 'demo') and its camera: --camera, --mi, --offset, --flip/--no-flip, over
 // the camera file NAME.camera.json beside the image; and --max-pixels.
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 #include "lfview/render/light_field_source.hpp"

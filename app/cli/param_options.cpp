@@ -33,7 +33,8 @@ void print_deprecation(const std::string& what, const lf::OldSpelling& old) {
 }
 
 void apply_param_options(const ParamOptions& o, lf::RenderSettings& s) {
-  std::vector<std::pair<std::string, const lf::OldSpelling*>> notes;  // after the checks: one line per error
+  std::vector<std::pair<std::string, const lf::OldSpelling*>>
+      notes;  // after the checks: one line per error
   for (const auto& [name, text] : given_params(o)) {
     const lf::OldSpelling* old = nullptr;
     const lf::ParamDef* d = lf::find_param(name, &old);

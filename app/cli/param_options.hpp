@@ -3,7 +3,6 @@
 // (lfview/render/param_table.hpp): one --NAME per row, its help and default
 // from the table, the old spellings still accepted with a note.
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <map>
 #include <string>

@@ -14,9 +14,10 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
       "FILE", o.files,
       "Lenslet images to list on the left (PNG, JPEG, BMP, TGA), or 'demo'. Default: the demo.");
   add_camera_options(cmd, o.camera, "the files");
-  integer_in(cmd->add_option(
-         "--demo-size", o.demo_size,
-         "Size of the demo: MI pixels, rows, columns. Default 37,24,32; the thesis's is 74,72,96."), 3, 4096)
+  integer_in(cmd->add_option("--demo-size", o.demo_size,
+                             "Size of the demo: MI pixels, rows, columns. Default 37,24,32; the "
+                             "thesis's is 74,72,96."),
+             3, 4096)
       ->delimiter(',')
       ->expected(3);
   cmd->add_option("--tab", o.tab,
@@ -85,7 +86,8 @@ std::vector<ScriptCommand> viewer_script(const ViewerCliOptions& o) {
   std::ostringstream s;
   s << "select 0\n";
   if (!o.tab.empty()) s << "tab " << o.tab << "\n";
-  for (const auto& [name, value] : given_params(o.params)) s << "set " << name << " " << value << "\n";
+  for (const auto& [name, value] : given_params(o.params))
+    s << "set " << name << " " << value << "\n";
   if (!o.grid.empty()) s << "grid " << o.grid << "\n";
   if (!o.compare.empty()) s << "compare " << o.compare << " " << o.divider << "\n";
   if (!o.depth.empty()) s << "depth " << o.depth << "\n";

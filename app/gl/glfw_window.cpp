@@ -2,11 +2,12 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include "gl/platform_error.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+
+#include "gl/platform_error.hpp"
 
 namespace lfgl {
 namespace {

@@ -2,7 +2,6 @@
 
 #define GLFW_INCLUDE_NONE  // GL comes from gl_api.hpp, never from GL/gl.h
 #include <GLFW/glfw3.h>    // key codes only in headless mode
-#include "gl/platform_error.hpp"
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -11,6 +10,7 @@
 
 #include "gl/gl_api.hpp"
 #include "gl/glfw_window.hpp"
+#include "gl/platform_error.hpp"
 
 namespace lfgl {
 namespace {

@@ -1,13 +1,14 @@
 // OSMesa through dlopen. This TU includes GL/osmesa.h (and so GL/gl.h) for
 // its constants and types only, and never gl_api.hpp: the two clash.
 #include "gl/osmesa_context.hpp"
-#include "gl/platform_error.hpp"
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
 #include <stdexcept>
 #include <string>
+
+#include "gl/platform_error.hpp"
 
 namespace lfgl {
 
@@ -34,7 +35,7 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
   library_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
   if (!library_)
     throw PlatformError(std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") +
-                             dlerror());
+                        dlerror());
   try {
     auto create = symbol<CreateAttribsFn>(library_, "OSMesaCreateContextAttribs");
     auto make_current = symbol<MakeCurrentFn>(library_, "OSMesaMakeCurrent");

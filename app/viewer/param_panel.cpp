@@ -62,7 +62,8 @@ std::string num(double v) {
 }  // namespace
 
 const std::vector<std::string>& panel_controls() {
-  static const std::vector<std::string> names = {"pov", "ps", "ws", "sigma", "block", "alpha", "wsp"};
+  static const std::vector<std::string> names = {"pov",   "ps",    "ws", "sigma",
+                                                 "block", "alpha", "wsp"};
   return names;
 }
 
@@ -119,7 +120,8 @@ void Viewer::draw_params_for(Tab t, const char* id) {
       int_slider(label("block"), &s.block, lf::param_ranges(g, s).block);
     } else if (name == "alpha") {
       // Alpha (eq. 29), the estimation's regularisation.
-      if (heading("Alpha", s.alpha == d.alpha, num(d.alpha).c_str(), label("ral"))) s.alpha = d.alpha;
+      if (heading("Alpha", s.alpha == d.alpha, num(d.alpha).c_str(), label("ral")))
+        s.alpha = d.alpha;
       double_slider(label("alpha"), &s.alpha, 0, lf::kAlphaMax, "%.4f", true);
     } else if (name == "wsp") {
       // WSP (eq. 30): window = patch x WSP.
@@ -129,12 +131,15 @@ void Viewer::draw_params_for(Tab t, const char* id) {
     } else if (name == "sigma") {
       // Sigma x / y (eq. 26-27): any value > 0; the slider is logarithmic.
       const std::string ds = num(lf::kDefaultSigma);
-      if (heading("Sigma x", s.sigma_x == d.sigma_x, ds.c_str(), label("rsx"))) s.sigma_x = d.sigma_x;
+      if (heading("Sigma x", s.sigma_x == d.sigma_x, ds.c_str(), label("rsx")))
+        s.sigma_x = d.sigma_x;
       double_slider(label("sigma_x"), &s.sigma_x, lf::kSigmaMin, lf::kSigmaMax, "%.3g", true);
-      if (heading("Sigma y", s.sigma_y == d.sigma_y, ds.c_str(), label("rsy"))) s.sigma_y = d.sigma_y;
+      if (heading("Sigma y", s.sigma_y == d.sigma_y, ds.c_str(), label("rsy")))
+        s.sigma_y = d.sigma_y;
       double_slider(label("sigma_y"), &s.sigma_y, lf::kSigmaMin, lf::kSigmaMax, "%.3g", true);
     } else {
-      ImGui::TextDisabled("%s: no control", name.c_str());  // panel_controls() lacks it: a test fails
+      ImGui::TextDisabled("%s: no control",
+                          name.c_str());  // panel_controls() lacks it: a test fails
     }
   }
   ImGui::TextDisabled("Flip %s: the camera's", e->lf->flip ? "on" : "off");

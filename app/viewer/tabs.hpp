@@ -2,7 +2,6 @@
 // The viewer's centre tabs: the raw lenslet image, one per algorithm, and the
 // disparity (depth) map.
 #include <string>
-
 #include <vector>
 
 #include "lfview/render/param_table.hpp"

@@ -199,7 +199,7 @@ class Viewer {
   Hover hover_;
 
   std::string path_input_, pitch_input_, origin_input_, save_input_ = "lfview-rendering.png",
-      message_;
+                                                        message_;
   bool flip_input_ = false;
   // The Light field tab's camera editor, applied on Enter or when a field is left.
   std::string camera_pitch_, camera_origin_;
@@ -209,7 +209,8 @@ class Viewer {
   mutable std::mutex mailbox_mutex_;
   std::vector<Finished> finished_;
   std::vector<Loaded> loaded_;
-  std::vector<std::pair<int, std::string>> failed_;  // worker slot, message: a task's stray exception
+  std::vector<std::pair<int, std::string>>
+      failed_;  // worker slot, message: a task's stray exception
 
   // Change-to-frame timing.
   using Clock = std::chrono::steady_clock;

@@ -4,8 +4,6 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "lfview/util/error.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/camera.hpp"
 #include "lfview/render/param_ranges.hpp"
@@ -44,8 +42,9 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
   if (!e || e->state != LightFieldEntry::State::Loaded)
     throw lf::InputError("set " + name + ": no light field is loaded" + (e ? ": " + e->error : ""));
   if (name == "flip")
-    throw lf::InputError("set flip: the flip belongs to the camera, the same for every tab: use "
-                         "'camera flip on' (or the Light field tab)");
+    throw lf::InputError(
+        "set flip: the flip belongs to the camera, the same for every tab: use "
+        "'camera flip on' (or the Light field tab)");
   const auto defs = tab_params(tab_);
   const lf::OldSpelling* old = nullptr;
   const lf::ParamDef* def = lf::find_param(name, &old);

@@ -16,12 +16,12 @@ namespace {
 // Words each command takes: {min, max}.
 const std::map<std::string, std::pair<int, int>>& arity() {
   static const std::map<std::string, std::pair<int, int>> a = {
-      {"open", {1, 4}},   {"camera", {1, 2}}, {"open-field", {2, 2}},   {"select", {1, 1}},  {"tab", {1, 1}},   {"set", {2, 2}},
-      {"grid", {1, 1}},   {"compare", {1, 2}}, {"depth", {1, 1}}, {"fullscreen", {1, 1}},
-      {"fit", {0, 0}},    {"zoom", {1, 1}},    {"pan", {2, 2}},   {"hover", {2, 2}},
-      {"wheel", {1, 1}},  {"drag", {2, 2}},    {"click", {0, 0}}, {"key", {1, 1}},
-      {"frames", {1, 1}}, {"wait", {0, 0}},    {"save", {1, 1}},  {"time-change", {2, 2}},
-      {"quit", {0, 0}}};
+      {"open", {1, 4}},  {"camera", {1, 2}},      {"open-field", {2, 2}}, {"select", {1, 1}},
+      {"tab", {1, 1}},   {"set", {2, 2}},         {"grid", {1, 1}},       {"compare", {1, 2}},
+      {"depth", {1, 1}}, {"fullscreen", {1, 1}},  {"fit", {0, 0}},        {"zoom", {1, 1}},
+      {"pan", {2, 2}},   {"hover", {2, 2}},       {"wheel", {1, 1}},      {"drag", {2, 2}},
+      {"click", {0, 0}}, {"key", {1, 1}},         {"frames", {1, 1}},     {"wait", {0, 0}},
+      {"save", {1, 1}},  {"time-change", {2, 2}}, {"quit", {0, 0}}};
   return a;
 }
 
@@ -158,8 +158,9 @@ bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
     if (word(1) == "save")
       v.save_camera(c.words.size() > 2 ? word(2) : "");
     else if (c.words.size() < 3)
-      throw lf::InputError("script line " + std::to_string(c.line) + ": camera " + word(1) +
-                           ": expected a value (camera mi P, offset X,Y, flip on|off, save [PATH])");
+      throw lf::InputError(
+          "script line " + std::to_string(c.line) + ": camera " + word(1) +
+          ": expected a value (camera mi P, offset X,Y, flip on|off, save [PATH])");
     else
       v.set_camera(word(1), word(2));
   } else if (cmd == "select") {

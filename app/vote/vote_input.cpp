@@ -21,7 +21,8 @@ Command command_for_key(const KeyPress& p, lf::KioskState state) {
       if (p.key == GLFW_KEY_LEFT) return {Action::Nudge, -1};
       if (p.key == GLFW_KEY_RIGHT) return {Action::Nudge, +1};
       for (int base : {GLFW_KEY_1, GLFW_KEY_KP_1})
-        if (p.key >= base && p.key < base + 7) return {Action::Select, p.key - base + lf::kMinScore};
+        if (p.key >= base && p.key < base + 7)
+          return {Action::Select, p.key - base + lf::kMinScore};
       return {};
     case S::SaveFailed:
       return enter ? Command{Action::Retry} : Command{};
@@ -34,32 +35,44 @@ Command command_for_key(const KeyPress& p, lf::KioskState state) {
 
 bool apply(lf::Kiosk& k, const Command& c) {
   switch (c.action) {
-    case Action::Start: return k.start();
-    case Action::Select: return k.select(c.value);
-    case Action::Nudge: return k.nudge(c.value);
-    case Action::Vote: return k.vote();
-    case Action::Retry: return k.retry();
+    case Action::Start:
+      return k.start();
+    case Action::Select:
+      return k.select(c.value);
+    case Action::Nudge:
+      return k.nudge(c.value);
+    case Action::Vote:
+      return k.vote();
+    case Action::Retry:
+      return k.retry();
     case Action::Quit:
-    case Action::None: return false;
+    case Action::None:
+      return false;
   }
   return false;
 }
 
 bool parse_key(const std::string& name, KeyPress& p) {
   static const std::map<std::string, int> named = {
-      {"Enter", GLFW_KEY_ENTER}, {"KPEnter", GLFW_KEY_KP_ENTER}, {"Left", GLFW_KEY_LEFT},
-      {"Right", GLFW_KEY_RIGHT}, {"Up", GLFW_KEY_UP},            {"Down", GLFW_KEY_DOWN},
-      {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},    {"Tab", GLFW_KEY_TAB}};
+      {"Enter", GLFW_KEY_ENTER},   {"KPEnter", GLFW_KEY_KP_ENTER},
+      {"Left", GLFW_KEY_LEFT},     {"Right", GLFW_KEY_RIGHT},
+      {"Up", GLFW_KEY_UP},         {"Down", GLFW_KEY_DOWN},
+      {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},
+      {"Tab", GLFW_KEY_TAB}};
   p = KeyPress{};
   std::string rest = name;
   for (;;) {
     const size_t plus = rest.find('+');
     if (plus == std::string::npos || plus + 1 == rest.size()) break;
     const std::string mod = rest.substr(0, plus);
-    if (mod == "Ctrl") p.ctrl = true;
-    else if (mod == "Shift") p.shift = true;
-    else if (mod == "Alt") p.alt = true;
-    else return false;
+    if (mod == "Ctrl")
+      p.ctrl = true;
+    else if (mod == "Shift")
+      p.shift = true;
+    else if (mod == "Alt")
+      p.alt = true;
+    else
+      return false;
     rest = rest.substr(plus + 1);
   }
   if (auto it = named.find(rest); it != named.end()) {

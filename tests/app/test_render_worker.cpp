@@ -55,7 +55,9 @@ TEST_CASE("RenderWorker: a newer task cancels the running one of its slot") {
   CHECK(second);
 }
 
-TEST_CASE("RenderWorker: an exception a task did not catch is reported with its slot, and the worker goes on") {
+TEST_CASE(
+    "RenderWorker: an exception a task did not catch is reported with its slot, and the worker "
+    "goes on") {
   std::mutex m;
   std::vector<std::pair<int, std::string>> errors;
   lfapp::RenderWorker worker(nullptr, [&](int slot, const std::string& what) {

@@ -5,15 +5,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/image/image_io.hpp"
-#include "support/scenes.hpp"
 #include "support/run_command.hpp"
+#include "support/scenes.hpp"
 
 namespace {
 
-std::string slurp(const std::string& path) { return lftest::read_text(path); }
+std::string slurp(const std::string& path) {
+  return lftest::read_text(path);
+}
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
@@ -67,10 +69,13 @@ TEST_CASE("lfview render --kmap: renders from a saved map exactly as from the es
               .exit_code == 0);
   CHECK(slurp(dir + "/k.csv") == "2,2,2,2,2\n2,2,2,2,2\n2,2,2,2,2\n2,2,2,2,2\n");
   for (const char* algo : {"dm", "db"}) {
-    const std::vector<std::string> wsp = std::string(algo) == "db" ? std::vector<std::string>{"--wsp", "1.5"}
-                                                                  : std::vector<std::string>{};
-    std::vector<std::string> ca = {"render", file, "--mi", "11", "--algo", algo, "--block", "3", "-o", dir + "/a.png"};
-    std::vector<std::string> cb = {"render", file, "--mi", "11", "--algo", algo, "--kmap", dir + "/k.csv", "-o", dir + "/b.png"};
+    const std::vector<std::string> wsp = std::string(algo) == "db"
+                                             ? std::vector<std::string>{"--wsp", "1.5"}
+                                             : std::vector<std::string>{};
+    std::vector<std::string> ca = {"render", file,      "--mi", "11", "--algo",
+                                   algo,     "--block", "3",    "-o", dir + "/a.png"};
+    std::vector<std::string> cb = {"render", file,     "--mi",         "11", "--algo",
+                                   algo,     "--kmap", dir + "/k.csv", "-o", dir + "/b.png"};
     ca.insert(ca.end(), wsp.begin(), wsp.end());
     cb.insert(cb.end(), wsp.begin(), wsp.end());
     const auto a = lftest::run_lfview(ca);

@@ -12,7 +12,9 @@
 
 using lftest::run_lfview;
 
-TEST_CASE("param table: render, depth, view and shot have an option for each of their rows, with its default") {
+TEST_CASE(
+    "param table: render, depth, view and shot have an option for each of their rows, with its "
+    "default") {
   const std::string render = run_lfview({"render", "--help"}).out;
   const std::string depth = run_lfview({"depth", "--help"}).out;
   const std::string shot = run_lfview({"shot", "--help"}).out;
@@ -31,17 +33,20 @@ TEST_CASE("param table: render, depth, view and shot have an option for each of 
   CHECK(render.find("INT") == std::string::npos);
 }
 
-TEST_CASE("param table: a saved sidecar holds exactly the rows of the tab's algorithm, and the camera") {
+TEST_CASE(
+    "param table: a saved sidecar holds exactly the rows of the tab's algorithm, and the camera") {
   const std::string dir = lftest::scratch_dir("param_sidecar");
   for (const char* tab : {"av", "ssp", "sspb", "dm", "db"}) {
     CAPTURE(tab);
-    const auto r = run_lfview({"shot", "--size", "320x200", "--demo-size", "15,4,5", "--tab", tab, "--do",
-                               std::string("save ") + dir + "/" + tab + ".png", "-o", dir + "/a.png"});
+    const auto r =
+        run_lfview({"shot", "--size", "320x200", "--demo-size", "15,4,5", "--tab", tab, "--do",
+                    std::string("save ") + dir + "/" + tab + ".png", "-o", dir + "/a.png"});
     REQUIRE(r.exit_code == 0);
     std::ifstream in(dir + "/" + tab + ".json");
     const nlohmann::json j = nlohmann::json::parse(in);
     std::set<std::string> keys, expected;
-    for (auto it = j["parameters"].begin(); it != j["parameters"].end(); ++it) keys.insert(it.key());
+    for (auto it = j["parameters"].begin(); it != j["parameters"].end(); ++it)
+      keys.insert(it.key());
     for (const lf::ParamDef& d : lf::param_table())
       if (d.viewer && d.applies_to(lf::parse_algorithm(tab))) expected.insert(d.json_key);
     CHECK(keys == expected);
@@ -50,15 +55,19 @@ TEST_CASE("param table: a saved sidecar holds exactly the rows of the tab's algo
   }
 }
 
-TEST_CASE("param table: a viewer script with the old spellings still runs; the old per-tab flip names the camera") {
+TEST_CASE(
+    "param table: a viewer script with the old spellings still runs; the old per-tab flip names "
+    "the camera") {
   const std::string dir = lftest::scratch_dir("param_old");
-  auto r = run_lfview({"shot", "--size", "320x200", "--tab", "sspb", "--do",
-                       "set sigma-x 3; set sigma-y 5; save " + dir + "/r.png", "-o", dir + "/a.png"});
+  auto r =
+      run_lfview({"shot", "--size", "320x200", "--tab", "sspb", "--do",
+                  "set sigma-x 3; set sigma-y 5; save " + dir + "/r.png", "-o", dir + "/a.png"});
   REQUIRE(r.exit_code == 0);
   std::ifstream in(dir + "/r.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   CHECK(j["parameters"]["sigma"] == nlohmann::json::array({3.0, 5.0}));
-  r = run_lfview({"shot", "--size", "320x200", "--tab", "sspb", "--do", "set flip on", "-o", dir + "/a.png"});
+  r = run_lfview(
+      {"shot", "--size", "320x200", "--tab", "sspb", "--do", "set flip on", "-o", dir + "/a.png"});
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("camera flip on") != std::string::npos);
   // On the command line: a note, and the value used.
@@ -69,10 +78,11 @@ TEST_CASE("param table: a viewer script with the old spellings still runs; the o
 
 TEST_CASE("camera: the viewer's camera command re-grids the light field for every tab") {
   const std::string dir = lftest::scratch_dir("viewer_camera");
-  const auto r = run_lfview({"shot", "--size", "320x200", "--demo-size", "16,4,5", "--tab", "ssp", "--do",
-                             "camera mi 8; camera flip on; set ps 3; save " + dir + "/r.png; tab av; save " +
-                                 dir + "/av.png",
-                             "-o", dir + "/a.png"});
+  const auto r =
+      run_lfview({"shot", "--size", "320x200", "--demo-size", "16,4,5", "--tab", "ssp", "--do",
+                  "camera mi 8; camera flip on; set ps 3; save " + dir + "/r.png; tab av; save " +
+                      dir + "/av.png",
+                  "-o", dir + "/a.png"});
   REQUIRE(r.exit_code == 0);
   std::ifstream in(dir + "/r.json"), av(dir + "/av.json");
   const nlohmann::json j = nlohmann::json::parse(in), k = nlohmann::json::parse(av);

@@ -3,7 +3,6 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -138,7 +137,8 @@ TEST_CASE("shot: light fields open from files, by option and by the script's ope
   CHECK(r.err.find("--mi is required") != std::string::npos);
 }
 
-TEST_CASE("view without a display is 'platform unavailable' (exit 3), one line that points to shot") {
+TEST_CASE(
+    "view without a display is 'platform unavailable' (exit 3), one line that points to shot") {
   const char* display = std::getenv("DISPLAY");
   const std::string saved = display ? display : "";
   unsetenv("DISPLAY");
@@ -152,9 +152,10 @@ TEST_CASE("view without a display is 'platform unavailable' (exit 3), one line t
 
 TEST_CASE("--size: one parser for view, shot and vote, each with its range, one message") {
   const std::string dir = lftest::scratch_dir("size_parser");
-  for (const auto& args : {std::vector<std::string>{"shot", "--size", "10x10", "-o", dir + "/a.png"},
-                           std::vector<std::string>{"shot", "--size", "3e9x200", "-o", dir + "/a.png"},
-                           std::vector<std::string>{"view", "--size", "100x100"}}) {
+  for (const auto& args :
+       {std::vector<std::string>{"shot", "--size", "10x10", "-o", dir + "/a.png"},
+        std::vector<std::string>{"shot", "--size", "3e9x200", "-o", dir + "/a.png"},
+        std::vector<std::string>{"view", "--size", "100x100"}}) {
     const auto r = run_lfview(args);
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("--size " + args[2] + ": expected WxH, W ") != std::string::npos);

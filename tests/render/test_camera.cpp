@@ -47,19 +47,23 @@ TEST_CASE("camera: pitch and origin texts, and JSON, round-trip; bad values name
   CHECK(lf::origin_text(c.grid) == "1.25,71");
   CHECK(lf::camera_from_json(lf::camera_to_json(c), "") == c);
   CHECK(lf::camera_from_json(nlohmann::json{{"mi_pitch", 74}}, "").grid.pitch_y == 74);
-  CHECK(error_of([] { lf::camera_from_json(nlohmann::json{{"flip", 1}}, "x: "); }).find("mi_pitch: required") !=
-        std::string::npos);
-  CHECK(error_of([] { lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"flip", nullptr}}, "x: "); })
-            .find("x: flip: must be true or false") == 0);
+  CHECK(error_of([] {
+          lf::camera_from_json(nlohmann::json{{"flip", 1}}, "x: ");
+        }).find("mi_pitch: required") != std::string::npos);
+  CHECK(error_of([] {
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"flip", nullptr}}, "x: ");
+        }).find("x: flip: must be true or false") == 0);
 }
 
-TEST_CASE("camera: NAME.camera.json beside the image is picked up; --camera and options override it") {
+TEST_CASE(
+    "camera: NAME.camera.json beside the image is picked up; --camera and options override it") {
   const std::string dir = lftest::scratch_dir("camera_file");
   const std::string png = dir + "/lf.png";
   lf::save_png(png, lf::make_demo_light_field({10, 3, 4}).image);  // 40x30
   lf::LightFieldSource s;
   s.path = png;
-  CHECK(error_of([&] { lf::open_light_field(s); }).find("lf.camera.json beside it") != std::string::npos);
+  CHECK(error_of([&] { lf::open_light_field(s); }).find("lf.camera.json beside it") !=
+        std::string::npos);
 
   CHECK(lf::camera_file_for(png) == dir + "/lf.camera.json");
   lf::save_camera_file(lf::camera_file_for(png), {{10, 10, 0, 0}, true});
@@ -78,7 +82,8 @@ TEST_CASE("camera: NAME.camera.json beside the image is picked up; --camera and 
   s.camera_file = dir + "/other.json";
   CHECK(lf::open_light_field(s).grid.cols() == 8);
 
-  lftest::write_text(dir + "/bad.json", R"({"lfview_camera": 1, "mi_pitch": [10, 10], "pitch": 3})");
+  lftest::write_text(dir + "/bad.json",
+                     R"({"lfview_camera": 1, "mi_pitch": [10, 10], "pitch": 3})");
   s.camera_file = dir + "/bad.json";
   CHECK(error_of([&] { lf::open_light_field(s); }).find("pitch: unknown key") != std::string::npos);
   lftest::write_text(dir + "/bad.json", R"({"mi_pitch": [10, 10]})");
@@ -104,7 +109,8 @@ TEST_CASE("camera: lf::render takes the flip from the light field for every algo
     lf::RenderSettings low = s;
     low.view.flip = true;
     if (a == lf::Algorithm::SSP)
-      CHECK(lf::max_abs_difference(lf::render(flipped, s), lf::render_ssp(plain, {low.view, 3})) == 0);
+      CHECK(lf::max_abs_difference(lf::render(flipped, s), lf::render_ssp(plain, {low.view, 3})) ==
+            0);
     if (a != lf::Algorithm::AV)  // AV's single centre pixel is its own mirror on odd MIs
       CHECK(lf::max_abs_difference(lf::render(flipped, s), lf::render(plain, s)) > 0);
   }

@@ -1,9 +1,9 @@
 // The colour-mapped picture of a disparity map and its legend.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <set>
-#include <array>
 
 #include "lfview/render/disparity_io.hpp"
 

@@ -27,7 +27,12 @@ lf::Plan plan_with(lf::Algorithm a, const std::string& key, const nlohmann::json
       {"lfview_plan", 1},
       {"name", "t"},
       {"contents", {{"d", {{"demo", {{"mi", 15}, {"rows", 4}, {"cols", 5}}}}}}},
-      {"tests", {{{"id", "x"}, {"rule", "against"}, {"a", image}, {"b", b}, {"cases", {{{"content", "d"}}}}}}}};
+      {"tests",
+       {{{"id", "x"},
+         {"rule", "against"},
+         {"a", image},
+         {"b", b},
+         {"cases", {{{"content", "d"}}}}}}}};
   return lf::parse_plan(plan, "p.json", ".");
 }
 
@@ -97,8 +102,8 @@ TEST_CASE("param table: plans take every row's key for its algorithms and refuse
       if (d.applies_to(a))
         CHECK(err == "");
       else
-        CHECK(err.find(d.json_key + " applies to " + lf::algorithm_list(d.algorithms) + " only, not " +
-                       lf::algorithm_name(a)) != std::string::npos);
+        CHECK(err.find(d.json_key + " applies to " + lf::algorithm_list(d.algorithms) +
+                       " only, not " + lf::algorithm_name(a)) != std::string::npos);
     }
   // A key outside the table is unknown, listing the table's keys.
   const std::string err = plan_error(lf::Algorithm::SSP, "patch", 3);
@@ -112,10 +117,12 @@ TEST_CASE("param table: old spellings still load in plans, with a deprecation no
   CHECK(p.notes[0].find("sigma_x: deprecated: use \"sigma\"") != std::string::npos);
   CHECK(p.images[0].settings.sigma_x == 3);
   CHECK(p.images[0].settings.sigma_y == lf::kDefaultSigma);
-  CHECK(plan_with(lf::Algorithm::SSPB, "sigma", nlohmann::json::array({3, 4})).images[0].settings.sigma_y == 4);
+  CHECK(plan_with(lf::Algorithm::SSPB, "sigma", nlohmann::json::array({3, 4}))
+            .images[0]
+            .settings.sigma_y == 4);
   // The file content's old "mi"/"offset" are read as the camera's mi_pitch/grid_origin.
-  CHECK(plan_error(lf::Algorithm::SSPB, "sigma", nlohmann::json::array({3, 0})).find("sigma 0: must be a number > 0") !=
-        std::string::npos);
+  CHECK(plan_error(lf::Algorithm::SSPB, "sigma", nlohmann::json::array({3, 0}))
+            .find("sigma 0: must be a number > 0") != std::string::npos);
 }
 
 TEST_CASE("param table: the viewer has a control for every row it shows, and no other") {

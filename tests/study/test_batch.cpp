@@ -131,9 +131,11 @@ TEST_CASE("plan: wrong types and out-of-range numbers join the problem list, bef
       {[](json& p) {
          p["contents"]["f"] = {{"file", "x.png"}, {"mi", 1e300}};
        },
-       "plan.json: contents.f: mi_pitch: must be a pitch in pixels 1..65535"},  // the old "mi": the camera's
+       "plan.json: contents.f: mi_pitch: must be a pitch in pixels 1..65535"},  // the old "mi": the
+                                                                                // camera's
       {[](json& p) { p["tests"][1]["images"][0]["ps"] = 3.5; },
-       "plan.json: tests[1].images[0].ps: ps 3.5: must be an integer 1..65535"},  // the parameter table's check
+       "plan.json: tests[1].images[0].ps: ps 3.5: must be an integer 1..65535"},  // the parameter
+                                                                                  // table's check
       {[](json& p) { p["tests"][1]["images"][0]["ps"] = 1e20; },
        "plan.json: tests[1].images[0].ps: ps 1e+20: must be an integer 1..65535"},
       {[](json& p) { p["tests"][0]["groups"] = 1e300; },

@@ -1,9 +1,8 @@
 #pragma once
 // A small paired-comparison session on disk for the voting tests: tiny PNG
 // stimuli and a session file with training, two tests, groups and versions.
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace lftest {
 

@@ -58,8 +58,7 @@ double max_abs_difference(const ImageF& a, const ImageF& b) {
   if (a.width != b.width || a.height != b.height || a.channels != b.channels)
     return std::numeric_limits<double>::infinity();
   double worst = 0;
-  for (size_t i = 0; i < a.pixels.size(); ++i)
-  {
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
     double d = std::fabs(double(a.pixels[i]) - double(b.pixels[i]));
     if (!(d <= worst)) worst = d;  // NaN propagates: it must fail a comparison
   }

@@ -1,12 +1,12 @@
 // The camera model's texts, JSON and file (docs/camera-format.md).
 #include "lfview/render/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <algorithm>
 
 #include "lfview/image/image_io.hpp"
 #include "lfview/util/error.hpp"
@@ -45,8 +45,9 @@ void parse_pitch(const std::string& text, double& px, double& py, const std::str
                       : number_in(text.substr(0, x), 1, kMaxPixels, px) &&
                             number_in(text.substr(x + 1), 1, kMaxPixels, py);
   if (!ok)
-    throw InputError(what + " '" + text +
-                     "': expected a pitch P or PxQ in pixels, each 1..65535 (e.g. 74 or 74.56x74.47)");
+    throw InputError(
+        what + " '" + text +
+        "': expected a pitch P or PxQ in pixels, each 1..65535 (e.g. 74 or 74.56x74.47)");
 }
 
 void parse_origin(const std::string& text, double& x, double& y, const std::string& what) {
@@ -55,11 +56,13 @@ void parse_origin(const std::string& text, double& x, double& y, const std::stri
   const double big = std::numeric_limits<double>::max();
   if (comma == std::string::npos || !number_in(text.substr(0, comma), -big, big, x) ||
       !number_in(text.substr(comma + 1), -big, big, y))
-    throw InputError(what + " '" + text + "': expected the grid origin X,Y in pixels (e.g. 1.25,71)");
+    throw InputError(what + " '" + text +
+                     "': expected the grid origin X,Y in pixels (e.g. 1.25,71)");
 }
 
 std::string pitch_text(const GridSpec& g) {
-  return g.pitch_x == g.pitch_y ? fmt_num(g.pitch_x) : fmt_num(g.pitch_x) + "x" + fmt_num(g.pitch_y);
+  return g.pitch_x == g.pitch_y ? fmt_num(g.pitch_x)
+                                : fmt_num(g.pitch_x) + "x" + fmt_num(g.pitch_y);
 }
 
 std::string origin_text(const GridSpec& g) {
@@ -89,8 +92,9 @@ Camera camera_from_json(const json& j, const std::string& where, bool pitch_requ
                               json_number_in(p[0], 1, kMaxPixels, c.grid.pitch_x) &&
                               json_number_in(p[1], 1, kMaxPixels, c.grid.pitch_y);
     if (!ok)
-      throw InputError(at + "mi_pitch: must be a pitch in pixels 1..65535, a number or [x, y] "
-                            "(e.g. [74.56, 74.47])");
+      throw InputError(at +
+                       "mi_pitch: must be a pitch in pixels 1..65535, a number or [x, y] "
+                       "(e.g. [74.56, 74.47])");
   } else if (pitch_required) {
     throw InputError(at + "mi_pitch: required: the micro-image pitch in pixels, [x, y]");
   }

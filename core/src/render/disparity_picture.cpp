@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "render/bitmap_font.hpp"
 #include "lfview/render/disparity_io.hpp"
+#include "render/bitmap_font.hpp"
 
 namespace lf {
 namespace {

@@ -18,7 +18,8 @@ Camera source_camera(const LightFieldSource& s) {
   }
   std::string file = s.camera_file;
   std::error_code ec;
-  if (file.empty() && s.path != "demo" && std::filesystem::is_regular_file(camera_file_for(s.path), ec))
+  if (file.empty() && s.path != "demo" &&
+      std::filesystem::is_regular_file(camera_file_for(s.path), ec))
     file = camera_file_for(s.path);
   if (!file.empty()) {
     c = load_camera_file(file);

@@ -87,38 +87,93 @@ int patch_of(const RenderSettings& s, const LensletGrid& g) {
 }
 
 const std::vector<ParamDef> kTable = {
-    {"pov", "pov", {A::AV, A::SSP, A::SSPB, A::DM, A::DB}, true, true, "R,C", "0,0",
+    {"pov",
+     "pov",
+     {A::AV, A::SSP, A::SSPB, A::DM, A::DB},
+     true,
+     true,
+     "R,C",
+     "0,0",
      "Point of view R,C: whole offsets from the MI centre (0,0 is the middle), as far as every "
      "block stays inside the MI.",
      read_pov,
      [](const RenderSettings& s, const LensletGrid&) {
        return json::array({s.view.pov_row, s.view.pov_col});
      }},
-    {"ps", "ps", {A::SSP, A::SSPB}, false, true, "N", "the largest odd size <= MI/5",
-     "Patch size PS, 1..MI size (SSPB: odd).", read_ps,
+    {"ps",
+     "ps",
+     {A::SSP, A::SSPB},
+     false,
+     true,
+     "N",
+     "the largest odd size <= MI/5",
+     "Patch size PS, 1..MI size (SSPB: odd).",
+     read_ps,
      [](const RenderSettings& s, const LensletGrid& g) { return json(patch_of(s, g)); }},
-    {"ws", "ws", {A::SSPB}, false, true, "N|auto", "auto (PS x 1.5 rounded down to odd, eq. 31)",
-     "Window size WS, odd, PS..MI size, or auto.", read_ws,
+    {"ws",
+     "ws",
+     {A::SSPB},
+     false,
+     true,
+     "N|auto",
+     "auto (PS x 1.5 rounded down to odd, eq. 31)",
+     "Window size WS, odd, PS..MI size, or auto.",
+     read_ws,
      [](const RenderSettings& s, const LensletGrid& g) {
-       return json(resolve(g, SspbParams{s.view, patch_of(s, g), s.window, s.sigma_x, s.sigma_y}).window);
+       return json(
+           resolve(g, SspbParams{s.view, patch_of(s, g), s.window, s.sigma_x, s.sigma_y}).window);
      }},
-    {"block", "block", {A::DM, A::DB}, true, true, "N",
+    {"block",
+     "block",
+     {A::DM, A::DB},
+     true,
+     true,
+     "N",
      "the largest odd size <= 3/8 of the MI (27 for 74-pixel MIs)",
-     "Odd block size B of the disparity estimation, 1..MI size.", read_block,
+     "Odd block size B of the disparity estimation, 1..MI size.",
+     read_block,
      [](const RenderSettings& s, const LensletGrid& g) {
        return json(s.block > 0 ? s.block : default_block(g));
      }},
-    {"alpha", "alpha", {A::DM, A::DB}, true, true, "A", fmt_num(kDefaultAlpha),
+    {"alpha",
+     "alpha",
+     {A::DM, A::DB},
+     true,
+     true,
+     "A",
+     fmt_num(kDefaultAlpha),
      "Regularisation alpha >= 0 of the disparity estimation (eq. 16); 0 is the plain model.",
-     read_alpha, [](const RenderSettings& s, const LensletGrid&) { return json(s.alpha); }},
-    {"wsp", "wsp", {A::DB}, false, true, "F", fmt_num(kDefaultWsp),
+     read_alpha,
+     [](const RenderSettings& s, const LensletGrid&) { return json(s.alpha); }},
+    {"wsp",
+     "wsp",
+     {A::DB},
+     false,
+     true,
+     "F",
+     fmt_num(kDefaultWsp),
      "Window size percentage, a factor 1..64: each window is its patch size times WSP, rounded "
      "down to odd.",
-     read_wsp, [](const RenderSettings& s, const LensletGrid&) { return json(s.wsp); }},
-    {"sigma", "sigma", {A::SSPB, A::DB}, false, true, "S|SX,SY", fmt_num(kDefaultSigma),
-     "Gaussian sigma of the blending window, > 0: S for both axes or SX,SY.", read_sigma,
-     [](const RenderSettings& s, const LensletGrid&) { return json::array({s.sigma_x, s.sigma_y}); }},
-    {"max-disparity", "max_disparity", {A::DM, A::DB}, true, false, "N|all",
+     read_wsp,
+     [](const RenderSettings& s, const LensletGrid&) { return json(s.wsp); }},
+    {"sigma",
+     "sigma",
+     {A::SSPB, A::DB},
+     false,
+     true,
+     "S|SX,SY",
+     fmt_num(kDefaultSigma),
+     "Gaussian sigma of the blending window, > 0: S for both axes or SX,SY.",
+     read_sigma,
+     [](const RenderSettings& s, const LensletGrid&) {
+       return json::array({s.sigma_x, s.sigma_y});
+     }},
+    {"max-disparity",
+     "max_disparity",
+     {A::DM, A::DB},
+     true,
+     false,
+     "N|all",
      "all (every candidate, the spec)",
      "Search disparities 0..N only: faster, but CHANGES the map wherever the scene has larger "
      "disparities.",
@@ -147,7 +202,10 @@ const std::vector<OldSpelling>& old_spellings() {
 std::string algorithm_list(const std::vector<Algorithm>& algorithms) {
   std::string s;
   for (size_t i = 0; i < algorithms.size(); ++i)
-    s += (i == 0 ? "" : i + 1 == algorithms.size() ? " and " : ", ") + algorithm_name(algorithms[i]);
+    s += (i == 0                       ? ""
+          : i + 1 == algorithms.size() ? " and "
+                                       : ", ") +
+         algorithm_name(algorithms[i]);
   return s;
 }
 

@@ -1,5 +1,4 @@
 #include "lfview/study/batch.hpp"
-#include "lfview/render/light_field_source.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for_each.h>
@@ -13,6 +12,7 @@
 
 #include "lfview/image/image_io.hpp"
 #include "lfview/image/resize.hpp"
+#include "lfview/render/light_field_source.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
 #include "lfview/util/error.hpp"

@@ -27,8 +27,6 @@ std::string id_number(double v) {
   return fmt_num(v);
 }
 
-
-
 // Merges layers of image specs (later ones win), e.g. a rule's "a" and a case.
 json merged(std::initializer_list<const json*> layers) {
   json out = json::object();
@@ -82,7 +80,8 @@ class Expander {
  private:
   std::string resolved(const std::string& file) const {
     const std::filesystem::path path = file;
-    return path.is_absolute() ? path.string() : (std::filesystem::path(plan_.base_dir) / path).string();
+    return path.is_absolute() ? path.string()
+                              : (std::filesystem::path(plan_.base_dir) / path).string();
   }
 
   void note(const std::string& where, const std::string& what) {
@@ -98,7 +97,8 @@ class Expander {
       if (j.has(k)) written[k] = j.value()[k];
     for (auto [old, key] : {std::pair{"mi", "mi_pitch"}, std::pair{"offset", "grid_origin"}})
       if (j.has(old)) {
-        note(j.member(old).where(), std::string("deprecated: use \"") + key + "\" (docs/camera-format.md)");
+        note(j.member(old).where(),
+             std::string("deprecated: use \"") + key + "\" (docs/camera-format.md)");
         if (!written.contains(key)) written[key] = j.value()[old];
       }
     std::string file;
@@ -108,13 +108,16 @@ class Expander {
       file = resolved(*f);
     } else {
       std::error_code ec;
-      if (std::filesystem::is_regular_file(camera_file_for(c.path), ec)) file = camera_file_for(c.path);
+      if (std::filesystem::is_regular_file(camera_file_for(c.path), ec))
+        file = camera_file_for(c.path);
     }
     try {
       if (!file.empty()) c.camera = load_camera_file(file);
       const Camera w = camera_from_json(written, "", file.empty());
-      if (written.contains("mi_pitch")) c.camera.grid.pitch_x = w.grid.pitch_x, c.camera.grid.pitch_y = w.grid.pitch_y;
-      if (written.contains("grid_origin")) c.camera.grid.origin_x = w.grid.origin_x, c.camera.grid.origin_y = w.grid.origin_y;
+      if (written.contains("mi_pitch"))
+        c.camera.grid.pitch_x = w.grid.pitch_x, c.camera.grid.pitch_y = w.grid.pitch_y;
+      if (written.contains("grid_origin"))
+        c.camera.grid.origin_x = w.grid.origin_x, c.camera.grid.origin_y = w.grid.origin_y;
       if (written.contains("flip")) c.camera.flip = w.flip;
     } catch (const InputError& e) {
       j.fail(e.what());

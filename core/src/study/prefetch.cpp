@@ -10,8 +10,8 @@ DecodedPair decode_pair(const Trial& trial, const ScreenGeometry& g) {
   const Image left = to_rgba8(load_image(trial.left->resolved_path));
   const Image right = to_rgba8(load_image(trial.right->resolved_path));
   DecodedPair d;
-  d.layout = layout_pair(g.width, g.height, g.max_image_height, g.panel_height, g.margin, left.width(),
-                         left.height(), right.width(), right.height());
+  d.layout = layout_pair(g.width, g.height, g.max_image_height, g.panel_height, g.margin,
+                         left.width(), left.height(), right.width(), right.height());
   d.left = resize_rgba8(left, d.layout.left.width, d.layout.left.height);
   d.right = resize_rgba8(right, d.layout.right.width, d.layout.right.height);
   return d;
@@ -36,7 +36,8 @@ bool PairPrefetcher::requested(size_t index) const {
 bool PairPrefetcher::ready(size_t index) const {
   std::lock_guard lock(mutex_);
   auto it = jobs_.find(index);
-  return it != jobs_.end() && it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  return it != jobs_.end() &&
+         it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
 }
 
 DecodedPair PairPrefetcher::take(size_t index) {

@@ -156,8 +156,9 @@ PreparedVote prepare_vote(const VoteRequest& req) {
     throw InputError(s.source + ": version " + std::to_string(p.version) + " shows no pair");
   p.first = resume_point(rows, votes_path, s.name, p.participant, p.version, p.schedule);
   if (p.first == p.schedule.size() && !req.dry_run)  // a dry run prints a finished schedule
-    throw InputError("participant " + p.participant + " has already voted all " + std::to_string(p.schedule.size()) +
-                     " presentations of session " + s.name + " in " + votes_path + "; choose another --participant");
+    throw InputError("participant " + p.participant + " has already voted all " +
+                     std::to_string(p.schedule.size()) + " presentations of session " + s.name +
+                     " in " + votes_path + "; choose another --participant");
   return p;
 }
 

@@ -45,7 +45,7 @@ struct ScheffeUnit {
   int unit = 0;
   std::string subjects;  // what one "subject" is: "participant" or "participant x pair"
   std::vector<int> subject_participants;  // participant of each subject ("participant" only)
-  int excluded = 0;      // participants left out for an incomplete design
+  int excluded = 0;                       // participants left out for an incomplete design
   std::optional<ScheffeResult> result;
   std::string skipped;  // why there is no result
 };

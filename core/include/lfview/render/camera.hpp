@@ -4,7 +4,6 @@
 // light field, not to an algorithm: every command, the viewer, plans,
 // sidecars and the camera file NAME.camera.json read and write it the same way.
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -23,7 +22,9 @@ struct Camera {
 };
 
 // The camera of a loaded light field (its grid's spec and its flip).
-inline Camera camera_of(const LightField& lf) { return {lf.grid.spec(), lf.flip}; }
+inline Camera camera_of(const LightField& lf) {
+  return {lf.grid.spec(), lf.flip};
+}
 
 // "P" or "PxQ" (pitch x by y in pixels, fractional, each 1..65535); throws
 // InputError naming `what` ("--mi").
@@ -40,8 +41,8 @@ std::string origin_text(const GridSpec& g);
 nlohmann::json camera_to_json(const Camera& camera);
 // Reads those keys from an object (a camera file, a plan content, a sidecar);
 // keys it does not know are left to the caller. "mi_pitch" may be one number.
-// Throws InputError "WHEREKEY: problem" (`where` is a prefix: "plan.json: contents.a."). A missing pitch is an error unless
-// `pitch_required` is false (then it stays 0).
+// Throws InputError "WHEREKEY: problem" (`where` is a prefix: "plan.json: contents.a."). A missing
+// pitch is an error unless `pitch_required` is false (then it stays 0).
 Camera camera_from_json(const nlohmann::json& j, const std::string& where,
                         bool pitch_required = true);
 // The keys camera_from_json reads.

@@ -13,10 +13,10 @@
 namespace lf {
 
 struct LightFieldSource {
-  std::string path;         // a file, or "demo"
-  std::string camera_file;  // --camera FILE; empty: PATH's NAME.camera.json when it exists
-  std::string pitch;        // --mi text ("74.56x74.47"); empty: the camera file's
-  std::string origin;       // --offset text ("1.25,71"); empty: the camera file's (or 0,0)
+  std::string path;          // a file, or "demo"
+  std::string camera_file;   // --camera FILE; empty: PATH's NAME.camera.json when it exists
+  std::string pitch;         // --mi text ("74.56x74.47"); empty: the camera file's
+  std::string origin;        // --offset text ("1.25,71"); empty: the camera file's (or 0,0)
   std::optional<bool> flip;  // --flip / --no-flip; empty: the camera file's (or off)
   DemoSize demo_size;
   unsigned long long max_pixels = 1ull << 28;

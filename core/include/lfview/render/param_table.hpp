@@ -8,7 +8,6 @@
 // The camera (pitch, origin, flip) is not here: it belongs to the light field
 // (lfview/render/camera.hpp).
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -17,12 +16,12 @@
 namespace lf {
 
 struct ParamDef {
-  std::string name;      // --NAME on the command line and `set NAME` in viewer scripts
-  std::string json_key;  // in plans and sidecars
+  std::string name;                   // --NAME on the command line and `set NAME` in viewer scripts
+  std::string json_key;               // in plans and sidecars
   std::vector<Algorithm> algorithms;  // those it applies to
-  bool estimator = false;  // a disparity-estimation parameter (lfview depth has it too)
-  bool viewer = true;      // the viewer has a control for it
-  std::string value_name;  // in --help: "N", "R,C", "S or SX,SY"
+  bool estimator = false;             // a disparity-estimation parameter (lfview depth has it too)
+  bool viewer = true;                 // the viewer has a control for it
+  std::string value_name;             // in --help: "N", "R,C", "S or SX,SY"
   std::string default_text;
   std::string help;  // what it is and its valid range, without the default
 

@@ -24,7 +24,7 @@ struct PairLayout {
 // screen_h screen, scaled to a common height of at most max_height that fits
 // above the bottom `panel_height` pixels with `margin` pixels above and below,
 // and inside its half (aspect ratios kept).
-PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin, int left_w,
-                       int left_h, int right_w, int right_h);
+PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin,
+                       int left_w, int left_h, int right_w, int right_h);
 
 }  // namespace lf

@@ -46,6 +46,7 @@ class Shuffler {
 
 // Training trials first (file order), then the test trials of `version`.
 // Throws InputError when the version does not exist.
-std::vector<Trial> build_schedule(const Session& session, int version, const std::string& participant);
+std::vector<Trial> build_schedule(const Session& session, int version,
+                                  const std::string& participant);
 
 }  // namespace lf
