@@ -1,7 +1,9 @@
 # Sanitizer and fuzzer builds (scripts/sanitize.sh, scripts/fuzz.sh; docs/sanitizers.md).
-#   -DLFVIEW_SANITIZE=address,undefined   the whole suite under ASan + UBSan (build-asan/)
-#   -DLFVIEW_SANITIZE=thread              ThreadSanitizer (build-tsan/)
-#   -DLFVIEW_FUZZ=ON with CC=clang-14 CXX=clang++-14: the libFuzzer targets of tests/fuzz/
+#   -DLFVIEW_SANITIZE=address,undefined   the whole suite under ASan + UBSan
+#   -DLFVIEW_SANITIZE=thread              ThreadSanitizer
+#   -DLFVIEW_FUZZ=ON (clang only)         also the libFuzzer targets of tests/fuzz/
+# scripts/sanitize.sh configures build-asan/ (clang-14, ASan+UBSan+fuzzers: one
+# build serves the suite and the fuzzers) and build-tsan/ (clang-14, TSan).
 # Every finding stops the program (-fno-sanitize-recover): UB fails a test, it is not a warning.
 set(LFVIEW_SANITIZE "" CACHE STRING "Build with -fsanitize=THIS (address,undefined or thread)")
 option(LFVIEW_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies ASan+UBSan)" OFF)

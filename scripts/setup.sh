@@ -7,6 +7,8 @@ packages=(
   libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev libglm-dev doctest-dev
   libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core
+  libboost-math-dev
+  clang-14 libclang-rt-14-dev llvm-14  # fuzz targets (libFuzzer), scripts/sanitize.sh fuzz
 )
 missing=()
 for p in "${packages[@]}"; do

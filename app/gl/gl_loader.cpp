@@ -27,18 +27,20 @@ void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
 }
 
 // Every member of GL3WProcs::gl, in the header's order.
-#define LFGL_IMGUI_FUNCTIONS(X)                                                                    \
-  X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindSampler) X(BindTexture)                     \
-  X(BindVertexArray) X(BlendEquation) X(BlendEquationSeparate) X(BlendFuncSeparate)                \
-  X(BufferData) X(BufferSubData) X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram)          \
-  X(CreateShader) X(DeleteBuffers) X(DeleteProgram) X(DeleteShader) X(DeleteTextures)              \
-  X(DeleteVertexArrays) X(DetachShader) X(Disable) X(DrawElements) X(DrawElementsBaseVertex)       \
-  X(Enable) X(EnableVertexAttribArray) X(GenBuffers) X(GenTextures) X(GenVertexArrays)             \
-  X(GetAttribLocation) X(GetError) X(GetIntegerv) X(GetProgramInfoLog) X(GetProgramiv)             \
-  X(GetShaderInfoLog) X(GetShaderiv) X(GetString) X(GetStringi) X(GetUniformLocation)              \
-  X(IsEnabled) X(LinkProgram) X(PixelStorei) X(PolygonMode) X(ReadPixels) X(Scissor)               \
-  X(ShaderSource) X(TexImage2D) X(TexParameteri) X(Uniform1i) X(UniformMatrix4fv) X(UseProgram)    \
+// clang-format off
+#define LFGL_IMGUI_FUNCTIONS(X) \
+  X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindSampler) X(BindTexture) \
+  X(BindVertexArray) X(BlendEquation) X(BlendEquationSeparate) X(BlendFuncSeparate) \
+  X(BufferData) X(BufferSubData) X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram) \
+  X(CreateShader) X(DeleteBuffers) X(DeleteProgram) X(DeleteShader) X(DeleteTextures) \
+  X(DeleteVertexArrays) X(DetachShader) X(Disable) X(DrawElements) X(DrawElementsBaseVertex) \
+  X(Enable) X(EnableVertexAttribArray) X(GenBuffers) X(GenTextures) X(GenVertexArrays) \
+  X(GetAttribLocation) X(GetError) X(GetIntegerv) X(GetProgramInfoLog) X(GetProgramiv) \
+  X(GetShaderInfoLog) X(GetShaderiv) X(GetString) X(GetStringi) X(GetUniformLocation) \
+  X(IsEnabled) X(LinkProgram) X(PixelStorei) X(PolygonMode) X(ReadPixels) X(Scissor) \
+  X(ShaderSource) X(TexImage2D) X(TexParameteri) X(Uniform1i) X(UniformMatrix4fv) X(UseProgram) \
   X(VertexAttribPointer) X(Viewport)
+// clang-format on
 
 #define LFGL_COUNT(name) +1
 constexpr int kImguiFunctions = 0 LFGL_IMGUI_FUNCTIONS(LFGL_COUNT);

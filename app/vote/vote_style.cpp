@@ -4,16 +4,17 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
-#include <filesystem>
+#include <string>
+
+#include "lfview/util/font_file.hpp"
 
 namespace lfapp::vote {
 namespace {
 
-constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-
 ImFont* add_font(float size) {
   ImGuiIO& io = ImGui::GetIO();
-  if (std::filesystem::exists(kFontPath)) return io.Fonts->AddFontFromFileTTF(kFontPath, size);
+  if (const std::string path = lf::dejavu_sans_path(); !path.empty())
+    return io.Fonts->AddFontFromFileTTF(path.c_str(), size);
   ImFontConfig config;
   config.SizePixels = size;
   return io.Fonts->AddFontDefault(&config);

@@ -2,43 +2,35 @@
 
 #include <algorithm>
 #include <array>
+#include <boost/math/distributions/fisher_f.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/special_functions/beta.hpp>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 #include <tuple>
+#include <vector>
 
 namespace lf::analysis {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kInvSqrt2Pi = 0.39894228040143267794;
+const boost::math::normal_distribution<double> kStandardNormal(0.0, 1.0);
 
-// Gauss-Legendre nodes and weights on [-1, 1], found by Newton's method on
-// the Legendre polynomial (computed once).
+// 16-point Gauss-Legendre rule on [-1, 1] from Boost.Math (its tables hold the
+// non-negative nodes; an even order has no node at 0).
+using Gauss16 = boost::math::quadrature::gauss<double, 16>;
 struct GaussLegendre {
-  static constexpr int kOrder = 16;
-  std::array<double, kOrder> x{}, w{};
+  std::vector<double> x, w;
   GaussLegendre() {
-    const int n = kOrder;
-    for (int i = 0; i < (n + 1) / 2; ++i) {
-      double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1, p1 = 0;
-        for (int j = 1; j <= n; ++j) {
-          const double p2 = p1;
-          p1 = p0;
-          p0 = ((2.0 * j - 1) * z * p1 - (j - 1.0) * p2) / j;
-        }
-        dp = n * (z * p0 - p1) / (z * z - 1);
-        const double dz = p0 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-16) break;
+    for (size_t i = 0; i < Gauss16::abscissa().size(); ++i)
+      for (double sign : {-1.0, 1.0}) {
+        x.push_back(sign * Gauss16::abscissa()[i]);
+        w.push_back(Gauss16::weights()[i]);
       }
-      x[i] = -z, x[n - 1 - i] = z;
-      w[i] = w[n - 1 - i] = 2 / ((1 - z * z) * dp * dp);
-    }
   }
 };
 const GaussLegendre& gauss_legendre() {
@@ -49,14 +41,10 @@ const GaussLegendre& gauss_legendre() {
 // Composite Gauss-Legendre integral of f over [a, b] in `panels` pieces.
 template <class F>
 double integrate(F&& f, double a, double b, int panels) {
-  const GaussLegendre& gl = gauss_legendre();
   const double h = (b - a) / panels;
   double sum = 0;
-  for (int p = 0; p < panels; ++p) {
-    const double mid = a + (p + 0.5) * h;
-    for (int i = 0; i < GaussLegendre::kOrder; ++i) sum += gl.w[i] * f(mid + 0.5 * h * gl.x[i]);
-  }
-  return sum * 0.5 * h;
+  for (int p = 0; p < panels; ++p) sum += Gauss16::integrate(f, a + p * h, a + (p + 1) * h);
+  return sum;
 }
 
 // Nodes of the integral over the smallest of the k normals, with phi and
@@ -68,7 +56,7 @@ struct RangeNodes {
     const int panels = 24;
     const double a = -8.5, b = 8.5, h = (b - a) / panels;
     for (int p = 0; p < panels; ++p)
-      for (int i = 0; i < GaussLegendre::kOrder; ++i) {
+      for (size_t i = 0; i < gl.x.size(); ++i) {
         const double x = a + (p + 0.5) * h + 0.5 * h * gl.x[i];
         z.push_back(x);
         weight_pdf.push_back(0.5 * h * gl.w[i] * normal_pdf(x));
@@ -98,11 +86,11 @@ double range_cdf(double w, int k) {
 }  // namespace
 
 double normal_pdf(double x) {
-  return kInvSqrt2Pi * std::exp(-0.5 * x * x);
+  return boost::math::pdf(kStandardNormal, x);
 }
 
 double normal_cdf(double x) {
-  return 0.5 * std::erfc(-x / std::sqrt(2.0));
+  return boost::math::cdf(kStandardNormal, x);
 }
 
 double log_normal_cdf(double x) {
@@ -127,79 +115,20 @@ double normal_quantile(double p) {
     if (p == 1) return std::numeric_limits<double>::infinity();
     return std::numeric_limits<double>::quiet_NaN();
   }
-  // Acklam's rational approximation (relative error 1.2e-9), then Halley
-  // steps on Phi for full precision.
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
-                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
-  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                             6.680131188771972e+01, -1.328068155288572e+01};
-  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
-  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
-                             3.754408661907416e+00};
-  const double plow = 0.02425;
-  double x;
-  if (p < plow) {
-    const double q = std::sqrt(-2 * std::log(p));
-    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  } else if (p <= 1 - plow) {
-    const double q = p - 0.5, r = q * q;
-    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
-  } else {
-    const double q = std::sqrt(-2 * std::log1p(-p));
-    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  }
-  for (int it = 0; it < 2; ++it) {
-    // Work on the tail that is small, so that the residual keeps its digits.
-    const double e = x < 0 ? normal_cdf(x) - p : (1 - p) - normal_cdf(-x);
-    const double u = e * std::sqrt(2 * kPi) * std::exp(0.5 * x * x);
-    x -= u / (1 + 0.5 * x * u);
-  }
-  return x;
+  return boost::math::quantile(kStandardNormal, p);
 }
 
 double regularized_beta(double a, double b, double x) {
   if (!(a > 0 && b > 0) || !(x >= 0 && x <= 1))
     throw std::domain_error("regularized_beta: bad argument");
-  if (x == 0 || x == 1) return x;
-  if (x > (a + 1) / (a + b + 2)) return 1 - regularized_beta(b, a, 1 - x);
-  // Continued fraction by the modified Lentz method.
-  const double tiny = 1e-300;
-  double c = 1, d = 1 - (a + b) * x / (a + 1);
-  if (std::abs(d) < tiny) d = tiny;
-  d = 1 / d;
-  double h = d;
-  for (int m = 1; m <= 1000; ++m) {
-    const int m2 = 2 * m;
-    double aa = m * (b - m) * x / ((a - 1 + m2) * (a + m2));
-    d = 1 + aa * d;
-    if (std::abs(d) < tiny) d = tiny;
-    c = 1 + aa / c;
-    if (std::abs(c) < tiny) c = tiny;
-    d = 1 / d;
-    h *= d * c;
-    aa = -(a + m) * (a + b + m) * x / ((a + m2) * (a + 1 + m2));
-    d = 1 + aa * d;
-    if (std::abs(d) < tiny) d = tiny;
-    c = 1 + aa / c;
-    if (std::abs(c) < tiny) c = tiny;
-    d = 1 / d;
-    const double del = d * c;
-    h *= del;
-    if (std::abs(del - 1) < 1e-16) break;
-  }
-  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                                a * std::log(x) + b * std::log1p(-x));
-  return front * h / a;
+  return boost::math::ibeta(a, b, x);
 }
 
 double f_survival(double f, double d1, double d2) {
   if (!(f > 0)) return 1;
   if (!std::isfinite(f)) return 0;
-  return regularized_beta(0.5 * d2, 0.5 * d1, d2 / (d2 + d1 * f));
+  return boost::math::cdf(
+      boost::math::complement(boost::math::fisher_f_distribution<double>(d1, d2), f));
 }
 
 double ptukey(double q, int k, double df) {

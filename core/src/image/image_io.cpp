@@ -97,7 +97,13 @@ Image decode_png(const std::string& path, const std::vector<unsigned char>& b,
 }  // namespace
 
 Image load_image(const std::string& path, const LoadOptions& options) {
-  std::vector<unsigned char> bytes = read_file(path);
+  return decode_image(read_file(path), path, options);
+}
+
+Image decode_image(const std::vector<unsigned char>& bytes, const std::string& path,
+                   const LoadOptions& options) {
+  if (bytes.empty())
+    throw InputError("'" + path + "' is empty: expected a PNG, JPEG, BMP or TGA image");
   if (is_png(bytes)) return decode_png(path, bytes, options);
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n))

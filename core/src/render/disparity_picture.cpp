@@ -1,12 +1,12 @@
 // Pictures of a disparity map: colour-mapped cells with a legend of patch
-// sizes (swatches and digits, drawn with the built-in bitmap font), or raw
+// sizes (swatches and digits in DejaVu Sans), or raw
 // 16-bit gray values.
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "render/bitmap_font.hpp"
 #include "lfview/render/disparity_io.hpp"
+#include "render/legend_text.hpp"
 
 namespace lf {
 namespace {
@@ -39,7 +39,7 @@ void disparity_colour(double t, double rgb[3]) {
 
 Image disparity_picture(const DisparityMap& map) {
   const DisparityStats st = disparity_stats(map);
-  const int pad = 8, scale = 2,
+  const int pad = 8, text_px = 16,
             cell = std::clamp(int(std::ceil(480.0 / std::max({map.rows, map.cols, 1}))), 1, 32);
   const int map_w = map.cols * cell, map_h = map.rows * cell;
   // Legend entries: every K of the range, or evenly spaced ticks on a bar
@@ -47,10 +47,10 @@ Image disparity_picture(const DisparityMap& map) {
   const int span = st.max - st.min + 1;
   const bool discrete = span <= 20;
   const int entry_h = discrete ? std::clamp(map_h / std::max(span, 1), 14, 24) : 0;
-  const int header = detail::text_height(scale) + 8;
+  const int header = detail::text_height(text_px) + 8;
   const int legend_h = header + (discrete ? span * entry_h : std::max(map_h - header, 160));
   const int swatch_w = 18, label_x = pad + map_w + 16 + swatch_w + 6;
-  const int width = label_x + detail::text_width(std::to_string(st.max), scale) + pad + 4;
+  const int width = label_x + detail::text_width(std::to_string(st.max), text_px) + pad + 4;
   const int height = std::max(map_h, legend_h) + 2 * pad;
   Image img(width, height, 3, 8);
   const Rgb8 background{28, 28, 32}, ink{225, 225, 225};
@@ -60,14 +60,14 @@ Image disparity_picture(const DisparityMap& map) {
       detail::fill_rect(img, pad + j * cell, pad + i * cell, cell, cell,
                         colour_of(map.at(i, j), st.min, st.max));
   const int lx = pad + map_w + 16, ly = pad;
-  detail::draw_text(img, lx, ly, "K", scale, ink);
+  detail::draw_text(img, lx, ly, "K", text_px, ink);
   const int body = ly + header;
   if (discrete) {
     for (int v = st.min; v <= st.max; ++v) {
       const int y = body + (v - st.min) * entry_h;
       detail::fill_rect(img, lx, y, swatch_w, entry_h - 2, colour_of(v, st.min, st.max));
-      detail::draw_text(img, label_x, y + (entry_h - 2 - detail::text_height(scale)) / 2,
-                        std::to_string(v), scale, ink);
+      detail::draw_text(img, label_x, y + (entry_h - 2 - detail::text_height(text_px)) / 2,
+                        std::to_string(v), text_px, ink);
     }
   } else {
     const int bar_h = legend_h - header;
@@ -82,9 +82,9 @@ Image disparity_picture(const DisparityMap& map) {
       const int y = body + int(std::lround(double(v - st.min) / (st.max - st.min) * (bar_h - 1)));
       detail::fill_rect(img, lx + swatch_w, y, 4, 1, ink);
       detail::draw_text(img, label_x,
-                        std::clamp(y - detail::text_height(scale) / 2, body,
-                                   body + bar_h - detail::text_height(scale)),
-                        std::to_string(v), scale, ink);
+                        std::clamp(y - detail::text_height(text_px) / 2, body,
+                                   body + bar_h - detail::text_height(text_px)),
+                        std::to_string(v), text_px, ink);
     }
   }
   return img;

@@ -16,7 +16,8 @@ std::unique_ptr<tbb::global_control> thread_limit_from_environment() {
   const char* end = text + std::strlen(text);
   const auto [ptr, ec] = std::from_chars(text, end, n);
   if (ec != std::errc() || ptr != end || n < 1 || n > 4096)
-    throw InputError(std::string("LFVIEW_THREADS is '") + text + "': must be a whole number 1..4096");
+    throw InputError(std::string("LFVIEW_THREADS is '") + text +
+                     "': must be a whole number 1..4096");
   return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                static_cast<size_t>(n));
 }

@@ -3,7 +3,9 @@
 // normal (CDF, log-CDF, quantile, inverse Mills ratio), Student's F through
 // the regularised incomplete beta, the studentized range (Tukey's q, for
 // Scheffé's yardstick) and MATLAB-style sample quantiles (pwcmp's CIs and
-// outlier quartiles). All in double precision, no external numeric library.
+// outlier quartiles). All in double precision; the normal, beta and F
+// functions and the quadrature are Boost.Math's (libboost-math-dev), the
+// studentized range (which Boost lacks) is integrated here with its rules.
 #include <vector>
 
 namespace lf::analysis {

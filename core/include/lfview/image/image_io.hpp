@@ -2,6 +2,7 @@
 // Reading and writing images. Errors throw lf::InputError with the path.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "lfview/image/image.hpp"
 
@@ -15,6 +16,9 @@ struct LoadOptions {
 // Loads PNG (8 and 16 bit), JPEG, BMP or TGA with 1 to 4 channels, keeping the
 // native bit depth. A missing, truncated or corrupt file is an InputError.
 Image load_image(const std::string& path, const LoadOptions& options = {});
+// The same from the file's bytes (`path` names it in messages): the fuzz target's entry point.
+Image decode_image(const std::vector<unsigned char>& bytes, const std::string& path,
+                   const LoadOptions& options = {});
 
 // Size, channels and bit depth from the file's header, without decoding it.
 struct ImageHeader {

@@ -1,0 +1,15 @@
+// A plan file, as `lfview batch` reads it.
+#include <cstddef>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fuzz_guard.hpp"
+#include "lfview/study/plan.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const nlohmann::json doc = nlohmann::json::parse(data, data + size, nullptr, false);
+  if (doc.is_discarded()) return 0;  // the JSON library's own syntax errors
+  lffuzz::expect_only_input_errors([&] { (void)lf::parse_plan(doc, "fuzz.json", "/nonexistent"); });
+  return 0;
+}
