@@ -13,6 +13,7 @@ foreach(name IN LISTS LFVIEW_FUZZ_TARGETS)
     target_link_libraries(fuzz_${name} PRIVATE lfview_core)
   endif()
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
   file(MAKE_DIRECTORY ${work} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
   # New inputs go to the work folder (first); the committed corpus is only read.
