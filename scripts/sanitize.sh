@@ -27,9 +27,14 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/test
 run_asan() {
   configure build-asan -DLFVIEW_SANITIZE=address,undefined -DLFVIEW_FUZZ=ON
   cmake --build build-asan -j "$jobs"
-  ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1" \
-  LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0" \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 900
+  local asan="strict_string_checks=1:detect_stack_use_after_return=1"
+  export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
+  ASAN_OPTIONS="detect_leaks=1:$asan" \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 900 -E '^viewer\.window_smoke$'
+  # The GL driver under Xvfb leaks from a module it has unloaded by exit, which
+  # no suppression can name (docs/sanitizers.md): memory errors only there.
+  ASAN_OPTIONS="detect_leaks=0:$asan" \
+    ctest --test-dir build-asan --output-on-failure --timeout 900 -R '^viewer\.window_smoke$'
 }
 # What ThreadSanitizer covers: the code that runs on threads of its own (the
 # viewer's render worker and mailbox, prefetching, the kiosk's loader), the
