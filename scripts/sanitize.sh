@@ -40,7 +40,7 @@ run_asan() {
 # viewer's render worker and mailbox, prefetching, the kiosk's loader), the
 # renderers and estimation wavefronts, and batch --jobs. Chosen to keep CI
 # under 30 minutes on 2 cores (docs/sanitizers.md).
-tsan_tests='render_worker|prefetch|vote session|kiosk|batch|fast vs reference|wavefront|disparity|viewer'
+tsan_tests='RenderWorker|prefetch|vote session|kiosk|batch|fast path|disparity|shot'
 
 run_tsan() {
   configure build-tsan -DLFVIEW_SANITIZE=thread
