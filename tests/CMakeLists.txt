@@ -10,7 +10,7 @@ add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support
   support/light_fields.cpp support/vote_fixture.cpp support/spawn.cpp)
 target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/core/src)  # internal headers (exact cost comparison) tested directly
-target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest PkgConfig::STB)
+target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE)
 add_dependencies(lfview_tests lfview)
 set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 # Paths the tests need: the binary under test, the shared data, a scratch dir.

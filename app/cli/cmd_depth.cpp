@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
@@ -21,6 +22,7 @@ struct DepthOptions {
   double alpha = lf::kDefaultAlpha;
   bool raw = false, reference = false;
   std::string output;
+  int png_level = lf::kDefaultPngLevel;
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -53,16 +55,15 @@ void register_depth(CLI::App& app) {
   cmd->add_flag("--reference", o->reference,
                 "Use the slow reference estimator (for checking; the map is identical).");
   cmd->add_option("-o,--output", o->output,
-                  "Output: K.csv (one line per MI row, comma-separated integers) or K.png (colour "
-                  "map with a "
-                  "legend of patch sizes; see --raw).")
+                  "Output: K.csv (one line per MI row, comma-separated integers) or a picture "
+                  "(colour map with a legend of patch sizes; see --raw) where " +
+                      std::string(kImageOutputHelp) + ".")
       ->required();
+  add_png_level_option(cmd, o->png_level);
   cmd->callback([o, cmd] {
-    const bool csv = ends_with(o->output, ".csv"), png = ends_with(o->output, ".png");
-    if (!csv && !png)
-      throw lf::InputError("-o '" + o->output +
-                           "': the output must end in .csv (the map) or .png (a picture)");
-    if (o->raw && !png) throw lf::InputError("--raw: applies to a .png output only");
+    const bool csv = ends_with(o->output, ".csv"), png = !csv;
+    if (png) lf::check_output_name(o->output);  // lists the picture formats and .csv's absence
+    if (o->raw && !png) throw lf::InputError("--raw: applies to a picture output only");
     if (cmd->count("--block") && o->block < 1)
       throw lf::InputError("--block " + std::to_string(o->block) +
                            ": the block size must be odd and >= 1");
@@ -84,12 +85,14 @@ void register_depth(CLI::App& app) {
     if (csv)
       lf::save_disparity_csv(o->output, k);
     else
-      lf::save_png(o->output, o->raw ? lf::disparity_raw_image(k) : lf::disparity_picture(k));
+      lf::save_image(o->output, o->raw ? lf::disparity_raw_image(k) : lf::disparity_picture(k),
+                     lf::SaveOptions{o->png_level});
     const lf::DisparityStats s = lf::disparity_stats(k);
-    std::printf("%s: %dx%d patch-size map (block %d, alpha %g, PoV %d,%d), estimated in %.1f ms\n",
+    FILE* status = status_stream(o->output);
+    std::fprintf(status, "%s: %dx%d patch-size map (block %d, alpha %g, PoV %d,%d), estimated in %.1f ms\n",
                 o->output.c_str(), k.rows, k.cols, p.block, p.alpha, p.view.pov_row, p.view.pov_col,
                 ms);
-    std::printf("min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max, s.mean,
+    std::fprintf(status, "min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max, s.mean,
                 s.median, s.mode, s.std);
   });
 }

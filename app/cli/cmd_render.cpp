@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
@@ -27,6 +28,7 @@ struct RenderOptions {
   double alpha = lf::kDefaultAlpha, wsp = lf::kDefaultWsp;
   std::string kmap;
   std::string output;
+  int png_level = lf::kDefaultPngLevel;
 };
 
 }  // namespace
@@ -60,8 +62,11 @@ void register_render(CLI::App& app) {
   cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")->check(CLI::IsMember({8, 16}));
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
-  cmd->add_option("-o,--output", o->output, "Output PNG file.")->required();
+  cmd->add_option("-o,--output", o->output, std::string("Output image; ") + kImageOutputHelp + ".")
+      ->required();
+  add_png_level_option(cmd, o->png_level);
   cmd->callback([o, cmd, ps, ws, sx, sy] {
+    lf::check_output_name(o->output);
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     const lf::LightField lf = open_light_field(o->lf);
@@ -101,8 +106,8 @@ void register_render(CLI::App& app) {
         lf::render(lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const int bits = o->bits ? o->bits : lf.image.bits();
-    lf::save_png(o->output, lf::quantize(out, bits));
-    std::printf("%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(), o->algo.c_str(),
+    lf::save_image(o->output, lf::quantize(out, bits), lf::SaveOptions{o->png_level});
+    std::fprintf(lfapp::status_stream(o->output), "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(), o->algo.c_str(),
                 out.width, out.height, out.channels, bits, ms);
   });
 }

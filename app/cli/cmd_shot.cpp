@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/image_output.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/headless_session.hpp"
@@ -24,6 +25,7 @@ struct ShotOptions {
   bool update = false;
   lf::CompareTolerance tolerance;
   long max_frames = 20000;
+  int png_level = lf::kDefaultPngLevel;
 };
 
 void parse_size(const std::string& text, int& w, int& h) {
@@ -48,7 +50,8 @@ lf::Image take_shot(const ShotOptions& o) {
   Viewer viewer(vo, nullptr);
   for (size_t i = 0; i < sources.size(); ++i) viewer.add_source(sources[i], i == 0);
   ScriptRunner runner(std::move(script), true);
-  runner.print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
+  FILE* status = status_stream(o.output);
+  runner.print = [status](const std::string& line) { std::fprintf(status, "%s\n", line.c_str()); };
   lfgl::HeadlessInput input;
   long frames = 0;
   auto ui = [&] { viewer.draw(); };
@@ -82,7 +85,10 @@ void register_shot(CLI::App& app) {
                                      "deterministically; optionally compare it.");
   add_viewer_options(cmd, o->viewer, true);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 960x600.");
-  cmd->add_option("-o,--output", o->output, "Output PNG of the shot (8-bit RGB).")->required();
+  cmd->add_option("-o,--output", o->output,
+                  std::string("Output image of the shot (8-bit RGB); ") + kImageOutputHelp + ".")
+      ->required();
+  add_png_level_option(cmd, o->png_level);
   cmd->add_option("--reference", o->reference,
                   "Compare with this PNG: exit 1 if it differs beyond the tolerance, 3 if its size "
                   "differs, 4 if it "
@@ -100,13 +106,16 @@ void register_shot(CLI::App& app) {
   cmd->add_option("--ceiling", o->tolerance.ceiling,
                   "8-bit steps no sample may exceed. Default 3.");
   cmd->callback([o] {
+    lf::check_output_name(o->output);
     const lf::Image shot = take_shot(*o);
-    lf::save_png(o->output, shot);
-    std::printf("%s: %dx%d shot\n", o->output.c_str(), shot.width(), shot.height());
+    const lf::SaveOptions save{o->png_level};
+    lf::save_image(o->output, shot, save);
+    FILE* status = status_stream(o->output);
+    std::fprintf(status, "%s: %dx%d shot\n", o->output.c_str(), shot.width(), shot.height());
     if (o->reference.empty()) return;
     if (o->update) {
-      lf::save_png(o->reference, shot);
-      std::printf("%s: reference updated\n", o->reference.c_str());
+      lf::save_image(o->reference, shot, save);
+      std::fprintf(status, "%s: reference updated\n", o->reference.c_str());
       return;
     }
     lf::Image ref;
@@ -121,7 +130,7 @@ void register_shot(CLI::App& app) {
     }
     const lf::CompareResult r = lf::compare_images(shot, ref, o->tolerance);
     if (r.pass) {
-      std::printf("%s: matches %s (%s)\n", o->output.c_str(), o->reference.c_str(),
+      std::fprintf(status, "%s: matches %s (%s)\n", o->output.c_str(), o->reference.c_str(),
                   r.summary().c_str());
       return;
     }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
@@ -24,6 +25,7 @@ struct SynthOptions {
   double noise = -1, vignetting = -1;
   bool flip = false, list = false;
   int bits = 0, channels = 0, scale = 0;
+  int png_level = lf::kDefaultPngLevel;
   std::string output;
 };
 
@@ -88,11 +90,13 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
   return s;
 }
 
+// The output's name without its image extension (the ground truth gets the
+// same extension); "-" is refused: several files go beside the lenslet image.
 std::string stem(const std::string& path) {
-  const std::string ext = ".png";
-  if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0)
-    return path.substr(0, path.size() - ext.size());
-  throw lf::InputError("-o '" + path + "': the lenslet output must be a .png file");
+  if (path == "-")
+    throw lf::InputError("-o -: synth writes several files beside its lenslet image; give a file name");
+  lf::check_output_name(path);
+  return std::filesystem::path(path).replace_extension().string();
 }
 
 void list_presets() {
@@ -150,14 +154,18 @@ void register_synth(CLI::App& app) {
       ->check(CLI::Range(0, 4096));
   cmd->add_option(
       "-o,--output", o->output,
-      "Lenslet PNG to write; beside it go NAME-k.csv (K_true), NAME-textured.csv (1 = textured "
-      "reference block), NAME-gt.png (all-in-focus at --scale) and NAME.json (sidecar).");
+      "Lenslet image to write (.png, .tif or .tiff); beside it go NAME-k.csv (K_true), "
+      "NAME-textured.csv (1 = textured reference block), NAME-gt.png (all-in-focus at --scale, "
+      "in the lenslet image's format) and NAME.json (sidecar).");
+  add_png_level_option(cmd, o->png_level);
   cmd->callback([o] {
     if (o->list) return list_presets();
     if (o->scene.empty())
       throw lf::InputError("SCENE is required: a preset name (see --list) or a scene file");
     if (o->output.empty()) throw lf::InputError("-o is required: the lenslet PNG to write");
     const std::string base = stem(o->output);
+    const std::string gt_path = base + "-gt" + std::filesystem::path(o->output).extension().string();
+    const lf::SaveOptions save{o->png_level};
     const lf::synth::Scene scene = resolve_scene(*o);
     const int scale = o->scale > 0 ? o->scale : lf::synth::max_patch(scene);
     const lf::synth::SynthResult r = lf::synth::generate(scene);
@@ -181,14 +189,14 @@ void register_synth(CLI::App& app) {
         {"k_range",
          {*std::min_element(gt.k.begin(), gt.k.end()),
           *std::max_element(gt.k.begin(), gt.k.end())}},
-        {"ground_truth", name(base + "-gt.png")},
+        {"ground_truth", name(gt_path)},
         {"ground_truth_scale", scale},
     };
-    lf::save_png(o->output, r.lf.image);
+    lf::save_image(o->output, r.lf.image, save);
     lf::save_text_atomically(base + "-k.csv", lf::synth::format_map_csv(gt.rows, gt.cols, gt.k));
     lf::save_text_atomically(base + "-textured.csv",
                              lf::synth::format_map_csv(gt.rows, gt.cols, textured));
-    lf::save_png(base + "-gt.png", lf::quantize(truth, scene.bits));
+    lf::save_image(gt_path, lf::quantize(truth, scene.bits), save);
     lf::save_text_atomically(base + ".json", side.dump(2) + "\n");
     std::printf(
         "%s: %dx%d, %d channels, %d-bit, %dx%d micro images of %gx%g px, %zu layers, K %d..%d, "

@@ -7,11 +7,14 @@
 namespace lf {
 
 Image::Image(int width, int height, int channels, int bits)
+    : Image(width, height, channels, bits, 0) {}
+
+Image::Image(int width, int height, int channels, int bits, size_t spare_bytes)
     : width_(width), height_(height), channels_(channels), bits_(bits) {
   if (bits == 16)
-    u16_.assign(sample_count(), 0);
+    u16_.assign(sample_count() + (spare_bytes + 1) / 2, 0);
   else
-    u8_.assign(sample_count(), 0);
+    u8_.assign(sample_count() + spare_bytes, 0);
 }
 
 double Image::get(int x, int y, int c) const {
@@ -58,8 +61,7 @@ double max_abs_difference(const ImageF& a, const ImageF& b) {
   if (a.width != b.width || a.height != b.height || a.channels != b.channels)
     return std::numeric_limits<double>::infinity();
   double worst = 0;
-  for (size_t i = 0; i < a.pixels.size(); ++i)
-  {
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
     double d = std::fabs(double(a.pixels[i]) - double(b.pixels[i]));
     if (!(d <= worst)) worst = d;  // NaN propagates: it must fail a comparison
   }

@@ -15,6 +15,9 @@ class Image {
  public:
   Image() = default;
   Image(int width, int height, int channels, int bits);
+  // With room for `spare_bytes` more bytes after the samples, for a decoder
+  // that works in place (a PNG's filter bytes, one per row).
+  Image(int width, int height, int channels, int bits, size_t spare_bytes);
 
   int width() const { return width_; }
   int height() const { return height_; }
