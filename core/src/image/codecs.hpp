@@ -30,7 +30,9 @@ const char* format_name(ImageFormat format);
 // a sane header). Other formats are refused with their name.
 ImageFormat detect_format(const ImageBytes& bytes);
 
-// Throws the "more pixels than the limit" error.
+// Throws unless the image has at least one pixel.
+void check_not_empty(const ImageBytes& bytes, uint64_t width, uint64_t height);
+// Throws that, or the "more pixels than the limit" error.
 void check_pixel_limit(const ImageBytes& bytes, uint64_t width, uint64_t height,
                        const LoadOptions& options);
 [[noreturn]] void fail(const ImageBytes& bytes, const std::string& what);

@@ -66,11 +66,15 @@ void fail(const ImageBytes& bytes, const std::string& what) {
   throw InputError("'" + bytes.name + "' " + what);
 }
 
-void check_pixel_limit(const ImageBytes& bytes, uint64_t width, uint64_t height,
-                       const LoadOptions& options) {
+void check_not_empty(const ImageBytes& bytes, uint64_t width, uint64_t height) {
   if (width == 0 || height == 0)
     fail(bytes, "claims " + std::to_string(width) + "x" + std::to_string(height) +
                     " pixels: an image needs at least one pixel");
+}
+
+void check_pixel_limit(const ImageBytes& bytes, uint64_t width, uint64_t height,
+                       const LoadOptions& options) {
+  check_not_empty(bytes, width, height);
   if (width > uint64_t(INT32_MAX) || height > uint64_t(INT32_MAX) ||
       width * height > options.max_pixels)
     fail(bytes, "has " + std::to_string(width) + "x" + std::to_string(height) +

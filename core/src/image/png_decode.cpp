@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "image/codecs.hpp"
+#include "image/png_paeth.hpp"
 
 namespace lf::detail {
 namespace {
@@ -67,11 +68,6 @@ PngLayout read_layout(spng_ctx* ctx, const ImageBytes& b) {
 
 uint32_t be32(const uint8_t* p) {
   return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
-}
-
-uint8_t paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  return uint8_t(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
 }
 
 // One row: filtered bytes `in` and the previous unfiltered row `prev` (zeros

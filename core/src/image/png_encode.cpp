@@ -13,6 +13,7 @@
 
 #include "image/codecs.hpp"
 #include "image/image_file.hpp"
+#include "image/png_paeth.hpp"
 #include "lfview/util/error.hpp"
 
 namespace lf::detail {
@@ -36,11 +37,6 @@ void write_chunk(const ByteSink& sink, const char* type, const uint8_t* data, si
   sink(head, 8);
   if (size) sink(data, size);
   sink(tail, 4);
-}
-
-uint8_t paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  return uint8_t(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
 }
 
 // The row in PNG byte order (16-bit samples big-endian).
@@ -80,15 +76,20 @@ void filter_row(const uint8_t* __restrict cur, const uint8_t* __restrict prev, s
       std::memcpy(out + 1, trial, n);
     }
   };
-  for (size_t i = 0; i < n; ++i) trial[i] = uint8_t(cur[i] - (i >= bpp ? cur[i - bpp] : 0));
+  // Each filter in two loops (the first pixel, then the rest) so that the
+  // compiler vectorises them: encoding reads raw rows only.
+  const size_t head = std::min(bpp, n);
+  for (size_t i = 0; i < head; ++i) trial[i] = cur[i];
+  for (size_t i = head; i < n; ++i) trial[i] = uint8_t(cur[i] - cur[i - bpp]);
   consider(1);
   for (size_t i = 0; i < n; ++i) trial[i] = uint8_t(cur[i] - prev[i]);
   consider(2);
-  for (size_t i = 0; i < n; ++i)
-    trial[i] = uint8_t(cur[i] - ((int(i >= bpp ? cur[i - bpp] : 0) + prev[i]) >> 1));
+  for (size_t i = 0; i < head; ++i) trial[i] = uint8_t(cur[i] - (prev[i] >> 1));
+  for (size_t i = head; i < n; ++i) trial[i] = uint8_t(cur[i] - ((cur[i - bpp] + prev[i]) >> 1));
   consider(3);
-  for (size_t i = 0; i < n; ++i)
-    trial[i] = uint8_t(cur[i] - (i >= bpp ? paeth(cur[i - bpp], prev[i], prev[i - bpp]) : prev[i]));
+  for (size_t i = 0; i < head; ++i) trial[i] = uint8_t(cur[i] - prev[i]);
+  for (size_t i = head; i < n; ++i)
+    trial[i] = uint8_t(cur[i] - paeth(cur[i - bpp], prev[i], prev[i - bpp]));
   consider(4);
 }
 

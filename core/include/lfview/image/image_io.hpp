@@ -36,7 +36,7 @@ ImageHeader probe_image(const std::string& path);
 
 // libdeflate's level for PNG (and TIFF) output: 0 stores, 1 is fastest, 12
 // smallest. The default favours speed (see docs/image-formats.md).
-constexpr int kDefaultPngLevel = 2;
+constexpr int kDefaultPngLevel = 1;
 struct SaveOptions {
   int png_level = kDefaultPngLevel;
 };
