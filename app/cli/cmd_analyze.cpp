@@ -1,14 +1,17 @@
 // `lfview analyze`: the statistics of paired-comparison votes (thesis
 // chapter 6 and beyond), written as a report with tables and charts.
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "analyze/report.hpp"
 #include "analyze/session_map.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {
@@ -24,12 +27,8 @@ struct AnalyzeOptions {
 
 void run(const AnalyzeOptions& o) {
   namespace la = lf::analysis;
-  if (o.bootstrap < 500)
-    throw lf::InputError("--bootstrap " + std::to_string(o.bootstrap) +
-                         " is too few resamples: give 500 or more");
-  if (!(o.min_consistency >= 0 && o.min_consistency <= 1))
-    throw lf::InputError("--min-consistency must be in 0..1");
-  if (!(o.outlier_dist > 0)) throw lf::InputError("--outlier-dist must be positive");
+  if (!o.session.empty()) lf::require_input_file("--session", o.session);
+  lf::require_output_folder("-o", o.output);
   la::VoteTable votes = la::read_votes(o.votes);
   if (!votes.bad.empty()) {
     const size_t shown = std::min<size_t>(votes.bad.size(), 20);
@@ -42,7 +41,7 @@ void run(const AnalyzeOptions& o) {
       throw lf::InputError(std::to_string(votes.bad.size()) +
                            " malformed row(s) in the votes (first: " + votes.bad.front().message() +
                            "); fix them or give --skip-bad-rows to skip them");
-    std::fprintf(stderr, "lfview: skipped %zu malformed row(s)\n", votes.bad.size());
+    std::fprintf(stderr, "lfview analyze: skipped %zu malformed row(s)\n", votes.bad.size());
   }
   la::SessionMap session;
   if (!o.session.empty()) session = read_session_map(o.session);
@@ -91,19 +90,19 @@ void register_analyze(CLI::App& app) {
   cmd->add_flag("--skip-bad-rows", o->skip_bad_rows,
                 "Skip malformed rows (listed on stderr and in the report) instead of refusing; "
                 "default: refuse.");
-  cmd->add_option(
+  integer_in(cmd->add_option(
       "--bootstrap", o->bootstrap,
       "Bootstrap resamples of participants for the 95 % JOD confidence intervals, at least 500; "
-      "default 1000.");
-  cmd->add_option("--seed", o->seed,
-                  "Seed of the bootstrap (the report is reproducible from it); default 1.");
-  cmd->add_option(
+      "default 1000."), 500, 1000000);
+  integer_in(cmd->add_option("--seed", o->seed,
+                  "Seed of the bootstrap (the report is reproducible from it); default 1."), 0, std::numeric_limits<long long>::max());
+  number_in(cmd->add_option(
       "--min-consistency", o->min_consistency,
       "Flag participants whose XY/YX consistency (share of pairs voted with the same sign in both "
-      "orders) is below this, 0..1; default 0.5.");
-  cmd->add_option(
+      "orders) is below this, 0..1; default 0.5."), {0, 1});
+  number_in(cmd->add_option(
       "--outlier-dist", o->outlier_dist,
-      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5.");
+      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."), kPositive);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });
