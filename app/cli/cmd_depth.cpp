@@ -64,7 +64,15 @@ void register_depth(CLI::App& app) {
   add_png_level_option(cmd, o->png_level);
   cmd->callback([o, cmd] {
     const bool csv = ends_with(o->output, ".csv"), png = !csv;
-    if (png) lf::check_output_name(o->output);  // lists the picture formats and .csv's absence
+    if (png) {
+      try {
+        lf::check_output_name(o->output);
+      } catch (const lf::InputError&) {
+        throw lf::InputError("-o '" + o->output +
+                             "': the output must be .csv (the map) or a picture: " +
+                             kImageOutputHelp);
+      }
+    }
     if (o->raw && !png) throw lf::InputError("--raw: applies to a picture output only");
     if (o->output != "-") lf::require_output_file("-o", o->output);
     if (cmd->count("--block") && o->block < 1)
