@@ -2,7 +2,6 @@
 // path leaves to it); the fast path gathers the IDAT stream, inflates it with
 // libdeflate in one call (several times zlib's speed) straight into the
 // image's buffer, and unfilters it there.
-#include <emmintrin.h>
 #include <libdeflate.h>
 #include <spng.h>
 
@@ -71,37 +70,6 @@ uint32_t be32(const uint8_t* p) {
   return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
 }
 
-// Paeth for 3- and 4-byte pixels, one pixel per step in 16-bit SSE2 lanes
-// (SSE2 is part of every x86-64): the per-byte recurrence cannot be
-// vectorised along the row, but a pixel's channels can, without branches.
-// Pixels move through 4-byte words with memcpy: nothing is read or written
-// past a row's end.
-void unpaeth_sse2(const uint8_t* __restrict in, const uint8_t* __restrict prev,
-                  uint8_t* __restrict out, size_t n, size_t bpp) {
-  const __m128i zero = _mm_setzero_si128();
-  auto load = [bpp](const uint8_t* p) {
-    uint32_t v = 0;
-    std::memcpy(&v, p, bpp);
-    return _mm_unpacklo_epi8(_mm_cvtsi32_si128(int(v)), _mm_setzero_si128());
-  };
-  auto abs16 = [zero](__m128i v) { return _mm_max_epi16(v, _mm_sub_epi16(zero, v)); };
-  __m128i a = zero, c = zero;  // left and upper-left of the first pixel: 0
-  for (size_t i = 0; i < n; i += bpp) {
-    const __m128i b = load(prev + i), x = load(in + i);
-    const __m128i bc = _mm_sub_epi16(b, c), ac = _mm_sub_epi16(a, c);
-    const __m128i pa = abs16(bc), pb = abs16(ac), pc = abs16(_mm_add_epi16(bc, ac));
-    const __m128i smallest = _mm_min_epi16(pc, _mm_min_epi16(pa, pb));
-    const __m128i use_a = _mm_cmpeq_epi16(smallest, pa), use_b = _mm_cmpeq_epi16(smallest, pb);
-    const __m128i b_or_c = _mm_or_si128(_mm_and_si128(use_b, b), _mm_andnot_si128(use_b, c));
-    const __m128i pred = _mm_or_si128(_mm_and_si128(use_a, a), _mm_andnot_si128(use_a, b_or_c));
-    const __m128i value = _mm_and_si128(_mm_add_epi16(x, pred), _mm_set1_epi16(0xff));
-    const uint32_t v = uint32_t(_mm_cvtsi128_si32(_mm_packus_epi16(value, zero)));
-    std::memcpy(out + i, &v, bpp);
-    a = value;
-    c = b;
-  }
-}
-
 // One row: filtered bytes `in` and the previous unfiltered row `prev` (zeros
 // for the first) to unfiltered bytes `out`. bpp: bytes per pixel.
 bool unfilter_row(int filter, const uint8_t* __restrict in, const uint8_t* __restrict prev,
@@ -122,10 +90,6 @@ bool unfilter_row(int filter, const uint8_t* __restrict in, const uint8_t* __res
       for (size_t i = bpp; i < n; ++i) out[i] = uint8_t(in[i] + ((out[i - bpp] + prev[i]) >> 1));
       return true;
     case 4:
-      if (bpp == 3 || bpp == 4) {
-        unpaeth_sse2(in, prev, out, n, bpp);
-        return true;
-      }
       for (size_t i = 0; i < bpp; ++i) out[i] = uint8_t(in[i] + prev[i]);  // paeth(0, b, 0) = b
       for (size_t i = bpp; i < n; ++i)
         out[i] = uint8_t(in[i] + paeth(out[i - bpp], prev[i], prev[i - bpp]));
