@@ -6,14 +6,15 @@
 
 #include "cli/commands.hpp"
 #include "cli/image_output.hpp"
-#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/number_options.hpp"
+#include "cli/progress.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
+#include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
-#include "lfview/image/image_io.hpp"
-#include "lfview/render/reference.hpp"
 
 namespace lfapp {
 namespace {
@@ -22,7 +23,7 @@ struct DepthOptions {
   LightFieldOptions lf;
   int block = 0, max_disparity = -1;
   double alpha = lf::kDefaultAlpha;
-  bool raw = false, reference = false;
+  bool raw = false, reference = false, quiet = false;
   std::string output;
   int png_level = lf::kDefaultPngLevel;
 };
@@ -39,21 +40,27 @@ void register_depth(CLI::App& app) {
                                      "Estimate the patch-size (disparity) map K, one integer per "
                                      "micro image, and print its statistics.");
   add_light_field_options(cmd, o->lf);
-  integer_in(cmd->add_option("--block", o->block,
-                  "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
-                  "odd size <= 3/8 "
-                  "of the MI (27 for 74-pixel MIs)."), 1, kMaxPixelSize);
-  number_in(cmd->add_option(
-      "--alpha", o->alpha,
-      "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. 16); 0 is the plain "
-      "model. Default 0.0625."), {0, HUGE_VAL});
   integer_in(cmd->add_option(
-      "--max-disparity", o->max_disparity,
-      "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-      "disparities. Default: every candidate (the spec)."), 0, kMaxPixelSize);
+                 "--block", o->block,
+                 "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
+                 "odd size <= 3/8 "
+                 "of the MI (27 for 74-pixel MIs)."),
+             1, kMaxPixelSize);
+  number_in(cmd->add_option("--alpha", o->alpha,
+                            "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. "
+                            "16); 0 is the plain "
+                            "model. Default 0.0625."),
+            {0, HUGE_VAL});
+  integer_in(
+      cmd->add_option(
+          "--max-disparity", o->max_disparity,
+          "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
+          "disparities. Default: every candidate (the spec)."),
+      0, kMaxPixelSize);
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->add_flag("--reference", o->reference,
                 "Use the slow reference estimator (for checking; the map is identical).");
   cmd->add_option("-o,--output", o->output,
@@ -62,7 +69,7 @@ void register_depth(CLI::App& app) {
                       std::string(kImageOutputHelp) + ".")
       ->required();
   add_png_level_option(cmd, o->png_level);
-  cmd->callback([o, cmd] {
+  cmd->callback([o] {
     const bool csv = ends_with(o->output, ".csv"), png = !csv;
     if (png) {
       try {
@@ -75,12 +82,6 @@ void register_depth(CLI::App& app) {
     }
     if (o->raw && !png) throw lf::InputError("--raw: applies to a picture output only");
     if (o->output != "-") lf::require_output_file("-o", o->output);
-    if (cmd->count("--block") && o->block < 1)
-      throw lf::InputError("--block " + std::to_string(o->block) +
-                           ": the block size must be odd and >= 1");
-    if (cmd->count("--max-disparity") && o->max_disparity < 0)
-      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) +
-                           ": must be >= 0");
     const lf::LightField lf = open_light_field(o->lf);
     lf::DisparityParams p;
     p.view = view_params(o->lf);
@@ -89,8 +90,14 @@ void register_depth(CLI::App& app) {
     p.max_disparity = o->max_disparity;
     p = lf::resolve(lf.grid, p);
     const auto t0 = std::chrono::steady_clock::now();
-    const lf::DisparityMap k =
-        o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p);
+    Progress progress("depth", o->quiet);
+    progress.stage("estimating " + std::to_string(lf.grid.rows()) + "x" +
+                   std::to_string(lf.grid.cols()) + " micro images");
+    lf::EstimateHooks hooks;
+    hooks.progress = progress.share();
+    const lf::DisparityMap k = o->reference ? lf::reference::estimate_disparity(lf, p)
+                                            : lf::estimate_disparity(lf, p, hooks);
+    progress.done();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (csv)
