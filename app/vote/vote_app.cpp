@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "vote/vote_input.hpp"
@@ -18,20 +19,22 @@ VoteApp::VoteApp(lf::PreparedVote& p, const lf::Clock& clock, const lf::ScreenGe
       clock_(clock),
       screen_(screen),
       kiosk_(p.schedule, p.first, *p.votes, clock,
-             {p.participant, p.session->name, p.version, interstitial_ms, /*retry_ms=*/1000}),
+             {p.participant, p.session->name, p.version, interstitial_ms, /*retry_ms=*/1000,
+              p.session->presentation.default_score, p.session->presentation.min_view_ms}),
       prefetch_([this](size_t i) { return lf::decode_pair(kiosk_.schedule()[i], screen_); }),
       trace_(trace) {
   // The panel under the images and the margins grow with the screen.
   screen_.panel_height = int(220.f * screen.height / 1080.f);
   screen_.margin = int(16.f * screen.height / 1080.f);
+  screen_.gap = int(std::lround(p.session->presentation.gap_px * screen.height / 1080.0));
   fonts_ = load_kiosk_fonts(screen.height);
   apply_kiosk_style(screen.height / 1080.f);
   kiosk_.on_change = [this](const lf::Kiosk&) { on_change(); };
   prefetch_.request(kiosk_.upcoming());  // the first pair decodes while the start screen shows
   if (trace_)
-    std::fprintf(trace_, "t=%lld state=start participant=%s version=%d first=%zu trials=%zu seed=0x%016llx\n",
+    std::fprintf(trace_, "t=%lld state=start participant=%s version=%d first=%zu trials=%zu resume=\"%s\" seed=0x%016llx\n",
                  (long long)clock_.now_ms(), p.participant.c_str(), p.version, p.first + 1, p.schedule.size(),
-                 (unsigned long long)p.seed);
+                 lf::trial_progress(p.schedule, p.first).c_str(), (unsigned long long)p.seed);
 }
 
 // Decode the next pair as soon as the current one is known, and log.
@@ -39,11 +42,18 @@ void VoteApp::on_change() {
   const lf::Kiosk& k = kiosk_;
   if (k.upcoming() < k.schedule().size()) prefetch_.request(k.upcoming());
   if (k.state() == lf::KioskState::Interstitial) ++votes_saved_;
+  // Operator information (the file) goes to the terminal, not the participant's screen.
+  if (k.state() == lf::KioskState::SaveFailed && last_error_state_ != lf::KioskState::SaveFailed)
+    std::fprintf(stderr, "lfview vote: cannot save a vote to %s: %s; retrying every second\n",
+                 prepared_.votes_path.c_str(), k.save_error().c_str());
+  last_error_state_ = k.state();
   if (!trace_) return;
   const bool selecting = k.state() == lf::KioskState::Trial && last_state_ == lf::KioskState::Trial;
   last_state_ = k.state();
   if (selecting) {
-    std::fprintf(trace_, "t=%lld select score=%d\n", (long long)clock_.now_ms(), k.score());
+    // A choice, or the end of the minimum viewing time (the Vote button turns active).
+    std::fprintf(trace_, "t=%lld select score=%s vote=%s\n", (long long)clock_.now_ms(),
+                 k.has_choice() ? std::to_string(k.score()).c_str() : "none", k.can_vote() ? "enabled" : "disabled");
     std::fflush(trace_);
     return;
   }
@@ -51,7 +61,10 @@ void VoteApp::on_change() {
   if (const lf::Trial* t = k.current()) {
     std::fprintf(trace_, " trial=%s pair=%s order=%s", t->label.c_str(), t->pair_id.c_str(),
                  lf::order_name(t->order).c_str());
-    if (k.state() == lf::KioskState::Trial) std::fprintf(trace_, " preloaded=%s", textures_for_ == k.index() ? "yes" : "no");
+    if (k.state() == lf::KioskState::Trial)
+      std::fprintf(trace_, " preloaded=%s progress=\"%s\" choice=%s", textures_for_ == k.index() ? "yes" : "no",
+                   lf::trial_progress(k.schedule(), k.index()).c_str(),
+                   k.has_choice() ? std::to_string(k.score()).c_str() : "none");
     if (k.state() == lf::KioskState::SaveFailed) std::fprintf(trace_, " error=\"%s\"", k.save_error().c_str());
   }
   if (k.state() == lf::KioskState::Interstitial) std::fprintf(trace_, " saved=%d", votes_saved_);

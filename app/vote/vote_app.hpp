@@ -67,6 +67,7 @@ class VoteApp {
   size_t textures_for_ = size_t(-1);  // trial index of the uploaded pair
   bool waiting_for_decode_ = false;
   lf::KioskState last_state_ = lf::KioskState::Start;  // for the trace
+  lf::KioskState last_error_state_ = lf::KioskState::Start;  // for the terminal's save-failure line
   bool quit_ = false;
   int votes_saved_ = 0;
   std::map<std::string, lf::PixelRect> widgets_;

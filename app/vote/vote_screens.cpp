@@ -54,8 +54,7 @@ void VoteApp::draw_start() {
   centered_text("Participant " + prepared_.participant + "   \xc2\xb7   Test version " + std::to_string(prepared_.version),
                 width);
   if (prepared_.first > 0)
-    centered_text("Welcome back: the test continues with presentation " + std::to_string(prepared_.first + 1) +
-                      " of " + std::to_string(sched.size()) + ".",
+    centered_text("Welcome back: the test continues with pair " + lf::trial_progress(sched, prepared_.first) + ".",
                   width);
   ImGui::Dummy(ImVec2(0, 30 * scale));
   wrapped_text("You will see two pictures of the same scene side by side. Compare the RIGHT picture with the LEFT "
@@ -67,8 +66,10 @@ void VoteApp::draw_start() {
     ImGui::Text("%s  (key %d)", (signed_score(v) + "  " + lf::score_label(v)).c_str(), v - lf::kMinScore + 1);
   }
   ImGui::Dummy(ImVec2(0, 6 * scale));
-  wrapped_text(std::string("Choose with the mouse, the keys 1 to 7 or the arrow keys, then press Vote (or Enter). "
+  wrapped_text(std::string("Choose a level with the mouse, the keys 1 to 7 or the arrow keys, then press Vote (or "
+                           "Enter); nothing is chosen when a pair appears. "
                            "After each vote the screen turns gray for a moment, then the next pair appears.") +
+                   (s.presentation.min_view_ms > 0 ? " Vote becomes active after a moment of looking." : "") +
                    (training == 0 || prepared_.first >= training ? ""
                     : training == 1                              ? " The first pair is for practice."
                         : " The first " + std::to_string(training) + " pairs are for practice."),
@@ -86,8 +87,7 @@ void VoteApp::draw_start() {
   std::snprintf(seed, sizeof seed, "%016llx", (unsigned long long)prepared_.seed);
   const std::string info = "Session " + s.name + "  \xc2\xb7  " + std::to_string(sched.size()) + " presentations (" +
                            std::to_string(training) + " practice)  \xc2\xb7  shuffle seed " + seed +
-                           "  \xc2\xb7  votes: " + prepared_.votes_path + "  \xc2\xb7  operator: " + kQuitChord +
-                           " quits";
+                           "  \xc2\xb7  operator: " + kQuitChord + " quits (the votes file is named on the terminal)";
   const ImVec2 size = ImGui::CalcTextSize(info.c_str());
   ImGui::GetForegroundDrawList()->AddText(ImVec2(std::max(0.f, (d.x - size.x) / 2), d.y - size.y - 16 * scale),
                                           IM_COL32(30, 30, 30, 255), info.c_str());
@@ -100,7 +100,7 @@ void VoteApp::draw_pair() {
   // Laid out for the current size; drawn 1:1 when it is the size decoded for.
   const lf::PairLayout L = lf::layout_pair(int(d.x), int(d.y), screen_.max_image_height, screen_.panel_height,
                                            screen_.margin, left_.width(), left_.height(), right_.width(),
-                                           right_.height());
+                                           right_.height(), screen_.gap);
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
   auto image = [&](const lfgl::GlTexture& t, const lf::PixelRect& r) {
     bg->AddImage(t.id(), ImVec2(float(r.x), float(r.y)), ImVec2(float(r.x + r.width), float(r.y + r.height)));
@@ -109,9 +109,7 @@ void VoteApp::draw_pair() {
   image(right_, L.right);
   const lf::Trial& t = *kiosk_.current();
   if (t.training) {
-    size_t n = 0;
-    for (const auto& x : kiosk_.schedule()) n += x.training;
-    const std::string label = "Practice pair " + std::to_string(t.number) + " of " + std::to_string(n);
+    const std::string label = "Practice pair " + lf::trial_progress(kiosk_.schedule(), kiosk_.index());
     const ImVec2 size = ImGui::CalcTextSize(label.c_str());
     ImGui::GetForegroundDrawList()->AddText(ImVec2((d.x - size.x) / 2, std::max(4.f, L.left.y - size.y - 8 * scale)),
                                             IM_COL32(10, 10, 10, 255), label.c_str());
@@ -136,7 +134,7 @@ void VoteApp::draw_scale(float top) {
   const float total = 7 * cell + 6 * gap + 4 * gap + vote_w;
   const float y = ImGui::GetCursorPosY();
   for (int v = lf::kMinScore; v <= lf::kMaxScore; ++v) {
-    const bool selected = kiosk_.score() == v;
+    const bool selected = kiosk_.has_choice() && kiosk_.score() == v;
     ImGui::SetCursorPos(ImVec2((d.x - total) / 2 + float(v - lf::kMinScore) * (cell + gap), y));
     ImGui::PushStyleColor(ImGuiCol_Button, selected ? ImVec4(0.96f, 0.96f, 0.96f, 1) : ImVec4(0.58f, 0.58f, 0.58f, 1));
     ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, selected ? 3 * scale : 0);
@@ -162,14 +160,15 @@ void VoteApp::draw_scale(float top) {
   ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.25f, 0.25f, 0.25f, 1));
   ImGui::PushStyleColor(ImGuiCol_ButtonHovered, ImVec4(0.32f, 0.32f, 0.32f, 1));
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.97f, 0.97f, 0.97f, 1));
+  // Inactive (and drawn so) until a level is chosen and the minimum viewing time has passed.
+  ImGui::BeginDisabled(!kiosk_.can_vote());
   if (ImGui::Button("Vote", ImVec2(vote_w, h))) kiosk_.vote();
+  ImGui::EndDisabled();
   remember("vote");
   ImGui::PopStyleColor(3);
   if (!t.training) {
-    size_t tests = 0;
-    for (const auto& x : kiosk_.schedule()) tests += !x.training;
     ImGui::PushFont(fonts_.small);
-    const std::string progress = std::to_string(t.number) + " / " + std::to_string(tests);
+    const std::string progress = lf::trial_progress(kiosk_.schedule(), kiosk_.index());
     ImGui::SetCursorPos(ImVec2(d.x - ImGui::CalcTextSize(progress.c_str()).x - 24 * scale, y + h + 14 * scale));
     ImGui::TextUnformatted(progress.c_str());
     ImGui::PopFont();
@@ -186,7 +185,7 @@ void VoteApp::draw_save_failed(float top) {
   ImGui::Dummy(ImVec2(0, 12 * scale));
   centered_text("Your vote could not be saved yet. Please call the operator.", d.x);
   ImGui::PushFont(fonts_.small);
-  centered_text("Writing " + prepared_.votes_path + " failed: " + kiosk_.save_error() + ".", d.x);
+  centered_text("Writing the votes file failed: " + kiosk_.save_error() + " (the terminal names the file).", d.x);
   centered_text("The vote is kept and retried every second; the test goes on once it is saved.", d.x);
   ImGui::PopFont();
   ImGui::PopStyleColor();
@@ -221,7 +220,7 @@ void VoteApp::draw_end() {
   draw_message("Thank you!", "The test is finished. Please call the operator.", nullptr, "");
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   ImGui::PushFont(fonts_.small);
-  const std::string info = std::to_string(votes_saved_) + " votes saved in this run to " + prepared_.votes_path +
+  const std::string info = std::to_string(votes_saved_) + " votes saved in this run (the terminal names the file)" +
                            "  \xc2\xb7  operator: " + kQuitChord + " closes";
   const ImVec2 size = ImGui::CalcTextSize(info.c_str());
   ImGui::GetForegroundDrawList()->AddText(ImVec2((d.x - size.x) / 2, d.y - size.y - 16),

@@ -98,17 +98,20 @@ TEST_CASE("vote cli: the interstitial is uniformly mid-gray for exactly its time
       CHECK(uniform(im, 128, 128, 128, 0, 0, 800, 450));  // every pixel
     }
     CHECK(lf::read_votes_file(f.votes_path).size() == 1);  // the ignored Enter and click voted nothing
-    // The next pair: both images at a common height, each centred in its half, on mid-gray.
+    // The next pair: both images at a common height, each centred in its half, on mid-gray, with the
+    // session's gap (default 16 px at 1080 lines: 7 px here) between them.
     const lf::Image p = lf::load_image(pair);
     const bool yx = r.out.find("trial=2 pair=p1 order=YX") != std::string::npos;
     const int red[3] = {200, 40, 40}, green[3] = {40, 200, 40};
     const int* left = yx ? green : red;
     const int* right = yx ? red : green;
-    // 800x450: panel 91 px, margins 6 px; the 4:3 images are 400x300 at y = 29.
-    CHECK(uniform(p, left[0], left[1], left[2], 2, 31, 398, 327));
-    CHECK(uniform(p, right[0], right[1], right[2], 402, 31, 798, 327));
-    CHECK(uniform(p, 128, 128, 128, 0, 0, 800, 28));     // above the images
-    CHECK(uniform(p, 128, 128, 128, 0, 330, 800, 358));  // between the images and the scale
+    // 800x450: panel 91 px, margins 6 px, halves of 396 px; the 4:3 images are 396x297 at y = 31,
+    // the right one at x = 404.
+    CHECK(uniform(p, left[0], left[1], left[2], 2, 33, 394, 326));
+    CHECK(uniform(p, right[0], right[1], right[2], 406, 33, 798, 326));
+    CHECK(uniform(p, 128, 128, 128, 397, 33, 403, 326));  // the gap
+    CHECK(uniform(p, 128, 128, 128, 0, 0, 800, 30));      // above the images
+    CHECK(uniform(p, 128, 128, 128, 0, 329, 800, 358));   // between the images and the scale
   }
 }
 
@@ -171,4 +174,49 @@ TEST_CASE("vote cli: --print-schedule shows the order and creates nothing") {
   CHECK(r.out.find(",t1,p2,XY,img-a.png,img-c.png\n") != std::string::npos);
   CHECK(r.out.find(",t1,p2,YX,img-c.png,img-a.png\n") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(f.votes_path));
+}
+
+TEST_CASE("vote cli: Enter and Vote record nothing before a level is chosen") {
+  const auto f = lftest::make_vote_fixture("cli-no-default", no_training);
+  const std::string script = write_script(
+      f, "s.txt", "key Enter\nwait 1300\nkey Enter\nclick vote\nwait 500\nkey Ctrl+Shift+Q\n");
+  const auto r = vote(f, script, {"--participant", "P1"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("choice=none") != std::string::npos);
+  CHECK(r.out.find("state=interstitial") == std::string::npos);
+  CHECK(lf::read_votes_file(f.votes_path).empty());
+}
+
+TEST_CASE("vote cli: a session's minimum viewing time and default score") {
+  const auto f = lftest::make_vote_fixture("cli-min-view", [](nlohmann::json& j) {
+    j.erase("training");
+    j["presentation"]["min_view_ms"] = 1000;
+    j["presentation"]["default_score"] = 0;
+  });
+  // Enter at 999 ms is too early; at 1000 ms the pre-selected 0 is recorded.
+  const std::string script = write_script(f, "s.txt", "key Enter\nwait 999\nkey Enter\nwait 1\nkey Enter\nwait 500\n");
+  const auto r = vote(f, script, {"--participant", "P1"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("t=1000 select score=0 vote=enabled") != std::string::npos);
+  const auto rows = lf::read_votes_file(f.votes_path);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].score == 0);
+  CHECK(rows[0].rt_ms == 1000);
+}
+
+TEST_CASE("vote cli: resuming uses the counter's numbering (practice pairs not counted)") {
+  const auto f = lftest::make_vote_fixture("cli-resume-numbering");
+  const std::string first = write_script(f, "a.txt", "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
+                                                      "vote 3\nwait 500\nkey Ctrl+Shift+Q\n");
+  REQUIRE(vote(f, first, {"--participant", "P1"}).exit_code == 0);
+  REQUIRE(lf::read_votes_file(f.votes_path).size() == 3);  // T1, 1, 2
+  const std::string again = write_script(f, "b.txt", "key Enter\nvote 0\nwait 500\n");
+  const auto r = vote(f, again, {"--participant", "P1"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("resume=\"3 / 4\"") != std::string::npos);
+  CHECK(r.out.find("trial=3 pair=") != std::string::npos);
+  CHECK(r.out.find("progress=\"3 / 4\"") != std::string::npos);
 }

@@ -43,8 +43,10 @@ struct Rig {
   std::vector<lf::Trial> schedule = lf::build_schedule(session, 1, "P007");
   lf::Kiosk kiosk;
 
-  explicit Rig(size_t first = 0, int interstitial_ms = 500)
-      : kiosk(schedule, first, sink, clock, {"P007", "fixture", 1, interstitial_ms, 1000}) {}
+  explicit Rig(size_t first = 0, int interstitial_ms = 500, std::optional<int> default_score = {},
+               int min_view_ms = 0)
+      : kiosk(schedule, first, sink, clock,
+              {"P007", "fixture", 1, interstitial_ms, 1000, default_score, min_view_ms}) {}
 
   // Advances to the deadline, as the app's loop does.
   void wait(int64_t ms) {
@@ -97,11 +99,66 @@ TEST_CASE("kiosk: start, training, training done, test trials, end") {
   CHECK(r.sink.rows[1].left == r.schedule[1].left->path);
 }
 
-TEST_CASE("kiosk: the scale starts at 0 for every pair and stays in -3..3") {
+TEST_CASE("kiosk: nothing is selected when a pair appears; Vote records nothing before a choice") {
   Rig r;
   auto& k = r.kiosk;
   k.start();
+  CHECK_FALSE(k.has_choice());
+  CHECK_FALSE(k.can_vote());
+  r.wait(1300);
+  CHECK_FALSE(k.vote());  // as Enter 1.3 s after the pair appeared: no vote
+  CHECK(k.state() == lf::KioskState::Trial);
+  CHECK(r.sink.rows.empty());
+  CHECK(k.select(0));  // choosing "The Same" is a change
+  CHECK(k.can_vote());
+  CHECK(k.vote());
+  REQUIRE(r.sink.rows.size() == 1);
+  CHECK(r.sink.rows[0].score == 0);
+  r.wait(500);
+  k.start();
+  CHECK_FALSE(k.has_choice());  // and again for the next pair
+  CHECK(k.nudge(-1));           // the first arrow goes one step from the middle
+  CHECK(k.score() == -1);
+}
+
+TEST_CASE("kiosk: a session's default score is pre-selected only when asked for") {
+  Rig r(1, 500, 0);
+  auto& k = r.kiosk;
+  k.start();
+  CHECK(k.has_choice());
   CHECK(k.score() == 0);
+  CHECK(k.vote());
+}
+
+TEST_CASE("kiosk: the minimum viewing time keeps Vote inactive, with a deadline to redraw") {
+  Rig r(1, 500, {}, 2000);
+  auto& k = r.kiosk;
+  k.start();
+  k.select(2);
+  CHECK(k.next_deadline() == 2000);
+  r.clock.set(1999);
+  CHECK_FALSE(k.can_vote());
+  CHECK_FALSE(k.vote());
+  r.clock.set(2000);
+  CHECK(k.tick());  // the screen changes: Vote turns active
+  CHECK_FALSE(k.next_deadline());
+  CHECK(k.vote());
+  CHECK(r.sink.rows.at(0).rt_ms == 2000);
+}
+
+TEST_CASE("kiosk: one numbering for the counter and resuming") {
+  Rig r;
+  // The fixture: one practice pair, then four test presentations.
+  CHECK(lf::trial_progress(r.schedule, 0) == "practice 1 / 1");
+  CHECK(lf::trial_progress(r.schedule, 1) == "1 / 4");
+  CHECK(lf::trial_progress(r.schedule, 3) == "3 / 4");  // a resume at schedule index 3 is test pair 3
+  CHECK(lf::trial_progress(r.schedule, 5) == "");
+}
+
+TEST_CASE("kiosk: the scale stays in -3..3") {
+  Rig r;
+  auto& k = r.kiosk;
+  k.start();
   for (int i = 0; i < 5; ++i) k.nudge(+1);
   CHECK(k.score() == 3);
   CHECK_FALSE(k.select(4));
@@ -110,7 +167,7 @@ TEST_CASE("kiosk: the scale starts at 0 for every pair and stays in -3..3") {
   k.vote();
   r.wait(500);
   k.start();
-  CHECK(k.score() == 0);
+  CHECK_FALSE(k.has_choice());
   CHECK(std::string(lf::score_label(-3)) == "Much Worse");
   CHECK(std::string(lf::score_label(0)) == "The Same");
   CHECK(std::string(lf::score_label(3)) == "Much Better");
@@ -122,6 +179,7 @@ TEST_CASE("kiosk: the interstitial lasts exactly the configured time and ignores
     auto& k = r.kiosk;
     k.start();
     r.wait(300);
+    k.select(1);
     k.vote();
     const int64_t voted = r.clock.now_ms();
     for (int64_t t = voted; t < voted + ms; ++t) {
@@ -137,7 +195,7 @@ TEST_CASE("kiosk: the interstitial lasts exactly the configured time and ignores
     CHECK(k.tick());
     CHECK(k.state() == lf::KioskState::Trial);
     CHECK(k.shown_at() == voted + ms);
-    CHECK(k.score() == 0);
+    CHECK_FALSE(k.has_choice());
     CHECK(r.sink.rows.size() == 1);
   }
 }
@@ -177,10 +235,13 @@ TEST_CASE("kiosk: resuming starts at the given trial; the upcoming trial is know
   };
   CHECK(k.schedule()[k.upcoming()].label == "3");
   k.start();
+  k.select(1);
   k.vote();
   r.wait(500);
+  k.select(1);
   k.vote();
   r.wait(500);
-  CHECK(log == std::vector<std::string>{"trial:4", "interstitial:4", "trial", "interstitial", "end"});
+  CHECK(log == std::vector<std::string>{"trial:4", "trial:4", "interstitial:4", "trial", "trial", "interstitial",
+                                        "end"});
   CHECK(r.sink.rows.front().trial == "3");
 }

@@ -41,8 +41,8 @@ Image resize_rgba8(const Image& src, int width, int height) {
 }
 
 PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin, int lw, int lh,
-                       int rw, int rh) {
-  const int half = screen_w / 2;
+                       int rw, int rh, int gap) {
+  const int half = std::max(1, (screen_w - std::max(0, gap)) / 2);
   // Horizontally an image may fill its half: the thesis's 4:3 images at 720 px
   // are 960 px wide, exactly half of a 1920 px screen.
   const int avail_w = std::max(1, half);
@@ -57,7 +57,7 @@ PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_hei
   L.left = {0, y, std::min(width_at(lw, lh), avail_w), L.height};
   L.right = {0, y, std::min(width_at(rw, rh), avail_w), L.height};
   L.left.x = (half - L.left.width) / 2;
-  L.right.x = half + (screen_w - half - L.right.width) / 2;
+  L.right.x = screen_w - half + (half - L.right.width) / 2;
   return L;
 }
 

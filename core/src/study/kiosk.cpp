@@ -47,9 +47,20 @@ void Kiosk::set_state(KioskState s) {
   if (on_change) on_change(*this);
 }
 
+std::string trial_progress(const std::vector<Trial>& schedule, size_t index) {
+  if (index >= schedule.size()) return "";
+  const Trial& t = schedule[index];
+  const auto n = std::count_if(schedule.begin(), schedule.end(), [&](const Trial& x) { return x.training == t.training; });
+  return std::string(t.training ? "practice " : "") + std::to_string(t.number) + " / " + std::to_string(n);
+}
+
 void Kiosk::show(size_t index) {
   index_ = index;
-  score_ = 0;  // the scale is back at "The Same" for every pair
+  // A vote is an explicit choice: nothing is selected when a pair appears,
+  // unless the session asks for a default.
+  chosen_ = config_.default_score.has_value();
+  score_ = config_.default_score.value_or(0);
+  view_time_reached_ = config_.min_view_ms <= 0;
   shown_at_ = clock_.now_ms();
   set_state(KioskState::Trial);
 }
@@ -65,15 +76,21 @@ bool Kiosk::start() {
 
 bool Kiosk::select(int score) {
   if (state_ != KioskState::Trial || score < kMinScore || score > kMaxScore) return false;
-  const bool changed = score != score_;
+  const bool changed = score != score_ || !chosen_;
   score_ = score;
+  chosen_ = true;
   if (changed && on_change) on_change(*this);
   return changed;
 }
 
 bool Kiosk::nudge(int delta) {
   if (state_ != KioskState::Trial) return false;
+  if (!chosen_) return select(delta < 0 ? -1 : 1);
   return select(std::clamp(score_ + delta, kMinScore, kMaxScore));
+}
+
+bool Kiosk::can_vote() const {
+  return state_ == KioskState::Trial && chosen_ && clock_.now_ms() - shown_at_ >= config_.min_view_ms;
 }
 
 VoteRow Kiosk::make_row() const {
@@ -94,7 +111,7 @@ VoteRow Kiosk::make_row() const {
 }
 
 bool Kiosk::vote() {
-  if (state_ != KioskState::Trial) return false;
+  if (!can_vote()) return false;
   if (sink_.save(make_row())) {
     begin_interstitial();
   } else {
@@ -123,10 +140,23 @@ void Kiosk::begin_interstitial() {
 
 std::optional<int64_t> Kiosk::next_deadline() const {
   if (state_ == KioskState::Interstitial || state_ == KioskState::SaveFailed) return deadline_;
+  // The Vote button becomes active: the screen must be drawn again then.
+  if (state_ == KioskState::Trial && clock_.now_ms() < shown_at_ + config_.min_view_ms)
+    return shown_at_ + config_.min_view_ms;
   return std::nullopt;
 }
 
 bool Kiosk::tick() {
+  if (state_ == KioskState::Trial) {
+    // The end of the minimum viewing time changes what the screen shows.
+    const int64_t ready = shown_at_ + config_.min_view_ms;
+    if (config_.min_view_ms > 0 && clock_.now_ms() >= ready && !view_time_reached_) {
+      view_time_reached_ = true;
+      if (on_change) on_change(*this);
+      return true;
+    }
+    return false;
+  }
   if (clock_.now_ms() < deadline_) return false;
   if (state_ == KioskState::SaveFailed) return retry();
   if (state_ != KioskState::Interstitial) return false;

@@ -41,10 +41,13 @@ void check_parameter(const JsonPlace& place) {
 }
 
 Presentation parse_presentation(const JsonPlace& place) {
-  place.object({"image_height", "interstitial_ms", "order"});
+  place.object({"image_height", "interstitial_ms", "order", "gap_px", "min_view_ms", "default_score"});
   Presentation p;
   if (place.has("image_height")) p.image_height = int(place["image_height"].integer(16, 16384));
   if (place.has("interstitial_ms")) p.interstitial_ms = int(place["interstitial_ms"].integer(0, 10000));
+  if (place.has("gap_px")) p.gap_px = int(place["gap_px"].integer(0, 512));
+  if (place.has("min_view_ms")) p.min_view_ms = int(place["min_view_ms"].integer(0, 60000));
+  if (place.has("default_score")) p.default_score = int(place["default_score"].integer(-3, 3));
   if (place.has("order")) {
     const std::string o = place["order"].string();
     if (o == "shuffle-within-tests") p.order = OrderMode::ShuffleWithinTests;

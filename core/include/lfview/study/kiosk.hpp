@@ -57,7 +57,15 @@ struct KioskConfig {
   int version = 1;
   int interstitial_ms = 500;
   int retry_ms = 1000;  // automatic retry of a failed save
+  // The scale starts with nothing selected and Vote waits for a choice; a
+  // session may ask for a pre-selected level instead (presentation.default_score).
+  std::optional<int> default_score;
+  int min_view_ms = 0;  // Vote waits until the pair has been shown this long
 };
+
+// "3 / 10" for test trial 3 of 10, "practice 1 / 2" for a training trial: the
+// one numbering of the counter, the resume message and the operator's terminal.
+std::string trial_progress(const std::vector<Trial>& schedule, size_t index);
 
 class Kiosk {
  public:
@@ -68,8 +76,8 @@ class Kiosk {
   // state does not take (any input during the interstitial) returns false.
   bool start();           // leave the Start or TrainingDone screen
   bool select(int score); // -3..3
-  bool nudge(int delta);  // one step left (-1) or right (+1), clamped
-  bool vote();            // record the selected score
+  bool nudge(int delta);  // one step left (-1) or right (+1), clamped; from no choice: -1 or +1
+  bool vote();            // record the selected score (nothing happens before a choice)
   bool retry();           // SaveFailed: try to save again now
   // Acts on a deadline that has passed (end of the interstitial, automatic
   // retry). Call it whenever the clock reaches next_deadline().
@@ -77,7 +85,11 @@ class Kiosk {
   std::optional<int64_t> next_deadline() const;
 
   KioskState state() const { return state_; }
-  int score() const { return score_; }
+  int score() const { return score_; }          // meaningful when has_choice()
+  bool has_choice() const { return chosen_; }
+  // Whether Vote (or Enter) records now: a level is chosen and the minimum
+  // viewing time has passed.
+  bool can_vote() const;
   size_t index() const { return index_; }  // trial shown, or next to show
   const std::vector<Trial>& schedule() const { return schedule_; }
   // The trial on screen in Trial and SaveFailed; nullptr otherwise.
@@ -105,6 +117,8 @@ class Kiosk {
   KioskConfig config_;
   KioskState state_ = KioskState::Start;
   int score_ = 0;
+  bool chosen_ = false;
+  bool view_time_reached_ = true;
   int64_t shown_at_ = 0, deadline_ = 0;
 };
 

@@ -25,6 +25,7 @@ struct ScreenGeometry {
   int max_image_height = 720;
   int panel_height = 220;  // the scale and the Vote button under the images
   int margin = 16;
+  int gap = 0;  // between the two images (presentation.gap_px, scaled)
 };
 
 // Loads both images of `trial` and resizes them for `screen`. Throws InputError.
