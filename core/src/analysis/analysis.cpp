@@ -12,17 +12,12 @@
 namespace lf::analysis {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool algorithm_test(const Dataset& d, int test) {
   if (!d.has_algorithms()) return false;
   for (int p : d.tests[test].pairs)
     if (d.stimuli[d.pairs[p].a].algorithm != d.stimuli[d.pairs[p].b].algorithm) return true;
   return false;
-}
-
-int sign(int v) {
-  return (v > 0) - (v < 0);
 }
 
 }  // namespace
@@ -169,28 +164,7 @@ Analysis analyze(const Dataset& d, const AnalysisOptions& opt) {
   }
   // Observer screening.
   const OutlierResult out = pw_outlier_analysis(groups, static_cast<int>(d.participants.size()));
-  std::map<std::pair<int, int>, std::map<int, int>>
-      orders;  // (participant, pair) -> order -> normalised
-  a.screening.resize(d.participants.size());
-  for (const Judgement& j : d.judgements) {
-    orders[{j.participant, j.pair}][static_cast<int>(j.order)] = j.normalized;
-    ++a.screening[j.participant].votes;
-  }
-  for (const auto& [key, o] : orders) {
-    if (o.size() != 2) continue;
-    ParticipantScreening& s = a.screening[key.first];
-    ++s.both_orders;
-    s.consistent += sign(o.begin()->second) == sign(o.rbegin()->second);
-  }
-  for (size_t p = 0; p < d.participants.size(); ++p) {
-    ParticipantScreening& s = a.screening[p];
-    s.participant = d.participants[p];
-    s.consistency = s.both_orders ? static_cast<double>(s.consistent) / s.both_orders : kNaN;
-    s.inconsistent = s.both_orders > 0 && s.consistency < opt.min_consistency;
-    s.log_likelihood = out.log_likelihood[p];
-    s.dist_l = out.dist_l[p];
-    s.outlier = s.dist_l > opt.outlier_dist;
-  }
+  a.screening = screen_participants(d, a.units, out, opt);
   return a;
 }
 

@@ -224,6 +224,7 @@ Dataset build_dataset(const std::vector<VoteRecord>& votes, const SessionMap* se
     j.order = v->order;
     j.score = v->score;
     j.normalized = v->normalized();
+    j.rt_ms = v->rt_ms;
     d.judgements.push_back(j);
   }
   return d;

@@ -19,6 +19,7 @@ std::string to_vote(const CsvRecord& rec, VoteRecord& v) {
   v.pair_id = row.pair_id, v.left = row.left, v.right = row.right;
   v.order = row.order == "XY" ? Order::XY : Order::YX;
   v.score = row.score;
+  v.rt_ms = row.rt_ms;
   return "";
 }
 

@@ -15,11 +15,26 @@
 
 namespace lf::analysis {
 
+// The smallest panels for which a statistic is reported (docs/analysis.md,
+// "Small panels"); below them the report says "n/a (needs at least N
+// participants)". Participants here are those with votes in the unit.
+inline constexpr int kMinBootstrapParticipants = 5;  // bootstrap CIs and their p-values
+inline constexpr int kMinOutlierParticipants = 5;    // dist_L (quartiles of the others' likelihoods)
+inline constexpr int kMinScheffeSubjects = 3;        // Scheffe's F tests, p-values and yardstick
+
+struct ScreeningThresholds {
+  double min_consistence = 0.5;   // coefficient of consistence zeta (circular triads) below: review
+  double min_agreement = 0.5;     // share of XY/YX pairs within one scale step below: review
+  double max_dist_l = 1.5;        // pwcmp's dist_L above: review
+  double min_rt_ratio = 0.33;     // median response time below this share of the panel's: review
+};
+
 struct AnalysisOptions {
   int bootstrap = 1000;          // resamples of participants for the JOD CIs
   std::uint64_t seed = 1;        // of the bootstrap
   double min_consistency = 0.5;  // flag participants below this XY/YX consistency
   double outlier_dist = 1.5;     // flag participants with dist_L above this
+  ScreeningThresholds screening;
 };
 
 // A set of conditions scaled together: the images of one content (or one
@@ -59,7 +74,21 @@ struct ParticipantScreening {
   double log_likelihood = 0;  // pwcmp L per compared pair (NaN: no data)
   double dist_l = 0;
   bool inconsistent = false, outlier = false;
+  // Measures that separate careless voters (docs/analysis.md, "Screening").
+  int triad_units = 0;          // contents where all pairs of >= 3 conditions were judged
+  int circular_triads = 0;      // summed over those contents (rounded: ties give halves)
+  double consistence = 0;       // zeta (Kendall & Babington Smith), mean over them (NaN: none)
+  int agreeing = 0;             // pairs in both orders whose normalised votes differ by <= 1
+  double agreement = 0;         // agreeing / both_orders (NaN: none)
+  double median_rt_ms = 0;      // of the participant's test votes
+  double rt_ratio = 0;          // median_rt_ms / median of the participants' medians
+  bool dist_l_known = false;    // enough participants for dist_L
+  std::vector<std::string> review;  // the measures past their threshold
+  // Review when at least kReviewMeasures measures are past their thresholds:
+  // one alone is not enough (careful voters cross one now and then).
+  bool recommend_review = false;
 };
+inline constexpr int kReviewMeasures = 2;
 
 struct Analysis {
   AnalysisOptions options;
@@ -79,5 +108,21 @@ std::vector<Unit> analysis_units(const Dataset& data, int test);
 std::vector<ComparisonMatrix> unit_matrices(const Dataset& data, const Unit& unit);
 
 Analysis analyze(const Dataset& data, const AnalysisOptions& options = {});
+
+// Circular triads of one participant's judgements of t >= 3 conditions when
+// every pair was judged (Kendall and Babington Smith, 1940): each pair is won
+// by the condition preferred in the majority of its votes (a tie counts 1/2 to
+// each), a_i are the scores, d = t(t-1)(2t-1)/12 - sum(a_i^2)/2 and
+// zeta = 1 - d / d_max, d_max = (t^3 - t)/24 (t odd) or (t^3 - 4t)/24 (t even).
+struct TriadCount {
+  int conditions = 0;
+  double triads = 0;
+  double consistence = 1;  // zeta: 1 no circular triad, 0 as many as possible (ties can exceed it: clamped)
+};
+std::optional<TriadCount> circular_triads(const ComparisonMatrix& participant);
+
+// The screening table (screening.cpp): every measure and the review reasons.
+std::vector<ParticipantScreening> screen_participants(const Dataset& data, const std::vector<Unit>& units,
+                                                      const OutlierResult& outliers, const AnalysisOptions& options);
 
 }  // namespace lf::analysis

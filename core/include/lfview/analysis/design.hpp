@@ -56,6 +56,7 @@ struct Judgement {
   Order order = Order::XY;
   int score = 0;       // as voted (right against left)
   int normalized = 0;  // > 0 favours B
+  long long rt_ms = 0;
 };
 
 struct Dataset {

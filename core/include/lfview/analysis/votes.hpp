@@ -20,6 +20,7 @@ struct VoteRecord {
   Order order = Order::XY;
   std::string left, right;
   int score = 0;  // as voted: the right image rated against the left one
+  long long rt_ms = 0;
   bool training() const { return !trial.empty() && trial[0] == 'T'; }
   // Normalised (spec "Analysis"): > 0 favours image B, < 0 image A.
   int normalized() const { return order == Order::XY ? score : -score; }

@@ -1,0 +1,40 @@
+#pragma once
+// Simulated observers for tests and the bench (docs/analysis.md,
+// "Simulated panels"): careful voters follow a Thurstone Case V model of a
+// known JOD scale; careless ones vote at random or always the same. The votes
+// come out as votes-file records, so they go through the whole analysis.
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "lfview/analysis/votes.hpp"
+
+namespace lf::analysis {
+
+enum class VoterKind { Careful, Random, Constant };
+std::string voter_kind_name(VoterKind kind);
+
+struct SimulatedPanel {
+  std::vector<double> truth;  // the true JOD of each condition (one content)
+  int careful = 18, random = 1, constant = 1;
+  double jod_per_step = 1.0;  // a careful voter moves one scale level per JOD perceived
+  int constant_score = 3;     // what a constant voter always votes
+  std::uint64_t seed = 1;
+};
+
+// A careful voter's vote on a pair whose right image is `right_minus_left`
+// JOD better: the perceived difference d + N(0, kJodSigma^2) (so the right
+// image is preferred with probability Phi(d / kJodSigma), 1 JOD = 75 %),
+// divided by jod_per_step, rounded and clamped to -3..3.
+int careful_vote(double right_minus_left, double jod_per_step, std::mt19937_64& rng);
+// A response time: careful voters take about 2.5 s, careless ones 0.7 s (log-normal).
+long long simulated_rt_ms(VoterKind kind, std::mt19937_64& rng);
+
+// Every participant judges every pair of conditions in both orders (a full
+// design), in a shuffled order. Participants are S01, S02, ...; `kinds`
+// receives each one's kind (careless voters at seeded random places).
+// Images are "c0.png", "c1.png", ...; the votes' session is "simulated".
+std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<VoterKind>* kinds = nullptr);
+
+}  // namespace lf::analysis

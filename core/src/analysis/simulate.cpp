@@ -1,0 +1,77 @@
+#include "lfview/analysis/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "lfview/analysis/thurstone.hpp"
+#include "lfview/util/error.hpp"
+
+namespace lf::analysis {
+
+std::string voter_kind_name(VoterKind k) {
+  return k == VoterKind::Careful ? "careful" : k == VoterKind::Random ? "random" : "constant";
+}
+
+int careful_vote(double right_minus_left, double jod_per_step, std::mt19937_64& rng) {
+  std::normal_distribution<double> noise(0.0, kJodSigma);
+  const double z = (right_minus_left + noise(rng)) / jod_per_step;
+  return static_cast<int>(std::clamp(std::lround(z), -3L, 3L));
+}
+
+long long simulated_rt_ms(VoterKind kind, std::mt19937_64& rng) {
+  const double median = kind == VoterKind::Careful ? 2500 : 700;
+  std::lognormal_distribution<double> rt(std::log(median), 0.35);
+  return std::llround(rt(rng));
+}
+
+std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<VoterKind>* kinds_out) {
+  const int t = static_cast<int>(panel.truth.size());
+  if (t < 2) throw InputError("simulate: at least two conditions are needed");
+  std::mt19937_64 rng(panel.seed);
+  std::vector<VoterKind> kinds(panel.careful, VoterKind::Careful);
+  kinds.insert(kinds.end(), panel.random, VoterKind::Random);
+  kinds.insert(kinds.end(), panel.constant, VoterKind::Constant);
+  std::shuffle(kinds.begin(), kinds.end(), rng);
+  std::vector<VoteRecord> votes;
+  std::uniform_int_distribution<int> any_level(-3, 3);
+  for (size_t o = 0; o < kinds.size(); ++o) {
+    char id[16];
+    std::snprintf(id, sizeof id, "S%02zu", o + 1);
+    struct Shown {
+      int a, b;
+      Order order;
+    };
+    std::vector<Shown> trials;
+    for (int a = 0; a < t; ++a)
+      for (int b = a + 1; b < t; ++b) trials.push_back({a, b, Order::XY}), trials.push_back({a, b, Order::YX});
+    std::shuffle(trials.begin(), trials.end(), rng);
+    int number = 0;
+    for (const Shown& s : trials) {
+      VoteRecord v;
+      v.file = "simulated";
+      v.participant = id;
+      v.session = "simulated";
+      v.version = "1";
+      v.trial = std::to_string(++number);
+      v.pair_id = "p" + std::to_string(s.a) + "-" + std::to_string(s.b);
+      v.order = s.order;
+      const int left = s.order == Order::XY ? s.a : s.b, right = s.order == Order::XY ? s.b : s.a;
+      v.left = "c" + std::to_string(left) + ".png";
+      v.right = "c" + std::to_string(right) + ".png";
+      switch (kinds[o]) {
+        case VoterKind::Careful:
+          v.score = careful_vote(panel.truth[right] - panel.truth[left], panel.jod_per_step, rng);
+          break;
+        case VoterKind::Random: v.score = any_level(rng); break;
+        case VoterKind::Constant: v.score = panel.constant_score; break;
+      }
+      v.rt_ms = simulated_rt_ms(kinds[o], rng);
+      votes.push_back(std::move(v));
+    }
+  }
+  if (kinds_out) *kinds_out = kinds;
+  return votes;
+}
+
+}  // namespace lf::analysis
