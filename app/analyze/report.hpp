@@ -19,6 +19,8 @@ struct ReportInput {
   const lf::analysis::Dataset* data = nullptr;
   const lf::analysis::Analysis* analysis = nullptr;
   bool charts = true;
+  std::vector<std::pair<std::string, std::string>> excluded;  // participant, why
+  std::string presentation_note;  // how the session presented the pairs, when it matters
 };
 
 struct ReportFiles {

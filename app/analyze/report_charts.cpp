@@ -119,13 +119,14 @@ std::vector<std::string> jod_chart(const ReportInput& in, int test, const std::s
     if (u.test != test) continue;
     if (x > 0) c.x_tick_labels.push_back(""), ++x;  // a gap between units
     chart::Series s;
-    s.name = u.name;
-    s.style = chart::Style::ErrorBars;
+    const bool small = j.observers < la::kMinBootstrapParticipants;
+    s.name = u.name + (small ? " (no CI: " + not_available_text(la::kMinBootstrapParticipants) + ")" : "");
+    s.style = small ? chart::Style::Points : chart::Style::ErrorBars;
     for (size_t i = 0; i < u.conditions.size(); ++i) {
       s.x.push_back(x++);
       s.y.push_back(j.result.jod[i]);
-      s.y_low.push_back(j.result.low[i]);
-      s.y_high.push_back(j.result.high[i]);
+      s.y_low.push_back(small ? j.result.jod[i] : j.result.low[i]);
+      s.y_high.push_back(small ? j.result.jod[i] : j.result.high[i]);
       c.x_tick_labels.push_back(u.conditions[i]);
     }
     c.series.push_back(s);

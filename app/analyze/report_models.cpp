@@ -13,7 +13,7 @@ namespace {
 
 std::string term_label(const std::string& name) {
   static const std::map<std::string, std::string> names = {
-      {"main effect", "Main effects (alpha)"},
+      {"main effect", "Main effects"},
       {"main x subject", "Main effects x subjects"},
       {"combination", "Combination effects (gamma)"},
       {"order effect", "Order effect (delta)"},
@@ -45,6 +45,7 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
       continue;
     }
     const la::ScheffeResult& r = *su.result;
+    const bool small = su.participants < la::kMinScheffeParticipants;  // F, p and the yardstick mean nothing yet
     const bool ura = r.variation == la::ScheffeVariation::Ura;
     s.markdown += std::string(ura ? "Ura's variation (both orders, with an order effect)"
                                   : "Nakaya's variation (one order per pair, no order effect)") +
@@ -59,7 +60,7 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
         ".\n\n";
     Table me{pre + "scheffe-" + slug(u.name) + "-effects",
              "Main effects (average preference, -3..3) of " + u.name,
-             {"Condition", "alpha"},
+             {"Condition", "Main effect (average preference, -3..3)"},
              {}};
     for (size_t i = 0; i < u.conditions.size(); ++i)
       me.add({text(u.conditions[i]), number(r.main_effects[i], 4, true)});
@@ -70,8 +71,11 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
              {}};
     for (const auto& term : r.terms)
       av.add({text(term_label(term.name)), number(term.ss, 4), count(term.df),
-              term.name == "total" ? missing("") : number(term.ms, 4), number(term.f, 4),
-              std::isfinite(term.p) ? Cell{p_text(term.p), format_number("%.10g", term.p)} : missing("")});
+              term.name == "total" ? missing("") : number(term.ms, 4),
+              small && std::isfinite(term.f) ? not_available(la::kMinScheffeParticipants) : number(term.f, 4),
+              small && std::isfinite(term.p) ? not_available(la::kMinScheffeParticipants)
+              : std::isfinite(term.p)        ? Cell{p_text(term.p), format_number("%.10g", term.p)}
+                                             : missing("")});
     put(s, av);
     if (ura && su.subject_participants.size() == static_cast<size_t>(r.subjects)) {
       // The individual order effects: who favours the left (or right) image.
@@ -92,7 +96,10 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
           "against their interactions with the subjects (random subjects; for two conditions this "
           "is the "
           "paired t-test), and the yardstick uses the main x subjects mean square.\n\n";
-    if (std::isfinite(r.yardstick_05)) {
+    if (small) {
+      s.markdown += "F tests, p and the yardstick: " + not_available_text(la::kMinScheffeParticipants) +
+                    ".\n\n";
+    } else if (std::isfinite(r.yardstick_05)) {
       s.markdown +=
           "Yardstick (Tukey HSD on the main effects): Y(0.05) = " + format_number("%.4f", r.yardstick_05) +
           ", Y(0.01) = " + format_number("%.4f", r.yardstick_01) + ".";
@@ -133,13 +140,18 @@ void jod_part(Section& s, const ReportInput& in, int test) {
           "in which every vote goes one way has no finite optimum and lands near the optimiser's "
           "limit, "
           "which can stretch one end of the interval.\n\n";
+    const bool small = j.observers < la::kMinBootstrapParticipants;  // resampling a handful says nothing
+    if (small)
+      s.markdown += "95 % confidence intervals and p-values: " + not_available_text(la::kMinBootstrapParticipants) +
+                    ".\n\n";
     Table jt{pre + "jod-" + slug(u.name),
              "JOD scale of " + u.name + " (mean 0)",
              {"Condition", "JOD", "95 % CI low", "95 % CI high"},
              {}};
     for (size_t i = 0; i < u.conditions.size(); ++i)
       jt.add({text(u.conditions[i]), number(j.result.jod[i], 3, true),
-              number(j.result.low[i], 3, true), number(j.result.high[i], 3, true)});
+              small ? not_available(la::kMinBootstrapParticipants) : number(j.result.low[i], 3, true),
+              small ? not_available(la::kMinBootstrapParticipants) : number(j.result.high[i], 3, true)});
     put(s, jt);
     if (u.conditions.size() > 1) {
       Table pt{pre + "jod-" + slug(u.name) + "-p",
@@ -151,7 +163,8 @@ void jod_part(Section& s, const ReportInput& in, int test) {
           const double pv = j.result.p_value(static_cast<int>(i), static_cast<int>(k2));
           pt.add({text(u.conditions[i]), text(u.conditions[k2]),
                   number(j.result.jod[i] - j.result.jod[k2], 3, true),
-                  Cell{p_text(pv), format_number("%.10g", pv)}});
+                  small ? not_available(la::kMinBootstrapParticipants)
+                        : Cell{p_text(pv), format_number("%.10g", pv)}});
         }
       put(s, pt);
     }

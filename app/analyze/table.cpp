@@ -36,6 +36,15 @@ std::string md_escape(const std::string& s) {
 
 }  // namespace
 
+std::string not_available_text(int needed, const char* who) {
+  return "n/a (needs at least " + std::to_string(needed) + " " + who + ")";
+}
+
+Cell not_available(int needed, const char* who) {
+  const std::string t = not_available_text(needed, who);
+  return {t, t};
+}
+
 Cell text(const std::string& s) {
   return {s, s};
 }

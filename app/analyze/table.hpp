@@ -16,6 +16,10 @@ Cell number(double v, int decimals, bool sign = false);  // NaN -> "inconclusive
 Cell percent(double v);                                  // "37.50 %"
 Cell count(double v);                                    // "4", "4.5"
 Cell missing(const std::string& md);                     // e.g. "Inconclusive", CSV empty
+// A statistic the panel is too small for: "n/a (needs at least N participants)"
+// in report.md and in the CSV (docs/analysis.md, "Small panels").
+Cell not_available(int needed, const char* who = "participants");
+std::string not_available_text(int needed, const char* who = "participants");
 
 struct Table {
   std::string id;     // file name of its CSV (without .csv)

@@ -2,6 +2,10 @@
 // chapter 6 and beyond), written as a report with tables and charts.
 #include <cstdio>
 #include <memory>
+#include <sstream>
+
+#include "lfview/study/session.hpp"
+#include "lfview/util/csv.hpp"
 
 #include "analyze/report.hpp"
 #include "analyze/session_map.hpp"
@@ -20,7 +24,31 @@ struct AnalyzeOptions {
   int bootstrap = 1000;
   std::uint64_t seed = 1;
   double min_consistency = 0.5, outlier_dist = 1.5;
+  std::string exclude, exclude_file;
 };
+
+// --exclude P03,P11 and --exclude-file FILE (one participant a line, then
+// optionally why; '#' starts a comment) -> (participant, why).
+std::vector<std::pair<std::string, std::string>> excluded_participants(const AnalyzeOptions& o) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::stringstream list(o.exclude);
+  for (std::string id; std::getline(list, id, ',');)
+    if (!id.empty()) out.push_back({id, "given on the command line"});
+  if (!o.exclude_file.empty()) {
+    std::stringstream text(lf::read_text_file(o.exclude_file));
+    int n = 0;
+    for (std::string line; std::getline(text, line);) {
+      ++n;
+      if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+      std::stringstream words(line);
+      std::string id, why;
+      if (!(words >> id)) continue;
+      std::getline(words >> std::ws, why);
+      out.push_back({id, why.empty() ? o.exclude_file + ":" + std::to_string(n) : why});
+    }
+  }
+  return out;
+}
 
 void run(const AnalyzeOptions& o) {
   namespace la = lf::analysis;
@@ -44,8 +72,25 @@ void run(const AnalyzeOptions& o) {
                            "); fix them or give --skip-bad-rows to skip them");
     std::fprintf(stderr, "lfview: skipped %zu malformed row(s)\n", votes.bad.size());
   }
+  const auto excluded = excluded_participants(o);
+  for (const auto& [id, why] : excluded) {
+    const size_t before = votes.votes.size();
+    std::erase_if(votes.votes, [&](const la::VoteRecord& v) { return v.participant == id; });
+    if (votes.votes.size() == before)
+      throw lf::InputError("--exclude " + id + ": no participant of that name in the votes files");
+  }
   la::SessionMap session;
-  if (!o.session.empty()) session = read_session_map(o.session);
+  std::string presentation_note;
+  if (!o.session.empty()) {
+    session = read_session_map(o.session);
+    const lf::Presentation pr = lf::load_session(o.session).presentation;
+    if (pr.default_score)
+      presentation_note = "the scale started at " + std::to_string(*pr.default_score) +
+                          " for every pair (presentation.default_score), so a vote may not be a choice";
+    if (pr.min_view_ms > 0)
+      presentation_note += std::string(presentation_note.empty() ? "" : "; ") + "votes were possible after " +
+                           std::to_string(pr.min_view_ms) + " ms (presentation.min_view_ms)";
+  }
   const la::Dataset data = la::build_dataset(votes.votes, o.session.empty() ? nullptr : &session);
   la::AnalysisOptions ao;
   ao.bootstrap = o.bootstrap;
@@ -61,6 +106,8 @@ void run(const AnalyzeOptions& o) {
   in.data = &data;
   in.analysis = &analysis;
   in.charts = !o.no_charts;
+  in.excluded = excluded;
+  in.presentation_note = presentation_note;
   const report::ReportFiles files = report::write_report(in, o.output);
   std::printf("wrote %s/report.md, %zu tables (CSV) and %zu charts (PNG)\n", o.output.c_str(),
               files.tables.size(), files.charts.size());
@@ -104,6 +151,11 @@ void register_analyze(CLI::App& app) {
   cmd->add_option(
       "--outlier-dist", o->outlier_dist,
       "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5.");
+  cmd->add_option("--exclude", o->exclude,
+                  "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
+  cmd->add_option("--exclude-file", o->exclude_file,
+                  "File of participants to leave out: one a line, then optionally why ('#' comments).")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });

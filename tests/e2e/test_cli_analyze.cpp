@@ -41,7 +41,14 @@ TEST_CASE("cli analyze: the example session gives the report, its CSV tables and
     CHECK_MESSAGE(md.find(heading) != std::string::npos, heading);
   // The two simulated misfits are flagged.
   CHECK(md.find("| P07 |") != std::string::npos);
-  CHECK(md.find("inconsistent, outlier |") != std::string::npos);
+  for (const char* who : {"| P07 |", "| P11 |"}) {
+    const size_t row = md.find(who);
+    REQUIRE(row != std::string::npos);
+    CHECK(md.substr(row, md.find('\n', row) - row).find("| review |") != std::string::npos);
+  }
+  CHECK(md.find("2 participant(s) recommended for review") != std::string::npos);
+  // The markers are explained.
+  CHECK(md.find("**(-)** marks image A") != std::string::npos);
   // Every table has its CSV; charts are real PNGs.
   CHECK(std::filesystem::exists(dir + "/tables/t1-individual.csv"));
   CHECK(std::filesystem::exists(dir + "/tables/t3-average-all-contents.csv"));
@@ -183,4 +190,45 @@ TEST_CASE("cli analyze: a session name with backquotes runs no command") {
   CHECK(r.exit_code == 0);
   CHECK(std::filesystem::exists(dir + "/report/report.md"));
   CHECK_FALSE(std::filesystem::exists(victim));
+}
+
+TEST_CASE("cli analyze: one participant gets n/a where a statistic needs a panel, in the report and the CSV") {
+  const std::string dir = lftest::scratch_dir("analyze-one");
+  std::istringstream in(slurp(kExample + "votes.csv"));
+  std::string line, out;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (n == 1 || line.rfind("P01,", 0) == 0) out += line + "\n";
+  write(dir + "/one.csv", out);
+  const auto r = lftest::run_lfview({"analyze", dir + "/one.csv", "--session", kExample + "session.json", "-o",
+                                     dir + "/report", "--bootstrap", "500", "--no-charts"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = slurp(dir + "/report/report.md");
+  CHECK(md.find("95 % confidence intervals and p-values: n/a (needs at least 5 participants)") != std::string::npos);
+  CHECK(md.find("F tests, p and the yardstick: n/a (needs at least 3 participants)") != std::string::npos);
+  CHECK(md.find("< 0.0001") == std::string::npos);  // no p-value from a single participant
+  const auto jod = lf::parse_csv(slurp(dir + "/report/tables/t3-jod-fredo.csv"));
+  REQUIRE(jod.size() > 1);
+  CHECK(jod[1].fields[2] == "n/a (needs at least 5 participants)");
+  const auto screening = lf::parse_csv(slurp(dir + "/report/tables/screening.csv"));
+  REQUIRE(screening.size() == 2);
+  CHECK(screening[1].fields[9] == "n/a (needs at least 5 participants)");  // dist_L, not 0.00
+}
+
+TEST_CASE("cli analyze: --exclude leaves participants out and the report says who and why") {
+  const std::string dir = lftest::scratch_dir("analyze-exclude");
+  write(dir + "/out.txt", "# careless\nP11 answered every pair the other way round\n");
+  const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session", kExample + "session.json", "-o",
+                                     dir + "/report", "--bootstrap", "500", "--no-charts", "--exclude", "P07",
+                                     "--exclude-file", dir + "/out.txt"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = slurp(dir + "/report/report.md");
+  CHECK(md.find("P07 (given on the command line); P11 (answered every pair the other way round)") !=
+        std::string::npos);
+  CHECK(md.find("| P07 |") == std::string::npos);
+  CHECK(md.find("from 10 participants") != std::string::npos);
+  const auto bad = lftest::run_lfview({"analyze", kExample + "votes.csv", "-o", dir + "/r2", "--exclude", "P99"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--exclude P99: no participant") != std::string::npos);
 }

@@ -2,6 +2,7 @@
 // design (who counts as a subject) before scheffe_ura, or Nakaya's when each
 // pair was shown in one order only.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,7 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
   if (complete >= 2) {
     s.subjects = "participant";
     s.excluded = excluded;
+    s.participants = complete;
     s.result = scheffe_ura(t, complete, data);
     return s;
   }
@@ -67,6 +69,7 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
       }
     data.clear();
     int n = 0, incomplete = 0;
+    std::set<int> who;
     for (const auto& [key, js] : per_block) {
       if (js.size() != 2 || js[0]->order == js[1]->order) {
         ++incomplete;
@@ -78,12 +81,14 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
         const int left = j->order == Order::XY ? ca : cb, right = j->order == Order::XY ? cb : ca;
         data.push_back({n, left, right, -static_cast<double>(j->score)});
       }
+      who.insert(key.first);
       ++n;
     }
     if (n >= 2) {
       s.subjects = "participant x pair";
       s.subject_participants.clear();
       s.excluded = incomplete;
+      s.participants = static_cast<int>(who.size());
       s.result = scheffe_ura(t, n, data);
       return s;
     }
@@ -111,6 +116,7 @@ ScheffeUnit scheffe_for(const Dataset& d, const Unit& u, int unit_index) {
   if (nakaya_participants.size() >= 2) {
     s.subjects = "participant";
     s.subject_participants = nakaya_participants;
+    s.participants = static_cast<int>(nakaya_participants.size());
     s.excluded = static_cast<int>(by_participant.size() - nakaya_participants.size());
     s.result = scheffe_nakaya(t, static_cast<int>(nakaya_participants.size()), data);
     return s;

@@ -20,7 +20,7 @@ namespace lf::analysis {
 // participants)". Participants here are those with votes in the unit.
 inline constexpr int kMinBootstrapParticipants = 5;  // bootstrap CIs and their p-values
 inline constexpr int kMinOutlierParticipants = 5;    // dist_L (quartiles of the others' likelihoods)
-inline constexpr int kMinScheffeSubjects = 3;        // Scheffe's F tests, p-values and yardstick
+inline constexpr int kMinScheffeParticipants = 3;    // Scheffe's F tests, p-values and yardstick
 
 struct ScreeningThresholds {
   double min_consistence = 0.5;   // coefficient of consistence zeta (circular triads) below: review
@@ -61,6 +61,7 @@ struct ScheffeUnit {
   std::string subjects;  // what one "subject" is: "participant" or "participant x pair"
   std::vector<int> subject_participants;  // participant of each subject ("participant" only)
   int excluded = 0;      // participants left out for an incomplete design
+  int participants = 0;  // distinct participants among the subjects
   std::optional<ScheffeResult> result;
   std::string skipped;  // why there is no result
 };
