@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
@@ -51,13 +53,32 @@ std::string number(double v) {
   return buf;
 }
 
+// A title that does not fit the chart's width is broken at spaces into lines
+// (gnuplot centres a long title and clips it at the left): single-quoted
+// pieces joined by a double-quoted newline, so no piece is ever interpreted.
+std::string wrapped_title(const std::string& title, int width) {
+  const size_t per_line = std::max<size_t>(20, static_cast<size_t>(width) / 8);  // sans 11: about 7 px a glyph
+  std::vector<std::string> lines{""};
+  std::istringstream words(title);
+  for (std::string w; words >> w;) {
+    if (!lines.back().empty() && lines.back().size() + 1 + w.size() > per_line) lines.emplace_back();
+    lines.back() += (lines.back().empty() ? "" : " ") + w;
+  }
+  std::string out;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    out += (i ? ".\"\\n\"." : "") + quoted(line);
+  }
+  return out;
+}
+
 void preamble(std::ostringstream& s, const std::string& path, int w, int h,
               const std::string& title) {
   s << "set terminal pngcairo size " << w << "," << h
     << " noenhanced font 'sans,11' background '#ffffff'\n";
   s << "set output " << quoted(path) << "\n";
   s << "set encoding utf8\n";
-  if (!title.empty()) s << "set title " << quoted(title) << "\n";
+  if (!title.empty()) s << "set title " << wrapped_title(title, w) << "\n";
   s << "set grid lc rgb '#dddddd'\nset key outside right top box opaque\n";
 }
 
@@ -69,14 +90,29 @@ void run_gnuplot(const std::string& script, const std::string& path) {
   std::string body = script;
   const std::string marker = "set output " + quoted(path);
   body.replace(body.find(marker), marker.size(), "set output " + quoted(tmp.file()));
-  FILE* pipe = popen("gnuplot 2>&1", "w");
+  // gnuplot's messages (warnings such as "empty y range" included) go to a
+  // log in the private folder, never to the terminal; a failure quotes it.
+  const std::string log = tmp.file() + ".log";
+  std::string shell_log = "'";
+  for (char c : log) shell_log += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  shell_log += "'";
+  FILE* pipe = popen(("gnuplot >" + shell_log + " 2>&1").c_str(), "w");
   if (!pipe)
     throw lf::InputError("cannot run gnuplot to draw '" + path +
                          "' (install gnuplot-nox: scripts/setup.sh)");
   std::fwrite(body.data(), 1, body.size(), pipe);
-  if (pclose(pipe) != 0)
-    throw lf::InputError("gnuplot failed to draw '" + path +
-                         "' (is gnuplot-nox installed? scripts/setup.sh)");
+  if (pclose(pipe) != 0) {
+    std::string first_line;
+    if (FILE* f = std::fopen(log.c_str(), "r")) {
+      char buf[512];
+      if (std::fgets(buf, sizeof buf, f)) first_line = buf;
+      std::fclose(f);
+    }
+    while (!first_line.empty() && (first_line.back() == '\n' || first_line.back() == '\r')) first_line.pop_back();
+    throw lf::InputError("gnuplot failed to draw '" + path + "'" +
+                         (first_line.empty() ? "" : ": " + first_line) + " (is gnuplot-nox installed? scripts/setup.sh)");
+  }
+  std::remove(log.c_str());
   tmp.publish();
 }
 

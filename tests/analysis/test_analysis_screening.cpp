@@ -68,3 +68,20 @@ TEST_CASE("screening: with too few participants dist_L is not computed") {
     CHECK(std::isnan(s.dist_l));
   }
 }
+
+TEST_CASE("thesis tables: without a session no 'contents with N levels' average mixes unknown levels") {
+  la::SimulatedPanel panel;
+  panel.truth = {0.0, 1.0, 2.0};
+  panel.careful = 4, panel.random = 0, panel.constant = 0;
+  auto votes = la::simulate_votes(panel);
+  auto other = la::simulate_votes(panel);
+  for (auto& v : other) {  // a second content with other images
+    v.left = "x" + v.left, v.right = "x" + v.right, v.pair_id = "x" + v.pair_id;
+  }
+  votes.insert(votes.end(), other.begin(), other.end());
+  const la::Dataset d = la::build_dataset(votes, nullptr);
+  REQUIRE(d.contents.size() == 2);
+  const la::TestTables t = la::test_tables(d, 0);
+  CHECK(t.contents.size() == 2);
+  CHECK(t.averages.empty());
+}

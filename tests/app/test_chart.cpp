@@ -120,3 +120,47 @@ TEST_CASE("chart: a link planted in the output folder is not followed") {
     leftovers += e.path().filename().string().find(".c.png.tmp-") == 0;
   CHECK(leftovers == 0);
 }
+
+TEST_CASE("chart: a long title is broken into lines instead of clipped") {
+  BarChart b;
+  b.title = "DM vs DB over alpha and wsp for every content of the thesis test 6: winning pairs per content "
+            "(contents with 3 levels)";
+  b.categories = {"a"};
+  b.series_names = {"x"};
+  b.values = {{1}};
+  const std::string s = gnuplot_script(b, "/tmp/x.png", 640, 400);
+  const size_t at = s.find("set title ");
+  REQUIRE(at != std::string::npos);
+  const std::string line = s.substr(at, s.find('\n', at) - at);
+  CHECK(line.find(".\"\\n\".") != std::string::npos);  // joined by a newline
+  CHECK(line.find("'DM vs DB over alpha") != std::string::npos);
+  BarChart shortish = b;
+  shortish.title = "SSP vs SSPB";
+  CHECK(gnuplot_script(shortish, "/tmp/x.png", 640, 400).find("set title 'SSP vs SSPB'\n") != std::string::npos);
+}
+
+TEST_CASE("chart: gnuplot's warnings (empty y range) do not reach the terminal") {
+  const std::string dir = lftest::scratch_dir("chart-quiet");
+  BarChart b{"all zero", "pairs", {"scene_ssp", "scene_sspb"}, {"level_1"}, {{0, 0}}};
+  const std::string log = dir + "/terminal.txt";
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const int out = dup(1), err = dup(2);
+  FILE* f = std::fopen(log.c_str(), "w");
+  REQUIRE(f);
+  dup2(fileno(f), 1);
+  dup2(fileno(f), 2);
+  save_png(b, dir + "/zero.png", 400, 300);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  dup2(out, 1);
+  dup2(err, 2);
+  close(out);
+  close(err);
+  std::fclose(f);
+  CHECK(std::filesystem::exists(dir + "/zero.png"));
+  CHECK(std::filesystem::file_size(log) == 0);
+  // Enhanced text is off: underscores are drawn as written, not as subscripts.
+  CHECK(gnuplot_script(b, dir + "/zero.png", 400, 300).find("noenhanced") != std::string::npos);
+  CHECK(gnuplot_script(b, dir + "/zero.png", 400, 300).find("\"scene_ssp\"") != std::string::npos);
+}

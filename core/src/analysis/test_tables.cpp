@@ -158,7 +158,9 @@ ContentTables content_tables(const Dataset& d, const TestTables& t, int content)
   return c;
 }
 
-std::vector<AverageTable> averages(const std::vector<ContentTables>& contents) {
+// By level only where levels are known (a session names each image's
+// parameters): without one, the k-th image of two contents may be different algorithms.
+std::vector<AverageTable> averages(const std::vector<ContentTables>& contents, bool levels_known) {
   std::vector<AverageTable> out;
   if (contents.size() < 2) return out;
   std::set<std::string> first;
@@ -183,6 +185,7 @@ std::vector<AverageTable> averages(const std::vector<ContentTables>& contents) {
   }
   // By level: the k-th image (in parameter order) of every content with the
   // same number of images.
+  if (!levels_known) return out;
   std::map<size_t, std::vector<const ContentTables*>> by_size;
   for (const auto& c : contents) by_size[c.images.size()].push_back(&c);
   for (const auto& [size, list] : by_size) {
@@ -245,7 +248,7 @@ TestTables test_tables(const Dataset& d, int test) {
   if (t.compares_classes) fill_classes(d, t);
   if (!(t.compares_classes && d.has_algorithms())) {
     for (int c : info.contents) t.contents.push_back(content_tables(d, t, c));
-    t.averages = averages(t.contents);
+    t.averages = averages(t.contents, d.from_session);
   }
   return t;
 }
