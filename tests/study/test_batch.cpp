@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lfview/analysis/design.hpp"
 #include "lfview/study/batch.hpp"
+#include "lfview/study/schedule.hpp"
+#include "lfview/study/session.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
 #include "support/run_command.hpp"
@@ -172,4 +175,41 @@ TEST_CASE("batch: a forged manifest id with ../ deletes nothing outside the outp
   CHECK_FALSE(std::filesystem::exists(dir + "/a/b/out/images/stale.png"));
   CHECK(std::filesystem::is_symlink(dir + "/a/b/out/images/link.png"));
   CHECK(lftest::read_text(dir + "/a/victim.png") == "keep");
+}
+
+TEST_CASE("plan: a training section gives a session whose practice rows the analysis leaves out") {
+  json j = tiny_plan();
+  j["training"] = {{"random", 2}};
+  const lf::Plan random = lf::parse_plan(j, "tiny.json", ".");
+  REQUIRE(random.training.size() == 2);
+  CHECK(random.training[0].id == "train-01");
+  CHECK(random.images.size() == 7);  // drawn from the plan's own images
+  CHECK(lf::parse_plan(j, "tiny.json", ".").training[1].b == random.training[1].b);  // the seed's draw
+
+  j["training"] = json::parse(R"({ "rule": "against", "a": { "algorithm": "av" }, "b": { "algorithm": "ssp" },
+                                   "cases": [ { "content": "demo", "ps": 3 } ] })");
+  const lf::Plan chosen = lf::parse_plan(j, "tiny.json", ".");
+  REQUIRE(chosen.training.size() == 1);
+  CHECK(chosen.training[0].a == "demo-av");
+  CHECK(chosen.tests.size() == 3);  // the training is no test
+
+  const lf::Session s = lf::parse_session(lf::session_json(chosen), "session.json", "");
+  REQUIRE(s.training.size() == 1);
+  const auto schedule = lf::build_schedule(s, 1, "P01");
+  CHECK(schedule.front().label == "T1");
+  // Votes for the whole schedule: the training row is counted and skipped.
+  std::vector<lf::analysis::VoteRecord> votes;
+  for (const auto& t : schedule) {
+    lf::analysis::VoteRecord v;
+    v.participant = "P01", v.session = s.name, v.version = "1", v.trial = t.label, v.pair_id = t.pair_id;
+    v.order = t.order == lf::PairOrder::XY ? lf::analysis::Order::XY : lf::analysis::Order::YX;
+    v.left = t.left->path, v.right = t.right->path, v.score = 1;
+    votes.push_back(v);
+  }
+  const lf::analysis::Dataset d = lf::analysis::build_dataset(votes, nullptr);
+  CHECK(d.training_votes == 1);
+  CHECK(d.judgements.size() == schedule.size() - 1);
+
+  j["training"] = {{"random", 99}};
+  CHECK_THROWS_WITH(lf::parse_plan(j, "tiny.json", "."), doctest::Contains("training.random"));
 }

@@ -108,9 +108,15 @@ json session_json(const Plan& plan) {
     versions.push_back({{"version", v + 1}, {"groups", plan.versions[v]}});
   json presentation = plan.presentation;
   presentation["image_height"] = plan.image_height;
-  return {{"lfview_session", 1},          {"name", plan.name}, {"seed", plan.seed},
-          {"presentation", presentation}, {"images", images},  {"tests", tests},
-          {"versions", versions}};
+  json session = {{"lfview_session", 1},          {"name", plan.name}, {"seed", plan.seed},
+                  {"presentation", presentation}, {"images", images},  {"tests", tests},
+                  {"versions", versions}};
+  if (!plan.training.empty()) {
+    json training = json::array();
+    for (const PlanPair& p : plan.training) training.push_back({{"id", p.id}, {"a", p.a}, {"b", p.b}});
+    session["training"] = training;
+  }
+  return session;
 }
 
 BatchReport run_batch(const Plan& plan, const BatchOptions& options) {

@@ -9,6 +9,7 @@
 #include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/study/plan.hpp"
+#include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
 
@@ -82,6 +83,50 @@ class Expander {
       return;
     }
     for (size_t t = 0; t < j.size(); ++t) test(j[t], "tests[" + std::to_string(t) + "]");
+  }
+
+  // Practice pairs: {"random": N} draws N pairs of the plan's own images (two
+  // images of one content) with the plan's seed; otherwise the object is a
+  // test (any rule) whose pairs become the training pairs train-01, ...
+  void training(const json& j) {
+    const std::string place = "training";
+    if (!j.is_object()) {
+      p_.add(place, "must be an object: {\"random\": N} or a test's rule and images");
+      return;
+    }
+    if (j.contains("random")) {
+      only_keys(j, {"random"}, place, p_);
+      std::vector<PlanPair> all;
+      for (size_t a = 0; a < plan_.images.size(); ++a)
+        for (size_t b = a + 1; b < plan_.images.size(); ++b)
+          if (plan_.images[a].content == plan_.images[b].content)
+            all.push_back({"", plan_.images[a].id, plan_.images[b].id});
+      const json& n = j["random"];
+      if (!n.is_number_integer() || n.get<int64_t>() < 1 || n.get<uint64_t>() > all.size()) {
+        p_.add(place + ".random", "must be a whole number of pairs, 1.." + std::to_string(all.size()) +
+                                      " (the pairs of two images of one content in this plan)");
+        return;
+      }
+      Shuffler shuffler(splitmix64(plan_.seed ^ fnv1a64("training")));
+      shuffler.shuffle(all);
+      all.resize(n.get<size_t>());
+      for (PlanPair& p : all) p.id = training_pair_id(plan_.training.size()), plan_.training.push_back(p);
+      return;
+    }
+    json as_test = j;
+    as_test["id"] = "train";
+    const size_t before = plan_.tests.size();
+    test(as_test, place);
+    if (plan_.tests.size() == before) return;
+    for (const PlanPair& p : plan_.tests.back().pairs)
+      plan_.training.push_back({training_pair_id(plan_.training.size()), p.a, p.b});
+    plan_.tests.pop_back();
+  }
+
+  static std::string training_pair_id(size_t k) {
+    char num[24];
+    std::snprintf(num, sizeof num, "train-%02zu", k + 1);
+    return num;
   }
 
   void versions(const json* j) {
@@ -445,8 +490,8 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
     problems.add("(top)", "a plan is a JSON object (docs/plan-format.md)");
     problems.throw_if_any();
   }
-  only_keys(j, {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests", "versions"}, "(top)",
-            problems);
+  only_keys(j, {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests", "training", "versions"},
+            "(top)", problems);
   if (j.value("lfview_plan", 0) != 1) problems.add("lfview_plan", "required: the format version, 1");
   plan.name = j.value("name", "");
   if (!is_identifier(plan.name)) problems.add("name", "required: an identifier (letters, digits, '_', '-', '.')");
@@ -462,6 +507,7 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
   Expander x(plan, problems);
   x.contents(j.value("contents", json()));
   x.tests(j.value("tests", json()));
+  if (j.contains("training") && !problems.any()) x.training(j["training"]);
   if (!problems.any()) x.versions(j.contains("versions") ? &j["versions"] : nullptr);
   problems.throw_if_any();
   return plan;

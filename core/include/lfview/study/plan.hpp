@@ -57,6 +57,7 @@ struct Plan {
   std::vector<PlanContent> contents;
   std::vector<PlanImage> images;  // unique, in first-use order
   std::vector<PlanTest> tests;
+  std::vector<PlanPair> training;  // practice pairs, shown first (session "training")
   std::vector<std::map<std::string, std::string>> versions;  // version k+1: test -> group
 
   const PlanContent& content(const std::string& id) const;
