@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lfview/analysis/adaptive.hpp"
 #include "lfview/analysis/thurstone.hpp"
 #include "lfview/util/error.hpp"
 
@@ -72,6 +73,64 @@ std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<
   }
   if (kinds_out) *kinds_out = kinds;
   return votes;
+}
+
+std::string design_name(DesignKind k) {
+  return k == DesignKind::Full ? "full" : k == DesignKind::Random ? "random" : "adaptive";
+}
+
+double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, int trials, std::uint64_t seed,
+                             double jod_per_step) {
+  const int t = static_cast<int>(truth.size());
+  if (t < 2 || trials < 1) throw InputError("simulate: needs two conditions and one trial");
+  std::mt19937_64 rng(seed);
+  std::vector<PairCandidate> pairs;
+  for (int i = 0; i < t; ++i)
+    for (int j = i + 1; j < t; ++j) pairs.push_back({0, i, j});
+  std::vector<ComparisonMatrix> wins(1, ComparisonMatrix(t));
+  std::vector<int> shown(pairs.size(), 0);
+  std::vector<std::pair<size_t, bool>> round;  // full design: (pair, swapped)
+  for (int k = 0; k < trials; ++k) {
+    size_t pick = 0;
+    bool swapped = false;  // YX: j on the left
+    switch (kind) {
+      case DesignKind::Full:
+        if (round.empty()) {
+          for (size_t p = 0; p < pairs.size(); ++p) round.push_back({p, false}), round.push_back({p, true});
+          std::shuffle(round.begin(), round.end(), rng);
+        }
+        pick = round.back().first, swapped = round.back().second;
+        round.pop_back();
+        break;
+      case DesignKind::Random:
+        pick = std::uniform_int_distribution<size_t>(0, pairs.size() - 1)(rng);
+        swapped = std::bernoulli_distribution(0.5)(rng);
+        break;
+      case DesignKind::Adaptive:
+        pick = choose_pair(wins, pairs, rng());
+        swapped = shown[pick] % 2 == 1;
+        break;
+    }
+    ++shown[pick];
+    const int i = pairs[pick].i, j = pairs[pick].j;
+    const int left = swapped ? j : i, right = swapped ? i : j;
+    const int score = careful_vote(truth[right] - truth[left], jod_per_step, rng);
+    // Normalised as the analysis does: > 0 favours j.
+    const int towards_j = swapped ? -score : score;
+    ComparisonMatrix& w = wins[0];
+    if (towards_j > 0)
+      w(j, i) += 1;
+    else if (towards_j < 0)
+      w(i, j) += 1;
+    else
+      w(i, j) += 0.5, w(j, i) += 0.5;
+  }
+  const std::vector<double> q = pw_scale(wins[0]).jod;
+  double mean_truth = 0;
+  for (double v : truth) mean_truth += v / t;
+  double sq = 0;
+  for (int c = 0; c < t; ++c) sq += (q[c] - (truth[c] - mean_truth)) * (q[c] - (truth[c] - mean_truth));
+  return std::sqrt(sq / t);
 }
 
 }  // namespace lf::analysis

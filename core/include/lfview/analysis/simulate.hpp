@@ -37,4 +37,15 @@ long long simulated_rt_ms(VoterKind kind, std::mt19937_64& rng);
 // Images are "c0.png", "c1.png", ...; the votes' session is "simulated".
 std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<VoterKind>* kinds = nullptr);
 
+// Designs compared by simulation (`lfview simulate designs`, docs/adaptive.md):
+// `trials` votes of careful voters on the conditions of `truth`.
+// - Full: every ordered pair once per round (a shuffled round after round), cut at `trials`;
+// - Random: each trial a uniformly drawn pair in a random order;
+// - Adaptive: each trial choose_pair() on all votes so far, orders alternating per pair.
+// Returns the RMSE between pw_scale of all the votes and the truth (both mean 0), in JOD.
+enum class DesignKind { Full, Random, Adaptive };
+std::string design_name(DesignKind kind);
+double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, int trials, std::uint64_t seed,
+                             double jod_per_step = 1.0);
+
 }  // namespace lf::analysis
