@@ -20,7 +20,12 @@ VoteApp::VoteApp(lf::PreparedVote& p, const lf::Clock& clock, const lf::ScreenGe
       screen_(screen),
       kiosk_(p.schedule, p.first, *p.votes, clock,
              {p.participant, p.session->name, p.version, interstitial_ms, /*retry_ms=*/1000,
-              p.session->presentation.default_score, p.session->presentation.min_view_ms}),
+              p.session->presentation.default_score, p.session->presentation.min_view_ms,
+              p.chooser ? std::function<lf::Trial(const lf::VoteRow*)>([&p](const lf::VoteRow* last) {
+                if (last) p.chooser->add(*last);
+                return p.chooser->next();
+              })
+                        : nullptr}),
       prefetch_([this](size_t i) { return lf::decode_pair(kiosk_.schedule()[i], screen_); }),
       trace_(trace) {
   // The panel under the images and the margins grow with the screen.
@@ -30,7 +35,8 @@ VoteApp::VoteApp(lf::PreparedVote& p, const lf::Clock& clock, const lf::ScreenGe
   fonts_ = load_kiosk_fonts(screen.height);
   apply_kiosk_style(screen.height / 1080.f);
   kiosk_.on_change = [this](const lf::Kiosk&) { on_change(); };
-  prefetch_.request(kiosk_.upcoming());  // the first pair decodes while the start screen shows
+  if (kiosk_.upcoming() < kiosk_.schedule().size() && !kiosk_.schedule()[kiosk_.upcoming()].pending)
+    prefetch_.request(kiosk_.upcoming());  // the first pair decodes while the start screen shows
   if (trace_)
     std::fprintf(trace_, "t=%lld state=start participant=%s version=%d first=%zu trials=%zu resume=\"%s\" seed=0x%016llx\n",
                  (long long)clock_.now_ms(), p.participant.c_str(), p.version, p.first + 1, p.schedule.size(),
@@ -40,7 +46,7 @@ VoteApp::VoteApp(lf::PreparedVote& p, const lf::Clock& clock, const lf::ScreenGe
 // Decode the next pair as soon as the current one is known, and log.
 void VoteApp::on_change() {
   const lf::Kiosk& k = kiosk_;
-  if (k.upcoming() < k.schedule().size()) prefetch_.request(k.upcoming());
+  if (k.upcoming() < k.schedule().size() && !k.schedule()[k.upcoming()].pending) prefetch_.request(k.upcoming());
   if (k.state() == lf::KioskState::Interstitial) ++votes_saved_;
   // Operator information (the file) goes to the terminal, not the participant's screen.
   if (k.state() == lf::KioskState::SaveFailed && last_error_state_ != lf::KioskState::SaveFailed)
@@ -94,7 +100,7 @@ void VoteApp::prepare_textures() {
   waiting_for_decode_ = false;
   const bool on_screen = kiosk_.current() != nullptr;
   const size_t want = on_screen ? kiosk_.index() : kiosk_.upcoming();
-  if (want >= kiosk_.schedule().size() || want == textures_for_) return;
+  if (want >= kiosk_.schedule().size() || want == textures_for_ || kiosk_.schedule()[want].pending) return;
   if (!on_screen && !prefetch_.ready(want)) {
     waiting_for_decode_ = true;  // keep the gray frame on time; try again next frame
     return;

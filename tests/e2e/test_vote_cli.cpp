@@ -220,3 +220,30 @@ TEST_CASE("vote cli: resuming uses the counter's numbering (practice pairs not c
   CHECK(r.out.find("trial=3 pair=") != std::string::npos);
   CHECK(r.out.find("progress=\"3 / 4\"") != std::string::npos);
 }
+
+TEST_CASE("vote cli: an adaptive session votes its budget, resumes, and keeps the votes file's format") {
+  const auto f = lftest::make_vote_fixture("cli-adaptive", [](nlohmann::json& j) {
+    j["design"] = "adaptive";
+    j["budget"] = 5;
+  });
+  const std::string first = write_script(f, "a.txt", "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
+                                                      "vote -1\nwait 500\nkey Ctrl+Shift+Q\n");
+  const auto r1 = vote(f, first, {"--participant", "P1"});
+  INFO(r1.out << r1.err);
+  REQUIRE(r1.exit_code == 0);
+  CHECK(r1.out.find("preloaded=no") == std::string::npos);  // chosen and decoded during the interstitial
+  const std::string rest = write_script(f, "b.txt", "key Enter\nvote 0\nwait 500\nvote 3\nwait 500\nvote -2\nwait 500\n");
+  const auto r2 = vote(f, rest, {"--participant", "P1"});
+  INFO(r2.out << r2.err);
+  REQUIRE(r2.exit_code == 0);
+  CHECK(r2.out.find("resume=\"3 / 5\"") != std::string::npos);
+  CHECK(r2.out.find("state=end") != std::string::npos);
+  const auto rows = lf::read_votes_file(f.votes_path);
+  REQUIRE(rows.size() == 6);  // T1 and five test trials
+  for (size_t i = 1; i < rows.size(); ++i) {
+    CHECK(rows[i].trial == std::to_string(i));
+    CHECK((rows[i].pair_id == "p1" || rows[i].pair_id == "p3"));  // version 1's pairs
+  }
+  const auto schedule = lftest::run_lfview({"vote", f.session_path, "--participant", "P2", "--print-schedule"});
+  CHECK(schedule.out.find("1,adaptive") != std::string::npos);
+}

@@ -2,6 +2,7 @@
 // scale, the interstitial's length and deaf input, and saving before going on.
 #include <doctest/doctest.h>
 
+#include "lfview/study/adaptive_chooser.hpp"
 #include "lfview/study/kiosk.hpp"
 #include "support/vote_fixture.hpp"
 
@@ -244,4 +245,45 @@ TEST_CASE("kiosk: resuming starts at the given trial; the upcoming trial is know
   CHECK(log == std::vector<std::string>{"trial:4", "trial:4", "interstitial:4", "trial", "trial", "interstitial",
                                         "end"});
   CHECK(r.sink.rows.front().trial == "3");
+}
+
+TEST_CASE("kiosk: the adaptive design fills each pending trial when it is due, from every vote so far") {
+  lf::Session s = [] {
+    auto j = lftest::vote_fixture_json();
+    j["design"] = "adaptive";
+    j["budget"] = 4;
+    return lf::parse_session(j, "s.json", "");
+  }();
+  auto schedule = lf::build_schedule(s, 1, "P1");
+  REQUIRE(schedule.size() == 5);  // one practice pair, four pending test trials
+  CHECK(schedule[1].pending);
+  CHECK(lf::trial_progress(schedule, 2) == "2 / 4");
+  // Earlier participants voted p1 ten times (unanimously): p3 is what is least known.
+  std::vector<lf::VoteRow> rows;
+  for (int k = 0; k < 10; ++k) {
+    lf::VoteRow r;
+    r.participant = "P0", r.session = "fixture", r.version = 1, r.trial = std::to_string(k + 1);
+    r.pair_id = "p1", r.order = k % 2 ? "YX" : "XY", r.score = k % 2 ? -3 : 3;
+    rows.push_back(r);
+  }
+  lf::AdaptiveChooser chooser(s, 1, 7, rows);
+  MemorySink sink;
+  lf::SimulatedClock clock;
+  int calls = 0;
+  lf::KioskConfig config{"P1", "fixture", 1, 500, 1000};
+  config.choose = [&](const lf::VoteRow* last) {
+    ++calls;
+    if (last) chooser.add(*last);
+    return chooser.next();
+  };
+  lf::Kiosk k(schedule, 0, sink, clock, config);
+  CHECK(calls == 0);  // the practice pair is not chosen
+  k.start();
+  k.select(1);
+  k.vote();
+  CHECK(calls == 1);  // chosen as the interstitial begins, so it decodes during it
+  REQUIRE_FALSE(k.schedule()[1].pending);
+  CHECK(k.schedule()[1].pair_id == "p3");
+  CHECK(k.schedule()[1].label == "1");
+  CHECK(k.schedule()[1].order == lf::PairOrder::XY);
 }

@@ -35,7 +35,19 @@ int64_t SystemClock::utc_ms() const {
 
 Kiosk::Kiosk(std::vector<Trial> schedule, size_t first, VoteSink& sink, const Clock& clock, KioskConfig config)
     : schedule_(std::move(schedule)), index_(std::min(first, schedule_.size())), sink_(sink), clock_(clock),
-      config_(std::move(config)) {}
+      config_(std::move(config)) {
+  choose_due(nullptr);
+}
+
+void Kiosk::choose_due(const VoteRow* last_vote) {
+  if (index_ >= schedule_.size() || !schedule_[index_].pending || !config_.choose) return;
+  Trial chosen = config_.choose(last_vote);
+  chosen.number = schedule_[index_].number;
+  chosen.label = schedule_[index_].label;
+  chosen.training = false;
+  chosen.pending = false;
+  schedule_[index_] = std::move(chosen);
+}
 
 const Trial* Kiosk::current() const {
   const bool on_screen = state_ == KioskState::Trial || state_ == KioskState::SaveFailed;
@@ -112,7 +124,8 @@ VoteRow Kiosk::make_row() const {
 
 bool Kiosk::vote() {
   if (!can_vote()) return false;
-  if (sink_.save(make_row())) {
+  last_row_ = make_row();
+  if (sink_.save(last_row_)) {
     begin_interstitial();
   } else {
     deadline_ = clock_.now_ms() + config_.retry_ms;
@@ -134,6 +147,7 @@ bool Kiosk::retry() {
 
 void Kiosk::begin_interstitial() {
   ++index_;
+  choose_due(&last_row_);
   deadline_ = clock_.now_ms() + config_.interstitial_ms;
   set_state(KioskState::Interstitial);
 }

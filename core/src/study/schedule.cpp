@@ -39,8 +39,6 @@ uint64_t Shuffler::uniform(uint64_t n) {
   return r % n;
 }
 
-namespace {
-
 Trial make_trial(const Session& s, const SessionPair& pair, PairOrder order, const std::string& test_id) {
   Trial t;
   t.test_id = test_id;
@@ -52,6 +50,8 @@ Trial make_trial(const Session& s, const SessionPair& pair, PairOrder order, con
   t.right = order == PairOrder::XY ? &b : &a;
   return t;
 }
+
+namespace {
 
 // One test's presentations in file order (each shown pair XY then YX).
 std::vector<Trial> test_trials(const Session& s, const SessionTest& test, const std::vector<std::string>& groups) {
@@ -83,9 +83,11 @@ std::vector<Trial> build_schedule(const Session& s, int version, const std::stri
 
   Shuffler shuffler(participant_seed(s.seed, participant));
   std::vector<Trial> tests;
+  if (s.design == Design::Adaptive) tests.resize(size_t(s.budget));
+  for (auto& t : tests) t.pending = true;
   for (const auto& test : s.tests) {
     auto it = v->groups.find(test.id);
-    if (it == v->groups.end()) continue;
+    if (it == v->groups.end() || s.design != Design::Full) continue;
     std::vector<Trial> trials = test_trials(s, test, it->second);
     if (s.presentation.order == OrderMode::ShuffleWithinTests) shuffler.shuffle(trials);
     tests.insert(tests.end(), trials.begin(), trials.end());
@@ -100,6 +102,22 @@ std::vector<Trial> build_schedule(const Session& s, int version, const std::stri
     if (t.training) t.label.insert(0, 1, 'T');
   }
   return schedule;
+}
+
+std::vector<std::pair<const SessionTest*, const SessionPair*>> version_pairs(const Session& s, int version) {
+  std::vector<std::pair<const SessionTest*, const SessionPair*>> out;
+  const SessionVersion* v = s.find_version(version);
+  if (!v) return out;
+  for (const auto& test : s.tests) {
+    auto it = v->groups.find(test.id);
+    if (it == v->groups.end()) continue;
+    std::set<std::string> shown;
+    for (const auto& g : it->second)
+      for (const auto& id : test.groups.at(g)) shown.insert(id);
+    for (const auto& pair : test.pairs)
+      if (shown.count(pair.id)) out.push_back({&test, &pair});
+  }
+  return out;
 }
 
 }  // namespace lf

@@ -89,7 +89,8 @@ class SessionParser {
 
   Session parse(const json& root_json) {
     const JsonPlace root(root_json, source_, "");
-    root.object({"lfview_session", "name", "seed", "presentation", "images", "training", "tests", "versions"});
+    root.object(
+        {"lfview_session", "name", "seed", "design", "budget", "presentation", "images", "training", "tests", "versions"});
     const int64_t format = root["lfview_session"].integer(1, 1000000);
     if (format != kSessionFormatVersion)
       root["lfview_session"].fail("format version " + std::to_string(format) + " is not supported (this lfview reads " +
@@ -103,6 +104,17 @@ class SessionParser {
     if (!non_negative) seed.fail("expected an unsigned 64-bit integer, got " + seed.type_name());
     s.seed = seed.value().get<uint64_t>();
     if (root.has("presentation")) s.presentation = parse_presentation(root["presentation"]);
+    if (root.has("design")) {
+      const std::string d = root["design"].string();
+      if (d == "adaptive") s.design = Design::Adaptive;
+      else if (d != "full") root["design"].fail("\"" + d + "\" is not a design (valid: full, adaptive)");
+    }
+    if (s.design == Design::Adaptive) {
+      if (!root.has("budget")) root.fail("missing \"budget\": the adaptive design needs the test trials per participant");
+      s.budget = int(root["budget"].integer(1, 100000));
+    } else if (root.has("budget")) {
+      root["budget"].fail("a budget belongs to \"design\": \"adaptive\"");
+    }
 
     const JsonPlace images = root["images"];
     for (size_t i = 0; i < images.array(false).size(); ++i) {

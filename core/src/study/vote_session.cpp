@@ -94,6 +94,12 @@ size_t resume_point(const std::vector<VoteRow>& rows, const std::string& votes_p
     if (i >= schedule.size())
       throw InputError(where + "more rows than the " + std::to_string(schedule.size()) + " trials of the schedule");
     const Trial& t = schedule[i];
+    if (t.pending) {  // adaptive: any pair of the version, checked when the trial is rebuilt
+      if (r.trial != t.label)
+        throw InputError(where + "trial " + r.trial + ", but the schedule's " + std::to_string(i + 1) +
+                         "th presentation is trial " + t.label + " (was the session file changed?)");
+      continue;
+    }
     if (r.trial != t.label || r.pair_id != t.pair_id || r.order != order_name(t.order))
       throw InputError(where + "trial " + r.trial + " is pair " + r.pair_id + " " + r.order + ", but the schedule's " +
                        std::to_string(i + 1) + "th presentation is trial " + t.label + ", pair " + t.pair_id + " " +
@@ -126,6 +132,23 @@ PreparedVote prepare_vote(const VoteRequest& req) {
   if (p.schedule.empty())
     throw InputError(s.source + ": version " + std::to_string(p.version) + " shows no pair");
   p.first = resume_point(rows, votes_path, s.name, p.participant, p.version, p.schedule);
+  if (s.design == Design::Adaptive) {
+    // The trials already voted are the pairs recorded; the chooser sees every vote of the session.
+    const auto mine = rows_of(rows, s.name, p.participant);
+    const auto shown = version_pairs(s, p.version);
+    for (size_t i = 0; i < p.first; ++i) {
+      if (!p.schedule[i].pending) continue;
+      const VoteRow& r = *mine[i];
+      auto it = std::find_if(shown.begin(), shown.end(), [&](auto& tp) { return tp.second->id == r.pair_id; });
+      if (it == shown.end())
+        throw InputError(votes_path + ":" + std::to_string(r.line) + ": pair " + r.pair_id + " is not shown in version " +
+                         std::to_string(p.version) + " (was the session file changed?)");
+      Trial t = make_trial(s, *it->second, r.order == "XY" ? PairOrder::XY : PairOrder::YX, it->first->id);
+      t.number = p.schedule[i].number, t.label = p.schedule[i].label;
+      p.schedule[i] = t;
+    }
+    p.chooser = std::make_unique<AdaptiveChooser>(s, p.version, p.seed, rows);
+  }
   if (p.first == p.schedule.size())
     throw InputError("participant " + p.participant + " has already voted all " + std::to_string(p.schedule.size()) +
                      " presentations of session " + s.name + " in " + votes_path + "; choose another --participant");

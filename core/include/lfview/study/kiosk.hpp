@@ -61,6 +61,10 @@ struct KioskConfig {
   // session may ask for a pre-selected level instead (presentation.default_score).
   std::optional<int> default_score;
   int min_view_ms = 0;  // Vote waits until the pair has been shown this long
+  // Adaptive design: fills a pending trial when it is due (at the start, or
+  // right after the previous vote is saved, so the choice and the decode
+  // happen during the interstitial); gets the vote just saved, or nullptr.
+  std::function<Trial(const VoteRow* last_vote)> choose;
 };
 
 // "3 / 10" for test trial 3 of 10, "practice 1 / 2" for a training trial: the
@@ -106,6 +110,7 @@ class Kiosk {
 
  private:
   void show(size_t index);
+  void choose_due(const VoteRow* last_vote);
   void begin_interstitial();
   void set_state(KioskState s);
   VoteRow make_row() const;
@@ -119,6 +124,7 @@ class Kiosk {
   int score_ = 0;
   bool chosen_ = false;
   bool view_time_reached_ = true;
+  VoteRow last_row_;
   int64_t shown_at_ = 0, deadline_ = 0;
 };
 

@@ -21,6 +21,9 @@ struct Trial {
   PairOrder order = PairOrder::XY;
   const SessionImage* left = nullptr;  // point into the Session
   const SessionImage* right = nullptr;
+  // Adaptive design: the pair is chosen only when it is due (AdaptiveChooser);
+  // until then only number and label are set.
+  bool pending = false;
 };
 
 // 64-bit FNV-1a and one SplitMix64 step, as documented.
@@ -44,8 +47,14 @@ class Shuffler {
   std::mt19937_64 engine_;
 };
 
-// Training trials first (file order), then the test trials of `version`.
-// Throws InputError when the version does not exist.
+// Training trials first (file order), then the test trials of `version`
+// (adaptive design: `budget` pending trials). Throws InputError when the
+// version does not exist.
 std::vector<Trial> build_schedule(const Session& session, int version, const std::string& participant);
+
+// The test pairs a version shows (with their test), in file order.
+std::vector<std::pair<const SessionTest*, const SessionPair*>> version_pairs(const Session& session, int version);
+// A trial of `pair` in `order` (left and right pointing into `session`).
+Trial make_trial(const Session& session, const SessionPair& pair, PairOrder order, const std::string& test_id);
 
 }  // namespace lf

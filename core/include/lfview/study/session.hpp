@@ -56,10 +56,17 @@ struct Presentation {
   std::optional<int> default_score;  // pre-selected level; none (the default): the participant must choose
 };
 
+// "full": every pair of the version in both orders (the thesis); "adaptive":
+// `budget` test trials per participant, each pair chosen when it is due from
+// all votes so far (docs/adaptive.md).
+enum class Design { Full, Adaptive };
+
 struct Session {
   std::string source;  // the file it was read from (for messages)
   std::string name;
   uint64_t seed = 0;
+  Design design = Design::Full;
+  int budget = 0;  // adaptive: test trials per participant
   Presentation presentation;
   std::vector<SessionImage> images;
   std::vector<SessionPair> training;

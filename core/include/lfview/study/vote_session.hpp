@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lfview/image/image_io.hpp"
+#include "lfview/study/adaptive_chooser.hpp"
 #include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/study/votes_file.hpp"
@@ -41,6 +42,7 @@ struct PreparedVote {
   std::vector<Trial> schedule;
   size_t first = 0;   // trials already recorded: the session resumes at this one
   std::map<std::string, ImageSize> image_sizes;  // image id -> decoded size
+  std::unique_ptr<AdaptiveChooser> chooser;       // adaptive design only
 };
 
 // SESSION.json -> SESSION-votes.csv beside it.
