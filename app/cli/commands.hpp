@@ -16,6 +16,7 @@ void register_batch(CLI::App& app);
 void register_analyze(CLI::App& app);
 void register_view(CLI::App& app);
 void register_shot(CLI::App& app);
+void register_simulate(CLI::App& app);
 
 // `lfview` without a command when a display exists: the viewer on the demo.
 void run_default_viewer();
