@@ -111,6 +111,7 @@ json session_json(const Plan& plan) {
   json session = {{"lfview_session", 1},          {"name", plan.name}, {"seed", plan.seed},
                   {"presentation", presentation}, {"images", images},  {"tests", tests},
                   {"versions", versions}};
+  if (plan.design == "adaptive") session["design"] = plan.design, session["budget"] = plan.budget;
   if (!plan.training.empty()) {
     json training = json::array();
     for (const PlanPair& p : plan.training) training.push_back({{"id", p.id}, {"a", p.a}, {"b", p.b}});

@@ -490,8 +490,22 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
     problems.add("(top)", "a plan is a JSON object (docs/plan-format.md)");
     problems.throw_if_any();
   }
-  only_keys(j, {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests", "training", "versions"},
+  only_keys(j,
+            {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests", "training", "design",
+             "budget", "versions"},
             "(top)", problems);
+  plan.design = j.contains("design") && j["design"].is_string() ? j["design"].get<std::string>() : "full";
+  if (plan.design != "full" && plan.design != "adaptive")
+    problems.add("design", "must be \"full\" (every pair in both orders) or \"adaptive\" (with \"budget\")");
+  if (plan.design == "adaptive") {
+    if (!j.contains("budget") || !j["budget"].is_number_integer() || j["budget"].get<int64_t>() < 1 ||
+        j["budget"].get<int64_t>() > 100000)
+      problems.add("budget", "the adaptive design needs the test trials per participant, 1..100000");
+    else
+      plan.budget = j["budget"].get<int>();
+  } else if (j.contains("budget")) {
+    problems.add("budget", "a budget belongs to \"design\": \"adaptive\"");
+  }
   if (j.value("lfview_plan", 0) != 1) problems.add("lfview_plan", "required: the format version, 1");
   plan.name = j.value("name", "");
   if (!is_identifier(plan.name)) problems.add("name", "required: an identifier (letters, digits, '_', '-', '.')");

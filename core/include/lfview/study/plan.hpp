@@ -58,6 +58,8 @@ struct Plan {
   std::vector<PlanImage> images;  // unique, in first-use order
   std::vector<PlanTest> tests;
   std::vector<PlanPair> training;  // practice pairs, shown first (session "training")
+  std::string design = "full";     // copied into the session, with `budget` when "adaptive"
+  int budget = 0;
   std::vector<std::map<std::string, std::string>> versions;  // version k+1: test -> group
 
   const PlanContent& content(const std::string& id) const;
