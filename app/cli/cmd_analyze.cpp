@@ -97,6 +97,8 @@ void run(const AnalyzeOptions& o) {
   ao.seed = o.seed;
   ao.min_consistency = o.min_consistency;
   ao.outlier_dist = o.outlier_dist;
+  ao.screening.min_agreement = o.min_consistency;
+  ao.screening.max_dist_l = o.outlier_dist;
   const la::Analysis analysis = la::analyze(data, ao);
   report::ReportInput in;
   in.files = o.votes;
@@ -146,11 +148,11 @@ void register_analyze(CLI::App& app) {
                   "Seed of the bootstrap (the report is reproducible from it); default 1.");
   cmd->add_option(
       "--min-consistency", o->min_consistency,
-      "Flag participants whose XY/YX consistency (share of pairs voted with the same sign in both "
-      "orders) is below this, 0..1; default 0.5.");
+      "Screening: a participant's XY/YX agreement (share of pairs whose two orders' votes differ by "
+      "at most one step) below this counts against them, 0..1; default 0.5.");
   cmd->add_option(
       "--outlier-dist", o->outlier_dist,
-      "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5.");
+      "Screening: a pwcmp outlier distance dist_L above this counts against a participant; default 1.5.");
   cmd->add_option("--exclude", o->exclude,
                   "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
   cmd->add_option("--exclude-file", o->exclude_file,
