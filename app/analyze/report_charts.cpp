@@ -120,7 +120,8 @@ std::vector<std::string> jod_chart(const ReportInput& in, int test, const std::s
     if (x > 0) c.x_tick_labels.push_back(""), ++x;  // a gap between units
     chart::Series s;
     const bool small = j.observers < la::kMinBootstrapParticipants;
-    s.name = u.name + (small ? " (no CI: " + not_available_text(la::kMinBootstrapParticipants) + ")" : "");
+    s.name = u.name +
+             (small ? " (no CI: " + not_available_text(la::kMinBootstrapParticipants) + ")" : "");
     s.style = small ? chart::Style::Points : chart::Style::ErrorBars;
     for (size_t i = 0; i < u.conditions.size(); ++i) {
       s.x.push_back(x++);

@@ -45,7 +45,8 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
       continue;
     }
     const la::ScheffeResult& r = *su.result;
-    const bool small = su.participants < la::kMinScheffeParticipants;  // F, p and the yardstick mean nothing yet
+    const bool small =
+        su.participants < la::kMinScheffeParticipants;  // F, p and the yardstick mean nothing yet
     const bool ura = r.variation == la::ScheffeVariation::Ura;
     s.markdown += std::string(ura ? "Ura's variation (both orders, with an order effect)"
                                   : "Nakaya's variation (one order per pair, no order effect)") +
@@ -72,7 +73,8 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
     for (const auto& term : r.terms)
       av.add({text(term_label(term.name)), number(term.ss, 4), count(term.df),
               term.name == "total" ? missing("") : number(term.ms, 4),
-              small && std::isfinite(term.f) ? not_available(la::kMinScheffeParticipants) : number(term.f, 4),
+              small && std::isfinite(term.f) ? not_available(la::kMinScheffeParticipants)
+                                             : number(term.f, 4),
               small && std::isfinite(term.p) ? not_available(la::kMinScheffeParticipants)
               : std::isfinite(term.p)        ? Cell{p_text(term.p), format_number("%.10g", term.p)}
                                              : missing("")});
@@ -97,8 +99,9 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
           "is the "
           "paired t-test), and the yardstick uses the main x subjects mean square.\n\n";
     if (small) {
-      s.markdown += "F tests, p and the yardstick: " + not_available_text(la::kMinScheffeParticipants) +
-                    ".\n\n";
+      s.markdown +=
+          "F tests, p and the yardstick: " + not_available_text(la::kMinScheffeParticipants) +
+          ".\n\n";
     } else if (std::isfinite(r.yardstick_05)) {
       s.markdown +=
           "Yardstick (Tukey HSD on the main effects): Y(0.05) = " + format_number("%.4f", r.yardstick_05) +
@@ -140,18 +143,21 @@ void jod_part(Section& s, const ReportInput& in, int test) {
           "in which every vote goes one way has no finite optimum and lands near the optimiser's "
           "limit, "
           "which can stretch one end of the interval.\n\n";
-    const bool small = j.observers < la::kMinBootstrapParticipants;  // resampling a handful says nothing
+    const bool small =
+        j.observers < la::kMinBootstrapParticipants;  // resampling a handful says nothing
     if (small)
-      s.markdown += "95 % confidence intervals and p-values: " + not_available_text(la::kMinBootstrapParticipants) +
-                    ".\n\n";
+      s.markdown += "95 % confidence intervals and p-values: " +
+                    not_available_text(la::kMinBootstrapParticipants) + ".\n\n";
     Table jt{pre + "jod-" + slug(u.name),
              "JOD scale of " + u.name + " (mean 0)",
              {"Condition", "JOD", "95 % CI low", "95 % CI high"},
              {}};
     for (size_t i = 0; i < u.conditions.size(); ++i)
-      jt.add({text(u.conditions[i]), number(j.result.jod[i], 3, true),
-              small ? not_available(la::kMinBootstrapParticipants) : number(j.result.low[i], 3, true),
-              small ? not_available(la::kMinBootstrapParticipants) : number(j.result.high[i], 3, true)});
+      jt.add(
+          {text(u.conditions[i]), number(j.result.jod[i], 3, true),
+           small ? not_available(la::kMinBootstrapParticipants) : number(j.result.low[i], 3, true),
+           small ? not_available(la::kMinBootstrapParticipants)
+                 : number(j.result.high[i], 3, true)});
     put(s, jt);
     if (u.conditions.size() > 1) {
       Table pt{pre + "jod-" + slug(u.name) + "-p",

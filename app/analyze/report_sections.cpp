@@ -73,7 +73,8 @@ Section overview_section(const ReportInput& in) {
     s.tables.push_back(t);  // CSV only: the list can be long
   }
   for (const auto& n : d.notes) s.markdown += "Note: " + n + ".\n\n";
-  if (!in.presentation_note.empty()) s.markdown += "Presentation: " + in.presentation_note + ".\n\n";
+  if (!in.presentation_note.empty())
+    s.markdown += "Presentation: " + in.presentation_note + ".\n\n";
   const la::AnalysisOptions& o = in.analysis->options;
   s.markdown +=
       "Method (thesis chapter 6 as corrected by the spec): `YX` votes are negated, so that a "
@@ -94,8 +95,9 @@ Section overview_section(const ReportInput& in) {
       "shown with (-) or (+) was always image A or always image B in this test.\n\n"
       "Small panels: a statistic that needs a minimum panel says \"n/a (needs at least N "
       "participants)\": bootstrap CIs and their p-values " +
-      std::to_string(la::kMinBootstrapParticipants) + ", dist_L " + std::to_string(la::kMinOutlierParticipants) +
-      ", Scheffe's F tests and yardstick " + std::to_string(la::kMinScheffeParticipants) + ".\n\n";
+      std::to_string(la::kMinBootstrapParticipants) + ", dist_L " +
+      std::to_string(la::kMinOutlierParticipants) + ", Scheffe's F tests and yardstick " +
+      std::to_string(la::kMinScheffeParticipants) + ".\n\n";
   return s;
 }
 
@@ -111,35 +113,44 @@ Section screening_section(const ReportInput& in) {
     s.markdown += ". Their votes are not in any table below.\n\n";
   }
   s.markdown +=
-      "One row per participant, every measure with its threshold (docs/analysis.md, \"Screening\"):\n\n"
-      "- *Consistence*: Kendall and Babington Smith's coefficient zeta from the circular triads of the "
-      "participant's preferences (each pair won by the image preferred in most of its votes), averaged over the "
-      "contents where they judged every pair of three or more images; 1 = no circular triad. Review below " +
+      "One row per participant, every measure with its threshold (docs/analysis.md, "
+      "\"Screening\"):\n\n"
+      "- *Consistence*: Kendall and Babington Smith's coefficient zeta from the circular triads of "
+      "the "
+      "participant's preferences (each pair won by the image preferred in most of its votes), "
+      "averaged over the "
+      "contents where they judged every pair of three or more images; 1 = no circular triad. "
+      "Review below " +
       format_number("%.2f", th.min_consistence) +
       ".\n"
-      "- *XY/YX agreement*: the share of pairs seen in both orders whose two normalised votes differ by at most "
+      "- *XY/YX agreement*: the share of pairs seen in both orders whose two normalised votes "
+      "differ by at most "
       "one scale step. Review below " +
       format_number("%.2f", th.min_agreement) +
       ". (*Same sign*: the older, stricter measure, shown for reference.)\n"
-      "- *dist_L* (pwcmp): the participant's log10-likelihood per compared pair under the JOD scale of all the "
+      "- *dist_L* (pwcmp): the participant's log10-likelihood per compared pair under the JOD "
+      "scale of all the "
       "others, dist_L = (Q1 - L) / IQR below the first quartile; " +
       not_available_text(la::kMinOutlierParticipants) + " otherwise. Review above " +
       format_number("%.2f", th.max_dist_l) +
       ".\n"
-      "- *Response time*: the participant's median against the median of all participants' medians. Review "
+      "- *Response time*: the participant's median against the median of all participants' "
+      "medians. Review "
       "below " +
       format_number("%.2f", th.min_rt_ratio) +
       ".\n\n"
       "Recommendation: **review** when " +
       std::to_string(la::kReviewMeasures) +
-      " or more measures are past their thresholds (one alone happens to careful voters), else keep. Nothing "
+      " or more measures are past their thresholds (one alone happens to careful voters), else "
+      "keep. Nothing "
       "is removed unless you rerun with `--exclude`.\n\n";
-  Table t{"screening",
-          "Observer screening",
-          {"Participant", "Votes", "Pairs in both orders", "Same sign", "XY/YX agreement (within 1)",
-           "Contents with triads", "Circular triads", "Consistence zeta", "L (log10 per pair)", "dist_L",
-           "Median RT [ms]", "RT / panel", "Past threshold", "Recommendation"},
-          {}};
+  Table t{
+      "screening",
+      "Observer screening",
+      {"Participant", "Votes", "Pairs in both orders", "Same sign", "XY/YX agreement (within 1)",
+       "Contents with triads", "Circular triads", "Consistence zeta", "L (log10 per pair)",
+       "dist_L", "Median RT [ms]", "RT / panel", "Past threshold", "Recommendation"},
+      {}};
   int review = 0;
   for (const auto& p : a.screening) {
     std::string past;
@@ -148,9 +159,9 @@ Section screening_section(const ReportInput& in) {
     const bool triads = p.triad_units > 0;
     t.add({text(p.participant), count(p.votes), count(p.both_orders),
            std::isfinite(p.consistency) ? percent(100 * p.consistency) : missing(""),
-           std::isfinite(p.agreement) ? percent(100 * p.agreement) : missing(""), count(p.triad_units),
-           triads ? count(p.circular_triads) : missing(""), triads ? number(p.consistence, 3) : missing(""),
-           number(p.log_likelihood, 3),
+           std::isfinite(p.agreement) ? percent(100 * p.agreement) : missing(""),
+           count(p.triad_units), triads ? count(p.circular_triads) : missing(""),
+           triads ? number(p.consistence, 3) : missing(""), number(p.log_likelihood, 3),
            p.dist_l_known ? number(p.dist_l, 2) : not_available(la::kMinOutlierParticipants),
            number(p.median_rt_ms, 0), number(p.rt_ratio, 2), text(past),
            text(p.recommend_review ? "review" : "keep")});

@@ -1,9 +1,9 @@
 #include "chart/chart.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <sstream>
 #include <vector>
 
@@ -57,11 +57,13 @@ std::string number(double v) {
 // (gnuplot centres a long title and clips it at the left): single-quoted
 // pieces joined by a double-quoted newline, so no piece is ever interpreted.
 std::string wrapped_title(const std::string& title, int width) {
-  const size_t per_line = std::max<size_t>(20, static_cast<size_t>(width) / 8);  // sans 11: about 7 px a glyph
+  const size_t per_line =
+      std::max<size_t>(20, static_cast<size_t>(width) / 8);  // sans 11: about 7 px a glyph
   std::vector<std::string> lines{""};
   std::istringstream words(title);
   for (std::string w; words >> w;) {
-    if (!lines.back().empty() && lines.back().size() + 1 + w.size() > per_line) lines.emplace_back();
+    if (!lines.back().empty() && lines.back().size() + 1 + w.size() > per_line)
+      lines.emplace_back();
     lines.back() += (lines.back().empty() ? "" : " ") + w;
   }
   std::string out;
@@ -108,9 +110,11 @@ void run_gnuplot(const std::string& script, const std::string& path) {
       if (std::fgets(buf, sizeof buf, f)) first_line = buf;
       std::fclose(f);
     }
-    while (!first_line.empty() && (first_line.back() == '\n' || first_line.back() == '\r')) first_line.pop_back();
+    while (!first_line.empty() && (first_line.back() == '\n' || first_line.back() == '\r'))
+      first_line.pop_back();
     throw lf::InputError("gnuplot failed to draw '" + path + "'" +
-                         (first_line.empty() ? "" : ": " + first_line) + " (is gnuplot-nox installed? scripts/setup.sh)");
+                         (first_line.empty() ? "" : ": " + first_line) +
+                         " (is gnuplot-nox installed? scripts/setup.sh)");
   }
   std::remove(log.c_str());
   tmp.publish();

@@ -4,14 +4,13 @@
 #include <memory>
 #include <sstream>
 
-#include "lfview/study/session.hpp"
-#include "lfview/util/csv.hpp"
-
 #include "analyze/report.hpp"
 #include "analyze/session_map.hpp"
 #include "cli/commands.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
+#include "lfview/study/session.hpp"
+#include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
 
 namespace lfapp {
@@ -85,11 +84,13 @@ void run(const AnalyzeOptions& o) {
     session = read_session_map(o.session);
     const lf::Presentation pr = lf::load_session(o.session).presentation;
     if (pr.default_score)
-      presentation_note = "the scale started at " + std::to_string(*pr.default_score) +
-                          " for every pair (presentation.default_score), so a vote may not be a choice";
+      presentation_note =
+          "the scale started at " + std::to_string(*pr.default_score) +
+          " for every pair (presentation.default_score), so a vote may not be a choice";
     if (pr.min_view_ms > 0)
-      presentation_note += std::string(presentation_note.empty() ? "" : "; ") + "votes were possible after " +
-                           std::to_string(pr.min_view_ms) + " ms (presentation.min_view_ms)";
+      presentation_note += std::string(presentation_note.empty() ? "" : "; ") +
+                           "votes were possible after " + std::to_string(pr.min_view_ms) +
+                           " ms (presentation.min_view_ms)";
   }
   const la::Dataset data = la::build_dataset(votes.votes, o.session.empty() ? nullptr : &session);
   la::AnalysisOptions ao;
@@ -146,17 +147,19 @@ void register_analyze(CLI::App& app) {
       "default 1000.");
   cmd->add_option("--seed", o->seed,
                   "Seed of the bootstrap (the report is reproducible from it); default 1.");
+  cmd->add_option("--min-consistency", o->min_consistency,
+                  "Screening: a participant's XY/YX agreement (share of pairs whose two orders' "
+                  "votes differ by "
+                  "at most one step) below this counts against them, 0..1; default 0.5.");
+  cmd->add_option("--outlier-dist", o->outlier_dist,
+                  "Screening: a pwcmp outlier distance dist_L above this counts against a "
+                  "participant; default 1.5.");
   cmd->add_option(
-      "--min-consistency", o->min_consistency,
-      "Screening: a participant's XY/YX agreement (share of pairs whose two orders' votes differ by "
-      "at most one step) below this counts against them, 0..1; default 0.5.");
+      "--exclude", o->exclude,
+      "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
   cmd->add_option(
-      "--outlier-dist", o->outlier_dist,
-      "Screening: a pwcmp outlier distance dist_L above this counts against a participant; default 1.5.");
-  cmd->add_option("--exclude", o->exclude,
-                  "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
-  cmd->add_option("--exclude-file", o->exclude_file,
-                  "File of participants to leave out: one a line, then optionally why ('#' comments).")
+         "--exclude-file", o->exclude_file,
+         "File of participants to leave out: one a line, then optionally why ('#' comments).")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");

@@ -40,10 +40,12 @@ std::vector<double> parse_truth(const std::string& text) {
       used = 0;
     }
     if (used != item.size() || !std::isfinite(x))
-      throw lf::InputError("--truth " + text + ": '" + item + "' is not a number (give JOD values, e.g. 0,0.5,1.5)");
+      throw lf::InputError("--truth " + text + ": '" + item +
+                           "' is not a number (give JOD values, e.g. 0,0.5,1.5)");
     v.push_back(x);
   }
-  if (v.size() < 2 || v.size() > 40) throw lf::InputError("--truth " + text + ": give 2 to 40 JOD values");
+  if (v.size() < 2 || v.size() > 40)
+    throw lf::InputError("--truth " + text + ": give 2 to 40 JOD values");
   return v;
 }
 
@@ -53,7 +55,8 @@ void write_votes(const SimulateOptions& o) {
     throw lf::InputError("--careful, --random, --constant: 0 or more each, 1..999 voters in all");
   la::SimulatedPanel panel;
   panel.truth = parse_truth(o.truth);
-  panel.careful = o.careful, panel.random = o.random, panel.constant = o.constant, panel.seed = o.seed;
+  panel.careful = o.careful, panel.random = o.random, panel.constant = o.constant,
+  panel.seed = o.seed;
   std::vector<la::VoterKind> kinds;
   const auto votes = la::simulate_votes(panel, &kinds);
   std::string text = std::string(lf::kVotesHeader) + "\n";
@@ -67,9 +70,12 @@ void write_votes(const SimulateOptions& o) {
     text += lf::format_vote_row(r);
   }
   lf::save_text_atomically(o.output, text);
-  std::printf("wrote %zu votes of %zu simulated participants to %s\n", votes.size(), kinds.size(), o.output.c_str());
+  std::printf("wrote %zu votes of %zu simulated participants to %s\n", votes.size(), kinds.size(),
+              o.output.c_str());
   for (size_t k = 0; k < kinds.size(); ++k)
-    if (kinds[k] != la::VoterKind::Careful) std::printf("S%02zu is a careless voter (%s)\n", k + 1, la::voter_kind_name(kinds[k]).c_str());
+    if (kinds[k] != la::VoterKind::Careful)
+      std::printf("S%02zu is a careless voter (%s)\n", k + 1,
+                  la::voter_kind_name(kinds[k]).c_str());
 }
 
 void compare_designs(const SimulateOptions& o) {
@@ -78,26 +84,32 @@ void compare_designs(const SimulateOptions& o) {
   if (o.seeds < 1 || o.seeds > 1000) throw lf::InputError("--seeds must be in 1..1000");
   std::printf("| design | mean JOD RMSE | min | max | vs adaptive |\n|---|---:|---:|---:|---:|\n");
   std::vector<double> means;
-  for (la::DesignKind kind : {la::DesignKind::Adaptive, la::DesignKind::Random, la::DesignKind::Full}) {
+  for (la::DesignKind kind :
+       {la::DesignKind::Adaptive, la::DesignKind::Random, la::DesignKind::Full}) {
     double sum = 0, lo = 1e300, hi = 0;
     for (int s = 1; s <= o.seeds; ++s) {
-      const double r = la::simulated_design_rmse(kind, truth, o.trials, o.seed + std::uint64_t(s) - 1);
+      const double r =
+          la::simulated_design_rmse(kind, truth, o.trials, o.seed + std::uint64_t(s) - 1);
       sum += r, lo = std::min(lo, r), hi = std::max(hi, r);
     }
     means.push_back(sum / o.seeds);
-    std::printf("| %s | %.3f | %.3f | %.3f | %+.0f %% |\n", la::design_name(kind).c_str(), means.back(), lo, hi,
-                100 * (means.back() / means.front() - 1));
+    std::printf("| %s | %.3f | %.3f | %.3f | %+.0f %% |\n", la::design_name(kind).c_str(),
+                means.back(), lo, hi, 100 * (means.back() / means.front() - 1));
   }
   // The time of one choice with every trial's votes in (the interstitial is 500 ms).
   la::ComparisonMatrix w(static_cast<int>(truth.size()));
   std::vector<la::PairCandidate> pairs;
   for (int i = 0; i < w.n; ++i)
-    for (int j = i + 1; j < w.n; ++j) pairs.push_back({0, i, j}), w(i, j) = o.trials / double(w.n * (w.n - 1)), w(j, i) = 1;
+    for (int j = i + 1; j < w.n; ++j)
+      pairs.push_back({0, i, j}), w(i, j) = o.trials / double(w.n * (w.n - 1)), w(j, i) = 1;
   const auto start = std::chrono::steady_clock::now();
   la::choose_pair({w}, pairs, 1);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf("\n%zu conditions, %d trials per design, %d seeds (from %llu); one adaptive choice took %.1f ms\n",
-              truth.size(), o.trials, o.seeds, (unsigned long long)o.seed, ms);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "\n%zu conditions, %d trials per design, %d seeds (from %llu); one adaptive choice took %.1f "
+      "ms\n",
+      truth.size(), o.trials, o.seeds, (unsigned long long)o.seed, ms);
 }
 
 }  // namespace
@@ -105,22 +117,30 @@ void compare_designs(const SimulateOptions& o) {
 void register_simulate(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "simulate", "Simulated observers: careful Thurstone voters of a known JOD scale and careless ones (random or "
-                  "constant votes), for trying the analysis and comparing designs (docs/adaptive.md).");
+      "simulate",
+      "Simulated observers: careful Thurstone voters of a known JOD scale and careless ones "
+      "(random or "
+      "constant votes), for trying the analysis and comparing designs (docs/adaptive.md).");
   cmd->require_subcommand(1);
-  CLI::App* votes = cmd->add_subcommand("votes", "Write a votes CSV of a simulated panel judging every pair in both "
-                                                 "orders (careless voters are named on the terminal).");
-  votes->add_option("-o,--output", o->output, "Votes file to write (CSV of the voting mode).")->required();
+  CLI::App* votes =
+      cmd->add_subcommand("votes",
+                          "Write a votes CSV of a simulated panel judging every pair in both "
+                          "orders (careless voters are named on the terminal).");
+  votes->add_option("-o,--output", o->output, "Votes file to write (CSV of the voting mode).")
+      ->required();
   votes->add_option("--careful", o->careful, "Careful voters; default 18.");
   votes->add_option("--random", o->random, "Careless voters who vote at random; default 1.");
   votes->add_option("--constant", o->constant, "Careless voters who always vote +3; default 1.");
-  CLI::App* designs = cmd->add_subcommand(
-      "designs", "Compare the adaptive, random and full designs: JOD RMSE against the truth for the same number "
-                 "of trials, over several seeds (a markdown table).");
-  designs->add_option("--trials", o->trials, "Trials per design and seed; default 112 (two rounds of 8 conditions).");
+  CLI::App* designs = cmd->add_subcommand("designs",
+                                          "Compare the adaptive, random and full designs: JOD RMSE "
+                                          "against the truth for the same number "
+                                          "of trials, over several seeds (a markdown table).");
+  designs->add_option("--trials", o->trials,
+                      "Trials per design and seed; default 112 (two rounds of 8 conditions).");
   designs->add_option("--seeds", o->seeds, "Seeds averaged; default 8.");
   for (CLI::App* sub : {votes, designs}) {
-    sub->add_option("--truth", o->truth, "True JOD of each condition, comma-separated; default " + o->truth + ".");
+    sub->add_option("--truth", o->truth,
+                    "True JOD of each condition, comma-separated; default " + o->truth + ".");
     sub->add_option("--seed", o->seed, "First seed; default 1.");
   }
   votes->callback([o] { write_votes(*o); });

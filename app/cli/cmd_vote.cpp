@@ -32,8 +32,9 @@ void print_schedule(const lf::PreparedVote& p) {
     if (t.pending)
       std::printf("%s,adaptive,,,,\n", t.label.c_str());  // chosen when it is due
     else
-      std::printf("%s,%s,%s,%s,%s,%s\n", t.label.c_str(), t.training ? "training" : t.test_id.c_str(),
-                t.pair_id.c_str(), lf::order_name(t.order).c_str(), t.left->path.c_str(), t.right->path.c_str());
+      std::printf("%s,%s,%s,%s,%s,%s\n", t.label.c_str(),
+                  t.training ? "training" : t.test_id.c_str(), t.pair_id.c_str(),
+                  lf::order_name(t.order).c_str(), t.left->path.c_str(), t.right->path.c_str());
 }
 
 void parse_size(const std::string& text, int& w, int& h) {

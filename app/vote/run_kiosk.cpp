@@ -25,9 +25,11 @@ int run_kiosk(lf::PreparedVote& prepared, const RunOptions& o) {
   window.framebuffer_size(fw, fh);
   lf::SystemClock clock;
   VoteApp app(prepared, clock, {fw, fh, prepared.session->presentation.image_height}, o.interstitial_ms, nullptr);
-  std::printf("lfview vote: participant %s, version %d, starts at pair %s; votes go to %s; %s quits\n",
-              prepared.participant.c_str(), prepared.version,
-              lf::trial_progress(prepared.schedule, prepared.first).c_str(), prepared.votes_path.c_str(), kQuitChord);
+  std::printf(
+      "lfview vote: participant %s, version %d, starts at pair %s; votes go to %s; %s quits\n",
+      prepared.participant.c_str(), prepared.version,
+      lf::trial_progress(prepared.schedule, prepared.first).c_str(), prepared.votes_path.c_str(),
+      kQuitChord);
   std::fflush(stdout);
 
   bool first_frame = true;

@@ -13,19 +13,20 @@
 
 namespace lfapp::vote {
 
-VoteApp::VoteApp(lf::PreparedVote& p, const lf::Clock& clock, const lf::ScreenGeometry& screen, int interstitial_ms,
-                 std::FILE* trace)
+VoteApp::VoteApp(lf::PreparedVote& p, const lf::Clock& clock, const lf::ScreenGeometry& screen,
+                 int interstitial_ms, std::FILE* trace)
     : prepared_(p),
       clock_(clock),
       screen_(screen),
-      kiosk_(p.schedule, p.first, *p.votes, clock,
-             {p.participant, p.session->name, p.version, interstitial_ms, /*retry_ms=*/1000,
-              p.session->presentation.default_score, p.session->presentation.min_view_ms,
-              p.chooser ? std::function<lf::Trial(const lf::VoteRow*)>([&p](const lf::VoteRow* last) {
-                if (last) p.chooser->add(*last);
-                return p.chooser->next();
-              })
-                        : nullptr}),
+      kiosk_(
+          p.schedule, p.first, *p.votes, clock,
+          {p.participant, p.session->name, p.version, interstitial_ms, /*retry_ms=*/1000,
+           p.session->presentation.default_score, p.session->presentation.min_view_ms,
+           p.chooser ? std::function<lf::Trial(const lf::VoteRow*)>([&p](const lf::VoteRow* last) {
+             if (last) p.chooser->add(*last);
+             return p.chooser->next();
+           })
+                     : nullptr}),
       prefetch_([this](size_t i) { return lf::decode_pair(kiosk_.schedule()[i], screen_); }),
       trace_(trace) {
   // The panel under the images and the margins grow with the screen.
@@ -38,15 +39,19 @@ VoteApp::VoteApp(lf::PreparedVote& p, const lf::Clock& clock, const lf::ScreenGe
   if (kiosk_.upcoming() < kiosk_.schedule().size() && !kiosk_.schedule()[kiosk_.upcoming()].pending)
     prefetch_.request(kiosk_.upcoming());  // the first pair decodes while the start screen shows
   if (trace_)
-    std::fprintf(trace_, "t=%lld state=start participant=%s version=%d first=%zu trials=%zu resume=\"%s\" seed=0x%016llx\n",
-                 (long long)clock_.now_ms(), p.participant.c_str(), p.version, p.first + 1, p.schedule.size(),
-                 lf::trial_progress(p.schedule, p.first).c_str(), (unsigned long long)p.seed);
+    std::fprintf(trace_,
+                 "t=%lld state=start participant=%s version=%d first=%zu trials=%zu resume=\"%s\" "
+                 "seed=0x%016llx\n",
+                 (long long)clock_.now_ms(), p.participant.c_str(), p.version, p.first + 1,
+                 p.schedule.size(), lf::trial_progress(p.schedule, p.first).c_str(),
+                 (unsigned long long)p.seed);
 }
 
 // Decode the next pair as soon as the current one is known, and log.
 void VoteApp::on_change() {
   const lf::Kiosk& k = kiosk_;
-  if (k.upcoming() < k.schedule().size() && !k.schedule()[k.upcoming()].pending) prefetch_.request(k.upcoming());
+  if (k.upcoming() < k.schedule().size() && !k.schedule()[k.upcoming()].pending)
+    prefetch_.request(k.upcoming());
   if (k.state() == lf::KioskState::Interstitial) ++votes_saved_;
   // Operator information (the file) goes to the terminal, not the participant's screen.
   if (k.state() == lf::KioskState::SaveFailed && last_error_state_ != lf::KioskState::SaveFailed)
@@ -59,7 +64,8 @@ void VoteApp::on_change() {
   if (selecting) {
     // A choice, or the end of the minimum viewing time (the Vote button turns active).
     std::fprintf(trace_, "t=%lld select score=%s vote=%s\n", (long long)clock_.now_ms(),
-                 k.has_choice() ? std::to_string(k.score()).c_str() : "none", k.can_vote() ? "enabled" : "disabled");
+                 k.has_choice() ? std::to_string(k.score()).c_str() : "none",
+                 k.can_vote() ? "enabled" : "disabled");
     std::fflush(trace_);
     return;
   }
@@ -68,7 +74,8 @@ void VoteApp::on_change() {
     std::fprintf(trace_, " trial=%s pair=%s order=%s", t->label.c_str(), t->pair_id.c_str(),
                  lf::order_name(t->order).c_str());
     if (k.state() == lf::KioskState::Trial)
-      std::fprintf(trace_, " preloaded=%s progress=\"%s\" choice=%s", textures_for_ == k.index() ? "yes" : "no",
+      std::fprintf(trace_, " preloaded=%s progress=\"%s\" choice=%s",
+                   textures_for_ == k.index() ? "yes" : "no",
                    lf::trial_progress(k.schedule(), k.index()).c_str(),
                    k.has_choice() ? std::to_string(k.score()).c_str() : "none");
     if (k.state() == lf::KioskState::SaveFailed) std::fprintf(trace_, " error=\"%s\"", k.save_error().c_str());
@@ -100,7 +107,8 @@ void VoteApp::prepare_textures() {
   waiting_for_decode_ = false;
   const bool on_screen = kiosk_.current() != nullptr;
   const size_t want = on_screen ? kiosk_.index() : kiosk_.upcoming();
-  if (want >= kiosk_.schedule().size() || want == textures_for_ || kiosk_.schedule()[want].pending) return;
+  if (want >= kiosk_.schedule().size() || want == textures_for_ || kiosk_.schedule()[want].pending)
+    return;
   if (!on_screen && !prefetch_.ready(want)) {
     waiting_for_decode_ = true;  // keep the gray frame on time; try again next frame
     return;

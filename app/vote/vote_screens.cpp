@@ -54,7 +54,8 @@ void VoteApp::draw_start() {
   centered_text("Participant " + prepared_.participant + "   \xc2\xb7   Test version " + std::to_string(prepared_.version),
                 width);
   if (prepared_.first > 0)
-    centered_text("Welcome back: the test continues with pair " + lf::trial_progress(sched, prepared_.first) + ".",
+    centered_text("Welcome back: the test continues with pair " +
+                      lf::trial_progress(sched, prepared_.first) + ".",
                   width);
   ImGui::Dummy(ImVec2(0, 30 * scale));
   wrapped_text("You will see two pictures of the same scene side by side. Compare the RIGHT picture with the LEFT "
@@ -66,14 +67,17 @@ void VoteApp::draw_start() {
     ImGui::Text("%s  (key %d)", (signed_score(v) + "  " + lf::score_label(v)).c_str(), v - lf::kMinScore + 1);
   }
   ImGui::Dummy(ImVec2(0, 6 * scale));
-  wrapped_text(std::string("Choose a level with the mouse, the keys 1 to 7 or the arrow keys, then press Vote (or "
-                           "Enter); nothing is chosen when a pair appears. "
-                           "After each vote the screen turns gray for a moment, then the next pair appears.") +
-                   (s.presentation.min_view_ms > 0 ? " Vote becomes active after a moment of looking." : "") +
-                   (training == 0 || prepared_.first >= training ? ""
-                    : training == 1                              ? " The first pair is for practice."
-                        : " The first " + std::to_string(training) + " pairs are for practice."),
-               width);
+  wrapped_text(
+      std::string(
+          "Choose a level with the mouse, the keys 1 to 7 or the arrow keys, then press Vote (or "
+          "Enter); nothing is chosen when a pair appears. "
+          "After each vote the screen turns gray for a moment, then the next pair appears.") +
+          (s.presentation.min_view_ms > 0 ? " Vote becomes active after a moment of looking."
+                                          : "") +
+          (training == 0 || prepared_.first >= training ? ""
+           : training == 1                              ? " The first pair is for practice."
+                           : " The first " + std::to_string(training) + " pairs are for practice."),
+      width);
   ImGui::Dummy(ImVec2(0, 30 * scale));
   const ImVec2 button(260 * scale, 70 * scale);
   ImGui::SetCursorPosX((width - button.x) / 2);
@@ -85,9 +89,10 @@ void VoteApp::draw_start() {
   ImGui::PushFont(fonts_.small);
   char seed[24];
   std::snprintf(seed, sizeof seed, "%016llx", (unsigned long long)prepared_.seed);
-  const std::string info = "Session " + s.name + "  \xc2\xb7  " + std::to_string(sched.size()) + " presentations (" +
-                           std::to_string(training) + " practice)  \xc2\xb7  shuffle seed " + seed +
-                           "  \xc2\xb7  operator: " + kQuitChord + " quits (the votes file is named on the terminal)";
+  const std::string info =
+      "Session " + s.name + "  \xc2\xb7  " + std::to_string(sched.size()) + " presentations (" +
+      std::to_string(training) + " practice)  \xc2\xb7  shuffle seed " + seed +
+      "  \xc2\xb7  operator: " + kQuitChord + " quits (the votes file is named on the terminal)";
   const ImVec2 size = ImGui::CalcTextSize(info.c_str());
   ImGui::GetForegroundDrawList()->AddText(ImVec2(std::max(0.f, (d.x - size.x) / 2), d.y - size.y - 16 * scale),
                                           IM_COL32(30, 30, 30, 255), info.c_str());
@@ -98,9 +103,9 @@ void VoteApp::draw_pair() {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const float scale = d.y / 1080.f;
   // Laid out for the current size; drawn 1:1 when it is the size decoded for.
-  const lf::PairLayout L = lf::layout_pair(int(d.x), int(d.y), screen_.max_image_height, screen_.panel_height,
-                                           screen_.margin, left_.width(), left_.height(), right_.width(),
-                                           right_.height(), screen_.gap);
+  const lf::PairLayout L = lf::layout_pair(
+      int(d.x), int(d.y), screen_.max_image_height, screen_.panel_height, screen_.margin,
+      left_.width(), left_.height(), right_.width(), right_.height(), screen_.gap);
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
   auto image = [&](const lfgl::GlTexture& t, const lf::PixelRect& r) {
     bg->AddImage(t.id(), ImVec2(float(r.x), float(r.y)), ImVec2(float(r.x + r.width), float(r.y + r.height)));
@@ -109,7 +114,8 @@ void VoteApp::draw_pair() {
   image(right_, L.right);
   const lf::Trial& t = *kiosk_.current();
   if (t.training) {
-    const std::string label = "Practice pair " + lf::trial_progress(kiosk_.schedule(), kiosk_.index());
+    const std::string label =
+        "Practice pair " + lf::trial_progress(kiosk_.schedule(), kiosk_.index());
     const ImVec2 size = ImGui::CalcTextSize(label.c_str());
     ImGui::GetForegroundDrawList()->AddText(ImVec2((d.x - size.x) / 2, std::max(4.f, L.left.y - size.y - 8 * scale)),
                                             IM_COL32(10, 10, 10, 255), label.c_str());
@@ -185,7 +191,9 @@ void VoteApp::draw_save_failed(float top) {
   ImGui::Dummy(ImVec2(0, 12 * scale));
   centered_text("Your vote could not be saved yet. Please call the operator.", d.x);
   ImGui::PushFont(fonts_.small);
-  centered_text("Writing the votes file failed: " + kiosk_.save_error() + " (the terminal names the file).", d.x);
+  centered_text(
+      "Writing the votes file failed: " + kiosk_.save_error() + " (the terminal names the file).",
+      d.x);
   centered_text("The vote is kept and retried every second; the test goes on once it is saved.", d.x);
   ImGui::PopFont();
   ImGui::PopStyleColor();
@@ -220,7 +228,8 @@ void VoteApp::draw_end() {
   draw_message("Thank you!", "The test is finished. Please call the operator.", nullptr, "");
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   ImGui::PushFont(fonts_.small);
-  const std::string info = std::to_string(votes_saved_) + " votes saved in this run (the terminal names the file)" +
+  const std::string info = std::to_string(votes_saved_) +
+                           " votes saved in this run (the terminal names the file)" +
                            "  \xc2\xb7  operator: " + kQuitChord + " closes";
   const ImVec2 size = ImGui::CalcTextSize(info.c_str());
   ImGui::GetForegroundDrawList()->AddText(ImVec2((d.x - size.x) / 2, d.y - size.y - 16),

@@ -25,7 +25,8 @@ TEST_CASE("screening: circular triads and the coefficient of consistence") {
   CHECK_FALSE(la::circular_triads(partial));  // not every pair judged
 }
 
-TEST_CASE("screening: careless voters are recommended for review, at most one careful voter in 20") {
+TEST_CASE(
+    "screening: careless voters are recommended for review, at most one careful voter in 20") {
   int careful_flagged = 0, careful_total = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     la::SimulatedPanel panel;
@@ -42,9 +43,9 @@ TEST_CASE("screening: careless voters are recommended for review, at most one ca
     for (const auto& s : a.screening) {
       const int index = std::stoi(s.participant.substr(1)) - 1;
       const bool careless = kinds[index] != la::VoterKind::Careful;
-      INFO("seed " << seed << " " << s.participant << " " << la::voter_kind_name(kinds[index]) << " zeta "
-                   << s.consistence << " agreement " << s.agreement << " dist_L " << s.dist_l << " rt "
-                   << s.rt_ratio);
+      INFO("seed " << seed << " " << s.participant << " " << la::voter_kind_name(kinds[index])
+                   << " zeta " << s.consistence << " agreement " << s.agreement << " dist_L "
+                   << s.dist_l << " rt " << s.rt_ratio);
       if (careless)
         CHECK(s.recommend_review);
       else
@@ -69,7 +70,8 @@ TEST_CASE("screening: with too few participants dist_L is not computed") {
   }
 }
 
-TEST_CASE("thesis tables: without a session no 'contents with N levels' average mixes unknown levels") {
+TEST_CASE(
+    "thesis tables: without a session no 'contents with N levels' average mixes unknown levels") {
   la::SimulatedPanel panel;
   panel.truth = {0.0, 1.0, 2.0};
   panel.careful = 4, panel.random = 0, panel.constant = 0;

@@ -123,8 +123,10 @@ TEST_CASE("chart: a link planted in the output folder is not followed") {
 
 TEST_CASE("chart: a long title is broken into lines instead of clipped") {
   BarChart b;
-  b.title = "DM vs DB over alpha and wsp for every content of the thesis test 6: winning pairs per content "
-            "(contents with 3 levels)";
+  b.title =
+      "DM vs DB over alpha and wsp for every content of the thesis test 6: winning pairs per "
+      "content "
+      "(contents with 3 levels)";
   b.categories = {"a"};
   b.series_names = {"x"};
   b.values = {{1}};
@@ -136,7 +138,8 @@ TEST_CASE("chart: a long title is broken into lines instead of clipped") {
   CHECK(line.find("'DM vs DB over alpha") != std::string::npos);
   BarChart shortish = b;
   shortish.title = "SSP vs SSPB";
-  CHECK(gnuplot_script(shortish, "/tmp/x.png", 640, 400).find("set title 'SSP vs SSPB'\n") != std::string::npos);
+  CHECK(gnuplot_script(shortish, "/tmp/x.png", 640, 400).find("set title 'SSP vs SSPB'\n") !=
+        std::string::npos);
 }
 
 TEST_CASE("chart: gnuplot's warnings (empty y range) do not reach the terminal") {

@@ -192,20 +192,25 @@ TEST_CASE("cli analyze: a session name with backquotes runs no command") {
   CHECK_FALSE(std::filesystem::exists(victim));
 }
 
-TEST_CASE("cli analyze: one participant gets n/a where a statistic needs a panel, in the report and the CSV") {
+TEST_CASE(
+    "cli analyze: one participant gets n/a where a statistic needs a panel, in the report and the "
+    "CSV") {
   const std::string dir = lftest::scratch_dir("analyze-one");
   std::istringstream in(slurp(kExample + "votes.csv"));
   std::string line, out;
   for (int n = 1; std::getline(in, line); ++n)
     if (n == 1 || line.rfind("P01,", 0) == 0) out += line + "\n";
   write(dir + "/one.csv", out);
-  const auto r = lftest::run_lfview({"analyze", dir + "/one.csv", "--session", kExample + "session.json", "-o",
-                                     dir + "/report", "--bootstrap", "500", "--no-charts"});
+  const auto r =
+      lftest::run_lfview({"analyze", dir + "/one.csv", "--session", kExample + "session.json", "-o",
+                          dir + "/report", "--bootstrap", "500", "--no-charts"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string md = slurp(dir + "/report/report.md");
-  CHECK(md.find("95 % confidence intervals and p-values: n/a (needs at least 5 participants)") != std::string::npos);
-  CHECK(md.find("F tests, p and the yardstick: n/a (needs at least 3 participants)") != std::string::npos);
+  CHECK(md.find("95 % confidence intervals and p-values: n/a (needs at least 5 participants)") !=
+        std::string::npos);
+  CHECK(md.find("F tests, p and the yardstick: n/a (needs at least 3 participants)") !=
+        std::string::npos);
   CHECK(md.find("< 0.0001") == std::string::npos);  // no p-value from a single participant
   const auto jod = lf::parse_csv(slurp(dir + "/report/tables/t3-jod-fredo.csv"));
   REQUIRE(jod.size() > 1);
@@ -218,9 +223,10 @@ TEST_CASE("cli analyze: one participant gets n/a where a statistic needs a panel
 TEST_CASE("cli analyze: --exclude leaves participants out and the report says who and why") {
   const std::string dir = lftest::scratch_dir("analyze-exclude");
   write(dir + "/out.txt", "# careless\nP11 answered every pair the other way round\n");
-  const auto r = lftest::run_lfview({"analyze", kExample + "votes.csv", "--session", kExample + "session.json", "-o",
-                                     dir + "/report", "--bootstrap", "500", "--no-charts", "--exclude", "P07",
-                                     "--exclude-file", dir + "/out.txt"});
+  const auto r =
+      lftest::run_lfview({"analyze", kExample + "votes.csv", "--session", kExample + "session.json",
+                          "-o", dir + "/report", "--bootstrap", "500", "--no-charts", "--exclude",
+                          "P07", "--exclude-file", dir + "/out.txt"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string md = slurp(dir + "/report/report.md");
@@ -228,7 +234,8 @@ TEST_CASE("cli analyze: --exclude leaves participants out and the report says wh
         std::string::npos);
   CHECK(md.find("| P07 |") == std::string::npos);
   CHECK(md.find("from 10 participants") != std::string::npos);
-  const auto bad = lftest::run_lfview({"analyze", kExample + "votes.csv", "-o", dir + "/r2", "--exclude", "P99"});
+  const auto bad = lftest::run_lfview(
+      {"analyze", kExample + "votes.csv", "-o", dir + "/r2", "--exclude", "P99"});
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("--exclude P99: no participant") != std::string::npos);
 }

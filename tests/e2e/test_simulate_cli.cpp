@@ -5,18 +5,21 @@
 #include "lfview/util/csv.hpp"
 #include "support/run_command.hpp"
 
-TEST_CASE("cli simulate: a simulated panel's careless voters are recommended for review by analyze") {
+TEST_CASE(
+    "cli simulate: a simulated panel's careless voters are recommended for review by analyze") {
   const std::string dir = lftest::scratch_dir("simulate-votes");
   const auto r = lftest::run_lfview({"simulate", "votes", "-o", dir + "/votes.csv", "--seed", "3"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
-  const auto a = lftest::run_lfview({"analyze", dir + "/votes.csv", "-o", dir + "/report", "--no-charts"});
+  const auto a =
+      lftest::run_lfview({"analyze", dir + "/votes.csv", "-o", dir + "/report", "--no-charts"});
   REQUIRE(a.exit_code == 0);
   const auto table = lf::parse_csv(lf::read_text_file(dir + "/report/tables/screening.csv"));
   REQUIRE(table.size() == 21);
   int review = 0;
   for (size_t i = 1; i < table.size(); ++i) {
-    const bool careless = r.out.find(table[i].fields[0] + " is a careless voter") != std::string::npos;
+    const bool careless =
+        r.out.find(table[i].fields[0] + " is a careless voter") != std::string::npos;
     const bool flagged = table[i].fields.back() == "review";
     if (careless) CHECK(flagged);
     review += flagged;

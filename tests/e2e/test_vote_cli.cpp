@@ -98,8 +98,8 @@ TEST_CASE("vote cli: the interstitial is uniformly mid-gray for exactly its time
       CHECK(uniform(im, 128, 128, 128, 0, 0, 800, 450));  // every pixel
     }
     CHECK(lf::read_votes_file(f.votes_path).size() == 1);  // the ignored Enter and click voted nothing
-    // The next pair: both images at a common height, each centred in its half, on mid-gray, with the
-    // session's gap (default 16 px at 1080 lines: 7 px here) between them.
+    // The next pair: both images at a common height, each centred in its half, on mid-gray, with
+    // the session's gap (default 16 px at 1080 lines: 7 px here) between them.
     const lf::Image p = lf::load_image(pair);
     const bool yx = r.out.find("trial=2 pair=p1 order=YX") != std::string::npos;
     const int red[3] = {200, 40, 40}, green[3] = {40, 200, 40};
@@ -195,7 +195,8 @@ TEST_CASE("vote cli: a session's minimum viewing time and default score") {
     j["presentation"]["default_score"] = 0;
   });
   // Enter at 999 ms is too early; at 1000 ms the pre-selected 0 is recorded.
-  const std::string script = write_script(f, "s.txt", "key Enter\nwait 999\nkey Enter\nwait 1\nkey Enter\nwait 500\n");
+  const std::string script =
+      write_script(f, "s.txt", "key Enter\nwait 999\nkey Enter\nwait 1\nkey Enter\nwait 500\n");
   const auto r = vote(f, script, {"--participant", "P1"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -208,8 +209,10 @@ TEST_CASE("vote cli: a session's minimum viewing time and default score") {
 
 TEST_CASE("vote cli: resuming uses the counter's numbering (practice pairs not counted)") {
   const auto f = lftest::make_vote_fixture("cli-resume-numbering");
-  const std::string first = write_script(f, "a.txt", "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
-                                                      "vote 3\nwait 500\nkey Ctrl+Shift+Q\n");
+  const std::string first =
+      write_script(f, "a.txt",
+                   "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
+                   "vote 3\nwait 500\nkey Ctrl+Shift+Q\n");
   REQUIRE(vote(f, first, {"--participant", "P1"}).exit_code == 0);
   REQUIRE(lf::read_votes_file(f.votes_path).size() == 3);  // T1, 1, 2
   const std::string again = write_script(f, "b.txt", "key Enter\nvote 0\nwait 500\n");
@@ -221,18 +224,23 @@ TEST_CASE("vote cli: resuming uses the counter's numbering (practice pairs not c
   CHECK(r.out.find("progress=\"3 / 4\"") != std::string::npos);
 }
 
-TEST_CASE("vote cli: an adaptive session votes its budget, resumes, and keeps the votes file's format") {
+TEST_CASE(
+    "vote cli: an adaptive session votes its budget, resumes, and keeps the votes file's format") {
   const auto f = lftest::make_vote_fixture("cli-adaptive", [](nlohmann::json& j) {
     j["design"] = "adaptive";
     j["budget"] = 5;
   });
-  const std::string first = write_script(f, "a.txt", "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
-                                                      "vote -1\nwait 500\nkey Ctrl+Shift+Q\n");
+  const std::string first =
+      write_script(f, "a.txt",
+                   "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
+                   "vote -1\nwait 500\nkey Ctrl+Shift+Q\n");
   const auto r1 = vote(f, first, {"--participant", "P1"});
   INFO(r1.out << r1.err);
   REQUIRE(r1.exit_code == 0);
-  CHECK(r1.out.find("preloaded=no") == std::string::npos);  // chosen and decoded during the interstitial
-  const std::string rest = write_script(f, "b.txt", "key Enter\nvote 0\nwait 500\nvote 3\nwait 500\nvote -2\nwait 500\n");
+  CHECK(r1.out.find("preloaded=no") ==
+        std::string::npos);  // chosen and decoded during the interstitial
+  const std::string rest = write_script(
+      f, "b.txt", "key Enter\nvote 0\nwait 500\nvote 3\nwait 500\nvote -2\nwait 500\n");
   const auto r2 = vote(f, rest, {"--participant", "P1"});
   INFO(r2.out << r2.err);
   REQUIRE(r2.exit_code == 0);
@@ -244,6 +252,7 @@ TEST_CASE("vote cli: an adaptive session votes its budget, resumes, and keeps th
     CHECK(rows[i].trial == std::to_string(i));
     CHECK((rows[i].pair_id == "p1" || rows[i].pair_id == "p3"));  // version 1's pairs
   }
-  const auto schedule = lftest::run_lfview({"vote", f.session_path, "--participant", "P2", "--print-schedule"});
+  const auto schedule =
+      lftest::run_lfview({"vote", f.session_path, "--participant", "P2", "--print-schedule"});
   CHECK(schedule.out.find("1,adaptive") != std::string::npos);
 }

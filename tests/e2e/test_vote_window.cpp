@@ -24,7 +24,9 @@ TEST_CASE("vote window: the full-screen kiosk opens on a display and draws its s
   // Still running (waiting for the participant), so the signal is what ends it.
   const int status = lftest::kill_and_reap(s, SIGTERM);
   CHECK((WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM));
-  CHECK(lftest::read_text(s.out_path).find("participant P001, version 1, starts at pair practice 1 / 1") != std::string::npos);
+  CHECK(lftest::read_text(s.out_path)
+            .find("participant P001, version 1, starts at pair practice 1 / 1") !=
+        std::string::npos);
 }
 
 TEST_CASE("vote window: without a display the kiosk says so (exit 2) and creates nothing") {

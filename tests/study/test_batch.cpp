@@ -6,11 +6,11 @@
 #include <fstream>
 
 #include "lfview/analysis/design.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/study/batch.hpp"
 #include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/image/image_io.hpp"
 #include "support/run_command.hpp"
 
 using nlohmann::json;
@@ -184,9 +184,11 @@ TEST_CASE("plan: a training section gives a session whose practice rows the anal
   REQUIRE(random.training.size() == 2);
   CHECK(random.training[0].id == "train-01");
   CHECK(random.images.size() == 7);  // drawn from the plan's own images
-  CHECK(lf::parse_plan(j, "tiny.json", ".").training[1].b == random.training[1].b);  // the seed's draw
+  CHECK(lf::parse_plan(j, "tiny.json", ".").training[1].b ==
+        random.training[1].b);  // the seed's draw
 
-  j["training"] = json::parse(R"({ "rule": "against", "a": { "algorithm": "av" }, "b": { "algorithm": "ssp" },
+  j["training"] =
+      json::parse(R"({ "rule": "against", "a": { "algorithm": "av" }, "b": { "algorithm": "ssp" },
                                    "cases": [ { "content": "demo", "ps": 3 } ] })");
   const lf::Plan chosen = lf::parse_plan(j, "tiny.json", ".");
   REQUIRE(chosen.training.size() == 1);
@@ -201,7 +203,8 @@ TEST_CASE("plan: a training section gives a session whose practice rows the anal
   std::vector<lf::analysis::VoteRecord> votes;
   for (const auto& t : schedule) {
     lf::analysis::VoteRecord v;
-    v.participant = "P01", v.session = s.name, v.version = "1", v.trial = t.label, v.pair_id = t.pair_id;
+    v.participant = "P01", v.session = s.name, v.version = "1", v.trial = t.label,
+    v.pair_id = t.pair_id;
     v.order = t.order == lf::PairOrder::XY ? lf::analysis::Order::XY : lf::analysis::Order::YX;
     v.left = t.left->path, v.right = t.right->path, v.score = 1;
     votes.push_back(v);

@@ -152,7 +152,8 @@ TEST_CASE("kiosk: one numbering for the counter and resuming") {
   // The fixture: one practice pair, then four test presentations.
   CHECK(lf::trial_progress(r.schedule, 0) == "practice 1 / 1");
   CHECK(lf::trial_progress(r.schedule, 1) == "1 / 4");
-  CHECK(lf::trial_progress(r.schedule, 3) == "3 / 4");  // a resume at schedule index 3 is test pair 3
+  CHECK(lf::trial_progress(r.schedule, 3) ==
+        "3 / 4");  // a resume at schedule index 3 is test pair 3
   CHECK(lf::trial_progress(r.schedule, 5) == "");
 }
 
@@ -242,12 +243,13 @@ TEST_CASE("kiosk: resuming starts at the given trial; the upcoming trial is know
   k.select(1);
   k.vote();
   r.wait(500);
-  CHECK(log == std::vector<std::string>{"trial:4", "trial:4", "interstitial:4", "trial", "trial", "interstitial",
-                                        "end"});
+  CHECK(log == std::vector<std::string>{"trial:4", "trial:4", "interstitial:4", "trial", "trial",
+                                        "interstitial", "end"});
   CHECK(r.sink.rows.front().trial == "3");
 }
 
-TEST_CASE("kiosk: the adaptive design fills each pending trial when it is due, from every vote so far") {
+TEST_CASE(
+    "kiosk: the adaptive design fills each pending trial when it is due, from every vote so far") {
   lf::Session s = [] {
     auto j = lftest::vote_fixture_json();
     j["design"] = "adaptive";

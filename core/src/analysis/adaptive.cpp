@@ -83,7 +83,8 @@ ContentModel fit_content_model(const ComparisonMatrix& w) {
 double expected_information_gain(double mean, double variance) {
   // Gauss-Hermite would do as well; 61 points over +-6 sd are plenty here.
   const double sd = std::sqrt(std::max(variance, 0.0));
-  const double p_mean = normal_cdf(mean / std::sqrt(kJodSigma * kJodSigma + std::max(variance, 0.0)));
+  const double p_mean =
+      normal_cdf(mean / std::sqrt(kJodSigma * kJodSigma + std::max(variance, 0.0)));
   if (sd == 0) return 0;
   double expected = 0, weights = 0;
   for (int k = -30; k <= 30; ++k) {
@@ -95,8 +96,8 @@ double expected_information_gain(double mean, double variance) {
   return std::max(0.0, entropy_bits(p_mean) - expected / weights);
 }
 
-size_t choose_pair(const std::vector<ComparisonMatrix>& wins, const std::vector<PairCandidate>& candidates,
-                   std::uint64_t tie_seed) {
+size_t choose_pair(const std::vector<ComparisonMatrix>& wins,
+                   const std::vector<PairCandidate>& candidates, std::uint64_t tie_seed) {
   if (candidates.empty()) throw InputError("adaptive: no pair to choose from");
   std::vector<ContentModel> models;
   models.reserve(wins.size());
@@ -110,7 +111,8 @@ size_t choose_pair(const std::vector<ComparisonMatrix>& wins, const std::vector<
   for (size_t k : order) {
     const PairCandidate& c = candidates[k];
     const ContentModel& m = models.at(c.content);
-    const double gain = expected_information_gain(m.jod[c.j] - m.jod[c.i], m.difference_variance(c.i, c.j));
+    const double gain =
+        expected_information_gain(m.jod[c.j] - m.jod[c.i], m.difference_variance(c.i, c.j));
     if (gain > best_gain + 1e-12) best_gain = gain, best = k;
   }
   return best;

@@ -12,7 +12,6 @@
 namespace lf::analysis {
 namespace {
 
-
 bool algorithm_test(const Dataset& d, int test) {
   if (!d.has_algorithms()) return false;
   for (int p : d.tests[test].pairs)

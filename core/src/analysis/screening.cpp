@@ -13,7 +13,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-int sign(int v) { return (v > 0) - (v < 0); }
+int sign(int v) {
+  return (v > 0) - (v < 0);
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;
@@ -32,7 +34,8 @@ std::optional<TriadCount> circular_triads(const ComparisonMatrix& m) {
     double a = 0;  // i's score in the tournament: 1 per pair it won, 1/2 per tie
     for (int j = 0; j < t; ++j) {
       if (i == j) continue;
-      if (!(m(i, j) + m(j, i) > 0)) return std::nullopt;  // a pair not judged: no complete tournament
+      if (!(m(i, j) + m(j, i) > 0))
+        return std::nullopt;  // a pair not judged: no complete tournament
       a += m(i, j) > m(j, i) ? 1.0 : m(i, j) == m(j, i) ? 0.5 : 0.0;
     }
     sum_sq += a * a;
@@ -40,17 +43,20 @@ std::optional<TriadCount> circular_triads(const ComparisonMatrix& m) {
   TriadCount c;
   c.conditions = t;
   c.triads = t * (t - 1) * (2.0 * t - 1) / 12 - sum_sq / 2;
-  const double max_triads = t % 2 ? (double(t) * t * t - t) / 24 : (double(t) * t * t - 4.0 * t) / 24;
+  const double max_triads =
+      t % 2 ? (double(t) * t * t - t) / 24 : (double(t) * t * t - 4.0 * t) / 24;
   c.consistence = std::clamp(1 - c.triads / max_triads, 0.0, 1.0);
   return c;
 }
 
-std::vector<ParticipantScreening> screen_participants(const Dataset& d, const std::vector<Unit>& units,
+std::vector<ParticipantScreening> screen_participants(const Dataset& d,
+                                                      const std::vector<Unit>& units,
                                                       const OutlierResult& outliers,
                                                       const AnalysisOptions& opt) {
   const size_t n = d.participants.size();
   std::vector<ParticipantScreening> out(n);
-  std::map<std::pair<int, int>, std::map<int, int>> orders;  // (participant, pair) -> order -> normalised
+  std::map<std::pair<int, int>, std::map<int, int>>
+      orders;  // (participant, pair) -> order -> normalised
   std::vector<std::vector<double>> rts(n);
   for (const Judgement& j : d.judgements) {
     orders[{j.participant, j.pair}][static_cast<int>(j.order)] = j.normalized;
@@ -101,7 +107,8 @@ std::vector<ParticipantScreening> screen_participants(const Dataset& d, const st
     if (s.triad_units && s.consistence < th.min_consistence) s.review.push_back("consistence");
     if (s.both_orders >= 3 && s.agreement < th.min_agreement) s.review.push_back("XY/YX agreement");
     if (s.dist_l_known && s.dist_l > th.max_dist_l) s.review.push_back("dist_L");
-    if (std::isfinite(s.rt_ratio) && s.rt_ratio < th.min_rt_ratio) s.review.push_back("fast responses");
+    if (std::isfinite(s.rt_ratio) && s.rt_ratio < th.min_rt_ratio)
+      s.review.push_back("fast responses");
     s.recommend_review = static_cast<int>(s.review.size()) >= kReviewMeasures;
   }
   return out;

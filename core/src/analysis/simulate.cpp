@@ -26,7 +26,8 @@ long long simulated_rt_ms(VoterKind kind, std::mt19937_64& rng) {
   return std::llround(rt(rng));
 }
 
-std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<VoterKind>* kinds_out) {
+std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel,
+                                       std::vector<VoterKind>* kinds_out) {
   const int t = static_cast<int>(panel.truth.size());
   if (t < 2) throw InputError("simulate: at least two conditions are needed");
   std::mt19937_64 rng(panel.seed);
@@ -45,7 +46,8 @@ std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<
     };
     std::vector<Shown> trials;
     for (int a = 0; a < t; ++a)
-      for (int b = a + 1; b < t; ++b) trials.push_back({a, b, Order::XY}), trials.push_back({a, b, Order::YX});
+      for (int b = a + 1; b < t; ++b)
+        trials.push_back({a, b, Order::XY}), trials.push_back({a, b, Order::YX});
     std::shuffle(trials.begin(), trials.end(), rng);
     int number = 0;
     for (const Shown& s : trials) {
@@ -64,8 +66,12 @@ std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<
         case VoterKind::Careful:
           v.score = careful_vote(panel.truth[right] - panel.truth[left], panel.jod_per_step, rng);
           break;
-        case VoterKind::Random: v.score = any_level(rng); break;
-        case VoterKind::Constant: v.score = panel.constant_score; break;
+        case VoterKind::Random:
+          v.score = any_level(rng);
+          break;
+        case VoterKind::Constant:
+          v.score = panel.constant_score;
+          break;
       }
       v.rt_ms = simulated_rt_ms(kinds[o], rng);
       votes.push_back(std::move(v));
@@ -79,8 +85,8 @@ std::string design_name(DesignKind k) {
   return k == DesignKind::Full ? "full" : k == DesignKind::Random ? "random" : "adaptive";
 }
 
-double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, int trials, std::uint64_t seed,
-                             double jod_per_step) {
+double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, int trials,
+                             std::uint64_t seed, double jod_per_step) {
   const int t = static_cast<int>(truth.size());
   if (t < 2 || trials < 1) throw InputError("simulate: needs two conditions and one trial");
   std::mt19937_64 rng(seed);
@@ -96,7 +102,8 @@ double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, 
     switch (kind) {
       case DesignKind::Full:
         if (round.empty()) {
-          for (size_t p = 0; p < pairs.size(); ++p) round.push_back({p, false}), round.push_back({p, true});
+          for (size_t p = 0; p < pairs.size(); ++p)
+            round.push_back({p, false}), round.push_back({p, true});
           std::shuffle(round.begin(), round.end(), rng);
         }
         pick = round.back().first, swapped = round.back().second;
@@ -129,7 +136,8 @@ double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, 
   double mean_truth = 0;
   for (double v : truth) mean_truth += v / t;
   double sq = 0;
-  for (int c = 0; c < t; ++c) sq += (q[c] - (truth[c] - mean_truth)) * (q[c] - (truth[c] - mean_truth));
+  for (int c = 0; c < t; ++c)
+    sq += (q[c] - (truth[c] - mean_truth)) * (q[c] - (truth[c] - mean_truth));
   return std::sqrt(sq / t);
 }
 

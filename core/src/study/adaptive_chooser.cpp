@@ -6,9 +6,11 @@
 
 namespace lf {
 
-AdaptiveChooser::AdaptiveChooser(const Session& s, int version, uint64_t seed, const std::vector<VoteRow>& rows)
+AdaptiveChooser::AdaptiveChooser(const Session& s, int version, uint64_t seed,
+                                 const std::vector<VoteRow>& rows)
     : session_(s), pairs_(version_pairs(s, version)), seed_(seed) {
-  if (pairs_.empty()) throw InputError(s.source + ": version " + std::to_string(version) + " shows no pair");
+  if (pairs_.empty())
+    throw InputError(s.source + ": version " + std::to_string(version) + " shows no pair");
   // Each content's conditions: its images, in order of first appearance.
   std::map<std::string, int> content_of;
   std::vector<std::vector<std::string>> images;

@@ -114,7 +114,8 @@ json session_json(const Plan& plan) {
   if (plan.design == "adaptive") session["design"] = plan.design, session["budget"] = plan.budget;
   if (!plan.training.empty()) {
     json training = json::array();
-    for (const PlanPair& p : plan.training) training.push_back({{"id", p.id}, {"a", p.a}, {"b", p.b}});
+    for (const PlanPair& p : plan.training)
+      training.push_back({{"id", p.id}, {"a", p.a}, {"b", p.b}});
     session["training"] = training;
   }
   return session;

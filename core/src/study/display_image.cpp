@@ -40,8 +40,8 @@ Image resize_rgba8(const Image& src, int width, int height) {
   return out;
 }
 
-PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin, int lw, int lh,
-                       int rw, int rh, int gap) {
+PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin,
+                       int lw, int lh, int rw, int rh, int gap) {
   const int half = std::max(1, (screen_w - std::max(0, gap)) / 2);
   // Horizontally an image may fill its half: the thesis's 4:3 images at 720 px
   // are 960 px wide, exactly half of a 1920 px screen.

@@ -33,8 +33,12 @@ int64_t SystemClock::utc_ms() const {
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
-Kiosk::Kiosk(std::vector<Trial> schedule, size_t first, VoteSink& sink, const Clock& clock, KioskConfig config)
-    : schedule_(std::move(schedule)), index_(std::min(first, schedule_.size())), sink_(sink), clock_(clock),
+Kiosk::Kiosk(std::vector<Trial> schedule, size_t first, VoteSink& sink, const Clock& clock,
+             KioskConfig config)
+    : schedule_(std::move(schedule)),
+      index_(std::min(first, schedule_.size())),
+      sink_(sink),
+      clock_(clock),
       config_(std::move(config)) {
   choose_due(nullptr);
 }
@@ -62,8 +66,10 @@ void Kiosk::set_state(KioskState s) {
 std::string trial_progress(const std::vector<Trial>& schedule, size_t index) {
   if (index >= schedule.size()) return "";
   const Trial& t = schedule[index];
-  const auto n = std::count_if(schedule.begin(), schedule.end(), [&](const Trial& x) { return x.training == t.training; });
-  return std::string(t.training ? "practice " : "") + std::to_string(t.number) + " / " + std::to_string(n);
+  const auto n = std::count_if(schedule.begin(), schedule.end(),
+                               [&](const Trial& x) { return x.training == t.training; });
+  return std::string(t.training ? "practice " : "") + std::to_string(t.number) + " / " +
+         std::to_string(n);
 }
 
 void Kiosk::show(size_t index) {
@@ -102,7 +108,8 @@ bool Kiosk::nudge(int delta) {
 }
 
 bool Kiosk::can_vote() const {
-  return state_ == KioskState::Trial && chosen_ && clock_.now_ms() - shown_at_ >= config_.min_view_ms;
+  return state_ == KioskState::Trial && chosen_ &&
+         clock_.now_ms() - shown_at_ >= config_.min_view_ms;
 }
 
 VoteRow Kiosk::make_row() const {

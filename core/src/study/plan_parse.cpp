@@ -5,13 +5,13 @@
 #include <set>
 #include <sstream>
 
-#include "lfview/util/error.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/study/plan.hpp"
 #include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lf {
 namespace {
@@ -103,14 +103,16 @@ class Expander {
             all.push_back({"", plan_.images[a].id, plan_.images[b].id});
       const json& n = j["random"];
       if (!n.is_number_integer() || n.get<int64_t>() < 1 || n.get<uint64_t>() > all.size()) {
-        p_.add(place + ".random", "must be a whole number of pairs, 1.." + std::to_string(all.size()) +
+        p_.add(place + ".random", "must be a whole number of pairs, 1.." +
+                                      std::to_string(all.size()) +
                                       " (the pairs of two images of one content in this plan)");
         return;
       }
       Shuffler shuffler(splitmix64(plan_.seed ^ fnv1a64("training")));
       shuffler.shuffle(all);
       all.resize(n.get<size_t>());
-      for (PlanPair& p : all) p.id = training_pair_id(plan_.training.size()), plan_.training.push_back(p);
+      for (PlanPair& p : all)
+        p.id = training_pair_id(plan_.training.size()), plan_.training.push_back(p);
       return;
     }
     json as_test = j;
@@ -491,16 +493,19 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
     problems.throw_if_any();
   }
   only_keys(j,
-            {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests", "training", "design",
-             "budget", "versions"},
+            {"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests",
+             "training", "design", "budget", "versions"},
             "(top)", problems);
-  plan.design = j.contains("design") && j["design"].is_string() ? j["design"].get<std::string>() : "full";
+  plan.design =
+      j.contains("design") && j["design"].is_string() ? j["design"].get<std::string>() : "full";
   if (plan.design != "full" && plan.design != "adaptive")
-    problems.add("design", "must be \"full\" (every pair in both orders) or \"adaptive\" (with \"budget\")");
+    problems.add("design",
+                 "must be \"full\" (every pair in both orders) or \"adaptive\" (with \"budget\")");
   if (plan.design == "adaptive") {
-    if (!j.contains("budget") || !j["budget"].is_number_integer() || j["budget"].get<int64_t>() < 1 ||
-        j["budget"].get<int64_t>() > 100000)
-      problems.add("budget", "the adaptive design needs the test trials per participant, 1..100000");
+    if (!j.contains("budget") || !j["budget"].is_number_integer() ||
+        j["budget"].get<int64_t>() < 1 || j["budget"].get<int64_t>() > 100000)
+      problems.add("budget",
+                   "the adaptive design needs the test trials per participant, 1..100000");
     else
       plan.budget = j["budget"].get<int>();
   } else if (j.contains("budget")) {

@@ -10,8 +10,8 @@ DecodedPair decode_pair(const Trial& trial, const ScreenGeometry& g) {
   const Image left = to_rgba8(load_image(trial.left->resolved_path));
   const Image right = to_rgba8(load_image(trial.right->resolved_path));
   DecodedPair d;
-  d.layout = layout_pair(g.width, g.height, g.max_image_height, g.panel_height, g.margin, left.width(),
-                         left.height(), right.width(), right.height(), g.gap);
+  d.layout = layout_pair(g.width, g.height, g.max_image_height, g.panel_height, g.margin,
+                         left.width(), left.height(), right.width(), right.height(), g.gap);
   d.left = resize_rgba8(left, d.layout.left.width, d.layout.left.height);
   d.right = resize_rgba8(right, d.layout.right.width, d.layout.right.height);
   return d;

@@ -104,7 +104,8 @@ std::vector<Trial> build_schedule(const Session& s, int version, const std::stri
   return schedule;
 }
 
-std::vector<std::pair<const SessionTest*, const SessionPair*>> version_pairs(const Session& s, int version) {
+std::vector<std::pair<const SessionTest*, const SessionPair*>> version_pairs(const Session& s,
+                                                                             int version) {
   std::vector<std::pair<const SessionTest*, const SessionPair*>> out;
   const SessionVersion* v = s.find_version(version);
   if (!v) return out;

@@ -41,7 +41,8 @@ void check_parameter(const JsonPlace& place) {
 }
 
 Presentation parse_presentation(const JsonPlace& place) {
-  place.object({"image_height", "interstitial_ms", "order", "gap_px", "min_view_ms", "default_score"});
+  place.object(
+      {"image_height", "interstitial_ms", "order", "gap_px", "min_view_ms", "default_score"});
   Presentation p;
   if (place.has("image_height")) p.image_height = int(place["image_height"].integer(16, 16384));
   if (place.has("interstitial_ms")) p.interstitial_ms = int(place["interstitial_ms"].integer(0, 10000));
@@ -89,8 +90,8 @@ class SessionParser {
 
   Session parse(const json& root_json) {
     const JsonPlace root(root_json, source_, "");
-    root.object(
-        {"lfview_session", "name", "seed", "design", "budget", "presentation", "images", "training", "tests", "versions"});
+    root.object({"lfview_session", "name", "seed", "design", "budget", "presentation", "images",
+                 "training", "tests", "versions"});
     const int64_t format = root["lfview_session"].integer(1, 1000000);
     if (format != kSessionFormatVersion)
       root["lfview_session"].fail("format version " + std::to_string(format) + " is not supported (this lfview reads " +
@@ -106,11 +107,14 @@ class SessionParser {
     if (root.has("presentation")) s.presentation = parse_presentation(root["presentation"]);
     if (root.has("design")) {
       const std::string d = root["design"].string();
-      if (d == "adaptive") s.design = Design::Adaptive;
-      else if (d != "full") root["design"].fail("\"" + d + "\" is not a design (valid: full, adaptive)");
+      if (d == "adaptive")
+        s.design = Design::Adaptive;
+      else if (d != "full")
+        root["design"].fail("\"" + d + "\" is not a design (valid: full, adaptive)");
     }
     if (s.design == Design::Adaptive) {
-      if (!root.has("budget")) root.fail("missing \"budget\": the adaptive design needs the test trials per participant");
+      if (!root.has("budget"))
+        root.fail("missing \"budget\": the adaptive design needs the test trials per participant");
       s.budget = int(root["budget"].integer(1, 100000));
     } else if (root.has("budget")) {
       root["budget"].fail("a budget belongs to \"design\": \"adaptive\"");

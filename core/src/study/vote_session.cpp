@@ -96,8 +96,9 @@ size_t resume_point(const std::vector<VoteRow>& rows, const std::string& votes_p
     const Trial& t = schedule[i];
     if (t.pending) {  // adaptive: any pair of the version, checked when the trial is rebuilt
       if (r.trial != t.label)
-        throw InputError(where + "trial " + r.trial + ", but the schedule's " + std::to_string(i + 1) +
-                         "th presentation is trial " + t.label + " (was the session file changed?)");
+        throw InputError(where + "trial " + r.trial + ", but the schedule's " +
+                         std::to_string(i + 1) + "th presentation is trial " + t.label +
+                         " (was the session file changed?)");
       continue;
     }
     if (r.trial != t.label || r.pair_id != t.pair_id || r.order != order_name(t.order))
@@ -139,11 +140,14 @@ PreparedVote prepare_vote(const VoteRequest& req) {
     for (size_t i = 0; i < p.first; ++i) {
       if (!p.schedule[i].pending) continue;
       const VoteRow& r = *mine[i];
-      auto it = std::find_if(shown.begin(), shown.end(), [&](auto& tp) { return tp.second->id == r.pair_id; });
+      auto it = std::find_if(shown.begin(), shown.end(),
+                             [&](auto& tp) { return tp.second->id == r.pair_id; });
       if (it == shown.end())
-        throw InputError(votes_path + ":" + std::to_string(r.line) + ": pair " + r.pair_id + " is not shown in version " +
-                         std::to_string(p.version) + " (was the session file changed?)");
-      Trial t = make_trial(s, *it->second, r.order == "XY" ? PairOrder::XY : PairOrder::YX, it->first->id);
+        throw InputError(votes_path + ":" + std::to_string(r.line) + ": pair " + r.pair_id +
+                         " is not shown in version " + std::to_string(p.version) +
+                         " (was the session file changed?)");
+      Trial t = make_trial(s, *it->second, r.order == "XY" ? PairOrder::XY : PairOrder::YX,
+                           it->first->id);
       t.number = p.schedule[i].number, t.label = p.schedule[i].label;
       p.schedule[i] = t;
     }

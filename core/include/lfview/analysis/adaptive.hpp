@@ -36,7 +36,7 @@ double expected_information_gain(double mean, double variance);
 // The index of the candidate with the largest expected information gain;
 // ties go to the first in the order of a shuffle seeded by `tie_seed`.
 // wins[c]: content c's comparison matrix (ties count 1/2 to each side).
-size_t choose_pair(const std::vector<ComparisonMatrix>& wins, const std::vector<PairCandidate>& candidates,
-                   std::uint64_t tie_seed);
+size_t choose_pair(const std::vector<ComparisonMatrix>& wins,
+                   const std::vector<PairCandidate>& candidates, std::uint64_t tie_seed);
 
 }  // namespace lf::analysis

@@ -19,14 +19,14 @@ namespace lf::analysis {
 // "Small panels"); below them the report says "n/a (needs at least N
 // participants)". Participants here are those with votes in the unit.
 inline constexpr int kMinBootstrapParticipants = 5;  // bootstrap CIs and their p-values
-inline constexpr int kMinOutlierParticipants = 5;    // dist_L (quartiles of the others' likelihoods)
-inline constexpr int kMinScheffeParticipants = 3;    // Scheffe's F tests, p-values and yardstick
+inline constexpr int kMinOutlierParticipants = 5;  // dist_L (quartiles of the others' likelihoods)
+inline constexpr int kMinScheffeParticipants = 3;  // Scheffe's F tests, p-values and yardstick
 
 struct ScreeningThresholds {
-  double min_consistence = 0.5;   // coefficient of consistence zeta (circular triads) below: review
-  double min_agreement = 0.5;     // share of XY/YX pairs within one scale step below: review
-  double max_dist_l = 1.5;        // pwcmp's dist_L above: review
-  double min_rt_ratio = 0.33;     // median response time below this share of the panel's: review
+  double min_consistence = 0.5;  // coefficient of consistence zeta (circular triads) below: review
+  double min_agreement = 0.5;    // share of XY/YX pairs within one scale step below: review
+  double max_dist_l = 1.5;       // pwcmp's dist_L above: review
+  double min_rt_ratio = 0.33;    // median response time below this share of the panel's: review
 };
 
 struct AnalysisOptions {
@@ -76,14 +76,14 @@ struct ParticipantScreening {
   double dist_l = 0;
   bool inconsistent = false, outlier = false;
   // Measures that separate careless voters (docs/analysis.md, "Screening").
-  int triad_units = 0;          // contents where all pairs of >= 3 conditions were judged
-  int circular_triads = 0;      // summed over those contents (rounded: ties give halves)
-  double consistence = 0;       // zeta (Kendall & Babington Smith), mean over them (NaN: none)
-  int agreeing = 0;             // pairs in both orders whose normalised votes differ by <= 1
-  double agreement = 0;         // agreeing / both_orders (NaN: none)
-  double median_rt_ms = 0;      // of the participant's test votes
-  double rt_ratio = 0;          // median_rt_ms / median of the participants' medians
-  bool dist_l_known = false;    // enough participants for dist_L
+  int triad_units = 0;              // contents where all pairs of >= 3 conditions were judged
+  int circular_triads = 0;          // summed over those contents (rounded: ties give halves)
+  double consistence = 0;           // zeta (Kendall & Babington Smith), mean over them (NaN: none)
+  int agreeing = 0;                 // pairs in both orders whose normalised votes differ by <= 1
+  double agreement = 0;             // agreeing / both_orders (NaN: none)
+  double median_rt_ms = 0;          // of the participant's test votes
+  double rt_ratio = 0;              // median_rt_ms / median of the participants' medians
+  bool dist_l_known = false;        // enough participants for dist_L
   std::vector<std::string> review;  // the measures past their threshold
   // Review when at least kReviewMeasures measures are past their thresholds:
   // one alone is not enough (careful voters cross one now and then).
@@ -118,12 +118,15 @@ Analysis analyze(const Dataset& data, const AnalysisOptions& options = {});
 struct TriadCount {
   int conditions = 0;
   double triads = 0;
-  double consistence = 1;  // zeta: 1 no circular triad, 0 as many as possible (ties can exceed it: clamped)
+  double consistence =
+      1;  // zeta: 1 no circular triad, 0 as many as possible (ties can exceed it: clamped)
 };
 std::optional<TriadCount> circular_triads(const ComparisonMatrix& participant);
 
 // The screening table (screening.cpp): every measure and the review reasons.
-std::vector<ParticipantScreening> screen_participants(const Dataset& data, const std::vector<Unit>& units,
-                                                      const OutlierResult& outliers, const AnalysisOptions& options);
+std::vector<ParticipantScreening> screen_participants(const Dataset& data,
+                                                      const std::vector<Unit>& units,
+                                                      const OutlierResult& outliers,
+                                                      const AnalysisOptions& options);
 
 }  // namespace lf::analysis

@@ -35,7 +35,8 @@ long long simulated_rt_ms(VoterKind kind, std::mt19937_64& rng);
 // design), in a shuffled order. Participants are S01, S02, ...; `kinds`
 // receives each one's kind (careless voters at seeded random places).
 // Images are "c0.png", "c1.png", ...; the votes' session is "simulated".
-std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<VoterKind>* kinds = nullptr);
+std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel,
+                                       std::vector<VoterKind>* kinds = nullptr);
 
 // Designs compared by simulation (`lfview simulate designs`, docs/adaptive.md):
 // `trials` votes of careful voters on the conditions of `truth`.
@@ -45,7 +46,7 @@ std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel, std::vector<
 // Returns the RMSE between pw_scale of all the votes and the truth (both mean 0), in JOD.
 enum class DesignKind { Full, Random, Adaptive };
 std::string design_name(DesignKind kind);
-double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, int trials, std::uint64_t seed,
-                             double jod_per_step = 1.0);
+double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, int trials,
+                             std::uint64_t seed, double jod_per_step = 1.0);
 
 }  // namespace lf::analysis

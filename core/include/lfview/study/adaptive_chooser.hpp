@@ -17,7 +17,8 @@ namespace lf {
 class AdaptiveChooser {
  public:
   // `rows`: the votes file's rows (other sessions' and training rows are skipped).
-  AdaptiveChooser(const Session& session, int version, uint64_t participant_seed, const std::vector<VoteRow>& rows);
+  AdaptiveChooser(const Session& session, int version, uint64_t participant_seed,
+                  const std::vector<VoteRow>& rows);
 
   // A saved vote (of this session; others are ignored).
   void add(const VoteRow& row);

@@ -25,7 +25,7 @@ struct PairLayout {
 // above the bottom `panel_height` pixels with `margin` pixels above and below,
 // and inside its half (aspect ratios kept). A half is (screen_w - gap) / 2
 // wide, so at least `gap` pixels of background separate the images.
-PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin, int left_w,
-                       int left_h, int right_w, int right_h, int gap = 0);
+PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_height, int margin,
+                       int left_w, int left_h, int right_w, int right_h, int gap = 0);
 
 }  // namespace lf

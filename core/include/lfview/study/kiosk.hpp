@@ -89,7 +89,7 @@ class Kiosk {
   std::optional<int64_t> next_deadline() const;
 
   KioskState state() const { return state_; }
-  int score() const { return score_; }          // meaningful when has_choice()
+  int score() const { return score_; }  // meaningful when has_choice()
   bool has_choice() const { return chosen_; }
   // Whether Vote (or Enter) records now: a level is chosen and the minimum
   // viewing time has passed.

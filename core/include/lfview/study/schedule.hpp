@@ -53,8 +53,10 @@ class Shuffler {
 std::vector<Trial> build_schedule(const Session& session, int version, const std::string& participant);
 
 // The test pairs a version shows (with their test), in file order.
-std::vector<std::pair<const SessionTest*, const SessionPair*>> version_pairs(const Session& session, int version);
+std::vector<std::pair<const SessionTest*, const SessionPair*>> version_pairs(const Session& session,
+                                                                             int version);
 // A trial of `pair` in `order` (left and right pointing into `session`).
-Trial make_trial(const Session& session, const SessionPair& pair, PairOrder order, const std::string& test_id);
+Trial make_trial(const Session& session, const SessionPair& pair, PairOrder order,
+                 const std::string& test_id);
 
 }  // namespace lf

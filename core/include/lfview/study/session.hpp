@@ -51,9 +51,10 @@ struct Presentation {
   int image_height = 720;
   int interstitial_ms = 500;
   OrderMode order = OrderMode::ShuffleWithinTests;
-  int gap_px = 16;                   // mid-gray between the two images (at 1080 lines; scaled with the screen)
-  int min_view_ms = 0;               // Vote is inactive until the pair has been shown this long
-  std::optional<int> default_score;  // pre-selected level; none (the default): the participant must choose
+  int gap_px = 16;      // mid-gray between the two images (at 1080 lines; scaled with the screen)
+  int min_view_ms = 0;  // Vote is inactive until the pair has been shown this long
+  std::optional<int>
+      default_score;  // pre-selected level; none (the default): the participant must choose
 };
 
 // "full": every pair of the version in both orders (the thesis); "adaptive":

@@ -42,7 +42,7 @@ struct PreparedVote {
   std::vector<Trial> schedule;
   size_t first = 0;   // trials already recorded: the session resumes at this one
   std::map<std::string, ImageSize> image_sizes;  // image id -> decoded size
-  std::unique_ptr<AdaptiveChooser> chooser;       // adaptive design only
+  std::unique_ptr<AdaptiveChooser> chooser;      // adaptive design only
 };
 
 // SESSION.json -> SESSION-votes.csv beside it.
