@@ -1,17 +1,20 @@
 // `lfview analyze`: the statistics of paired-comparison votes (thesis
 // chapter 6 and beyond), written as a report with tables and charts.
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 
 #include "analyze/report.hpp"
 #include "analyze/session_map.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 
 namespace lfapp {
 namespace {
@@ -51,12 +54,8 @@ std::vector<std::pair<std::string, std::string>> excluded_participants(const Ana
 
 void run(const AnalyzeOptions& o) {
   namespace la = lf::analysis;
-  if (o.bootstrap < 500)
-    throw lf::InputError("--bootstrap " + std::to_string(o.bootstrap) +
-                         " is too few resamples: give 500 or more");
-  if (!(o.min_consistency >= 0 && o.min_consistency <= 1))
-    throw lf::InputError("--min-consistency must be in 0..1");
-  if (!(o.outlier_dist > 0)) throw lf::InputError("--outlier-dist must be positive");
+  if (!o.session.empty()) lf::require_input_file("--session", o.session);
+  lf::require_output_folder("-o", o.output);
   la::VoteTable votes = la::read_votes(o.votes);
   if (!votes.bad.empty()) {
     const size_t shown = std::min<size_t>(votes.bad.size(), 20);
@@ -69,8 +68,9 @@ void run(const AnalyzeOptions& o) {
       throw lf::InputError(std::to_string(votes.bad.size()) +
                            " malformed row(s) in the votes (first: " + votes.bad.front().message() +
                            "); fix them or give --skip-bad-rows to skip them");
-    std::fprintf(stderr, "lfview: skipped %zu malformed row(s)\n", votes.bad.size());
+    std::fprintf(stderr, "lfview analyze: skipped %zu malformed row(s)\n", votes.bad.size());
   }
+  la::SessionMap session;
   const auto excluded = excluded_participants(o);
   for (const auto& [id, why] : excluded) {
     const size_t before = votes.votes.size();
@@ -78,19 +78,16 @@ void run(const AnalyzeOptions& o) {
     if (votes.votes.size() == before)
       throw lf::InputError("--exclude " + id + ": no participant of that name in the votes files");
   }
-  la::SessionMap session;
   std::string presentation_note;
   if (!o.session.empty()) {
     session = read_session_map(o.session);
     const lf::Presentation pr = lf::load_session(o.session).presentation;
     if (pr.default_score)
-      presentation_note =
-          "the scale started at " + std::to_string(*pr.default_score) +
-          " for every pair (presentation.default_score), so a vote may not be a choice";
+      presentation_note = "the scale started at " + std::to_string(*pr.default_score) +
+                          " for every pair (presentation.default_score), so a vote may not be a choice";
     if (pr.min_view_ms > 0)
-      presentation_note += std::string(presentation_note.empty() ? "" : "; ") +
-                           "votes were possible after " + std::to_string(pr.min_view_ms) +
-                           " ms (presentation.min_view_ms)";
+      presentation_note += std::string(presentation_note.empty() ? "" : "; ") + "votes were possible after " +
+                           std::to_string(pr.min_view_ms) + " ms (presentation.min_view_ms)";
   }
   const la::Dataset data = la::build_dataset(votes.votes, o.session.empty() ? nullptr : &session);
   la::AnalysisOptions ao;
@@ -141,25 +138,30 @@ void register_analyze(CLI::App& app) {
   cmd->add_flag("--skip-bad-rows", o->skip_bad_rows,
                 "Skip malformed rows (listed on stderr and in the report) instead of refusing; "
                 "default: refuse.");
-  cmd->add_option(
-      "--bootstrap", o->bootstrap,
-      "Bootstrap resamples of participants for the 95 % JOD confidence intervals, at least 500; "
-      "default 1000.");
-  cmd->add_option("--seed", o->seed,
-                  "Seed of the bootstrap (the report is reproducible from it); default 1.");
-  cmd->add_option("--min-consistency", o->min_consistency,
-                  "Screening: a participant's XY/YX agreement (share of pairs whose two orders' "
-                  "votes differ by "
-                  "at most one step) below this counts against them, 0..1; default 0.5.");
-  cmd->add_option("--outlier-dist", o->outlier_dist,
-                  "Screening: a pwcmp outlier distance dist_L above this counts against a "
-                  "participant; default 1.5.");
-  cmd->add_option(
-      "--exclude", o->exclude,
-      "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
-  cmd->add_option(
-         "--exclude-file", o->exclude_file,
-         "File of participants to leave out: one a line, then optionally why ('#' comments).")
+  integer_in(cmd->add_option("--bootstrap", o->bootstrap,
+                             "Bootstrap resamples of participants for the 95 % JOD confidence "
+                             "intervals, at least 500; "
+                             "default 1000."),
+             500, 1000000);
+  integer_in(
+      cmd->add_option("--seed", o->seed,
+                      "Seed of the bootstrap (the report is reproducible from it); default 1."),
+      0, std::numeric_limits<long long>::max());
+  number_in(cmd->add_option("--min-consistency", o->min_consistency,
+                            "Screening: a participant's XY/YX agreement (share of pairs whose two "
+                            "orders' votes differ by at most one step) below this counts against "
+                            "them, 0..1; default 0.5."),
+            {0, 1});
+  number_in(
+      cmd->add_option(
+          "--outlier-dist", o->outlier_dist,
+          "Screening: a pwcmp outlier distance dist_L above this counts against a participant; "
+          "default 1.5."),
+      kPositive);
+  cmd->add_option("--exclude", o->exclude,
+                  "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
+  cmd->add_option("--exclude-file", o->exclude_file,
+                  "File of participants to leave out: one a line, then optionally why ('#' comments).")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");

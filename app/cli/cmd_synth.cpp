@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/paths.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/synth/synth.hpp"
@@ -72,6 +75,7 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
       throw lf::InputError("SCENE '" + o.scene +
                            "': neither a preset (plane, two-planes, portrait, slanted, demo) "
                            "nor an existing scene file");
+    lf::require_input_file("SCENE", o.scene);
     s = lf::synth::load_scene(o.scene);
     if (px > 0) s.grid.pitch_x = px, s.grid.pitch_y = py;
     if (rows > 0) s.rows = rows, s.cols = cols;
@@ -122,17 +126,14 @@ void register_synth(CLI::App& app) {
                   "Grid origin X,Y in pixels (top-left of MI (0,0)). Default 0,0.")
       ->delimiter(',')
       ->expected(2);
-  cmd->add_option("--seed", o->seed,
+  integer_in(cmd->add_option("--seed", o->seed,
                   "Seed of the noise; it also offsets every texture seed (1 keeps them as "
-                  "written). Default 1.")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--noise", o->noise,
-                  "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0.")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--vignetting", o->vignetting,
+                  "written). Default 1."), 0, std::numeric_limits<long long>::max());
+  number_in(cmd->add_option("--noise", o->noise,
+                  "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0."), {0, 1e4});
+  number_in(cmd->add_option("--vignetting", o->vignetting,
                   "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI "
-                  "centre. Default 0.")
-      ->check(CLI::Range(0.0, 1.0));
+                  "centre. Default 0."), {0, 1});
   cmd->add_option("--dead", o->dead,
                   "A dead micro image ROW,COL, set to black; repeat for more. Default none.");
   cmd->add_flag("--flip", o->flip,
@@ -140,14 +141,12 @@ void register_synth(CLI::App& app) {
   cmd->add_option("--bits", o->bits,
                   "Bit depth of the lenslet and ground-truth PNGs, 8 or 16. Default 8.")
       ->check(CLI::IsMember({8, 16}));
-  cmd->add_option("--channels", o->channels,
-                  "Channels: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA. Default 3.")
-      ->check(CLI::Range(1, 4));
-  cmd->add_option("--scale", o->scale,
+  integer_in(cmd->add_option("--channels", o->channels,
+                  "Channels: 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA. Default 3."), 1, 4);
+  integer_in(cmd->add_option("--scale", o->scale,
                   "Ground-truth scale S, output pixels per micro image (1..4096). Default: the "
                   "largest patch size "
-                  "in the scene (what DM and DB render at).")
-      ->check(CLI::Range(0, 4096));
+                  "in the scene (what DM and DB render at)."), 1, 4096);
   cmd->add_option(
       "-o,--output", o->output,
       "Lenslet PNG to write; beside it go NAME-k.csv (K_true), NAME-textured.csv (1 = textured "
@@ -158,6 +157,7 @@ void register_synth(CLI::App& app) {
       throw lf::InputError("SCENE is required: a preset name (see --list) or a scene file");
     if (o->output.empty()) throw lf::InputError("-o is required: the lenslet PNG to write");
     const std::string base = stem(o->output);
+    lf::require_output_file("-o", o->output);
     const lf::synth::Scene scene = resolve_scene(*o);
     const int scale = o->scale > 0 ? o->scale : lf::synth::max_patch(scene);
     const lf::synth::SynthResult r = lf::synth::generate(scene);
