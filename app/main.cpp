@@ -1,6 +1,5 @@
 // lfview: render, inspect and test focused-plenoptic (plenoptic 2.0) light fields.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -10,10 +9,12 @@
 #include "cli/command_names.hpp"
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
+#include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/thread_limit.hpp"
 
 int main(int argc, char** argv) {
+  lf::remove_temporaries_on_interrupt();  // an interrupted write leaves no temporary
   CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
                "Give FILE as 'demo' to use the embedded demo light field."};
   app.set_help_all_flag("--help-all", "Print the help of every command.");
@@ -31,7 +32,8 @@ int main(int argc, char** argv) {
   lfapp::register_shot(app);
   lfapp::register_simulate(app);
   std::vector<std::string> commands;
-  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(c->get_name());
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
+    commands.push_back(c->get_name());
   // Every message has one prefix: "lfview render: ...", or "lfview: ..." outside a command.
   const std::string command = lfapp::command_in(argc, argv, commands);
   const std::string prefix = command.empty() ? "lfview" : "lfview " + command;
@@ -39,7 +41,8 @@ int main(int argc, char** argv) {
     message = lfapp::without_prefix(lfapp::without_library_tag(message));
     std::fprintf(stderr, "%s: %s%s\n", prefix.c_str(), message.c_str(), tail);
   };
-  if (const std::string unknown = lfapp::unknown_command_message(argc, argv, commands); !unknown.empty()) {
+  if (const std::string unknown = lfapp::unknown_command_message(argc, argv, commands);
+      !unknown.empty()) {
     say(unknown);
     return 2;
   }

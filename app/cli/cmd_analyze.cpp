@@ -13,6 +13,7 @@
 #include "lfview/analysis/votes.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/util/csv.hpp"
+#include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 
@@ -108,7 +109,9 @@ void run(const AnalyzeOptions& o) {
   in.charts = !o.no_charts;
   in.excluded = excluded;
   in.presentation_note = presentation_note;
+  lf::PublishGroup outputs;  // the report, its tables and charts appear together
   const report::ReportFiles files = report::write_report(in, o.output);
+  outputs.publish();
   std::printf("wrote %s/report.md, %zu tables (CSV) and %zu charts (PNG)\n", o.output.c_str(),
               files.tables.size(), files.charts.size());
 }

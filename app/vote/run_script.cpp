@@ -146,8 +146,14 @@ int run_script(lf::PreparedVote& prepared, const RunOptions& options) {
 int finish(const lf::PreparedVote& p, int votes_saved) {
   std::printf("%d votes saved in this run to %s\n", votes_saved, p.votes_path.c_str());
   if (p.votes && p.votes->pending()) {
-    std::fprintf(stderr, "lfview vote: a vote could not be saved (%s); here it is, to add to %s by hand:\n%s",
-                 p.votes->error().c_str(), p.votes_path.c_str(), p.votes->pending_text().c_str());
+    // The file ends at its last saved vote when the failed write was cut back.
+    std::fprintf(stderr,
+                 "lfview vote: a vote could not be saved (%s); %s ends %s; here is the unsaved row, to "
+                 "add at its end by hand once the disk has room (or start the session again: it "
+                 "resumes at this vote):\n%s",
+                 p.votes->error().c_str(), p.votes_path.c_str(),
+                 p.votes->ends_clean() ? "with the last saved vote" : "in part of this row (cut it off first)",
+                 p.votes->pending_text().c_str());
     return 1;
   }
   return 0;
