@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <sstream>
 
 #include "analyze/report.hpp"
 #include "analyze/session_map.hpp"
@@ -10,6 +11,8 @@
 #include "cli/number_options.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
+#include "lfview/study/session.hpp"
+#include "lfview/util/csv.hpp"
 #include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -24,7 +27,31 @@ struct AnalyzeOptions {
   int bootstrap = 1000;
   std::uint64_t seed = 1;
   double min_consistency = 0.5, outlier_dist = 1.5;
+  std::string exclude, exclude_file;
 };
+
+// --exclude P03,P11 and --exclude-file FILE (one participant a line, then
+// optionally why; '#' starts a comment) -> (participant, why).
+std::vector<std::pair<std::string, std::string>> excluded_participants(const AnalyzeOptions& o) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::stringstream list(o.exclude);
+  for (std::string id; std::getline(list, id, ',');)
+    if (!id.empty()) out.push_back({id, "given on the command line"});
+  if (!o.exclude_file.empty()) {
+    std::stringstream text(lf::read_text_file(o.exclude_file));
+    int n = 0;
+    for (std::string line; std::getline(text, line);) {
+      ++n;
+      if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+      std::stringstream words(line);
+      std::string id, why;
+      if (!(words >> id)) continue;
+      std::getline(words >> std::ws, why);
+      out.push_back({id, why.empty() ? o.exclude_file + ":" + std::to_string(n) : why});
+    }
+  }
+  return out;
+}
 
 void run(const AnalyzeOptions& o) {
   namespace la = lf::analysis;
@@ -45,13 +72,32 @@ void run(const AnalyzeOptions& o) {
     std::fprintf(stderr, "lfview analyze: skipped %zu malformed row(s)\n", votes.bad.size());
   }
   la::SessionMap session;
-  if (!o.session.empty()) session = read_session_map(o.session);
+  const auto excluded = excluded_participants(o);
+  for (const auto& [id, why] : excluded) {
+    const size_t before = votes.votes.size();
+    std::erase_if(votes.votes, [&](const la::VoteRecord& v) { return v.participant == id; });
+    if (votes.votes.size() == before)
+      throw lf::InputError("--exclude " + id + ": no participant of that name in the votes files");
+  }
+  std::string presentation_note;
+  if (!o.session.empty()) {
+    session = read_session_map(o.session);
+    const lf::Presentation pr = lf::load_session(o.session).presentation;
+    if (pr.default_score)
+      presentation_note = "the scale started at " + std::to_string(*pr.default_score) +
+                          " for every pair (presentation.default_score), so a vote may not be a choice";
+    if (pr.min_view_ms > 0)
+      presentation_note += std::string(presentation_note.empty() ? "" : "; ") + "votes were possible after " +
+                           std::to_string(pr.min_view_ms) + " ms (presentation.min_view_ms)";
+  }
   const la::Dataset data = la::build_dataset(votes.votes, o.session.empty() ? nullptr : &session);
   la::AnalysisOptions ao;
   ao.bootstrap = o.bootstrap;
   ao.seed = o.seed;
   ao.min_consistency = o.min_consistency;
   ao.outlier_dist = o.outlier_dist;
+  ao.screening.min_agreement = o.min_consistency;
+  ao.screening.max_dist_l = o.outlier_dist;
   const la::Analysis analysis = la::analyze(data, ao);
   report::ReportInput in;
   in.files = o.votes;
@@ -61,6 +107,8 @@ void run(const AnalyzeOptions& o) {
   in.data = &data;
   in.analysis = &analysis;
   in.charts = !o.no_charts;
+  in.excluded = excluded;
+  in.presentation_note = presentation_note;
   lf::PublishGroup outputs;  // the report, its tables and charts appear together
   const report::ReportFiles files = report::write_report(in, o.output);
   outputs.publish();
@@ -103,15 +151,21 @@ void register_analyze(CLI::App& app) {
                       "Seed of the bootstrap (the report is reproducible from it); default 1."),
       0, std::numeric_limits<long long>::max());
   number_in(cmd->add_option("--min-consistency", o->min_consistency,
-                            "Flag participants whose XY/YX consistency (share of pairs voted with "
-                            "the same sign in both "
-                            "orders) is below this, 0..1; default 0.5."),
+                            "Screening: a participant's XY/YX agreement (share of pairs whose two "
+                            "orders' votes differ by at most one step) below this counts against "
+                            "them, 0..1; default 0.5."),
             {0, 1});
   number_in(
       cmd->add_option(
           "--outlier-dist", o->outlier_dist,
-          "Flag participants whose pwcmp outlier distance dist_L is above this; default 1.5."),
+          "Screening: a pwcmp outlier distance dist_L above this counts against a participant; "
+          "default 1.5."),
       kPositive);
+  cmd->add_option("--exclude", o->exclude,
+                  "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
+  cmd->add_option("--exclude-file", o->exclude_file,
+                  "File of participants to leave out: one a line, then optionally why ('#' comments).")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
   cmd->callback([o] { run(*o); });

@@ -48,9 +48,12 @@ void check_parameter(const JsonPlace& place) {
 // collected problems too: a bad value is reported and the default kept.
 Presentation parse_presentation(const JsonPlace& place) {
   Presentation p;
-  place.object({"image_height", "interstitial_ms", "order"});
+  place.object({"image_height", "interstitial_ms", "order", "gap_px", "min_view_ms", "default_score"});
   if (auto v = place.member("image_height").integer(16, 16384)) p.image_height = int(*v);
   if (auto v = place.member("interstitial_ms").integer(0, 10000)) p.interstitial_ms = int(*v);
+  if (auto v = place.member("gap_px").integer(0, 512)) p.gap_px = int(*v);
+  if (auto v = place.member("min_view_ms").integer(0, 60000)) p.min_view_ms = int(*v);
+  if (auto v = place.member("default_score").integer(-3, 3)) p.default_score = int(*v);
   if (auto o = place.member("order").string()) {
     if (*o == "shuffle-within-tests")
       p.order = OrderMode::ShuffleWithinTests;
@@ -101,8 +104,8 @@ class SessionParser {
   Session parse(const json& root_json) {
     JsonProblems problems(source_);
     const JsonPlace root(root_json, problems);
-    root.object({"lfview_session", "name", "seed", "presentation", "images", "training", "tests",
-                 "versions"});
+    root.object({"lfview_session", "name", "seed", "design", "budget", "presentation", "images",
+                 "training", "tests", "versions"});
     const int64_t format = *root["lfview_session"].integer(1, 1000000);
     if (format != kSessionFormatVersion)
       root["lfview_session"].fail("format version " + std::to_string(format) +
@@ -113,6 +116,19 @@ class SessionParser {
     s.name = identifier(root["name"]);
     s.seed = *root["seed"].unsigned_integer();
     if (root.has("presentation")) s.presentation = parse_presentation(root["presentation"]);
+    if (auto d = root.member("design").string()) {
+      if (*d == "adaptive")
+        s.design = Design::Adaptive;
+      else if (*d != "full")
+        root["design"].fail("\"" + *d + "\" is not a design (valid: full, adaptive)");
+    }
+    if (s.design == Design::Adaptive) {
+      if (!root.has("budget"))
+        root.fail("missing \"budget\": the adaptive design needs the test trials per participant");
+      s.budget = int(*root["budget"].integer(1, 100000));
+    } else if (root.has("budget")) {
+      root["budget"].fail("a budget belongs to \"design\": \"adaptive\"");
+    }
 
     const JsonPlace images = root["images"];
     for (size_t i = 0; i < images.array(1).value_or(0); ++i) {
