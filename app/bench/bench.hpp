@@ -41,8 +41,16 @@ struct Case {
   MapSource map = MapSource::None;
 };
 
-// The estimator's parameter grid (alphas) for a mode.
-std::vector<double> estimator_alphas(Mode mode);
+// The estimator's parameter grid for a mode: the thesis's method at each
+// alpha, and the robust method (docs/robust-estimator.md).
+struct EstimatorSetting {
+  lf::DisparityMethod method = lf::DisparityMethod::Thesis;
+  double alpha = 0;
+  std::string label() const;  // "alpha=0.0625" or "robust": the rows' params
+};
+std::vector<EstimatorSetting> estimator_settings(Mode mode);
+// The setting whose map a DM/DB case renders from.
+EstimatorSetting estimator_setting(const lf::RenderSettings& s);
 
 // The parameter grid for a scene: patch sizes at the presets' fractions of
 // the MI (0.19, 0.24, 0.30), windows, sigmas, alphas and WSPs; --quick

@@ -20,9 +20,22 @@ Case make(lf::Algorithm a, std::string params) {
 
 }  // namespace
 
-std::vector<double> estimator_alphas(Mode mode) {
-  return mode == Mode::Quick ? std::vector<double>{0.0, 0.0625}
-                             : std::vector<double>{0.0, 0.0625, 0.25};
+std::string EstimatorSetting::label() const {
+  return method == lf::DisparityMethod::Robust ? "robust" : "alpha=" + lf::fmt_num(alpha);
+}
+
+std::vector<EstimatorSetting> estimator_settings(Mode mode) {
+  using lf::DisparityMethod;
+  std::vector<EstimatorSetting> s;
+  for (double a : mode == Mode::Quick ? std::vector<double>{0.0, 0.0625}
+                                      : std::vector<double>{0.0, 0.0625, 0.25})
+    s.push_back({DisparityMethod::Thesis, a});
+  s.push_back({DisparityMethod::Robust, lf::kDefaultAlpha});
+  return s;
+}
+
+EstimatorSetting estimator_setting(const lf::RenderSettings& s) {
+  return {s.method, s.method == lf::DisparityMethod::Robust ? lf::kDefaultAlpha : s.alpha};
 }
 
 std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode,
@@ -60,29 +73,32 @@ std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode,
         }
     }
   }
-  // DM/DB from the estimator's map at each alpha, and from the true map.
-  auto from_map = [](Case c, MapSource source, double alpha) {
+  // DM/DB from the estimator's map at each setting, and from the true map.
+  auto from_map = [](Case c, MapSource source, const EstimatorSetting& e) {
     c.map = source;
-    c.settings.alpha = alpha;
-    c.params =
-        (source == MapSource::Truth ? std::string("K=truth") : "alpha=" + lf::fmt_num(alpha)) +
-        (c.params.empty() ? "" : " " + c.params);
+    c.settings.alpha = e.alpha;
+    c.settings.method = e.method;
+    c.params = (source == MapSource::Truth ? std::string("K=truth") : e.label()) +
+               (c.params.empty() ? "" : " " + c.params);
     return c;
   };
+  const EstimatorSetting thesis{lf::DisparityMethod::Thesis, lf::kDefaultAlpha},
+      robust{lf::DisparityMethod::Robust, lf::kDefaultAlpha};
   if (wanted(algorithms, Algorithm::DM)) {
-    for (double a : estimator_alphas(mode))
-      cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Estimate, a));
-    cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Truth, 0));
+    for (const EstimatorSetting& e : estimator_settings(mode))
+      cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Estimate, e));
+    cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Truth, {}));
   }
   if (wanted(algorithms, Algorithm::DB)) {
     const std::vector<double> wsps =
         quick ? std::vector<double>{1.5, 2.0} : std::vector<double>{1.5, 2.0, 3.0};
-    for (double w : wsps)
-      for (MapSource src : {MapSource::Estimate, MapSource::Truth}) {
-        Case c = make(Algorithm::DB, "wsp=" + lf::fmt_num(w));
-        c.settings.wsp = w;
-        cases.push_back(from_map(c, src, lf::kDefaultAlpha));
-      }
+    for (double w : wsps) {
+      Case c = make(Algorithm::DB, "wsp=" + lf::fmt_num(w));
+      c.settings.wsp = w;
+      cases.push_back(from_map(c, MapSource::Estimate, thesis));
+      cases.push_back(from_map(c, MapSource::Estimate, robust));
+      cases.push_back(from_map(c, MapSource::Truth, thesis));
+    }
   }
   return cases;
 }

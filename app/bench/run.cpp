@@ -91,12 +91,14 @@ double reference_ms(F&& f) {
   return summarize(times).median;
 }
 
-EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& synth, double alpha,
-                          const Options& o, lf::DisparityMap& map) {
+EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& synth,
+                          const EstimatorSetting& setting, const Options& o,
+                          lf::DisparityMap& map) {
   EstimateRun e;
-  e.scene = se.name, e.group = group_name(se.scene), e.params = "alpha=" + lf::fmt_num(alpha);
+  e.scene = se.name, e.group = group_name(se.scene), e.params = setting.label();
   lf::DisparityParams p;
-  p.alpha = alpha;
+  p.alpha = setting.alpha;
+  p.method = setting.method;
   map = lf::estimate_disparity(synth.lf, p);  // warm-up and validation
   Timing t;
   map = timed(o.repeats, t, e.peak_mb, [&] { return lf::estimate_disparity(synth.lf, p); });
@@ -143,18 +145,18 @@ Report run_bench(const Options& o) {
     const std::vector<Case> cases = plan(se.scene, o.mode, o.algorithms);
 
     // The estimator, at every alpha a case needs (and the grid's alphas).
-    std::map<double, MapPtr> maps;
+    std::map<std::string, MapPtr> maps;  // by EstimatorSetting::label()
     const auto truth_map = std::make_shared<lf::DisparityMap>(se.scene.rows, se.scene.cols);
     truth_map->k = synth.truth.k;
     bool needs_maps = false;
     for (const Case& c : cases) needs_maps |= c.map != MapSource::None;
     if (needs_maps)
-      for (double alpha : estimator_alphas(o.mode)) {
+      for (const EstimatorSetting& setting : estimator_settings(o.mode)) {
         lf::DisparityMap map;
         try {
-          rep.estimates.push_back(run_estimator(se, synth, alpha, o, map));
+          rep.estimates.push_back(run_estimator(se, synth, setting, o, map));
         } catch (const lf::InputError& e) {
-          rep.notes.push_back(se.name + " estimator alpha=" + lf::fmt_num(alpha) + ": skipped (" +
+          rep.notes.push_back(se.name + " estimator " + setting.label() + ": skipped (" +
                               e.what() + ")");
           continue;
         }
@@ -166,7 +168,7 @@ Report run_bench(const Options& o) {
                        "  x%.1f vs floor\n",
                        se.name.c_str(), e.params.c_str(), e.time_median_ms, e.spread_pct,
                        100 * e.exact_textured, e.vs_reference, e.vs_floor);
-        maps[alpha] = std::make_shared<const lf::DisparityMap>(std::move(map));
+        maps[setting.label()] = std::make_shared<const lf::DisparityMap>(std::move(map));
       }
 
     std::map<int, lf::ImageF> truth;  // interior of the all-in-focus image, per scale
@@ -185,8 +187,9 @@ Report run_bench(const Options& o) {
       Case c = proto;
       if (c.map == MapSource::Truth) c.settings.disparity = truth_map;
       if (c.map == MapSource::Estimate) {
-        if (!maps.count(c.settings.alpha)) continue;  // its estimate was skipped (noted)
-        c.settings.disparity = maps.at(c.settings.alpha);
+        const std::string key = estimator_setting(c.settings).label();
+        if (!maps.count(key)) continue;  // its estimate was skipped (noted)
+        c.settings.disparity = maps.at(key);
       }
       Run run;
       run.scene = se.name, run.group = group_name(se.scene), run.algorithm = algo,

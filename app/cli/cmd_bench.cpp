@@ -17,6 +17,7 @@ struct BenchCli {
   std::vector<std::string> presets, scenes;
   std::string algos, mi, grid, out = "bench-out";
   int repeats = 0;
+  double noise = 0, vignetting = 0;  // applied to the presets
   std::vector<int> ref_crop;
 };
 
@@ -61,7 +62,11 @@ bench::Options resolve(const BenchCli& c) {
   std::vector<std::string> presets = c.presets;
   if (presets.empty() && c.scenes.empty() && o.mode != bench::Mode::Stress)
     presets = lf::synth::preset_names();
-  for (const std::string& p : presets) o.scenes.push_back({p, lf::synth::make_preset(p, size)});
+  for (const std::string& p : presets) {
+    lf::synth::Scene s = lf::synth::make_preset(p, size);
+    s.noise = c.noise, s.vignetting = c.vignetting;
+    o.scenes.push_back({p, s});
+  }
   for (const std::string& f : c.scenes) {
     std::string name = f.substr(f.find_last_of('/') + 1);
     o.scenes.push_back({name.substr(0, name.rfind('.')), lf::synth::load_scene(f)});
@@ -99,6 +104,12 @@ void register_bench(CLI::App& app) {
       "Micro-image pitch of the presets in pixels. Default 74 (the thesis camera); --stress 37.");
   cmd->add_option("--grid", c->grid,
                   "Micro-image grid of the presets, ROWSxCOLS. Default 24x32; --stress 12x16.");
+  cmd->add_option("--noise", c->noise,
+                  "Sensor noise of the presets, standard deviation in 8-bit steps. Default 0.")
+      ->check(CLI::Range(0.0, 255.0));
+  cmd->add_option("--vignetting", c->vignetting,
+                  "Vignetting strength 0..1 of the presets (as lfview synth). Default 0.")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--algo", c->algos,
                   "Comma-separated algorithms to bench (av,ssp,sspb,dm,db). Default: all.");
   cmd->add_option("--repeats", c->repeats,

@@ -9,6 +9,7 @@
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/reference.hpp"
 
@@ -20,7 +21,7 @@ struct DepthOptions {
   int block = 0, max_disparity = -1;
   double alpha = lf::kDefaultAlpha;
   bool raw = false, reference = false;
-  std::string output;
+  std::string output, method = "thesis";
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -43,6 +44,10 @@ void register_depth(CLI::App& app) {
       "--alpha", o->alpha,
       "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. 16); 0 is the plain "
       "model. Default 0.0625.");
+  cmd->add_option("--method", o->method,
+                  "Estimator: thesis (spec section 5, the default) or robust (docs/"
+                  "robust-estimator.md: ZNCC against all neighbours, semi-global matching, "
+                  "textureless MIs filled from their neighbours; ignores --alpha).");
   cmd->add_option(
       "--max-disparity", o->max_disparity,
       "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
@@ -75,6 +80,7 @@ void register_depth(CLI::App& app) {
     p.block = o->block;
     p.alpha = o->alpha;
     p.max_disparity = o->max_disparity;
+    p.method = lf::parse_disparity_method(o->method);
     p = lf::resolve(lf.grid, p);
     const auto t0 = std::chrono::steady_clock::now();
     const lf::DisparityMap k =
@@ -86,9 +92,12 @@ void register_depth(CLI::App& app) {
     else
       lf::save_png(o->output, o->raw ? lf::disparity_raw_image(k) : lf::disparity_picture(k));
     const lf::DisparityStats s = lf::disparity_stats(k);
-    std::printf("%s: %dx%d patch-size map (block %d, alpha %g, PoV %d,%d), estimated in %.1f ms\n",
-                o->output.c_str(), k.rows, k.cols, p.block, p.alpha, p.view.pov_row, p.view.pov_col,
-                ms);
+    const std::string how = p.method == lf::DisparityMethod::Thesis
+                                ? "alpha " + lf::fmt_num(p.alpha)
+                                : std::string("robust");
+    std::printf("%s: %dx%d patch-size map (block %d, %s, PoV %d,%d), estimated in %.1f ms\n",
+                o->output.c_str(), k.rows, k.cols, p.block, how.c_str(), p.view.pov_row,
+                p.view.pov_col, ms);
     std::printf("min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max, s.mean,
                 s.median, s.mode, s.std);
   });

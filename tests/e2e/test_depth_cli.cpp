@@ -140,3 +140,24 @@ TEST_CASE("disparity CSV parsing: whitespace and CRLF tolerated, malformed text 
        {"", "\n\n", "1,2\n3\n", "1,,2\n", "1,2,\n", "1,-2\n", "1.5\n", "1\n\n2\n", "9999999999\n"})
     CHECK_THROWS_AS(lf::parse_disparity_csv(bad, "k.csv"), lf::InputError);
 }
+
+TEST_CASE("lfview depth --method: robust writes the same map as its library call, thesis is the "
+          "default, a bad name is one line with exit 2") {
+  const std::string dir = lftest::scratch_dir("depth_method");
+  const std::string lf_path = small_light_field(dir);
+  const auto robust = lftest::run_lfview(
+      {"depth", lf_path, "--mi", "11", "--method", "robust", "--block", "3", "-o", dir + "/r.csv"});
+  REQUIRE(robust.exit_code == 0);
+  CHECK(robust.out.find("robust") != std::string::npos);
+  CHECK(lf::load_disparity_csv(dir + "/r.csv").k == std::vector<int>(20, 2));
+  const auto plain = lftest::run_lfview(
+      {"depth", lf_path, "--mi", "11", "--block", "3", "-o", dir + "/t.csv"});
+  const auto thesis = lftest::run_lfview({"depth", lf_path, "--mi", "11", "--method", "thesis",
+                                          "--block", "3", "-o", dir + "/t2.csv"});
+  REQUIRE(plain.exit_code == 0);
+  REQUIRE(thesis.exit_code == 0);
+  CHECK(slurp(dir + "/t.csv") == slurp(dir + "/t2.csv"));
+  CHECK(plain.out.find("alpha 0.0625") != std::string::npos);
+  check_input_error({"depth", lf_path, "--mi", "11", "--method", "sgm", "-o", dir + "/x.csv"},
+                    "--method 'sgm'");
+}

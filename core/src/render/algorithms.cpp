@@ -32,6 +32,7 @@ DisparityParams disparity_params(const RenderSettings& s) {
   p.block = s.block;
   p.alpha = s.alpha;
   p.max_disparity = s.max_disparity;
+  p.method = s.method;
   return p;
 }
 

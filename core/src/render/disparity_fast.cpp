@@ -206,6 +206,7 @@ DisparityMap run(const LightField& lf, const DisparityParams& p, const T* sample
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params,
                                 const EstimateHooks& hooks) {
   const DisparityParams p = resolve(lf.grid, params);
+  if (p.method == DisparityMethod::Robust) return estimate_disparity_robust(lf, p, hooks);
   return detail::with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     switch (lf.image.channels()) {

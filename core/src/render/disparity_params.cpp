@@ -9,14 +9,31 @@
 
 namespace lf {
 
+const std::string& disparity_method_name(DisparityMethod m) {
+  static const std::string names[] = {"thesis", "robust"};
+  return names[int(m)];
+}
+
+DisparityMethod parse_disparity_method(const std::string& name) {
+  if (name == "thesis") return DisparityMethod::Thesis;
+  if (name == "robust") return DisparityMethod::Robust;
+  throw InputError("--method '" + name +
+                   "': unknown disparity estimator; valid: thesis (the default), robust");
+}
+
 int default_block(const LensletGrid& grid) {
   return std::max(1, floor_to_odd(3.0 * std::min(grid.mi_width(), grid.mi_height()) / 8.0));
+}
+
+int default_robust_block(const LensletGrid& grid) {
+  return std::max(1, floor_to_odd(std::min(grid.mi_width(), grid.mi_height()) / 6.0));
 }
 
 DisparityParams resolve(const LensletGrid& grid, DisparityParams p) {
   const int limit = std::min(grid.mi_width(), grid.mi_height());
   const int largest_odd = limit % 2 ? limit : limit - 1;
-  if (p.block == 0) p.block = default_block(grid);
+  if (p.block == 0)
+    p.block = p.method == DisparityMethod::Robust ? default_robust_block(grid) : default_block(grid);
   const std::string what = "--block " + std::to_string(p.block) + " (disparity block size)";
   if (p.block < 1 || p.block % 2 == 0 || p.block > limit)
     throw InputError(what + ": must be odd, 1.." + std::to_string(largest_odd) + " for " +

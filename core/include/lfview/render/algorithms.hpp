@@ -31,6 +31,7 @@ struct RenderSettings {
   double alpha = kDefaultAlpha;  // regularisation
   double wsp = kDefaultWsp;      // DB window size percentage (a factor >= 1)
   int max_disparity = -1;        // < 0: every candidate (the spec); >= 0 changes the map
+  DisparityMethod method = DisparityMethod::Thesis;  // thesis (spec 5) or robust
   // DM/DB: a given map (e.g. from --kmap), used as it is. Null: estimate it
   // through shared_disparity_cache(), so rendering again with another WSP,
   // sigma or flip never estimates again.

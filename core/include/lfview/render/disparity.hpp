@@ -13,6 +13,7 @@
 #include <atomic>
 #include <exception>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "lfview/render/geometry.hpp"
@@ -21,18 +22,31 @@ namespace lf {
 
 constexpr double kDefaultAlpha = 0.0625;  // the thesis's best (appendix B)
 
+// Which estimator: the thesis's (spec section 5, the default) or the robust
+// one of docs/robust-estimator.md (ZNCC against all neighbours, SGM over the
+// MI grid, sub-pixel K and a confidence per MI).
+enum class DisparityMethod { Thesis, Robust };
+const std::string& disparity_method_name(DisparityMethod m);  // "thesis" | "robust"
+// InputError naming --method and the valid names for anything else.
+DisparityMethod parse_disparity_method(const std::string& name);
+
 struct DisparityParams {
   ViewParams view;  // PoV offsets; flip does not change the estimate (spec 5)
-  int block = 0;    // odd block size B; 0 = default_block()
+  int block = 0;    // odd block size B; 0 = default_block() or default_robust_block()
   double alpha = kDefaultAlpha;
   // < 0: every candidate (the spec). >= 0 limits the candidate disparities to
   // 0..max_disparity: faster, but it CHANGES the map wherever the scene has
   // larger disparities (those micro images get a wrong, smaller K).
   int max_disparity = -1;
+  DisparityMethod method = DisparityMethod::Thesis;  // robust ignores alpha
 };
 
 // The largest odd size <= 3*min(w, h)/8 (27 for 74-pixel MIs, 13 for 37).
 int default_block(const LensletGrid& grid);
+// The robust method's: the largest odd size <= min(w, h)/6 (11 for 74-pixel
+// MIs, 5 for 37): SGM supplies the robustness a large block buys the thesis's
+// method, and a small block blurs occlusion edges less.
+int default_robust_block(const LensletGrid& grid);
 
 // Validates (InputError naming the option) and resolves block == 0.
 DisparityParams resolve(const LensletGrid& grid, DisparityParams params);
@@ -48,10 +62,13 @@ struct DisparityGeometry {
 };
 DisparityGeometry disparity_geometry(const LightField& lf, const DisparityParams& resolved);
 
-// The rows x cols integer map K, row-major.
+// The rows x cols integer map K, row-major. The robust estimator also fills
+// the sub-pixel map and the per-MI confidence (empty for the thesis's).
 struct DisparityMap {
   int rows = 0, cols = 0;
   std::vector<int> k;
+  std::vector<double> subpixel;    // Ks in K-0.5 .. K+0.5 (docs/robust-estimator.md 5)
+  std::vector<double> confidence;  // Q in 0..1
 
   DisparityMap() = default;
   DisparityMap(int r, int c, int value = 0) : rows(r), cols(c), k(size_t(r) * c, value) {}
@@ -77,6 +94,9 @@ struct EstimationCancelled : std::exception {
 // EstimationCancelled when hooks.cancel was set.
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params,
                                 const EstimateHooks& hooks = {});
+// The robust method's fast path (estimate_disparity dispatches to it).
+DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityParams& resolved,
+                                       const EstimateHooks& hooks = {});
 
 // The statistics of thesis appendix B tables 43-48. The median of an even
 // count is the mean of the two middle values; the mode is the smallest of the

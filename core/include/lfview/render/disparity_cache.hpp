@@ -28,6 +28,7 @@ struct DisparityKey {
   double alpha = 0;
   int max_disparity = -1;
   bool reference = false;
+  DisparityMethod method = DisparityMethod::Thesis;
   bool operator==(const DisparityKey& o) const;
 };
 

@@ -15,6 +15,8 @@ ImageF render_sspb(const LightField& lf, const SspbParams& p);
 
 // Disparity estimation in raster order, every candidate summed in full.
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& p);
+// docs/robust-estimator.md literally (estimate_disparity dispatches to it).
+DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityParams& resolved);
 // DM and DB from a map, in double, each patch resized and placed literally.
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p);
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p);

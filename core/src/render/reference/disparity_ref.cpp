@@ -35,6 +35,7 @@ int64_t block_ssd(const LightField& lf, const DisparityGeometry& geo, int i, int
 
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params) {
   const DisparityParams p = resolve(lf.grid, params);
+  if (p.method == DisparityMethod::Robust) return reference::estimate_disparity_robust(lf, p);
   const DisparityGeometry geo = disparity_geometry(lf, p);
   const LensletGrid& g = lf.grid;
   const int B = geo.block;

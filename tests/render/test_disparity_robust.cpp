@@ -1,0 +1,139 @@
+// The robust estimator (docs/robust-estimator.md): fast against reference
+// (integer map, sub-pixel map and confidence identical), accuracy on clean
+// shifted scenes, textureless MIs filled from their neighbours, and the
+// thesis method untouched by the new parameter.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "lfview/render/disparity.hpp"
+#include "lfview/render/reference.hpp"
+#include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "support/scenes.hpp"
+
+namespace {
+
+lf::DisparityParams robust(int block = 0, int pov_row = 0, int pov_col = 0) {
+  lf::DisparityParams p;
+  p.method = lf::DisparityMethod::Robust;
+  p.block = block;
+  p.view.pov_row = pov_row;
+  p.view.pov_col = pov_col;
+  return p;
+}
+
+// Tolerance 0: the sums are exact integers and every double after them is
+// computed by the same code in the same order.
+lf::DisparityMap check_identical(const lf::LightField& lf, const lf::DisparityParams& p) {
+  const lf::DisparityMap fast = lf::estimate_disparity(lf, p);
+  const lf::DisparityMap ref = lf::reference::estimate_disparity(lf, p);
+  REQUIRE(fast.k.size() == size_t(lf.grid.rows()) * lf.grid.cols());
+  REQUIRE(fast.subpixel.size() == fast.k.size());
+  REQUIRE(fast.confidence.size() == fast.k.size());
+  int differ = 0;
+  for (size_t q = 0; q < fast.k.size(); ++q)
+    differ += fast.k[q] != ref.k[q] || fast.subpixel[q] != ref.subpixel[q] ||
+              fast.confidence[q] != ref.confidence[q];
+  CHECK_MESSAGE(differ == 0, differ << " of " << fast.k.size() << " micro images differ");
+  for (size_t q = 0; q < fast.k.size(); ++q) {
+    CHECK(std::abs(fast.subpixel[q] - fast.k[q]) <= 0.5);
+    CHECK(fast.confidence[q] >= 0);
+    CHECK(fast.confidence[q] <= 1);
+  }
+  return fast;
+}
+
+}  // namespace
+
+TEST_CASE("robust disparity: method names parse, anything else is a one-line error") {
+  CHECK(lf::parse_disparity_method("thesis") == lf::DisparityMethod::Thesis);
+  CHECK(lf::parse_disparity_method("robust") == lf::DisparityMethod::Robust);
+  CHECK(lf::disparity_method_name(lf::DisparityMethod::Robust) == "robust");
+  try {
+    lf::parse_disparity_method("sgm");
+    FAIL("no error");
+  } catch (const lf::InputError& e) {
+    CHECK(std::string(e.what()).find("valid: thesis") != std::string::npos);
+  }
+}
+
+TEST_CASE("robust disparity: fast equals reference on random light fields") {
+  struct Case {
+    int rows, cols, n, channels, bits, block;
+  };
+  const Case cases[] = {{5, 6, 11, 3, 8, 5},  {4, 4, 13, 1, 8, 3},  {3, 5, 9, 4, 8, 5},
+                        {4, 3, 12, 2, 16, 5}, {3, 4, 10, 3, 16, 3}, {1, 6, 9, 3, 8, 3}};
+  uint32_t seed = 7;
+  for (const Case& c : cases) {
+    CAPTURE(c.channels);
+    CAPTURE(c.bits);
+    const lf::LightField lf = lftest::random_scene(c.rows, c.cols, c.n, c.channels, c.bits, seed++);
+    check_identical(lf, robust(c.block));
+    check_identical(lf, robust(c.block, 1, -1));
+  }
+}
+
+TEST_CASE(
+    "robust disparity: fast equals reference on the synthetic presets, with noise and "
+    "vignetting, and finds the layers") {
+  for (const std::string name : {"two-planes", "portrait", "slanted"})
+    for (double noise : {0.0, 2.0}) {
+      CAPTURE(name);
+      CAPTURE(noise);
+      lf::synth::Scene s = lf::synth::make_preset(name, {37, 6, 8});
+      s.noise = noise;
+      s.vignetting = noise > 0 ? 0.5 : 0;
+      const lf::synth::SynthResult r = lf::synth::generate(s);
+      const lf::DisparityMap k = check_identical(r.lf, robust());
+      int textured = 0, exact = 0;
+      for (size_t q = 0; q < k.k.size(); ++q)
+        if (r.truth.textured[q]) ++textured, exact += k.k[q] == r.truth.k[q];
+      REQUIRE(textured > 0);
+      MESSAGE(name << " noise " << noise << ": K exact on " << exact << " of " << textured);
+      CHECK(exact >= 0.6 * textured);  // a floor against regressions; the bench has the figures
+    }
+}
+
+TEST_CASE("robust disparity: a constant shift gives that K everywhere, 8 and 16 bits") {
+  for (int bits : {8, 16}) {
+    const lf::LightField lf = lftest::shifted_scene(4, 5, 15, 3, 3, bits);
+    const lf::DisparityMap k = check_identical(lf, robust(5));
+    CHECK(k.k == std::vector<int>(20, 3));
+    for (double c : k.confidence) CHECK(c > 0.5);
+  }
+}
+
+TEST_CASE("robust disparity: a textureless MI takes its confident neighbours' K") {
+  // A shifted plane of disparity 3 with MI (2, 2) painted flat grey: its data
+  // term is zero (omega = 0), so SGM carries K = 3 in from the neighbours.
+  const lf::LightField lf =
+      lftest::scene_from(5, 5, 15, 3, 8, [](int i, int j, int r, int c, int ch) {
+        return i == 2 && j == 2 ? 128 : lftest::texture_value(c + 3 * j, r + 3 * i, ch, 255);
+      });
+  const lf::DisparityMap k = check_identical(lf, robust(5));
+  CHECK(k.at(2, 2) == 3);
+  CHECK(k.confidence[2 * 5 + 2] == 0);
+  CHECK(k.confidence[0] > 0);
+}
+
+TEST_CASE("robust disparity: a flat image has K = 0 and no confidence anywhere") {
+  const lf::DisparityMap k = check_identical(lftest::flat_scene(4, 5, 9), robust(3));
+  CHECK(k.k == std::vector<int>(20, 0));
+  for (double c : k.confidence) CHECK(c == 0);
+}
+
+TEST_CASE("robust disparity: default block is the largest odd <= MI/6; the thesis default stays") {
+  const lf::LightField lf = lftest::flat_scene(2, 2, 74);
+  CHECK(lf::resolve(lf.grid, robust()).block == 11);
+  CHECK(lf::resolve(lf.grid, lf::DisparityParams{}).block == 27);
+}
+
+TEST_CASE("robust disparity: the thesis method fills no sub-pixel map or confidence") {
+  const lf::LightField lf = lftest::shifted_scene(3, 4, 11, 2);
+  lf::DisparityParams p;
+  p.block = 3;
+  const lf::DisparityMap k = lf::estimate_disparity(lf, p);
+  CHECK(k.subpixel.empty());
+  CHECK(k.confidence.empty());
+}
