@@ -25,7 +25,7 @@ struct RenderOptions {
   // DM / DB
   int block = 0, max_disparity = -1;
   double alpha = lf::kDefaultAlpha, wsp = lf::kDefaultWsp;
-  std::string kmap;
+  std::string kmap, method = "thesis";
   std::string output;
 };
 
@@ -48,6 +48,9 @@ void register_render(CLI::App& app) {
                   "size <= 3/8 of the MI (27 for 74-pixel MIs).");
   cmd->add_option("--alpha", o->alpha,
                   "DM/DB: regularisation alpha >= 0 of the estimation (eq. 16); 0 is the plain model. Default 0.0625.");
+  cmd->add_option("--method", o->method,
+                  "DM/DB: disparity estimator, thesis (spec section 5, the default) or robust "
+                  "(docs/robust-estimator.md; ignores --alpha).");
   cmd->add_option("--wsp", o->wsp,
                   "DB: window size percentage, a factor 1..64: each window is its patch size times WSP, rounded "
                   "down to odd. Default 2.");
@@ -79,6 +82,7 @@ void register_render(CLI::App& app) {
     s.alpha = o->alpha;
     s.wsp = o->wsp;
     s.max_disparity = o->max_disparity;
+    s.method = lf::parse_disparity_method(o->method);
     if (cmd->count("--block") && (o->block < 1 || o->block % 2 == 0))
       throw lf::InputError("--block " + std::to_string(o->block) + ": the block size must be odd and >= 1");
     if (!std::isfinite(o->alpha) || o->alpha < 0)

@@ -48,4 +48,17 @@ DepthImage depth_image(const lf::DisparityMap& map) {
   return d;
 }
 
+DepthImage confidence_image(const lf::DisparityMap& map) {
+  DepthImage d;
+  d.k = map.k;
+  d.confidence = true;
+  d.colour = lf::ImageF(map.cols, map.rows, 3);
+  if (map.confidence.size() != map.k.size()) return d;  // zero-filled: black
+  for (int i = 0; i < map.rows; ++i)
+    for (int j = 0; j < map.cols; ++j)
+      for (int c = 0; c < 3; ++c)
+        d.colour.at(j, i, c) = float(map.confidence[size_t(i) * map.cols + j]);
+  return d;
+}
+
 }  // namespace lfapp

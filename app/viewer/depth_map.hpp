@@ -23,10 +23,15 @@ struct DepthImage {
   lf::ImageF colour;   // cols x rows, RGB
   std::vector<int> k;  // row-major K values
   int k_min = 0, k_max = 0;
+  bool confidence = false;  // a confidence picture: no K legend
 };
 
 // Colour-maps K with lf::disparity_colour over the map's own range, as
 // `lfview depth` does.
 DepthImage depth_image(const lf::DisparityMap& map);
+
+// The robust estimator's per-MI confidence as gray (0 black .. 1 white); all
+// black for a map without one (the thesis's method).
+DepthImage confidence_image(const lf::DisparityMap& map);
 
 }  // namespace lfapp

@@ -131,7 +131,7 @@ void Viewer::draw_image(ImDrawList* dl, Tab t, float x0, float y0, float x1, flo
                    ImVec2(float(v.x1 / p.width), float(v.y1 / p.height)));
     }
     if (t == Tab::LightField && show_grid_) draw_grid_overlay(dl, x0, y0, x1, y1);
-    if (r.shown && r.shown->depth && t != Tab::LightField)
+    if (r.shown && r.shown->depth && !r.shown->confidence && t != Tab::LightField)
       draw_depth_legend(dl, r.depth, cx1 - 84, y1 - 176);
   }
   // What is not (yet) there, in words.

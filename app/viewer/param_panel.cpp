@@ -115,6 +115,14 @@ void Viewer::draw_params_for(Tab t, const char* id) {
     if (heading("Block size (odd)", s.block == d.block, db.c_str(), label("rbs")))
       s.block = d.block;
     int_slider(label("block"), &s.block, lf::param_ranges(g, s).block);
+    // The estimator (docs/robust-estimator.md); robust ignores alpha.
+    ImGui::TextUnformatted("Estimator");
+    for (lf::DisparityMethod m : {lf::DisparityMethod::Thesis, lf::DisparityMethod::Robust}) {
+      ImGui::SameLine();
+      if (ImGui::RadioButton((lf::disparity_method_name(m) + label("method")).c_str(),
+                             s.method == m))
+        s.method = m;
+    }
     if (heading("Alpha", s.alpha == d.alpha, num(d.alpha).c_str(), label("ral"))) s.alpha = d.alpha;
     double_slider(label("alpha"), &s.alpha, 0, lf::kAlphaMax, "%.4f", true);
   }

@@ -123,11 +123,15 @@ void Viewer::mark_changed(Tab t) {
   if (!changed_at_[int(t)]) changed_at_[int(t)] = Clock::now();
 }
 
+Viewer::Key Viewer::key_of(const LightFieldEntry& e, Tab t) const {
+  return {e.lf.get(), e.settings[int(t)], shows_depth(t), t == Tab::Depth && show_confidence_};
+}
+
 void Viewer::request(Tab t) {
   LightFieldEntry* e = current();
   if (!e || e->state != LightFieldEntry::State::Loaded || !renders_image(t)) return;
   TabResult& r = results_[int(t)];
-  const Key key{e->lf.get(), e->settings[int(t)], shows_depth(t)};
+  const Key key = key_of(*e, t);
   if (r.requested ? *r.requested == key : r.shown == key) return;
   r.requested = key;
   mark_changed(t);
@@ -147,7 +151,7 @@ void Viewer::request(Tab t) {
         if (!s.disparity) return;  // cancelled: a newer request replaces it
       }
       if (key.depth) {
-        f.depth = depth_image(*s.disparity);
+        f.depth = key.confidence ? confidence_image(*s.disparity) : depth_image(*s.disparity);
         f.image = f.depth.colour;
       } else {
         f.image = lf::render(*lf, s);
@@ -173,7 +177,7 @@ bool Viewer::up_to_date(Tab t) const {
   const LightFieldEntry* e = current();
   if (!e || e->state != LightFieldEntry::State::Loaded || !renders_image(t)) return true;
   const TabResult& r = results_[int(t)];
-  return !r.requested && r.shown == Key{e->lf.get(), e->settings[int(t)], shows_depth(t)};
+  return !r.requested && r.shown == key_of(*e, t);
 }
 
 void Viewer::request_renders() {

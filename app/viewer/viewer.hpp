@@ -48,6 +48,7 @@ class Viewer {
   void set_divider(double fraction);
   void set_fullscreen(bool on);
   void set_show_depth(bool on) { show_depth_ = on; }
+  void set_show_confidence(bool on) { show_confidence_ = on; }
   void fit();
   // Zoom in screen pixels per image pixel of the current tab, about the view centre.
   void zoom_to(double pixel_zoom);
@@ -89,7 +90,8 @@ class Viewer {
   struct Key {
     const lf::LightField* lf = nullptr;
     lf::RenderSettings settings;
-    bool depth = false;  // the disparity map instead of the rendering
+    bool depth = false;       // the disparity map instead of the rendering
+    bool confidence = false;  // with depth: the robust method's confidence instead of K
     bool operator==(const Key&) const = default;
   };
   struct TabResult {
@@ -140,6 +142,7 @@ class Viewer {
   Placed placed(Tab t) const;
   lf::Vec2 scene_size() const;
   void mark_changed(Tab t);
+  Key key_of(const LightFieldEntry& e, Tab t) const;  // what tab t shows now
   bool shows_depth(Tab t) const { return t == Tab::Depth || (show_depth_ && is_all_in_focus(t)); }
   void draw_depth_legend(ImDrawList* dl, const DepthImage& d, float x, float y);
 
@@ -170,6 +173,7 @@ class Viewer {
   Tab overlay_tab_ = Tab::SSPB;  // whose blocks the grid overlay shows: the last algorithm tab
   bool force_tab_ = true;        // select tab_ in the tab bar on the next frame
   bool compare_ = false, show_grid_ = true, fullscreen_ = false, show_depth_ = false;
+  bool show_confidence_ = false;  // Depth tab: confidence (gray, 0 black .. 1 white) instead of K
   bool close_requested_ = false;
   double divider_ = 0.5;
   std::atomic<float> progress_{-1};  // of the running estimation; < 0 when none

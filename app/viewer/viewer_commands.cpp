@@ -27,9 +27,9 @@ std::vector<std::string> params_of(Tab t) {
       return {"pov", "flip", "ps", "ws", "sigma", "sigma-x", "sigma-y"};
     case Tab::DM:
     case Tab::Depth:
-      return {"pov", "flip", "block", "alpha"};
+      return {"pov", "flip", "block", "alpha", "method"};
     case Tab::DB:
-      return {"pov", "flip", "block", "alpha", "wsp", "sigma", "sigma-x", "sigma-y"};
+      return {"pov", "flip", "block", "alpha", "method", "wsp", "sigma", "sigma-x", "sigma-y"};
   }
   return {};
 }
@@ -118,6 +118,8 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
     check_int(what, s.block, r.block);
   } else if (name == "alpha") {
     s.alpha = check_double(what, value, 0, lf::kAlphaMax);
+  } else if (name == "method") {
+    s.method = lf::parse_disparity_method(value);
   } else if (name == "wsp") {
     s.wsp = check_double(what, value, 1, lf::kWspMax);
   }
@@ -190,6 +192,8 @@ void Viewer::save(const std::string& path) {
   if (has("sigma")) p["sigma"] = {s.sigma_x, s.sigma_y};
   if (has("block")) p["block"] = s.block;
   if (has("alpha")) p["alpha"] = s.alpha;
+  if (has("method") && s.method != lf::DisparityMethod::Thesis)
+    p["method"] = lf::disparity_method_name(s.method);
   if (has("wsp")) p["wsp"] = s.wsp;
   j["parameters"] = p;
   std::filesystem::path sidecar(path);

@@ -84,6 +84,10 @@ void Viewer::draw_toolbar() {
     ImGui::SameLine();
     ImGui::Checkbox("Depth map (D)", &show_depth_);
   }
+  if (tab_ == Tab::Depth) {
+    ImGui::SameLine();
+    ImGui::Checkbox("Confidence (robust)", &show_confidence_);
+  }
   ImGui::SameLine();
   if (ImGui::Button("Full screen (F11)")) set_fullscreen(true);
   if (!message_.empty()) {

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -145,4 +146,30 @@ TEST_CASE("view without a display is an error that points to shot") {
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("no display") != std::string::npos);
   CHECK(r.err.find("lfview shot") != std::string::npos);
+}
+
+TEST_CASE("shot: the Depth tab shows the robust method's confidence on request") {
+  const std::string dir = lftest::scratch_dir("shot_confidence");
+  auto save = [&](const std::string& script, const std::string& name) {
+    const auto r = run_lfview({"shot", "--size", "320x200", "--tab", "depth", "--do",
+                               script + "; save " + dir + "/" + name, "-o", dir + "/a.png"});
+    REQUIRE(r.exit_code == 0);
+    return lf::load_image(dir + "/" + name);
+  };
+  const lf::Image depth = save("set method robust", "k.png");
+  const lf::Image conf = save("set method robust; confidence on", "q.png");
+  const lf::Image thesis = save("confidence on", "t.png");
+  REQUIRE(conf.width() == 32);
+  REQUIRE(conf.height() == 24);
+  CHECK(std::memcmp(depth.data8(), conf.data8(), conf.byte_size()) != 0);
+  int gray = 0, lit = 0;
+  for (size_t q = 0; q < conf.byte_size(); q += 3) {
+    gray += conf.data8()[q] == conf.data8()[q + 1] && conf.data8()[q] == conf.data8()[q + 2];
+    lit += conf.data8()[q] > 0;
+  }
+  CHECK(gray == 32 * 24);  // a gray picture, not the colour map
+  CHECK(lit > 0);
+  for (size_t q = 0; q < thesis.byte_size(); ++q) CHECK(thesis.data8()[q] == 0);  // no confidence
+  std::ifstream in(dir + "/q.json");
+  CHECK(nlohmann::json::parse(in)["parameters"]["method"] == "robust");
 }
