@@ -1,7 +1,9 @@
 // Fast robust estimation (docs/robust-estimator.md): the function of
 // reference/disparity_robust_ref.cpp with the same exact integer sums, but
-//  - the reference block is copied once, its alpha samples zeroed, so SAC is
-//    one pooled dot product per block row;
+//  - SAC of every candidate position at once: the neighbour's lines that the
+//    blocks cover are copied to planar arrays along the search axis, and each
+//    reference sample is multiplied into a contiguous run of positions (a
+//    loop the compiler vectorises);
 //  - SC and SCC come from prefix sums of the neighbour's column (horizontal)
 //    or row (vertical) sums over the block's extent;
 //  - textureless MIs (omega == 0) evaluate no candidate (section 3);
@@ -20,20 +22,38 @@
 namespace lf {
 namespace {
 
-template <class T>
-inline int64_t dot(const T* a, const T* b, int n) {
-  if constexpr (sizeof(T) == 1) {
-    int32_t acc = 0;  // n <= 4 * 2^15 would still fit; rows are far shorter
-    for (int k = 0; k < n; ++k) acc += int32_t(a[k]) * int32_t(b[k]);
-    return acc;
-  } else {
-    uint64_t acc = 0;
-    for (int k = 0; k < n; ++k) acc += uint64_t(a[k]) * uint64_t(b[k]);
-    return int64_t(acc);
-  }
+// The accumulator of SAC: int32 when B*B*Cc*maxv^2 < 2^31 (8-bit samples and
+// B <= 105, every block of a 74-pixel MI), which vectorises twice as wide.
+bool narrow_enough(const DisparityGeometry& geo, int bits) {
+  return bits == 8 &&
+         int64_t(geo.block) * geo.block * geo.colour_channels * 255 * 255 < (int64_t(1) << 31);
 }
 
-template <class T, int C, int Cc>
+// Lines hold 8-bit samples as int16 on the int32 path (SSE2 multiplies
+// 16-bit lanes into 32-bit products), anything else as int64.
+template <class Acc>
+using Line = std::conditional_t<sizeof(Acc) == 4, int16_t, int64_t>;
+
+// sac[pos] += A[u][v][ch] * line[f][ch][pos + shift] over the block, f and
+// shift being (u, v) horizontally and (v, u) vertically. The hot loop of the
+// estimator, compiled for AVX2 too and chosen at run time.
+template <class T, class Acc>
+__attribute__((target_clones("avx2", "default"))) void accumulate_sac(const T* a,
+                                                                      const Line<Acc>* line,
+                                                                      Acc* sac, int B, int Cc,
+                                                                      int extent, int positions,
+                                                                      bool horizontal) {
+  for (int u = 0; u < B; ++u)
+    for (int v = 0; v < B; ++v)
+      for (int ch = 0; ch < Cc; ++ch) {
+        const Line<Acc> av = Line<Acc>(a[(size_t(u) * B + v) * Cc + ch]);
+        const int f = horizontal ? u : v, shift = horizontal ? v : u;
+        const Line<Acc>* l = &line[(size_t(f) * Cc + ch) * extent + shift];
+        for (int pos = 0; pos < positions; ++pos) sac[pos] += Acc(av) * Acc(l[pos]);
+      }
+}
+
+template <class T, int C, int Cc, class Acc>
 class RobustMatcher {
  public:
   RobustMatcher(const LightField& lf, const DisparityGeometry& geo, const T* samples)
@@ -45,17 +65,17 @@ class RobustMatcher {
 
   // omega of MI (i, j) and its data term C(p, 0..D) into out.
   double data_term(int i, int j, double* out) const {
-    const int B = geo_.block, n = B * C;
+    const int B = geo_.block;
     const int64_t N = int64_t(B) * B;
-    std::vector<T> a(size_t(B) * n);
+    std::vector<T> a(size_t(B) * B * Cc);  // A[u][v][ch]
     int64_t sa[Cc] = {}, saa[Cc] = {};
     const T* src = mi(i, j) + size_t(geo_.row) * stride_ + size_t(geo_.col) * C;
     for (int u = 0; u < B; ++u)
       for (int v = 0; v < B; ++v)
-        for (int ch = 0; ch < C; ++ch) {
-          const T x = ch < Cc ? src[u * stride_ + v * C + ch] : T(0);
-          a[size_t(u) * n + v * C + ch] = x;
-          if (ch < Cc) sa[ch] += x, saa[ch] += int64_t(x) * x;
+        for (int ch = 0; ch < Cc; ++ch) {
+          const T x = src[u * stride_ + v * C + ch];
+          a[(size_t(u) * B + v) * Cc + ch] = x;
+          sa[ch] += x, saa[ch] += int64_t(x) * x;
         }
     __int128 va = 0;
     for (int ch = 0; ch < Cc; ++ch) va += __int128(N) * saa[ch] - __int128(sa[ch]) * sa[ch];
@@ -79,7 +99,7 @@ class RobustMatcher {
   // c_n(0..D) against the neighbour whose MI starts at nb.
   void match(const T* a, const int64_t* sa, __int128 va, const T* nb, bool horizontal,
              std::vector<double>& curve) const {
-    const int B = geo_.block, n = B * C;
+    const int B = geo_.block;
     const int64_t N = int64_t(B) * B;
     const int ref = horizontal ? geo_.col : geo_.row;
     const int extent = horizontal ? g_.mi_width() : g_.mi_height(), last = extent - B;
@@ -97,15 +117,23 @@ class RobustMatcher {
         ps[size_t(x + 1) * Cc + ch] = ps[size_t(x) * Cc + ch] + s;
         pss[size_t(x + 1) * Cc + ch] = pss[size_t(x) * Cc + ch] + ss;
       }
+    // line[f][ch][x]: the neighbour's line f across the block (row row+f
+    // when horizontal, column col+f when vertical) along the search axis.
+    const int positions = last + 1;
+    std::vector<Line<Acc>> line(size_t(B) * Cc * extent);
+    std::vector<Acc> sac(positions, 0);
+    for (int f = 0; f < B; ++f)
+      for (int x = 0; x < extent; ++x)
+        for (int ch = 0; ch < Cc; ++ch)
+          line[(size_t(f) * Cc + ch) * extent + x] =
+              horizontal ? nb[size_t(geo_.row + f) * stride_ + size_t(x) * C + ch]
+                         : nb[size_t(x) * stride_ + size_t(geo_.col + f) * C + ch];
+    accumulate_sac<T, Acc>(a, line.data(), sac.data(), B, Cc, extent, positions, horizontal);
     curve.assign(D_ + 1, std::numeric_limits<double>::infinity());
     for (int pos = 0; pos <= last; ++pos) {
       const int d = std::abs(ref - pos);
       if (d > limit) continue;
-      const T* b = horizontal ? nb + size_t(geo_.row) * stride_ + size_t(pos) * C
-                              : nb + size_t(pos) * stride_ + size_t(geo_.col) * C;
-      int64_t sac = 0;
-      for (int u = 0; u < B; ++u) sac += dot(a + size_t(u) * n, b + u * stride_, n);
-      __int128 cov = __int128(N) * sac, vc = 0;
+      __int128 cov = __int128(N) * int64_t(sac[pos]), vc = 0;
       for (int ch = 0; ch < Cc; ++ch) {
         const int64_t sc = ps[size_t(pos + B) * Cc + ch] - ps[size_t(pos) * Cc + ch];
         const int64_t scc = pss[size_t(pos + B) * Cc + ch] - pss[size_t(pos) * Cc + ch];
@@ -124,10 +152,10 @@ class RobustMatcher {
   int D_ = 0;
 };
 
-template <class T, int C, int Cc>
+template <class T, int C, int Cc, class Acc>
 DisparityMap run(const LightField& lf, const DisparityGeometry& geo, const T* samples,
                  const EstimateHooks& hooks) {
-  const RobustMatcher<T, C, Cc> m(lf, geo, samples);
+  const RobustMatcher<T, C, Cc, Acc> m(lf, geo, samples);
   const int rows = lf.grid.rows(), cols = lf.grid.cols(), n = m.D() + 1;
   std::vector<double> data(size_t(rows) * cols * n), omega(size_t(rows) * cols);
   std::atomic<int> done{0};
@@ -153,16 +181,20 @@ DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityPara
   const DisparityGeometry geo = disparity_geometry(lf, resolved);
   return detail::with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
-    switch (lf.image.channels()) {
-      case 1:
-        return run<T, 1, 1>(lf, geo, samples, hooks);
-      case 2:
-        return run<T, 2, 1>(lf, geo, samples, hooks);
-      case 3:
-        return run<T, 3, 3>(lf, geo, samples, hooks);
-      default:
-        return run<T, 4, 3>(lf, geo, samples, hooks);
-    }
+    auto with_acc = [&](auto acc) {
+      using Acc = decltype(acc);
+      switch (lf.image.channels()) {
+        case 1:
+          return run<T, 1, 1, Acc>(lf, geo, samples, hooks);
+        case 2:
+          return run<T, 2, 1, Acc>(lf, geo, samples, hooks);
+        case 3:
+          return run<T, 3, 3, Acc>(lf, geo, samples, hooks);
+        default:
+          return run<T, 4, 3, Acc>(lf, geo, samples, hooks);
+      }
+    };
+    return narrow_enough(geo, lf.image.bits()) ? with_acc(int32_t{}) : with_acc(int64_t{});
   });
 }
 
