@@ -173,3 +173,20 @@ TEST_CASE("batch: a forged manifest id with ../ deletes nothing outside the outp
   CHECK(std::filesystem::is_symlink(dir + "/a/b/out/images/link.png"));
   CHECK(lftest::read_text(dir + "/a/victim.png") == "keep");
 }
+
+TEST_CASE("plan: \"method\": \"robust\" chooses the robust estimator for DM/DB and names the image") {
+  json p = tiny_plan();
+  p["tests"][2]["cases"][0]["method"] = "robust";
+  const lf::Plan plan = lf::parse_plan(p, "tiny.json", ".");
+  CHECK(plan.tests[2].pairs[0].a == "two-dm-a0-mrobust");
+  for (const lf::PlanImage& im : plan.images)
+    if (im.id == "two-dm-a0-mrobust") CHECK(im.settings.method == lf::DisparityMethod::Robust);
+  CHECK(lf::parse_plan(tiny_plan(), "tiny.json", ".").tests[2].pairs[0].a == "two-dm-a0");
+  p["tests"][2]["cases"][0]["method"] = "sgm";
+  try {
+    lf::parse_plan(p, "bad.json", ".");
+    FAIL("a bad method was accepted");
+  } catch (const lf::InputError& e) {
+    CHECK(std::string(e.what()).find(".method: must be \"thesis\"") != std::string::npos);
+  }
+}

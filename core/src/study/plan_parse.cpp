@@ -52,7 +52,7 @@ bool only_keys(const json& j, const std::set<std::string>& allowed, const std::s
 std::string id_number(double v) { return fmt_num(v); }
 
 // The parameters an image spec may set, in the order they appear in ids.
-const std::set<std::string> kParameterKeys = {"ps", "ws", "sigma", "sigma_x", "sigma_y", "block", "alpha", "wsp", "pov"};
+const std::set<std::string> kParameterKeys = {"ps", "ws", "sigma", "sigma_x", "sigma_y", "block", "alpha", "method", "wsp", "pov"};
 
 // Merges layers of image specs (later ones win), e.g. a rule's "a" and a case.
 json merged(std::initializer_list<const json*> layers) {
@@ -220,6 +220,13 @@ class Expander {
     real("sigma_y", s.sigma_y);
     real("alpha", s.alpha);
     real("wsp", s.wsp);
+    if (spec.contains("method")) {  // the disparity estimator (docs/robust-estimator.md)
+      const json& m = spec["method"];
+      if (m.is_string() && (m == "thesis" || m == "robust"))
+        s.method = parse_disparity_method(m.get<std::string>());
+      else
+        p_.add(place + ".method", "must be \"thesis\" (the default) or \"robust\"");
+    }
     if (spec.contains("pov")) {
       const json& v = spec["pov"];
       if (v.is_array() && v.size() == 2 && v[0].is_number_integer() && v[1].is_number_integer()) {
@@ -259,6 +266,8 @@ class Expander {
     if (disparity) {
       if (s.block) put("block", "b", s.block, std::to_string(s.block));
       put("alpha", "a", s.alpha, id_number(s.alpha));
+      if (s.method != DisparityMethod::Thesis)
+        put("method", "m", disparity_method_name(s.method), disparity_method_name(s.method));
     }
     if (s.algorithm == Algorithm::DB) put("wsp", "wsp", s.wsp, id_number(s.wsp));
     if (blends) {
@@ -278,12 +287,13 @@ class Expander {
     PlanImage im{id, content_id, s, params, ""};
     // Everything that changes the pixels: the content as written, the full
     // settings and the presentation height.
-    const json key = {{"format", 1},
+    json key = {{"format", 1},
                       {"content", plan_.content(content_id).spec},
                       {"algorithm", algorithm_name(s.algorithm)},
                       {"settings", {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
                                     s.view.pov_row, s.view.pov_col, s.view.flip}},
                       {"height", plan_.image_height}};
+    if (s.method != DisparityMethod::Thesis) key["method"] = disparity_method_name(s.method);
     uint64_t h = 14695981039346656037ull;  // FNV-1a of the canonical JSON
     for (unsigned char c : key.dump()) h = (h ^ c) * 1099511628211ull;
     char hex[17];
