@@ -120,8 +120,11 @@ void Viewer::draw_params_for(Tab t, const char* id) {
     for (lf::DisparityMethod m : {lf::DisparityMethod::Thesis, lf::DisparityMethod::Robust}) {
       ImGui::SameLine();
       if (ImGui::RadioButton((lf::disparity_method_name(m) + label("method")).c_str(),
-                             s.method == m))
+                             s.method == m) &&
+          s.method != m) {
         s.method = m;
+        s.block = lf::method_default_block(g, m);  // each method's own default block
+      }
     }
     if (heading("Alpha", s.alpha == d.alpha, num(d.alpha).c_str(), label("ral"))) s.alpha = d.alpha;
     double_slider(label("alpha"), &s.alpha, 0, lf::kAlphaMax, "%.4f", true);

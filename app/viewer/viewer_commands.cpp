@@ -107,7 +107,9 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
   } else if (name == "alpha") {
     s.alpha = check_double(what, value, 0, lf::kAlphaMax);
   } else if (name == "method") {
-    s.method = lf::parse_disparity_method(value);
+    const lf::DisparityMethod m = lf::parse_disparity_method(value);
+    if (m != s.method) s.block = lf::method_default_block(g, m);  // each method's own default
+    s.method = m;
   } else if (name == "wsp") {
     s.wsp = check_double(what, value, 1, lf::kWspMax);
   }

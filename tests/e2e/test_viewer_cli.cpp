@@ -171,5 +171,7 @@ TEST_CASE("shot: the Depth tab shows the robust method's confidence on request")
   CHECK(lit > 0);
   for (size_t q = 0; q < thesis.byte_size(); ++q) CHECK(thesis.data8()[q] == 0);  // no confidence
   std::ifstream in(dir + "/q.json");
-  CHECK(nlohmann::json::parse(in)["parameters"]["method"] == "robust");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["parameters"]["method"] == "robust");
+  CHECK(j["parameters"]["block"] == 5);  // switching takes the robust default (MI/6 of 37 px)
 }

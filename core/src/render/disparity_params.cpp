@@ -29,11 +29,14 @@ int default_robust_block(const LensletGrid& grid) {
   return std::max(1, floor_to_odd(std::min(grid.mi_width(), grid.mi_height()) / 6.0));
 }
 
+int method_default_block(const LensletGrid& grid, DisparityMethod m) {
+  return m == DisparityMethod::Robust ? default_robust_block(grid) : default_block(grid);
+}
+
 DisparityParams resolve(const LensletGrid& grid, DisparityParams p) {
   const int limit = std::min(grid.mi_width(), grid.mi_height());
   const int largest_odd = limit % 2 ? limit : limit - 1;
-  if (p.block == 0)
-    p.block = p.method == DisparityMethod::Robust ? default_robust_block(grid) : default_block(grid);
+  if (p.block == 0) p.block = method_default_block(grid, p.method);
   const std::string what = "--block " + std::to_string(p.block) + " (disparity block size)";
   if (p.block < 1 || p.block % 2 == 0 || p.block > limit)
     throw InputError(what + ": must be odd, 1.." + std::to_string(largest_odd) + " for " +

@@ -47,6 +47,8 @@ int default_block(const LensletGrid& grid);
 // MIs, 5 for 37): SGM supplies the robustness a large block buys the thesis's
 // method, and a small block blurs occlusion edges less.
 int default_robust_block(const LensletGrid& grid);
+// default_block() or default_robust_block(), for method m.
+int method_default_block(const LensletGrid& grid, DisparityMethod m);
 
 // Validates (InputError naming the option) and resolves block == 0.
 DisparityParams resolve(const LensletGrid& grid, DisparityParams params);
