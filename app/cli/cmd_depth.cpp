@@ -5,15 +5,16 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/number_options.hpp"
 #include "cli/light_field_options.hpp"
+#include "cli/number_options.hpp"
+#include "cli/progress.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
+#include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/util/paths.hpp"
-#include "lfview/image/image_io.hpp"
-#include "lfview/render/reference.hpp"
 
 namespace lfapp {
 namespace {
@@ -22,7 +23,7 @@ struct DepthOptions {
   LightFieldOptions lf;
   int block = 0, max_disparity = -1;
   double alpha = lf::kDefaultAlpha;
-  bool raw = false, reference = false;
+  bool raw = false, reference = false, quiet = false;
   std::string output, method = "thesis";
 };
 
@@ -38,25 +39,31 @@ void register_depth(CLI::App& app) {
                                      "Estimate the patch-size (disparity) map K, one integer per "
                                      "micro image, and print its statistics.");
   add_light_field_options(cmd, o->lf);
-  integer_in(cmd->add_option("--block", o->block,
-                  "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
-                  "odd size <= 3/8 "
-                  "of the MI (27 for 74-pixel MIs)."), 1, kMaxPixelSize);
-  number_in(cmd->add_option(
-      "--alpha", o->alpha,
-      "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. 16); 0 is the plain "
-      "model. Default 0.0625."), {0, HUGE_VAL});
   cmd->add_option("--method", o->method,
                   "Estimator: thesis (spec section 5, the default) or robust (docs/"
                   "robust-estimator.md: ZNCC against all neighbours, semi-global matching, "
                   "textureless MIs filled from their neighbours; ignores --alpha).");
   integer_in(cmd->add_option(
-      "--max-disparity", o->max_disparity,
-      "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-      "disparities. Default: every candidate (the spec)."), 0, kMaxPixelSize);
+                 "--block", o->block,
+                 "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
+                 "odd size <= 3/8 "
+                 "of the MI (27 for 74-pixel MIs)."),
+             1, kMaxPixelSize);
+  number_in(cmd->add_option("--alpha", o->alpha,
+                            "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. "
+                            "16); 0 is the plain "
+                            "model. Default 0.0625."),
+            {0, HUGE_VAL});
+  integer_in(
+      cmd->add_option(
+          "--max-disparity", o->max_disparity,
+          "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
+          "disparities. Default: every candidate (the spec)."),
+      0, kMaxPixelSize);
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->add_flag("--reference", o->reference,
                 "Use the slow reference estimator (for checking; the map is identical).");
   cmd->add_option("-o,--output", o->output,
@@ -64,19 +71,13 @@ void register_depth(CLI::App& app) {
                   "map with a "
                   "legend of patch sizes; see --raw).")
       ->required();
-  cmd->callback([o, cmd] {
+  cmd->callback([o] {
     const bool csv = ends_with(o->output, ".csv"), png = ends_with(o->output, ".png");
     if (!csv && !png)
       throw lf::InputError("-o '" + o->output +
                            "': the output must end in .csv (the map) or .png (a picture)");
     if (o->raw && !png) throw lf::InputError("--raw: applies to a .png output only");
     lf::require_output_file("-o", o->output);
-    if (cmd->count("--block") && o->block < 1)
-      throw lf::InputError("--block " + std::to_string(o->block) +
-                           ": the block size must be odd and >= 1");
-    if (cmd->count("--max-disparity") && o->max_disparity < 0)
-      throw lf::InputError("--max-disparity " + std::to_string(o->max_disparity) +
-                           ": must be >= 0");
     const lf::LightField lf = open_light_field(o->lf);
     lf::DisparityParams p;
     p.view = view_params(o->lf);
@@ -86,8 +87,14 @@ void register_depth(CLI::App& app) {
     p.method = lf::parse_disparity_method(o->method);
     p = lf::resolve(lf.grid, p);
     const auto t0 = std::chrono::steady_clock::now();
-    const lf::DisparityMap k =
-        o->reference ? lf::reference::estimate_disparity(lf, p) : lf::estimate_disparity(lf, p);
+    Progress progress("depth", o->quiet);
+    progress.stage("estimating " + std::to_string(lf.grid.rows()) + "x" +
+                   std::to_string(lf.grid.cols()) + " micro images");
+    lf::EstimateHooks hooks;
+    hooks.progress = progress.share();
+    const lf::DisparityMap k = o->reference ? lf::reference::estimate_disparity(lf, p)
+                                            : lf::estimate_disparity(lf, p, hooks);
+    progress.done();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (csv)
