@@ -14,6 +14,7 @@
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 #include "lfview/util/paths.hpp"
 
 namespace lfapp {
@@ -24,7 +25,7 @@ struct DepthOptions {
   int block = 0, max_disparity = -1;
   double alpha = lf::kDefaultAlpha;
   bool raw = false, reference = false, quiet = false;
-  std::string output;
+  std::string output, method = "thesis";
   int png_level = lf::kDefaultPngLevel;
 };
 
@@ -40,6 +41,10 @@ void register_depth(CLI::App& app) {
                                      "Estimate the patch-size (disparity) map K, one integer per "
                                      "micro image, and print its statistics.");
   add_light_field_options(cmd, o->lf);
+  cmd->add_option("--method", o->method,
+                  "Estimator: thesis (spec section 5, the default) or robust (docs/"
+                  "robust-estimator.md: ZNCC against all neighbours, semi-global matching, "
+                  "textureless MIs filled from their neighbours; ignores --alpha).");
   integer_in(cmd->add_option(
                  "--block", o->block,
                  "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
@@ -88,6 +93,7 @@ void register_depth(CLI::App& app) {
     p.block = o->block;
     p.alpha = o->alpha;
     p.max_disparity = o->max_disparity;
+    p.method = lf::parse_disparity_method(o->method);
     p = lf::resolve(lf.grid, p);
     const auto t0 = std::chrono::steady_clock::now();
     Progress progress("depth", o->quiet);
@@ -106,10 +112,13 @@ void register_depth(CLI::App& app) {
       lf::save_image(o->output, o->raw ? lf::disparity_raw_image(k) : lf::disparity_picture(k),
                      lf::SaveOptions{o->png_level});
     const lf::DisparityStats s = lf::disparity_stats(k);
+    const std::string how = p.method == lf::DisparityMethod::Thesis
+                                ? "alpha " + lf::fmt_num(p.alpha)
+                                : std::string("robust");
     FILE* status = status_stream(o->output);
-    std::fprintf(status, "%s: %dx%d patch-size map (block %d, alpha %g, PoV %d,%d), estimated in %.1f ms\n",
-                o->output.c_str(), k.rows, k.cols, p.block, p.alpha, p.view.pov_row, p.view.pov_col,
-                ms);
+    std::fprintf(status, "%s: %dx%d patch-size map (block %d, %s, PoV %d,%d), estimated in %.1f ms\n",
+                 o->output.c_str(), k.rows, k.cols, p.block, how.c_str(), p.view.pov_row,
+                 p.view.pov_col, ms);
     std::fprintf(status, "min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max, s.mean,
                 s.median, s.mode, s.std);
   });

@@ -303,3 +303,20 @@ TEST_CASE("plan: a training section gives a session whose practice rows the anal
   j["training"] = {{"random", 99}};
   CHECK_THROWS_WITH(lf::parse_plan(j, "tiny.json", "."), doctest::Contains("training.random"));
 }
+
+TEST_CASE("plan: \"method\": \"robust\" chooses the robust estimator for DM/DB and names the image") {
+  json p = tiny_plan();
+  p["tests"][2]["cases"][0]["method"] = "robust";
+  const lf::Plan plan = lf::parse_plan(p, "tiny.json", ".");
+  CHECK(plan.tests[2].pairs[0].a == "two-dm-a0-mrobust");
+  for (const lf::PlanImage& im : plan.images)
+    if (im.id == "two-dm-a0-mrobust") CHECK(im.settings.method == lf::DisparityMethod::Robust);
+  CHECK(lf::parse_plan(tiny_plan(), "tiny.json", ".").tests[2].pairs[0].a == "two-dm-a0");
+  p["tests"][2]["cases"][0]["method"] = "sgm";
+  try {
+    lf::parse_plan(p, "bad.json", ".");
+    FAIL("a bad method was accepted");
+  } catch (const lf::InputError& e) {
+    CHECK(std::string(e.what()).find(".method: must be \"thesis\"") != std::string::npos);
+  }
+}

@@ -28,8 +28,8 @@ std::string id_number(double v) {
 }
 
 // The parameters an image spec may set, in the order they appear in ids.
-const std::set<std::string> kParameterKeys = {"ps",    "ws",    "sigma", "sigma_x", "sigma_y",
-                                              "block", "alpha", "wsp",   "pov"};
+const std::set<std::string> kParameterKeys = {"ps",    "ws",    "sigma",  "sigma_x", "sigma_y",
+                                              "block", "alpha", "method", "wsp",     "pov"};
 
 // Merges layers of image specs (later ones win), e.g. a rule's "a" and a case.
 json merged(std::initializer_list<const json*> layers) {
@@ -270,6 +270,16 @@ class Expander {
     real("sigma_y", s.sigma_y);
     real("alpha", s.alpha);
     real("wsp", s.wsp);
+    const JsonPlace method = spec.member("method");  // the estimator (docs/robust-estimator.md)
+    if (!method.missing()) {
+      const auto m = method.string();  // reports a non-string
+      if (m && (*m == "thesis" || *m == "robust")) {
+        s.method = parse_disparity_method(*m);
+      } else {
+        if (m) method.fail("must be \"thesis\" (the default) or \"robust\", got '" + *m + "'");
+        ok = false;
+      }
+    }
     const JsonPlace pov = spec.member("pov");
     if (!pov.missing()) {
       const bool pair = pov.array(2, 2).has_value();
@@ -312,6 +322,8 @@ class Expander {
     if (disparity) {
       if (s.block) put("block", "b", s.block, std::to_string(s.block));
       put("alpha", "a", s.alpha, id_number(s.alpha));
+      if (s.method != DisparityMethod::Thesis)
+        put("method", "m", disparity_method_name(s.method), disparity_method_name(s.method));
     }
     if (s.algorithm == Algorithm::DB) put("wsp", "wsp", s.wsp, id_number(s.wsp));
     if (blends) {
@@ -332,13 +344,14 @@ class Expander {
     PlanImage im{id, content_id, s, params, ""};
     // Everything that changes the pixels: the content as written, the full
     // settings and the presentation height.
-    const json key = {{"format", 1},
+    json key = {{"format", 1},
                       {"content", plan_.content(content_id).spec},
                       {"algorithm", algorithm_name(s.algorithm)},
                       {"settings",
                        {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
                         s.view.pov_row, s.view.pov_col, s.view.flip}},
                       {"height", plan_.image_height}};
+    if (s.method != DisparityMethod::Thesis) key["method"] = disparity_method_name(s.method);
     uint64_t h = 14695981039346656037ull;  // FNV-1a of the canonical JSON
     for (unsigned char c : key.dump()) h = (h ^ c) * 1099511628211ull;
     char hex[17];
