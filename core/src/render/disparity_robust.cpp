@@ -36,9 +36,15 @@ using Line = std::conditional_t<sizeof(Acc) == 4, int16_t, int64_t>;
 
 // sac[pos] += A[u][v][ch] * line[f][ch][pos + shift] over the block, f and
 // shift being (u, v) horizontally and (v, u) vertically. The hot loop of the
-// estimator, compiled for AVX2 too and chosen at run time.
+// estimator, compiled for AVX2 too and chosen at run time (GCC; clang 14, which
+// builds the sanitizer and fuzz builds, has no target_clones on templates).
+#if defined(__clang__)
+#define LFVIEW_AVX2_CLONES
+#else
+#define LFVIEW_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
 template <class T, class Acc>
-__attribute__((target_clones("avx2", "default"))) void accumulate_sac(const T* a,
+LFVIEW_AVX2_CLONES void accumulate_sac(const T* a,
                                                                       const Line<Acc>* line,
                                                                       Acc* sac, int B, int Cc,
                                                                       int extent, int positions,
