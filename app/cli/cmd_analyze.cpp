@@ -75,7 +75,8 @@ void run(const AnalyzeOptions& o) {
   const auto excluded = excluded_participants(o);
   for (const auto& [id, why] : excluded) {
     const size_t before = votes.votes.size();
-    std::erase_if(votes.votes, [&](const la::VoteRecord& v) { return v.participant == id; });
+    const std::string& who = id;  // clang 14 cannot capture a structured binding
+    std::erase_if(votes.votes, [&](const la::VoteRecord& v) { return v.participant == who; });
     if (votes.votes.size() == before)
       throw lf::InputError("--exclude " + id + ": no participant of that name in the votes files");
   }
