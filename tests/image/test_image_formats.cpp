@@ -12,27 +12,12 @@
 #include "lfview/image/image_io.hpp"
 #include "lfview/util/error.hpp"
 #include "support/run_command.hpp"
+#include "support/test_images.hpp"
+
+using lftest::random_image;
+using lftest::same;
 
 namespace {
-
-lf::Image random_image(int w, int h, int c, int bits, unsigned seed) {
-  std::mt19937 rng(seed);
-  lf::Image im(w, h, c, bits);
-  for (size_t i = 0; i < im.sample_count(); ++i)
-    if (bits == 16)
-      im.data16()[i] = uint16_t(rng());
-    else
-      im.data8()[i] = uint8_t(rng());
-  return im;
-}
-
-bool same(const lf::Image& a, const lf::Image& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels() ||
-      a.bits() != b.bits())
-    return false;
-  return a.bits() == 16 ? std::equal(a.data16(), a.data16() + a.sample_count(), b.data16())
-                        : std::equal(a.data8(), a.data8() + a.sample_count(), b.data8());
-}
 
 // The message of the InputError that loading `path` gives ("" if none).
 std::string load_error(const std::string& path, const lf::LoadOptions& o = {}) {

@@ -10,41 +10,10 @@
 #include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
 #include "support/run_command.hpp"
+#include "support/test_images.hpp"
 
-namespace {
-
-lf::Image random_image(int w, int h, int c, int bits, unsigned seed) {
-  std::mt19937 rng(seed);
-  lf::Image im(w, h, c, bits);
-  for (size_t i = 0; i < im.sample_count(); ++i)
-    if (bits == 16)
-      im.data16()[i] = uint16_t(rng());
-    else
-      im.data8()[i] = uint8_t(rng());
-  return im;
-}
-
-bool same(const lf::Image& a, const lf::Image& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels() ||
-      a.bits() != b.bits())
-    return false;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      for (int c = 0; c < a.channels(); ++c)
-        if (a.get(x, y, c) != b.get(x, y, c)) return false;
-  return true;
-}
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
-}  // namespace
+using lftest::random_image;
+using lftest::same;
 
 TEST_CASE("PNG round trip keeps 8- and 16-bit samples exactly, 1 to 4 channels") {
   const std::string dir = lftest::scratch_dir("png_round_trip");
@@ -81,18 +50,18 @@ TEST_CASE("JPEG, BMP and TGA load with their channel counts") {
 TEST_CASE("bad image files are InputErrors that name the file") {
   const std::string dir = lftest::scratch_dir("bad_files");
   lf::save_png(dir + "/good.png", random_image(40, 30, 3, 8, 1));
-  const std::string png = read_bytes(dir + "/good.png");
+  const std::string png = lftest::read_text(dir + "/good.png");
   REQUIRE(stbi_write_jpg((dir + "/good.jpg").c_str(), 40, 30, 3,
                          random_image(40, 30, 3, 8, 2).data8(), 90));
-  const std::string jpg = read_bytes(dir + "/good.jpg");
+  const std::string jpg = lftest::read_text(dir + "/good.jpg");
 
-  write_bytes(dir + "/truncated.png", png.substr(0, png.size() / 2));
-  write_bytes(dir + "/truncated.jpg", jpg.substr(0, jpg.size() * 2 / 3));
+  lftest::write_text(dir + "/truncated.png", png.substr(0, png.size() / 2));
+  lftest::write_text(dir + "/truncated.jpg", jpg.substr(0, jpg.size() * 2 / 3));
   std::string flipped = png;
   flipped[png.size() / 2] ^= 0x55;  // a corrupt byte inside the image data: the CRC fails
-  write_bytes(dir + "/corrupt.png", flipped);
-  write_bytes(dir + "/text.png", "this is not an image\n");
-  write_bytes(dir + "/empty.png", "");
+  lftest::write_text(dir + "/corrupt.png", flipped);
+  lftest::write_text(dir + "/text.png", "this is not an image\n");
+  lftest::write_text(dir + "/empty.png", "");
 
   for (const char* name :
        {"truncated.png", "truncated.jpg", "corrupt.png", "text.png", "empty.png", "missing.png"}) {
@@ -113,10 +82,10 @@ TEST_CASE("the pixel limit refuses a large image before allocating it") {
   CHECK_THROWS_AS(lf::load_image(dir + "/im.png", lf::LoadOptions{64 * 32 - 1}), lf::InputError);
   CHECK(lf::load_image(dir + "/im.png", lf::LoadOptions{64 * 32}).width() == 64);
   // A PNG header that claims 100000 x 100000 pixels: refused from the header alone.
-  std::string png = read_bytes(dir + "/im.png");
+  std::string png = lftest::read_text(dir + "/im.png");
   const unsigned char huge[8] = {0x00, 0x01, 0x86, 0xA0, 0x00, 0x01, 0x86, 0xA0};
   png.replace(16, 8, reinterpret_cast<const char*>(huge), 8);
-  write_bytes(dir + "/huge.png", png);
+  lftest::write_text(dir + "/huge.png", png);
   try {
     lf::load_image(dir + "/huge.png");
     FAIL("a 10^10-pixel header was accepted");
@@ -138,7 +107,7 @@ TEST_CASE("a failed save leaves no file behind") {
 TEST_CASE("saving follows no link planted in the folder and keeps the target's mode") {
   const std::string dir = lftest::scratch_dir("atomic_links");
   const std::string victim = dir + "/victim.txt";
-  write_bytes(victim, "keep");
+  lftest::write_text(victim, "keep");
   // The old code's temporary name for this process, for both writers.
   for (const std::string& name :
        {"x.png.tmp-" + std::to_string(getpid()), "m.csv.tmp-" + std::to_string(getpid())})
@@ -146,9 +115,9 @@ TEST_CASE("saving follows no link planted in the folder and keeps the target's m
   const lf::Image im = random_image(5, 3, 3, 8, 2);
   lf::save_png(dir + "/x.png", im);
   lf::save_text_atomically(dir + "/m.csv", "a,b\n");
-  CHECK(read_bytes(victim) == "keep");
+  CHECK(lftest::read_text(victim) == "keep");
   CHECK(same(lf::load_image(dir + "/x.png"), im));
-  CHECK(read_bytes(dir + "/m.csv") == "a,b\n");
+  CHECK(lftest::read_text(dir + "/m.csv") == "a,b\n");
 
   // Replacing a file keeps its permission bits.
   std::filesystem::permissions(dir + "/x.png", std::filesystem::perms(0640));

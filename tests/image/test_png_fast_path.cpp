@@ -17,6 +17,9 @@
 #include "lfview/image/image_io.hpp"
 #include "lfview/util/error.hpp"
 #include "support/run_command.hpp"
+#include "support/test_images.hpp"
+
+using lftest::same;
 
 namespace {
 
@@ -38,14 +41,6 @@ lf::Image test_image(int w, int h, int c, int bits, unsigned seed) {
           im.data8()[(size_t(y) * w + x) * c + k] = uint8_t(v);
       }
   return im;
-}
-
-bool same(const lf::Image& a, const lf::Image& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels() ||
-      a.bits() != b.bits())
-    return false;
-  return a.bits() == 16 ? std::equal(a.data16(), a.data16() + a.sample_count(), b.data16())
-                        : std::equal(a.data8(), a.data8() + a.sample_count(), b.data8());
 }
 
 std::string encode(const lf::Image& im, int level) {

@@ -10,6 +10,9 @@
 #include "lfview/image/image_io.hpp"
 #include "lfview/util/error.hpp"
 #include "support/run_command.hpp"
+#include "support/test_images.hpp"
+
+using lftest::same;
 
 namespace {
 
@@ -22,14 +25,6 @@ lf::Image random_image(int w, int h, int c, int bits, unsigned seed) {
     else
       im.data8()[i] = uint8_t(rng() % 5 + i % 200);
   return im;
-}
-
-bool same(const lf::Image& a, const lf::Image& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels() ||
-      a.bits() != b.bits())
-    return false;
-  return a.bits() == 16 ? std::equal(a.data16(), a.data16() + a.sample_count(), b.data16())
-                        : std::equal(a.data8(), a.data8() + a.sample_count(), b.data8());
 }
 
 enum class Layout { strips, tiles, planes };
