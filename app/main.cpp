@@ -15,8 +15,9 @@
 
 int main(int argc, char** argv) {
   lf::remove_temporaries_on_interrupt();  // an interrupted write leaves no temporary
-  CLI::App app{"lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
-               "Give FILE as 'demo' to use the embedded demo light field."};
+  CLI::App app{
+      "lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
+      "Give FILE as 'demo' to use the embedded demo light field."};
   app.set_help_all_flag("--help-all", "Print the help of every command.");
   app.set_version_flag("--version", "lfview " LFVIEW_VERSION, "Print the version and exit.");
   app.require_subcommand(0, 1);

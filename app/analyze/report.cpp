@@ -4,8 +4,8 @@
 #include <set>
 
 #include "analyze/report_sections.hpp"
-#include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp::report {
 

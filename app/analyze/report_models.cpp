@@ -103,9 +103,9 @@ void scheffe_part(Section& s, const ReportInput& in, int test) {
           "F tests, p and the yardstick: " + not_available_text(la::kMinScheffeParticipants) +
           ".\n\n";
     } else if (std::isfinite(r.yardstick_05)) {
-      s.markdown +=
-          "Yardstick (Tukey HSD on the main effects): Y(0.05) = " + format_number("%.4f", r.yardstick_05) +
-          ", Y(0.01) = " + format_number("%.4f", r.yardstick_01) + ".";
+      s.markdown += "Yardstick (Tukey HSD on the main effects): Y(0.05) = " +
+                    format_number("%.4f", r.yardstick_05) +
+                    ", Y(0.01) = " + format_number("%.4f", r.yardstick_01) + ".";
       std::string diff;
       for (size_t i = 0; i < u.conditions.size(); ++i)
         for (size_t j = i + 1; j < u.conditions.size(); ++j)

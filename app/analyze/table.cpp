@@ -13,7 +13,9 @@ std::string format_number(const char* fmt, double v) {
   return buf;
 }
 
-std::string test_prefix(int test) { return "t" + std::to_string(test + 1) + "-"; }
+std::string test_prefix(int test) {
+  return "t" + std::to_string(test + 1) + "-";
+}
 
 namespace {
 
@@ -92,8 +94,7 @@ std::string to_markdown(const Table& t) {
 
 std::string to_csv(const Table& t) {
   std::string s;
-  for (size_t i = 0; i < t.header.size(); ++i)
-    s += (i ? "," : "") + lf::csv_field(t.header[i]);
+  for (size_t i = 0; i < t.header.size(); ++i) s += (i ? "," : "") + lf::csv_field(t.header[i]);
   s += "\n";
   for (const auto& row : t.rows) {
     for (size_t i = 0; i < t.header.size(); ++i)

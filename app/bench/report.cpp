@@ -10,8 +10,8 @@
 #include "bench/bench.hpp"
 #include "bench/report_parts.hpp"
 #include "chart/chart.hpp"
-#include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp::bench {
 namespace {

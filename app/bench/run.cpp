@@ -11,10 +11,10 @@
 #include "bench/bench.hpp"
 #include "bench/probe.hpp"
 #include "bench/traffic.hpp"
-#include "lfview/util/error.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/measures.hpp"
 #include "lfview/render/reference.hpp"
+#include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lfapp::bench {
 
@@ -156,8 +156,8 @@ Report run_bench(const Options& o) {
         try {
           rep.estimates.push_back(run_estimator(se, synth, setting, o, map));
         } catch (const lf::InputError& e) {
-          rep.notes.push_back(se.name + " estimator " + setting.label() + ": skipped (" +
-                              e.what() + ")");
+          rep.notes.push_back(se.name + " estimator " + setting.label() + ": skipped (" + e.what() +
+                              ")");
           continue;
         }
         const EstimateRun& e = rep.estimates.back();

@@ -4,9 +4,9 @@
 #include <cstring>
 
 #include "bench/bench.hpp"
+#include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
-#include "lfview/render/reference.hpp"
 
 namespace lfapp::bench::stress {
 

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "bench/stress_harness.hpp"
-#include "lfview/util/format.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lfapp::bench::stress {
 namespace {

@@ -12,8 +12,8 @@
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/study/session.hpp"
-#include "lfview/util/csv.hpp"
 #include "lfview/util/atomic_file.hpp"
+#include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 
@@ -85,11 +85,13 @@ void run(const AnalyzeOptions& o) {
     session = read_session_map(o.session);
     const lf::Presentation pr = lf::load_session(o.session).presentation;
     if (pr.default_score)
-      presentation_note = "the scale started at " + std::to_string(*pr.default_score) +
-                          " for every pair (presentation.default_score), so a vote may not be a choice";
+      presentation_note =
+          "the scale started at " + std::to_string(*pr.default_score) +
+          " for every pair (presentation.default_score), so a vote may not be a choice";
     if (pr.min_view_ms > 0)
-      presentation_note += std::string(presentation_note.empty() ? "" : "; ") + "votes were possible after " +
-                           std::to_string(pr.min_view_ms) + " ms (presentation.min_view_ms)";
+      presentation_note += std::string(presentation_note.empty() ? "" : "; ") +
+                           "votes were possible after " + std::to_string(pr.min_view_ms) +
+                           " ms (presentation.min_view_ms)";
   }
   const la::Dataset data = la::build_dataset(votes.votes, o.session.empty() ? nullptr : &session);
   la::AnalysisOptions ao;
@@ -162,10 +164,12 @@ void register_analyze(CLI::App& app) {
           "Screening: a pwcmp outlier distance dist_L above this counts against a participant; "
           "default 1.5."),
       kPositive);
-  cmd->add_option("--exclude", o->exclude,
-                  "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
-  cmd->add_option("--exclude-file", o->exclude_file,
-                  "File of participants to leave out: one a line, then optionally why ('#' comments).")
+  cmd->add_option(
+      "--exclude", o->exclude,
+      "Participants to leave out, comma-separated (P03,P11); the report says who and why.");
+  cmd->add_option(
+         "--exclude-file", o->exclude_file,
+         "File of participants to leave out: one a line, then optionally why ('#' comments).")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");

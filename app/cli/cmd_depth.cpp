@@ -80,9 +80,9 @@ void register_depth(CLI::App& app) {
       try {
         lf::check_output_name(o->output);
       } catch (const lf::InputError&) {
-        throw lf::InputError("-o '" + o->output +
-                             "': the output must be .csv (the map) or a picture: " +
-                             kImageOutputHelp);
+        throw lf::InputError(
+            "-o '" + o->output +
+            "': the output must be .csv (the map) or a picture: " + kImageOutputHelp);
       }
     }
     if (o->raw && !png) throw lf::InputError("--raw: applies to a picture output only");
@@ -116,11 +116,12 @@ void register_depth(CLI::App& app) {
                                 ? "alpha " + lf::fmt_num(p.alpha)
                                 : std::string("robust");
     FILE* status = status_stream(o->output);
-    std::fprintf(status, "%s: %dx%d patch-size map (block %d, %s, PoV %d,%d), estimated in %.1f ms\n",
+    std::fprintf(status,
+                 "%s: %dx%d patch-size map (block %d, %s, PoV %d,%d), estimated in %.1f ms\n",
                  o->output.c_str(), k.rows, k.cols, p.block, how.c_str(), p.view.pov_row,
                  p.view.pov_col, ms);
-    std::fprintf(status, "min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max, s.mean,
-                s.median, s.mode, s.std);
+    std::fprintf(status, "min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max,
+                 s.mean, s.median, s.mode, s.std);
   });
 }
 

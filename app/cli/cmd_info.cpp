@@ -36,8 +36,8 @@ void register_info(CLI::App& app) {
     std::printf("size:        %d x %d pixels\n", lf.image.width(), lf.image.height());
     std::printf("channels:    %d\n", lf.image.channels());
     std::printf("bit depth:   %d\n", lf.image.bits());
-    std::printf("MI pitch:    %.4g x %.4g pixels (block %d x %d)\n", g.spec().pitch_x, g.spec().pitch_y,
-                g.mi_width(), g.mi_height());
+    std::printf("MI pitch:    %.4g x %.4g pixels (block %d x %d)\n", g.spec().pitch_x,
+                g.spec().pitch_y, g.mi_width(), g.mi_height());
     std::printf("grid origin: %.4g, %.4g\n", g.spec().origin_x, g.spec().origin_y);
     std::printf("grid:        %d rows x %d cols\n", g.rows(), g.cols());
     std::printf("unused:      %d px right, %d px bottom\n", g.margin_right(), g.margin_bottom());

@@ -37,9 +37,11 @@ struct RenderOptions {
 
 void register_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a light field to a 2D image with one of the thesis's algorithms.");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a light field to a 2D image with one of the thesis's algorithms.");
   add_light_field_options(cmd, o->lf);
-  cmd->add_option("--algo", o->algo, "Algorithm: av, ssp, sspb, dm or db. Default sspb.")->capture_default_str();
+  cmd->add_option("--algo", o->algo, "Algorithm: av, ssp, sspb, dm or db. Default sspb.")
+      ->capture_default_str();
   integer_in(
       cmd->add_option(
           "--ps", o->patch,
@@ -74,15 +76,17 @@ void register_render(CLI::App& app) {
                             "size times WSP, rounded "
                             "down to odd. Default 2."),
             {1, 64});
-  cmd->add_option("--kmap", o->kmap,
-                  "DM/DB: render from this patch-size map (CSV from `lfview depth`) instead of estimating; "
-                  "--block, --alpha and --max-disparity are then unused.");
+  cmd->add_option(
+      "--kmap", o->kmap,
+      "DM/DB: render from this patch-size map (CSV from `lfview depth`) instead of estimating; "
+      "--block, --alpha and --max-disparity are then unused.");
   integer_in(cmd->add_option("--max-disparity", o->max_disparity,
                              "DM/DB: search disparities 0..N only. Faster, but CHANGES the map "
                              "wherever the scene has larger "
                              "disparities. Default: every candidate (the spec)."),
              0, kMaxPixelSize);
-  cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")->check(CLI::IsMember({8, 16}));
+  cmd->add_option("--bits", o->bits, "Output bit depth, 8 or 16. Default: the input's.")
+      ->check(CLI::IsMember({8, 16}));
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
   cmd->add_option("-o,--output", o->output, std::string("Output image; ") + kImageOutputHelp + ".")
@@ -110,23 +114,27 @@ void register_render(CLI::App& app) {
                            ": the block size must be odd and >= 1");
     const bool all_in_focus = s.algorithm == lf::Algorithm::DM || s.algorithm == lf::Algorithm::DB;
     if (!o->kmap.empty() && !all_in_focus)
-      throw lf::InputError("--kmap '" + o->kmap + "': a patch-size map applies to --algo dm and db only");
+      throw lf::InputError("--kmap '" + o->kmap +
+                           "': a patch-size map applies to --algo dm and db only");
     if (!o->kmap.empty()) {
       s.disparity = std::make_shared<const lf::DisparityMap>(lf::load_disparity_csv(o->kmap));
       if (s.disparity->rows != lf.grid.rows() || s.disparity->cols != lf.grid.cols())
-        throw lf::InputError("--kmap '" + o->kmap + "': the map is " + std::to_string(s.disparity->rows) + "x" +
-                             std::to_string(s.disparity->cols) + " (rows x cols) but the grid has " +
-                             std::to_string(lf.grid.rows()) + "x" + std::to_string(lf.grid.cols()) +
-                             " micro images");
+        throw lf::InputError("--kmap '" + o->kmap + "': the map is " +
+                             std::to_string(s.disparity->rows) + "x" +
+                             std::to_string(s.disparity->cols) +
+                             " (rows x cols) but the grid has " + std::to_string(lf.grid.rows()) +
+                             "x" + std::to_string(lf.grid.cols()) + " micro images");
     }
     const auto t0 = std::chrono::steady_clock::now();
     const lf::ImageF out =
         lf::render(lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const int bits = o->bits ? o->bits : lf.image.bits();
     lf::save_image(o->output, lf::quantize(out, bits), lf::SaveOptions{o->png_level});
-    std::fprintf(lfapp::status_stream(o->output), "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(), o->algo.c_str(),
-                out.width, out.height, out.channels, bits, ms);
+    std::fprintf(lfapp::status_stream(o->output),
+                 "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(),
+                 o->algo.c_str(), out.width, out.height, out.channels, bits, ms);
   });
 }
 

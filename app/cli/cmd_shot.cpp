@@ -139,7 +139,7 @@ void register_shot(CLI::App& app) {
     const lf::CompareResult r = lf::compare_images(shot, ref, o->tolerance);
     if (r.pass) {
       std::fprintf(status, "%s: matches %s (%s)\n", o->output.c_str(), o->reference.c_str(),
-                  r.summary().c_str());
+                   r.summary().c_str());
       return;
     }
     if (!r.same_shape) {

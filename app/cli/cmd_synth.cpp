@@ -100,7 +100,8 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
 // same extension); "-" is refused: several files go beside the lenslet image.
 std::string stem(const std::string& path) {
   if (path == "-")
-    throw lf::InputError("-o -: synth writes several files beside its lenslet image; give a file name");
+    throw lf::InputError(
+        "-o -: synth writes several files beside its lenslet image; give a file name");
   lf::check_output_name(path);
   return std::filesystem::path(path).replace_extension().string();
 }
@@ -175,7 +176,8 @@ void register_synth(CLI::App& app) {
     if (o->output.empty()) throw lf::InputError("-o is required: the lenslet PNG to write");
     const std::string base = stem(o->output);
     lf::require_output_file("-o", o->output);
-    const std::string gt_path = base + "-gt" + std::filesystem::path(o->output).extension().string();
+    const std::string gt_path =
+        base + "-gt" + std::filesystem::path(o->output).extension().string();
     const lf::SaveOptions save{o->png_level};
     const lf::synth::Scene scene = resolve_scene(*o);
     const int scale = o->scale > 0 ? o->scale : lf::synth::max_patch(scene);

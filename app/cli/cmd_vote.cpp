@@ -47,21 +47,27 @@ void print_schedule(const lf::PreparedVote& p) {
 
 void parse_size(const std::string& text, int& w, int& h) {
   char x = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 || w > 8192 || h > 8192)
-    throw lf::InputError("--size " + text + ": expected WxH with 320x240 <= WxH <= 8192x8192, e.g. 1920x1080");
+  if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 ||
+      w > 8192 || h > 8192)
+    throw lf::InputError("--size " + text +
+                         ": expected WxH with 320x240 <= WxH <= 8192x8192, e.g. 1920x1080");
 }
 
 }  // namespace
 
 void register_vote(CLI::App& app) {
   auto o = std::make_shared<VoteOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "vote", "Run a paired-comparison test session full screen: pairs side by side, the seven-level scale, a gray "
-              "pause after each vote, every vote saved to disk at once. Leave with " +
-                  std::string(vote::kQuitChord) + ".");
-  cmd->add_option("SESSION", o->session, "Session file (JSON, see docs/session-format.md).")->required();
+  CLI::App* cmd =
+      app.add_subcommand("vote",
+                         "Run a paired-comparison test session full screen: pairs side by side, "
+                         "the seven-level scale, a gray "
+                         "pause after each vote, every vote saved to disk at once. Leave with " +
+                             std::string(vote::kQuitChord) + ".");
+  cmd->add_option("SESSION", o->session, "Session file (JSON, see docs/session-format.md).")
+      ->required();
   cmd->add_option("--participant", o->participant,
-                  "Participant ID (letters, digits, _ - .). Default: the first of P001, P002, ... not yet in the "
+                  "Participant ID (letters, digits, _ - .). Default: the first of P001, P002, ... "
+                  "not yet in the "
                   "votes file. The same ID resumes after its last recorded vote.");
   integer_in(cmd->add_option("--version", o->version,
                              "Test version (thesis table 8). Default: the participant's recorded "
@@ -69,9 +75,11 @@ void register_vote(CLI::App& app) {
                              "for new participants."),
              1, 1000000);
   cmd->add_option("--votes", o->votes,
-                  "Votes file (CSV) to append to; created with its header if missing. Default SESSION-votes.csv "
+                  "Votes file (CSV) to append to; created with its header if missing. Default "
+                  "SESSION-votes.csv "
                   "beside the session file.");
-  cmd->add_flag("--windowed", o->windowed, "Run in a window instead of full screen (for trying a session out).");
+  cmd->add_flag("--windowed", o->windowed,
+                "Run in a window instead of full screen (for trying a session out).");
   integer_in(
       cmd->add_option(
           "--interstitial-ms", o->interstitial_ms,
@@ -79,13 +87,16 @@ void register_vote(CLI::App& app) {
           "presentation.interstitial_ms, or 500."),
       0, 10000);
   cmd->add_option("--script", o->script,
-                  "Run headless (OSMesa) with input from this script file and a simulated clock, printing every "
+                  "Run headless (OSMesa) with input from this script file and a simulated clock, "
+                  "printing every "
                   "state change; for tests and dry runs (commands in app/vote/vote_script.hpp).");
   cmd->add_option("--size", o->size,
-                  "Screen size WxH of a --script run (default 1920x1080), or the window's with --windowed (default "
+                  "Screen size WxH of a --script run (default 1920x1080), or the window's with "
+                  "--windowed (default "
                   "1280x800).");
   cmd->add_flag("--print-schedule", o->print_schedule,
-                "Check everything, print the participant's presentation order as CSV and exit (creates no file).");
+                "Check everything, print the participant's presentation order as CSV and exit "
+                "(creates no file).");
   cmd->callback([o] {
     lf::require_input_file("SESSION", o->session);
     if (!o->script.empty()) lf::require_input_file("--script", o->script);
@@ -101,7 +112,8 @@ void register_vote(CLI::App& app) {
     else if (o->windowed)
       run.width = 1280, run.height = 800;
     if (o->interstitial_ms != -1 && (o->interstitial_ms < 0 || o->interstitial_ms > 10000))
-      throw lf::InputError("--interstitial-ms " + std::to_string(o->interstitial_ms) + ": expected 0..10000");
+      throw lf::InputError("--interstitial-ms " + std::to_string(o->interstitial_ms) +
+                           ": expected 0..10000");
     run.windowed = o->windowed;
     run.script = o->script;
     if (!run.script.empty()) {
@@ -119,15 +131,18 @@ void register_vote(CLI::App& app) {
     }
     // A file-size limit must make write() fail (EFBIG), not kill the process.
     std::signal(SIGXFSZ, SIG_IGN);
-    lf::PreparedVote prepared = lf::prepare_vote(req);  // every check happens here, before any screen
+    lf::PreparedVote prepared =
+        lf::prepare_vote(req);  // every check happens here, before any screen
     if (prepared.votes && !prepared.votes->repair_note().empty())
       std::fprintf(stderr, "lfview vote: %s\n", prepared.votes->repair_note().c_str());
-    run.interstitial_ms = o->interstitial_ms >= 0 ? o->interstitial_ms : prepared.session->presentation.interstitial_ms;
+    run.interstitial_ms = o->interstitial_ms >= 0 ? o->interstitial_ms
+                                                  : prepared.session->presentation.interstitial_ms;
     if (o->print_schedule) {
       print_schedule(prepared);
       return;
     }
-    const int status = run.script.empty() ? vote::run_kiosk(prepared, run) : vote::run_script(prepared, run);
+    const int status =
+        run.script.empty() ? vote::run_kiosk(prepared, run) : vote::run_script(prepared, run);
     if (status != 0) {  // an unsaved vote: already reported on stderr
       std::fflush(nullptr);
       std::exit(status);

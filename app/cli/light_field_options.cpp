@@ -12,12 +12,15 @@
 namespace lfapp {
 
 void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view) {
-  cmd->add_option("FILE", o.file, "Lenslet image (PNG 8/16-bit, JPEG, BMP, TGA), or 'demo' for the embedded one.")
+  cmd->add_option("FILE", o.file,
+                  "Lenslet image (PNG 8/16-bit, JPEG, BMP, TGA), or 'demo' for the embedded one.")
       ->required();
-  cmd->add_option("--mi", o.mi,
-                  "Micro-image pitch in pixels, P or PxQ (x by y), fractional allowed (74.5x74.47). "
-                  "Required for files; the demo's is 37.");
-  cmd->add_option("--offset", o.offset, "Grid origin X,Y in pixels: top-left of MI (0,0), >= 0. Default 0,0.")
+  cmd->add_option(
+      "--mi", o.mi,
+      "Micro-image pitch in pixels, P or PxQ (x by y), fractional allowed (74.5x74.47). "
+      "Required for files; the demo's is 37.");
+  cmd->add_option("--offset", o.offset,
+                  "Grid origin X,Y in pixels: top-left of MI (0,0), >= 0. Default 0,0.")
       ->delimiter(',')
       ->expected(2);
   integer_in(cmd->add_option("--max-pixels", o.max_pixels,
@@ -31,7 +34,8 @@ void add_light_field_options(CLI::App* cmd, LightFieldOptions& o, bool with_view
              -kMaxPixelSize, kMaxPixelSize)
       ->delimiter(',')
       ->expected(2);
-  cmd->add_flag("--flip", o.flip, "Rotate every patch by 180 degrees (Keplerian cameras). Default off.");
+  cmd->add_flag("--flip", o.flip,
+                "Rotate every patch by 180 degrees (Keplerian cameras). Default off.");
 }
 
 void parse_pitch(const std::string& text, double& px, double& py) {
@@ -62,7 +66,9 @@ lf::LightField open_light_field(const LightFieldOptions& o) {
     spec = lf.grid.spec();
   } else {
     lf::require_input_file("FILE", o.file);
-    if (o.mi.empty()) throw lf::InputError("--mi is required for '" + o.file + "': the micro-image pitch in pixels (P or PxQ)");
+    if (o.mi.empty())
+      throw lf::InputError("--mi is required for '" + o.file +
+                           "': the micro-image pitch in pixels (P or PxQ)");
     lf.image = lf::load_image(o.file, lf::LoadOptions{o.max_pixels});
   }
   if (!o.mi.empty()) parse_pitch(o.mi, spec.pitch_x, spec.pitch_y);

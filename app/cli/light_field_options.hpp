@@ -2,7 +2,6 @@
 // The options every command that reads a light field shares:
 // FILE (or 'demo'), --mi, --offset, --pov, --flip, --max-pixels.
 #include <CLI/CLI.hpp>
-
 #include <string>
 #include <vector>
 
@@ -12,9 +11,9 @@ namespace lfapp {
 
 struct LightFieldOptions {
   std::string file;
-  std::string mi;               // "74", "74.5" or "74.56x74.47"; required unless FILE is demo
-  std::vector<double> offset;   // grid origin x,y
-  std::vector<int> pov;         // PoV offsets row,col
+  std::string mi;              // "74", "74.5" or "74.56x74.47"; required unless FILE is demo
+  std::vector<double> offset;  // grid origin x,y
+  std::vector<int> pov;        // PoV offsets row,col
   bool flip = false;
   unsigned long long max_pixels = 1ull << 28;
 };

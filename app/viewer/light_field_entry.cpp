@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "cli/light_field_options.hpp"
-#include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "lfview/synth/demo.hpp"
 #include "lfview/render/geometry.hpp"
+#include "lfview/synth/demo.hpp"
 #include "viewer/tabs.hpp"
 
 namespace lfapp {

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "lfview/util/error.hpp"
 #include "lfview/render/param_ranges.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lfapp {
 namespace {

@@ -16,12 +16,12 @@ namespace {
 // Words each command takes: {min, max}.
 const std::map<std::string, std::pair<int, int>>& arity() {
   static const std::map<std::string, std::pair<int, int>> a = {
-      {"open", {1, 2}},   {"select", {1, 1}},  {"tab", {1, 1}},   {"set", {2, 2}},
-      {"grid", {1, 1}},   {"compare", {1, 2}}, {"depth", {1, 1}}, {"fullscreen", {1, 1}}, {"confidence", {1, 1}},
-      {"fit", {0, 0}},    {"zoom", {1, 1}},    {"pan", {2, 2}},   {"hover", {2, 2}},
-      {"wheel", {1, 1}},  {"drag", {2, 2}},    {"click", {0, 0}}, {"key", {1, 1}},
-      {"frames", {1, 1}}, {"wait", {0, 0}},    {"save", {1, 1}},  {"time-change", {2, 2}},
-      {"quit", {0, 0}}};
+      {"open", {1, 2}},        {"select", {1, 1}},  {"tab", {1, 1}},   {"set", {2, 2}},
+      {"grid", {1, 1}},        {"compare", {1, 2}}, {"depth", {1, 1}}, {"fullscreen", {1, 1}},
+      {"confidence", {1, 1}},  {"fit", {0, 0}},     {"zoom", {1, 1}},  {"pan", {2, 2}},
+      {"hover", {2, 2}},       {"wheel", {1, 1}},   {"drag", {2, 2}},  {"click", {0, 0}},
+      {"key", {1, 1}},         {"frames", {1, 1}},  {"wait", {0, 0}},  {"save", {1, 1}},
+      {"time-change", {2, 2}}, {"quit", {0, 0}}};
   return a;
 }
 

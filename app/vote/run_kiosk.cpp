@@ -24,7 +24,8 @@ int run_kiosk(lf::PreparedVote& prepared, const RunOptions& o) {
   int fw = 0, fh = 0;
   window.framebuffer_size(fw, fh);
   lf::SystemClock clock;
-  VoteApp app(prepared, clock, {fw, fh, prepared.session->presentation.image_height}, o.interstitial_ms, nullptr);
+  VoteApp app(prepared, clock, {fw, fh, prepared.session->presentation.image_height},
+              o.interstitial_ms, nullptr);
   std::printf(
       "lfview vote: participant %s, version %d, starts at pair %s; votes go to %s; %s quits\n",
       prepared.participant.c_str(), prepared.version,
@@ -35,23 +36,28 @@ int run_kiosk(lf::PreparedVote& prepared, const RunOptions& o) {
   bool first_frame = true;
   lfgl::WindowLoopOptions loop;
   for (float& c : loop.clear_rgb) c = kMidGray / 255.f;
-  lfgl::run_window_loop(window, driver, [&] {
-    app.frame();
-    // A kiosk closes only on the chord; a window may also be closed.
-    if (!o.windowed) glfwSetWindowShouldClose(window.handle(), GLFW_FALSE);
-    const bool gray = app.kiosk().state() == lf::KioskState::Interstitial;
-    glfwSetInputMode(window.handle(), GLFW_CURSOR, gray ? GLFW_CURSOR_HIDDEN : GLFW_CURSOR_NORMAL);
-    lfgl::FrameRequest r;
-    r.close = app.quit_requested();
-    if (auto d = app.next_deadline()) r.wake_after_s = std::max<double>(0, double(*d - clock.now_ms()) / 1000.0);
-    if (app.waiting_for_decode()) r.wake_after_s = 0.005;
-    if (first_frame) {
-      std::printf("lfview vote: window ready, %dx%d\n", fw, fh);
-      std::fflush(stdout);
-      first_frame = false;
-    }
-    return r;
-  }, loop);
+  lfgl::run_window_loop(
+      window, driver,
+      [&] {
+        app.frame();
+        // A kiosk closes only on the chord; a window may also be closed.
+        if (!o.windowed) glfwSetWindowShouldClose(window.handle(), GLFW_FALSE);
+        const bool gray = app.kiosk().state() == lf::KioskState::Interstitial;
+        glfwSetInputMode(window.handle(), GLFW_CURSOR,
+                         gray ? GLFW_CURSOR_HIDDEN : GLFW_CURSOR_NORMAL);
+        lfgl::FrameRequest r;
+        r.close = app.quit_requested();
+        if (auto d = app.next_deadline())
+          r.wake_after_s = std::max<double>(0, double(*d - clock.now_ms()) / 1000.0);
+        if (app.waiting_for_decode()) r.wake_after_s = 0.005;
+        if (first_frame) {
+          std::printf("lfview vote: window ready, %dx%d\n", fw, fh);
+          std::fflush(stdout);
+          first_frame = false;
+        }
+        return r;
+      },
+      loop);
   return finish(prepared, app.votes_saved());
 }
 

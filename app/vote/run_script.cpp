@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "gl/headless_session.hpp"
-#include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/error.hpp"
 #include "vote/vote_app.hpp"
 #include "vote/vote_runners.hpp"
 #include "vote/vote_script.hpp"
@@ -54,7 +54,8 @@ class ScriptRunner {
   void click(const std::string& widget, const ScriptStep& s, const std::string& source) {
     auto it = seen_.find(widget);
     if (it == seen_.end())
-      throw lf::InputError(source + ":" + std::to_string(s.line) + ": no '" + widget + "' has been on the screen yet");
+      throw lf::InputError(source + ":" + std::to_string(s.line) + ": no '" + widget +
+                           "' has been on the screen yet");
     // Where it is (or was: a click on the gray interstitial must do nothing).
     mouse_x_ = float(it->second.x + it->second.width / 2);
     mouse_y_ = float(it->second.y + it->second.height / 2);
@@ -84,7 +85,9 @@ class ScriptRunner {
       case K::Key:
         for (const KeyPress& k : s.keys) press(k);
         break;
-      case K::Click: click(s.text, s, source); break;
+      case K::Click:
+        click(s.text, s, source);
+        break;
       case K::Vote: {
         KeyPress digit, enter;
         parse_key(std::to_string(s.number - lf::kMinScore + 1), digit);
@@ -93,7 +96,9 @@ class ScriptRunner {
         press(enter);
         break;
       }
-      case K::Wait: wait(s.number); break;
+      case K::Wait:
+        wait(s.number);
+        break;
       case K::Shot: {
         const lf::Image shot = session_.settle([this] { app_.frame(); });
         // A screenshot is the test's, not the session's: an fsize-limit must not stop it.
@@ -119,7 +124,8 @@ class ScriptRunner {
         getrlimit(RLIMIT_FSIZE, &r);
         r.rlim_cur = s.number < 0 ? r.rlim_max : rlim_t(s.number);
         if (setrlimit(RLIMIT_FSIZE, &r) != 0)
-          throw lf::InputError(source + ":" + std::to_string(s.line) + ": cannot set the file size limit");
+          throw lf::InputError(source + ":" + std::to_string(s.line) +
+                               ": cannot set the file size limit");
         break;
       }
     }
@@ -147,13 +153,15 @@ int finish(const lf::PreparedVote& p, int votes_saved) {
   std::printf("%d votes saved in this run to %s\n", votes_saved, p.votes_path.c_str());
   if (p.votes && p.votes->pending()) {
     // The file ends at its last saved vote when the failed write was cut back.
-    std::fprintf(stderr,
-                 "lfview vote: a vote could not be saved (%s); %s ends %s; here is the unsaved row, to "
-                 "add at its end by hand once the disk has room (or start the session again: it "
-                 "resumes at this vote):\n%s",
-                 p.votes->error().c_str(), p.votes_path.c_str(),
-                 p.votes->ends_clean() ? "with the last saved vote" : "in part of this row (cut it off first)",
-                 p.votes->pending_text().c_str());
+    std::fprintf(
+        stderr,
+        "lfview vote: a vote could not be saved (%s); %s ends %s; here is the unsaved row, to "
+        "add at its end by hand once the disk has room (or start the session again: it "
+        "resumes at this vote):\n%s",
+        p.votes->error().c_str(), p.votes_path.c_str(),
+        p.votes->ends_clean() ? "with the last saved vote"
+                              : "in part of this row (cut it off first)",
+        p.votes->pending_text().c_str());
     return 1;
   }
   return 0;

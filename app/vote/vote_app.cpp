@@ -69,7 +69,8 @@ void VoteApp::on_change() {
     std::fflush(trace_);
     return;
   }
-  std::fprintf(trace_, "t=%lld state=%s", (long long)clock_.now_ms(), lf::state_name(k.state()).c_str());
+  std::fprintf(trace_, "t=%lld state=%s", (long long)clock_.now_ms(),
+               lf::state_name(k.state()).c_str());
   if (const lf::Trial* t = k.current()) {
     std::fprintf(trace_, " trial=%s pair=%s order=%s", t->label.c_str(), t->pair_id.c_str(),
                  lf::order_name(t->order).c_str());
@@ -78,7 +79,8 @@ void VoteApp::on_change() {
                    textures_for_ == k.index() ? "yes" : "no",
                    lf::trial_progress(k.schedule(), k.index()).c_str(),
                    k.has_choice() ? std::to_string(k.score()).c_str() : "none");
-    if (k.state() == lf::KioskState::SaveFailed) std::fprintf(trace_, " error=\"%s\"", k.save_error().c_str());
+    if (k.state() == lf::KioskState::SaveFailed)
+      std::fprintf(trace_, " error=\"%s\"", k.save_error().c_str());
   }
   if (k.state() == lf::KioskState::Interstitial) std::fprintf(trace_, " saved=%d", votes_saved_);
   std::fprintf(trace_, "\n");
@@ -86,13 +88,15 @@ void VoteApp::on_change() {
 }
 
 void VoteApp::handle_keys() {
-  static const int keys[] = {GLFW_KEY_1,     GLFW_KEY_2,     GLFW_KEY_3,     GLFW_KEY_4,     GLFW_KEY_5,
-                             GLFW_KEY_6,     GLFW_KEY_7,     GLFW_KEY_KP_1,  GLFW_KEY_KP_2,  GLFW_KEY_KP_3,
-                             GLFW_KEY_KP_4,  GLFW_KEY_KP_5,  GLFW_KEY_KP_6,  GLFW_KEY_KP_7,  GLFW_KEY_LEFT,
-                             GLFW_KEY_RIGHT, GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER, GLFW_KEY_Q};
+  static const int keys[] = {GLFW_KEY_1,     GLFW_KEY_2,        GLFW_KEY_3,    GLFW_KEY_4,
+                             GLFW_KEY_5,     GLFW_KEY_6,        GLFW_KEY_7,    GLFW_KEY_KP_1,
+                             GLFW_KEY_KP_2,  GLFW_KEY_KP_3,     GLFW_KEY_KP_4, GLFW_KEY_KP_5,
+                             GLFW_KEY_KP_6,  GLFW_KEY_KP_7,     GLFW_KEY_LEFT, GLFW_KEY_RIGHT,
+                             GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER, GLFW_KEY_Q};
   const ImGuiIO& io = ImGui::GetIO();
   for (int key : keys) {
-    if (!ImGui::IsKeyPressed(key, /*repeat=*/key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT)) continue;
+    if (!ImGui::IsKeyPressed(key, /*repeat=*/key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))
+      continue;
     const Command c = command_for_key({key, io.KeyCtrl, io.KeyShift, io.KeyAlt}, kiosk_.state());
     if (c.action == Action::Quit)
       quit_ = true;
@@ -121,7 +125,9 @@ void VoteApp::prepare_textures() {
 
 void VoteApp::wait_for_decode() {
   const size_t next = kiosk_.upcoming();
-  if (kiosk_.current() || next >= kiosk_.schedule().size() || next == textures_for_ || !prefetch_.requested(next)) return;
+  if (kiosk_.current() || next >= kiosk_.schedule().size() || next == textures_for_ ||
+      !prefetch_.requested(next))
+    return;
   while (!prefetch_.ready(next)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
@@ -135,14 +141,22 @@ void VoteApp::frame() {
   ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(0, 0), io.DisplaySize,
                                                 IM_COL32(kMidGray, kMidGray, kMidGray, 255));
   switch (kiosk_.state()) {
-    case lf::KioskState::Start: draw_start(); break;
-    case lf::KioskState::Trial:
-    case lf::KioskState::SaveFailed: draw_pair(); break;
-    case lf::KioskState::Interstitial: break;  // uniform mid-gray, nothing else
-    case lf::KioskState::TrainingDone:
-      draw_message("The practice is over", "The test begins now. It works in the same way.", "Continue", "continue");
+    case lf::KioskState::Start:
+      draw_start();
       break;
-    case lf::KioskState::End: draw_end(); break;
+    case lf::KioskState::Trial:
+    case lf::KioskState::SaveFailed:
+      draw_pair();
+      break;
+    case lf::KioskState::Interstitial:
+      break;  // uniform mid-gray, nothing else
+    case lf::KioskState::TrainingDone:
+      draw_message("The practice is over", "The test begins now. It works in the same way.",
+                   "Continue", "continue");
+      break;
+    case lf::KioskState::End:
+      draw_end();
+      break;
   }
   // A click on Vote lands while the pair is being drawn: cover this frame
   // too, so the screen turns gray on the frame of the vote.

@@ -20,8 +20,8 @@ class VoteApp {
  public:
   // `prepared` must have its votes file open; `trace` (may be null) gets one
   // line per state change, for scripted runs.
-  VoteApp(lf::PreparedVote& prepared, const lf::Clock& clock, const lf::ScreenGeometry& screen, int interstitial_ms,
-          std::FILE* trace);
+  VoteApp(lf::PreparedVote& prepared, const lf::Clock& clock, const lf::ScreenGeometry& screen,
+          int interstitial_ms, std::FILE* trace);
 
   // One frame's UI, between ImGuiDriver::begin_frame and end_frame.
   void frame();
@@ -52,7 +52,8 @@ class VoteApp {
   void draw_pair();
   void draw_scale(float top);
   void draw_save_failed(float top);
-  void draw_message(const char* title, const std::string& text, const char* button, const char* widget);
+  void draw_message(const char* title, const std::string& text, const char* button,
+                    const char* widget);
   void draw_end();
   void remember(const std::string& name);
 
@@ -66,7 +67,7 @@ class VoteApp {
   lfgl::GlTexture left_, right_;
   size_t textures_for_ = size_t(-1);  // trial index of the uploaded pair
   bool waiting_for_decode_ = false;
-  lf::KioskState last_state_ = lf::KioskState::Start;  // for the trace
+  lf::KioskState last_state_ = lf::KioskState::Start;        // for the trace
   lf::KioskState last_error_state_ = lf::KioskState::Start;  // for the terminal's save-failure line
   bool quit_ = false;
   int votes_saved_ = 0;

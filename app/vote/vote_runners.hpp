@@ -14,8 +14,8 @@ struct RunOptions {
   int interstitial_ms = 500;
   int width = 1920, height = 1080;  // headless screen, or the window when windowed
   bool windowed = false;
-  std::string script;  // headless when set
-  std::vector<ScriptStep> steps;  // the script, parsed before anything else
+  std::string script;                      // headless when set
+  std::vector<ScriptStep> steps;           // the script, parsed before anything else
   std::shared_ptr<ScriptedFaults> faults;  // the votes file's calls in a scripted run
 };
 

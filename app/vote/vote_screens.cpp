@@ -11,10 +11,11 @@
 namespace lfapp::vote {
 namespace {
 
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
-                                         ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                         ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoFocusOnAppearing |
-                                         ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
+    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav |
+    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoScrollbar |
+    ImGuiWindowFlags_NoScrollWithMouse;
 
 // A window over the rectangle, for laying widgets out.
 bool begin_panel(const char* id, ImVec2 pos, ImVec2 size) {
@@ -35,7 +36,9 @@ void wrapped_text(const std::string& text, float width) {
   ImGui::PopTextWrapPos();
 }
 
-std::string signed_score(int s) { return s > 0 ? "+" + std::to_string(s) : std::to_string(s); }
+std::string signed_score(int s) {
+  return s > 0 ? "+" + std::to_string(s) : std::to_string(s);
+}
 
 }  // namespace
 
@@ -45,26 +48,31 @@ void VoteApp::draw_start() {
   const float width = std::min(d.x - 80 * scale, 1200 * scale);
   const lf::Session& s = *prepared_.session;
   const auto& sched = kiosk_.schedule();
-  const size_t training = size_t(std::count_if(sched.begin(), sched.end(), [](auto& t) { return t.training; }));
+  const size_t training =
+      size_t(std::count_if(sched.begin(), sched.end(), [](auto& t) { return t.training; }));
   begin_panel("start", ImVec2((d.x - width) / 2, 110 * scale), ImVec2(width, d.y - 110 * scale));
   ImGui::PushFont(fonts_.large);
   centered_text("Picture quality test", width);
   ImGui::PopFont();
   ImGui::Dummy(ImVec2(0, 10 * scale));
-  centered_text("Participant " + prepared_.participant + "   \xc2\xb7   Test version " + std::to_string(prepared_.version),
+  centered_text("Participant " + prepared_.participant + "   \xc2\xb7   Test version " +
+                    std::to_string(prepared_.version),
                 width);
   if (prepared_.first > 0)
     centered_text("Welcome back: the test continues with pair " +
                       lf::trial_progress(sched, prepared_.first) + ".",
                   width);
   ImGui::Dummy(ImVec2(0, 30 * scale));
-  wrapped_text("You will see two pictures of the same scene side by side. Compare the RIGHT picture with the LEFT "
-               "one and rate it on this scale:",
-               width);
+  wrapped_text(
+      "You will see two pictures of the same scene side by side. Compare the RIGHT picture with "
+      "the LEFT "
+      "one and rate it on this scale:",
+      width);
   ImGui::Dummy(ImVec2(0, 6 * scale));
   for (int v = lf::kMinScore; v <= lf::kMaxScore; ++v) {
     ImGui::SetCursorPosX(width * 0.3f);
-    ImGui::Text("%s  (key %d)", (signed_score(v) + "  " + lf::score_label(v)).c_str(), v - lf::kMinScore + 1);
+    ImGui::Text("%s  (key %d)", (signed_score(v) + "  " + lf::score_label(v)).c_str(),
+                v - lf::kMinScore + 1);
   }
   ImGui::Dummy(ImVec2(0, 6 * scale));
   wrapped_text(
@@ -94,8 +102,9 @@ void VoteApp::draw_start() {
       std::to_string(training) + " practice)  \xc2\xb7  shuffle seed " + seed +
       "  \xc2\xb7  operator: " + kQuitChord + " quits (the votes file is named on the terminal)";
   const ImVec2 size = ImGui::CalcTextSize(info.c_str());
-  ImGui::GetForegroundDrawList()->AddText(ImVec2(std::max(0.f, (d.x - size.x) / 2), d.y - size.y - 16 * scale),
-                                          IM_COL32(30, 30, 30, 255), info.c_str());
+  ImGui::GetForegroundDrawList()->AddText(
+      ImVec2(std::max(0.f, (d.x - size.x) / 2), d.y - size.y - 16 * scale),
+      IM_COL32(30, 30, 30, 255), info.c_str());
   ImGui::PopFont();
 }
 
@@ -108,7 +117,8 @@ void VoteApp::draw_pair() {
       left_.width(), left_.height(), right_.width(), right_.height(), screen_.gap);
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
   auto image = [&](const lfgl::GlTexture& t, const lf::PixelRect& r) {
-    bg->AddImage(t.id(), ImVec2(float(r.x), float(r.y)), ImVec2(float(r.x + r.width), float(r.y + r.height)));
+    bg->AddImage(t.id(), ImVec2(float(r.x), float(r.y)),
+                 ImVec2(float(r.x + r.width), float(r.y + r.height)));
   };
   image(left_, L.left);
   image(right_, L.right);
@@ -117,8 +127,9 @@ void VoteApp::draw_pair() {
     const std::string label =
         "Practice pair " + lf::trial_progress(kiosk_.schedule(), kiosk_.index());
     const ImVec2 size = ImGui::CalcTextSize(label.c_str());
-    ImGui::GetForegroundDrawList()->AddText(ImVec2((d.x - size.x) / 2, std::max(4.f, L.left.y - size.y - 8 * scale)),
-                                            IM_COL32(10, 10, 10, 255), label.c_str());
+    ImGui::GetForegroundDrawList()->AddText(
+        ImVec2((d.x - size.x) / 2, std::max(4.f, L.left.y - size.y - 8 * scale)),
+        IM_COL32(10, 10, 10, 255), label.c_str());
   }
   const float top = d.y - float(screen_.panel_height);
   if (kiosk_.state() == lf::KioskState::SaveFailed)
@@ -142,7 +153,8 @@ void VoteApp::draw_scale(float top) {
   for (int v = lf::kMinScore; v <= lf::kMaxScore; ++v) {
     const bool selected = kiosk_.has_choice() && kiosk_.score() == v;
     ImGui::SetCursorPos(ImVec2((d.x - total) / 2 + float(v - lf::kMinScore) * (cell + gap), y));
-    ImGui::PushStyleColor(ImGuiCol_Button, selected ? ImVec4(0.96f, 0.96f, 0.96f, 1) : ImVec4(0.58f, 0.58f, 0.58f, 1));
+    ImGui::PushStyleColor(ImGuiCol_Button, selected ? ImVec4(0.96f, 0.96f, 0.96f, 1)
+                                                    : ImVec4(0.58f, 0.58f, 0.58f, 1));
     ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, selected ? 3 * scale : 0);
     if (ImGui::Button(("##s" + std::to_string(v)).c_str(), ImVec2(cell, h))) kiosk_.select(v);
     remember("score:" + std::to_string(v));
@@ -152,12 +164,13 @@ void VoteApp::draw_scale(float top) {
     const std::string value = signed_score(v);
     ImGui::PushFont(fonts_.large);
     const ImVec2 vs = ImGui::CalcTextSize(value.c_str());
-    dl->AddText(ImVec2(a.x + (cell - vs.x) / 2, a.y + 4 * scale), IM_COL32(10, 10, 10, 255), value.c_str());
+    dl->AddText(ImVec2(a.x + (cell - vs.x) / 2, a.y + 4 * scale), IM_COL32(10, 10, 10, 255),
+                value.c_str());
     ImGui::PopFont();
     ImGui::PushFont(fonts_.small);
     const ImVec2 ls = ImGui::CalcTextSize(lf::score_label(v));
-    dl->AddText(ImVec2(a.x + (cell - ls.x) / 2, a.y + h - ls.y - 8 * scale), IM_COL32(10, 10, 10, 255),
-                lf::score_label(v));
+    dl->AddText(ImVec2(a.x + (cell - ls.x) / 2, a.y + h - ls.y - 8 * scale),
+                IM_COL32(10, 10, 10, 255), lf::score_label(v));
     ImGui::PopFont();
     ImGui::PopStyleVar();
     ImGui::PopStyleColor();
@@ -175,7 +188,8 @@ void VoteApp::draw_scale(float top) {
   if (!t.training) {
     ImGui::PushFont(fonts_.small);
     const std::string progress = lf::trial_progress(kiosk_.schedule(), kiosk_.index());
-    ImGui::SetCursorPos(ImVec2(d.x - ImGui::CalcTextSize(progress.c_str()).x - 24 * scale, y + h + 14 * scale));
+    ImGui::SetCursorPos(
+        ImVec2(d.x - ImGui::CalcTextSize(progress.c_str()).x - 24 * scale, y + h + 14 * scale));
     ImGui::TextUnformatted(progress.c_str());
     ImGui::PopFont();
   }
@@ -194,7 +208,8 @@ void VoteApp::draw_save_failed(float top) {
   centered_text(
       "Writing the votes file failed: " + kiosk_.save_error() + " (the terminal names the file).",
       d.x);
-  centered_text("The vote is kept and retried every second; the test goes on once it is saved.", d.x);
+  centered_text("The vote is kept and retried every second; the test goes on once it is saved.",
+                d.x);
   ImGui::PopFont();
   ImGui::PopStyleColor();
   ImGui::Dummy(ImVec2(0, 6 * scale));
@@ -205,7 +220,8 @@ void VoteApp::draw_save_failed(float top) {
   ImGui::End();
 }
 
-void VoteApp::draw_message(const char* title, const std::string& text, const char* button_label, const char* widget) {
+void VoteApp::draw_message(const char* title, const std::string& text, const char* button_label,
+                           const char* widget) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   const float scale = d.y / 1080.f;
   begin_panel("message", ImVec2(0, d.y * 0.33f), ImVec2(d.x, d.y * 0.6f));

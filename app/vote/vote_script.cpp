@@ -43,16 +43,20 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
       if (args.empty()) fail("'key' needs at least one key name");
       for (const auto& a : args) {
         KeyPress p;
-        if (!parse_key(a, p)) fail("unknown key '" + a + "' (keys: 1-9, A-Z, Enter, Left, Right, Escape, ...)");
+        if (!parse_key(a, p))
+          fail("unknown key '" + a + "' (keys: 1-9, A-Z, Enter, Left, Right, Escape, ...)");
         s.keys.push_back(p);
       }
     } else if (cmd == "click") {
       s.kind = ScriptStep::Kind::Click;
       s.text = one_arg("start, vote, retry, continue or score:N");
       int64_t v = 0;
-      const bool ok = s.text == "start" || s.text == "vote" || s.text == "retry" || s.text == "continue" ||
-                      (s.text.rfind("score:", 0) == 0 && to_int(s.text.substr(6), v) && v >= -3 && v <= 3);
-      if (!ok) fail("cannot click '" + s.text + "' (valid: start, vote, retry, continue, score:-3 .. score:3)");
+      const bool ok =
+          s.text == "start" || s.text == "vote" || s.text == "retry" || s.text == "continue" ||
+          (s.text.rfind("score:", 0) == 0 && to_int(s.text.substr(6), v) && v >= -3 && v <= 3);
+      if (!ok)
+        fail("cannot click '" + s.text +
+             "' (valid: start, vote, retry, continue, score:-3 .. score:3)");
     } else if (cmd == "vote") {
       s.kind = ScriptStep::Kind::Vote;
       if (!to_int(one_arg("a score in -3..3"), s.number) || s.number < -3 || s.number > 3)
@@ -81,7 +85,8 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
       else if (!to_int(a, s.number) || s.number < 0)
         fail("'fail-writes " + a + "': expected a number of writes or 'always'");
     } else {
-      fail("unknown command '" + cmd + "' (valid: key, click, vote, wait, shot, pause, fsize-limit, fail-writes)");
+      fail("unknown command '" + cmd +
+           "' (valid: key, click, vote, wait, shot, pause, fsize-limit, fail-writes)");
     }
     steps.push_back(std::move(s));
   }

@@ -33,7 +33,8 @@ struct ScriptStep {
   int line = 0;
   std::vector<KeyPress> keys;  // Key
   std::string text;            // Click: widget; Shot: path
-  int64_t number = 0;          // Vote: score; Wait: ms; FsizeLimit: bytes (-1 = none); FailWrites: count (-1 = always)
+  int64_t number =
+      0;  // Vote: score; Wait: ms; FsizeLimit: bytes (-1 = none); FailWrites: count (-1 = always)
 };
 
 // Throws lf::InputError "FILE:LINE: ..." for an unknown command or argument.

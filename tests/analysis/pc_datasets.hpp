@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "lfview/util/csv.hpp"
 #include "lfview/analysis/thurstone.hpp"
+#include "lfview/util/csv.hpp"
 #include "support/run_command.hpp"
 
 namespace pctest {
@@ -25,8 +25,7 @@ inline bool present(const std::string& file) {
 }
 
 inline std::vector<lf::CsvRecord> records(const std::string& file) {
-  auto recs =
-      lf::parse_csv(lf::read_text_file(lftest::shared_path("data/pc/" + file)));
+  auto recs = lf::parse_csv(lf::read_text_file(lftest::shared_path("data/pc/" + file)));
   recs.erase(recs.begin());  // header
   return recs;
 }

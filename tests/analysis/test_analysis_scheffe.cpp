@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "analysis/pc_datasets.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/scheffe.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/util/error.hpp"
-#include "analysis/pc_datasets.hpp"
 #include "support/skip.hpp"
 
 using namespace lf::analysis;

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <random>
 
+#include "analysis/pc_datasets.hpp"
 #include "lfview/analysis/distributions.hpp"
 #include "lfview/analysis/optimize.hpp"
 #include "lfview/analysis/thurstone.hpp"
 #include "lfview/util/error.hpp"
-#include "analysis/pc_datasets.hpp"
 #include "support/skip.hpp"
 
 using namespace lf::analysis;

@@ -2,8 +2,8 @@
 // that only together are wrong (a pair changing images, a repeated vote).
 #include <doctest/doctest.h>
 
-#include "lfview/util/csv.hpp"
 #include "lfview/analysis/votes.hpp"
+#include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
 
 using namespace lf::analysis;

@@ -1,7 +1,6 @@
 // Keys of the voting kiosk and the script format of scripted sessions.
-#include <doctest/doctest.h>
-
 #include <GLFW/glfw3.h>
+#include <doctest/doctest.h>
 
 #include "lfview/util/error.hpp"
 #include "vote/vote_input.hpp"
@@ -55,13 +54,14 @@ TEST_CASE("vote script: commands parse, mistakes name the line") {
   CHECK(steps[7].number == -1);
   CHECK(steps[8].kind == lfapp::vote::ScriptStep::Kind::Pause);
   using doctest::Contains;
-  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("wait\n", "s.txt"), Contains("s.txt:1: 'wait' takes one argument"),
-                       lf::InputError);
-  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("\nvote 4\n", "s.txt"), Contains("s.txt:2: 'vote 4': the score"),
-                       lf::InputError);
-  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("click score:9\n", "s.txt"), Contains("cannot click 'score:9'"),
-                       lf::InputError);
-  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("jump\n", "s.txt"), Contains("s.txt:1: unknown command 'jump'"),
-                       lf::InputError);
-  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("key Foo\n", "s.txt"), Contains("unknown key 'Foo'"), lf::InputError);
+  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("wait\n", "s.txt"),
+                       Contains("s.txt:1: 'wait' takes one argument"), lf::InputError);
+  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("\nvote 4\n", "s.txt"),
+                       Contains("s.txt:2: 'vote 4': the score"), lf::InputError);
+  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("click score:9\n", "s.txt"),
+                       Contains("cannot click 'score:9'"), lf::InputError);
+  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("jump\n", "s.txt"),
+                       Contains("s.txt:1: unknown command 'jump'"), lf::InputError);
+  CHECK_THROWS_WITH_AS(lfapp::vote::parse_script("key Foo\n", "s.txt"),
+                       Contains("unknown key 'Foo'"), lf::InputError);
 }

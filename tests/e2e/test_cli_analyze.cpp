@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "lfview/util/csv.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/csv.hpp"
 #include "support/run_command.hpp"
 
 namespace {

@@ -137,8 +137,11 @@ TEST_CASE("vote --print-schedule prints the schedule of a finished participant")
 
 TEST_CASE("viewer values beyond int are refused before any conversion") {
   const std::string dir = lftest::scratch_dir("bad_input_viewer");
-  check_one_line_error({"shot", "--ps", "3e9", "-o", dir + "/s.png"}, {"set ps 3e9: expected an integer"});
-  check_one_line_error({"shot", "--pov", "0,3e9", "-o", dir + "/s.png"}, {"--pov 3e9", "-65535..65535"});
-  check_one_line_error({"shot", "--sigma", "nan", "-o", dir + "/s.png"}, {"set sigma nan: must be a number"});
+  check_one_line_error({"shot", "--ps", "3e9", "-o", dir + "/s.png"},
+                       {"set ps 3e9: expected an integer"});
+  check_one_line_error({"shot", "--pov", "0,3e9", "-o", dir + "/s.png"},
+                       {"--pov 3e9", "-65535..65535"});
+  check_one_line_error({"shot", "--sigma", "nan", "-o", dir + "/s.png"},
+                       {"set sigma nan: must be a number"});
   CHECK_FALSE(fs::exists(dir + "/s.png"));
 }

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lfview/synth/demo.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/synth/demo.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -99,21 +99,25 @@ TEST_CASE("render: invalid parameters are one-line errors with exit status 2") {
   std::ifstream in(png, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), {});
   std::ofstream(dir + "/truncated.png", std::ios::binary) << bytes.substr(0, bytes.size() / 3);
-  check_rejected({{"render", dir + "/truncated.png", "--mi", "10", "-o", out}, {dir + "/truncated.png", "PNG"}}, out);
+  check_rejected({{"render", dir + "/truncated.png", "--mi", "10", "-o", out},
+                  {dir + "/truncated.png", "PNG"}},
+                 out);
   bytes[bytes.size() / 2] ^= 0x5A;
   std::ofstream(dir + "/corrupt.png", std::ios::binary) << bytes;
-  check_rejected({{"render", dir + "/corrupt.png", "--mi", "10", "-o", out}, {dir + "/corrupt.png"}}, out);
+  check_rejected(
+      {{"render", dir + "/corrupt.png", "--mi", "10", "-o", out}, {dir + "/corrupt.png"}}, out);
 }
 
 TEST_CASE("render and info succeed on valid input") {
   const std::string dir = lftest::scratch_dir("cli_ok");
-  auto r = lftest::run_lfview({"render", "demo", "--algo", "sspb", "--ps", "7", "-o", dir + "/a.png"});
+  auto r =
+      lftest::run_lfview({"render", "demo", "--algo", "sspb", "--ps", "7", "-o", dir + "/a.png"});
   CHECK(r.exit_code == 0);
   const lf::Image a = lf::load_image(dir + "/a.png");
   CHECK(a.width() == 32 * 7);
   CHECK(a.height() == 24 * 7);
-  r = lftest::run_lfview({"render", "demo", "--algo", "ssp", "--ps", "6", "--bits", "16", "--flip", "--pov", "-2,3",
-                          "-o", dir + "/b.png"});
+  r = lftest::run_lfview({"render", "demo", "--algo", "ssp", "--ps", "6", "--bits", "16", "--flip",
+                          "--pov", "-2,3", "-o", dir + "/b.png"});
   CHECK(r.exit_code == 0);
   CHECK(lf::load_image(dir + "/b.png").bits() == 16);
   r = lftest::run_lfview({"info", "demo"});
@@ -122,7 +126,8 @@ TEST_CASE("render and info succeed on valid input") {
   CHECK(r.out.find("37 x 37") != std::string::npos);
   r = lftest::run_lfview({"info", dir + "/a.png", "--mi", "10.5x9.25", "--offset", "1,2"});
   CHECK(r.exit_code == 0);
-  CHECK(r.out.find("18 rows x 21 cols") != std::string::npos);  // 224x168 with 10.5x9.25 from (1, 2)
+  CHECK(r.out.find("18 rows x 21 cols") !=
+        std::string::npos);  // 224x168 with 10.5x9.25 from (1, 2)
 }
 
 TEST_CASE("render --algo db with a tiny sigma is the sigma -> 0 limit, not a black picture") {

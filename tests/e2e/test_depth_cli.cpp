@@ -5,15 +5,17 @@
 #include <fstream>
 #include <sstream>
 
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/image/image_io.hpp"
-#include "support/scenes.hpp"
 #include "support/run_command.hpp"
+#include "support/scenes.hpp"
 
 namespace {
 
-std::string slurp(const std::string& path) { return lftest::read_text(path); }
+std::string slurp(const std::string& path) {
+  return lftest::read_text(path);
+}
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
@@ -141,8 +143,9 @@ TEST_CASE("disparity CSV parsing: whitespace and CRLF tolerated, malformed text 
     CHECK_THROWS_AS(lf::parse_disparity_csv(bad, "k.csv"), lf::InputError);
 }
 
-TEST_CASE("lfview depth --method: robust writes the same map as its library call, thesis is the "
-          "default, a bad name is one line with exit 2") {
+TEST_CASE(
+    "lfview depth --method: robust writes the same map as its library call, thesis is the "
+    "default, a bad name is one line with exit 2") {
   const std::string dir = lftest::scratch_dir("depth_method");
   const std::string lf_path = small_light_field(dir);
   const auto robust = lftest::run_lfview(
@@ -150,8 +153,8 @@ TEST_CASE("lfview depth --method: robust writes the same map as its library call
   REQUIRE(robust.exit_code == 0);
   CHECK(robust.out.find("robust") != std::string::npos);
   CHECK(lf::load_disparity_csv(dir + "/r.csv").k == std::vector<int>(20, 2));
-  const auto plain = lftest::run_lfview(
-      {"depth", lf_path, "--mi", "11", "--block", "3", "-o", dir + "/t.csv"});
+  const auto plain =
+      lftest::run_lfview({"depth", lf_path, "--mi", "11", "--block", "3", "-o", dir + "/t.csv"});
   const auto thesis = lftest::run_lfview({"depth", lf_path, "--mi", "11", "--method", "thesis",
                                           "--block", "3", "-o", dir + "/t2.csv"});
   REQUIRE(plain.exit_code == 0);

@@ -13,7 +13,9 @@
 
 namespace {
 
-std::string slurp(const std::string& path) { return lftest::read_text(path); }
+std::string slurp(const std::string& path) {
+  return lftest::read_text(path);
+}
 
 // A script that starts the session and votes `scores` in turn (the rating of
 // the right image), each after a short look and the gray interstitial.
@@ -51,21 +53,22 @@ TEST_CASE("journey: plan -> batch -> vote -> analyze names the algorithms and pa
 
   // Three participants, 6 presentations each (3 pairs in both orders).
   const std::string votes = dir + "/votes.csv";
-  const std::vector<std::vector<int>> scores = {{2, -2, 1, -1, 3, -3}, {1, -1, 2, -2, 0, 0}, {3, -3, 2, -1, 1, -2}};
+  const std::vector<std::vector<int>> scores = {
+      {2, -2, 1, -1, 3, -3}, {1, -1, 2, -2, 0, 0}, {3, -3, 2, -1, 1, -2}};
   for (size_t p = 0; p < scores.size(); ++p) {
     const std::string id = std::to_string(p + 1);
     const std::string script = dir + "/script" + id + ".txt";
     std::ofstream(script) << vote_script(scores[p]);
-    r = lftest::run_lfview({"vote", session, "--participant", std::string("p").append(id), "--votes", votes,
-                            "--script", script, "--size", "640x360"});
+    r = lftest::run_lfview({"vote", session, "--participant", std::string("p").append(id),
+                            "--votes", votes, "--script", script, "--size", "640x360"});
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
   }
   const std::string rows = slurp(votes);
   CHECK(std::count(rows.begin(), rows.end(), '\n') == 1 + 18);  // header + 3 x 6 votes
 
-  r = lftest::run_lfview({"analyze", votes, "--session", session, "-o", dir + "/report", "--bootstrap", "500",
-                          "--no-charts"});
+  r = lftest::run_lfview({"analyze", votes, "--session", session, "-o", dir + "/report",
+                          "--bootstrap", "500", "--no-charts"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   const std::string report = slurp(dir + "/report/report.md");

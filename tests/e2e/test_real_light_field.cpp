@@ -6,8 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "lfview/render/algorithms.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/algorithms.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -25,9 +25,11 @@ double seam_ratio(const lf::ImageF& im, int P) {
     return d;
   };
   for (int y = 0; y < im.height; ++y)
-    for (int x = 0; x + 1 < im.width; ++x) (x % P == P - 1 ? (++nb, border) : (++ni, inside)) += step(x, y, x + 1, y);
+    for (int x = 0; x + 1 < im.width; ++x)
+      (x % P == P - 1 ? (++nb, border) : (++ni, inside)) += step(x, y, x + 1, y);
   for (int y = 0; y + 1 < im.height; ++y)
-    for (int x = 0; x < im.width; ++x) (y % P == P - 1 ? (++nb, border) : (++ni, inside)) += step(x, y, x, y + 1);
+    for (int x = 0; x < im.width; ++x)
+      (y % P == P - 1 ? (++nb, border) : (++ni, inside)) += step(x, y, x, y + 1);
   return (border / nb) / (inside / ni);
 }
 
@@ -51,7 +53,8 @@ struct RealFixture {
 
 }  // namespace
 
-TEST_CASE("real lenslet image: SSPB with --flip and the fractional pitch renders a coherent picture") {
+TEST_CASE(
+    "real lenslet image: SSPB with --flip and the fractional pitch renders a coherent picture") {
   RealFixture f;
   REQUIRE_MESSAGE(f.present, "../shared/data/real/plenopticjs-253a-crop.jpg is missing");
   f.lf.grid = lf::LensletGrid(f.lf.image.width(), f.lf.image.height(), {74.56, 74.47, 1.25, 71.0});
@@ -71,7 +74,8 @@ TEST_CASE("real lenslet image: SSPB with --flip and the fractional pitch renders
     sum += v, sum2 += double(v) * v;
   }
   CHECK(not_finite == 0);
-  const double mean = sum / out.pixels.size(), sd = std::sqrt(sum2 / out.pixels.size() - mean * mean);
+  const double mean = sum / out.pixels.size(),
+               sd = std::sqrt(sum2 / out.pixels.size() - mean * mean);
   CHECK(mean > 0.3);  // the usable part of each MI, not the dark gaps
   CHECK(sd > 0.1);    // a picture, not a flat field
 
@@ -79,8 +83,9 @@ TEST_CASE("real lenslet image: SSPB with --flip and the fractional pitch renders
   const double good = f.seam(74.56, 74.47, true);
   const double no_flip = f.seam(74.56, 74.47, false);
   const double pitch73 = f.seam(73, 73, true), pitch76 = f.seam(76, 76, true);
-  MESSAGE("seam ratios: grid of the README " << good << ", without flip " << no_flip << ", pitch 73 " << pitch73
-                                             << ", pitch 76 " << pitch76 << ", pitch 74 " << f.seam(74, 74, true));
+  MESSAGE("seam ratios: grid of the README " << good << ", without flip " << no_flip
+                                             << ", pitch 73 " << pitch73 << ", pitch 76 " << pitch76
+                                             << ", pitch 74 " << f.seam(74, 74, true));
   CHECK(good < 0.6 * no_flip);  // upside-down patches do not join
   CHECK(good < 0.75 * pitch73);
   CHECK(good < 0.75 * pitch76);
@@ -90,8 +95,8 @@ TEST_CASE("real lenslet image: the CLI renders it with a fractional pitch") {
   const std::string path = lftest::shared_path("data/real/plenopticjs-253a-crop.jpg");
   REQUIRE(std::filesystem::exists(path));
   const std::string out = lftest::scratch_dir("real_cli") + "/sspb.png";
-  const auto r = lftest::run_lfview(
-      {"render", path, "--mi", "74.56x74.47", "--offset", "1.25,71", "--flip", "--algo", "sspb", "--ps", "9", "-o", out});
+  const auto r = lftest::run_lfview({"render", path, "--mi", "74.56x74.47", "--offset", "1.25,71",
+                                     "--flip", "--algo", "sspb", "--ps", "9", "-o", out});
   CHECK(r.exit_code == 0);
   CHECK(lf::load_image(out).width() == 315);
 }

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "lfview/render/disparity_io.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/disparity_io.hpp"
 #include "support/run_command.hpp"
 
 namespace {

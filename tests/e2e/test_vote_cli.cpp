@@ -16,19 +16,23 @@
 
 namespace {
 
-std::string write_script(const lftest::VoteFixture& f, const std::string& name, const std::string& text) {
+std::string write_script(const lftest::VoteFixture& f, const std::string& name,
+                         const std::string& text) {
   const std::string path = f.dir + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
 
-lftest::CommandResult vote(const lftest::VoteFixture& f, const std::string& script, std::vector<std::string> extra = {}) {
+lftest::CommandResult vote(const lftest::VoteFixture& f, const std::string& script,
+                           std::vector<std::string> extra = {}) {
   std::vector<std::string> args = {"vote", f.session_path, "--script", script, "--size", "800x450"};
   args.insert(args.end(), extra.begin(), extra.end());
   return lftest::run_lfview(args);
 }
 
-void no_training(nlohmann::json& j) { j.erase("training"); }
+void no_training(nlohmann::json& j) {
+  j.erase("training");
+}
 
 bool uniform(const lf::Image& im, int r, int g, int b, int x0, int y0, int x1, int y1) {
   for (int y = y0; y < y1; ++y)
@@ -41,13 +45,17 @@ bool uniform(const lf::Image& im, int r, int g, int b, int x0, int y0, int x1, i
 
 }  // namespace
 
-TEST_CASE("vote cli: a scripted session writes exactly the expected rows (both orders, the seed's shuffle, training)") {
-  const auto f = lftest::make_vote_fixture("cli-exact", [](nlohmann::json& j) { j["presentation"]["order"] = "shuffle-all"; });
-  const std::string script = write_script(f, "s.txt",
-                                          "key Enter\nwait 700\nvote 1\nwait 500\n"
-                                          "click continue\nwait 1234\nclick score:-2\nclick vote\nwait 800\n"
-                                          "key Right Right Right Right\nkey Enter\nwait 600\n"
-                                          "vote -3\nwait 500\nkey 2 Left Right\nkey KPEnter\nwait 500\n");
+TEST_CASE(
+    "vote cli: a scripted session writes exactly the expected rows (both orders, the seed's "
+    "shuffle, training)") {
+  const auto f = lftest::make_vote_fixture(
+      "cli-exact", [](nlohmann::json& j) { j["presentation"]["order"] = "shuffle-all"; });
+  const std::string script =
+      write_script(f, "s.txt",
+                   "key Enter\nwait 700\nvote 1\nwait 500\n"
+                   "click continue\nwait 1234\nclick score:-2\nclick vote\nwait 800\n"
+                   "key Right Right Right Right\nkey Enter\nwait 600\n"
+                   "vote -3\nwait 500\nkey 2 Left Right\nkey KPEnter\nwait 500\n");
   const auto r = vote(f, script, {"--participant", "ann", "--version", "1"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -56,12 +64,13 @@ TEST_CASE("vote cli: a scripted session writes exactly the expected rows (both o
   CHECK(r.out.find("t=4834 state=end") != std::string::npos);
   // The order of presentation of participant ann under seed 42, pinned: a
   // change to the shuffle must be deliberate (docs/session-format.md).
-  const std::string expected = std::string(lf::kVotesHeader) + "\n" +
-                               "ann,fixture,1,T1,train-1,XY,img-d.png,img-a.png,1,700,2000-01-01T00:00:00.700Z\n"
-                               "ann,fixture,1,1,p3,YX,img-e.png,img-d.png,-2,1234,2000-01-01T00:00:02.434Z\n"
-                               "ann,fixture,1,2,p3,XY,img-d.png,img-e.png,3,300,2000-01-01T00:00:03.234Z\n"
-                               "ann,fixture,1,3,p1,YX,img-b.png,img-a.png,-3,100,2000-01-01T00:00:03.834Z\n"
-                               "ann,fixture,1,4,p1,XY,img-a.png,img-b.png,-2,0,2000-01-01T00:00:04.334Z\n";
+  const std::string expected =
+      std::string(lf::kVotesHeader) + "\n" +
+      "ann,fixture,1,T1,train-1,XY,img-d.png,img-a.png,1,700,2000-01-01T00:00:00.700Z\n"
+      "ann,fixture,1,1,p3,YX,img-e.png,img-d.png,-2,1234,2000-01-01T00:00:02.434Z\n"
+      "ann,fixture,1,2,p3,XY,img-d.png,img-e.png,3,300,2000-01-01T00:00:03.234Z\n"
+      "ann,fixture,1,3,p1,YX,img-b.png,img-a.png,-3,100,2000-01-01T00:00:03.834Z\n"
+      "ann,fixture,1,4,p1,XY,img-a.png,img-b.png,-2,0,2000-01-01T00:00:04.334Z\n";
   CHECK(lftest::read_text(f.votes_path) == expected);
   // The same order comes out of the documented algorithm.
   const lf::Session s = lf::load_session(f.session_path);
@@ -75,19 +84,24 @@ TEST_CASE("vote cli: a scripted session writes exactly the expected rows (both o
   }
 }
 
-TEST_CASE("vote cli: the interstitial is uniformly mid-gray for exactly its time and ignores input") {
+TEST_CASE(
+    "vote cli: the interstitial is uniformly mid-gray for exactly its time and ignores input") {
   for (int ms : {500, 250}) {
     const auto f = lftest::make_vote_fixture("cli-gray-" + std::to_string(ms), no_training);
-    const std::string shot0 = f.dir + "/gray-0.png", shot1 = f.dir + "/gray-last.png", pair = f.dir + "/pair.png";
+    const std::string shot0 = f.dir + "/gray-0.png", shot1 = f.dir + "/gray-last.png",
+                      pair = f.dir + "/pair.png";
     const std::string script = write_script(
         f, "s.txt",
-        "key Enter\nwait 100\nvote 2\nshot " + shot0 + "\nwait " + std::to_string(ms - 1) + "\nshot " + shot1 +
+        "key Enter\nwait 100\nvote 2\nshot " + shot0 + "\nwait " + std::to_string(ms - 1) +
+            "\nshot " + shot1 +
             "\nkey 7 Enter\nclick score:3\nclick vote\nkey Left\nwait 1\nshot " + pair + "\n");
-    const auto r = vote(f, script, {"--participant", "P9", "--interstitial-ms", std::to_string(ms)});
+    const auto r =
+        vote(f, script, {"--participant", "P9", "--interstitial-ms", std::to_string(ms)});
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(r.out.find("t=100 state=interstitial saved=1") != std::string::npos);
-    CHECK(r.out.find("t=" + std::to_string(100 + ms) + " state=trial trial=2") != std::string::npos);
+    CHECK(r.out.find("t=" + std::to_string(100 + ms) + " state=trial trial=2") !=
+          std::string::npos);
     // Nothing during the gray screen changed the scale.
     const size_t gray = r.out.find("state=interstitial"), next = r.out.find("state=trial trial=2");
     REQUIRE(gray < next);
@@ -97,7 +111,8 @@ TEST_CASE("vote cli: the interstitial is uniformly mid-gray for exactly its time
       REQUIRE(im.width() == 800);
       CHECK(uniform(im, 128, 128, 128, 0, 0, 800, 450));  // every pixel
     }
-    CHECK(lf::read_votes_file(f.votes_path).size() == 1);  // the ignored Enter and click voted nothing
+    CHECK(lf::read_votes_file(f.votes_path).size() ==
+          1);  // the ignored Enter and click voted nothing
     // The next pair: both images at a common height, each centred in its half, on mid-gray, with
     // the session's gap (default 16 px at 1080 lines: 7 px here) between them.
     const lf::Image p = lf::load_image(pair);
@@ -117,8 +132,10 @@ TEST_CASE("vote cli: the interstitial is uniformly mid-gray for exactly its time
 
 TEST_CASE("vote cli: the quit chord leaves and keeps the votes, a stray Esc does nothing") {
   const auto f = lftest::make_vote_fixture("cli-quit", no_training);
-  const std::string script = write_script(f, "s.txt", "key Escape\nkey Enter\nkey Escape\nvote 1\nwait 500\nkey Ctrl+Q Escape\n"
-                                                      "vote 2\nwait 500\nkey Ctrl+Shift+Q\nvote 3\nwait 500\n");
+  const std::string script =
+      write_script(f, "s.txt",
+                   "key Escape\nkey Enter\nkey Escape\nvote 1\nwait 500\nkey Ctrl+Q Escape\n"
+                   "vote 2\nwait 500\nkey Ctrl+Shift+Q\nvote 3\nwait 500\n");
   const auto r = vote(f, script);
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
@@ -141,8 +158,8 @@ TEST_CASE("vote cli: problems are reported before the first pair, with the file 
     std::filesystem::remove(f.dir + "/img-b.png");
     const auto r = lftest::run_lfview({"vote", f.session_path, "--script", "/dev/null"});
     CHECK(r.exit_code == 2);
-    CHECK(r.err.find(f.session_path + ": images[1] \"img-b\": cannot open '" + f.dir + "/img-b.png': No such file") !=
-          std::string::npos);
+    CHECK(r.err.find(f.session_path + ": images[1] \"img-b\": cannot open '" + f.dir +
+                     "/img-b.png': No such file") != std::string::npos);
     CHECK(r.out.find("state=") == std::string::npos);  // no screen was shown
     CHECK_FALSE(std::filesystem::exists(f.votes_path));
   }
@@ -157,19 +174,23 @@ TEST_CASE("vote cli: problems are reported before the first pair, with the file 
     const std::string script = write_script(f, "bad.txt", "key Enter\nvote 9\n");
     r = lftest::run_lfview({"vote", f.session_path, "--script", script});
     CHECK(r.exit_code == 2);
-    CHECK(r.err.find("bad.txt:2: 'vote 9': the score must be an integer in -3..3") != std::string::npos);
+    CHECK(r.err.find("bad.txt:2: 'vote 9': the score must be an integer in -3..3") !=
+          std::string::npos);
     CHECK_FALSE(std::filesystem::exists(f.votes_path));
   }
 }
 
 TEST_CASE("vote cli: --print-schedule shows the order and creates nothing") {
   const auto f = lftest::make_vote_fixture("cli-schedule");
-  const auto r = lftest::run_lfview({"vote", f.session_path, "--participant", "ann", "--version", "2", "--print-schedule"});
+  const auto r = lftest::run_lfview(
+      {"vote", f.session_path, "--participant", "ann", "--version", "2", "--print-schedule"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(r.out.find("# session fixture, participant ann, version 2, shuffle seed 0x") != std::string::npos);
+  CHECK(r.out.find("# session fixture, participant ann, version 2, shuffle seed 0x") !=
+        std::string::npos);
   CHECK(r.out.find("resumes at 1 of 5") != std::string::npos);
-  CHECK(r.out.find("trial,test,pair_id,order,left,right\nT1,training,train-1,XY,img-d.png,img-a.png\n") !=
+  CHECK(r.out.find(
+            "trial,test,pair_id,order,left,right\nT1,training,train-1,XY,img-d.png,img-a.png\n") !=
         std::string::npos);
   CHECK(r.out.find(",t1,p2,XY,img-a.png,img-c.png\n") != std::string::npos);
   CHECK(r.out.find(",t1,p2,YX,img-c.png,img-a.png\n") != std::string::npos);

@@ -181,8 +181,9 @@ TEST_CASE("failing writes: leaving with a vote unsaved prints it and exits 1") {
       f, "q.txt", "fail-writes always\nkey Enter\nvote 2\nwait 2000\nkey Ctrl+Shift+Q\n");
   const auto r = lftest::run_lfview(vote_args(f, script));
   CHECK(r.exit_code == 1);
-  CHECK(r.err.find("lfview vote: a vote could not be saved (No space left on device); " + f.votes_path +
-                   " ends with the last saved vote; here is the unsaved row") != std::string::npos);
+  CHECK(r.err.find("lfview vote: a vote could not be saved (No space left on device); " +
+                   f.votes_path + " ends with the last saved vote; here is the unsaved row") !=
+        std::string::npos);
   CHECK(r.err.find("\nkim,fixture,1,1,") != std::string::npos);
   CHECK(lftest::read_text(f.votes_path) == std::string(lf::kVotesHeader) + "\n");
 }

@@ -1,15 +1,14 @@
 // The real kiosk window (GLFW on Xvfb): it opens full screen, draws, and
 // waits for input without a busy loop.
 #include <doctest/doctest.h>
-
 #include <signal.h>
 #include <sys/wait.h>
 
 #include <filesystem>
 
+#include "support/skip.hpp"
 #include "support/spawn.hpp"
 #include "support/vote_fixture.hpp"
-#include "support/skip.hpp"
 
 TEST_CASE("vote window: the full-screen kiosk opens on a display and draws its start screen") {
   lftest::VirtualDisplay x;
@@ -17,7 +16,8 @@ TEST_CASE("vote window: the full-screen kiosk opens on a display and draws its s
     LFTEST_SKIP("Xvfb is not available");
   }
   const auto f = lftest::make_vote_fixture("window-smoke");
-  const lftest::Spawned s = lftest::spawn_lfview_env({"vote", f.session_path}, {"DISPLAY=" + x.display()});
+  const lftest::Spawned s =
+      lftest::spawn_lfview_env({"vote", f.session_path}, {"DISPLAY=" + x.display()});
   const bool ready = lftest::wait_for_output(s, "window ready, 1280x800");
   INFO(lftest::read_text(s.out_path) << lftest::read_text(s.err_path));
   CHECK(ready);
@@ -31,11 +31,13 @@ TEST_CASE("vote window: the full-screen kiosk opens on a display and draws its s
 
 TEST_CASE("vote window: without a display the kiosk says so (exit 2) and creates nothing") {
   const auto f = lftest::make_vote_fixture("window-none");
-  const lftest::Spawned s = lftest::spawn_lfview_env({"vote", f.session_path}, {"DISPLAY=", "WAYLAND_DISPLAY="});
+  const lftest::Spawned s =
+      lftest::spawn_lfview_env({"vote", f.session_path}, {"DISPLAY=", "WAYLAND_DISPLAY="});
   int status = 0;
   waitpid(s.pid, &status, 0);
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 2));
-  CHECK(lftest::read_text(s.err_path).find("no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script") !=
+  CHECK(lftest::read_text(s.err_path)
+            .find("no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script") !=
         std::string::npos);
   CHECK_FALSE(std::filesystem::exists(f.votes_path));
 }

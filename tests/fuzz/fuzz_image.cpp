@@ -10,6 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   lf::LoadOptions options;
   options.max_pixels = 1 << 16;
-  lffuzz::expect_only_input_errors([&] { (void)lf::decode_image(data, size, options, "fuzz.tga"); });
+  lffuzz::expect_only_input_errors(
+      [&] { (void)lf::decode_image(data, size, options, "fuzz.tga"); });
   return 0;
 }

@@ -84,7 +84,8 @@ TEST_CASE("formats lfview does not read are refused by name, whatever the file i
       {"PNM", "P5 1 1 255 \x01"},
   };
   for (const auto& c : cases) {
-    const std::string &name = c.first, &bytes = c.second;  // INFO captures: no structured binding (clang 14)
+    const std::string &name = c.first,
+                      &bytes = c.second;  // INFO captures: no structured binding (clang 14)
     const std::string path = dir + "/looks-fine.png";
     lftest::write_text(path, bytes);
     const std::string e = load_error(path);

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <random>
 
-#include "lfview/util/error.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/util/error.hpp"
 #include "support/run_command.hpp"
 #include "support/test_images.hpp"
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "lfview/util/error.hpp"
 #include "lfview/image/measures.hpp"
+#include "lfview/util/error.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <random>
 
 #include "lfview/render/all_in_focus.hpp"
+#include "lfview/render/reference.hpp"
 #include "lfview/synth/demo.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/render/reference.hpp"
 #include "support/scenes.hpp"
 
 namespace {
@@ -177,6 +177,8 @@ TEST_CASE("DM and DB: fast within half a step of the reference on a fractional g
   lf::LightField lf = lftest::random_scene(1, 1, 64, 3, 8, 32);
   lf.grid = lf::LensletGrid(64, 64, lf::GridSpec{11.5, 12.25, 0.5, 1.0});
   const lf::DisparityMap k = lftest::random_map(lf.grid.rows(), lf.grid.cols(), 10, 5);
-  CHECK(lf::max_abs_difference(lf::render_dm(lf, k, {}), lf::reference::render_dm(lf, k, {})) <= kHalfStep);
-  CHECK(lf::max_abs_difference(lf::render_db(lf, k, {}), lf::reference::render_db(lf, k, {})) <= kHalfStep);
+  CHECK(lf::max_abs_difference(lf::render_dm(lf, k, {}), lf::reference::render_dm(lf, k, {})) <=
+        kHalfStep);
+  CHECK(lf::max_abs_difference(lf::render_db(lf, k, {}), lf::reference::render_db(lf, k, {})) <=
+        kHalfStep);
 }

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <random>
 
-#include "lfview/synth/demo.hpp"
 #include "lfview/render/disparity.hpp"
-#include "lfview/util/error.hpp"
 #include "lfview/render/reference.hpp"
+#include "lfview/synth/demo.hpp"
+#include "lfview/util/error.hpp"
 #include "support/scenes.hpp"
 
 namespace {

@@ -5,8 +5,8 @@
 
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_cache.hpp"
-#include "lfview/util/error.hpp"
 #include "lfview/render/reference.hpp"
+#include "lfview/util/error.hpp"
 #include "support/scenes.hpp"
 
 TEST_CASE("disparity cache: one estimate per key, shared by every caller") {

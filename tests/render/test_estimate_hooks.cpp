@@ -4,8 +4,8 @@
 
 #include <atomic>
 
-#include "lfview/synth/demo.hpp"
 #include "lfview/render/disparity_cache.hpp"
+#include "lfview/synth/demo.hpp"
 
 TEST_CASE("estimation progress reaches 1 and leaves the map unchanged") {
   const lf::LightField lf = lf::make_demo_light_field({15, 4, 5});

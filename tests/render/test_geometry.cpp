@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "lfview/util/error.hpp"
 #include "lfview/render/geometry.hpp"
+#include "lfview/util/error.hpp"
 
 TEST_CASE("integer pitch and origin give the plain tiling") {
   const lf::LensletGrid g(7104, 5328, {74, 74, 0, 0});  // the thesis data

@@ -2,9 +2,9 @@
 // and the values just outside do not (core/lfview/param_ranges.hpp).
 #include <doctest/doctest.h>
 
+#include "lfview/render/param_ranges.hpp"
 #include "lfview/synth/demo.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/render/param_ranges.hpp"
 
 namespace {
 

@@ -30,26 +30,30 @@ Case random_case(std::mt19937& rng, int k) {
   }
   const int mi_w = lftest::uniform(rng, 1, 40), mi_h = k % 3 ? mi_w : lftest::uniform(rng, 1, 40);
   const int big = std::max(mi_w, mi_h);
-  const int rows = lftest::uniform(rng, 1, big > 20 ? 3 : 6), cols = lftest::uniform(rng, 1, big > 20 ? 3 : 6);
+  const int rows = lftest::uniform(rng, 1, big > 20 ? 3 : 6),
+            cols = lftest::uniform(rng, 1, big > 20 ? 3 : 6);
   return {lftest::random_light_field(rng, rows, cols, mi_w, mi_h, channels, bits), "integer"};
 }
 
 // A random PoV at which a block of n fits (n <= min(w, h)).
 lf::ViewParams random_view(std::mt19937& rng, const lf::LensletGrid& g, int n) {
   lf::ViewParams v;
-  v.pov_row = lftest::uniform(rng, n / 2 - g.center_row(), g.mi_height() - n + n / 2 - g.center_row());
-  v.pov_col = lftest::uniform(rng, n / 2 - g.center_col(), g.mi_width() - n + n / 2 - g.center_col());
+  v.pov_row =
+      lftest::uniform(rng, n / 2 - g.center_row(), g.mi_height() - n + n / 2 - g.center_row());
+  v.pov_col =
+      lftest::uniform(rng, n / 2 - g.center_col(), g.mi_width() - n + n / 2 - g.center_col());
   v.flip = lftest::uniform(rng, 0, 1);
   return v;
 }
 
 std::string describe(const Case& c, const char* algo, const lf::ViewParams& v, int p, int w = 0) {
   const auto& g = c.lf.grid;
-  return std::string(algo) + " " + c.description + " pitch " + std::to_string(g.spec().pitch_x) + "x" +
-         std::to_string(g.spec().pitch_y) + " grid " + std::to_string(g.rows()) + "x" + std::to_string(g.cols()) +
-         " ch " + std::to_string(c.lf.image.channels()) + " bits " + std::to_string(c.lf.image.bits()) + " pov " +
-         std::to_string(v.pov_row) + "," + std::to_string(v.pov_col) + (v.flip ? " flip" : "") + " P " +
-         std::to_string(p) + " W " + std::to_string(w);
+  return std::string(algo) + " " + c.description + " pitch " + std::to_string(g.spec().pitch_x) +
+         "x" + std::to_string(g.spec().pitch_y) + " grid " + std::to_string(g.rows()) + "x" +
+         std::to_string(g.cols()) + " ch " + std::to_string(c.lf.image.channels()) + " bits " +
+         std::to_string(c.lf.image.bits()) + " pov " + std::to_string(v.pov_row) + "," +
+         std::to_string(v.pov_col) + (v.flip ? " flip" : "") + " P " + std::to_string(p) + " W " +
+         std::to_string(w);
 }
 
 }  // namespace
@@ -62,13 +66,15 @@ TEST_CASE("AV and SSP fast paths equal their references on random light fields")
     const lf::ViewParams v1 = random_view(rng, g, 1);
     const lf::AvParams av{v1};
     INFO(describe(c, "AV", v1, 1));
-    CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), lf::reference::render_av(c.lf, av)) <= 1e-6);
+    CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), lf::reference::render_av(c.lf, av)) <=
+          1e-6);
 
     const int P = lftest::uniform(rng, 1, std::min(g.mi_width(), g.mi_height()));
     const lf::ViewParams vp = random_view(rng, g, P);
     const lf::SspParams ssp{vp, P};
     INFO(describe(c, "SSP", vp, P));
-    CHECK(lf::max_abs_difference(lf::render_ssp(c.lf, ssp), lf::reference::render_ssp(c.lf, ssp)) <= 1e-6);
+    CHECK(lf::max_abs_difference(lf::render_ssp(c.lf, ssp), lf::reference::render_ssp(c.lf, ssp)) <=
+          1e-6);
   }
 }
 
@@ -83,7 +89,8 @@ TEST_CASE("SSPB fast path is within half an 8-bit step of its reference on rando
     const int P = 2 * lftest::uniform(rng, 0, (largest_odd - 1) / 2) + 1;
     const int W = 2 * lftest::uniform(rng, (P - 1) / 2, (largest_odd - 1) / 2) + 1;
     const lf::ViewParams v = random_view(rng, g, W);
-    lf::SspbParams p{v, P, k % 5 == 0 ? 0 : W, std::pow(10.0, log_sigma(rng)), std::pow(10.0, log_sigma(rng))};
+    lf::SspbParams p{v, P, k % 5 == 0 ? 0 : W, std::pow(10.0, log_sigma(rng)),
+                     std::pow(10.0, log_sigma(rng))};
     if (p.window == 0 && lf::default_window(g, v, P) < P) p.window = W;
     INFO(describe(c, "SSPB", v, P, p.window) << " sigma " << p.sigma_x << "," << p.sigma_y);
     const lf::ImageF fast = lf::render_sspb(c.lf, p), ref = lf::reference::render_sspb(c.lf, p);
@@ -95,6 +102,7 @@ TEST_CASE("SSPB on the demo light field matches its reference (default window, s
   const lf::LightField demo = lf::make_demo_light_field({15, 6, 8});
   for (int P : {3, 5, 7}) {
     const lf::SspbParams p{{}, P, 0, 8, 8};
-    CHECK(lf::max_abs_difference(lf::render_sspb(demo, p), lf::reference::render_sspb(demo, p)) <= kHalfStep);
+    CHECK(lf::max_abs_difference(lf::render_sspb(demo, p), lf::reference::render_sspb(demo, p)) <=
+          kHalfStep);
   }
 }

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "lfview/util/error.hpp"
 #include "lfview/render/reference.hpp"
 #include "lfview/render/render.hpp"
+#include "lfview/util/error.hpp"
 #include "support/light_fields.hpp"
 
 namespace {
@@ -53,8 +53,8 @@ TEST_CASE("SSPB tends to SSP as sigma -> 0") {
 TEST_CASE("SSPB tends to the plain mean of the contributions as sigma -> inf") {
   // Two 5x5 MIs (values 100 and 200), PS 3, WS 5: columns 2 and 3 get one
   // contribution of each, so their plain mean is 150.
-  const lf::LightField lf = lftest::light_field_from(10, 5, 1, 8, {5, 5, 0, 0},
-                                                     [](int x, int, int) { return (x < 5 ? 100 : 200) / 255.0; });
+  const lf::LightField lf = lftest::light_field_from(
+      10, 5, 1, 8, {5, 5, 0, 0}, [](int x, int, int) { return (x < 5 ? 100 : 200) / 255.0; });
   const lf::ImageF out = lf::render_sspb(lf, {{}, 3, 5, 1e6, 1e6});
   CHECK(out.at(2, 1, 0) * 255 == doctest::Approx(150).epsilon(1e-5));
   CHECK(out.at(3, 1, 0) * 255 == doctest::Approx(150).epsilon(1e-5));
@@ -69,7 +69,8 @@ TEST_CASE("SSPB with W == P equals SSP exactly") {
         INFO("P " << P << " flip " << flip << " bits " << bits);
         const lf::ImageF ssp = lf::render_ssp(lf, {{0, 0, flip}, P});
         CHECK(lf::max_abs_difference(lf::render_sspb(lf, {{0, 0, flip}, P, P, 8, 8}), ssp) == 0.0);
-        CHECK(lf::max_abs_difference(lf::reference::render_sspb(lf, {{0, 0, flip}, P, P, 8, 8}), ssp) <= 1e-7);
+        CHECK(lf::max_abs_difference(lf::reference::render_sspb(lf, {{0, 0, flip}, P, P, 8, 8}),
+                                     ssp) <= 1e-7);
       }
   }
 }
@@ -79,7 +80,8 @@ TEST_CASE("SSPB parameters: even sizes, a window below the patch, bad sigmas are
   CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 4, 7, 8, 8}), lf::InputError);
   CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 5, 6, 8, 8}), lf::InputError);
   CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 7, 5, 8, 8}), lf::InputError);
-  CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 5, 13, 8, 8}), lf::InputError);  // larger than the 11-pixel MI
+  CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 5, 13, 8, 8}),
+                  lf::InputError);  // larger than the 11-pixel MI
   CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 5, 9, 0, 8}), lf::InputError);
   CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 5, 9, 8, -1}), lf::InputError);
   CHECK_THROWS_AS(lf::render_sspb(lf, {{}, 5, 9, NAN, 8}), lf::InputError);

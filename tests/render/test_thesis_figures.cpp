@@ -18,7 +18,9 @@ lf::LightField figure18() {
   });
 }
 
-double fig18_value(int i, int j, int r, int c) { return ((i * 3 + j) * 9 + r * 3 + c + 1) / 255.0; }
+double fig18_value(int i, int j, int r, int c) {
+  return ((i * 3 + j) * 9 + r * 3 + c + 1) / 255.0;
+}
 
 }  // namespace
 
@@ -33,8 +35,10 @@ TEST_CASE("figure 18-20: AV renders the 9 perspectives of a 3x3 MI at MLA size")
       REQUIRE(fast.height == 2);
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 3; ++j) {
-          CHECK(fast.at(j, i, 0) == doctest::Approx(fig18_value(i, j, 1 + dr, 1 + dc)).epsilon(1e-6));
-          CHECK(ref.at(j, i, 0) == doctest::Approx(fig18_value(i, j, 1 + dr, 1 + dc)).epsilon(1e-6));
+          CHECK(fast.at(j, i, 0) ==
+                doctest::Approx(fig18_value(i, j, 1 + dr, 1 + dc)).epsilon(1e-6));
+          CHECK(ref.at(j, i, 0) ==
+                doctest::Approx(fig18_value(i, j, 1 + dr, 1 + dc)).epsilon(1e-6));
         }
       ++perspectives;
     }
@@ -73,8 +77,8 @@ TEST_CASE("figure 22: SSP with patch size 2 has exactly 4 perspectives of twice 
 
 TEST_CASE("figures 26-30: two 5x5 MIs, PS 3, WS 5 blend into a 3x6 image") {
   // Figure 26: MI 0 holds 1s, MI 1 holds 2s (here 100 and 200 8-bit steps).
-  const lf::LightField lf = lftest::light_field_from(10, 5, 1, 8, {5, 5, 0, 0},
-                                                     [](int x, int, int) { return (x < 5 ? 100 : 200) / 255.0; });
+  const lf::LightField lf = lftest::light_field_from(
+      10, 5, 1, 8, {5, 5, 0, 0}, [](int x, int, int) { return (x < 5 ? 100 : 200) / 255.0; });
   const lf::SspbParams p{{0, 0, false}, 3, 5, 8.0, 8.0};
   const lf::ImageF fast = lf::render_sspb(lf, p), ref = lf::reference::render_sspb(lf, p);
   REQUIRE(fast.width == 6);  // figure 28: the pixels beyond the output are dropped
@@ -82,8 +86,8 @@ TEST_CASE("figures 26-30: two 5x5 MIs, PS 3, WS 5 blend into a 3x6 image") {
   // Columns 2 and 3 are where the windows overlap (figure 27): window pixel
   // offsets from the centres are 1 and 2 there; eq. 10-11 give the blend.
   const double g1 = std::exp(-1.0 / 128), g2 = std::exp(-4.0 / 128);
-  const double expected[6] = {100, 100, (100 * g1 + 200 * g2) / (g1 + g2), (100 * g2 + 200 * g1) / (g1 + g2), 200,
-                              200};
+  const double expected[6] = {
+      100, 100, (100 * g1 + 200 * g2) / (g1 + g2), (100 * g2 + 200 * g1) / (g1 + g2), 200, 200};
   for (int y = 0; y < 3; ++y)
     for (int x = 0; x < 6; ++x) {
       CHECK(fast.at(x, y, 0) * 255 == doctest::Approx(expected[x]).epsilon(1e-5));

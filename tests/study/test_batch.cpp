@@ -304,7 +304,8 @@ TEST_CASE("plan: a training section gives a session whose practice rows the anal
   CHECK_THROWS_WITH(lf::parse_plan(j, "tiny.json", "."), doctest::Contains("training.random"));
 }
 
-TEST_CASE("plan: \"method\": \"robust\" chooses the robust estimator for DM/DB and names the image") {
+TEST_CASE(
+    "plan: \"method\": \"robust\" chooses the robust estimator for DM/DB and names the image") {
   json p = tiny_plan();
   p["tests"][2]["cases"][0]["method"] = "robust";
   const lf::Plan plan = lf::parse_plan(p, "tiny.json", ".");

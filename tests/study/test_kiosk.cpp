@@ -220,20 +220,22 @@ TEST_CASE("kiosk: a failed save holds the session until the vote is saved") {
   r.sink.failing = false;
   r.wait(999);
   CHECK(k.state() == lf::KioskState::SaveFailed);  // next automatic retry not yet due
-  CHECK(k.retry());                                 // a manual retry goes at once
+  CHECK(k.retry());                                // a manual retry goes at once
   CHECK(k.state() == lf::KioskState::Interstitial);
   REQUIRE(r.sink.rows.size() == 1);
   CHECK(r.sink.rows[0].score == -2);
   CHECK(r.sink.rows[0].rt_ms == 0);  // the reaction time is the vote's, not the save's
 }
 
-TEST_CASE("kiosk: resuming starts at the given trial; the upcoming trial is known for decoding ahead") {
+TEST_CASE(
+    "kiosk: resuming starts at the given trial; the upcoming trial is known for decoding ahead") {
   Rig r(3);
   auto& k = r.kiosk;
   std::vector<std::string> log;
   k.on_change = [&](const lf::Kiosk& kk) {
     const size_t u = kk.upcoming();
-    log.push_back(lf::state_name(kk.state()) + (u < kk.schedule().size() ? ":" + kk.schedule()[u].label : ""));
+    log.push_back(lf::state_name(kk.state()) +
+                  (u < kk.schedule().size() ? ":" + kk.schedule()[u].label : ""));
   };
   CHECK(k.schedule()[k.upcoming()].label == "3");
   k.start();

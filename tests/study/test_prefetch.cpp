@@ -5,9 +5,9 @@
 #include <condition_variable>
 #include <mutex>
 
-#include "lfview/util/error.hpp"
 #include "lfview/study/prefetch.hpp"
 #include "lfview/study/session.hpp"
+#include "lfview/util/error.hpp"
 #include "support/vote_fixture.hpp"
 
 TEST_CASE("prefetch: a requested pair is decoded in the background before it is taken") {

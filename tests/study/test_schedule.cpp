@@ -6,8 +6,8 @@
 #include <map>
 #include <set>
 
-#include "lfview/util/error.hpp"
 #include "lfview/study/schedule.hpp"
+#include "lfview/util/error.hpp"
 #include "support/vote_fixture.hpp"
 
 namespace {
@@ -27,7 +27,8 @@ lf::Session big_session(lf::OrderMode mode) {
   const char* ids[] = {"img-a", "img-b", "img-c", "img-d", "img-e"};
   int n = 0;
   for (int i = 0; i < 5; ++i)
-    for (int k = i + 1; k < 5; ++k) pairs.push_back({{"id", id("q", ++n)}, {"a", ids[i]}, {"b", ids[k]}});
+    for (int k = i + 1; k < 5; ++k)
+      pairs.push_back({{"id", id("q", ++n)}, {"a", ids[i]}, {"b", ids[k]}});
   j["tests"].push_back({{"id", "all"}, {"pairs", pairs}});
   j.erase("versions");
   j.erase("training");
@@ -47,7 +48,7 @@ std::string order_string(const std::vector<lf::Trial>& s) {
 
 TEST_CASE("schedule: the documented hash and seed derivation") {
   CHECK(lf::fnv1a64("") == 14695981039346656037ull);
-  CHECK(lf::fnv1a64("a") == 0xaf63dc4c8601ec8cull);  // published FNV-1a test vector
+  CHECK(lf::fnv1a64("a") == 0xaf63dc4c8601ec8cull);   // published FNV-1a test vector
   CHECK(lf::splitmix64(0) == 0xe220a8397b1dcdafull);  // first output of SplitMix64 seeded with 0
   CHECK(lf::participant_seed(42, "P001") == lf::splitmix64(42 ^ lf::fnv1a64("P001")));
 }
@@ -90,8 +91,8 @@ TEST_CASE("schedule: training first, then both orders of every pair of the versi
   // YX puts image b on the left.
   for (const auto& t : v2)
     if (t.pair_id == "p2") CHECK(t.left->id == (t.order == lf::PairOrder::XY ? "img-a" : "img-c"));
-  CHECK_THROWS_WITH_AS(lf::build_schedule(s, 3, "P001"), doctest::Contains("has no such version (valid: 1, 2)"),
-                       lf::InputError);
+  CHECK_THROWS_WITH_AS(lf::build_schedule(s, 3, "P001"),
+                       doctest::Contains("has no such version (valid: 1, 2)"), lf::InputError);
 }
 
 TEST_CASE("schedule: the same participant always gets the same order, others another") {

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lfview/util/error.hpp"
 #include "lfview/study/vote_session.hpp"
+#include "lfview/util/error.hpp"
 #include "support/vote_fixture.hpp"
 
 namespace {
@@ -24,8 +24,8 @@ std::string error_of(const lf::VoteRequest& req) {
 void vote_n(lf::PreparedVote& p, size_t n) {
   for (size_t i = p.first; i < p.first + n; ++i) {
     const lf::Trial& t = p.schedule[i];
-    REQUIRE(p.votes->save({p.participant, p.session->name, p.version, t.label, t.pair_id, lf::order_name(t.order),
-                           t.left->path, t.right->path, 1, 100, "x"}));
+    REQUIRE(p.votes->save({p.participant, p.session->name, p.version, t.label, t.pair_id,
+                           lf::order_name(t.order), t.left->path, t.right->path, 1, 100, "x"}));
   }
 }
 
@@ -55,7 +55,8 @@ TEST_CASE("vote session: new participants get the next free id and the versions 
   CHECK(seen == std::vector<std::pair<std::string, int>>{{"P001", 1}, {"P002", 2}, {"P003", 1}});
 }
 
-TEST_CASE("vote session: resuming continues after the last recorded vote, in the recorded version") {
+TEST_CASE(
+    "vote session: resuming continues after the last recorded vote, in the recorded version") {
   const auto f = lftest::make_vote_fixture("prep-resume");
   {
     lf::PreparedVote p = lf::prepare_vote({f.session_path, "ann", 2, "", {}, nullptr});
@@ -67,12 +68,14 @@ TEST_CASE("vote session: resuming continues after the last recorded vote, in the
   CHECK(p.schedule[p.first].label == "3");
   p.votes.reset();  // release the lock, as the process would on exit
   CHECK(error_of({f.session_path, "ann", 1, "", {}, nullptr})
-            .find("--version 1: participant ann already voted in version 2 of session fixture") != std::string::npos);
+            .find("--version 1: participant ann already voted in version 2 of session fixture") !=
+        std::string::npos);
   p = lf::prepare_vote({f.session_path, "ann", {}, "", {}, nullptr});
   vote_n(p, 2);
   p.votes.reset();
   CHECK(error_of({f.session_path, "ann", {}, "", {}, nullptr})
-            .find("participant ann has already voted all 5 presentations of session fixture") != std::string::npos);
+            .find("participant ann has already voted all 5 presentations of session fixture") !=
+        std::string::npos);
 }
 
 TEST_CASE("vote session: rows that do not fit the schedule are reported with their line") {
@@ -81,33 +84,38 @@ TEST_CASE("vote session: rows that do not fit the schedule are reported with the
                               << "ann,fixture,1,T1,train-1,XY,img-d.png,img-a.png,0,10,x\n"
                               << "ann,fixture,1,1,p3,XY,img-d.png,img-e.png,0,10,x\n";
   const std::string e = error_of({f.session_path, "ann", {}, "", {}, nullptr});
-  CHECK(e.find(f.votes_path + ":3: participant ann, trial 1 is pair p3 XY, but the schedule's 2th presentation is "
-                              "trial 1, pair p1") != std::string::npos);
+  CHECK(e.find(f.votes_path +
+               ":3: participant ann, trial 1 is pair p3 XY, but the schedule's 2th presentation is "
+               "trial 1, pair p1") != std::string::npos);
 }
 
-TEST_CASE("vote session: every problem is reported before the session starts, with file and reason") {
+TEST_CASE(
+    "vote session: every problem is reported before the session starts, with file and reason") {
   SUBCASE("a missing image, and a corrupt one") {
     const auto f = lftest::make_vote_fixture("prep-img");
     std::filesystem::remove(f.dir + "/img-c.png");
     std::ofstream(f.dir + "/img-e.png") << "not a png";
     const std::string e = error_of({f.session_path, "", {}, "", {}, nullptr});
-    CHECK(e.find(f.session_path + ": images[2] \"img-c\": cannot open '" + f.dir + "/img-c.png'") != std::string::npos);
+    CHECK(e.find(f.session_path + ": images[2] \"img-c\": cannot open '" + f.dir + "/img-c.png'") !=
+          std::string::npos);
     CHECK(e.find("(and 1 more images fail)") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(f.votes_path));  // nothing created for an invalid session
   }
   SUBCASE("a malformed session file") {
-    const auto f = lftest::make_vote_fixture("prep-bad", [](nlohmann::json& j) { j["tests"][0]["pairs"][0].erase("b"); });
-    CHECK(error_of({f.session_path, "", {}, "", {}, nullptr}).find(f.session_path + ": tests[0].pairs[0].b: missing") !=
-          std::string::npos);
+    const auto f = lftest::make_vote_fixture(
+        "prep-bad", [](nlohmann::json& j) { j["tests"][0]["pairs"][0].erase("b"); });
+    CHECK(error_of({f.session_path, "", {}, "", {}, nullptr})
+              .find(f.session_path + ": tests[0].pairs[0].b: missing") != std::string::npos);
   }
   SUBCASE("an unknown version, a bad participant id, a foreign votes file") {
     const auto f = lftest::make_vote_fixture("prep-args");
-    CHECK(error_of({f.session_path, "", 7, "", {}, nullptr}).find("--version 7:") != std::string::npos);
-    CHECK(error_of({f.session_path, "a,b", {}, "", {}, nullptr}).find("--participant \"a,b\": not an identifier") !=
+    CHECK(error_of({f.session_path, "", 7, "", {}, nullptr}).find("--version 7:") !=
           std::string::npos);
+    CHECK(error_of({f.session_path, "a,b", {}, "", {}, nullptr})
+              .find("--participant \"a,b\": not an identifier") != std::string::npos);
     std::ofstream(f.dir + "/other.csv") << "x,y\n";
-    CHECK(error_of({f.session_path, "", {}, f.dir + "/other.csv", {}, nullptr}).find("other.csv:1: the header is 'x,y'") !=
-          std::string::npos);
+    CHECK(error_of({f.session_path, "", {}, f.dir + "/other.csv", {}, nullptr})
+              .find("other.csv:1: the header is 'x,y'") != std::string::npos);
   }
 }
 

@@ -153,7 +153,9 @@ TEST_CASE(
 
 TEST_CASE("votes file: a read-only file is refused before anything is written") {
   if (geteuid() == 0) {
-    LFTEST_SKIP("running as root: file permissions do not apply (the fsize-limit test covers real failures)");
+    LFTEST_SKIP(
+        "running as root: file permissions do not apply (the fsize-limit test covers real "
+        "failures)");
   }
   const std::string dir = lftest::scratch_dir("votes-ro");
   std::ofstream(dir + "/v.csv") << kHeader;

@@ -10,15 +10,16 @@ namespace lftest {
 
 // A light field of rows x cols MIs of mi_h x mi_w pixels, integer tiling,
 // with every sample drawn uniformly at random.
-lf::LightField random_light_field(std::mt19937& rng, int rows, int cols, int mi_w, int mi_h, int channels,
-                                  int bits);
+lf::LightField random_light_field(std::mt19937& rng, int rows, int cols, int mi_w, int mi_h,
+                                  int channels, int bits);
 
 // Same image, any grid: random pitch (maybe fractional) and origin.
 lf::LightField random_light_field_fractional(std::mt19937& rng, int channels, int bits);
 
 // A light field whose every pixel is given by value(x, y, c) in [0, 1].
 template <class F>
-lf::LightField light_field_from(int width, int height, int channels, int bits, lf::GridSpec spec, F value) {
+lf::LightField light_field_from(int width, int height, int channels, int bits, lf::GridSpec spec,
+                                F value) {
   lf::LightField lf;
   lf.image = lf::Image(width, height, channels, bits);
   for (int y = 0; y < height; ++y)
@@ -28,6 +29,8 @@ lf::LightField light_field_from(int width, int height, int channels, int bits, l
   return lf;
 }
 
-inline int uniform(std::mt19937& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+inline int uniform(std::mt19937& rng, int lo, int hi) {
+  return std::uniform_int_distribution<int>(lo, hi)(rng);
+}
 
 }  // namespace lftest

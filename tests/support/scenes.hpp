@@ -5,16 +5,16 @@
 #include <functional>
 #include <random>
 
-#include "lfview/synth/demo.hpp"
 #include "lfview/render/disparity.hpp"
 #include "lfview/render/geometry.hpp"
+#include "lfview/synth/demo.hpp"
 
 namespace lftest {
 
 // A rows x cols grid of n x n MIs whose pixel (r, c) of MI (i, j) is
 // value(i, j, r, c, channel) in native units.
 inline lf::LightField scene_from(int rows, int cols, int n, int channels, int bits,
-                                       const std::function<int(int, int, int, int, int)>& value) {
+                                 const std::function<int(int, int, int, int, int)>& value) {
   lf::LightField lf;
   lf.image = lf::Image(cols * n, rows * n, channels, bits);
   for (int i = 0; i < rows; ++i)
@@ -35,12 +35,12 @@ inline lf::LightField scene_from(int rows, int cols, int n, int channels, int bi
 
 // Independent uniform samples.
 inline lf::LightField random_scene(int rows, int cols, int n, int channels, int bits,
-                                         uint32_t seed) {
+                                   uint32_t seed) {
   std::mt19937 rng(seed);
   const int top = bits == 16 ? 65535 : 255;
   std::uniform_int_distribution<int> dist(0, top);
   return scene_from(rows, cols, n, channels, bits,
-                          [&](int, int, int, int, int) { return dist(rng); });
+                    [&](int, int, int, int, int) { return dist(rng); });
 }
 
 // A deterministic pseudo-random texture value at integer point (x, y).
@@ -58,7 +58,7 @@ inline int texture_value(int x, int y, int ch, int top) {
 // MI (i, j) pixel (r, c) = texture(c + shift*j, r + shift*i) - a scene of
 // constant disparity `shift` (the thesis's fig. 32-35 example with shift 1).
 inline lf::LightField shifted_scene(int rows, int cols, int n, int shift, int channels = 3,
-                                          int bits = 8) {
+                                    int bits = 8) {
   const int top = bits == 16 ? 65535 : 255;
   return scene_from(rows, cols, n, channels, bits, [&](int i, int j, int r, int c, int ch) {
     return texture_value(c + shift * j, r + shift * i, ch, top);

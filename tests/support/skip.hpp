@@ -4,8 +4,8 @@
 // the SKIP_REGULAR_EXPRESSION that tests/CMakeLists.txt gives every CTest test.
 #include <doctest/doctest.h>
 
-#define LFTEST_SKIP(reason)          \
-  do {                               \
+#define LFTEST_SKIP(reason)           \
+  do {                                \
     MESSAGE("SKIPPED: " << (reason)); \
-    return;                          \
+    return;                           \
   } while (0)

@@ -102,9 +102,9 @@ VirtualDisplay::VirtualDisplay() {
   // waited for (the limit only guards against a hang, as in wait_until).
   const Spawned xvfb_process{pid_, "", ""};
   const bool ready = pid_ > 0 && wait_until(xvfb_process, [&] {
-    const std::string n = read_text(fd_file);
-    return !n.empty() && n.back() == '\n';
-  });
+                       const std::string n = read_text(fd_file);
+                       return !n.empty() && n.back() == '\n';
+                     });
   if (ready) {
     const std::string n = read_text(fd_file);
     display_ = ":" + n.substr(0, n.size() - 1);

@@ -29,7 +29,10 @@ void write_session(const VoteFixture& f) {
 nlohmann::json vote_fixture_json() {
   using nlohmann::json;
   auto image = [](const char* id, const char* algo, json params) {
-    return json{{"id", id}, {"path", std::string(id) + ".png"}, {"content", "flat"}, {"algorithm", algo},
+    return json{{"id", id},
+                {"path", std::string(id) + ".png"},
+                {"content", "flat"},
+                {"algorithm", algo},
                 {"parameters", params}};
   };
   return {
@@ -45,7 +48,9 @@ nlohmann::json vote_fixture_json() {
       {"tests",
        {{{"id", "t1"},
          {"title", "SSP vs SSPB"},
-         {"pairs", {{{"id", "p1"}, {"a", "img-a"}, {"b", "img-b"}}, {{"id", "p2"}, {"a", "img-a"}, {"b", "img-c"}}}},
+         {"pairs",
+          {{{"id", "p1"}, {"a", "img-a"}, {"b", "img-b"}},
+           {{"id", "p2"}, {"a", "img-a"}, {"b", "img-c"}}}},
          {"groups", {{"A", {"p1"}}, {"B", {"p2"}}}}},
         {{"id", "t2"}, {"pairs", {{{"id", "p3"}, {"a", "img-d"}, {"b", "img-e"}}}}}}},
       {"versions",

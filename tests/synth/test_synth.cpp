@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lfview/image/measures.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/synth/demo.hpp"
-#include "lfview/util/error.hpp"
-#include "lfview/image/measures.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
 
 using namespace lf::synth;
 

@@ -2,8 +2,8 @@
 // accuracy tests; the estimator itself is tested in test_disparity.cpp).
 #include <doctest/doctest.h>
 
-#include "lfview/render/disparity.hpp"
 #include "lfview/image/measures.hpp"
+#include "lfview/render/disparity.hpp"
 #include "lfview/synth/synth.hpp"
 
 using namespace lf::synth;

@@ -4,8 +4,8 @@
 #include <set>
 #include <tuple>
 
-#include "lfview/util/csv.hpp"
 #include "lfview/study/vote_row.hpp"
+#include "lfview/util/csv.hpp"
 #include "lfview/util/error.hpp"
 
 namespace lf::analysis {
@@ -15,7 +15,8 @@ namespace {
 std::string to_vote(const CsvRecord& rec, VoteRecord& v) {
   VoteRow row;
   if (std::string problem = parse_vote_row(rec, row); !problem.empty()) return problem;
-  v.participant = row.participant, v.session = row.session, v.version = rec.fields[2], v.trial = row.trial;
+  v.participant = row.participant, v.session = row.session, v.version = rec.fields[2],
+  v.trial = row.trial;
   v.pair_id = row.pair_id, v.left = row.left, v.right = row.right;
   v.order = row.order == "XY" ? Order::XY : Order::YX;
   v.score = row.score;

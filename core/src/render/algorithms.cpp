@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "lfview/render/disparity_cache.hpp"
-#include "lfview/util/error.hpp"
 #include "lfview/render/reference.hpp"
+#include "lfview/util/error.hpp"
 
 namespace lf {
 
@@ -13,12 +13,15 @@ const std::vector<std::string>& algorithm_names() {
   return names;
 }
 
-std::string algorithm_name(Algorithm a) { return algorithm_names()[int(a)]; }
+std::string algorithm_name(Algorithm a) {
+  return algorithm_names()[int(a)];
+}
 
 Algorithm parse_algorithm(const std::string& name) {
   const auto& names = algorithm_names();
   auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw InputError("--algo " + name + ": unknown algorithm; valid: av, ssp, sspb, dm, db");
+  if (it == names.end())
+    throw InputError("--algo " + name + ": unknown algorithm; valid: av, ssp, sspb, dm, db");
   return Algorithm(it - names.begin());
 }
 

@@ -4,9 +4,9 @@
 #include <sstream>
 #include <vector>
 
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/util/error.hpp"
-#include "lfview/image/image_io.hpp"
 
 namespace lf {
 namespace {

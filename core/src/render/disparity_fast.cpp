@@ -15,8 +15,8 @@
 #include <limits>
 #include <type_traits>
 
-#include "render/disparity_cost.hpp"
 #include "lfview/render/disparity.hpp"
+#include "render/disparity_cost.hpp"
 #include "render/sample_access.hpp"
 
 namespace lf {

@@ -44,11 +44,8 @@ using Line = std::conditional_t<sizeof(Acc) == 4, int16_t, int64_t>;
 #define LFVIEW_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #endif
 template <class T, class Acc>
-LFVIEW_AVX2_CLONES void accumulate_sac(const T* a,
-                                                                      const Line<Acc>* line,
-                                                                      Acc* sac, int B, int Cc,
-                                                                      int extent, int positions,
-                                                                      bool horizontal) {
+LFVIEW_AVX2_CLONES void accumulate_sac(const T* a, const Line<Acc>* line, Acc* sac, int B, int Cc,
+                                       int extent, int positions, bool horizontal) {
   for (int u = 0; u < B; ++u)
     for (int v = 0; v < B; ++v)
       for (int ch = 0; ch < Cc; ++ch) {

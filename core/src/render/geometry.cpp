@@ -36,33 +36,40 @@ LensletGrid::LensletGrid(int image_width, int image_height, const GridSpec& spec
   while (mi_left(cols_) + mi_w_ <= image_w_) ++cols_;
   while (mi_top(rows_) + mi_h_ <= image_h_) ++rows_;
   if (rows_ == 0 || cols_ == 0)
-    throw InputError("--mi " + fmt_num(spec.pitch_x) + "x" + fmt_num(spec.pitch_y) + " with --offset " +
-                     fmt_num(spec.origin_x) + "," + fmt_num(spec.origin_y) + ": no whole micro image fits in the " +
-                     std::to_string(image_width) + "x" + std::to_string(image_height) +
+    throw InputError("--mi " + fmt_num(spec.pitch_x) + "x" + fmt_num(spec.pitch_y) +
+                     " with --offset " + fmt_num(spec.origin_x) + "," + fmt_num(spec.origin_y) +
+                     ": no whole micro image fits in the " + std::to_string(image_width) + "x" +
+                     std::to_string(image_height) +
                      " image; the pitch plus origin must be at most the image size");
 }
 
-int LensletGrid::mi_top(int i) const { return int(std::floor(spec_.origin_y + i * spec_.pitch_y + 0.5)); }
-int LensletGrid::mi_left(int j) const { return int(std::floor(spec_.origin_x + j * spec_.pitch_x + 0.5)); }
+int LensletGrid::mi_top(int i) const {
+  return int(std::floor(spec_.origin_y + i * spec_.pitch_y + 0.5));
+}
+int LensletGrid::mi_left(int j) const {
+  return int(std::floor(spec_.origin_x + j * spec_.pitch_x + 0.5));
+}
 
 BlockOrigin block_origin(const LensletGrid& grid, const ViewParams& view, int n) {
   return {grid.center_row() + view.pov_row - n / 2, grid.center_col() + view.pov_col - n / 2};
 }
 
-void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n, const std::string& what) {
+void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n,
+                        const std::string& what) {
   const int h = grid.mi_height(), w = grid.mi_width();
   if (n < 1 || n > std::min(w, h))
-    throw InputError(what + ": must be 1.." + std::to_string(std::min(w, h)) + " for " + std::to_string(w) + "x" +
-                     std::to_string(h) + " micro images");
+    throw InputError(what + ": must be 1.." + std::to_string(std::min(w, h)) + " for " +
+                     std::to_string(w) + "x" + std::to_string(h) + " micro images");
   BlockOrigin o = block_origin(grid, view, n);
   // Valid PoV offsets for this block: origin in [0, size - n].
   const int lo_r = n / 2 - grid.center_row(), hi_r = h - n + n / 2 - grid.center_row();
   const int lo_c = n / 2 - grid.center_col(), hi_c = w - n + n / 2 - grid.center_col();
   if (o.row < 0 || o.row + n > h || o.col < 0 || o.col + n > w)
     throw InputError("--pov " + std::to_string(view.pov_row) + "," + std::to_string(view.pov_col) +
-                     ": a block of " + std::to_string(n) + " (" + what + ") leaves the micro image; valid rows " +
-                     std::to_string(lo_r) + ".." + std::to_string(hi_r) + ", columns " + std::to_string(lo_c) +
-                     ".." + std::to_string(hi_c));
+                     ": a block of " + std::to_string(n) + " (" + what +
+                     ") leaves the micro image; valid rows " + std::to_string(lo_r) + ".." +
+                     std::to_string(hi_r) + ", columns " + std::to_string(lo_c) + ".." +
+                     std::to_string(hi_c));
 }
 
 int largest_odd_block(const LensletGrid& grid, const ViewParams& view) {

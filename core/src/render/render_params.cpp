@@ -1,14 +1,16 @@
 // Validation of the texture renderers' parameters (spec sections 2-4).
 #include <cmath>
 
+#include "lfview/render/render.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/util/numbers.hpp"
-#include "lfview/render/render.hpp"
 
 namespace lf {
 
-void validate(const LensletGrid& grid, const AvParams& p) { require_block_fits(grid, p.view, 1, "the AV pixel"); }
+void validate(const LensletGrid& grid, const AvParams& p) {
+  require_block_fits(grid, p.view, 1, "the AV pixel");
+}
 
 void validate(const LensletGrid& grid, const SspParams& p) {
   require_block_fits(grid, p.view, p.patch, "--ps " + std::to_string(p.patch) + " (patch size)");
@@ -36,7 +38,8 @@ SspbParams resolve(const LensletGrid& grid, SspbParams p) {
   require_block_fits(grid, p.view, p.window, ws);
   for (auto [name, s] : {std::pair{"--sigma-x", p.sigma_x}, std::pair{"--sigma-y", p.sigma_y}})
     if (!(s > 0) || !std::isfinite(s))
-      throw InputError(std::string(name) + " " + fmt_exact(s) + ": sigma must be a finite number > 0 (default 8)");
+      throw InputError(std::string(name) + " " + fmt_exact(s) +
+                       ": sigma must be a finite number > 0 (default 8)");
   return p;
 }
 

@@ -44,12 +44,15 @@ ImageF render_av(const LightField& lf, const AvParams& p) {
   for (int j = 0; j < g.cols(); ++j) col_offset[j] = size_t(g.mi_left(j) + c) * C;
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
-    parallel_rows(g.rows(), [&](int i) {
-      const auto* row = samples + size_t(g.mi_top(i) + r) * stride;
-      float* dst = &out.at(0, i, 0);
-      for (int j = 0; j < g.cols(); ++j)
-        for (int ch = 0; ch < C; ++ch) dst[j * C + ch] = row[col_offset[j] + ch] * kUnit<T>;
-    }, size_t(g.cols()) * C);
+    parallel_rows(
+        g.rows(),
+        [&](int i) {
+          const auto* row = samples + size_t(g.mi_top(i) + r) * stride;
+          float* dst = &out.at(0, i, 0);
+          for (int j = 0; j < g.cols(); ++j)
+            for (int ch = 0; ch < C; ++ch) dst[j * C + ch] = row[col_offset[j] + ch] * kUnit<T>;
+        },
+        size_t(g.cols()) * C);
   });
   return out;
 }
@@ -91,9 +94,9 @@ namespace {
 // product (rows of windows x columns of windows), so the normalised weight of
 // each contribution is the product of two normalised 1-D weights.
 struct AxisTaps {
-  int taps = 0;              // slots per output coordinate
-  std::vector<int> src;      // source pixel coordinate in the lenslet image
-  std::vector<float> weight; // normalised; 0 for unused slots
+  int taps = 0;               // slots per output coordinate
+  std::vector<int> src;       // source pixel coordinate in the lenslet image
+  std::vector<float> weight;  // normalised; 0 for unused slots
 };
 
 template <class MiStart>
@@ -146,8 +149,10 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
   const LensletGrid& g = lf.grid;
   const int P = p.patch, W = p.window, Cn = lf.image.channels(), stride = lf.image.width() * Cn;
   const BlockOrigin o = block_origin(g, p.view, W);
-  const AxisTaps ty = axis_taps(g.rows(), P, W, o.row, p.view.flip, p.sigma_y, [&](int i) { return g.mi_top(i); });
-  AxisTaps tx = axis_taps(g.cols(), P, W, o.col, p.view.flip, p.sigma_x, [&](int j) { return g.mi_left(j); });
+  const AxisTaps ty =
+      axis_taps(g.rows(), P, W, o.row, p.view.flip, p.sigma_y, [&](int i) { return g.mi_top(i); });
+  AxisTaps tx =
+      axis_taps(g.cols(), P, W, o.col, p.view.flip, p.sigma_x, [&](int j) { return g.mi_left(j); });
   for (int& s : tx.src) s *= Cn;  // to sample offsets within a row
   ImageF out(g.cols() * P, g.rows() * P, Cn);
   with_samples(lf.image, [&](const auto* samples) {

@@ -17,7 +17,8 @@ Image to_rgba8(const Image& src) {
   for (size_t i = 0; i < pixels; ++i) {
     uint8_t v[4] = {0, 0, 0, 255};
     for (int c = 0; c < n; ++c)
-      v[c] = src.bits() == 16 ? uint8_t((src.data16()[i * n + c] * 255u + 32767u) / 65535u) : src.data8()[i * n + c];
+      v[c] = src.bits() == 16 ? uint8_t((src.data16()[i * n + c] * 255u + 32767u) / 65535u)
+                              : src.data8()[i * n + c];
     if (n <= 2) {  // gray (+ alpha)
       v[3] = n == 2 ? v[1] : 255;
       v[1] = v[2] = v[0];
@@ -28,15 +29,18 @@ Image to_rgba8(const Image& src) {
 }
 
 Image resize_rgba8(const Image& src, int width, int height) {
-  if (src.channels() != 4 || src.bits() != 8) throw InputError("resize_rgba8: expected an 8-bit RGBA image");
+  if (src.channels() != 4 || src.bits() != 8)
+    throw InputError("resize_rgba8: expected an 8-bit RGBA image");
   if (width < 1 || height < 1) throw InputError("resize_rgba8: empty target size");
   Image out(width, height, 4, 8);
   if (width == src.width() && height == src.height()) {
     std::copy(src.data8(), src.data8() + src.byte_size(), out.data8());
     return out;
   }
-  if (!stbir_resize_uint8_srgb(src.data8(), src.width(), src.height(), 0, out.data8(), width, height, 0, 4, 3, 0))
-    throw InputError("cannot resize an image to " + std::to_string(width) + "x" + std::to_string(height));
+  if (!stbir_resize_uint8_srgb(src.data8(), src.width(), src.height(), 0, out.data8(), width,
+                               height, 0, 4, 3, 0))
+    throw InputError("cannot resize an image to " + std::to_string(width) + "x" +
+                     std::to_string(height));
   return out;
 }
 
@@ -52,7 +56,9 @@ PairLayout layout_pair(int screen_w, int screen_h, int max_height, int panel_hei
   const int fit_r = int(std::floor(double(avail_w) * rh / rw));
   PairLayout L;
   L.height = std::max(1, std::min({max_height, avail_h, fit_l, fit_r}));
-  auto width_at = [&](int w, int h) { return std::max(1, int(std::lround(double(L.height) * w / h))); };
+  auto width_at = [&](int w, int h) {
+    return std::max(1, int(std::lround(double(L.height) * w / h)));
+  };
   const int y = std::max(0, (screen_h - panel_height - L.height) / 2);
   L.left = {0, y, std::min(width_at(lw, lh), avail_w), L.height};
   L.right = {0, y, std::min(width_at(rw, rh), avail_w), L.height};

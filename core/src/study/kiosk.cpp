@@ -7,18 +7,24 @@ namespace lf {
 
 std::string state_name(KioskState s) {
   switch (s) {
-    case KioskState::Start: return "start";
-    case KioskState::Trial: return "trial";
-    case KioskState::SaveFailed: return "save-failed";
-    case KioskState::Interstitial: return "interstitial";
-    case KioskState::TrainingDone: return "training-done";
-    case KioskState::End: return "end";
+    case KioskState::Start:
+      return "start";
+    case KioskState::Trial:
+      return "trial";
+    case KioskState::SaveFailed:
+      return "save-failed";
+    case KioskState::Interstitial:
+      return "interstitial";
+    case KioskState::TrainingDone:
+      return "training-done";
+    case KioskState::End:
+      return "end";
   }
   return "?";
 }
 
 const char* score_label(int score) {
-  static const char* labels[] = {"Much Worse", "Worse", "Slightly Worse", "The Same",
+  static const char* labels[] = {"Much Worse",      "Worse",  "Slightly Worse", "The Same",
                                  "Slightly Better", "Better", "Much Better"};
   return labels[std::clamp(score, kMinScore, kMaxScore) - kMinScore];
 }

@@ -83,7 +83,8 @@ class Expander {
       Shuffler shuffler(splitmix64(plan_.seed ^ fnv1a64("training")));
       shuffler.shuffle(all);
       all.resize(size_t(*n));
-      for (PlanPair& p : all) p.id = training_pair_id(plan_.training.size()), plan_.training.push_back(p);
+      for (PlanPair& p : all)
+        p.id = training_pair_id(plan_.training.size()), plan_.training.push_back(p);
       return;
     }
     nlohmann::json as_test = j.value();
@@ -345,12 +346,12 @@ class Expander {
     // Everything that changes the pixels: the content as written, the full
     // settings and the presentation height.
     json key = {{"format", 1},
-                      {"content", plan_.content(content_id).spec},
-                      {"algorithm", algorithm_name(s.algorithm)},
-                      {"settings",
-                       {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
-                        s.view.pov_row, s.view.pov_col, s.view.flip}},
-                      {"height", plan_.image_height}};
+                {"content", plan_.content(content_id).spec},
+                {"algorithm", algorithm_name(s.algorithm)},
+                {"settings",
+                 {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp, s.view.pov_row,
+                  s.view.pov_col, s.view.flip}},
+                {"height", plan_.image_height}};
     if (s.method != DisparityMethod::Thesis) key["method"] = disparity_method_name(s.method);
     uint64_t h = 14695981039346656037ull;  // FNV-1a of the canonical JSON
     for (unsigned char c : key.dump()) h = (h ^ c) * 1099511628211ull;
@@ -533,7 +534,8 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
   const JsonPlace design = root.member("design");
   plan.design = design.string().value_or("full");
   if (plan.design != "full" && plan.design != "adaptive")
-    design.fail("'" + plan.design + "': valid: full (every pair in both orders), adaptive (with \"budget\")");
+    design.fail("'" + plan.design +
+                "': valid: full (every pair in both orders), adaptive (with \"budget\")");
   if (plan.design == "adaptive") {
     const JsonPlace budget = root.required("budget");
     plan.budget = int(budget.integer(1, 100000).value_or(0));

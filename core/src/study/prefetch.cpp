@@ -36,7 +36,8 @@ bool PairPrefetcher::requested(size_t index) const {
 bool PairPrefetcher::ready(size_t index) const {
   std::lock_guard lock(mutex_);
   auto it = jobs_.find(index);
-  return it != jobs_.end() && it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  return it != jobs_.end() &&
+         it->second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
 }
 
 DecodedPair PairPrefetcher::take(size_t index) {

@@ -32,14 +32,16 @@ Shuffler::Shuffler(uint64_t seed) : engine_(seed) {}
 
 uint64_t Shuffler::uniform(uint64_t n) {
   // Reject the top 2^64 mod n values so that every residue is equally likely.
-  const uint64_t reject_from = std::numeric_limits<uint64_t>::max() - (std::numeric_limits<uint64_t>::max() % n + 1) % n;
+  const uint64_t reject_from =
+      std::numeric_limits<uint64_t>::max() - (std::numeric_limits<uint64_t>::max() % n + 1) % n;
   // reject_from = 2^64 - (2^64 mod n) - 1 expressed without overflow; draw r <= reject_from.
   uint64_t r = engine_();
   while (r > reject_from) r = engine_();
   return r % n;
 }
 
-Trial make_trial(const Session& s, const SessionPair& pair, PairOrder order, const std::string& test_id) {
+Trial make_trial(const Session& s, const SessionPair& pair, PairOrder order,
+                 const std::string& test_id) {
   Trial t;
   t.test_id = test_id;
   t.pair_id = pair.id;
@@ -54,7 +56,8 @@ Trial make_trial(const Session& s, const SessionPair& pair, PairOrder order, con
 namespace {
 
 // One test's presentations in file order (each shown pair XY then YX).
-std::vector<Trial> test_trials(const Session& s, const SessionTest& test, const std::vector<std::string>& groups) {
+std::vector<Trial> test_trials(const Session& s, const SessionTest& test,
+                               const std::vector<std::string>& groups) {
   std::set<std::string> shown;
   for (const auto& g : groups)
     for (const auto& id : test.groups.at(g)) shown.insert(id);
@@ -73,12 +76,14 @@ std::vector<Trial> build_schedule(const Session& s, int version, const std::stri
   const SessionVersion* v = s.find_version(version);
   if (!v) {
     std::string valid;
-    for (const auto& x : s.versions) valid += (valid.empty() ? "" : ", ") + std::to_string(x.number);
-    throw InputError("--version " + std::to_string(version) + ": " + s.source + " has no such version (valid: " +
-                     valid + ")");
+    for (const auto& x : s.versions)
+      valid += (valid.empty() ? "" : ", ") + std::to_string(x.number);
+    throw InputError("--version " + std::to_string(version) + ": " + s.source +
+                     " has no such version (valid: " + valid + ")");
   }
   std::vector<Trial> schedule;
-  for (const auto& pair : s.training) schedule.push_back(make_trial(s, pair, pair.training_order, ""));
+  for (const auto& pair : s.training)
+    schedule.push_back(make_trial(s, pair, pair.training_order, ""));
   for (auto& t : schedule) t.training = true;
 
   Shuffler shuffler(participant_seed(s.seed, participant));

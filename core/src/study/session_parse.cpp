@@ -48,7 +48,8 @@ void check_parameter(const JsonPlace& place) {
 // collected problems too: a bad value is reported and the default kept.
 Presentation parse_presentation(const JsonPlace& place) {
   Presentation p;
-  place.object({"image_height", "interstitial_ms", "order", "gap_px", "min_view_ms", "default_score"});
+  place.object(
+      {"image_height", "interstitial_ms", "order", "gap_px", "min_view_ms", "default_score"});
   if (auto v = place.member("image_height").integer(16, 16384)) p.image_height = int(*v);
   if (auto v = place.member("interstitial_ms").integer(0, 10000)) p.interstitial_ms = int(*v);
   if (auto v = place.member("gap_px").integer(0, 512)) p.gap_px = int(*v);

@@ -183,8 +183,9 @@ PreparedVote prepare_vote(const VoteRequest& req) {
     p.chooser = std::make_unique<AdaptiveChooser>(s, p.version, p.seed, rows);
   }
   if (p.first == p.schedule.size() && !req.dry_run)  // a dry run prints a finished schedule
-    throw InputError("participant " + p.participant + " has already voted all " + std::to_string(p.schedule.size()) +
-                     " presentations of session " + s.name + " in " + votes_path + "; choose another --participant");
+    throw InputError("participant " + p.participant + " has already voted all " +
+                     std::to_string(p.schedule.size()) + " presentations of session " + s.name +
+                     " in " + votes_path + "; choose another --participant");
   return p;
 }
 

@@ -16,11 +16,14 @@ uint64_t mix(uint64_t x) {  // splitmix64 finaliser: a good integer hash
 }
 
 double lattice(uint64_t seed, int64_t ix, int64_t iy, int channel) {
-  uint64_t h = mix(seed ^ mix(uint64_t(ix) * 0x632be59bd9b4e019ull ^ mix(uint64_t(iy) + 0x1234567ull * (channel + 1))));
+  uint64_t h = mix(seed ^ mix(uint64_t(ix) * 0x632be59bd9b4e019ull ^
+                              mix(uint64_t(iy) + 0x1234567ull * (channel + 1))));
   return double(h >> 11) * (1.0 / 9007199254740992.0);
 }
 
-double smooth(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
+double smooth(double t) {
+  return t * t * t * (t * (t * 6 - 15) + 10);
+}
 
 // Value noise of one octave at lattice frequency 1, in [0, 1].
 double value_noise(uint64_t seed, double x, double y, int channel) {
@@ -46,23 +49,28 @@ double fractal(uint64_t seed, double x, double y, int channel, double max_freque
 }  // namespace
 
 const std::vector<std::string>& texture_kind_names() {
-  static const std::vector<std::string> names = {"noise", "stripes", "checker", "glyphs", "rings", "constant"};
+  static const std::vector<std::string> names = {"noise",  "stripes", "checker",
+                                                 "glyphs", "rings",   "constant"};
   return names;
 }
 
-std::string texture_kind_name(TextureKind kind) { return texture_kind_names()[int(kind)]; }
+std::string texture_kind_name(TextureKind kind) {
+  return texture_kind_names()[int(kind)];
+}
 
 TextureKind parse_texture_kind(const std::string& name, const std::string& what) {
   const auto& names = texture_kind_names();
   auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end())
-    throw InputError(what + " '" + name + "': unknown texture; valid: noise, stripes, checker, glyphs, rings, constant");
+    throw InputError(what + " '" + name +
+                     "': unknown texture; valid: noise, stripes, checker, glyphs, rings, constant");
   return TextureKind(it - names.begin());
 }
 
 Rgb sample_texture(const Texture& t, double x, double y) {
   if (t.kind == TextureKind::Constant)
-    return {std::clamp(t.tint[0], 0.0, 1.0), std::clamp(t.tint[1], 0.0, 1.0), std::clamp(t.tint[2], 0.0, 1.0)};
+    return {std::clamp(t.tint[0], 0.0, 1.0), std::clamp(t.tint[1], 0.0, 1.0),
+            std::clamp(t.tint[2], 0.0, 1.0)};
   const double f = std::max(t.max_frequency, 0.25);
   Rgb rgb{};
   for (int ch = 0; ch < 3; ++ch) {

@@ -84,7 +84,8 @@ std::vector<CsvRecord> parse_csv(std::string_view text, bool* complete_last_line
   return out;
 }
 
-std::vector<CsvRecord> parse_csv(std::string_view text, const std::string& source, bool* complete_last_line) {
+std::vector<CsvRecord> parse_csv(std::string_view text, const std::string& source,
+                                 bool* complete_last_line) {
   std::vector<CsvRecord> records = parse_csv(text, complete_last_line);
   for (const CsvRecord& r : records) {
     if (r.error.empty()) continue;

@@ -60,8 +60,8 @@ struct ScheffeUnit {
   int unit = 0;
   std::string subjects;  // what one "subject" is: "participant" or "participant x pair"
   std::vector<int> subject_participants;  // participant of each subject ("participant" only)
-  int excluded = 0;      // participants left out for an incomplete design
-  int participants = 0;  // distinct participants among the subjects
+  int excluded = 0;                       // participants left out for an incomplete design
+  int participants = 0;                   // distinct participants among the subjects
   std::optional<ScheffeResult> result;
   std::string skipped;  // why there is no result
 };

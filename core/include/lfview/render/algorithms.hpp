@@ -23,11 +23,11 @@ enum class Implementation { Fast, Reference };
 struct RenderSettings {
   Algorithm algorithm = Algorithm::SSPB;
   ViewParams view;
-  int patch = 0;   // SSP/SSPB; 0 = default_patch()
-  int window = 0;  // SSPB; 0 = default (eq. 31)
+  int patch = 0;                                            // SSP/SSPB; 0 = default_patch()
+  int window = 0;                                           // SSPB; 0 = default (eq. 31)
   double sigma_x = kDefaultSigma, sigma_y = kDefaultSigma;  // SSPB, DB
   // Disparity estimation and DM/DB (spec sections 5-7).
-  int block = 0;          // 0 = default (largest odd <= 3 min(w, h) / 8)
+  int block = 0;                 // 0 = default (largest odd <= 3 min(w, h) / 8)
   double alpha = kDefaultAlpha;  // regularisation
   double wsp = kDefaultWsp;      // DB window size percentage (a factor >= 1)
   int max_disparity = -1;        // < 0: every candidate (the spec); >= 0 changes the map
@@ -44,8 +44,9 @@ DisparityParams disparity_params(const RenderSettings& settings);
 
 // The map DM/DB with these settings render from: the given one, or the
 // cached estimate (estimated now if needed).
-std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const RenderSettings& settings,
-                                                  Implementation implementation = Implementation::Fast);
+std::shared_ptr<const DisparityMap> disparity_for(
+    const LightField& lf, const RenderSettings& settings,
+    Implementation implementation = Implementation::Fast);
 
 // Default patch size when none is given: the largest odd size <= min(w, h)/5
 // (13 for the thesis's 74-pixel MIs, 7 for the demo's 37).

@@ -4,8 +4,8 @@
 // a colour-mapped picture with a legend of patch sizes, and raw 16-bit gray.
 #include <string>
 
-#include "lfview/render/disparity.hpp"
 #include "lfview/image/image.hpp"
+#include "lfview/render/disparity.hpp"
 
 namespace lf {
 

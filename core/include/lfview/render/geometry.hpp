@@ -59,7 +59,8 @@ BlockOrigin block_origin(const LensletGrid& grid, const ViewParams& view, int n)
 
 // Throws InputError unless an n x n block at the PoV fits in every MI. `what`
 // names the block in the message ("--ps 9 (patch size)").
-void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n, const std::string& what);
+void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n,
+                        const std::string& what);
 
 // The largest odd size of a block centred on the PoV centre that fits the MI.
 int largest_odd_block(const LensletGrid& grid, const ViewParams& view);

@@ -23,6 +23,8 @@ ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p)
 
 // MI pixel (r, c) of block offset (u, v) in an n x n block at (r0, c0),
 // with the 180-degree flip of spec section 1 applied when asked.
-inline int flip_offset(int offset, int n, bool flip) { return flip ? n - 1 - offset : offset; }
+inline int flip_offset(int offset, int n, bool flip) {
+  return flip ? n - 1 - offset : offset;
+}
 
 }  // namespace lf::reference

@@ -2,8 +2,8 @@
 // The texture-based renderers AV, SSP and SSPB (spec sections 2-4).
 // Each has a fast implementation here and a slow double-precision reference
 // in lfview/reference.hpp; tests hold the two together.
-#include "lfview/render/geometry.hpp"
 #include "lfview/image/image.hpp"
+#include "lfview/render/geometry.hpp"
 
 namespace lf {
 

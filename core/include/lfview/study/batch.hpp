@@ -11,7 +11,7 @@
 namespace lf {
 
 struct BatchProgress {
-  int done = 0, total = 0;   // images of this run (rendered or failed so far / to render)
+  int done = 0, total = 0;  // images of this run (rendered or failed so far / to render)
   double elapsed_s = 0, remaining_s = 0;
   std::string last_image;
 };

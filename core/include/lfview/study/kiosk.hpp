@@ -42,7 +42,8 @@ class SystemClock final : public Clock {
 // A clock that only moves when told to (tests, scripted sessions).
 class SimulatedClock final : public Clock {
  public:
-  explicit SimulatedClock(int64_t utc_start_ms = 946684800000 /* 2000-01-01T00:00:00Z */) : utc0_(utc_start_ms) {}
+  explicit SimulatedClock(int64_t utc_start_ms = 946684800000 /* 2000-01-01T00:00:00Z */)
+      : utc0_(utc_start_ms) {}
   int64_t now_ms() const override { return t_; }
   int64_t utc_ms() const override { return utc0_ + t_; }
   void advance(int64_t ms) { t_ += ms; }
@@ -74,15 +75,16 @@ std::string trial_progress(const std::vector<Trial>& schedule, size_t index);
 class Kiosk {
  public:
   // Runs `schedule` from trial `first` (resuming), saving through `sink`.
-  Kiosk(std::vector<Trial> schedule, size_t first, VoteSink& sink, const Clock& clock, KioskConfig config);
+  Kiosk(std::vector<Trial> schedule, size_t first, VoteSink& sink, const Clock& clock,
+        KioskConfig config);
 
   // Inputs. Each returns true when it changed something; an input the current
   // state does not take (any input during the interstitial) returns false.
-  bool start();           // leave the Start or TrainingDone screen
-  bool select(int score); // -3..3
-  bool nudge(int delta);  // one step left (-1) or right (+1), clamped; from no choice: -1 or +1
-  bool vote();            // record the selected score (nothing happens before a choice)
-  bool retry();           // SaveFailed: try to save again now
+  bool start();            // leave the Start or TrainingDone screen
+  bool select(int score);  // -3..3
+  bool nudge(int delta);   // one step left (-1) or right (+1), clamped; from no choice: -1 or +1
+  bool vote();             // record the selected score (nothing happens before a choice)
+  bool retry();            // SaveFailed: try to save again now
   // Acts on a deadline that has passed (end of the interstitial, automatic
   // retry). Call it whenever the clock reaches next_deadline().
   bool tick();

@@ -5,10 +5,9 @@
 // file that `lfview vote` runs and `lfview analyze` reads.
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "lfview/render/algorithms.hpp"
 #include "lfview/synth/demo.hpp"
@@ -25,18 +24,18 @@ struct PlanContent {
   double preset_mi = 37;
   int preset_rows = 24, preset_cols = 32;
   uint64_t preset_seed = 1;
-  std::string path;                                // kind "file", resolved
-  GridSpec grid;                                   // kind "file"
+  std::string path;  // kind "file", resolved
+  GridSpec grid;     // kind "file"
   bool flip = false;
 };
 
 // One image to render; shared by every pair that uses it.
 struct PlanImage {
-  std::string id;       // derived from content, algorithm and parameters
-  std::string content;  // PlanContent id
-  RenderSettings settings;                               // defaults resolved
+  std::string id;           // derived from content, algorithm and parameters
+  std::string content;      // PlanContent id
+  RenderSettings settings;  // defaults resolved
   nlohmann::json parameters = nlohmann::json::object();  // session-file style (ps, ws, ...)
-  std::string key;      // hash of everything that changes the pixels
+  std::string key;  // hash of everything that changes the pixels
 };
 
 struct PlanPair {

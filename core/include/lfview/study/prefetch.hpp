@@ -7,8 +7,8 @@
 #include <map>
 #include <mutex>
 
-#include "lfview/study/display_image.hpp"
 #include "lfview/image/image.hpp"
+#include "lfview/study/display_image.hpp"
 #include "lfview/study/schedule.hpp"
 
 namespace lf {

@@ -50,7 +50,8 @@ class Shuffler {
 // Training trials first (file order), then the test trials of `version`
 // (adaptive design: `budget` pending trials). Throws InputError when the
 // version does not exist.
-std::vector<Trial> build_schedule(const Session& session, int version, const std::string& participant);
+std::vector<Trial> build_schedule(const Session& session, int version,
+                                  const std::string& participant);
 
 // The test pairs a version shows (with their test), in file order.
 std::vector<std::pair<const SessionTest*, const SessionPair*>> version_pairs(const Session& session,

@@ -20,9 +20,9 @@ namespace lf {
 
 struct VoteRequest {
   std::string session_path;
-  std::string participant;      // empty: the first free P001, P002, ...
-  std::optional<int> version;   // empty: the participant's, or the next in turn
-  std::string votes_path;       // empty: default_votes_path(session_path)
+  std::string participant;     // empty: the first free P001, P002, ...
+  std::optional<int> version;  // empty: the participant's, or the next in turn
+  std::string votes_path;      // empty: default_votes_path(session_path)
   LoadOptions load;
   std::shared_ptr<FileSystemCalls> file_calls;  // tests inject failures here
   // Check everything (the votes file can be written too), read the votes file
@@ -42,7 +42,7 @@ struct PreparedVote {
   int version = 1;
   uint64_t seed = 0;  // participant_seed(session seed, participant)
   std::vector<Trial> schedule;
-  size_t first = 0;   // trials already recorded: the session resumes at this one
+  size_t first = 0;  // trials already recorded: the session resumes at this one
   std::map<std::string, ImageSize> image_sizes;  // image id -> decoded size
   std::unique_ptr<AdaptiveChooser> chooser;      // adaptive design only
 };
@@ -56,8 +56,9 @@ std::string next_free_participant(const std::vector<VoteRow>& rows);
 // Where participant P of `session` resumes: the number of their rows, after
 // checking that the rows are the start of their schedule. Throws InputError
 // "VOTES:LINE: ..." when a row does not match (the session file changed?).
-size_t resume_point(const std::vector<VoteRow>& rows, const std::string& votes_path, const std::string& session_name,
-                    const std::string& participant, int version, const std::vector<Trial>& schedule);
+size_t resume_point(const std::vector<VoteRow>& rows, const std::string& votes_path,
+                    const std::string& session_name, const std::string& participant, int version,
+                    const std::vector<Trial>& schedule);
 
 // Does every check, in order: session, images, votes file, participant,
 // version, resume. Throws InputError; creates the votes file (header only)

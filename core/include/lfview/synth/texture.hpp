@@ -24,13 +24,15 @@ struct Texture {
   TextureKind kind = TextureKind::Noise;
   uint64_t seed = 1;
   double max_frequency = 2.0;  // highest frequency, cycles per world unit
-  Rgb tint{1.0, 1.0, 1.0};      // per-channel gain (values above 1 saturate)
+  Rgb tint{1.0, 1.0, 1.0};     // per-channel gain (values above 1 saturate)
 };
 
 // The texture's colour at world point (x, y), each channel in [0, 1].
 Rgb sample_texture(const Texture& texture, double x, double y);
 
 // Band limit for a layer of patch size P: a safe fraction of Nyquist (P / 2).
-inline double band_limit_for_patch(int patch) { return patch / 4.0; }
+inline double band_limit_for_patch(int patch) {
+  return patch / 4.0;
+}
 
 }  // namespace lf

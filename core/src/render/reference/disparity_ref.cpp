@@ -2,8 +2,8 @@
 // micro image at a time in raster order, every candidate in full.
 #include <cstdlib>
 
-#include "render/disparity_cost.hpp"
 #include "lfview/render/reference.hpp"
+#include "render/disparity_cost.hpp"
 
 namespace lf::reference {
 namespace {

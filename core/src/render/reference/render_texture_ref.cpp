@@ -24,8 +24,8 @@ ImageF render_av(const LightField& lf, const AvParams& p) {
   for (int i = 0; i < g.rows(); ++i)
     for (int j = 0; j < g.cols(); ++j)
       for (int ch = 0; ch < out.channels; ++ch)
-        out.at(j, i, ch) =
-            float(mi_pixel(lf, i, j, g.center_row() + p.view.pov_row, g.center_col() + p.view.pov_col, ch));
+        out.at(j, i, ch) = float(mi_pixel(lf, i, j, g.center_row() + p.view.pov_row,
+                                          g.center_col() + p.view.pov_col, ch));
   return out;
 }
 
@@ -40,8 +40,9 @@ ImageF render_ssp(const LightField& lf, const SspParams& p) {
       for (int u = 0; u < P; ++u)
         for (int v = 0; v < P; ++v)
           for (int ch = 0; ch < out.channels; ++ch)
-            out.at(j * P + v, i * P + u, ch) = float(mi_pixel(
-                lf, i, j, o.row + flip_offset(u, P, p.view.flip), o.col + flip_offset(v, P, p.view.flip), ch));
+            out.at(j * P + v, i * P + u, ch) =
+                float(mi_pixel(lf, i, j, o.row + flip_offset(u, P, p.view.flip),
+                               o.col + flip_offset(v, P, p.view.flip), ch));
   return out;
 }
 
@@ -80,7 +81,8 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params) {
     const size_t k = size_t(y) * out_w + x;
     const double w = std::exp(detail::relative_log_gauss(qy - min_qy[k], p.sigma_y) +
                               detail::relative_log_gauss(qx - min_qx[k], p.sigma_x));
-    const int r = o.row + flip_offset(u, W, p.view.flip), c = o.col + flip_offset(v, W, p.view.flip);
+    const int r = o.row + flip_offset(u, W, p.view.flip),
+              c = o.col + flip_offset(v, W, p.view.flip);
     for (int ch = 0; ch < C; ++ch) sum[k * C + ch] += w * mi_pixel(lf, i, j, r, c, ch);
     wsum[k] += w;
   });
