@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   lfapp::register_analyze(app);
   lfapp::register_view(app);
   lfapp::register_shot(app);
+  lfapp::register_simulate(app);
   std::vector<std::string> commands;
   for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
     commands.push_back(c->get_name());

@@ -6,8 +6,11 @@ packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
   libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev doctest-dev
   libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
+  libdeflate-dev libjpeg62-turbo-dev libtiff-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core
   clang-format-14
+  libboost-math-dev
+  clang-14 libclang-rt-14-dev llvm-14  # fuzz targets (libFuzzer), scripts/sanitize.sh fuzz
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "cli/param_options.hpp"
 #include "cli/progress.hpp"
@@ -14,6 +15,7 @@
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 #include "lfview/util/paths.hpp"
 
 namespace lfapp {
@@ -24,6 +26,7 @@ struct DepthOptions {
   ParamOptions params;  // the estimator's rows of the parameter table
   bool raw = false, reference = false, quiet = false;
   std::string output;
+  int png_level = lf::kDefaultPngLevel;
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -46,20 +49,27 @@ void register_depth(CLI::App& app) {
   cmd->add_flag("--reference", o->reference,
                 "Use the slow reference estimator (for checking; the map is identical).");
   cmd->add_option("-o,--output", o->output,
-                  "Output: K.csv (one line per MI row, comma-separated integers) or K.png (colour "
-                  "map with a "
-                  "legend of patch sizes; see --raw).")
+                  "Output: K.csv (one line per MI row, comma-separated integers) or a picture "
+                  "(colour map with a legend of patch sizes; see --raw) where " +
+                      std::string(kImageOutputHelp) + ".")
       ->required();
+  add_png_level_option(cmd, o->png_level);
   cmd->callback([o] {
-    const bool csv = ends_with(o->output, ".csv"), png = ends_with(o->output, ".png");
-    if (!csv && !png)
-      throw lf::InputError("-o '" + o->output +
-                           "': the output must end in .csv (the map) or .png (a picture)");
-    if (o->raw && !png) throw lf::InputError("--raw: applies to a .png output only");
+    const bool csv = ends_with(o->output, ".csv"), png = !csv;
+    if (png) {
+      try {
+        lf::check_output_name(o->output);
+      } catch (const lf::InputError&) {
+        throw lf::InputError(
+            "-o '" + o->output +
+            "': the output must be .csv (the map) or a picture: " + kImageOutputHelp);
+      }
+    }
+    if (o->raw && !png) throw lf::InputError("--raw: applies to a picture output only");
     lf::RenderSettings settings;
     settings.algorithm = lf::Algorithm::DM;  // the estimator's parameters are DM's
     apply_param_options(o->params, settings);
-    lf::require_output_file("-o", o->output);
+    if (o->output != "-") lf::require_output_file("-o", o->output);
     const lf::LightField lf = open_light_field(o->lf);
     const lf::DisparityParams p = lf::resolve(lf.grid, lf::disparity_params(settings));
     const auto t0 = std::chrono::steady_clock::now();
@@ -76,13 +86,19 @@ void register_depth(CLI::App& app) {
     if (csv)
       lf::save_disparity_csv(o->output, k);
     else
-      lf::save_png(o->output, o->raw ? lf::disparity_raw_image(k) : lf::disparity_picture(k));
+      lf::save_image(o->output, o->raw ? lf::disparity_raw_image(k) : lf::disparity_picture(k),
+                     lf::SaveOptions{o->png_level});
     const lf::DisparityStats s = lf::disparity_stats(k);
-    std::printf("%s: %dx%d patch-size map (block %d, alpha %g, PoV %d,%d), estimated in %.1f ms\n",
-                o->output.c_str(), k.rows, k.cols, p.block, p.alpha, p.view.pov_row, p.view.pov_col,
-                ms);
-    std::printf("min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max, s.mean,
-                s.median, s.mode, s.std);
+    const std::string how = p.method == lf::DisparityMethod::Thesis
+                                ? "alpha " + lf::fmt_num(p.alpha)
+                                : std::string("robust");
+    FILE* status = status_stream(o->output);
+    std::fprintf(status,
+                 "%s: %dx%d patch-size map (block %d, %s, PoV %d,%d), estimated in %.1f ms\n",
+                 o->output.c_str(), k.rows, k.cols, p.block, how.c_str(), p.view.pov_row,
+                 p.view.pov_col, ms);
+    std::fprintf(status, "min %d  max %d  mean %.4f  median %g  mode %d  std %.4f\n", s.min, s.max,
+                 s.mean, s.median, s.mode, s.std);
   });
 }
 

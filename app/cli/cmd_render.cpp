@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "cli/param_options.hpp"
 #include "lfview/image/image_io.hpp"
@@ -25,6 +26,7 @@ struct RenderOptions {
   bool reference = false;
   std::string kmap;
   std::string output;
+  int png_level = lf::kDefaultPngLevel;
 };
 
 }  // namespace
@@ -47,12 +49,16 @@ void register_render(CLI::App& app) {
       ->type_name("8|16");
   cmd->add_flag("--reference", o->reference,
                 "Use the slow double-precision reference implementation (for checking).");
-  cmd->add_option("-o,--output", o->output, "Output PNG file.")->required()->type_name("FILE");
+  cmd->add_option("-o,--output", o->output, std::string("Output image; ") + kImageOutputHelp + ".")
+      ->required()
+      ->type_name("FILE");
+  add_png_level_option(cmd, o->png_level);
   cmd->callback([o] {
+    lf::check_output_name(o->output);
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     apply_param_options(o->params, s);  // bad or inapplicable values fail before decoding
-    lf::require_output_file("-o", o->output);
+    if (o->output != "-") lf::require_output_file("-o", o->output);
     if (!o->kmap.empty()) lf::require_input_file("--kmap", o->kmap);
     const bool all_in_focus = s.algorithm == lf::Algorithm::DM || s.algorithm == lf::Algorithm::DB;
     if (!o->kmap.empty() && !all_in_focus)
@@ -74,9 +80,10 @@ void register_render(CLI::App& app) {
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const int bits = o->bits ? o->bits : lf.image.bits();
-    lf::save_png(o->output, lf::quantize(out, bits));
-    std::printf("%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(),
-                o->algo.c_str(), out.width, out.height, out.channels, bits, ms);
+    lf::save_image(o->output, lf::quantize(out, bits), lf::SaveOptions{o->png_level});
+    std::fprintf(lfapp::status_stream(o->output),
+                 "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(),
+                 o->algo.c_str(), out.width, out.height, out.channels, bits, ms);
   });
 }
 

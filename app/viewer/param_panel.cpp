@@ -62,8 +62,8 @@ std::string num(double v) {
 }  // namespace
 
 const std::vector<std::string>& panel_controls() {
-  static const std::vector<std::string> names = {"pov",   "ps",    "ws", "sigma",
-                                                 "block", "alpha", "wsp"};
+  static const std::vector<std::string> names = {"pov",    "ps",    "ws",    "sigma",
+                                                 "method", "block", "alpha", "wsp"};
   return names;
 }
 
@@ -111,6 +111,18 @@ void Viewer::draw_params_for(Tab t, const char* id) {
       } else {
         ImGui::SetNextItemWidth(-1);
         int_slider(label("ws"), &s.window, lf::param_ranges(g, s).window);
+      }
+    } else if (name == "method") {
+      // The estimator (docs/robust-estimator.md); robust ignores alpha.
+      ImGui::TextUnformatted("Estimator");
+      for (lf::DisparityMethod m : {lf::DisparityMethod::Thesis, lf::DisparityMethod::Robust}) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton((lf::disparity_method_name(m) + label("method")).c_str(),
+                               s.method == m) &&
+            s.method != m) {
+          s.method = m;
+          s.block = lf::method_default_block(g, m);  // each method's own default block
+        }
       }
     } else if (name == "block") {
       // Block size (eq. 28) of the disparity estimation.

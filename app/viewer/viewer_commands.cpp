@@ -80,6 +80,9 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
     check_int(what, s.block, r.block);
   } else if (def->name == "alpha") {
     check_slider(what, s.alpha, 0, lf::kAlphaMax);
+  } else if (def->name == "method") {
+    // Each method's own default block (robust's is smaller).
+    if (s.method != settings(tab_).method) s.block = lf::method_default_block(g, s.method);
   } else if (def->name == "wsp") {
     check_slider(what, s.wsp, 1, lf::kWspMax);
   }

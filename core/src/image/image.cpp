@@ -7,11 +7,14 @@
 namespace lf {
 
 Image::Image(int width, int height, int channels, int bits)
+    : Image(width, height, channels, bits, 0) {}
+
+Image::Image(int width, int height, int channels, int bits, size_t spare_bytes)
     : width_(width), height_(height), channels_(channels), bits_(bits) {
   if (bits == 16)
-    u16_.assign(sample_count(), 0);
+    u16_.assign(sample_count() + (spare_bytes + 1) / 2, 0);
   else
-    u8_.assign(sample_count(), 0);
+    u8_.assign(sample_count() + spare_bytes, 0);
 }
 
 double Image::get(int x, int y, int c) const {

@@ -68,6 +68,11 @@ void read_sigma_x(RenderSettings& s, const std::string& t, const std::string& wh
 void read_sigma_y(RenderSettings& s, const std::string& t, const std::string& what) {
   s.sigma_y = parse_number(what, t, kPositive);
 }
+void read_method(RenderSettings& s, const std::string& t, const std::string& what) {
+  if (t != "thesis" && t != "robust")
+    fail(what, t, "the estimator must be thesis (the default) or robust");
+  s.method = parse_disparity_method(t);
+}
 void read_block(RenderSettings& s, const std::string& t, const std::string& what) {
   s.block = size_in(what, t);
   if (s.block % 2 == 0) fail(what, t, "the block size must be odd and >= 1, at most the MI size");
@@ -123,17 +128,31 @@ const std::vector<ParamDef> kTable = {
        return json(
            resolve(g, SspbParams{s.view, patch_of(s, g), s.window, s.sigma_x, s.sigma_y}).window);
      }},
+    {"method",
+     "method",
+     {A::DM, A::DB},
+     true,
+     true,
+     "NAME",
+     "thesis",
+     "Disparity estimator: thesis (spec section 5) or robust (docs/robust-estimator.md: ZNCC "
+     "against all neighbours, semi-global matching, textureless MIs filled from their "
+     "neighbours; ignores alpha).",
+     read_method,
+     [](const RenderSettings& s, const LensletGrid&) {
+       return json(disparity_method_name(s.method));
+     }},
     {"block",
      "block",
      {A::DM, A::DB},
      true,
      true,
      "N",
-     "the largest odd size <= 3/8 of the MI (27 for 74-pixel MIs)",
+     "the largest odd size <= 3/8 of the MI (27 for 74-pixel MIs; robust: <= 1/6, 11)",
      "Odd block size B of the disparity estimation, 1..MI size.",
      read_block,
      [](const RenderSettings& s, const LensletGrid& g) {
-       return json(s.block > 0 ? s.block : default_block(g));
+       return json(s.block > 0 ? s.block : method_default_block(g, s.method));
      }},
     {"alpha",
      "alpha",

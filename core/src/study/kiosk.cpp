@@ -45,7 +45,19 @@ Kiosk::Kiosk(std::vector<Trial> schedule, size_t first, VoteSink& sink, const Cl
       index_(std::min(first, schedule_.size())),
       sink_(sink),
       clock_(clock),
-      config_(std::move(config)) {}
+      config_(std::move(config)) {
+  choose_due(nullptr);
+}
+
+void Kiosk::choose_due(const VoteRow* last_vote) {
+  if (index_ >= schedule_.size() || !schedule_[index_].pending || !config_.choose) return;
+  Trial chosen = config_.choose(last_vote);
+  chosen.number = schedule_[index_].number;
+  chosen.label = schedule_[index_].label;
+  chosen.training = false;
+  chosen.pending = false;
+  schedule_[index_] = std::move(chosen);
+}
 
 const Trial* Kiosk::current() const {
   const bool on_screen = state_ == KioskState::Trial || state_ == KioskState::SaveFailed;
@@ -57,9 +69,22 @@ void Kiosk::set_state(KioskState s) {
   if (on_change) on_change(*this);
 }
 
+std::string trial_progress(const std::vector<Trial>& schedule, size_t index) {
+  if (index >= schedule.size()) return "";
+  const Trial& t = schedule[index];
+  const auto n = std::count_if(schedule.begin(), schedule.end(),
+                               [&](const Trial& x) { return x.training == t.training; });
+  return std::string(t.training ? "practice " : "") + std::to_string(t.number) + " / " +
+         std::to_string(n);
+}
+
 void Kiosk::show(size_t index) {
   index_ = index;
-  score_ = 0;  // the scale is back at "The Same" for every pair
+  // A vote is an explicit choice: nothing is selected when a pair appears,
+  // unless the session asks for a default.
+  chosen_ = config_.default_score.has_value();
+  score_ = config_.default_score.value_or(0);
+  view_time_reached_ = config_.min_view_ms <= 0;
   shown_at_ = clock_.now_ms();
   set_state(KioskState::Trial);
 }
@@ -75,15 +100,22 @@ bool Kiosk::start() {
 
 bool Kiosk::select(int score) {
   if (state_ != KioskState::Trial || score < kMinScore || score > kMaxScore) return false;
-  const bool changed = score != score_;
+  const bool changed = score != score_ || !chosen_;
   score_ = score;
+  chosen_ = true;
   if (changed && on_change) on_change(*this);
   return changed;
 }
 
 bool Kiosk::nudge(int delta) {
   if (state_ != KioskState::Trial) return false;
+  if (!chosen_) return select(delta < 0 ? -1 : 1);
   return select(std::clamp(score_ + delta, kMinScore, kMaxScore));
+}
+
+bool Kiosk::can_vote() const {
+  return state_ == KioskState::Trial && chosen_ &&
+         clock_.now_ms() - shown_at_ >= config_.min_view_ms;
 }
 
 VoteRow Kiosk::make_row() const {
@@ -104,8 +136,9 @@ VoteRow Kiosk::make_row() const {
 }
 
 bool Kiosk::vote() {
-  if (state_ != KioskState::Trial) return false;
-  if (sink_.save(make_row())) {
+  if (!can_vote()) return false;
+  last_row_ = make_row();
+  if (sink_.save(last_row_)) {
     begin_interstitial();
   } else {
     deadline_ = clock_.now_ms() + config_.retry_ms;
@@ -127,16 +160,30 @@ bool Kiosk::retry() {
 
 void Kiosk::begin_interstitial() {
   ++index_;
+  choose_due(&last_row_);
   deadline_ = clock_.now_ms() + config_.interstitial_ms;
   set_state(KioskState::Interstitial);
 }
 
 std::optional<int64_t> Kiosk::next_deadline() const {
   if (state_ == KioskState::Interstitial || state_ == KioskState::SaveFailed) return deadline_;
+  // The Vote button becomes active: the screen must be drawn again then.
+  if (state_ == KioskState::Trial && clock_.now_ms() < shown_at_ + config_.min_view_ms)
+    return shown_at_ + config_.min_view_ms;
   return std::nullopt;
 }
 
 bool Kiosk::tick() {
+  if (state_ == KioskState::Trial) {
+    // The end of the minimum viewing time changes what the screen shows.
+    const int64_t ready = shown_at_ + config_.min_view_ms;
+    if (config_.min_view_ms > 0 && clock_.now_ms() >= ready && !view_time_reached_) {
+      view_time_reached_ = true;
+      if (on_change) on_change(*this);
+      return true;
+    }
+    return false;
+  }
   if (clock_.now_ms() < deadline_) return false;
   if (state_ == KioskState::SaveFailed) return retry();
   if (state_ != KioskState::Interstitial) return false;

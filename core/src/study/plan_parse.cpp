@@ -8,6 +8,7 @@
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/param_table.hpp"
 #include "lfview/study/plan.hpp"
+#include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
 #include "lfview/util/error.hpp"
@@ -53,6 +54,50 @@ class Expander {
   void tests(const JsonPlace& j) {
     const size_t n = j.array(1).value_or(0);
     for (size_t t = 0; t < n; ++t) test(j[t]);
+  }
+
+  // Practice pairs: {"random": N} draws N pairs of the plan's own images (two
+  // images of one content) with the plan's seed; otherwise the object is a
+  // test (any rule) whose pairs become the training pairs train-01, ...
+  void training(const JsonPlace& j) {
+    if (!j.value().is_object()) {
+      j.fail("must be an object: {\"random\": N} or a test's rule and images, got " + j.got());
+      return;
+    }
+    if (j.has("random")) {
+      j.object({"random"});
+      std::vector<PlanPair> all;
+      for (size_t a = 0; a < plan_.images.size(); ++a)
+        for (size_t b = a + 1; b < plan_.images.size(); ++b)
+          if (plan_.images[a].content == plan_.images[b].content)
+            all.push_back({"", plan_.images[a].id, plan_.images[b].id});
+      if (all.empty()) {
+        j.fail("the plan has no two images of one content to draw practice pairs from");
+        return;
+      }
+      const auto n = j["random"].integer(1, int64_t(all.size()));
+      if (!n) return;
+      Shuffler shuffler(splitmix64(plan_.seed ^ fnv1a64("training")));
+      shuffler.shuffle(all);
+      all.resize(size_t(*n));
+      for (PlanPair& p : all)
+        p.id = training_pair_id(plan_.training.size()), plan_.training.push_back(p);
+      return;
+    }
+    nlohmann::json as_test = j.value();
+    as_test["id"] = "train";
+    const size_t before = plan_.tests.size();
+    test(JsonPlace(as_test, p_, j.where()));
+    if (plan_.tests.size() == before) return;
+    for (const PlanPair& p : plan_.tests.back().pairs)
+      plan_.training.push_back({training_pair_id(plan_.training.size()), p.a, p.b});
+    plan_.tests.pop_back();
+  }
+
+  static std::string training_pair_id(size_t k) {
+    char num[24];
+    std::snprintf(num, sizeof num, "train-%02zu", k + 1);
+    return num;
   }
 
   // Refused up front with its bound: a plan's versions are all expanded here.
@@ -274,6 +319,8 @@ class Expander {
     if (disparity) {
       if (s.block) put("block", "b", s.block, std::to_string(s.block));
       put("alpha", "a", s.alpha, id_number(s.alpha));
+      if (s.method != DisparityMethod::Thesis)
+        put("method", "m", disparity_method_name(s.method), disparity_method_name(s.method));
     }
     if (s.algorithm == Algorithm::DB) put("wsp", "wsp", s.wsp, id_number(s.wsp));
     if (blends) {
@@ -294,13 +341,14 @@ class Expander {
     PlanImage im{id, content_id, s, params, ""};
     // Everything that changes the pixels: the content as written, the full
     // settings and the presentation height.
-    const json key = {{"format", 1},
-                      {"content", plan_.content(content_id).spec},
-                      {"algorithm", algorithm_name(s.algorithm)},
-                      {"settings",
-                       {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp,
-                        s.view.pov_row, s.view.pov_col, s.view.flip}},
-                      {"height", plan_.image_height}};
+    json key = {{"format", 1},
+                {"content", plan_.content(content_id).spec},
+                {"algorithm", algorithm_name(s.algorithm)},
+                {"settings",
+                 {s.patch, s.window, s.sigma_x, s.sigma_y, s.block, s.alpha, s.wsp, s.view.pov_row,
+                  s.view.pov_col, s.view.flip}},
+                {"height", plan_.image_height}};
+    if (s.method != DisparityMethod::Thesis) key["method"] = disparity_method_name(s.method);
     uint64_t h = 14695981039346656037ull;  // FNV-1a of the canonical JSON
     for (unsigned char c : key.dump()) h = (h ^ c) * 1099511628211ull;
     char hex[17];
@@ -478,7 +526,18 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
     problems.throw_if_any();
   }
   root.object({"lfview_plan", "name", "seed", "image_height", "presentation", "contents", "tests",
-               "versions"});
+               "training", "design", "budget", "versions"});
+  const JsonPlace design = root.member("design");
+  plan.design = design.string().value_or("full");
+  if (plan.design != "full" && plan.design != "adaptive")
+    design.fail("'" + plan.design +
+                "': valid: full (every pair in both orders), adaptive (with \"budget\")");
+  if (plan.design == "adaptive") {
+    const JsonPlace budget = root.required("budget");
+    plan.budget = int(budget.integer(1, 100000).value_or(0));
+  } else if (root.has("budget")) {
+    root["budget"].fail("a budget belongs to \"design\": \"adaptive\"");
+  }
   const JsonPlace format = root.member("lfview_plan");
   if (format.missing())
     format.fail("required: the format version, 1");
@@ -501,6 +560,7 @@ Plan parse_plan(const json& j, const std::string& source, const std::string& bas
   Expander x(plan, problems);
   x.contents(root.required("contents"));
   x.tests(root.required("tests"));
+  if (root.has("training") && !problems.any()) x.training(root["training"]);
   const JsonPlace versions = root.member("versions");
   if (!problems.any())
     x.versions(versions);
