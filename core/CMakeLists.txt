@@ -8,5 +8,5 @@ target_include_directories(lfview_core PUBLIC include PRIVATE src)
 # table headers take JSON.
 target_link_libraries(lfview_core
   PUBLIC TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE PkgConfig::JPEG PkgConfig::TIFF Boost::headers)
+  PRIVATE pugixml::pugixml PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE PkgConfig::JPEG PkgConfig::TIFF Boost::headers)
 target_compile_options(lfview_core PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one fuzz target for long:  scripts/fuzz.sh NAME SECONDS
-# NAME: image session plan scene votes viewer_script kiosk_script (tests/fuzz/).
+# NAME: image session plan scene votes viewer_script kiosk_script calibration (tests/fuzz/).
 # Uses build-asan/ (scripts/sanitize.sh asan configures it: clang-14, ASan+UBSan).
 # New interesting inputs collect in build-asan/tests/fuzz/work/NAME (copy the
 # small useful ones to the corpus); a crash is written to

@@ -10,6 +10,7 @@ packages=(
   xvfb xauth gnuplot-nox fonts-dejavu-core
   clang-format-14
   libboost-math-dev
+  libpugixml-dev  # Raytrix XML calibrations
   clang-14 libclang-rt-14-dev llvm-14  # fuzz targets (libFuzzer), scripts/sanitize.sh fuzz
 )
 missing=()

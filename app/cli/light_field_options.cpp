@@ -7,8 +7,10 @@ namespace lfapp {
 
 void add_camera_options(CLI::App* cmd, LightFieldOptions& o, const std::string& whose) {
   cmd->add_option("--camera", o.source.camera_file,
-                  "Camera file (docs/camera-format.md) of " + whose +
-                      ". Default: NAME.camera.json beside the image when it exists.")
+                  "Camera file of " + whose +
+                      ": lfview's (docs/camera-format.md), a Raytrix XML calibration or a TLCT "
+                      "calib.cfg, told apart by content. Default: NAME.camera.json beside the "
+                      "image when it exists.")
       ->type_name("FILE");
   cmd->add_option("--mi", o.source.pitch,
                   "Micro-image pitch of " + whose +
@@ -19,6 +21,25 @@ void add_camera_options(CLI::App* cmd, LightFieldOptions& o, const std::string& 
                   "Grid origin X,Y in pixels of " + whose +
                       ": top-left of MI (0,0), >= 0. Default the camera file's, or 0,0.")
       ->type_name("X,Y");
+  cmd->add_option("--layout", o.source.layout,
+                  "Micro-lens layout of " + whose +
+                      ": rectangular or hexagonal (docs/hexagonal-and-rotated-grids.md). With "
+                      "hexagonal, --mi D is the lens diameter (regular array). Default the "
+                      "camera file's, or rectangular.")
+      ->type_name("rectangular|hexagonal");
+  cmd->add_option("--stagger", o.source.stagger,
+                  "Hexagonal grids: which lines are staggered by half a pitch, rows or columns. "
+                  "Default the camera file's, or rows.")
+      ->type_name("rows|columns");
+  cmd->add_option("--shifted", o.source.shifted,
+                  "Hexagonal grids: whether the odd or the even rows (columns) are the shifted "
+                  "ones (+half a pitch right, or down). Default the camera file's, or odd.")
+      ->type_name("odd|even");
+  cmd->add_option("--rotation", o.source.rotation,
+                  "Grid rotation of " + whose +
+                      " in degrees, -45..45, positive clockwise as displayed. Default the "
+                      "camera file's, or 0.")
+      ->type_name("DEG");
   cmd->add_flag("--flip", o.flip,
                 "Keplerian camera: every MI upside down (patches rotated 180 degrees), for every "
                 "algorithm. Default the camera file's, or off.");

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
@@ -9,8 +11,38 @@
 
 namespace lf {
 
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void require_lens_types(const GridSpec& s) {
+  if (s.lens_types != 1 && s.lens_types != 3)
+    throw InputError("lens_types: " + std::to_string(s.lens_types) + " types; valid: 1 or 3");
+  if (s.lens_types == 3) {
+    std::array<int, 3> sorted = s.first_types;
+    std::sort(sorted.begin(), sorted.end());
+    if (sorted != std::array<int, 3>{0, 1, 2})
+      throw InputError(
+          "lens_types: the types of the first three MIs must be a permutation of "
+          "0, 1, 2");
+  }
+}
+
+std::string grid_words(const GridSpec& s) {
+  if (!s.hexagonal()) return "rectangular";
+  return std::string("hexagonal (") + (s.stagger == Stagger::Rows ? "rows" : "columns") +
+         " staggered, " + (s.shift_odd ? "odd" : "even") + " shifted)";
+}
+
+}  // namespace
+
 LensletGrid::LensletGrid(int image_width, int image_height, const GridSpec& spec)
     : spec_(spec), image_w_(image_width), image_h_(image_height) {
+  require_lens_types(spec);
+  if (!spec.rectilinear()) {
+    resolve_general();
+    return;
+  }
   // Every check happens on the doubles, before any conversion to int: a
   // pitch or origin beyond the image would overflow it (3e9, 1e300).
   const std::string mi = "--mi " + fmt_exact(spec.pitch_x) +
@@ -43,6 +75,116 @@ LensletGrid::LensletGrid(int image_width, int image_height, const GridSpec& spec
                      " image; the pitch plus origin must be at most the image size");
 }
 
+void LensletGrid::resolve_general() {
+  const GridSpec& s = spec_;
+  const std::string size = std::to_string(image_w_) + "x" + std::to_string(image_h_);
+  const std::string mi = "--mi " + fmt_exact(s.pitch_x) + "x" + fmt_exact(s.pitch_y);
+  if (!(std::isfinite(s.rotation) && s.rotation >= -45 && s.rotation <= 45))
+    throw InputError("--rotation " + fmt_exact(s.rotation) +
+                     ": the grid rotation must be -45..45 degrees (a lattice turned by about 90 "
+                     "degrees is a rectangular one with its pitches swapped, or a hexagonal one "
+                     "with the other stagger)");
+  if (!(s.pitch_x >= 1 && s.pitch_x <= image_w_ && s.pitch_y >= 1 && s.pitch_y <= image_h_))
+    throw InputError(mi + ": the micro-image pitch must be 1.." + std::to_string(image_w_) +
+                     " x 1.." + std::to_string(image_h_) + " pixels (at most the " + size +
+                     " image)");
+  // The origin may lie left of or above the image: with even lines shifted, or
+  // turned, MI (0, 0)'s lattice point is not its block's corner.
+  const double reach = 2.0 * std::max(image_w_, image_h_);
+  if (!(std::isfinite(s.origin_x) && std::isfinite(s.origin_y) && std::fabs(s.origin_x) <= reach &&
+        std::fabs(s.origin_y) <= reach))
+    throw InputError("--offset " + fmt_exact(s.origin_x) + "," + fmt_exact(s.origin_y) +
+                     ": the grid origin must lie within " + fmt_num(reach) + " pixels of the " +
+                     size + " image");
+  const double d =
+      s.hexagonal() ? std::floor(s.stagger == Stagger::Rows ? s.pitch_x : s.pitch_y) : 0;
+  mi_w_ = s.hexagonal() ? int(d) : int(std::floor(s.pitch_x));
+  mi_h_ = s.hexagonal() ? int(d) : int(std::floor(s.pitch_y));
+  if (mi_w_ > image_w_ || mi_h_ > image_h_)
+    throw InputError(mi + ": a " + std::to_string(mi_w_) + "x" + std::to_string(mi_h_) +
+                     " micro image does not fit in the " + size + " image");
+  const double t = s.rotation * kPi / 180.0;
+  cos_ = std::cos(t);
+  sin_ = std::sin(t);
+  // The rectangle of indices of the largest area whose MIs all fit (1.2).
+  std::vector<int> n;
+  const int max_lines = image_w_ + image_h_ + 2;  // beyond any grid with pitch >= 1
+  for (int i = 0; i < max_lines; ++i) {
+    int k = 0;
+    while (k < max_lines && fits(i, k)) ++k;
+    if (k == 0) break;
+    n.push_back(k);
+  }
+  long best = 0;
+  int least = std::numeric_limits<int>::max();
+  for (size_t r = 1; r <= n.size(); ++r) {
+    least = std::min(least, n[r - 1]);
+    if (long(r) * least >= best) {
+      best = long(r) * least;
+      rows_ = int(r);
+      cols_ = least;
+    }
+  }
+  if (rows_ == 0 || cols_ == 0)
+    throw InputError(mi + " with --offset " + fmt_num(s.origin_x) + "," + fmt_num(s.origin_y) +
+                     ", " + grid_words(s) + ", rotation " + fmt_num(s.rotation) +
+                     ": no whole micro image fits in the " + size + " image");
+}
+
+bool LensletGrid::fits(int i, int j) const {
+  const int x = mi_left(i, j), y = mi_top(i, j);
+  return x >= 0 && y >= 0 && long(x) + mi_w_ <= image_w_ && long(y) + mi_h_ <= image_h_;
+}
+
+int LensletGrid::shifted(int line) const {
+  if (!spec_.hexagonal()) return 0;
+  return (line % 2 != 0) == spec_.shift_odd ? 1 : 0;
+}
+
+PointD LensletGrid::lattice_point(int i, int j) const {
+  const GridSpec& s = spec_;
+  double ax = j * s.pitch_x, ay = i * s.pitch_y;
+  if (s.hexagonal()) {
+    if (s.stagger == Stagger::Rows)
+      ax += shifted(i) * s.pitch_x / 2;
+    else
+      ay += shifted(j) * s.pitch_y / 2;
+  }
+  if (s.rotation == 0) return {s.origin_x + ax, s.origin_y + ay};
+  return {s.origin_x + cos_ * ax - sin_ * ay, s.origin_y + sin_ * ax + cos_ * ay};
+}
+
+int LensletGrid::mi_left(int i, int j) const {
+  if (rectilinear()) return mi_left(j);
+  return int(std::floor(lattice_point(i, j).x + 0.5));
+}
+
+int LensletGrid::mi_top(int i, int j) const {
+  if (rectilinear()) return mi_top(i);
+  return int(std::floor(lattice_point(i, j).y + 0.5));
+}
+
+PointD LensletGrid::mi_centre(int i, int j) const {
+  const PointD l = lattice_point(i, j);
+  // The lens spans its pitch (rectangular) or its diameter D (hexagonal).
+  const double d = spec_.stagger == Stagger::Rows ? spec_.pitch_x : spec_.pitch_y;
+  const double ex = spec_.hexagonal() ? d : spec_.pitch_x;
+  const double ey = spec_.hexagonal() ? d : spec_.pitch_y;
+  return {l.x + (ex - 1) / 2, l.y + (ey - 1) / 2};
+}
+
+int LensletGrid::lens_type(int i, int j) const {
+  const GridSpec& s = spec_;
+  if (s.lens_types != 3) return 0;
+  if (!s.hexagonal()) return s.first_types[(i + j) % 3];
+  const bool rows = s.stagger == Stagger::Rows;
+  const int along = rows ? j : i, across = rows ? i : j;
+  // Half a pitch right (down) per line advances the pattern by 2, left (up) by 1.
+  const int q = shifted(0) == 0 ? 2 : 1;
+  const int a = shifted(across) == shifted(0) ? 0 : q;
+  return s.first_types[(along + a) % 3];
+}
+
 int LensletGrid::mi_top(int i) const {
   return int(std::floor(spec_.origin_y + i * spec_.pitch_y + 0.5));
 }
@@ -70,6 +212,14 @@ void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n,
                      ") leaves the micro image; valid rows " + std::to_string(lo_r) + ".." +
                      std::to_string(hi_r) + ", columns " + std::to_string(lo_c) + ".." +
                      std::to_string(hi_c));
+}
+
+void require_rectilinear(const LensletGrid& grid) {
+  if (!grid.rectilinear())
+    throw InputError("this camera's grid is " + grid_words(grid.spec()) + ", rotated by " +
+                     fmt_num(grid.spec().rotation) +
+                     " degrees: rendering it is not implemented yet (rectangular, unrotated "
+                     "grids only)");
 }
 
 int largest_odd_block(const LensletGrid& grid, const ViewParams& view) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/calibration_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 
@@ -22,11 +23,31 @@ Camera source_camera(const LightFieldSource& s) {
       std::filesystem::is_regular_file(camera_file_for(s.path), ec))
     file = camera_file_for(s.path);
   if (!file.empty()) {
-    c = load_camera_file(file);
+    // Raytrix measures from the image centre and TLCT states the image size:
+    // both need the image's size, read from its header only.
+    const ImageSizeSource image_size = [&s]() -> ImageSize {
+      if (s.path == "demo")
+        return {s.demo_size.cols * s.demo_size.mi, s.demo_size.rows * s.demo_size.mi};
+      require_input_file("FILE", s.path);
+      const ImageHeader h = probe_image(s.path);
+      return {h.width, h.height};
+    };
+    c = load_any_camera_file(file, image_size);
     have_pitch = true;
   }
+  GridSpec& g = c.grid;
+  if (!s.layout.empty()) g.layout = parse_layout(s.layout);
+  if (!s.stagger.empty()) g.stagger = parse_stagger(s.stagger);
+  if (!s.shifted.empty()) g.shift_odd = parse_shift_odd(s.shifted);
+  if (!g.hexagonal() && (!s.stagger.empty() || !s.shifted.empty()))
+    throw InputError(std::string(s.stagger.empty() ? "--shifted" : "--stagger") +
+                     ": only for a hexagonal grid (--layout hexagonal)");
+  if (!s.rotation.empty()) g.rotation = parse_rotation(s.rotation);
   if (!s.pitch.empty()) {
-    parse_pitch(s.pitch, c.grid.pitch_x, c.grid.pitch_y, "--mi");
+    parse_pitch(s.pitch, g.pitch_x, g.pitch_y, "--mi");
+    // One number for a hexagonal grid is its micro-lens diameter.
+    if (g.hexagonal() && s.pitch.find_first_of("xX") == std::string::npos)
+      regular_hex_pitch(g.stagger, g.pitch_x, g.pitch_x, g.pitch_y);
     have_pitch = true;
   }
   if (!s.origin.empty()) parse_origin(s.origin, c.grid.origin_x, c.grid.origin_y, "--offset");

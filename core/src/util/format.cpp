@@ -10,4 +10,10 @@ std::string fmt_num(double value) {
   return buf;
 }
 
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : ", ") + w;
+  return out;
+}
+
 }  // namespace lf

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lf {
 namespace {
@@ -137,12 +138,6 @@ std::string plain_number(double v) {
   s.precision(17);
   s << v;
   return s.str();
-}
-
-std::string join(const std::vector<std::string>& keys) {
-  std::string out;
-  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + k;
-  return out;
 }
 
 }  // namespace

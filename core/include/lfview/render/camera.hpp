@@ -12,13 +12,12 @@
 namespace lf {
 
 struct Camera {
-  GridSpec grid;      // MI pitch (x, y) and grid origin, fractional pixels
+  // MI pitch (x, y) and grid origin in fractional pixels, the layout
+  // (rectangular or hexagonal), its rotation and the lens types
+  // (docs/hexagonal-and-rotated-grids.md).
+  GridSpec grid;
   bool flip = false;  // Keplerian: every MI upside down (patches rotated 180 degrees)
-  // Issue 13 adds here: layout (rectangular, hexagonal), rotation, lens types.
-  bool operator==(const Camera& o) const {
-    return grid.pitch_x == o.grid.pitch_x && grid.pitch_y == o.grid.pitch_y &&
-           grid.origin_x == o.grid.origin_x && grid.origin_y == o.grid.origin_y && flip == o.flip;
-  }
+  bool operator==(const Camera&) const = default;
 };
 
 // The camera of a loaded light field (its grid's spec and its flip).
@@ -37,7 +36,9 @@ void parse_origin(const std::string& text, double& x, double& y,
 std::string pitch_text(const GridSpec& g);
 std::string origin_text(const GridSpec& g);
 
-// The camera as JSON: {"mi_pitch": [x, y], "grid_origin": [x, y], "flip": b}.
+// The camera as JSON: {"mi_pitch": [x, y], "grid_origin": [x, y], "flip": b},
+// and "layout", "stagger", "shifted", "rotation", "lens_types" where they are
+// not the defaults (so a rectangular camera writes what it always wrote).
 nlohmann::json camera_to_json(const Camera& camera);
 // Reads those keys from an object (a camera file, a plan content, a sidecar);
 // keys it does not know are left to the caller. "mi_pitch" may be one number.
@@ -52,6 +53,21 @@ const std::vector<std::string>& camera_keys();
 std::string camera_file_for(const std::string& image_path);
 // A camera file: {"lfview_camera": 1, ...camera_to_json}. Throws InputError.
 Camera load_camera_file(const std::string& path);
+// The same from the file's text; `source` starts every message ("camera file 'x.json'").
+Camera parse_camera_file(const std::string& text, const std::string& source);
+// "rectangular" | "hexagonal", "rows" | "columns", "odd" | "even": the words
+// of the camera file and of --layout, --stagger, --shifted; parse throws
+// InputError naming `what` and the valid words.
+GridLayout parse_layout(const std::string& word, const std::string& what = "--layout");
+Stagger parse_stagger(const std::string& word, const std::string& what = "--stagger");
+bool parse_shift_odd(const std::string& word, const std::string& what = "--shifted");
+std::string layout_word(GridLayout layout);
+std::string stagger_word(Stagger stagger);
+// "--rotation DEG": degrees, -45..45.
+double parse_rotation(const std::string& text, const std::string& what = "--rotation");
+// A regular hexagonal array of micro-lens diameter D: the pitch along the
+// staggered lines is D, across them D * sqrt(3) / 2.
+void regular_hex_pitch(Stagger stagger, double diameter, double& px, double& py);
 void save_camera_file(const std::string& path, const Camera& camera);
 
 }  // namespace lf

@@ -1,17 +1,43 @@
 #pragma once
 // Light-field geometry (shared/spec/algorithms.md section 1): where each micro
 // image (MI) lies in the lenslet image, and where a block sits inside an MI.
+#include <array>
 #include <string>
 
 #include "lfview/image/image.hpp"
 
 namespace lf {
 
+// How the micro lenses are arranged (docs/hexagonal-and-rotated-grids.md 1).
+enum class GridLayout { Rectangular, Hexagonal };
+// Hexagonal grids: every other row is shifted by half a pitch along the row,
+// or every other column down the column.
+enum class Stagger { Rows, Columns };
+
+// A point in image pixels (pixel-centre coordinates where it is an MI centre).
+struct PointD {
+  double x = 0, y = 0;
+};
+
 // The grid as the user gives it: pitch (px, py) and origin (ox, oy) in pixels,
-// all of them possibly fractional.
+// all of them possibly fractional; the layout, its rotation and the lens
+// types. The defaults are the spec's rectangular, axis-aligned grid.
 struct GridSpec {
   double pitch_x = 0, pitch_y = 0;
   double origin_x = 0, origin_y = 0;
+  GridLayout layout = GridLayout::Rectangular;
+  Stagger stagger = Stagger::Rows;  // hexagonal only
+  bool shift_odd = true;            // hexagonal: odd rows (columns) shifted; false: even ones
+  double rotation = 0;              // degrees, -45..45, positive clockwise as displayed
+  int lens_types = 1;               // 1, or 3 for multi-focus arrays
+  // The types of MIs (0, 0), (0, 1), (0, 2) (columns staggered: (0, 0), (1, 0),
+  // (2, 0)), a permutation of 0, 1, 2; the rest follows (section 8).
+  std::array<int, 3> first_types{0, 1, 2};
+
+  bool hexagonal() const { return layout == GridLayout::Hexagonal; }
+  // Rectangular and unrotated: the spec's grid, read by the spec's paths.
+  bool rectilinear() const { return layout == GridLayout::Rectangular && rotation == 0; }
+  bool operator==(const GridSpec&) const = default;
 };
 
 // The resolved grid of whole MI blocks inside a W x H image.
@@ -22,24 +48,43 @@ class LensletGrid {
   LensletGrid(int image_width, int image_height, const GridSpec& spec);
 
   const GridSpec& spec() const { return spec_; }
-  int mi_width() const { return mi_w_; }   // floor(px): the sampled block
-  int mi_height() const { return mi_h_; }  // floor(py)
+  bool rectilinear() const { return spec_.rectilinear(); }
+  bool hexagonal() const { return spec_.hexagonal(); }
+  // The sampled block: floor(px) x floor(py), or floor(D) square (hexagonal).
+  int mi_width() const { return mi_w_; }
+  int mi_height() const { return mi_h_; }
   int rows() const { return rows_; }
   int cols() const { return cols_; }
   int center_row() const { return mi_h_ / 2; }
   int center_col() const { return mi_w_ / 2; }
   // Top-left pixel of MI (i, j): nearest integer of origin + index * pitch.
+  // These two are the spec's separable placement: rectilinear grids only.
   int mi_top(int i) const;
   int mi_left(int j) const;
-  // Pixels right of / below the last whole MI, which are ignored.
+  // Any grid: the lattice point L(i, j) = origin + R a(i, j), the block's
+  // top-left pixel (its nearest integer) and the MI centre C(i, j) in
+  // pixel-centre coordinates (docs/hexagonal-and-rotated-grids.md 1.1).
+  PointD lattice_point(int i, int j) const;
+  int mi_left(int i, int j) const;
+  int mi_top(int i, int j) const;
+  PointD mi_centre(int i, int j) const;
+  // s(i) (rows staggered) or t(j) (columns): 1 for a shifted row (column).
+  int shifted(int line) const;
+  // 0 for single-focus arrays; 0..2 for three lens types (section 8).
+  int lens_type(int i, int j) const;
+  // Pixels right of / below the last whole MI, which are ignored (rectilinear grids).
   int margin_right() const { return image_w_ - (mi_left(cols_ - 1) + mi_w_); }
   int margin_bottom() const { return image_h_ - (mi_top(rows_ - 1) + mi_h_); }
   int image_width() const { return image_w_; }
   int image_height() const { return image_h_; }
 
  private:
+  void resolve_general();
+  bool fits(int i, int j) const;
+
   GridSpec spec_;
   int image_w_ = 0, image_h_ = 0, mi_w_ = 0, mi_h_ = 0, rows_ = 0, cols_ = 0;
+  double cos_ = 1, sin_ = 0;  // of the rotation
 };
 
 // Where the renderers look inside each MI: the point of view offsets from the
@@ -61,6 +106,9 @@ BlockOrigin block_origin(const LensletGrid& grid, const ViewParams& view, int n)
 // names the block in the message ("--ps 9 (patch size)").
 void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n,
                         const std::string& what);
+
+// Until the hexagonal and rotated paths exist: InputError for any other grid.
+void require_rectilinear(const LensletGrid& grid);
 
 // The largest odd size of a block centred on the PoV centre that fits the MI.
 int largest_odd_block(const LensletGrid& grid, const ViewParams& view);

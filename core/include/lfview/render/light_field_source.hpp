@@ -2,8 +2,9 @@
 // One opener of light fields for every command and the viewer: a file (or the
 // embedded demo) with its camera, which comes from, in this order, the
 // light field's own camera file NAME.camera.json beside the image (picked up
-// when present) or the --camera FILE given instead, then the --mi, --offset
-// and --flip values given over it.
+// when present) or the --camera FILE given instead (lfview's JSON, a Raytrix
+// XML or a TLCT calib.cfg, by content), then the --layout, --stagger,
+// --shifted, --mi, --offset, --rotation and --flip values given over it.
 #include <optional>
 #include <string>
 
@@ -18,6 +19,9 @@ struct LightFieldSource {
   std::string pitch;         // --mi text ("74.56x74.47"); empty: the camera file's
   std::string origin;        // --offset text ("1.25,71"); empty: the camera file's (or 0,0)
   std::optional<bool> flip;  // --flip / --no-flip; empty: the camera file's (or off)
+  // --layout, --stagger, --shifted, --rotation texts; empty: the camera file's
+  // (or rectangular, rows, odd, 0).
+  std::string layout, stagger, shifted, rotation;
   DemoSize demo_size;
   unsigned long long max_pixels = 1ull << 28;
 };
