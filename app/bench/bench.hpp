@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/designs.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/synth/synth.hpp"
 
@@ -27,6 +28,9 @@ struct Options {
   std::string out_dir = "bench-out";
   bool chart = true;
   bool progress = true;  // one line per run on stderr
+  // The design rows (bench/designs.hpp): seeds per number of trials (0: none).
+  int design_seeds = 16;
+  std::vector<int> design_trials = {56, 112, 224};
 };
 
 // Where DM and DB take their patch-size map from.
@@ -91,6 +95,7 @@ struct Report {
   int repeats = 0;
   std::vector<Run> runs;
   std::vector<EstimateRun> estimates;
+  DesignRows designs;
   std::vector<std::string> notes;  // skipped algorithms and cases
   double total_seconds = 0;
 };

@@ -192,6 +192,11 @@ std::string write_report(const Report& rep, const Options& o) {
     }
   }
   report::estimator_tables(md, rep, groups);
+  if (!rep.designs.empty()) {
+    lf::save_text_atomically(o.out_dir + "/bench-designs.csv", designs_csv(rep.designs));
+    md << "## Subjective test designs: adaptive against random and full\n\n"
+       << designs_markdown(rep.designs) << "\n";
+  }
   md << "## Every run\n\n";
   md << "| scene | group | algorithm | params | output | time ms | spread | peak MB | PSNR dB | "
         "SSIM | PSNR@M | "

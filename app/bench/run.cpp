@@ -252,6 +252,14 @@ Report run_bench(const Options& o) {
       rep.runs.push_back(run);
     }
   }
+  if (o.design_seeds > 0) {
+    const auto t_designs = Clock::now();
+    rep.designs =
+        run_designs(lf::analysis::kDesignTruth, o.design_trials, o.design_seeds, /*first_seed=*/1);
+    if (o.progress)
+      std::fprintf(stderr, "bench: designs (adaptive, random, full) over %d seeds in %.0f ms\n",
+                   o.design_seeds, elapsed_ms(t_designs));
+  }
   rep.total_seconds = elapsed_ms(t_start) / 1000.0;
   return rep;
 }

@@ -18,7 +18,7 @@ struct BenchCli {
   bool quick = false, stress = false, no_chart = false, quiet = false;
   std::vector<std::string> presets, scenes;
   std::string algos, mi, grid, out = "bench-out";
-  int repeats = 0;
+  int repeats = 0, design_seeds = -1;
   double noise = 0, vignetting = 0;  // applied to the presets
   std::vector<int> ref_crop;
 };
@@ -44,6 +44,9 @@ bench::Options resolve(const BenchCli& c) {
   o.out_dir = c.out;
   o.chart = !c.no_chart;
   o.progress = !c.quiet;
+  // --quick: fewer seeds and budgets (the design rows take about 2 s instead of 7).
+  if (o.mode == bench::Mode::Quick) o.design_seeds = 8, o.design_trials = {56, 112};
+  if (c.design_seeds >= 0) o.design_seeds = c.design_seeds;
   if (c.ref_crop.size() == 2) {
     if (c.ref_crop[0] < 1 || c.ref_crop[1] < 1)
       throw lf::InputError("--ref-crop: rows and columns of the reference crop must be >= 1");
@@ -117,12 +120,18 @@ void register_bench(CLI::App& app) {
   integer_in(cmd->add_option("--repeats", c->repeats,
                              "Timed runs per case (the median is reported). Default 5, --quick 3."),
              1, 1000);
+  integer_in(cmd->add_option("--design-seeds", c->design_seeds,
+                             "Seeds of the design rows (adaptive against random and full "
+                             "designs on simulated voters); 0 leaves them out. Default 16, "
+                             "--quick 8."),
+             0, 1000);
   cmd->add_option("--ref-crop", c->ref_crop,
                   "Rows,cols of micro images the reference implementation runs on. Default 4,6.")
       ->delimiter(',')
       ->expected(2);
   cmd->add_option("--out", c->out,
-                  "Folder for bench.csv, bench.md and the charts (stress.csv, stress.md). Default "
+                  "Folder for bench.csv, bench.md, bench-estimator.csv, bench-designs.csv and the "
+                  "charts (stress.csv, stress.md). Default "
                   "bench-out.")
       ->capture_default_str();
   cmd->add_flag("--no-chart", c->no_chart,

@@ -2,29 +2,36 @@
 // trying the analysis and comparing designs (docs/adaptive.md).
 //   lfview simulate votes -o FILE   a votes CSV of careful and careless voters
 //   lfview simulate designs         JOD RMSE of the adaptive, random and full designs
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 
+#include "bench/designs.hpp"
 #include "cli/commands.hpp"
-#include "lfview/analysis/adaptive.hpp"
 #include "lfview/analysis/simulate.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/study/votes_file.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lfapp {
 namespace {
 
 namespace la = lf::analysis;
 
+std::string truth_text(const std::vector<double>& truth) {
+  std::string text;
+  for (double v : truth) text += (text.empty() ? "" : ",") + lf::fmt_num(v);
+  return text;
+}
+
 struct SimulateOptions {
-  std::string truth = "0,0.4,0.9,1.5,2.4,3.5,5,7";
+  std::string truth = truth_text(la::kDesignTruth);
   std::string output;
   int careful = 18, random = 1, constant = 1;
-  int trials = 112, seeds = 8;
+  std::vector<int> trials = {112};
+  int seeds = 8;
   std::uint64_t seed = 1;
 };
 
@@ -78,38 +85,14 @@ void write_votes(const SimulateOptions& o) {
                   la::voter_kind_name(kinds[k]).c_str());
 }
 
-void compare_designs(const SimulateOptions& o) {
+void print_design_comparison(const SimulateOptions& o) {
   const std::vector<double> truth = parse_truth(o.truth);
-  if (o.trials < 1 || o.trials > 100000) throw lf::InputError("--trials must be in 1..100000");
+  if (o.trials.empty()) throw lf::InputError("--trials: give one number of trials or more");
+  for (int t : o.trials)
+    if (t < 1 || t > 100000) throw lf::InputError("--trials must be in 1..100000");
   if (o.seeds < 1 || o.seeds > 1000) throw lf::InputError("--seeds must be in 1..1000");
-  std::printf("| design | mean JOD RMSE | min | max | vs adaptive |\n|---|---:|---:|---:|---:|\n");
-  std::vector<double> means;
-  for (la::DesignKind kind :
-       {la::DesignKind::Adaptive, la::DesignKind::Random, la::DesignKind::Full}) {
-    double sum = 0, lo = 1e300, hi = 0;
-    for (int s = 1; s <= o.seeds; ++s) {
-      const double r =
-          la::simulated_design_rmse(kind, truth, o.trials, o.seed + std::uint64_t(s) - 1);
-      sum += r, lo = std::min(lo, r), hi = std::max(hi, r);
-    }
-    means.push_back(sum / o.seeds);
-    std::printf("| %s | %.3f | %.3f | %.3f | %+.0f %% |\n", la::design_name(kind).c_str(),
-                means.back(), lo, hi, 100 * (means.back() / means.front() - 1));
-  }
-  // The time of one choice with every trial's votes in (the interstitial is 500 ms).
-  la::ComparisonMatrix w(static_cast<int>(truth.size()));
-  std::vector<la::PairCandidate> pairs;
-  for (int i = 0; i < w.n; ++i)
-    for (int j = i + 1; j < w.n; ++j)
-      pairs.push_back({0, i, j}), w(i, j) = o.trials / double(w.n * (w.n - 1)), w(j, i) = 1;
-  const auto start = std::chrono::steady_clock::now();
-  la::choose_pair({w}, pairs, 1);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf(
-      "\n%zu conditions, %d trials per design, %d seeds (from %llu); one adaptive choice took %.1f "
-      "ms\n",
-      truth.size(), o.trials, o.seeds, (unsigned long long)o.seed, ms);
+  std::fputs(bench::designs_markdown(bench::run_designs(truth, o.trials, o.seeds, o.seed)).c_str(),
+             stdout);
 }
 
 }  // namespace
@@ -135,8 +118,11 @@ void register_simulate(CLI::App& app) {
                                           "Compare the adaptive, random and full designs: JOD RMSE "
                                           "against the truth for the same number "
                                           "of trials, over several seeds (a markdown table).");
-  designs->add_option("--trials", o->trials,
-                      "Trials per design and seed; default 112 (two rounds of 8 conditions).");
+  designs
+      ->add_option("--trials", o->trials,
+                   "Trials per design and seed, comma-separated for several rows; default 112 "
+                   "(two rounds of 8 conditions).")
+      ->delimiter(',');
   designs->add_option("--seeds", o->seeds, "Seeds averaged; default 8.");
   for (CLI::App* sub : {votes, designs}) {
     sub->add_option("--truth", o->truth,
@@ -144,7 +130,7 @@ void register_simulate(CLI::App& app) {
     sub->add_option("--seed", o->seed, "First seed; default 1.");
   }
   votes->callback([o] { write_votes(*o); });
-  designs->callback([o] { compare_designs(*o); });
+  designs->callback([o] { print_design_comparison(*o); });
 }
 
 }  // namespace lfapp

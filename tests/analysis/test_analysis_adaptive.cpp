@@ -10,19 +10,26 @@ namespace la = lf::analysis;
 TEST_CASE(
     "adaptive design: its simulated JOD RMSE beats the random and full designs' over several "
     "seeds") {
-  const std::vector<double> truth = {0.0, 0.4, 0.9, 1.5, 2.4, 3.5, 5.0, 7.0};
   const int trials = 112;  // two full rounds of the 56 ordered pairs
-  double adaptive = 0, random = 0, full = 0;
   const int seeds = 8;
-  for (int seed = 1; seed <= seeds; ++seed) {
-    adaptive += la::simulated_design_rmse(la::DesignKind::Adaptive, truth, trials, seed) / seeds;
-    random += la::simulated_design_rmse(la::DesignKind::Random, truth, trials, seed) / seeds;
-    full += la::simulated_design_rmse(la::DesignKind::Full, truth, trials, seed) / seeds;
+  const la::DesignComparison c = la::compare_designs(la::kDesignTruth, trials, seeds, 1);
+  REQUIRE(c.designs.size() == 3);
+  for (const auto& d : c.designs) {
+    REQUIRE(d.rmse.size() == size_t(seeds));
+    // Each seed's value is that design's own simulation with that seed.
+    CHECK(d.rmse[3] == la::simulated_design_rmse(d.kind, la::kDesignTruth, trials, 4));
   }
-  MESSAGE("mean JOD RMSE over " << seeds << " seeds: adaptive " << adaptive << ", random " << random
-                                << ", full " << full);
-  CHECK(adaptive < random);
-  CHECK(adaptive < full);
+  MESSAGE("mean JOD RMSE over " << seeds << " seeds: adaptive "
+                                << c.design(la::DesignKind::Adaptive).mean() << ", random "
+                                << c.design(la::DesignKind::Random).mean() << ", full "
+                                << c.design(la::DesignKind::Full).mean());
+  CHECK(c.adaptive_ratio(la::DesignKind::Random) < 1);
+  CHECK(c.adaptive_ratio(la::DesignKind::Full) < 1);
+  CHECK(c.adaptive_ratio(la::DesignKind::Adaptive) == 1);
+  // Not only on average: in most seeds.
+  CHECK(c.adaptive_lower(la::DesignKind::Random) >= seeds * 3 / 4);
+  CHECK(c.adaptive_lower(la::DesignKind::Full) >= seeds * 3 / 4);
+  CHECK(c.adaptive_lower(la::DesignKind::Adaptive) == 0);
 }
 
 TEST_CASE("adaptive design: expected information gain prefers close, uncertain pairs") {

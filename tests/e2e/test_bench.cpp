@@ -35,8 +35,9 @@ TEST_CASE("bench: a tiny run fills every CSV column and writes the table and cha
   const std::string dir = lftest::scratch_dir("bench-tiny");
   auto r = lftest::run_lfview({"bench", "--preset", "plane", "--preset", "two-planes", "--mi", "15",
                                "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2", "--quiet",
-                               "--out", dir});
+                               "--design-seeds", "0", "--out", dir});
   REQUIRE(r.exit_code == 0);
+  CHECK_FALSE(std::filesystem::exists(dir + "/bench-designs.csv"));  // --design-seeds 0
   const auto rows = read_csv(dir + "/bench.csv");
   REQUIRE(rows.size() > 5);
   const size_t columns = rows[0].size();
@@ -71,6 +72,41 @@ TEST_CASE("bench: a tiny run fills every CSV column and writes the table and cha
   }
   CHECK(r.out.find("| algorithm | params |") != std::string::npos);
   CHECK(r.out.find("Pareto") != std::string::npos);
+}
+
+TEST_CASE(
+    "bench: --quick has the design rows (adaptive / random and adaptive / full JOD RMSE) at 8 "
+    "seeds") {
+  const std::string dir = lftest::scratch_dir("bench-designs");
+  auto r = lftest::run_lfview({"bench", "--quick", "--preset", "plane", "--algo", "av", "--mi",
+                               "15", "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2",
+                               "--quiet", "--no-chart", "--out", dir});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = read_csv(dir + "/bench-designs.csv");
+  REQUIRE(rows.size() == 1 + 2 * 3);  // 56 and 112 trials, three designs each
+  REQUIRE(rows[0].size() == 9);
+  CHECK(rows[0][3] == "design");
+  CHECK(rows[0][7] == "adaptive_ratio");
+  std::set<std::string> trials, designs;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    CAPTURE(i);
+    REQUIRE(rows[i].size() == rows[0].size());
+    CHECK(rows[i][1] == "8");  // --quick: 8 seeds (the full run 16)
+    trials.insert(rows[i][0]);
+    designs.insert(rows[i][3]);
+    const double mean = std::stod(rows[i][4]), ratio = std::stod(rows[i][7]);
+    CHECK(mean > 0);
+    CHECK(std::stod(rows[i][5]) <= mean);
+    CHECK(std::stod(rows[i][6]) >= mean);
+    if (rows[i][3] == "adaptive") CHECK(ratio == doctest::Approx(1.0));
+  }
+  CHECK(trials == std::set<std::string>{"56", "112"});
+  CHECK(designs == std::set<std::string>{"adaptive", "random", "full"});
+  // The Markdown says by how much, with the table's own ratio columns.
+  for (const char* text : {"## Subjective test designs", "| adaptive / random | adaptive / full |",
+                           "below the random design's", "below the full design's"})
+    CHECK_MESSAGE(r.out.find(text) != std::string::npos, text);
 }
 
 TEST_CASE("bench: --stress on a tiny scene finds no NaN or Inf") {

@@ -28,11 +28,13 @@ TEST_CASE(
 }
 
 TEST_CASE("cli simulate: designs prints the RMSE table; bad input exits 2") {
-  const auto r = lftest::run_lfview({"simulate", "designs", "--trials", "56", "--seeds", "2"});
+  const auto r = lftest::run_lfview({"simulate", "designs", "--trials", "28,56", "--seeds", "2"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
-  for (const char* row : {"| adaptive |", "| random |", "| full |", "one adaptive choice took"})
+  for (const char* row : {"| adaptive / random | adaptive / full |", "\n| 28 | ", "\n| 56 | ",
+                          "over 2 seeds (1..2)", "One adaptive choice (8 conditions, 56 votes in)"})
     CHECK_MESSAGE(r.out.find(row) != std::string::npos, row);
+  CHECK(lftest::run_lfview({"simulate", "designs", "--trials", "0"}).exit_code == 2);
   const auto bad = lftest::run_lfview({"simulate", "designs", "--truth", "0,x"});
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("'x' is not a number") != std::string::npos);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "lfview/analysis/adaptive.hpp"
 #include "lfview/analysis/thurstone.hpp"
@@ -139,6 +140,52 @@ double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, 
   for (int c = 0; c < t; ++c)
     sq += (q[c] - (truth[c] - mean_truth)) * (q[c] - (truth[c] - mean_truth));
   return std::sqrt(sq / t);
+}
+
+double DesignComparison::Design::mean() const {
+  double sum = 0;
+  for (double r : rmse) sum += r;
+  return rmse.empty() ? NAN : sum / double(rmse.size());
+}
+
+double DesignComparison::Design::min() const {
+  return rmse.empty() ? NAN : *std::min_element(rmse.begin(), rmse.end());
+}
+
+double DesignComparison::Design::max() const {
+  return rmse.empty() ? NAN : *std::max_element(rmse.begin(), rmse.end());
+}
+
+const DesignComparison::Design& DesignComparison::design(DesignKind kind) const {
+  for (const Design& d : designs)
+    if (d.kind == kind) return d;
+  throw std::logic_error("design comparison without the " + design_name(kind) + " design");
+}
+
+double DesignComparison::adaptive_ratio(DesignKind other) const {
+  return design(DesignKind::Adaptive).mean() / design(other).mean();
+}
+
+int DesignComparison::adaptive_lower(DesignKind other) const {
+  const Design &a = design(DesignKind::Adaptive), &o = design(other);
+  int lower = 0;
+  for (size_t s = 0; s < a.rmse.size() && s < o.rmse.size(); ++s) lower += a.rmse[s] < o.rmse[s];
+  return lower;
+}
+
+DesignComparison compare_designs(const std::vector<double>& truth, int trials, int seeds,
+                                 std::uint64_t first_seed) {
+  if (seeds < 1) throw InputError("simulate: at least one seed is needed");
+  DesignComparison c;
+  c.truth = truth, c.trials = trials, c.first_seed = first_seed;
+  for (DesignKind kind : kDesignsCompared) {
+    DesignComparison::Design d;
+    d.kind = kind;
+    for (int s = 0; s < seeds; ++s)
+      d.rmse.push_back(simulated_design_rmse(kind, truth, trials, first_seed + std::uint64_t(s)));
+    c.designs.push_back(std::move(d));
+  }
+  return c;
 }
 
 }  // namespace lf::analysis

@@ -49,4 +49,35 @@ std::string design_name(DesignKind kind);
 double simulated_design_rmse(DesignKind kind, const std::vector<double>& truth, int trials,
                              std::uint64_t seed, double jod_per_step = 1.0);
 
+// The default truth of the comparison: 8 conditions, close pairs at the
+// bottom, far ones at the top (docs/adaptive.md).
+inline const std::vector<double> kDesignTruth = {0, 0.4, 0.9, 1.5, 2.4, 3.5, 5, 7};
+
+// Every design on the same `seeds` seeds (first_seed, first_seed + 1, ...)
+// at one number of trials: the RMSE of each seed, and the adaptive design
+// against the others (`lfview simulate designs`, the bench's design rows).
+struct DesignComparison {
+  std::vector<double> truth;
+  int trials = 0;
+  std::uint64_t first_seed = 1;
+  // One entry per design, in the order of kDesignsCompared; rmse[s] is seed first_seed + s.
+  struct Design {
+    DesignKind kind = DesignKind::Adaptive;
+    std::vector<double> rmse;
+    double mean() const;
+    double min() const;
+    double max() const;
+  };
+  std::vector<Design> designs;
+  const Design& design(DesignKind kind) const;
+  // Mean adaptive RMSE over the mean RMSE of `other` (< 1: adaptive closer to the truth).
+  double adaptive_ratio(DesignKind other) const;
+  // Seeds where the adaptive design's RMSE is below the other's.
+  int adaptive_lower(DesignKind other) const;
+};
+inline constexpr DesignKind kDesignsCompared[] = {DesignKind::Adaptive, DesignKind::Random,
+                                                  DesignKind::Full};
+DesignComparison compare_designs(const std::vector<double>& truth, int trials, int seeds,
+                                 std::uint64_t first_seed = 1);
+
 }  // namespace lf::analysis
