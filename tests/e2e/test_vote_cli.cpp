@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lfview/image/image_compare.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
@@ -276,4 +277,80 @@ TEST_CASE(
   const auto schedule =
       lftest::run_lfview({"vote", f.session_path, "--participant", "P2", "--print-schedule"});
   CHECK(schedule.out.find("1,adaptive") != std::string::npos);
+}
+
+TEST_CASE(
+    "vote cli: the participant's screens never show the votes file or other operator "
+    "information") {
+  // Every screen of a session (start, practice pair, interstitial, training done, test pair, a
+  // failed save, the end), taken by script; a second run differs only in the votes file's path,
+  // a third only in the session's name. Shown anywhere, the path would change pixels; the name
+  // may only change the start screen's operator line at its foot.
+  const char* screens[] = {"start", "practice", "gray",    "training-done",
+                           "pair",  "failed",   "retried", "end"};
+  auto run = [&](const std::string& name, const std::string& session_name,
+                 const std::string& votes) {
+    void (*rename)(nlohmann::json&) = nullptr;
+    if (session_name != "fixture") rename = [](nlohmann::json& j) { j["name"] = "another-study"; };
+    const auto f = lftest::make_vote_fixture(name, rename);
+    std::string script;
+    auto shot = [&](const char* screen) { script += "shot " + f.dir + "/" + screen + ".png\n"; };
+    shot("start");
+    script += "key Enter\nwait 100\n";
+    shot("practice");
+    script += "vote 1\n";
+    shot("gray");
+    script += "wait 500\n";
+    shot("training-done");
+    script += "click continue\nwait 100\nkey 5\n";
+    shot("pair");
+    script += "fail-writes always\nkey Enter\nwait 10\n";
+    shot("failed");
+    script += "fail-writes 0\nwait 1000\nwait 500\n";
+    shot("retried");
+    script += "vote 0\nwait 500\nvote -1\nwait 500\nvote 3\nwait 500\n";
+    shot("end");
+    const std::string votes_path = f.dir + "/" + votes;
+    std::filesystem::create_directories(std::filesystem::path(votes_path).parent_path());
+    const auto r = vote(f, write_script(f, "s.txt", script),
+                        {"--participant", "P1", "--version", "1", "--votes", votes_path});
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("state=save-failed") != std::string::npos);
+    CHECK(r.out.find("state=end") != std::string::npos);
+    CHECK(lf::read_votes_file(votes_path).size() == 5);  // T1 and the four test trials
+    // The operator learns the path on the terminal.
+    CHECK(r.out.find("votes saved in this run to " + votes_path) != std::string::npos);
+    return f.dir;
+  };
+  const std::string a = run("cli-operator-a", "fixture", "votes.csv");
+  const std::string b =
+      run("cli-operator-b", "fixture", "operator/a-much-longer-folder-name/P1-session-votes.csv");
+  const std::string c = run("cli-operator-c", "another-study", "votes.csv");
+  const lf::CompareTolerance exact{0, 0, 0};
+  for (const std::string screen : screens) {
+    CAPTURE(screen);
+    const lf::Image shot_a = lf::load_image(a + "/" + screen + ".png");
+    const auto ab = lf::compare_images(lf::load_image(b + "/" + screen + ".png"), shot_a, exact);
+    CHECK_MESSAGE(ab.pass, "another votes path changed the screen: " << ab.summary());
+    const lf::Image shot_c = lf::load_image(c + "/" + screen + ".png");
+    REQUIRE(shot_c.width() == shot_a.width());
+    REQUIRE(shot_c.height() == shot_a.height());
+    // Rows where another session name changed something.
+    int first_row = shot_a.height(), changed = 0;
+    for (int y = 0; y < shot_a.height(); ++y)
+      for (int x = 0; x < shot_a.width(); ++x)
+        for (int ch = 0; ch < 3; ++ch)
+          if (shot_a.get(x, y, ch) != shot_c.get(x, y, ch)) {
+            first_row = std::min(first_row, y), ++changed;
+            x = shot_a.width(), ch = 3;  // next row
+          }
+    if (screen == "start") {
+      CHECK(changed > 0);                        // the operator line names the session
+      CHECK(first_row >= shot_a.height() - 24);  // ... and only it, at the foot (450 lines)
+    } else {
+      CHECK_MESSAGE(changed == 0,
+                    "the session's name is on the participant's screen, from row " << first_row);
+    }
+  }
 }
