@@ -49,6 +49,14 @@ TEST_CASE("cli analyze: the example session gives the report, its CSV tables and
   CHECK(md.find("2 participant(s) recommended for review") != std::string::npos);
   // The markers are explained.
   CHECK(md.find("**(-)** marks image A") != std::string::npos);
+  // Scheffe's main-effect column says what it holds (it was headed "alpha", which reads as the
+  // regularisation of DM/DB).
+  const auto effects = lf::parse_csv(slurp(dir + "/tables/t3-scheffe-fredo-effects.csv"));
+  REQUIRE(effects.size() > 1);
+  CHECK(effects[0].fields[1] == "Main effect (average preference, -3..3)");
+  CHECK(md.find("Main effects (alpha)") == std::string::npos);
+  // Nothing was pre-selected in this session: no presentation note.
+  CHECK(md.find("Presentation: ") == std::string::npos);
   // Every table has its CSV; charts are real PNGs.
   CHECK(std::filesystem::exists(dir + "/tables/t1-individual.csv"));
   CHECK(std::filesystem::exists(dir + "/tables/t3-average-all-contents.csv"));
@@ -215,6 +223,14 @@ TEST_CASE(
   const auto jod = lf::parse_csv(slurp(dir + "/report/tables/t3-jod-fredo.csv"));
   REQUIRE(jod.size() > 1);
   CHECK(jod[1].fields[2] == "n/a (needs at least 5 participants)");
+  const auto p_values = lf::parse_csv(slurp(dir + "/report/tables/t3-jod-fredo-p.csv"));
+  REQUIRE(p_values.size() > 1);
+  CHECK(p_values[1].fields[3] == "n/a (needs at least 5 participants)");
+  const auto anova = lf::parse_csv(slurp(dir + "/report/tables/t1-scheffe-fredo-anova.csv"));
+  REQUIRE(anova.size() > 1);
+  CHECK(anova[1].fields[0] == "Main effects");
+  CHECK(anova[1].fields[4] == "n/a (needs at least 3 participants)");  // F
+  CHECK(anova[1].fields[5] == "n/a (needs at least 3 participants)");  // p
   const auto screening = lf::parse_csv(slurp(dir + "/report/tables/screening.csv"));
   REQUIRE(screening.size() == 2);
   CHECK(screening[1].fields[9] == "n/a (needs at least 5 participants)");  // dist_L, not 0.00
@@ -238,4 +254,21 @@ TEST_CASE("cli analyze: --exclude leaves participants out and the report says wh
       {"analyze", kExample + "votes.csv", "-o", dir + "/r2", "--exclude", "P99"});
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("--exclude P99: no participant") != std::string::npos);
+}
+
+TEST_CASE(
+    "cli analyze: a session's pre-selected level and minimum viewing time are said in the report") {
+  const std::string dir = lftest::scratch_dir("analyze-presentation");
+  auto session = nlohmann::json::parse(slurp(kExample + "session.json"));
+  session["presentation"] = {{"default_score", 0}, {"min_view_ms", 800}};
+  write(dir + "/session.json", session.dump(1));
+  const auto r =
+      lftest::run_lfview({"analyze", kExample + "votes.csv", "--session", dir + "/session.json",
+                          "-o", dir + "/report", "--bootstrap", "500", "--no-charts"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(slurp(dir + "/report/report.md")
+            .find("Presentation: the scale started at 0 for every pair "
+                  "(presentation.default_score), so a vote may not be a choice; votes were "
+                  "possible after 800 ms (presentation.min_view_ms).") != std::string::npos);
 }

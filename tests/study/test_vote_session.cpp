@@ -141,3 +141,32 @@ TEST_CASE("vote session: a dry run reads the votes file but creates nothing") {
   CHECK(p.participant == "P002");
   CHECK(p.version == 2);
 }
+
+TEST_CASE(
+    "vote session: an adaptive session's first choice for a new participant uses the earlier "
+    "participants' votes") {
+  // P0 has answered one pair four times, unanimously; P1's first trial is then the other pair
+  // (the one least known), whichever pair P0 answered. Were P0's rows not seen, P1's choice
+  // would be the same in both runs (same seed, same participant, no data).
+  auto first_choice_after = [](const std::string& answered) {
+    const auto f = lftest::make_vote_fixture("prep-adaptive-" + answered, [](nlohmann::json& j) {
+      j["design"] = "adaptive";
+      j["budget"] = 4;
+    });
+    {
+      lf::PreparedVote p0 = lf::prepare_vote({f.session_path, "P0", 1, "", {}, nullptr});
+      vote_n(p0, 1);  // the practice pair
+      const bool p1 = answered == "p1";
+      const std::string a = p1 ? "img-a.png" : "img-d.png", b = p1 ? "img-b.png" : "img-e.png";
+      for (int k = 0; k < 4; ++k)
+        REQUIRE(p0.votes->save({"P0", "fixture", 1, std::to_string(k + 1), answered,
+                                k % 2 ? "YX" : "XY", k % 2 ? b : a, k % 2 ? a : b, k % 2 ? -3 : 3,
+                                900, "x"}));
+    }
+    lf::PreparedVote p1 = lf::prepare_vote({f.session_path, "P1", 1, "", {}, nullptr});
+    REQUIRE(p1.chooser);
+    return p1.chooser->next().pair_id;
+  };
+  CHECK(first_choice_after("p1") == "p3");
+  CHECK(first_choice_after("p3") == "p1");
+}
