@@ -286,30 +286,24 @@ TEST_CASE(
   // failed save, the end), taken by script; a second run differs only in the votes file's path,
   // a third only in the session's name. Shown anywhere, the path would change pixels; the name
   // may only change the start screen's operator line at its foot.
-  const char* screens[] = {"start", "practice", "gray",    "training-done",
-                           "pair",  "failed",   "retried", "end"};
+  // Each screen's shot, then the input that leads to the next screen.
+  const std::pair<std::string, const char*> screens[] = {
+      {"start", "key Enter\nwait 100\n"},
+      {"practice", "vote 1\n"},
+      {"gray", "wait 500\n"},
+      {"training-done", "click continue\nwait 100\nkey 5\n"},
+      {"pair", "fail-writes always\nkey Enter\nwait 10\n"},
+      {"failed", "fail-writes 0\nwait 1000\nwait 500\n"},
+      {"retried", "vote 0\nwait 500\nvote -1\nwait 500\nvote 3\nwait 500\n"},
+      {"end", ""}};
   auto run = [&](const std::string& name, const std::string& session_name,
                  const std::string& votes) {
     void (*rename)(nlohmann::json&) = nullptr;
     if (session_name != "fixture") rename = [](nlohmann::json& j) { j["name"] = "another-study"; };
     const auto f = lftest::make_vote_fixture(name, rename);
     std::string script;
-    auto shot = [&](const char* screen) { script += "shot " + f.dir + "/" + screen + ".png\n"; };
-    shot("start");
-    script += "key Enter\nwait 100\n";
-    shot("practice");
-    script += "vote 1\n";
-    shot("gray");
-    script += "wait 500\n";
-    shot("training-done");
-    script += "click continue\nwait 100\nkey 5\n";
-    shot("pair");
-    script += "fail-writes always\nkey Enter\nwait 10\n";
-    shot("failed");
-    script += "fail-writes 0\nwait 1000\nwait 500\n";
-    shot("retried");
-    script += "vote 0\nwait 500\nvote -1\nwait 500\nvote 3\nwait 500\n";
-    shot("end");
+    for (const auto& [screen, next] : screens)
+      script += "shot " + f.dir + "/" + screen + ".png\n" + next;
     const std::string votes_path = f.dir + "/" + votes;
     std::filesystem::create_directories(std::filesystem::path(votes_path).parent_path());
     const auto r = vote(f, write_script(f, "s.txt", script),
@@ -328,7 +322,8 @@ TEST_CASE(
       run("cli-operator-b", "fixture", "operator/a-much-longer-folder-name/P1-session-votes.csv");
   const std::string c = run("cli-operator-c", "another-study", "votes.csv");
   const lf::CompareTolerance exact{0, 0, 0};
-  for (const std::string screen : screens) {
+  for (const auto& step : screens) {
+    const std::string& screen = step.first;
     CAPTURE(screen);
     const lf::Image shot_a = lf::load_image(a + "/" + screen + ".png");
     const auto ab = lf::compare_images(lf::load_image(b + "/" + screen + ".png"), shot_a, exact);
