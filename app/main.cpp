@@ -9,6 +9,7 @@
 #include "cli/command_names.hpp"
 #include "cli/commands.hpp"
 #include "gl/glfw_window.hpp"
+#include "gl/platform_error.hpp"
 #include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/thread_limit.hpp"
@@ -72,12 +73,15 @@ int main(int argc, char** argv) {
   } catch (const lf::InputError& e) {
     say(e.what());
     return 2;
+  } catch (const lfgl::PlatformError& e) {
+    say(std::string("platform unavailable: ") + e.what());
+    return lfapp::kExitPlatform;
   } catch (const std::bad_alloc&) {
     say("out of memory (lower the image size or --max-pixels)");
     return 2;
   } catch (const std::exception& e) {
     say(std::string("internal error: ") + e.what());
-    return 1;
+    return lfapp::kExitInternal;
   }
   return 0;
 }

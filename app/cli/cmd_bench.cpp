@@ -5,8 +5,8 @@
 
 #include "bench/bench.hpp"
 #include "cli/commands.hpp"
-#include "cli/light_field_options.hpp"
 #include "cli/number_options.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -57,7 +57,7 @@ bench::Options resolve(const BenchCli& c) {
   const bool stress = o.mode == bench::Mode::Stress;
   lf::synth::PresetSize size{stress ? 37.0 : 74.0, stress ? 12 : 24, stress ? 16 : 32};
   double py = 0;
-  if (!c.mi.empty()) parse_pitch(c.mi, size.mi, py);
+  if (!c.mi.empty()) lf::parse_pitch(c.mi, size.mi, py);
   char tail = 0;
   if (!c.grid.empty() &&
       (std::sscanf(c.grid.c_str(), "%dx%d%c", &size.rows, &size.cols, &tail) != 2 ||
@@ -134,9 +134,11 @@ void register_bench(CLI::App& app) {
                   "charts (stress.csv, stress.md). Default "
                   "bench-out.")
       ->capture_default_str();
-  cmd->add_flag("--no-chart", c->no_chart,
+  // The same names as analyze and batch: --no-charts, -q/--quiet (--no-chart still works).
+  cmd->add_flag("--no-charts", c->no_chart,
                 "Do not draw the charts (no gnuplot needed). Default: draw them.");
-  cmd->add_flag("--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
+  cmd->add_flag("--no-chart", c->no_chart)->group("");
+  cmd->add_flag("-q,--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
   cmd->callback([c] {
     lf::require_output_folder("--out", c->out);
     const bench::Options o = resolve(*c);

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/image_output.hpp"
 #include "cli/number_options.hpp"
+#include "cli/size_option.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/headless_session.hpp"
@@ -30,23 +31,14 @@ struct ShotOptions {
   int png_level = lf::kDefaultPngLevel;
 };
 
-void parse_size(const std::string& text, int& w, int& h) {
-  if (std::sscanf(text.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
-    throw lf::InputError("--size " + text + ": expected WxH, each 64..8192 pixels (e.g. 960x600)");
-}
-
 // Runs the script and settles; returns the final picture.
 lf::Image take_shot(const ShotOptions& o) {
   int w = 0, h = 0;
-  parse_size(o.size, w, h);
+  parse_size(o.size, {64, 64}, w, h, "960x600");
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
   std::unique_ptr<lfgl::HeadlessSession> session;
-  try {
-    session = std::make_unique<lfgl::HeadlessSession>(w, h);
-  } catch (const std::runtime_error& e) {
-    throw lf::InputError(std::string("headless OpenGL: ") + e.what());
-  }
+  session = std::make_unique<lfgl::HeadlessSession>(w, h);  // lfgl::PlatformError: exit 3
   ViewerOptions vo;
   vo.deterministic = true;
   Viewer viewer(vo, nullptr);
@@ -91,10 +83,10 @@ void register_shot(CLI::App& app) {
                   std::string("Output image of the shot (8-bit RGB); ") + kImageOutputHelp + ".")
       ->required();
   add_png_level_option(cmd, o->png_level);
-  cmd->add_option("--reference", o->reference,
-                  "Compare with this PNG: exit 1 if it differs beyond the tolerance, 3 if its size "
-                  "differs, 4 if it "
-                  "is missing or unreadable. The shot is written to -o either way.");
+  cmd->add_option(
+      "--reference", o->reference,
+      "Compare with this PNG: exit 1 if it differs beyond the tolerance or in size, 2 if it "
+      "is missing or unreadable. The shot is written to -o either way.");
   cmd->add_option(
       "--diff", o->diff,
       "Where a failed comparison writes its difference image. Default: OUTPUT.diff.png.");
@@ -134,7 +126,7 @@ void register_shot(CLI::App& app) {
           stderr,
           "lfview shot: reference %s is missing or unreadable (%s); the actual shot is %s\n",
           o->reference.c_str(), e.what(), o->output.c_str());
-      throw ExitCode{4};
+      throw ExitCode{kExitBadInput};
     }
     const lf::CompareResult r = lf::compare_images(shot, ref, o->tolerance);
     if (r.pass) {
@@ -148,7 +140,7 @@ void register_shot(CLI::App& app) {
           "lfview shot: %s is %dx%d with %d channels, reference %s is %dx%d with %d channels\n",
           o->output.c_str(), shot.width(), shot.height(), shot.channels(), o->reference.c_str(),
           ref.width(), ref.height(), ref.channels());
-      throw ExitCode{3};
+      throw ExitCode{kExitDiffers};
     }
     const std::string diff =
         o->diff.empty() ? std::filesystem::path(o->output).replace_extension(".diff.png").string()
@@ -157,7 +149,7 @@ void register_shot(CLI::App& app) {
     std::fprintf(stderr, "lfview shot: %s differs from %s: %s; actual %s, difference %s\n",
                  o->output.c_str(), o->reference.c_str(), r.summary().c_str(), o->output.c_str(),
                  diff.c_str());
-    throw ExitCode{1};
+    throw ExitCode{kExitDiffers};
   });
 }
 

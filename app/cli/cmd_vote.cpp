@@ -8,7 +8,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
+#include "cli/size_option.hpp"
 #include "gl/glfw_window.hpp"
+#include "gl/platform_error.hpp"
 #include "lfview/study/vote_session.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -43,14 +45,6 @@ void print_schedule(const lf::PreparedVote& p) {
       std::printf("%s,%s,%s,%s,%s,%s\n", t.label.c_str(),
                   t.training ? "training" : t.test_id.c_str(), t.pair_id.c_str(),
                   lf::order_name(t.order).c_str(), t.left->path.c_str(), t.right->path.c_str());
-}
-
-void parse_size(const std::string& text, int& w, int& h) {
-  char x = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 320 || h < 240 ||
-      w > 8192 || h > 8192)
-    throw lf::InputError("--size " + text +
-                         ": expected WxH with 320x240 <= WxH <= 8192x8192, e.g. 1920x1080");
 }
 
 }  // namespace
@@ -108,7 +102,7 @@ void register_vote(CLI::App& app) {
     req.dry_run = o->print_schedule;
     vote::RunOptions run;
     if (!o->size.empty())
-      parse_size(o->size, run.width, run.height);
+      parse_size(o->size, {320, 240}, run.width, run.height, "1920x1080");
     else if (o->windowed)
       run.width = 1280, run.height = 800;
     if (o->interstitial_ms != -1 && (o->interstitial_ms < 0 || o->interstitial_ms > 10000))
@@ -125,7 +119,7 @@ void register_vote(CLI::App& app) {
       lf::VoteRequest check = req;  // a bad session is reported before the missing display
       check.dry_run = true;
       lf::prepare_vote(check);
-      throw lf::InputError(
+      throw lfgl::PlatformError(
           "no display (DISPLAY or WAYLAND_DISPLAY is not set); use --script for a "
           "headless run");
     }

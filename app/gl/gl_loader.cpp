@@ -10,6 +10,7 @@
 #include <string>
 
 #include "gl/gl_api.hpp"
+#include "gl/platform_error.hpp"
 
 // The one definition of the table the backend's gl* macros read.
 union GL3WProcs imgl3wProcs;
@@ -23,11 +24,11 @@ namespace {
 template <class Fn>
 void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
   fn = reinterpret_cast<Fn>(get_proc(name));
-  if (!fn) throw std::runtime_error(std::string("OpenGL function ") + name + " is missing");
+  if (!fn) throw PlatformError(std::string("OpenGL function ") + name + " is missing");
 }
 
+// clang-format off (a table: clang-format 14 is not stable on it)
 // Every member of GL3WProcs::gl, in the header's order.
-// clang-format off
 #define LFGL_IMGUI_FUNCTIONS(X) \
   X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindSampler) X(BindTexture) \
   X(BindVertexArray) X(BlendEquation) X(BlendEquationSeparate) X(BlendFuncSeparate) \
@@ -57,7 +58,7 @@ void load_gl(GetProcAddressFn get_proc) {
 #undef LFGL_LOAD
   GLint major = 0;
   imgl3wProcs.gl.GetIntegerv(GL_MAJOR_VERSION, &major);
-  if (major < 3) throw std::runtime_error("OpenGL 3.3 is not available in this context");
+  if (major < 3) throw PlatformError("OpenGL 3.3 is not available in this context");
   load_one(extra.TexSubImage2D, get_proc, "glTexSubImage2D");
   load_one(extra.GenerateMipmap, get_proc, "glGenerateMipmap");
   load_one(extra.Finish, get_proc, "glFinish");

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl/platform_error.hpp"
+
 namespace lfgl {
 
 namespace {
@@ -19,7 +21,7 @@ using DestroyFn = void (*)(OSMesaContext);
 template <class Fn>
 Fn symbol(void* library, const char* name) {
   void* p = dlsym(library, name);
-  if (!p) throw std::runtime_error(std::string("libOSMesa.so.8 lacks ") + name);
+  if (!p) throw PlatformError(std::string("libOSMesa.so.8 lacks ") + name);
   return reinterpret_cast<Fn>(p);
 }
 
@@ -32,8 +34,8 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
   buffer_.resize(size_t(width) * height * 4);
   library_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
   if (!library_)
-    throw std::runtime_error(std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") +
-                             dlerror());
+    throw PlatformError(std::string("cannot load libOSMesa.so.8 (install libosmesa6): ") +
+                        dlerror());
   try {
     auto create = symbol<CreateAttribsFn>(library_, "OSMesaCreateContextAttribs");
     auto make_current = symbol<MakeCurrentFn>(library_, "OSMesaMakeCurrent");
@@ -52,10 +54,10 @@ OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(hei
                            3,
                            0};
     context_ = create(attribs, nullptr);
-    if (!context_) throw std::runtime_error("OSMesaCreateContextAttribs failed (OpenGL 3.3 core)");
+    if (!context_) throw PlatformError("OSMesaCreateContextAttribs failed (OpenGL 3.3 core)");
     if (!make_current(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width,
                       height))
-      throw std::runtime_error("OSMesaMakeCurrent failed");
+      throw PlatformError("OSMesaMakeCurrent failed");
   } catch (...) {
     if (context_)
       symbol<DestroyFn>(library_, "OSMesaDestroyContext")(static_cast<OSMesaContext>(context_));

@@ -46,7 +46,7 @@ struct RealFixture {
     lf::RenderSettings s;
     s.algorithm = lf::Algorithm::SSP;
     s.patch = 9;
-    s.view.flip = flip;
+    lf.flip = flip;  // the camera's
     return seam_ratio(lf::render(lf, s), 9);
   }
 };
@@ -63,7 +63,7 @@ TEST_CASE(
   lf::RenderSettings s;
   s.algorithm = lf::Algorithm::SSPB;
   s.patch = 9;
-  s.view.flip = true;
+  f.lf.flip = true;
   const lf::ImageF out = lf::render(f.lf, s);
   CHECK(out.width == 35 * 9);
   CHECK(out.height == 38 * 9);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/param_table.hpp"
 #include "lfview/study/plan.hpp"
 #include "lfview/study/schedule.hpp"
 #include "lfview/study/session.hpp"
@@ -26,10 +27,6 @@ using Problems = JsonProblems;
 std::string id_number(double v) {
   return fmt_num(v);
 }
-
-// The parameters an image spec may set, in the order they appear in ids.
-const std::set<std::string> kParameterKeys = {"ps",    "ws",    "sigma",  "sigma_x", "sigma_y",
-                                              "block", "alpha", "method", "wsp",     "pov"};
 
 // Merges layers of image specs (later ones win), e.g. a rule's "a" and a case.
 json merged(std::initializer_list<const json*> layers) {
@@ -126,18 +123,53 @@ class Expander {
   static constexpr int64_t kMaxVersions = 1000;
 
  private:
-  // A pitch: a number, or [x, y].
-  static bool pitch(const JsonPlace& mi, GridSpec& grid) {
-    if (mi.value().is_array()) {
-      if (!mi.array(2, 2)) return false;
-      const auto x = mi[0].number(1, 4096), y = mi[1].number(1, 4096);
-      if (!x || !y) return false;
-      grid.pitch_x = *x, grid.pitch_y = *y;
-      return true;
+  std::string resolved(const std::string& file) const {
+    const std::filesystem::path path = file;
+    return path.is_absolute() ? path.string()
+                              : (std::filesystem::path(plan_.base_dir) / path).string();
+  }
+
+  void note(const std::string& where, const std::string& what) {
+    plan_.notes.push_back(plan_.source + ": " + where + ": " + what);
+  }
+
+  // A file content's camera (docs/camera-format.md): its camera file (the
+  // image's NAME.camera.json, or "camera": FILE), then mi_pitch, grid_origin
+  // and flip written in the plan; the old "mi" and "offset" with a note.
+  bool file_camera(const JsonPlace& j, PlanContent& c) {
+    json written = json::object();
+    for (const std::string& k : camera_keys())
+      if (j.has(k)) written[k] = j.value()[k];
+    for (auto [old, key] : {std::pair{"mi", "mi_pitch"}, std::pair{"offset", "grid_origin"}})
+      if (j.has(old)) {
+        note(j.member(old).where(),
+             std::string("deprecated: use \"") + key + "\" (docs/camera-format.md)");
+        if (!written.contains(key)) written[key] = j.value()[old];
+      }
+    std::string file;
+    if (j.has("camera")) {
+      const auto f = j.member("camera").string();
+      if (!f) return false;
+      file = resolved(*f);
+    } else {
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(camera_file_for(c.path), ec))
+        file = camera_file_for(c.path);
     }
-    const auto v = mi.number(1, 4096);
-    if (v) grid.pitch_x = grid.pitch_y = *v;
-    return v.has_value();
+    try {
+      if (!file.empty()) c.camera = load_camera_file(file);
+      const Camera w = camera_from_json(written, "", file.empty());
+      if (written.contains("mi_pitch"))
+        c.camera.grid.pitch_x = w.grid.pitch_x, c.camera.grid.pitch_y = w.grid.pitch_y;
+      if (written.contains("grid_origin"))
+        c.camera.grid.origin_x = w.grid.origin_x, c.camera.grid.origin_y = w.grid.origin_y;
+      if (written.contains("flip")) c.camera.flip = w.flip;
+    } catch (const InputError& e) {
+      j.fail(e.what());
+      return false;
+    }
+    c.flip = c.camera.flip;
+    return true;
   }
 
   void content(const std::string& id, const JsonPlace& j) {
@@ -180,29 +212,12 @@ class Expander {
         ok = false;
       take(m, c.preset_mi), take(r, c.preset_rows), take(k, c.preset_cols), take(sd, c.preset_seed);
     } else if (j.has("file")) {
-      j.object({"file", "mi", "offset", "flip"});
+      j.object({"file", "camera", "mi_pitch", "grid_origin", "flip", "mi", "offset"});
       c.kind = "file";
       const auto file = j.member("file").string();
       if (!file) return;
-      std::filesystem::path path = *file;
-      c.path = path.is_absolute() ? path.string()
-                                  : (std::filesystem::path(plan_.base_dir) / path).string();
-      const JsonPlace mi = j.member("mi");
-      if (mi.missing())
-        mi.fail(
-            "required: the micro-image pitch in pixels, a number or [x, y] (e.g. 74 or [74.56, "
-            "74.47])");
-      else if (!pitch(mi, c.grid))
-        ok = false;
-      const JsonPlace o = j.member("offset");
-      if (!o.missing()) {
-        const bool pair = o.array(2, 2).has_value();
-        const auto x = o[0].number(0, 1e5), y = o[1].number(0, 1e5);
-        if (pair && x && y)
-          c.grid.origin_x = *x, c.grid.origin_y = *y;
-        else
-          ok = false;
-      }
+      c.path = resolved(*file);
+      if (!file_camera(j, c)) ok = false;
     } else {
       j.fail(
           "needs \"demo\": {mi, rows, cols}, \"preset\": NAME (lfview synth's) or \"file\": PATH");
@@ -224,8 +239,11 @@ class Expander {
       spec.fail("must be an object {content, algorithm, ps, ws, sigma, block, alpha, wsp, pov}");
       return "";
     }
-    std::vector<std::string> allowed(kParameterKeys.begin(), kParameterKeys.end());
-    allowed.insert(allowed.end(), {"content", "algorithm"});
+    // The keys: content, algorithm, and the parameter table's (or an old spelling).
+    std::vector<std::string> allowed = {"content", "algorithm"};
+    for (const ParamDef& d : param_table()) allowed.push_back(d.json_key);
+    for (const OldSpelling& o : old_spellings())
+      if (o.old_name.find('_') != std::string::npos) allowed.push_back(o.old_name);
     if (!spec.object(allowed)) return "";
     const std::string content_id = spec.member("content").string().value_or("");
     auto grid = grids_.find(content_id);
@@ -243,53 +261,31 @@ class Expander {
       return "";
     }
     bool ok = true;
-    // Sizes are bounded here only so that they fit an int; validate_settings
-    // gives each one's real range for this content.
-    auto integer = [&](const char* key, int& out) {
-      const JsonPlace v = spec.member(key);
-      if (v.missing()) return;
-      if (const auto i = v.integer(0, 4096))
-        out = int(*i);
-      else
-        ok = false;
-    };
-    auto real = [&](const char* key, double& out) {
-      const JsonPlace v = spec.member(key);
-      if (v.missing()) return;
-      if (const auto d = v.number())
-        out = *d;
-      else
-        ok = false;
-    };
-    integer("ps", s.patch);
-    integer("ws", s.window);
-    integer("block", s.block);
-    double sigma = kDefaultSigma;
-    real("sigma", sigma);
-    s.sigma_x = s.sigma_y = sigma;
-    real("sigma_x", s.sigma_x);
-    real("sigma_y", s.sigma_y);
-    real("alpha", s.alpha);
-    real("wsp", s.wsp);
-    const JsonPlace method = spec.member("method");  // the estimator (docs/robust-estimator.md)
-    if (!method.missing()) {
-      const auto m = method.string();  // reports a non-string
-      if (m && (*m == "thesis" || *m == "robust")) {
-        s.method = parse_disparity_method(*m);
-      } else {
-        if (m) method.fail("must be \"thesis\" (the default) or \"robust\", got '" + *m + "'");
+    for (const std::string& key : spec.keys()) {
+      const ParamDef* def = key == "content" || key == "algorithm" ? nullptr : find_param(key);
+      if (def && !def->applies_to(s.algorithm)) {
+        spec.member(key).fail(def->not_applicable(s.algorithm, key));
         ok = false;
       }
     }
-    const JsonPlace pov = spec.member("pov");
-    if (!pov.missing()) {
-      const bool pair = pov.array(2, 2).has_value();
-      const auto r = pov[0].integer(-4096, 4096), c = pov[1].integer(-4096, 4096);
-      if (pair && r && c)
-        s.view.pov_row = int(*r), s.view.pov_col = int(*c);
-      else
+    if (!ok) return "";
+    // Each value through its row's one check (old spellings after, as on the command line).
+    auto read = [&](const std::string& key, auto reader) {
+      const JsonPlace v = spec.member(key);
+      if (v.missing()) return;
+      try {
+        reader(s, json_param_text(v.value(), key), key);
+      } catch (const InputError& e) {
+        v.fail(e.what());
         ok = false;
-    }
+      }
+    };
+    for (const ParamDef& d : param_table()) read(d.json_key, d.read);
+    for (const OldSpelling& o : old_spellings())
+      if (spec.has(o.old_name)) {
+        note(spec.member(o.old_name).where(), o.note);
+        read(o.old_name, o.read);
+      }
     s.view.flip = plan_.content(content_id).flip;
     if (!ok || grid == grids_.end()) return "";  // a broken content is reported there
     try {
@@ -516,7 +512,7 @@ LensletGrid content_grid(const PlanContent& c) {
     return LensletGrid(c.demo.cols * c.demo.mi, c.demo.rows * c.demo.mi,
                        {double(c.demo.mi), double(c.demo.mi), 0, 0});
   const ImageHeader h = probe_image(c.path);
-  return LensletGrid(h.width, h.height, c.grid);
+  return LensletGrid(h.width, h.height, c.camera.grid);
 }
 
 Plan parse_plan(const json& j, const std::string& source, const std::string& base_dir) {
