@@ -56,6 +56,35 @@ TEST_CASE(
   CHECK(careful_flagged * 20 <= careful_total);
 }
 
+TEST_CASE("screening: XY/YX agreement allows one scale step, the sign test does not") {
+  // Normalised (XY, YX) votes of one participant on four pairs: (2, 1) agree and share a sign;
+  // (1, 0) agree within one step but not in sign; (1, -1) and (3, 1) differ by two steps.
+  const int votes[4][2] = {{2, 1}, {1, 0}, {1, -1}, {3, 1}};
+  std::vector<la::VoteRecord> records;
+  for (int k = 0; k < 4; ++k) {
+    const std::string a = "a" + std::to_string(k) + ".png", b = "b" + std::to_string(k) + ".png";
+    for (int o = 0; o < 2; ++o) {
+      la::VoteRecord v;
+      v.participant = "P1", v.session = "s", v.version = "1";
+      v.trial = std::to_string(2 * k + o + 1), v.pair_id = "p" + std::to_string(k);
+      v.order = o == 0 ? la::Order::XY : la::Order::YX;
+      v.left = o == 0 ? a : b, v.right = o == 0 ? b : a;
+      v.score = o == 0 ? votes[k][0] : -votes[k][1];  // YX as voted: the normalised vote negated
+      v.rt_ms = 1000;
+      records.push_back(v);
+    }
+  }
+  la::AnalysisOptions o;
+  o.bootstrap = 20;
+  const la::Analysis a = la::analyze(la::build_dataset(records, nullptr), o);
+  REQUIRE(a.screening.size() == 1);
+  const la::ParticipantScreening& s = a.screening[0];
+  CHECK(s.both_orders == 4);
+  CHECK(s.agreeing == 2);
+  CHECK(s.agreement == doctest::Approx(0.5));
+  CHECK(s.consistent == 2);  // same sign: (2, 1) and (3, 1)
+}
+
 TEST_CASE("screening: with too few participants dist_L is not computed") {
   la::SimulatedPanel panel;
   panel.truth = {0.0, 1.0, 2.0};

@@ -2,6 +2,7 @@
 // bootstrap, and the votes-only mode.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -65,6 +66,17 @@ TEST_CASE("cli analyze: the example session gives the report, its CSV tables and
     const lf::Image img = lf::load_image(dir + "/charts/" + chart);
     CHECK(img.width() >= 900);
   }
+  // An inconclusive group keeps its GC and GS (spec voting.md), marked as such beside them.
+  const auto groups = lf::parse_csv(slurp(dir + "/tables/t3-content-fredo-groups.csv"));
+  int inconclusive = 0;
+  for (const auto& row : groups)
+    if (row.fields.back() == "Inconclusive") {
+      ++inconclusive;
+      REQUIRE(row.fields.size() == 7);
+      CHECK(std::stod(row.fields[4]) > 0);             // GC, a percentage
+      CHECK(std::isfinite(std::stod(row.fields[5])));  // GS, a number
+    }
+  CHECK(inconclusive > 0);
   const auto csv = lf::parse_csv(slurp(dir + "/tables/t1-individual.csv"));
   REQUIRE(csv.size() == 5);  // header, ssp, sspb, Draw, Total
   CHECK(csv[0].fields[0] == "Winner");
