@@ -142,6 +142,10 @@ TEST_CASE("cli analyze: votes alone, and the errors of its options") {
   const std::string md = slurp(dir + "/r/report.md");
   CHECK(md.find("no session file: image paths name the conditions") != std::string::npos);
   CHECK(md.find("| image A (-) |") != std::string::npos);
+  // Without a session the levels are unknown: no average puts each content's k-th image into
+  // "level k" (the charts then go per content, by image name).
+  CHECK(md.find("### Average over contents") == std::string::npos);
+  CHECK(md.find("level 1") == std::string::npos);
   const auto few = lftest::run_lfview(
       {"analyze", kExample + "votes.csv", "-o", dir + "/x", "--bootstrap", "100"});
   CHECK(few.exit_code == 2);
