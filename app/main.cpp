@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   lfapp::register_analyze(app);
   lfapp::register_view(app);
   lfapp::register_shot(app);
+  lfapp::register_thread_option(app);  // after every command
   try {
     app.parse(argc, argv);
     // No command: the viewer when there is a display, else the help.

@@ -5,5 +5,11 @@ add_library(lfview_core STATIC ${LFVIEW_CORE_SOURCES})
 target_include_directories(lfview_core PUBLIC include PRIVATE src)
 target_link_libraries(lfview_core
   PUBLIC TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::STB PkgConfig::SPNG)
+  PRIVATE PkgConfig::STB PkgConfig::SPNG PkgConfig::HWY)
 target_compile_options(lfview_core PRIVATE $<$<CONFIG:Release>:-O3>)
+# The dispatched kernels: no fused multiply-add contraction, so a sample's
+# float value does not depend on whether it fell in a vector body or a scalar
+# remainder (which moves with the output's alignment): rendering straight
+# into 8/16 bits then equals quantising the float rendering on every target.
+set_source_files_properties(src/render/render_texture.cpp src/render/all_in_focus.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
   libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev libglm-dev doctest-dev
-  libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
+  libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev libhwy-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core
 )
 missing=()

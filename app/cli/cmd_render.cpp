@@ -96,14 +96,16 @@ void register_render(CLI::App& app) {
                              std::to_string(lf.grid.rows()) + "x" + std::to_string(lf.grid.cols()) +
                              " micro images");
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    const lf::ImageF out =
-        lf::render(lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const int bits = o->bits ? o->bits : lf.image.bits();
-    lf::save_png(o->output, lf::quantize(out, bits));
+    const auto t0 = std::chrono::steady_clock::now();
+    // The fast path renders straight into 8/16 bits (equal to quantising its floats).
+    const lf::Image out = o->reference
+                              ? lf::quantize(lf::render(lf, s, lf::Implementation::Reference), bits)
+                              : lf::render_image(lf, s, bits);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    lf::save_png(o->output, out);
     std::printf("%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(), o->algo.c_str(),
-                out.width, out.height, out.channels, bits, ms);
+                out.width(), out.height(), out.channels(), bits, ms);
   });
 }
 

@@ -16,6 +16,8 @@ void register_batch(CLI::App& app);
 void register_analyze(CLI::App& app);
 void register_view(CLI::App& app);
 void register_shot(CLI::App& app);
+// `--threads N` on the root and every command registered before it.
+void register_thread_option(CLI::App& app);
 
 // `lfview` without a command when a display exists: the viewer on the demo.
 void run_default_viewer();

@@ -103,4 +103,22 @@ TexturePixels prepare_texture(const lf::ImageF& image, int max_size) {
   return prepare(ImageFSampler{image}, image.width, image.height, max_size);
 }
 
+TexturePixels render_texture(const lf::LightField& lf, const lf::RenderSettings& settings,
+                             int max_size) {
+  const lf::RenderSize size = lf::render_size(lf, settings);
+  if (size.width > max_size || size.height > max_size)
+    return prepare_texture(lf::render(lf, settings), max_size);
+  TexturePixels t;
+  t.width = size.width;
+  t.height = size.height;
+  t.gpu_mipmaps = true;
+  TextureLevel l0{size.width, size.height, {}};
+  l0.rgba.resize(size_t(size.width) * size.height * 4);  // no zero-fill: the renderer writes all
+  lf::render_into(lf, settings,
+                  lf::rgba8_target(l0.rgba.data(), size.width, size.height, lf.image.channels(),
+                                   size_t(size.width) * 4));
+  t.levels.push_back(std::move(l0));
+  return t;
+}
+
 }  // namespace lfgl

@@ -150,11 +150,12 @@ void Viewer::request(Tab t) {
         f.depth = depth_image(*s.disparity);
         f.image = f.depth.colour;
       } else {
-        f.image = lf::render(*lf, s);
+        // Straight into the texture's RGBA8 (its mipmaps are made by the GPU).
+        f.pixels = lfgl::render_texture(*lf, s, max_texture);
       }
       f.render_ms = ms_since(t0);
       const auto t1 = Clock::now();
-      if (!cancel.cancelled()) f.pixels = lfgl::prepare_texture(f.image, max_texture);
+      if (key.depth && !cancel.cancelled()) f.pixels = lfgl::prepare_texture(f.image, max_texture);
       f.prepare_ms = ms_since(t1);
     } catch (const lf::InputError& err) {
       f.error = err.what();
@@ -220,8 +221,10 @@ void Viewer::collect_results() {
     if (f.error.empty()) {
       r.image = std::move(f.image);
       r.texture.upload(f.pixels);
+      r.pixels = f.pixels.gpu_mipmaps ? std::move(f.pixels.levels[0]) : lfgl::TextureLevel{};
     } else {
       r.image = {};
+      r.pixels = {};
       r.texture.reset();
     }
     if (changed_at_[int(f.tab)])

@@ -76,8 +76,9 @@ class Viewer {
   // --- Timings of the latest parameter change (milliseconds).
   struct Timing {
     Tab tab = Tab::SSPB;
-    // render: lf::render (and any disparity estimation); prepare: RGBA8 and
-    // mipmaps on the worker; upload: to the GPU on the UI thread.
+    // render: the rendering straight into RGBA8 (and any disparity
+    // estimation); prepare: the depth tab's RGBA8 and mipmaps on the worker;
+    // upload: to the GPU (and its mipmaps) on the UI thread.
     double render_ms = 0, prepare_ms = 0, upload_ms = 0, change_to_frame_ms = 0;
     bool valid = false;
   };
@@ -94,7 +95,8 @@ class Viewer {
   };
   struct TabResult {
     std::optional<Key> shown, requested;
-    lf::ImageF image;
+    lf::ImageF image;           // the depth tab's colours (renderings go straight to `pixels`)
+    lfgl::TextureLevel pixels;  // a rendering as shown at 1:1 (RGBA8)
     DepthImage depth;  // when shown->depth
     lfgl::GlTexture texture;
     std::string error;

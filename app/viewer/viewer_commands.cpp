@@ -160,12 +160,16 @@ void Viewer::pan_by(double dx, double dy) {
 void Viewer::save(const std::string& path) {
   const LightFieldEntry* e = current();
   const TabResult& r = results_[int(tab_)];
-  if (!renders_image(tab_) || !e || !r.shown || r.image.empty())
+  if (!renders_image(tab_) || !e || !r.shown || (r.image.empty() && r.pixels.rgba.empty()))
     throw lf::InputError("save " + path + ": the " + std::string(tab_label(tab_)) +
                          " tab has no rendering to save");
   const lf::RenderSettings& s = r.shown->settings;
   const int bits = r.shown->depth ? 8 : e->lf->image.bits();
-  lf::save_png(path, lf::quantize(r.image, bits));
+  // A rendering is shown in 8 bits only: rendered again at the file's depth
+  // (DM/DB from the cached map).
+  const lf::Image saved =
+      r.shown->depth ? lf::quantize(r.image, bits) : lf::render_image(*e->lf, s, bits);
+  lf::save_png(path, saved);
   nlohmann::json j;
   j["image"] = std::filesystem::path(path).filename().string();
   j["source"] = e->source.path;
@@ -174,8 +178,8 @@ void Viewer::save(const std::string& path) {
   const lf::GridSpec& g = e->lf->grid.spec();
   j["mi_pitch"] = {g.pitch_x, g.pitch_y};
   j["grid_origin"] = {g.origin_x, g.origin_y};
-  j["width"] = r.image.width;
-  j["height"] = r.image.height;
+  j["width"] = saved.width();
+  j["height"] = saved.height();
   j["bits"] = bits;
   nlohmann::json p;
   p["pov"] = {s.view.pov_row, s.view.pov_col};

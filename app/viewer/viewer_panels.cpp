@@ -210,6 +210,10 @@ std::string Viewer::status_text() const {
       }
       if (r.shown && r.shown->depth && !r.depth.k.empty()) {
         s += "   K " + std::to_string(r.depth.k[size_t(y) * p.width + x]);
+      } else if (!r.pixels.rgba.empty() && x < r.pixels.width && y < r.pixels.height) {
+        s += "   RGB";  // as shown: the rendering quantised to 8 bits
+        for (int c = 0; c < 3; ++c)
+          s += " " + std::to_string(int(r.pixels.rgba[(size_t(y) * r.pixels.width + x) * 4 + c]));
       } else if (!r.image.empty()) {
         s += "   RGB";
         for (int c = 0; c < 3; ++c)

@@ -10,6 +10,7 @@
 #include "lfview/util/error.hpp"
 #include "lfview/render/reference.hpp"
 #include "support/scenes.hpp"
+#include "support/simd.hpp"
 
 namespace {
 
@@ -66,6 +67,7 @@ TEST_CASE("DB with a constant odd map and a window that fits equals SSPB") {
 }
 
 TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random maps") {
+  lftest::for_each_simd_target([] {
   struct Case {
     int channels, bits;
   };
@@ -92,6 +94,7 @@ TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random 
           CHECK(all_finite(db_fast));
         }
     }
+  });
 }
 
 TEST_CASE(
@@ -104,9 +107,12 @@ TEST_CASE(
   CHECK(lf::max_abs_difference(lf::render_dm(lf, k, dm), lf::reference::render_dm(lf, k, dm)) <=
         kHalfStep);
   const lf::DbParams db{};
-  const lf::ImageF fast = lf::render_db(lf, k, db);
-  CHECK(fast.width == 8 * 15);  // M = 15, the front layer
-  CHECK(lf::max_abs_difference(fast, lf::reference::render_db(lf, k, db)) <= kHalfStep);
+  const lf::ImageF ref = lf::reference::render_db(lf, k, db);
+  lftest::for_each_simd_target([&] {
+    const lf::ImageF fast = lf::render_db(lf, k, db);
+    CHECK(fast.width == 8 * 15);  // M = 15, the front layer
+    CHECK(lf::max_abs_difference(fast, ref) <= kHalfStep);
+  });
 }
 
 TEST_CASE("DM and DB: a flat image gives K = 0, patch size 1, and the flat value") {

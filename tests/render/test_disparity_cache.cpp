@@ -87,3 +87,19 @@ TEST_CASE("lf::render DM/DB: re-rendering with other WSP, sigma or flip never re
   CHECK(lf::max_abs_difference(lf::render(lf, s),
                                lf::render(lf, s, lf::Implementation::Reference)) <= 0.5 / 255);
 }
+
+TEST_CASE("image fingerprint: remembered once computed, forgotten by an edit, carried by a copy") {
+  lf::LightField lf = lftest::shifted_scene(4, 5, 13, 2);
+  CHECK(lf.image.remembered_fingerprint() == 0);
+  const uint64_t h = lf::image_fingerprint(lf.image);
+  CHECK(h != 0);
+  CHECK(lf.image.remembered_fingerprint() == h);  // the next render does not hash again
+  const lf::Image copy = lf.image;
+  CHECK(copy.remembered_fingerprint() == h);
+  lf.image.set(0, 0, 0, 1.0 - lf.image.get(0, 0, 0));  // an edit
+  CHECK(lf.image.remembered_fingerprint() == 0);
+  CHECK(lf::image_fingerprint(lf.image) != h);
+  lf::Image edited = copy;
+  edited.data8()[1] ^= 1;  // through the non-const accessor
+  CHECK(lf::image_fingerprint(edited) != h);
+}

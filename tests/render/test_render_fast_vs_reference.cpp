@@ -1,6 +1,7 @@
 // Every fast texture renderer against its double-precision reference on many
 // random light fields: MI sizes 1..40 (non-square too), fractional pitches,
-// 1/3/4 channels, 8/16 bit, PoV, flip, PS/WS/sigma.
+// 1/3/4 channels, 8/16 bit, PoV, flip, PS/WS/sigma; each SIMD target this
+// machine runs, forced one at a time.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "lfview/render/render.hpp"
 #include "lfview/synth/demo.hpp"
 #include "support/light_fields.hpp"
+#include "support/simd.hpp"
 
 namespace {
 
@@ -55,6 +57,7 @@ std::string describe(const Case& c, const char* algo, const lf::ViewParams& v, i
 }  // namespace
 
 TEST_CASE("AV and SSP fast paths equal their references on random light fields") {
+  lftest::for_each_simd_target([] {
   std::mt19937 rng(20261214);
   for (int k = 0; k < 120; ++k) {
     const Case c = random_case(rng, k);
@@ -70,9 +73,11 @@ TEST_CASE("AV and SSP fast paths equal their references on random light fields")
     INFO(describe(c, "SSP", vp, P));
     CHECK(lf::max_abs_difference(lf::render_ssp(c.lf, ssp), lf::reference::render_ssp(c.lf, ssp)) <= 1e-6);
   }
+  });
 }
 
 TEST_CASE("SSPB fast path is within half an 8-bit step of its reference on random light fields") {
+  lftest::for_each_simd_target([] {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> log_sigma(-1.5, 2.5);
   for (int k = 0; k < 120; ++k) {
@@ -89,6 +94,7 @@ TEST_CASE("SSPB fast path is within half an 8-bit step of its reference on rando
     const lf::ImageF fast = lf::render_sspb(c.lf, p), ref = lf::reference::render_sspb(c.lf, p);
     CHECK(lf::max_abs_difference(fast, ref) <= kHalfStep);
   }
+  });
 }
 
 TEST_CASE("SSPB on the demo light field matches its reference (default window, sigma 8)") {

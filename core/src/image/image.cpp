@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "image/quantize_samples.hpp"
+
 namespace lf {
 
 Image::Image(int width, int height, int channels, int bits)
@@ -14,12 +16,23 @@ Image::Image(int width, int height, int channels, int bits)
     u8_.assign(sample_count(), 0);
 }
 
+Image Image::uninitialized(int width, int height, int channels, int bits) {
+  Image im;
+  im.width_ = width, im.height_ = height, im.channels_ = channels, im.bits_ = bits;
+  if (bits == 16)
+    im.u16_.resize(im.sample_count());  // default-initialised (HugePageAllocator)
+  else
+    im.u8_.resize(im.sample_count());
+  return im;
+}
+
 double Image::get(int x, int y, int c) const {
   size_t i = (size_t(y) * width_ + x) * channels_ + c;
   return bits_ == 16 ? u16_[i] / 65535.0 : u8_[i] / 255.0;
 }
 
 void Image::set(int x, int y, int c, double value) {
+  fingerprint_.forget();
   size_t i = (size_t(y) * width_ + x) * channels_ + c;
   double v = std::clamp(std::isfinite(value) ? value : 0.0, 0.0, 1.0) * max_value();
   if (bits_ == 16)
@@ -30,17 +43,10 @@ void Image::set(int x, int y, int c, double value) {
 
 Image quantize(const ImageF& image, int bits) {
   Image out(image.width, image.height, image.channels, bits);
-  const float scale = bits == 16 ? 65535.f : 255.f;
-  const size_t n = image.pixels.size();
-  for (size_t i = 0; i < n; ++i) {
-    float v = image.pixels[i];
-    v = std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f;
-    float q = std::nearbyint(v * scale);
-    if (bits == 16)
-      out.data16()[i] = uint16_t(q);
-    else
-      out.data8()[i] = uint8_t(q);
-  }
+  if (bits == 16)
+    detail::quantize_samples(image.pixels.data(), out.data16(), image.pixels.size());
+  else
+    detail::quantize_samples(image.pixels.data(), out.data8(), image.pixels.size());
   return out;
 }
 

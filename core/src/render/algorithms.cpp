@@ -72,4 +72,53 @@ ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl
   throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
 }
 
+RenderSize render_size(const LightField& lf, const RenderSettings& s) {
+  const LensletGrid& g = lf.grid;
+  const int patch = s.patch > 0 ? s.patch : default_patch(g);
+  switch (s.algorithm) {
+    case Algorithm::AV:
+      return {g.cols(), g.rows()};
+    case Algorithm::SSP:
+    case Algorithm::SSPB:
+      return {g.cols() * patch, g.rows() * patch};
+    case Algorithm::DM: {
+      const int M = dm_layout(g, *disparity_for(lf, s), DmParams{s.view}).M;
+      return {g.cols() * M, g.rows() * M};
+    }
+    case Algorithm::DB: {
+      const DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
+      validate(p);
+      const int M = db_layout(g, *disparity_for(lf, s), p).M;
+      return {g.cols() * M, g.rows() * M};
+    }
+  }
+  throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
+}
+
+void render_into(const LightField& lf, const RenderSettings& s, const RenderTarget& target) {
+  const int patch = s.patch > 0 ? s.patch : default_patch(lf.grid);
+  switch (s.algorithm) {
+    case Algorithm::AV:
+      return render_av(lf, AvParams{s.view}, target);
+    case Algorithm::SSP:
+      return render_ssp(lf, SspParams{s.view, patch}, target);
+    case Algorithm::SSPB:
+      return render_sspb(lf, SspbParams{s.view, patch, s.window, s.sigma_x, s.sigma_y}, target);
+    case Algorithm::DM:
+      return render_dm(lf, *disparity_for(lf, s), DmParams{s.view}, target);
+    case Algorithm::DB: {
+      const DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
+      validate(p);  // a bad WSP or sigma fails before estimating
+      return render_db(lf, *disparity_for(lf, s), p, target);
+    }
+  }
+}
+
+Image render_image(const LightField& lf, const RenderSettings& s, int bits) {
+  const RenderSize size = render_size(lf, s);
+  Image out = Image::uninitialized(size.width, size.height, lf.image.channels(), bits);
+  render_into(lf, s, target_of(out));
+  return out;
+}
+
 }  // namespace lf

@@ -1,18 +1,32 @@
-// Fast DM and DB: the functions of src/reference/all_in_focus_ref.cpp without
-// cutting out and resizing every patch. Each output pixel reads its four
-// bilinear source samples straight from the lenslet image through per-size
-// coordinate tables, and DB's separable Gaussian weights are precomputed per
-// axis as in SSPB. A 180-degree flip before resizing equals resizing and then
+// Fast DM and DB: the functions of src/render/reference/all_in_focus_ref.cpp
+// without cutting out every patch. DM reads each output pixel's four bilinear
+// source samples straight from the lenslet image through per-size coordinate
+// tables. DB works one row of cells at a time: each window row that lands in
+// it is resized once into a small contiguous buffer (the two source rows
+// blended, then resampled) and added with its separable Gaussian weight in a
+// contiguous loop. A 180-degree flip before resizing equals resizing and then
 // reading the mirrored output pixel, which is what the flip does here.
+// Compiled once per SIMD target and dispatched at run time (render_texture.cpp).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "render/all_in_focus.cpp"
+#include "render/simd_targets.hpp"
+#include <hwy/foreach_target.h>
+#include <hwy/highway.h>
+
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
 #include "lfview/render/all_in_focus.hpp"
+#include "render/row_store.hpp"
 #include "render/sample_access.hpp"
 
+#ifndef LF_ALL_IN_FOCUS_TABLES
+#define LF_ALL_IN_FOCUS_TABLES  // target-independent set-up, compiled once
 namespace lf {
 namespace {
 
@@ -43,23 +57,6 @@ std::vector<std::vector<Lerp>> lerp_tables(const std::vector<int>& sizes, int m)
     }
   }
   return tables;
-}
-
-template <class Body>
-void parallel_rows(int rows, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y != r.end(); ++y) body(y);
-  });
-}
-
-// Bilinear value of the block whose rows start at row0/row1 (samples of the
-// lo/hi source rows), channel ch, at columns cx.
-template <class T, int C>
-inline float bilerp(const T* row0, const T* row1, const Lerp& cx, float ty, int ch) {
-  const float a = row0[cx.lo * C + ch], b = row0[cx.hi * C + ch];
-  const float c = row1[cx.lo * C + ch], d = row1[cx.hi * C + ch];
-  const float top = a + cx.t * (b - a), bottom = c + cx.t * (d - c);
-  return top + ty * (bottom - top);
 }
 
 // SSPB's per-axis taps for cell size M and window S (spec section 4):
@@ -105,10 +102,6 @@ WindowTaps window_taps(int cells, int M, int S, double sigma) {
   return t;
 }
 
-}  // namespace
-
-namespace {
-
 // Top-left sample, in the lenslet image, of each MI's block of sizes[q]
 // centred on the PoV (q = i * cols + j).
 void block_corners(const LensletGrid& g, const ViewParams& view, const std::vector<int>& sizes,
@@ -124,24 +117,66 @@ void block_corners(const LensletGrid& g, const ViewParams& view, const std::vect
     }
 }
 
-}  // namespace
+// DB's Gaussian weight of window k's pixel u along one axis, [k * S + u]
+// (0 where that pixel lands outside the output): each (window, pixel) pair
+// reaches exactly one output coordinate, so the taps' weights regroup by it.
+std::vector<float> window_weights(const WindowTaps& t, int cells, int S, int repeat) {
+  std::vector<float> w(size_t(cells) * S * repeat, 0.f);
+  for (size_t slot = 0; slot < t.weight.size(); ++slot)
+    if (t.weight[slot] != 0.f)  // unused slots repeat slot 0's address with weight 0
+      for (int c = 0; c < repeat; ++c)
+        w[(size_t(t.cell[slot]) * S + t.pixel[slot]) * repeat + c] = t.weight[slot];
+  return w;
+}
 
-ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
-  const DmLayout L = dm_layout(lf.grid, k, p);
+}  // namespace
+}  // namespace lf
+#endif  // LF_ALL_IN_FOCUS_TABLES
+
+HWY_BEFORE_NAMESPACE();
+namespace lf {
+namespace HWY_NAMESPACE {
+namespace {
+
+using detail::kUnit;
+using detail::RowStore;
+using detail::with_channels;
+using detail::with_samples;
+
+template <class Body>
+void parallel_rows(int rows, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y) body(y);
+  });
+}
+
+// Bilinear value of the block whose rows start at row0/row1 (samples of the
+// lo/hi source rows), channel ch, at columns cx.
+template <class T, int C>
+inline float bilerp(const T* row0, const T* row1, const Lerp& cx, float ty, int ch) {
+  const float a = row0[cx.lo * C + ch], b = row0[cx.hi * C + ch];
+  const float c = row1[cx.lo * C + ch], d = row1[cx.hi * C + ch];
+  const float top = a + cx.t * (b - a), bottom = c + cx.t * (d - c);
+  return top + ty * (bottom - top);
+}
+
+void DmKernel(const LightField& lf, const DmLayout& L, const DmParams& p, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
   const int M = L.M, cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
   const auto tables = lerp_tables(L.patch, M);
   std::vector<int> top, left;
   block_corners(g, p.view, L.patch, top, left);
-  ImageF out(cols * M, g.rows() * M, Cn);
+  const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      parallel_rows(out.height, [&](int y) {
+      parallel_rows(target.height, [&](int y) {
+        thread_local std::vector<float> scratch;
         const int i = y / M, u = p.view.flip ? M - 1 - y % M : y % M;
-        float* dst = &out.at(0, y, 0);
+        float* const out_row = store.row(y, scratch);
+        float* dst = out_row;
         for (int j = 0; j < cols; ++j) {
           const size_t q = size_t(i) * cols + j;
           const std::vector<Lerp>& tab = tables[L.patch[q]];
@@ -154,56 +189,128 @@ ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p)
               dst[ch] = bilerp<T, C>(row0, row1, cx, ry.t, ch) * kUnit<T>;
           }
         }
+        store.store(y, out_row);
       });
     });
   });
-  return out;
 }
 
-ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p) {
-  const DbLayout L = db_layout(lf.grid, k, p);
+// Adds to `band` (the M output rows of cell row i) every window row that
+// lands there: per window, its two source rows are blended (contiguous), the
+// blend resampled to the S pixels of the resized window row, and that row
+// added with its weights (contiguous).
+template <class T, int C>
+void db_band(const T* samples, size_t stride, const LensletGrid& g, const DbLayout& L,
+             const std::vector<std::vector<Lerp>>& tables, const std::vector<int>& top,
+             const std::vector<int>& left, const std::vector<float>& wy,
+             const std::vector<float>& wx, int reach, bool flip, int i, float* __restrict band,
+             std::vector<float>& blend, std::vector<float>& resized) {
+  const int M = L.M, S = L.S, m = (S - 1) / 2, cols = g.cols(), width = cols * M;
+  const int shift = (M - 1) / 2 - m;  // output coordinate of window pixel 0, relative to its cell
+  std::fill(band, band + size_t(M) * width * C, 0.f);
+  blend.resize(size_t(S) * C);
+  resized.resize(size_t(S) * C);
+  for (int k = std::max(0, i - reach); k <= std::min(g.rows() - 1, i + reach); ++k)
+    for (int u = 0; u < S; ++u) {
+      const int y = k * M + shift + u - i * M;  // row within the band
+      if (y < 0 || y >= M) continue;
+      const float wyu = wy[size_t(k) * S + u] * kUnit<T>;
+      if (wyu == 0.f) continue;
+      const int uu = flip ? S - 1 - u : u;
+      float* __restrict out = band + size_t(y) * width * C;
+      for (int j = 0; j < cols; ++j) {
+        const size_t q = size_t(k) * cols + j;
+        const int n = L.window[q];
+        const std::vector<Lerp>& tab = tables[n];
+        const Lerp ry = tab[uu];
+        const T* __restrict r0 = samples + size_t(top[q] + ry.lo) * stride + size_t(left[q]) * C;
+        const T* __restrict r1 = samples + size_t(top[q] + ry.hi) * stride + size_t(left[q]) * C;
+        float* __restrict b = blend.data();
+        for (int t = 0; t < n * C; ++t) b[t] = r0[t] + ry.t * (float(r1[t]) - float(r0[t]));
+        const int v0 = std::max(0, -(j * M + shift)), v1 = std::min(S, width - (j * M + shift));
+        float* __restrict rs = resized.data();
+        for (int v = v0; v < v1; ++v) {
+          const Lerp& cx = tab[flip ? S - 1 - v : v];
+          for (int ch = 0; ch < C; ++ch) {
+            const float lo = b[cx.lo * C + ch], hi = b[cx.hi * C + ch];
+            rs[v * C + ch] = lo + cx.t * (hi - lo);
+          }
+        }
+        const float* __restrict w = wx.data() + size_t(j) * S * C;
+        float* __restrict o = out + size_t(j * M + shift) * C;
+        for (int t = v0 * C; t < v1 * C; ++t) o[t] += wyu * w[t] * rs[t];
+      }
+    }
+}
+
+void DbKernel(const LightField& lf, const DbLayout& L, const DbParams& p, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
   const int M = L.M, S = L.S, cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
   const auto tables = lerp_tables(L.window, S);
   std::vector<int> top, left;
   block_corners(g, p.view, L.window, top, left);
-  const WindowTaps ty = window_taps(g.rows(), M, S, p.sigma_y),
-                   tx = window_taps(cols, M, S, p.sigma_x);
-  auto mirrored = [&](int u) { return p.view.flip ? S - 1 - u : u; };
-  ImageF out(cols * M, g.rows() * M, Cn);
+  const WindowTaps ty = window_taps(g.rows(), M, S, p.sigma_y);
+  const std::vector<float> wy = window_weights(ty, g.rows(), S, 1),
+                           wx = window_weights(window_taps(cols, M, S, p.sigma_x), cols, S, Cn);
+  const int reach = (ty.taps - 1) / 2;
+  const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      parallel_rows(out.height, [&](int y) {
-        float* dst = &out.at(0, y, 0);
-        for (int a = 0; a < ty.taps; ++a) {
-          const size_t sa = size_t(y) * ty.taps + a;
-          const float wy = ty.weight[sa] * kUnit<T>;
-          if (wy == 0.f) continue;
-          const int i = ty.cell[sa], u = mirrored(ty.pixel[sa]);
-          for (int x = 0; x < out.width; ++x) {
-            float acc[C] = {};
-            for (int b = 0; b < tx.taps; ++b) {
-              const size_t sb = size_t(x) * tx.taps + b;
-              const float wx = tx.weight[sb];
-              if (wx == 0.f) continue;
-              const size_t q = size_t(i) * cols + tx.cell[sb];
-              const std::vector<Lerp>& tab = tables[L.window[q]];
-              const Lerp& ry = tab[u];
-              const T* row0 = samples + size_t(top[q] + ry.lo) * stride + size_t(left[q]) * C;
-              const T* row1 = samples + size_t(top[q] + ry.hi) * stride + size_t(left[q]) * C;
-              const Lerp& cx = tab[mirrored(tx.pixel[sb])];
-              for (int ch = 0; ch < C; ++ch) acc[ch] += wx * bilerp<T, C>(row0, row1, cx, ry.t, ch);
-            }
-            for (int ch = 0; ch < C; ++ch) dst[x * C + ch] += wy * acc[ch];
-          }
-        }
+      tbb::parallel_for(0, g.rows(), [&](int i) {
+        thread_local std::vector<float> band, blend, resized;
+        band.resize(size_t(M) * cols * M * C);
+        db_band<T, C>(samples, stride, g, L, tables, top, left, wy, wx, reach, p.view.flip, i,
+                      band.data(), blend, resized);
+        for (int r = 0; r < M; ++r) store.store(i * M + r, band.data() + size_t(r) * cols * M * C);
       });
     });
   });
+}
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace lf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lf {
+namespace {
+
+HWY_EXPORT(DmKernel);
+HWY_EXPORT(DbKernel);
+
+using detail::require_target;
+
+}  // namespace
+
+void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p, const RenderTarget& target) {
+  const DmLayout L = dm_layout(lf.grid, k, p);
+  require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DM");
+  HWY_DYNAMIC_DISPATCH(DmKernel)(lf, L, p, target);
+}
+
+void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p, const RenderTarget& target) {
+  const DbLayout L = db_layout(lf.grid, k, p);
+  require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DB");
+  HWY_DYNAMIC_DISPATCH(DbKernel)(lf, L, p, target);
+}
+
+ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
+  const int M = dm_layout(lf.grid, k, p).M;
+  ImageF out = ImageF::uninitialized(lf.grid.cols() * M, lf.grid.rows() * M, lf.image.channels());
+  render_dm(lf, k, p, target_of(out));
+  return out;
+}
+
+ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p) {
+  const int M = db_layout(lf.grid, k, p).M;
+  ImageF out = ImageF::uninitialized(lf.grid.cols() * M, lf.grid.rows() * M, lf.image.channels());
+  render_db(lf, k, p, target_of(out));
   return out;
 }
 
 }  // namespace lf
+#endif  // HWY_ONCE

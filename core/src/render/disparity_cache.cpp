@@ -34,6 +34,7 @@ uint64_t hash_bytes(const unsigned char* p, size_t n, uint64_t seed) {
 }  // namespace
 
 uint64_t image_fingerprint(const Image& image) {
+  if (const uint64_t known = image.remembered_fingerprint()) return known;
   const unsigned char* bytes =
       image.bits() == 16 ? reinterpret_cast<const unsigned char*>(image.data16()) : image.data8();
   const size_t n = image.byte_size(), chunk = size_t(1) << 20;
@@ -45,6 +46,8 @@ uint64_t image_fingerprint(const Image& image) {
   uint64_t h = mix((uint64_t(image.width()) << 32) ^ (uint64_t(image.height()) << 8) ^
                    (uint64_t(image.channels()) << 5) ^ uint64_t(image.bits()));
   for (uint64_t p : part) h = mix(h ^ p);
+  h += h == 0;  // 0 means "not remembered"
+  image.remember_fingerprint(h);
   return h;
 }
 

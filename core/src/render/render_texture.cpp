@@ -1,20 +1,35 @@
-// Fast AV, SSP and SSPB. Same functions as src/reference/, computed with
-// precomputed offsets, separable blending weights and parallel rows.
+// Fast AV, SSP and SSPB. Same functions as src/render/reference/, computed
+// row by row straight into the caller's storage (render_target.hpp), in
+// parallel rows. The kernels are plain loops compiled once per SIMD target
+// (Highway's foreach_target: SSE2, SSE4, AVX2, AVX-512) and chosen at run time
+// by HWY_DYNAMIC_DISPATCH, so one binary vectorises as wide as the CPU allows.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "render/render_texture.cpp"
+#include "render/simd_targets.hpp"  // the targets compiled (before foreach_target)
+#include <hwy/foreach_target.h>      // re-includes this file once per target
+#include <hwy/highway.h>
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
 #include "lfview/render/render.hpp"
+#include "render/row_store.hpp"
 #include "render/sample_access.hpp"
+#include "render/sspb_taps.hpp"
 
+HWY_BEFORE_NAMESPACE();
 namespace lf {
+namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
+using detail::RowStore;
 using detail::with_channels;
 using detail::with_samples;
 
@@ -31,150 +46,173 @@ void parallel_rows(int rows, Body&& body, size_t samples_per_row = 1 << 16) {
   });
 }
 
-}  // namespace
-
-ImageF render_av(const LightField& lf, const AvParams& p) {
-  validate(lf.grid, p);
+void AvKernel(const LightField& lf, const AvParams& p, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
   const int C = lf.image.channels(), stride = lf.image.width() * C;
   const int r = g.center_row() + p.view.pov_row, c = g.center_col() + p.view.pov_col;
-  ImageF out(g.cols(), g.rows(), C);
+  const RowStore store(target);
   std::vector<size_t> col_offset(g.cols());
   for (int j = 0; j < g.cols(); ++j) col_offset[j] = size_t(g.mi_left(j) + c) * C;
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     parallel_rows(g.rows(), [&](int i) {
+      thread_local std::vector<float> scratch;
       const auto* row = samples + size_t(g.mi_top(i) + r) * stride;
-      float* dst = &out.at(0, i, 0);
+      float* dst = store.row(i, scratch);
       for (int j = 0; j < g.cols(); ++j)
         for (int ch = 0; ch < C; ++ch) dst[j * C + ch] = row[col_offset[j] + ch] * kUnit<T>;
+      store.store(i, dst);
     }, size_t(g.cols()) * C);
   });
-  return out;
 }
 
-ImageF render_ssp(const LightField& lf, const SspParams& p) {
-  validate(lf.grid, p);
+void SspKernel(const LightField& lf, const SspParams& p, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
   const int P = p.patch, stride = lf.image.width() * lf.image.channels();
   const BlockOrigin o = block_origin(g, p.view, P);
-  ImageF out(g.cols() * P, g.rows() * P, lf.image.channels());
+  const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(lf.image.channels(), [&](auto channels) {
       constexpr int C = decltype(channels)::value;
       // Iterate over source rows in ascending order (the flip mirrors the
       // destination row instead), which keeps the hardware prefetcher on track.
-      parallel_rows(out.height, [&](int y_src) {
+      parallel_rows(target.height, [&](int y_src) {
+        thread_local std::vector<float> scratch;
         const int i = y_src / P, u = y_src % P;
         const int y = p.view.flip ? i * P + P - 1 - u : y_src;
         const T* row = samples + size_t(g.mi_top(i) + o.row + u) * stride;
-        float* __restrict dst = &out.at(0, y, 0);  // 8-bit samples could alias floats otherwise
+        float* const out_row = store.row(y, scratch);
+        float* __restrict dst = out_row;  // 8-bit samples could alias floats otherwise
         for (int j = 0; j < g.cols(); ++j, dst += P * C) {
           const T* __restrict src = row + size_t(g.mi_left(j) + o.col) * C;
-          for (int k = 0; k < P * C; ++k) dst[k] = src[k] * kUnit<T>;  // vectorises
-          if (p.view.flip)  // then mirror the patch row in place (cheap: it is in L1)
-            for (int a = 0, b = P - 1; a < b; ++a, --b)
-              for (int ch = 0; ch < C; ++ch) std::swap(dst[a * C + ch], dst[b * C + ch]);
+          if (!p.view.flip) {
+            for (int k = 0; k < P * C; ++k) dst[k] = src[k] * kUnit<T>;  // vectorises
+          } else {
+            for (int v = 0; v < P; ++v)
+              for (int ch = 0; ch < C; ++ch) dst[v * C + ch] = src[(P - 1 - v) * C + ch] * kUnit<T>;
+          }
         }
+        store.store(y, out_row);
       });
     });
   });
-  return out;
 }
 
-namespace {
-
-// The windows that reach each output coordinate along one axis. SSPB's weight
-// is separable (eq. 10) and the set of windows reaching an output pixel is a
-// product (rows of windows x columns of windows), so the normalised weight of
-// each contribution is the product of two normalised 1-D weights.
-struct AxisTaps {
-  int taps = 0;              // slots per output coordinate
-  std::vector<int> src;      // source pixel coordinate in the lenslet image
-  std::vector<float> weight; // normalised; 0 for unused slots
-};
-
-template <class MiStart>
-AxisTaps axis_taps(int cells, int P, int W, int origin, bool flip, double sigma, MiStart mi_start) {
-  const int m = (W - 1) / 2;
-  const int reach = m / P + 1;  // windows this many cells away can still reach
-  AxisTaps t;
-  t.taps = 2 * reach + 1;
-  const int n = cells * P;
-  t.src.assign(size_t(n) * t.taps, 0);
-  t.weight.assign(size_t(n) * t.taps, 0.f);
-  std::vector<long> q(t.taps);
-  std::vector<double> lw(t.taps);
-  for (int x = 0; x < n; ++x) {
-    const int cell = x / P;
-    int used = 0;
-    long q_min = std::numeric_limits<long>::max();
-    int first_src = 0;
-    for (int k = cell - reach; k <= cell + reach; ++k) {
-      const int u = x - (k * P + (P - 1) / 2 - m);
-      if (k < 0 || k >= cells || u < 0 || u >= W) continue;
-      q[used] = long(u - m) * (u - m);
-      q_min = std::min(q_min, q[used]);
-      t.src[size_t(x) * t.taps + used] = mi_start(k) + origin + (flip ? W - 1 - u : u);
-      if (used == 0) first_src = t.src[size_t(x) * t.taps];
-      ++used;
-    }
-    // Weights relative to the largest one (the nearest window centre), with
-    // the squared offsets compared as integers: sigma -> 0 tends to SSP and no
-    // sigma gives 0/0 (spec section 4).
-    for (int s = 0; s < used; ++s)
-      lw[s] = q[s] == q_min ? 0.0 : -double(q[s] - q_min) / (2 * sigma * sigma);
-    double total = 0;
-    for (int s = 0; s < used; ++s) total += (lw[s] = std::exp(lw[s]));
-    for (int s = 0; s < t.taps; ++s) {
-      size_t k = size_t(x) * t.taps + s;
-      if (s < used) {
-        t.weight[k] = float(lw[s] / total);
-      } else {
-        t.src[k] = first_src;  // a valid address with weight 0
+// One row of SSPB: for each window row reaching it (vertical taps) and each
+// window column reaching each cell (horizontal taps), a contiguous run of
+// source samples times a contiguous run of weights (sspb_taps.hpp).
+template <class T, int C>
+void sspb_row(const T* samples, size_t stride, const detail::SspbAxis& ty,
+              const detail::SspbAxis& tx, int y, bool flip, float* __restrict dst) {
+  const int P = tx.P, n = tx.cells * P * C;
+  std::fill(dst, dst + n, 0.f);
+  const int i = y / P, vy = y % P;
+  const float* wys = ty.weights(i);
+  for (int dy = 0; dy < ty.taps; ++dy) {
+    const detail::SspbAxis::Span& sy = ty.span[dy];
+    if (!ty.valid(i, dy) || vy < sy.v0 || vy >= sy.v1) continue;
+    const float wy = wys[size_t(dy) * P + vy] * kUnit<T>;
+    if (wy == 0.f) continue;  // a weight too small to matter
+    const T* row = samples + size_t(ty.source(i - ty.reach + dy, sy.u0 + vy - sy.v0, flip)) * stride;
+    for (int j = 0; j < tx.cells; ++j) {
+      const float* wxs = tx.weights(j);
+      float* __restrict d = dst + size_t(j) * P * C;
+      for (int dx = 0; dx < tx.taps; ++dx) {
+        if (!tx.valid(j, dx)) continue;
+        const detail::SspbAxis::Span& sx = tx.span[dx];
+        const int kx = j - tx.reach + dx, b = sx.v0 * C, len = (sx.v1 - sx.v0) * C;
+        const float* __restrict w = wxs + size_t(dx) * P * C;
+        if (!flip) {  // contiguous: vectorises
+          const T* __restrict s = row + size_t(tx.source(kx, sx.u0, false)) * C;
+          for (int t = 0; t < len; ++t) d[b + t] += wy * w[b + t] * s[t];
+        } else {  // the window mirrored: source pixels run backwards
+          const T* __restrict s = row + size_t(tx.source(kx, sx.u0, true)) * C;
+          for (int v = 0; v < len / C; ++v)
+            for (int ch = 0; ch < C; ++ch)
+              d[b + v * C + ch] += wy * w[b + v * C + ch] * s[ch - ptrdiff_t(v) * C];
+        }
       }
     }
   }
-  return t;
 }
 
-}  // namespace
-
-ImageF render_sspb(const LightField& lf, const SspbParams& params) {
-  const SspbParams p = resolve(lf.grid, params);
+void SspbKernel(const LightField& lf, const SspbParams& p, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
-  const int P = p.patch, W = p.window, Cn = lf.image.channels(), stride = lf.image.width() * Cn;
+  const int P = p.patch, W = p.window, Cn = lf.image.channels();
+  const size_t stride = size_t(lf.image.width()) * Cn;
   const BlockOrigin o = block_origin(g, p.view, W);
-  const AxisTaps ty = axis_taps(g.rows(), P, W, o.row, p.view.flip, p.sigma_y, [&](int i) { return g.mi_top(i); });
-  AxisTaps tx = axis_taps(g.cols(), P, W, o.col, p.view.flip, p.sigma_x, [&](int j) { return g.mi_left(j); });
-  for (int& s : tx.src) s *= Cn;  // to sample offsets within a row
-  ImageF out(g.cols() * P, g.rows() * P, Cn);
+  const detail::SspbAxis ty(g.rows(), P, W, o.row, p.sigma_y, [&](int i) { return g.mi_top(i); });
+  const detail::SspbAxis tx(g.cols(), P, W, o.col, p.sigma_x, [&](int j) { return g.mi_left(j); }, Cn);
+  const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      parallel_rows(out.height, [&](int y) {
-        float* dst = &out.at(0, y, 0);
-        for (int a = 0; a < ty.taps; ++a) {
-          const float wy = ty.weight[size_t(y) * ty.taps + a] * kUnit<T>;
-          if (wy == 0.f) continue;  // an unused slot, or a weight too small to matter
-          const T* row = samples + size_t(ty.src[size_t(y) * ty.taps + a]) * stride;
-          const int* src = tx.src.data();
-          const float* wx = tx.weight.data();
-          for (int x = 0; x < out.width; ++x, src += tx.taps, wx += tx.taps) {
-            float acc[C] = {};
-            for (int b = 0; b < tx.taps; ++b) {
-              const T* px = row + src[b];
-              for (int ch = 0; ch < C; ++ch) acc[ch] += wx[b] * px[ch];
-            }
-            for (int ch = 0; ch < C; ++ch) dst[x * C + ch] += wy * acc[ch];
-          }
-        }
+      parallel_rows(target.height, [&](int y) {
+        thread_local std::vector<float> scratch;
+        float* dst = store.row(y, scratch);
+        sspb_row<T, C>(samples, stride, ty, tx, y, p.view.flip, dst);
+        store.store(y, dst);
       });
     });
   });
+}
+
+}  // namespace
+}  // namespace HWY_NAMESPACE
+}  // namespace lf
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lf {
+namespace {
+
+HWY_EXPORT(AvKernel);
+HWY_EXPORT(SspKernel);
+HWY_EXPORT(SspbKernel);
+
+using detail::require_target;
+
+}  // namespace
+
+void render_av(const LightField& lf, const AvParams& p, const RenderTarget& target) {
+  validate(lf.grid, p);
+  require_target(target, lf.grid.cols(), lf.grid.rows(), lf.image.channels(), "AV");
+  HWY_DYNAMIC_DISPATCH(AvKernel)(lf, p, target);
+}
+
+void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& target) {
+  validate(lf.grid, p);
+  require_target(target, lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels(), "SSP");
+  HWY_DYNAMIC_DISPATCH(SspKernel)(lf, p, target);
+}
+
+void render_sspb(const LightField& lf, const SspbParams& params, const RenderTarget& target) {
+  const SspbParams p = resolve(lf.grid, params);
+  require_target(target, lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels(), "SSPB");
+  HWY_DYNAMIC_DISPATCH(SspbKernel)(lf, p, target);
+}
+
+ImageF render_av(const LightField& lf, const AvParams& p) {
+  ImageF out = ImageF::uninitialized(lf.grid.cols(), lf.grid.rows(), lf.image.channels());
+  render_av(lf, p, target_of(out));
+  return out;
+}
+
+ImageF render_ssp(const LightField& lf, const SspParams& p) {
+  validate(lf.grid, p);
+  ImageF out = ImageF::uninitialized(lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels());
+  render_ssp(lf, p, target_of(out));
+  return out;
+}
+
+ImageF render_sspb(const LightField& lf, const SspbParams& params) {
+  const SspbParams p = resolve(lf.grid, params);
+  ImageF out = ImageF::uninitialized(lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels());
+  render_sspb(lf, p, target_of(out));
   return out;
 }
 
 }  // namespace lf
+#endif  // HWY_ONCE

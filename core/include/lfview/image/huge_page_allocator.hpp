@@ -6,6 +6,7 @@
 // 256 KiB use the ordinary heap.
 #include <cstddef>
 #include <new>
+#include <utility>
 #include <vector>
 
 namespace lf {
@@ -30,6 +31,17 @@ struct HugePageAllocator {
     return static_cast<T*>(detail::huge_page_allocate(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) noexcept { detail::huge_page_deallocate(p, n * sizeof(T)); }
+  // resize(n) default-initialises (leaves samples as they are) instead of
+  // zero-filling serially: renderers write every sample, in parallel.
+  // assign(n, 0) and the (n, value) constructor still fill.
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const noexcept {
     return true;

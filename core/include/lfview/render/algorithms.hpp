@@ -54,4 +54,17 @@ int default_patch(const LensletGrid& grid);
 ImageF render(const LightField& lf, const RenderSettings& settings,
               Implementation implementation = Implementation::Fast);
 
+// Width and height of the rendering (DM/DB: estimates the map if needed).
+struct RenderSize {
+  int width = 0, height = 0;
+};
+RenderSize render_size(const LightField& lf, const RenderSettings& settings);
+
+// The fast implementation straight into the caller's storage, of
+// render_size() (std::invalid_argument otherwise): equal to quantising
+// render()'s float result, without making it.
+void render_into(const LightField& lf, const RenderSettings& settings, const RenderTarget& target);
+// An 8- or 16-bit image (for files), quantised as it is rendered.
+Image render_image(const LightField& lf, const RenderSettings& settings, int bits);
+
 }  // namespace lf

@@ -49,5 +49,8 @@ double resize_source(int x, int n, int m);
 // Fast, multi-threaded. Output rows*M x cols*M, float in [0, 1].
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p);
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p);
+// Straight into the caller's storage (render_target.hpp; of the rendering's size).
+void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p, const RenderTarget& target);
+void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p, const RenderTarget& target);
 
 }  // namespace lf

@@ -17,7 +17,9 @@ namespace lf {
 
 // A 64-bit hash of an image's size, depth and every sample (parallel; about
 // 10 ms for a 7104x5328 RGB image), so an edited or reloaded image never
-// matches a stale map while an identical copy does.
+// matches a stale map while an identical copy does. Remembered in the image
+// (Image::remember_fingerprint) so rendering the same light field again does
+// not hash it again; Image's non-const accessors forget it.
 uint64_t image_fingerprint(const Image& image);
 
 struct DisparityKey {

@@ -4,6 +4,7 @@
 // in lfview/reference.hpp; tests hold the two together.
 #include "lfview/render/geometry.hpp"
 #include "lfview/image/image.hpp"
+#include "lfview/render/render_target.hpp"
 
 namespace lf {
 
@@ -40,5 +41,11 @@ int default_window(const LensletGrid& grid, const ViewParams& view, int patch);
 ImageF render_av(const LightField& lf, const AvParams& p);
 ImageF render_ssp(const LightField& lf, const SspParams& p);
 ImageF render_sspb(const LightField& lf, const SspbParams& p);
+// The same, straight into the caller's storage (of the rendering's size;
+// std::invalid_argument otherwise). Integer targets hold exactly
+// lf::quantize of the float rendering.
+void render_av(const LightField& lf, const AvParams& p, const RenderTarget& target);
+void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& target);
+void render_sspb(const LightField& lf, const SspbParams& p, const RenderTarget& target);
 
 }  // namespace lf

@@ -1,0 +1,101 @@
+#pragma once
+// SSPB's blending along one axis (spec section 4), laid out for contiguous
+// inner loops. The weight is separable (eq. 10): along an axis, output pixel
+// v of cell j gets window k = j - reach + d (tap slot d) at window pixel
+// u = u0[d] + v - v0[d] for v in [v0[d], v1[d]), the same run for every
+// cell. Normalised weights depend on the cell only near the borders (where
+// windows are missing), so cells share one table in the interior: no
+// per-pixel index or weight tables, whose traffic exceeded the image's.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace lf::detail {
+
+class SspbAxis {
+ public:
+  struct Span {
+    int v0 = 0, v1 = 0, u0 = 0;  // cell pixels [v0, v1) read window pixels u0, u0 + 1, ...
+  };
+  int cells = 0, P = 1, W = 1, m = 0, reach = 0, taps = 0, channels = 1;
+  std::vector<Span> span;  // per tap slot
+
+  // `channels` repeats each weight that many times (interleaved samples).
+  template <class MiStart>
+  SspbAxis(int cells_, int P_, int W_, int origin, double sigma, MiStart mi_start, int channels_ = 1)
+      : cells(cells_), P(P_), W(W_), m((W_ - 1) / 2), reach(m / P_ + 1), taps(2 * reach + 1),
+        channels(channels_) {
+    span.resize(taps);
+    for (int d = 0; d < taps; ++d) {
+      const int shift = (reach - d) * P - (P - 1) / 2 + m;  // u = shift + v
+      Span& s = span[d];
+      s.v0 = std::max(0, -shift);
+      s.v1 = std::min(P, W - shift);
+      s.u0 = shift + s.v0;
+    }
+    start_.resize(cells);
+    for (int k = 0; k < cells; ++k) start_[k] = mi_start(k) + origin;
+    table_of_.assign(cells, -1);
+    int interior = -1;
+    for (int j = 0; j < cells; ++j) {
+      const bool inner = j >= reach && j < cells - reach;
+      if (inner && interior >= 0) {
+        table_of_[j] = interior;
+        continue;
+      }
+      table_of_[j] = add_table(j, sigma);
+      if (inner) interior = table_of_[j];
+    }
+  }
+
+  // taps x (P * channels) weights of a cell, tap slot major.
+  const float* weights(int cell) const {
+    return table_.data() + size_t(table_of_[cell]) * taps * P * channels;
+  }
+  // Sample coordinate (along this axis) of window k's pixel 0.
+  int origin(int k) const { return start_[k]; }
+  // The window pixel read for window pixel u; the flip mirrors the window.
+  int source(int k, int u, bool flip) const { return start_[k] + (flip ? W - 1 - u : u); }
+  bool valid(int cell, int d) const {
+    const int k = cell - reach + d;
+    return k >= 0 && k < cells && span[d].v0 < span[d].v1;
+  }
+
+ private:
+  // Weights relative to the largest one (the nearest window centre), with
+  // the squared offsets compared as integers: sigma -> 0 tends to SSP and no
+  // sigma gives 0/0 (spec section 4).
+  int add_table(int j, double sigma) {
+    const size_t base = table_.size();
+    table_.resize(base + size_t(taps) * P * channels, 0.f);
+    std::vector<long> q(taps);
+    std::vector<double> lw(taps);
+    for (int v = 0; v < P; ++v) {
+      long q_min = std::numeric_limits<long>::max();
+      for (int d = 0; d < taps; ++d) {
+        q[d] = -1;
+        if (!valid(j, d) || v < span[d].v0 || v >= span[d].v1) continue;
+        const int u = span[d].u0 + v - span[d].v0;
+        q[d] = long(u - m) * (u - m);
+        q_min = std::min(q_min, q[d]);
+      }
+      double total = 0;
+      for (int d = 0; d < taps; ++d) {
+        if (q[d] < 0) continue;
+        lw[d] = std::exp(q[d] == q_min ? 0.0 : -double(q[d] - q_min) / (2 * sigma * sigma));
+        total += lw[d];
+      }
+      for (int d = 0; d < taps; ++d)
+        if (q[d] >= 0)
+          for (int ch = 0; ch < channels; ++ch)
+            table_[base + (size_t(d) * P + v) * channels + ch] = float(lw[d] / total);
+    }
+    return int(base / (size_t(taps) * P * channels));
+  }
+
+  std::vector<int> start_, table_of_;
+  std::vector<float> table_;
+};
+
+}  // namespace lf::detail
