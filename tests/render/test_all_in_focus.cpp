@@ -10,6 +10,7 @@
 #include "lfview/synth/demo.hpp"
 #include "lfview/util/error.hpp"
 #include "support/scenes.hpp"
+#include "support/simd.hpp"
 
 namespace {
 
@@ -58,32 +59,35 @@ TEST_CASE("DB with a constant odd map and a window that fits equals SSPB") {
 }
 
 TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random maps") {
-  struct Case {
-    int channels, bits;
-  };
-  uint32_t seed = 10;
-  for (Case c : {Case{3, 8}, Case{1, 8}, Case{4, 16}, Case{2, 16}})
-    for (bool flip : {false, true}) {
-      CAPTURE(c.channels);
-      CAPTURE(flip);
-      const lf::LightField lf = lftest::random_scene(4, 6, 13, c.channels, c.bits, seed++);
-      const lf::ViewParams v = view(1, 2, flip);
-      const int fit = lf::largest_odd_block(lf.grid, v);
-      const lf::DisparityMap k = lftest::random_map(4, 6, fit - 1, seed++);
-      const lf::DmParams dm{v};
-      const lf::ImageF dm_fast = lf::render_dm(lf, k, dm);
-      CHECK(lf::max_abs_difference(dm_fast, lf::reference::render_dm(lf, k, dm)) <= kHalfStep);
-      CHECK(all_finite(dm_fast));
-      for (double wsp : {1.0, 2.0, 3.7})
-        for (double sigma : {1e-6, 1.3, 8.0, 1e6}) {
-          CAPTURE(wsp);
-          CAPTURE(sigma);
-          const lf::DbParams db{v, wsp, sigma, sigma * 1.5};
-          const lf::ImageF db_fast = lf::render_db(lf, k, db);
-          CHECK(lf::max_abs_difference(db_fast, lf::reference::render_db(lf, k, db)) <= kHalfStep);
-          CHECK(all_finite(db_fast));
-        }
-    }
+  lftest::for_each_simd_target([] {
+    struct Case {
+      int channels, bits;
+    };
+    uint32_t seed = 10;
+    for (Case c : {Case{3, 8}, Case{1, 8}, Case{4, 16}, Case{2, 16}})
+      for (bool flip : {false, true}) {
+        CAPTURE(c.channels);
+        CAPTURE(flip);
+        const lf::LightField lf = lftest::random_scene(4, 6, 13, c.channels, c.bits, seed++);
+        const lf::ViewParams v = view(1, 2, flip);
+        const int fit = lf::largest_odd_block(lf.grid, v);
+        const lf::DisparityMap k = lftest::random_map(4, 6, fit - 1, seed++);
+        const lf::DmParams dm{v};
+        const lf::ImageF dm_fast = lf::render_dm(lf, k, dm);
+        CHECK(lf::max_abs_difference(dm_fast, lf::reference::render_dm(lf, k, dm)) <= kHalfStep);
+        CHECK(all_finite(dm_fast));
+        for (double wsp : {1.0, 2.0, 3.7})
+          for (double sigma : {1e-6, 1.3, 8.0, 1e6}) {
+            CAPTURE(wsp);
+            CAPTURE(sigma);
+            const lf::DbParams db{v, wsp, sigma, sigma * 1.5};
+            const lf::ImageF db_fast = lf::render_db(lf, k, db);
+            CHECK(lf::max_abs_difference(db_fast, lf::reference::render_db(lf, k, db)) <=
+                  kHalfStep);
+            CHECK(all_finite(db_fast));
+          }
+      }
+  });
 }
 
 TEST_CASE(
@@ -96,9 +100,12 @@ TEST_CASE(
   CHECK(lf::max_abs_difference(lf::render_dm(lf, k, dm), lf::reference::render_dm(lf, k, dm)) <=
         kHalfStep);
   const lf::DbParams db{};
-  const lf::ImageF fast = lf::render_db(lf, k, db);
-  CHECK(fast.width == 8 * 15);  // M = 15, the front layer
-  CHECK(lf::max_abs_difference(fast, lf::reference::render_db(lf, k, db)) <= kHalfStep);
+  const lf::ImageF ref = lf::reference::render_db(lf, k, db);
+  lftest::for_each_simd_target([&] {
+    const lf::ImageF fast = lf::render_db(lf, k, db);
+    CHECK(fast.width == 8 * 15);  // M = 15, the front layer
+    CHECK(lf::max_abs_difference(fast, ref) <= kHalfStep);
+  });
 }
 
 TEST_CASE("DM and DB: a flat image gives K = 0, patch size 1, and the flat value") {
