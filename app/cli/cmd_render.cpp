@@ -74,16 +74,18 @@ void register_render(CLI::App& app) {
                              " (rows x cols) but the grid has " + std::to_string(lf.grid.rows()) +
                              "x" + std::to_string(lf.grid.cols()) + " micro images");
     }
+    const int bits = o->bits ? o->bits : lf.image.bits();
     const auto t0 = std::chrono::steady_clock::now();
-    const lf::ImageF out =
-        lf::render(lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast);
+    // The fast path renders straight into 8/16 bits (equal to quantising its floats).
+    const lf::Image out = o->reference
+                              ? lf::quantize(lf::render(lf, s, lf::Implementation::Reference), bits)
+                              : lf::render_image(lf, s, bits);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const int bits = o->bits ? o->bits : lf.image.bits();
-    lf::save_image(o->output, lf::quantize(out, bits), lf::SaveOptions{o->png_level});
+    lf::save_image(o->output, out, lf::SaveOptions{o->png_level});
     std::fprintf(lfapp::status_stream(o->output),
                  "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(),
-                 o->algo.c_str(), out.width, out.height, out.channels, bits, ms);
+                 o->algo.c_str(), out.width(), out.height(), out.channels(), bits, ms);
   });
 }
 

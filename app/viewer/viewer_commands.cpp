@@ -125,20 +125,24 @@ void Viewer::pan_by(double dx, double dy) {
 void Viewer::save(const std::string& path) {
   const LightFieldEntry* e = current();
   const TabResult& r = results_[int(tab_)];
-  if (!renders_image(tab_) || !e || !r.shown || r.image.empty())
+  if (!renders_image(tab_) || !e || !r.shown || (r.image.empty() && r.pixels.rgba.empty()))
     throw lf::InputError("save " + path + ": the " + std::string(tab_label(tab_)) +
                          " tab has no rendering to save");
   const lf::RenderSettings& s = r.shown->settings;
   const int bits = r.shown->depth ? 8 : e->lf->image.bits();
-  lf::save_png(path, lf::quantize(r.image, bits));
+  // A rendering is shown in 8 bits only: rendered again at the file's depth
+  // (DM/DB from the cached map).
+  const lf::Image saved =
+      r.shown->depth ? lf::quantize(r.image, bits) : lf::render_image(*e->lf, s, bits);
+  lf::save_png(path, saved);
   nlohmann::json j;
   j["image"] = std::filesystem::path(path).filename().string();
   j["source"] = e->source.path;
   j["content"] = r.shown->depth ? "depth" : "rendering";
   j["algorithm"] = tab_ == Tab::Depth ? "depth" : lf::algorithm_name(s.algorithm);
   j["camera"] = lf::camera_to_json(lf::camera_of(*e->lf));
-  j["width"] = r.image.width;
-  j["height"] = r.image.height;
+  j["width"] = saved.width();
+  j["height"] = saved.height();
   j["bits"] = bits;
   nlohmann::json p;
   for (const lf::ParamDef* d : tab_params(tab_)) p[d->json_key] = d->write(s, e->lf->grid);
