@@ -8,5 +8,12 @@ target_include_directories(lfview_core PUBLIC include PRIVATE src)
 # table headers take JSON.
 target_link_libraries(lfview_core
   PUBLIC TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE pugixml::pugixml PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE PkgConfig::JPEG PkgConfig::TIFF Boost::headers)
+  PRIVATE pugixml::pugixml PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE PkgConfig::JPEG
+          PkgConfig::TIFF PkgConfig::HWY Boost::headers)
 target_compile_options(lfview_core PRIVATE $<$<CONFIG:Release>:-O3>)
+# The dispatched kernels: no fused multiply-add contraction, so a sample's
+# float value does not depend on whether it fell in a vector body or a scalar
+# remainder (which moves with the output's alignment): rendering straight
+# into 8/16 bits then equals quantising the float rendering on every target.
+set_source_files_properties(src/render/render_texture.cpp src/render/all_in_focus.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

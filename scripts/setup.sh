@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
   libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev doctest-dev
-  libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
+  libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev libhwy-dev
   libdeflate-dev libjpeg62-turbo-dev libtiff-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core
   clang-format-14

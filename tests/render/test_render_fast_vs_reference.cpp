@@ -1,6 +1,7 @@
 // Every fast texture renderer against its double-precision reference on many
 // random light fields: MI sizes 1..40 (non-square too), fractional pitches,
-// 1/3/4 channels, 8/16 bit, PoV, flip, PS/WS/sigma.
+// 1/3/4 channels, 8/16 bit, PoV, flip, PS/WS/sigma; each SIMD target this
+// machine runs, forced one at a time.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "lfview/render/render.hpp"
 #include "lfview/synth/demo.hpp"
 #include "support/light_fields.hpp"
+#include "support/simd.hpp"
 
 namespace {
 
@@ -59,43 +61,47 @@ std::string describe(const Case& c, const char* algo, const lf::ViewParams& v, i
 }  // namespace
 
 TEST_CASE("AV and SSP fast paths equal their references on random light fields") {
-  std::mt19937 rng(20261214);
-  for (int k = 0; k < 120; ++k) {
-    const Case c = random_case(rng, k);
-    const auto& g = c.lf.grid;
-    const lf::ViewParams v1 = random_view(rng, g, 1);
-    const lf::AvParams av{v1};
-    INFO(describe(c, "AV", v1, 1));
-    CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), lf::reference::render_av(c.lf, av)) <=
-          1e-6);
+  lftest::for_each_simd_target([] {
+    std::mt19937 rng(20261214);
+    for (int k = 0; k < 120; ++k) {
+      const Case c = random_case(rng, k);
+      const auto& g = c.lf.grid;
+      const lf::ViewParams v1 = random_view(rng, g, 1);
+      const lf::AvParams av{v1};
+      INFO(describe(c, "AV", v1, 1));
+      CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), lf::reference::render_av(c.lf, av)) <=
+            1e-6);
 
-    const int P = lftest::uniform(rng, 1, std::min(g.mi_width(), g.mi_height()));
-    const lf::ViewParams vp = random_view(rng, g, P);
-    const lf::SspParams ssp{vp, P};
-    INFO(describe(c, "SSP", vp, P));
-    CHECK(lf::max_abs_difference(lf::render_ssp(c.lf, ssp), lf::reference::render_ssp(c.lf, ssp)) <=
-          1e-6);
-  }
+      const int P = lftest::uniform(rng, 1, std::min(g.mi_width(), g.mi_height()));
+      const lf::ViewParams vp = random_view(rng, g, P);
+      const lf::SspParams ssp{vp, P};
+      INFO(describe(c, "SSP", vp, P));
+      CHECK(lf::max_abs_difference(lf::render_ssp(c.lf, ssp),
+                                   lf::reference::render_ssp(c.lf, ssp)) <= 1e-6);
+    }
+  });
 }
 
 TEST_CASE("SSPB fast path is within half an 8-bit step of its reference on random light fields") {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> log_sigma(-1.5, 2.5);
-  for (int k = 0; k < 120; ++k) {
-    const Case c = random_case(rng, k);
-    const auto& g = c.lf.grid;
-    const int n = std::min(g.mi_width(), g.mi_height());
-    const int largest_odd = n % 2 ? n : n - 1;
-    const int P = 2 * lftest::uniform(rng, 0, (largest_odd - 1) / 2) + 1;
-    const int W = 2 * lftest::uniform(rng, (P - 1) / 2, (largest_odd - 1) / 2) + 1;
-    const lf::ViewParams v = random_view(rng, g, W);
-    lf::SspbParams p{v, P, k % 5 == 0 ? 0 : W, std::pow(10.0, log_sigma(rng)),
-                     std::pow(10.0, log_sigma(rng))};
-    if (p.window == 0 && lf::default_window(g, v, P) < P) p.window = W;
-    INFO(describe(c, "SSPB", v, P, p.window) << " sigma " << p.sigma_x << "," << p.sigma_y);
-    const lf::ImageF fast = lf::render_sspb(c.lf, p), ref = lf::reference::render_sspb(c.lf, p);
-    CHECK(lf::max_abs_difference(fast, ref) <= kHalfStep);
-  }
+  lftest::for_each_simd_target([] {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> log_sigma(-1.5, 2.5);
+    for (int k = 0; k < 120; ++k) {
+      const Case c = random_case(rng, k);
+      const auto& g = c.lf.grid;
+      const int n = std::min(g.mi_width(), g.mi_height());
+      const int largest_odd = n % 2 ? n : n - 1;
+      const int P = 2 * lftest::uniform(rng, 0, (largest_odd - 1) / 2) + 1;
+      const int W = 2 * lftest::uniform(rng, (P - 1) / 2, (largest_odd - 1) / 2) + 1;
+      const lf::ViewParams v = random_view(rng, g, W);
+      lf::SspbParams p{v, P, k % 5 == 0 ? 0 : W, std::pow(10.0, log_sigma(rng)),
+                       std::pow(10.0, log_sigma(rng))};
+      if (p.window == 0 && lf::default_window(g, v, P) < P) p.window = W;
+      INFO(describe(c, "SSPB", v, P, p.window) << " sigma " << p.sigma_x << "," << p.sigma_y);
+      const lf::ImageF fast = lf::render_sspb(c.lf, p), ref = lf::reference::render_sspb(c.lf, p);
+      CHECK(lf::max_abs_difference(fast, ref) <= kHalfStep);
+    }
+  });
 }
 
 TEST_CASE("SSPB on the demo light field matches its reference (default window, sigma 8)") {

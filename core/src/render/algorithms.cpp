@@ -45,22 +45,38 @@ std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const Re
   return shared_disparity_cache().get(lf, disparity_params(s), impl == Implementation::Reference);
 }
 
+namespace {
+
+// The settings every renderer sees: the camera's flip (the same for every
+// algorithm) and the default patch where none is given.
+RenderSettings effective(const LightField& lf, RenderSettings s) {
+  s.view.flip = lf.flip;
+  if (s.patch <= 0) s.patch = default_patch(lf.grid);
+  return s;
+}
+
+DbParams db_params(const RenderSettings& s) {
+  DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
+  validate(p);  // a bad WSP or sigma fails before estimating
+  return p;
+}
+
+}  // namespace
+
 ImageF render(const LightField& lf, const RenderSettings& settings, Implementation impl) {
-  RenderSettings s = settings;
-  s.view.flip = lf.flip;  // the camera's, the same for every algorithm
+  const RenderSettings s = effective(lf, settings);
   const bool ref = impl == Implementation::Reference;
-  const int patch = s.patch > 0 ? s.patch : default_patch(lf.grid);
   switch (s.algorithm) {
     case Algorithm::AV: {
       AvParams p{s.view};
       return ref ? reference::render_av(lf, p) : render_av(lf, p);
     }
     case Algorithm::SSP: {
-      SspParams p{s.view, patch};
+      SspParams p{s.view, s.patch};
       return ref ? reference::render_ssp(lf, p) : render_ssp(lf, p);
     }
     case Algorithm::SSPB: {
-      SspbParams p{s.view, patch, s.window, s.sigma_x, s.sigma_y};
+      SspbParams p{s.view, s.patch, s.window, s.sigma_x, s.sigma_y};
       return ref ? reference::render_sspb(lf, p) : render_sspb(lf, p);
     }
     case Algorithm::DM: {
@@ -69,13 +85,60 @@ ImageF render(const LightField& lf, const RenderSettings& settings, Implementati
       return ref ? reference::render_dm(lf, *k, p) : render_dm(lf, *k, p);
     }
     case Algorithm::DB: {
-      DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
-      validate(p);  // a bad WSP or sigma fails before estimating
+      const DbParams p = db_params(s);
       const auto k = disparity_for(lf, s, impl);
       return ref ? reference::render_db(lf, *k, p) : render_db(lf, *k, p);
     }
   }
   throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
+}
+
+RenderSize render_size(const LightField& lf, const RenderSettings& settings) {
+  const RenderSettings s = effective(lf, settings);
+  const LensletGrid& g = lf.grid;
+  switch (s.algorithm) {
+    case Algorithm::AV:
+      return {g.cols(), g.rows()};
+    case Algorithm::SSP:
+    case Algorithm::SSPB:
+      return {g.cols() * s.patch, g.rows() * s.patch};
+    case Algorithm::DM: {
+      const int M = dm_layout(g, *disparity_for(lf, s), DmParams{s.view}).M;
+      return {g.cols() * M, g.rows() * M};
+    }
+    case Algorithm::DB: {
+      const DbParams p = db_params(s);
+      const int M = db_layout(g, *disparity_for(lf, s), p).M;
+      return {g.cols() * M, g.rows() * M};
+    }
+  }
+  throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
+}
+
+void render_into(const LightField& lf, const RenderSettings& settings, const RenderTarget& target) {
+  const RenderSettings s = effective(lf, settings);
+  switch (s.algorithm) {
+    case Algorithm::AV:
+      return render_av(lf, AvParams{s.view}, target);
+    case Algorithm::SSP:
+      return render_ssp(lf, SspParams{s.view, s.patch}, target);
+    case Algorithm::SSPB:
+      return render_sspb(lf, SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y}, target);
+    case Algorithm::DM:
+      return render_dm(lf, *disparity_for(lf, s), DmParams{s.view}, target);
+    case Algorithm::DB: {
+      const DbParams p = db_params(s);
+      return render_db(lf, *disparity_for(lf, s), p, target);
+    }
+  }
+  throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
+}
+
+Image render_image(const LightField& lf, const RenderSettings& s, int bits) {
+  const RenderSize size = render_size(lf, s);
+  Image out = Image::uninitialized(size.width, size.height, lf.image.channels(), bits);
+  render_into(lf, s, target_of(out));
+  return out;
 }
 
 }  // namespace lf
