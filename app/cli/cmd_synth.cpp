@@ -33,6 +33,9 @@ struct SynthOptions {
   int bits = 0, channels = 0, scale = 0;
   int png_level = lf::kDefaultPngLevel;
   std::string output;
+  std::string layout, stagger, shifted, rotation;  // the camera's (docs/camera-format.md)
+  int lens_types = 0;
+  bool white = false;
 };
 
 void parse_grid(const std::string& text, int& rows, int& cols) {
@@ -86,6 +89,18 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
     if (rows > 0) s.rows = rows, s.cols = cols;
   }
   if (o.offset.size() == 2) s.grid.origin_x = o.offset[0], s.grid.origin_y = o.offset[1];
+  lf::GridSpec& g = s.grid;
+  if (!o.layout.empty()) g.layout = lf::parse_layout(o.layout);
+  if (!o.stagger.empty()) g.stagger = lf::parse_stagger(o.stagger);
+  if (!o.shifted.empty()) g.shift_odd = lf::parse_shift_odd(o.shifted);
+  if (!g.hexagonal() && (!o.stagger.empty() || !o.shifted.empty()))
+    throw lf::InputError(std::string(o.stagger.empty() ? "--shifted" : "--stagger") +
+                         ": only for a hexagonal grid (--layout hexagonal)");
+  // One --mi number (or a preset's) for a hexagonal grid is its lens diameter.
+  if (!o.layout.empty() && g.hexagonal() && (o.mi.empty() || px == py))
+    lf::regular_hex_pitch(g.stagger, px > 0 ? px : g.pitch_x, g.pitch_x, g.pitch_y);
+  if (!o.rotation.empty()) g.rotation = lf::parse_rotation(o.rotation);
+  if (o.lens_types == 3) g.lens_types = 3;
   if (o.seed >= 0) s.seed = uint64_t(o.seed);
   if (o.noise >= 0) s.noise = o.noise;
   if (o.vignetting >= 0) s.vignetting = o.vignetting;
@@ -168,7 +183,32 @@ void register_synth(CLI::App& app) {
       "-o,--output", o->output,
       "Lenslet image to write (.png, .tif or .tiff); beside it go NAME-k.csv (K_true), "
       "NAME-textured.csv (1 = textured reference block), NAME-gt.png (all-in-focus at --scale, "
-      "in the lenslet image's format) and NAME.json (sidecar).");
+      "in the lenslet image's format) and NAME.json (sidecar); for hexagonal, turned or "
+      "multi-focus cameras NAME.camera.json, with --white NAME-white.png.");
+  cmd->add_option(
+         "--layout", o->layout,
+         "Micro-lens layout: rectangular or hexagonal (docs/hexagonal-and-rotated-grids.md); "
+         "with hexagonal, --mi D is the lens diameter of a regular array. Default "
+         "rectangular.")
+      ->type_name("rectangular|hexagonal");
+  cmd->add_option("--stagger", o->stagger,
+                  "Hexagonal: rows or columns staggered by half a pitch. Default rows.")
+      ->type_name("rows|columns");
+  cmd->add_option("--shifted", o->shifted,
+                  "Hexagonal: the odd or the even rows (columns) are shifted. Default odd.")
+      ->type_name("odd|even");
+  cmd->add_option("--rotation", o->rotation,
+                  "Grid rotation in degrees, -45..45, clockwise as displayed; the grid turns about "
+                  "--offset, which must leave room. Default 0.")
+      ->type_name("DEG");
+  integer_in(cmd->add_option("--lens-types", o->lens_types,
+                             "1, or 3 for a multi-focus array (types 0, 1, 2 in Raytrix's "
+                             "pattern; written to the camera file). Default 1."),
+             1, 3)
+      ->check(CLI::IsMember({1, 3}));
+  cmd->add_flag("--white", o->white,
+                "Also write NAME-white.png: the camera's white image (a uniform white scene "
+                "with the vignetting and dead MIs, no noise).");
   add_png_level_option(cmd, o->png_level);
   cmd->callback([o] {
     if (o->list) return list_presets();
@@ -219,6 +259,13 @@ void register_synth(CLI::App& app) {
                              lf::synth::format_map_csv(gt.rows, gt.cols, textured));
     lf::save_image(gt_path, lf::quantize(truth, scene.bits), save);
     lf::save_text_atomically(base + ".json", side.dump(2) + "\n");
+    // A hexagonal or turned camera cannot be given by --mi alone: its camera
+    // file goes beside the image (picked up by every command).
+    if (!r.lf.grid.rectilinear() || scene.grid.lens_types == 3)
+      lf::save_camera_file(lf::camera_file_for(o->output), lf::camera_of(r.lf));
+    if (o->white)
+      lf::save_image(base + "-white" + std::filesystem::path(o->output).extension().string(),
+                     lf::synth::white_image(scene), save);
     outputs.publish();
     progress.done();
     std::printf(

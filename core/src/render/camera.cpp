@@ -125,12 +125,14 @@ json camera_to_json(const Camera& c) {
   }
   if (g.rotation != 0) j["rotation"] = g.rotation;
   if (g.lens_types == 3) j["lens_types"] = g.first_types;
+  if (g.grid_rows > 0 || g.grid_cols > 0) j["grid_size"] = {g.grid_rows, g.grid_cols};
   return j;
 }
 
 const std::vector<std::string>& camera_keys() {
-  static const std::vector<std::string> keys = {
-      "mi_pitch", "grid_origin", "flip", "layout", "stagger", "shifted", "rotation", "lens_types"};
+  static const std::vector<std::string> keys = {"mi_pitch", "grid_origin", "flip",
+                                                "layout",   "stagger",     "shifted",
+                                                "rotation", "lens_types",  "grid_size"};
   return keys;
 }
 
@@ -206,6 +208,17 @@ Camera camera_from_json(const json& j, const std::string& where, bool pitch_requ
                        "lens_types: must be the types of MIs (0, 0), (0, 1), (0, 2) of a "
                        "three-type array, a permutation of 0, 1, 2 (e.g. [0, 1, 2])");
     g.lens_types = 3;
+  }
+  if (j.contains("grid_size")) {
+    const json& n = j["grid_size"];
+    if (!(n.is_array() && n.size() == 2 && n[0].is_number_integer() && n[1].is_number_integer() &&
+          n[0].get<long>() >= 0 && n[0].get<long>() <= 65535 && n[1].get<long>() >= 0 &&
+          n[1].get<long>() <= 65535))
+      throw InputError(at +
+                       "grid_size: must be [rows, cols], the most MIs the grid holds, integers "
+                       "0..65535 (0: as many as fit)");
+    g.grid_rows = n[0].get<int>();
+    g.grid_cols = n[1].get<int>();
   }
   if (g.rectilinear() && (g.origin_x < 0 || g.origin_y < 0))
     throw InputError(at + "grid_origin: must be [x, y] in pixels, each 0..65535");

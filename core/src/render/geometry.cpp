@@ -67,6 +67,8 @@ LensletGrid::LensletGrid(int image_width, int image_height, const GridSpec& spec
   // Count the MIs whose whole block lies inside the image.
   while (mi_left(cols_) + mi_w_ <= image_w_) ++cols_;
   while (mi_top(rows_) + mi_h_ <= image_h_) ++rows_;
+  if (spec.grid_rows > 0) rows_ = std::min(rows_, spec.grid_rows);
+  if (spec.grid_cols > 0) cols_ = std::min(cols_, spec.grid_cols);
   if (rows_ == 0 || cols_ == 0)
     throw InputError("--mi " + fmt_num(spec.pitch_x) + "x" + fmt_num(spec.pitch_y) +
                      " with --offset " + fmt_num(spec.origin_x) + "," + fmt_num(spec.origin_y) +
@@ -96,22 +98,18 @@ void LensletGrid::resolve_general() {
     throw InputError("--offset " + fmt_exact(s.origin_x) + "," + fmt_exact(s.origin_y) +
                      ": the grid origin must lie within " + fmt_num(reach) + " pixels of the " +
                      size + " image");
-  const double d =
-      s.hexagonal() ? std::floor(s.stagger == Stagger::Rows ? s.pitch_x : s.pitch_y) : 0;
-  mi_w_ = s.hexagonal() ? int(d) : int(std::floor(s.pitch_x));
-  mi_h_ = s.hexagonal() ? int(d) : int(std::floor(s.pitch_y));
+  mi_block_size(s, mi_w_, mi_h_);
   if (mi_w_ > image_w_ || mi_h_ > image_h_)
     throw InputError(mi + ": a " + std::to_string(mi_w_) + "x" + std::to_string(mi_h_) +
                      " micro image does not fit in the " + size + " image");
-  const double t = s.rotation * kPi / 180.0;
-  cos_ = std::cos(t);
-  sin_ = std::sin(t);
   // The rectangle of indices of the largest area whose MIs all fit (1.2).
   std::vector<int> n;
   const int max_lines = image_w_ + image_h_ + 2;  // beyond any grid with pitch >= 1
-  for (int i = 0; i < max_lines; ++i) {
+  const int most_rows = s.grid_rows > 0 ? s.grid_rows : max_lines;
+  const int most_cols = s.grid_cols > 0 ? s.grid_cols : max_lines;
+  for (int i = 0; i < most_rows; ++i) {
     int k = 0;
-    while (k < max_lines && fits(i, k)) ++k;
+    while (k < most_cols && fits(i, k)) ++k;
     if (k == 0) break;
     n.push_back(k);
   }
@@ -141,17 +139,32 @@ int LensletGrid::shifted(int line) const {
   return (line % 2 != 0) == spec_.shift_odd ? 1 : 0;
 }
 
-PointD LensletGrid::lattice_point(int i, int j) const {
-  const GridSpec& s = spec_;
+PointD lattice_point(const GridSpec& s, int i, int j) {
   double ax = j * s.pitch_x, ay = i * s.pitch_y;
   if (s.hexagonal()) {
+    const int line = s.stagger == Stagger::Rows ? i : j;
+    const int shifted = (line % 2 != 0) == s.shift_odd ? 1 : 0;
     if (s.stagger == Stagger::Rows)
-      ax += shifted(i) * s.pitch_x / 2;
+      ax += shifted * s.pitch_x / 2;
     else
-      ay += shifted(j) * s.pitch_y / 2;
+      ay += shifted * s.pitch_y / 2;
   }
   if (s.rotation == 0) return {s.origin_x + ax, s.origin_y + ay};
-  return {s.origin_x + cos_ * ax - sin_ * ay, s.origin_y + sin_ * ax + cos_ * ay};
+  const double t = s.rotation * kPi / 180.0, c = std::cos(t), n = std::sin(t);
+  return {s.origin_x + c * ax - n * ay, s.origin_y + n * ax + c * ay};
+}
+
+void mi_block_size(const GridSpec& s, int& w, int& h) {
+  if (s.hexagonal()) {
+    w = h = int(std::floor(s.stagger == Stagger::Rows ? s.pitch_x : s.pitch_y));
+  } else {
+    w = int(std::floor(s.pitch_x));
+    h = int(std::floor(s.pitch_y));
+  }
+}
+
+PointD LensletGrid::lattice_point(int i, int j) const {
+  return lf::lattice_point(spec_, i, j);
 }
 
 int LensletGrid::mi_left(int i, int j) const {

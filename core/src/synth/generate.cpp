@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "lfview/render/hex_raster.hpp"
 #include "lfview/synth/synth.hpp"
 #include "synth/model.hpp"
 
@@ -28,7 +29,7 @@ double gaussian(uint64_t seed, uint64_t index) {
 }
 
 // cos^4 falloff from the MI centre, reaching 0 at min(w, h) / 2 and staying dark beyond.
-double vignetting_factor(double strength, int w, int h, int r, int c) {
+double vignetting_factor(double strength, int w, int h, double r, double c) {
   if (strength <= 0) return 1.0;
   const double radius = std::min(w, h) / 2.0;
   const double d = std::hypot(r - (h - 1) / 2.0, c - (w - 1) / 2.0);
@@ -45,7 +46,8 @@ int estimator_block(int w, int h) {
 GroundTruth ground_truth(const Scene& scene) {
   validate(scene);
   const detail::Model model(scene);
-  const int w = int(scene.grid.pitch_x), h = int(scene.grid.pitch_y);
+  int w = 0, h = 0;
+  mi_block_size(scene.grid, w, h);
   const int C = scene.channels, colour = detail::colour_channels(C);
   GroundTruth gt;
   gt.rows = scene.rows;
@@ -80,52 +82,146 @@ GroundTruth ground_truth(const Scene& scene) {
   return gt;
 }
 
-SynthResult generate(const Scene& scene, const std::function<void(double)>& progress) {
-  SynthResult out;
-  out.truth = ground_truth(scene);  // validates
-  const detail::Model model(scene);
-  const int W = image_width(scene), H = image_height(scene), C = scene.channels;
-  const int colour = detail::colour_channels(C);
-  out.lf.image = Image(W, H, C, scene.bits);
-  out.lf.grid = LensletGrid(W, H, scene.grid);
-  out.lf.flip = scene.flip;
-  const LensletGrid& g = out.lf.grid;
-  const int w = g.mi_width(), h = g.mi_height();
-  const double sigma = scene.noise / 255.0;
-  std::vector<uint8_t> dead(size_t(scene.rows) * scene.cols, 0);
-  for (const auto& [i, j] : scene.dead) dead[size_t(i) * scene.cols + j] = 1;
-  std::vector<double> vig(size_t(w) * h);
-  for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c)
-      vig[size_t(r) * w + c] = vignetting_factor(scene.vignetting, w, h, r, c);
-  Image& img = out.lf.image;
+namespace {
+
+// The value of MI (i, j)'s pixel at fractional (r, c), every channel, with
+// vignetting and noise at sensor pixel (x, y): what the forward model writes.
+struct PixelWriter {
+  const Scene& scene;
+  const detail::Model& model;
+  int w, h, W, C, colour;
+  double sigma;
+  bool white;  // the white image: a uniform white scene, no noise
+  void write(Image& img, int x, int y, int i, int j, double r, double c, bool dead) const {
+    if (dead) {  // a broken micro lens: black, opaque
+      for (int ch = 0; ch < C; ++ch) img.set(x, y, ch, ch < colour ? 0.0 : 1.0);
+      return;
+    }
+    double v[4];
+    if (white)
+      detail::to_channels(Rgb{1, 1, 1}, C, v);
+    else
+      detail::to_channels(model.lenslet(i, j, r, c), C, v);
+    const double f = vignetting_factor(scene.vignetting, w, h, r, c);
+    for (int ch = 0; ch < C; ++ch) {
+      double value = v[ch];
+      if (ch < colour) {
+        if (f != 1.0) value *= f;
+        if (sigma > 0 && !white)
+          value += sigma * gaussian(scene.seed, (uint64_t(y) * W + x) * C + ch);
+      }
+      img.set(x, y, ch, value);
+    }
+  }
+};
+
+// Rectangular unrotated grids: every pixel of MI (i, j)'s block, the spec's.
+void write_blocks(const Scene& scene, const LensletGrid& g, const PixelWriter& px,
+                  const std::vector<uint8_t>& dead, Image& img,
+                  const std::function<void(double)>& progress) {
   std::atomic<int> rows_done{0};
   tbb::parallel_for(0, scene.rows, [&](int i) {
-    double v[4];
+    for (int j = 0; j < scene.cols; ++j)
+      for (int r = 0; r < g.mi_height(); ++r)
+        for (int c = 0; c < g.mi_width(); ++c)
+          px.write(img, g.mi_left(j) + c, g.mi_top(i) + r, i, j, r, c,
+                   dead[size_t(i) * scene.cols + j]);
+    if (progress) progress(double(++rows_done) / scene.rows);
+  });
+}
+
+// Hexagonal or turned grids: each sensor pixel belongs to the MI whose centre
+// pixel (its block's corner plus (cc, cr)) is nearest, ties to the smaller
+// (i, j); it sees that MI at the MI-frame point the grid's rotation gives
+// (docs/synthetic-hexagonal.md).
+void write_cells(const Scene& scene, const LensletGrid& g, const PixelWriter& px,
+                 const std::vector<uint8_t>& dead, Image& img,
+                 const std::function<void(double)>& progress) {
+  const int w = g.mi_width(), h = g.mi_height(), cc = g.center_col(), cr = g.center_row();
+  const double t = scene.grid.rotation * M_PI / 180, cs = std::cos(t), sn = std::sin(t);
+  // A lens's Voronoi cell lies within this distance of its centre: the
+  // hexagon's corner (D / sqrt(3)) or the rectangle's (half its diagonal).
+  const int reach =
+      int(std::ceil(g.hexagonal() ? std::max(w, h) / std::sqrt(3.0) + 1 : std::hypot(w, h) / 2)) +
+      1;
+  auto centre = [&](int i, int j) {
+    return std::pair<long, long>{g.mi_left(i, j) + cc, g.mi_top(i, j) + cr};
+  };
+  std::atomic<int> rows_done{0};
+  tbb::parallel_for(0, scene.rows, [&](int i) {
     for (int j = 0; j < scene.cols; ++j) {
-      const bool is_dead = dead[size_t(i) * scene.cols + j];
-      for (int r = 0; r < h; ++r)
-        for (int c = 0; c < w; ++c) {
-          const int x = g.mi_left(j) + c, y = g.mi_top(i) + r;
-          if (is_dead) {  // a broken micro lens: black, opaque
-            for (int ch = 0; ch < C; ++ch) img.set(x, y, ch, ch < colour ? 0.0 : 1.0);
-            continue;
-          }
-          detail::to_channels(model.lenslet(i, j, r, c), C, v);
-          const double f = vig[size_t(r) * w + c];
-          for (int ch = 0; ch < C; ++ch) {
-            double value = v[ch];
-            if (ch < colour) {
-              if (f != 1.0) value *= f;
-              if (sigma > 0) value += sigma * gaussian(scene.seed, (uint64_t(y) * W + x) * C + ch);
+      const auto [cx, cy] = centre(i, j);
+      for (long y = std::max(0L, cy - reach); y <= std::min(long(img.height()) - 1, cy + reach);
+           ++y)
+        for (long x = std::max(0L, cx - reach); x <= std::min(long(img.width()) - 1, cx + reach);
+             ++x) {
+          // Is (i, j) the nearest of its neighbours (the others own the pixel otherwise)?
+          const long d = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+          bool mine = true;
+          for (int a = std::max(0, i - 1); mine && a <= std::min(scene.rows - 1, i + 1); ++a)
+            for (int b = std::max(0, j - 1); mine && b <= std::min(scene.cols - 1, j + 1); ++b) {
+              if (a == i && b == j) continue;
+              const auto [ox, oy] = centre(a, b);
+              const long e = (x - ox) * (x - ox) + (y - oy) * (y - oy);
+              mine = e > d || (e == d && (a > i || (a == i && b > j)));
             }
-            img.set(x, y, ch, value);
-          }
+          if (!mine) continue;
+          const double dx = double(x - cx), dy = double(y - cy);
+          const double c = cc + cs * dx + sn * dy, r = cr - sn * dx + cs * dy;  // R(-theta)
+          px.write(img, int(x), int(y), i, j, r, c, dead[size_t(i) * scene.cols + j]);
         }
     }
     if (progress) progress(double(++rows_done) / scene.rows);
   });
+}
+
+Image lenslet_image(const Scene& scene, const LensletGrid& g, const detail::Model& model,
+                    bool white, const std::function<void(double)>& progress) {
+  const int W = image_width(scene), H = image_height(scene), C = scene.channels;
+  Image img(W, H, C, scene.bits);
+  std::vector<uint8_t> dead(size_t(scene.rows) * scene.cols, 0);
+  for (const auto& [i, j] : scene.dead) dead[size_t(i) * scene.cols + j] = 1;
+  const PixelWriter px{scene,
+                       model,
+                       g.mi_width(),
+                       g.mi_height(),
+                       W,
+                       C,
+                       detail::colour_channels(C),
+                       scene.noise / 255.0,
+                       white};
+  if (scene.grid.rectilinear())
+    write_blocks(scene, g, px, dead, img, progress);
+  else
+    write_cells(scene, g, px, dead, img, progress);
+  return img;
+}
+
+// The scene's grid as a camera: exactly its rows x cols MIs.
+GridSpec generated_grid(const Scene& scene) {
+  GridSpec g = scene.grid;
+  if (!g.rectilinear()) g.grid_rows = scene.rows, g.grid_cols = scene.cols;
+  return g;
+}
+
+}  // namespace
+
+SynthResult generate(const Scene& scene, const std::function<void(double)>& progress) {
+  SynthResult out;
+  out.truth = ground_truth(scene);  // validates
+  const detail::Model model(scene);
+  const int W = image_width(scene), H = image_height(scene);
+  out.lf.grid = LensletGrid(W, H, generated_grid(scene));
+  out.lf.flip = scene.flip;
+  out.lf.image = lenslet_image(scene, out.lf.grid, model, false, progress);
   return out;
+}
+
+Image white_image(const Scene& scene) {
+  validate(scene);
+  const detail::Model model(scene);
+  const LensletGrid g(image_width(scene), image_height(scene), generated_grid(scene));
+  return lenslet_image(scene, g, model, true, {});
 }
 
 ImageF render_all_in_focus(const Scene& scene, int scale,
@@ -133,7 +229,15 @@ ImageF render_all_in_focus(const Scene& scene, int scale,
   validate(scene);
   const detail::Model model(scene);
   const int S = std::max(1, scale), C = scene.channels;
-  ImageF out(scene.cols * S, scene.rows * S, C);
+  int out_w = scene.cols * S, out_h = scene.rows * S;
+  if (scene.grid.hexagonal()) {  // the hexagonal output raster at cell size S
+    const LensletGrid g(image_width(scene), image_height(scene), generated_grid(scene));
+    const HexRaster r = HexRaster::of(g, S);
+    const bool rows = scene.grid.stagger == Stagger::Rows;
+    out_w = rows ? r.width() : r.height();
+    out_h = rows ? r.height() : r.width();
+  }
+  ImageF out(out_w, out_h, C);
   std::atomic<int> rows_done{0};
   tbb::parallel_for(0, out.height, [&](int y) {
     double v[4];

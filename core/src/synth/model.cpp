@@ -58,8 +58,19 @@ double slanted_patch(const Layer& L, double x, int cols) {
   return std::max(1.0, L.patch_left + (L.patch_right - L.patch_left) * x / cols);
 }
 
+PointD mi_world(const GridSpec& g, int i, int j) {
+  if (!g.hexagonal()) return {double(j), double(i)};
+  if (g.stagger == Stagger::Rows) {
+    const int s = (i % 2 != 0) == g.shift_odd ? 1 : 0;
+    return {j + s / 2.0, i * g.pitch_y / g.pitch_x};
+  }
+  const int t = (j % 2 != 0) == g.shift_odd ? 1 : 0;
+  return {j * g.pitch_x / g.pitch_y, i + t / 2.0};
+}
+
 int true_patch(const Scene& scene, int i, int j) {
-  const double x = j + 0.5, y = i + 0.5;
+  const PointD w = mi_world(scene.grid, i, j);
+  const double x = w.x + 0.5, y = w.y + 0.5;
   for (size_t k = 0; k < scene.layers.size(); ++k) {
     const Layer& L = scene.layers[k];
     const double p = L.slanted ? slanted_patch(L, x, scene.cols) : L.patch;
@@ -70,46 +81,65 @@ int true_patch(const Scene& scene, int i, int j) {
 }
 
 Model::Model(const Scene& scene) : scene_(scene) {
-  cr_ = int(scene.grid.pitch_y) / 2;
-  cc_ = int(scene.grid.pitch_x) / 2;
+  int w = 0, h = 0;
+  mi_block_size(scene.grid, w, h);
+  cr_ = h / 2;
+  cc_ = w / 2;
+  const GridSpec& g = scene.grid;
+  const bool rows = g.stagger == Stagger::Rows;
   for (const Layer& L : scene.layers) {
     Texture t = L.texture;
     t.seed += (scene.seed - 1) * kSeedStride;
     textures_.push_back(t);
+    if (g.hexagonal())
+      rasters_.emplace_back(rows ? scene.rows : scene.cols, rows ? scene.cols : scene.rows,
+                            rows ? g.pitch_y / g.pitch_x : g.pitch_x / g.pitch_y,
+                            g.shift_odd ? 0 : 1, std::max(1, L.slanted ? 1 : L.patch));
   }
 }
 
-void Model::locate(const Layer& L, int i, int j, int r, int c, double& x, double& y,
+PointD Model::cell_world(size_t layer, int i, int j) const {
+  if (!scene_.grid.hexagonal()) return {double(j), double(i)};
+  const HexRaster& r = rasters_[layer];
+  const double P = r.cell();
+  if (scene_.grid.stagger == Stagger::Rows) return {r.cell_left(i, j) / P, r.cell_top(i) / P};
+  return {r.cell_top(j) / P, r.cell_left(j, i) / P};  // the transposed raster
+}
+
+void Model::locate(size_t layer, int i, int j, double r, double c, double& x, double& y,
                    double& patch) const {
+  const Layer& L = scene_.layers[layer];
   const bool flip = scene_.flip;
   if (!L.slanted) {
     const int P = L.patch;
     const int c0 = cc_ - P / 2, r0 = cr_ - P / 2;
-    x = world(j, flip ? c0 + P - 1 - c : c - c0, P);
-    y = world(i, flip ? r0 + P - 1 - r : r - r0, P);
+    const PointD a = cell_world(layer, i, j);
+    x = a.x + ((flip ? c0 + P - 1 - c : c - c0) + 0.5) / P;
+    y = a.y + ((flip ? r0 + P - 1 - r : r - r0) + 0.5) / P;
     patch = P;
     return;
   }
-  // X = j + 0.5 + t / P(X) with P(X) = a + b X: solve b e^2 + q e - t = 0 for
-  // e = X - (j + 0.5), q = P(j + 0.5), in the cancellation-free form.
-  const double t = flip ? cc_ - c : c - cc_, base = j + 0.5;
+  // X = X0 + 0.5 + t / P(X) with P(X) = a + b X: solve b e^2 + q e - t = 0 for
+  // e = X - (X0 + 0.5), q = P(X0 + 0.5), in the cancellation-free form.
+  const PointD at = mi_world(scene_.grid, i, j);
+  const double t = flip ? cc_ - c : c - cc_, base = at.x + 0.5;
   const double b = (L.patch_right - L.patch_left) / scene_.cols, q = L.patch_left + b * base;
   const double disc = q * q + 4 * b * t;
   const double denom = q + std::sqrt(std::max(disc, 0.0));
   const double e = disc >= 0 && denom > 1e-12 ? 2 * t / denom : -q / (2 * b);
   x = base + e;
   patch = slanted_patch(L, x, scene_.cols);
-  y = i + 0.5 + (flip ? cr_ - r : r - cr_) / patch;
+  y = at.y + 0.5 + (flip ? cr_ - r : r - cr_) / patch;
 }
 
-Rgb Model::lenslet(int i, int j, int r, int c) const {
+Rgb Model::lenslet(int i, int j, double r, double c) const {
   Rgb colour{0, 0, 0};
   double transmit = 1.0;
   const size_t n = scene_.layers.size();
   for (size_t k = 0; k < n; ++k) {
     const Layer& L = scene_.layers[k];
     double x, y, patch;
-    locate(L, i, j, r, c, x, y, patch);
+    locate(k, i, j, r, c, x, y, patch);
     const double a =
         k + 1 == n ? 1.0 : coverage(L, x, y, patch);  // the back layer covers everything
     if (a <= 0) continue;

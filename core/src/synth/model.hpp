@@ -4,6 +4,7 @@
 // layer, how much of the layer covers it there, and the composite colour.
 #include <vector>
 
+#include "lfview/render/hex_raster.hpp"
 #include "lfview/synth/synth.hpp"
 
 namespace lf::synth::detail {
@@ -30,23 +31,33 @@ double slanted_patch(const Layer& layer, double x, int cols);
 // up for a slanted layer (spec "Ground truth").
 int true_patch(const Scene& scene, int i, int j);
 
+// Where MI (i, j) sits in the world, exactly (docs/synthetic-hexagonal.md):
+// (j, i) on a rectangular grid; hexagonal rows (j + s(i)/2, i rho), columns
+// (j rho', i + t(j)/2), in units of the pitch along the staggered lines.
+PointD mi_world(const GridSpec& grid, int i, int j);
+
 class Model {
  public:
   explicit Model(const Scene& scene);
   // The composite colour lenslet pixel (r, c) of MI (i, j) sees: every layer
-  // at its own world point (parallax), front to back.
-  Rgb lenslet(int i, int j, int r, int c) const;
+  // at its own world point (parallax), front to back. (r, c) may be
+  // fractional: a turned grid's sensor pixels lie between the MI's own.
+  Rgb lenslet(int i, int j, double r, double c) const;
   // The composite at world point (x, y), every layer sampled there.
   Rgb world_point(double x, double y) const;
 
  private:
   // Where lenslet pixel (r, c) of MI (i, j) looks in layer L, and at how many
   // pixels per unit it samples it there.
-  void locate(const Layer& L, int i, int j, int r, int c, double& x, double& y,
+  void locate(size_t layer, int i, int j, double r, double c, double& x, double& y,
               double& patch) const;
+  // The world point of MI (i, j)'s cell at the layer's patch size: its cell's
+  // anchor on that layer's output raster (section 3), over the patch size.
+  PointD cell_world(size_t layer, int i, int j) const;
 
   const Scene& scene_;
-  std::vector<Texture> textures_;  // effective: seeds mixed with the scene seed
+  std::vector<Texture> textures_;   // effective: seeds mixed with the scene seed
+  std::vector<HexRaster> rasters_;  // hexagonal grids: each flat layer's output raster
   int cr_, cc_;
 };
 

@@ -1,5 +1,7 @@
 // Scene validation and size: every bad field is one InputError naming it.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "lfview/util/error.hpp"
@@ -20,14 +22,48 @@ void check_range(const std::string& field, double v, double lo, double hi,
 
 }  // namespace
 
+namespace {
+
+// The extent of the generated MIs' blocks (rectilinear grids: the spec's
+// last MI ends the image; others: the blocks' bounding box).
+void grid_extent(const Scene& s, int& width, int& height, int& min_x, int& min_y) {
+  int w = 0, h = 0;
+  mi_block_size(s.grid, w, h);
+  if (s.grid.rectilinear()) {
+    width = int(std::floor(s.grid.origin_x + (s.cols - 1) * s.grid.pitch_x + 0.5)) + w;
+    height = int(std::floor(s.grid.origin_y + (s.rows - 1) * s.grid.pitch_y + 0.5)) + h;
+    min_x = min_y = 0;
+    return;
+  }
+  width = height = 0;
+  min_x = min_y = std::numeric_limits<int>::max();
+  // The extremes of an affine lattice lie on the grid's border rows and columns.
+  auto take = [&](int i, int j) {
+    const PointD l = lattice_point(s.grid, i, j);
+    const int x = int(std::floor(l.x + 0.5)), y = int(std::floor(l.y + 0.5));
+    width = std::max(width, x + w), height = std::max(height, y + h);
+    min_x = std::min(min_x, x), min_y = std::min(min_y, y);
+  };
+  for (int i = 0; i < s.rows; ++i)
+    for (int j : {0, 1, s.cols - 2, s.cols - 1})
+      if (j >= 0 && j < s.cols) take(i, j);
+  for (int j = 0; j < s.cols; ++j)
+    for (int i : {0, 1, s.rows - 2, s.rows - 1})
+      if (i >= 0 && i < s.rows) take(i, j);
+}
+
+}  // namespace
+
 int image_width(const Scene& s) {
-  return int(std::floor(s.grid.origin_x + (s.cols - 1) * s.grid.pitch_x + 0.5)) +
-         int(s.grid.pitch_x);
+  int w, h, x, y;
+  grid_extent(s, w, h, x, y);
+  return w;
 }
 
 int image_height(const Scene& s) {
-  return int(std::floor(s.grid.origin_y + (s.rows - 1) * s.grid.pitch_y + 0.5)) +
-         int(s.grid.pitch_y);
+  int w, h, x, y;
+  grid_extent(s, w, h, x, y);
+  return h;
 }
 
 void validate(const Scene& s) {
@@ -35,10 +71,24 @@ void validate(const Scene& s) {
               "the micro-image pitch must be 1..4096 pixels");
   check_range("mi (pitch y)", s.grid.pitch_y, 1, 4096,
               "the micro-image pitch must be 1..4096 pixels");
-  check_range("offset x", s.grid.origin_x, 0, 1e5, "the grid origin must be >= 0");
-  check_range("offset y", s.grid.origin_y, 0, 1e5, "the grid origin must be >= 0");
+  const double lowest = s.grid.rectilinear() ? 0 : -1e5;
+  check_range("offset x", s.grid.origin_x, lowest, 1e5, "the grid origin must be >= 0");
+  check_range("offset y", s.grid.origin_y, lowest, 1e5, "the grid origin must be >= 0");
   check_range("grid rows", s.rows, 1, 1e5, "the grid needs at least one micro-image row");
   check_range("grid cols", s.cols, 1, 1e5, "the grid needs at least one micro-image column");
+  check_range("rotation", s.grid.rotation, -45, 45, "the grid rotation must be -45..45 degrees");
+  if (s.grid.lens_types != 1 && s.grid.lens_types != 3)
+    bad("lens_types", s.grid.lens_types, "valid: 1 or 3 lens types");
+  if (!s.grid.rectilinear()) {
+    int w, h, x, y;
+    grid_extent(s, w, h, x, y);
+    if (x < 0 || y < 0)
+      throw InputError("scene offset " + fmt_num(s.grid.origin_x) + "," + fmt_num(s.grid.origin_y) +
+                       ": the turned or staggered grid leaves the "
+                       "image by " +
+                       std::to_string(std::max(-x, -y)) + " pixels at the " +
+                       (x < 0 ? "left" : "top") + "; move the origin by that");
+  }
   const double pixels = double(image_width(s)) * image_height(s);
   if (pixels > double(1u << 28))
     throw InputError("scene size " + std::to_string(image_width(s)) + "x" +

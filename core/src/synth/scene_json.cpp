@@ -3,6 +3,7 @@
 
 #include <set>
 
+#include "lfview/render/camera.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/json_reader.hpp"
 
@@ -163,6 +164,31 @@ Scene scene_from_json(const json& doc, const std::string& source) {
   if (r.has("offset")) {
     const auto o = r.numbers("offset", 2);
     s.grid.origin_x = o[0], s.grid.origin_y = o[1];
+  }
+  // The camera's layout (docs/camera-format.md's words); one "mi" number for
+  // a hexagonal grid is its lens diameter.
+  auto word = [&](const char* key, auto parse, auto fallback) {
+    if (!r.has(key)) return fallback;
+    const std::string w = r.text(key, "");
+    try {
+      return parse(w, key);
+    } catch (const InputError& e) {
+      r.fail(key, e.what());
+    }
+  };
+  s.grid.layout = word("layout", parse_layout, s.grid.layout);
+  s.grid.stagger = word("stagger", parse_stagger, s.grid.stagger);
+  s.grid.shift_odd = word("shifted", parse_shift_odd, s.grid.shift_odd);
+  if (s.grid.hexagonal() && !pitch_pair && (r.has("mi") || r.has("layout")))
+    regular_hex_pitch(s.grid.stagger,
+                      s.grid.stagger == Stagger::Rows ? s.grid.pitch_x : s.grid.pitch_y,
+                      s.grid.pitch_x, s.grid.pitch_y);
+  s.grid.rotation = r.number("rotation", s.grid.rotation, -45, 45);
+  if (r.has("lens_types")) {
+    const JsonPlace t = r.at("lens_types");
+    t.array(3, 3);
+    for (int k = 0; k < 3; ++k) s.grid.first_types[k] = int(*t[k].integer(0, 2));
+    s.grid.lens_types = 3;
   }
   s.channels = int(r.integer("channels", s.channels, 1, 4));
   s.bits = int(r.integer("bits", s.bits, 1, 64));

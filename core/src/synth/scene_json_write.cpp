@@ -1,5 +1,6 @@
 // Scenes written out as JSON: every field, so that scene_from_json gives
 // the same scene back (the sidecar of `lfview synth`).
+#include "lfview/render/camera.hpp"
 #include "lfview/synth/scene_json.hpp"
 
 namespace lf::synth {
@@ -18,6 +19,14 @@ json scene_to_json(const Scene& s) {
   j["mi"] = s.grid.pitch_x == s.grid.pitch_y ? json(s.grid.pitch_x)
                                              : json::array({s.grid.pitch_x, s.grid.pitch_y});
   j["offset"] = {s.grid.origin_x, s.grid.origin_y};
+  if (s.grid.hexagonal()) {
+    j["mi"] = json::array({s.grid.pitch_x, s.grid.pitch_y});
+    j["layout"] = layout_word(s.grid.layout);
+    j["stagger"] = stagger_word(s.grid.stagger);
+    j["shifted"] = s.grid.shift_odd ? "odd" : "even";
+  }
+  if (s.grid.rotation != 0) j["rotation"] = s.grid.rotation;
+  if (s.grid.lens_types == 3) j["lens_types"] = s.grid.first_types;
   j["grid"] = {s.rows, s.cols};
   j["channels"] = s.channels;
   j["bits"] = s.bits;

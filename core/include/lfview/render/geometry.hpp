@@ -33,12 +33,20 @@ struct GridSpec {
   // The types of MIs (0, 0), (0, 1), (0, 2) (columns staggered: (0, 0), (1, 0),
   // (2, 0)), a permutation of 0, 1, 2; the rest follows (section 8).
   std::array<int, 3> first_types{0, 1, 2};
+  // At most this many rows and columns (0: as many as fit): a synthetic
+  // camera's own grid, which a turned lattice would otherwise extend.
+  int grid_rows = 0, grid_cols = 0;
 
   bool hexagonal() const { return layout == GridLayout::Hexagonal; }
   // Rectangular and unrotated: the spec's grid, read by the spec's paths.
   bool rectilinear() const { return layout == GridLayout::Rectangular && rotation == 0; }
   bool operator==(const GridSpec&) const = default;
 };
+
+// The lattice point L(i, j) = origin + R a(i, j) of any spec (section 1.1),
+// the block size it samples and the corner (nearest pixel) of MI (i, j).
+PointD lattice_point(const GridSpec& spec, int i, int j);
+void mi_block_size(const GridSpec& spec, int& w, int& h);
 
 // The resolved grid of whole MI blocks inside a W x H image.
 class LensletGrid {
@@ -84,7 +92,6 @@ class LensletGrid {
 
   GridSpec spec_;
   int image_w_ = 0, image_h_ = 0, mi_w_ = 0, mi_h_ = 0, rows_ = 0, cols_ = 0;
-  double cos_ = 1, sin_ = 0;  // of the rotation
 };
 
 // Where the renderers look inside each MI: the point of view offsets from the

@@ -88,9 +88,14 @@ struct SynthResult {
 // `progress`, when given, gets the done share 0..1 from any thread.
 SynthResult generate(const Scene& scene, const std::function<void(double)>& progress = {});
 GroundTruth ground_truth(const Scene& scene);
+// The white image of the scene's camera: the lenslet image of a uniform white
+// scene, with its vignetting and dead MIs and no noise (what devignetting and
+// `calibrate --white` read).
+Image white_image(const Scene& scene);
 
 // The all-in-focus ground truth at `scale` output pixels per MI, float [0, 1],
-// the scene's channels, (cols * scale) x (rows * scale). No noise, no
+// the scene's channels, (cols * scale) x (rows * scale) (hexagonal grids: the
+// output raster at cell size `scale`, docs/hexagonal-and-rotated-grids.md 3). No noise, no
 // vignetting, no dead MIs: the ideal image the renderers aim for.
 ImageF render_all_in_focus(const Scene& scene, int scale,
                            const std::function<void(double)>& progress = {});
