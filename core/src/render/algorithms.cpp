@@ -5,6 +5,7 @@
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/reference.hpp"
 #include "lfview/util/error.hpp"
+#include "render/general_grid.hpp"
 
 namespace lf {
 
@@ -101,15 +102,12 @@ RenderSize render_size(const LightField& lf, const RenderSettings& settings) {
       return {g.cols(), g.rows()};
     case Algorithm::SSP:
     case Algorithm::SSPB:
-      return {g.cols() * s.patch, g.rows() * s.patch};
-    case Algorithm::DM: {
-      const int M = dm_layout(g, *disparity_for(lf, s), DmParams{s.view}).M;
-      return {g.cols() * M, g.rows() * M};
-    }
+      return general::output_size(g, s.patch);
+    case Algorithm::DM:
+      return general::output_size(g, dm_layout(g, *disparity_for(lf, s), DmParams{s.view}).M);
     case Algorithm::DB: {
       const DbParams p = db_params(s);
-      const int M = db_layout(g, *disparity_for(lf, s), p).M;
-      return {g.cols() * M, g.rows() * M};
+      return general::output_size(g, db_layout(g, *disparity_for(lf, s), p).M);
     }
   }
   throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");

@@ -28,6 +28,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "render/general_grid.hpp"
 #include "render/relative_gauss.hpp"
 #include "render/row_store.hpp"
 #include "render/sample_access.hpp"
@@ -299,6 +300,8 @@ using detail::require_target;
 
 void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
                const RenderTarget& target) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::store(general::render_dm(lf, k, p, false), target, "DM");
   const DmLayout L = dm_layout(lf.grid, k, p);
   require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DM");
   HWY_DYNAMIC_DISPATCH(DmKernel)(lf, L, p, target);
@@ -306,12 +309,16 @@ void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
 
 void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
                const RenderTarget& target) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::store(general::render_db(lf, k, p, false), target, "DB");
   const DbLayout L = db_layout(lf.grid, k, p);
   require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DB");
   HWY_DYNAMIC_DISPATCH(DbKernel)(lf, L, p, target);
 }
 
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_dm(lf, k, p, false);
   const int M = dm_layout(lf.grid, k, p).M;
   ImageF out = ImageF::uninitialized(lf.grid.cols() * M, lf.grid.rows() * M, lf.image.channels());
   render_dm(lf, k, p, target_of(out));
@@ -319,6 +326,8 @@ ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p)
 }
 
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_db(lf, k, p, false);
   const int M = db_layout(lf.grid, k, p).M;
   ImageF out = ImageF::uninitialized(lf.grid.cols() * M, lf.grid.rows() * M, lf.image.channels());
   render_db(lf, k, p, target_of(out));

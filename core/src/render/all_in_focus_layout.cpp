@@ -12,7 +12,6 @@ namespace lf {
 namespace {
 
 void require_map_matches(const LensletGrid& grid, const DisparityMap& k) {
-  require_rectilinear(grid);
   if (k.rows != grid.rows() || k.cols != grid.cols() || k.k.size() != size_t(k.rows) * k.cols)
     throw InputError("the disparity map is " + std::to_string(k.rows) + "x" +
                      std::to_string(k.cols) + " (rows x cols) but the grid has " +

@@ -52,10 +52,9 @@ uint64_t image_fingerprint(const Image& image) {
 }
 
 bool DisparityKey::operator==(const DisparityKey& o) const {
-  return image == o.image && grid.pitch_x == o.grid.pitch_x && grid.pitch_y == o.grid.pitch_y &&
-         grid.origin_x == o.grid.origin_x && grid.origin_y == o.grid.origin_y &&
-         pov_row == o.pov_row && pov_col == o.pov_col && block == o.block && alpha == o.alpha &&
-         max_disparity == o.max_disparity && reference == o.reference && method == o.method;
+  return image == o.image && grid == o.grid && pov_row == o.pov_row && pov_col == o.pov_col &&
+         block == o.block && alpha == o.alpha && max_disparity == o.max_disparity &&
+         reference == o.reference && method == o.method;
 }
 
 std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,

@@ -112,14 +112,27 @@ CostContext make_cost_context(int64_t D, double alpha, int maxd, int k_left, int
   return c;
 }
 
+CostContext make_cost_context_mean(int64_t D, double alpha, int maxd, const int* k, int count) {
+  CostContext c;
+  c.D = D;
+  c.alpha = alpha;
+  c.maxd = maxd;
+  c.den = 6;
+  c.regularised = alpha > 0 && maxd > 0 && count > 0;
+  int sum = 0;
+  for (int m = 0; m < count; ++m) sum += k[m];
+  if (count > 0) c.twice_n = 6 * sum / count;  // exact: 6 is a multiple of every count
+  return c;
+}
+
 bool better(const CostContext& ctx, const Candidate& a, const Candidate& b) {
   int s = 0;
   if (!ctx.regularised) {
     s = a.ssd < b.ssd ? -1 : (a.ssd > b.ssd ? 1 : 0);
   } else {
-    // cost_a < cost_b  <=>  2*maxd*(Sa - Sb) < alpha * D * (2|db - n| - 2|da - n|)
+    // cost_a < cost_b  <=>  den*maxd*(Sa - Sb) < alpha * D * (den|db - n| - den|da - n|)
     const int qa = ctx.twice_offset(a.d), qb = ctx.twice_offset(b.d);
-    const __int128 x = __int128(2 * ctx.maxd) * (__int128(a.ssd) - b.ssd);
+    const __int128 x = __int128(ctx.den) * ctx.maxd * (__int128(a.ssd) - b.ssd);
     const __int128 y = __int128(ctx.D) * (qb - qa);
     s = sign_of_difference(x, y, ctx.alpha);
   }
@@ -132,7 +145,7 @@ int64_t ssd_limit(const CostContext& ctx, const Candidate& best, int d) {
   // T is computed in double and then widened by far more than its rounding
   // error, so stopping early never drops a candidate that could win.
   const double z = ctx.alpha * double(ctx.D) * (ctx.twice_offset(best.d) - ctx.twice_offset(d)) /
-                   (2.0 * ctx.maxd);
+                   (double(ctx.den) * ctx.maxd);
   const double t = double(best.ssd) + z;
   const double hi = t + 0x1p-30 * (double(best.ssd) + std::fabs(z)) + 2;
   if (!(hi < 0x1p62)) return std::numeric_limits<int64_t>::max();

@@ -16,15 +16,21 @@ struct CostContext {
   double alpha = 0;          // >= 0
   int maxd = 0;              // eq. 19
   bool regularised = false;  // alpha > 0, maxd > 0 and a left or top K exists
-  int twice_n = 0;           // 2n: K_left + K_top, or twice the one that exists
+  int den = 2;               // n is a multiple of 1/den: 2 (two neighbours), 6 (hexagonal)
+  int twice_n = 0;           // den * n: K_left + K_top, or twice the one that exists
 
-  // 2|d - n|, an integer because n is a multiple of 1/2.
-  int twice_offset(int d) const { return twice_n > 2 * d ? twice_n - 2 * d : 2 * d - twice_n; }
+  // den * |d - n|, an integer because n is a multiple of 1/den.
+  int twice_offset(int d) const {
+    return twice_n > den * d ? twice_n - den * d : den * d - twice_n;
+  }
 };
 
 // Builds the context of one MI from the K of its left and top neighbours
 // (negative: that neighbour does not exist).
 CostContext make_cost_context(int64_t D, double alpha, int maxd, int k_left, int k_top);
+// The same for n the mean of `count` (0..3) earlier neighbours' K (the
+// hexagonal grid's left and two upper ones): den = 6.
+CostContext make_cost_context_mean(int64_t D, double alpha, int maxd, const int* k, int count);
 
 struct Candidate {
   int64_t ssd = 0;  // exact sum of squared sample differences

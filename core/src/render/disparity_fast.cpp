@@ -17,6 +17,7 @@
 
 #include "lfview/render/disparity.hpp"
 #include "render/disparity_cost.hpp"
+#include "render/general_grid.hpp"
 #include "render/sample_access.hpp"
 
 namespace lf {
@@ -205,6 +206,8 @@ DisparityMap run(const LightField& lf, const DisparityParams& p, const T* sample
 
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params,
                                 const EstimateHooks& hooks) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::estimate_disparity(lf, params, hooks, false);
   const DisparityParams p = resolve(lf.grid, params);
   if (p.method == DisparityMethod::Robust) return estimate_disparity_robust(lf, p, hooks);
   return detail::with_samples(lf.image, [&](const auto* samples) {

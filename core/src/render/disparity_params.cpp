@@ -34,7 +34,6 @@ int method_default_block(const LensletGrid& grid, DisparityMethod m) {
 }
 
 DisparityParams resolve(const LensletGrid& grid, DisparityParams p) {
-  require_rectilinear(grid);
   const int limit = std::min(grid.mi_width(), grid.mi_height());
   const int largest_odd = limit % 2 ? limit : limit - 1;
   if (p.block == 0) p.block = method_default_block(grid, p.method);

@@ -17,6 +17,7 @@
 
 #include "lfview/render/disparity.hpp"
 #include "render/disparity_robust_common.hpp"
+#include "render/general_grid.hpp"
 #include "render/sample_access.hpp"
 
 namespace lf {
@@ -181,6 +182,8 @@ DisparityMap run(const LightField& lf, const DisparityGeometry& geo, const T* sa
 
 DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityParams& resolved,
                                        const EstimateHooks& hooks) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::estimate_disparity(lf, resolved, hooks, false);
   const DisparityGeometry geo = disparity_geometry(lf, resolved);
   return detail::with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;

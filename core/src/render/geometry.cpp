@@ -227,14 +227,6 @@ void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n,
                      std::to_string(hi_c));
 }
 
-void require_rectilinear(const LensletGrid& grid) {
-  if (!grid.rectilinear())
-    throw InputError("this camera's grid is " + grid_words(grid.spec()) + ", rotated by " +
-                     fmt_num(grid.spec().rotation) +
-                     " degrees: rendering it is not implemented yet (rectangular, unrotated "
-                     "grids only)");
-}
-
 int largest_odd_block(const LensletGrid& grid, const ViewParams& view) {
   const int r = grid.center_row() + view.pov_row, c = grid.center_col() + view.pov_col;
   const int half = std::min({r, grid.mi_height() - 1 - r, c, grid.mi_width() - 1 - c});

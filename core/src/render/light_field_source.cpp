@@ -5,6 +5,7 @@
 
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/calibration_file.hpp"
+#include "lfview/render/mi_stack.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 
@@ -63,6 +64,7 @@ Camera source_camera(const LightFieldSource& s) {
 LightField with_camera(LightField lf, const Camera& camera) {
   lf.grid = LensletGrid(lf.image.width(), lf.image.height(), camera.grid);
   lf.flip = camera.flip;
+  attach_mi_stack(lf);  // hexagonal or rotated: read once, rendered from every tab
   return lf;
 }
 

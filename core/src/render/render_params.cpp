@@ -9,12 +9,10 @@
 namespace lf {
 
 void validate(const LensletGrid& grid, const AvParams& p) {
-  require_rectilinear(grid);
   require_block_fits(grid, p.view, 1, "the AV pixel");
 }
 
 void validate(const LensletGrid& grid, const SspParams& p) {
-  require_rectilinear(grid);
   require_block_fits(grid, p.view, p.patch, "--ps " + std::to_string(p.patch) + " (patch size)");
 }
 
@@ -27,7 +25,6 @@ int default_window(const LensletGrid& grid, const ViewParams& view, int patch) {
 }
 
 SspbParams resolve(const LensletGrid& grid, SspbParams p) {
-  require_rectilinear(grid);
   const int limit = std::min(grid.mi_width(), grid.mi_height());
   const std::string ps = "--ps " + std::to_string(p.patch) + " (SSPB patch size)";
   if (p.patch < 1 || p.patch % 2 == 0)

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "lfview/render/render.hpp"
+#include "render/general_grid.hpp"
 #include "render/row_store.hpp"
 #include "render/sample_access.hpp"
 #include "render/sspb_taps.hpp"
@@ -186,12 +187,16 @@ using detail::require_target;
 }  // namespace
 
 void render_av(const LightField& lf, const AvParams& p, const RenderTarget& target) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::store(general::render_av(lf, p, false), target, "AV");
   validate(lf.grid, p);
   require_target(target, lf.grid.cols(), lf.grid.rows(), lf.image.channels(), "AV");
   HWY_DYNAMIC_DISPATCH(AvKernel)(lf, p, target);
 }
 
 void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& target) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::store(general::render_ssp(lf, p, false), target, "SSP");
   validate(lf.grid, p);
   require_target(target, lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels(),
                  "SSP");
@@ -199,6 +204,8 @@ void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& ta
 }
 
 void render_sspb(const LightField& lf, const SspbParams& params, const RenderTarget& target) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::store(general::render_sspb(lf, params, false), target, "SSPB");
   const SspbParams p = resolve(lf.grid, params);
   require_target(target, lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels(),
                  "SSPB");
@@ -206,12 +213,16 @@ void render_sspb(const LightField& lf, const SspbParams& params, const RenderTar
 }
 
 ImageF render_av(const LightField& lf, const AvParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_av(lf, p, false);
   ImageF out = ImageF::uninitialized(lf.grid.cols(), lf.grid.rows(), lf.image.channels());
   render_av(lf, p, target_of(out));
   return out;
 }
 
 ImageF render_ssp(const LightField& lf, const SspParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_ssp(lf, p, false);
   validate(lf.grid, p);
   ImageF out = ImageF::uninitialized(lf.grid.cols() * p.patch, lf.grid.rows() * p.patch,
                                      lf.image.channels());
@@ -220,6 +231,8 @@ ImageF render_ssp(const LightField& lf, const SspParams& p) {
 }
 
 ImageF render_sspb(const LightField& lf, const SspbParams& params) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_sspb(lf, params, false);
   const SspbParams p = resolve(lf.grid, params);
   ImageF out = ImageF::uninitialized(lf.grid.cols() * p.patch, lf.grid.rows() * p.patch,
                                      lf.image.channels());

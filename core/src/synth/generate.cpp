@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "lfview/render/hex_raster.hpp"
+#include "lfview/render/mi_stack.hpp"
 #include "lfview/synth/synth.hpp"
 #include "synth/model.hpp"
 
@@ -214,6 +215,7 @@ SynthResult generate(const Scene& scene, const std::function<void(double)>& prog
   out.lf.grid = LensletGrid(W, H, generated_grid(scene));
   out.lf.flip = scene.flip;
   out.lf.image = lenslet_image(scene, out.lf.grid, model, false, progress);
+  attach_mi_stack(out.lf);
   return out;
 }
 

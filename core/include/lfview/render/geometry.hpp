@@ -2,6 +2,7 @@
 // Light-field geometry (shared/spec/algorithms.md section 1): where each micro
 // image (MI) lies in the lenslet image, and where a block sits inside an MI.
 #include <array>
+#include <memory>
 #include <string>
 
 #include "lfview/image/image.hpp"
@@ -114,9 +115,6 @@ BlockOrigin block_origin(const LensletGrid& grid, const ViewParams& view, int n)
 void require_block_fits(const LensletGrid& grid, const ViewParams& view, int n,
                         const std::string& what);
 
-// Until the hexagonal and rotated paths exist: InputError for any other grid.
-void require_rectilinear(const LensletGrid& grid);
-
 // The largest odd size of a block centred on the PoV centre that fits the MI.
 int largest_odd_block(const LensletGrid& grid, const ViewParams& view);
 
@@ -130,6 +128,10 @@ struct LightField {
   Image image;
   LensletGrid grid;
   bool flip = false;  // Keplerian camera: every patch rotated 180 degrees
+  // Hexagonal or rotated grids: the micro-image stack the renderers read
+  // (lfview/render/mi_stack.hpp), attached when the light field is opened;
+  // null otherwise (then built on demand).
+  std::shared_ptr<const LightField> stack;
 };
 
 }  // namespace lf

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lfview/render/reference.hpp"
+#include "render/general_grid.hpp"
 #include "render/relative_gauss.hpp"
 
 namespace lf::reference {
@@ -48,6 +49,8 @@ std::vector<double> resize_block(const std::vector<double>& src, int n, int m, i
 }  // namespace
 
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_dm(lf, k, p, true);
   const DmLayout L = dm_layout(lf.grid, k, p);
   const LensletGrid& g = lf.grid;
   const int M = L.M, C = lf.image.channels();
@@ -67,6 +70,8 @@ ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p)
 }
 
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_db(lf, k, p, true);
   const DbLayout L = db_layout(lf.grid, k, p);
   const LensletGrid& g = lf.grid;
   const int M = L.M, S = L.S, m = (S - 1) / 2, C = lf.image.channels();

@@ -4,6 +4,7 @@
 
 #include "lfview/render/reference.hpp"
 #include "render/disparity_cost.hpp"
+#include "render/general_grid.hpp"
 
 namespace lf::reference {
 namespace {
@@ -34,6 +35,8 @@ int64_t block_ssd(const LightField& lf, const DisparityGeometry& geo, int i, int
 }  // namespace
 
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::estimate_disparity(lf, params, {}, true);
   const DisparityParams p = resolve(lf.grid, params);
   if (p.method == DisparityMethod::Robust) return reference::estimate_disparity_robust(lf, p);
   const DisparityGeometry geo = disparity_geometry(lf, p);

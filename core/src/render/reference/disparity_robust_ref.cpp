@@ -6,6 +6,7 @@
 
 #include "lfview/render/reference.hpp"
 #include "render/disparity_robust_common.hpp"
+#include "render/general_grid.hpp"
 
 namespace lf::reference {
 namespace {
@@ -41,6 +42,8 @@ Sums block_sums(const Image& im, int B, int Cc, int x0, int y0, int x1, int y1) 
 }  // namespace
 
 DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::estimate_disparity(lf, p, {}, true);
   const DisparityGeometry geo = disparity_geometry(lf, p);
   const LensletGrid& g = lf.grid;
   const int B = geo.block, D = std::max(geo.max_dh, geo.max_dv), rows = g.rows(), cols = g.cols();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lfview/render/reference.hpp"
+#include "render/general_grid.hpp"
 #include "render/relative_gauss.hpp"
 
 namespace lf::reference {
@@ -18,6 +19,8 @@ double mi_pixel(const LightField& lf, int i, int j, int r, int c, int ch) {
 }  // namespace
 
 ImageF render_av(const LightField& lf, const AvParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_av(lf, p, true);
   validate(lf.grid, p);
   const LensletGrid& g = lf.grid;
   ImageF out(g.cols(), g.rows(), lf.image.channels());
@@ -30,6 +33,8 @@ ImageF render_av(const LightField& lf, const AvParams& p) {
 }
 
 ImageF render_ssp(const LightField& lf, const SspParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_ssp(lf, p, true);
   validate(lf.grid, p);
   const LensletGrid& g = lf.grid;
   const int P = p.patch;
@@ -47,6 +52,8 @@ ImageF render_ssp(const LightField& lf, const SspParams& p) {
 }
 
 ImageF render_sspb(const LightField& lf, const SspbParams& params) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_sspb(lf, params, true);
   const SspbParams p = resolve(lf.grid, params);
   const LensletGrid& g = lf.grid;
   const int P = p.patch, W = p.window, m = (W - 1) / 2;

@@ -1,0 +1,239 @@
+// Fast hexagonal renderers (docs/hexagonal-and-rotated-grids.md 3-5): the
+// functions of hex_reference.cpp computed in float from the stack's native
+// samples, output rows in parallel, each pixel's owner found from its two or
+// three candidate rows (its cell is the one containing it in each row).
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "render/hex/hex_render.hpp"
+#include "render/sample_access.hpp"
+
+namespace lf::hex {
+namespace {
+
+using detail::kUnit;
+using detail::with_samples;
+
+template <class Body>
+void parallel_rows(int rows, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 2), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y) body(y);
+  });
+}
+
+// The rows whose cells can own output row y (the nearest by cell centre and
+// its neighbours), as HexRaster::owner searches them.
+struct RowCandidates {
+  int first = 0, last = -1;
+  long dy2[3] = {};  // (2y + 1 - 2Y - P)^2 per candidate
+};
+
+RowCandidates row_candidates(const HexRaster& R, double rho, int y) {
+  const int P = R.cell();
+  const int guess = int(std::floor((y + 0.5 - P / 2.0) / (rho * P) + 0.5));
+  RowCandidates c;
+  c.first = std::max(0, std::min(R.rows() - 1, guess) - 1);
+  c.last = std::min(R.rows() - 1, std::max(0, guess) + 1);
+  for (int i = c.first; i <= c.last; ++i) {
+    const long dy = 2L * y + 1 - 2L * R.cell_top(i) - P;
+    c.dy2[i - c.first] = dy * dy;
+  }
+  return c;
+}
+
+// Owner of (x, y) among the candidate rows: in each row the cell holding x
+// (clamped to the row), then the nearest centre, ties to the smaller i.
+inline void owner_of(const HexRaster& R, const RowCandidates& c, int x, int& oi, int& oj) {
+  const int P = R.cell();
+  long best = std::numeric_limits<long>::max();
+  for (int i = c.first; i <= c.last; ++i) {
+    const int shift = R.cell_left(i, 0);
+    int j = x >= shift ? (x - shift) / P : -1;
+    j = std::clamp(j, 0, R.cols() - 1);
+    const long dx = 2L * x + 1 - 2L * R.cell_left(i, j) - P;
+    const long d = dx * dx + c.dy2[i - c.first];
+    if (d < best) best = d, oi = i, oj = j;
+  }
+}
+
+inline int mirror(int u, int n, bool flip) {
+  return flip ? n - 1 - u : u;
+}
+
+}  // namespace
+
+ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
+  validate(s.grid, p);
+  const LensletGrid& g = s.grid;
+  const int P = p.patch, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
+  const int stride = s.image.width() * C;
+  const BlockOrigin o = block_origin(g, p.view, P);
+  const HexRaster R = raster(s, st, P);
+  ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
+  with_samples(s.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    parallel_rows(R.height(), [&](int y) {
+      const RowCandidates c = row_candidates(R, st.rho, y);
+      float* dst = &out.at(0, y, 0);
+      for (int x = 0; x < R.width(); ++x, dst += C) {
+        int i = 0, j = 0;
+        owner_of(R, c, x, i, j);
+        const int r = std::clamp(o.row + mirror(y - R.cell_top(i), P, p.view.flip), 0, h - 1);
+        const int col = std::clamp(o.col + mirror(x - R.cell_left(i, j), P, p.view.flip), 0, w - 1);
+        const T* src = samples + size_t(i * h + r) * stride + size_t(j * w + col) * C;
+        for (int ch = 0; ch < C; ++ch) dst[ch] = src[ch] * kUnit<T>;
+      }
+    });
+  });
+  return out;
+}
+
+namespace {
+
+// Bilinear read of MI (i, j) at fractional (r, c) clamped to its block, in
+// float from native samples.
+template <class T>
+inline void bilinear(const T* samples, int stride, int C, int w, int h, int i, int j, double r,
+                     double c, float* dst) {
+  r = std::clamp(r, 0.0, double(h - 1));
+  c = std::clamp(c, 0.0, double(w - 1));
+  const int r0 = int(r), c0 = int(c), r1 = std::min(r0 + 1, h - 1), c1 = std::min(c0 + 1, w - 1);
+  const float tr = float(r - r0), tc = float(c - c0);
+  const T* a = samples + size_t(i * h + r0) * stride + size_t(j * w) * C;
+  const T* b = samples + size_t(i * h + r1) * stride + size_t(j * w) * C;
+  for (int ch = 0; ch < C; ++ch) {
+    const float top = a[c0 * C + ch] + tc * (float(a[c1 * C + ch]) - a[c0 * C + ch]);
+    const float bottom = b[c0 * C + ch] + tc * (float(b[c1 * C + ch]) - b[c0 * C + ch]);
+    dst[ch] = (top + tr * (bottom - top)) * kUnit<T>;
+  }
+}
+
+// SSPB and DB (section 4) per output pixel: the windows of the rows and
+// columns around it, weights exp(E_min - E), the owner's window where none
+// reaches. `read(i, j, u, v, float* dst)` gives window pixel (u, v) of MI (i, j).
+template <class Read>
+void blend(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
+           double sigma_y, ImageF& out, Read read) {
+  const HexRaster R = raster(s, st, cell);
+  const int m = (size - 1) / 2, C = s.image.channels(), half = (cell - 1) / 2;
+  const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2, reach_cols = m / cell + 2;
+  const double ky = 1 / (2 * sigma_y * sigma_y), kx = 1 / (2 * sigma_x * sigma_x);
+  out = ImageF::uninitialized(R.width(), R.height(), C);
+  parallel_rows(R.height(), [&](int y) {
+    const int guess = int(std::floor((y + 0.5 - cell / 2.0) / (st.rho * cell) + 0.5));
+    const int i0 = std::max(0, guess - reach_rows), i1 = std::min(R.rows() - 1, guess + reach_rows);
+    struct Hit {
+      int i, j, u, v;
+      double e;
+    };
+    std::vector<Hit> hits;
+    std::vector<float> value(static_cast<size_t>(C), 0.f);
+    for (int x = 0; x < R.width(); ++x) {
+      hits.clear();
+      double emin = std::numeric_limits<double>::infinity();
+      for (int i = i0; i <= i1; ++i) {
+        const int u = y - R.cell_top(i) - half + m;
+        if (u < 0 || u >= size) continue;
+        const double ey = double(long(u - m) * (u - m)) * ky;
+        const int shift = R.cell_left(i, 0), base = (x - shift) / cell;
+        for (int j = std::max(0, base - reach_cols); j <= std::min(R.cols() - 1, base + reach_cols);
+             ++j) {
+          const int v = x - R.cell_left(i, j) - half + m;
+          if (v < 0 || v >= size) continue;
+          const double e = ey + double(long(v - m) * (v - m)) * kx;
+          hits.push_back({i, j, u, v, e});
+          emin = std::min(emin, e);
+        }
+      }
+      float* dst = &out.at(x, y, 0);
+      if (hits.empty()) {
+        int i = 0, j = 0;
+        owner_of(R, row_candidates(R, st.rho, y), x, i, j);
+        read(i, j, y - R.cell_top(i) - half + m, x - R.cell_left(i, j) - half + m, dst);
+        continue;
+      }
+      double acc[4] = {}, wsum = 0;
+      for (const Hit& hit : hits) {
+        const double wgt = hit.e == emin ? 1.0 : std::exp(emin - hit.e);
+        if (wgt == 0) continue;
+        read(hit.i, hit.j, hit.u, hit.v, value.data());
+        for (int ch = 0; ch < C; ++ch) acc[ch] += wgt * value[ch];
+        wsum += wgt;
+      }
+      for (int ch = 0; ch < C; ++ch) dst[ch] = float(acc[ch] / wsum);
+    }
+  });
+}
+
+}  // namespace
+
+ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& params) {
+  const SspbParams p = resolve(s.grid, params);
+  const LensletGrid& g = s.grid;
+  const int W = p.window, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
+  const int stride = s.image.width() * C;
+  const BlockOrigin o = block_origin(g, p.view, W);
+  ImageF out;
+  with_samples(s.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    blend(s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
+          [&](int i, int j, int u, int v, float* dst) {
+            const int r = std::clamp(o.row + mirror(u, W, p.view.flip), 0, h - 1);
+            const int c = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1);
+            const T* src = samples + size_t(i * h + r) * stride + size_t(j * w + c) * C;
+            for (int ch = 0; ch < C; ++ch) dst[ch] = src[ch] * kUnit<T>;
+          });
+  });
+  return out;
+}
+
+ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
+  const DmLayout L = dm_layout(s.grid, k, p);
+  const LensletGrid& g = s.grid;
+  const int M = L.M, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
+  const int stride = s.image.width() * C;
+  const HexRaster R = raster(s, st, M);
+  ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
+  with_samples(s.image, [&](const auto* samples) {
+    parallel_rows(R.height(), [&](int y) {
+      const RowCandidates c = row_candidates(R, st.rho, y);
+      float* dst = &out.at(0, y, 0);
+      for (int x = 0; x < R.width(); ++x, dst += C) {
+        int i = 0, j = 0;
+        owner_of(R, c, x, i, j);
+        const int P = L.patch[size_t(i) * g.cols() + j];
+        const BlockOrigin o = block_origin(g, p.view, P);
+        double su = (y - R.cell_top(i) + 0.5) * P / M - 0.5;
+        double sv = (x - R.cell_left(i, j) + 0.5) * P / M - 0.5;
+        if (p.view.flip) su = P - 1 - su, sv = P - 1 - sv;
+        bilinear(samples, stride, C, w, h, i, j, o.row + su, o.col + sv, dst);
+      }
+    });
+  });
+  return out;
+}
+
+ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
+  const DbLayout L = db_layout(s.grid, k, p);
+  const LensletGrid& g = s.grid;
+  const int S = L.S, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
+  const int stride = s.image.width() * C;
+  ImageF out;
+  with_samples(s.image, [&](const auto* samples) {
+    blend(s, st, L.M, S, p.sigma_x, p.sigma_y, out, [&](int i, int j, int u, int v, float* dst) {
+      const int Wn = L.window[size_t(i) * g.cols() + j];
+      const BlockOrigin o = block_origin(g, p.view, Wn);
+      double su = (u + 0.5) * Wn / S - 0.5, sv = (v + 0.5) * Wn / S - 0.5;
+      if (p.view.flip) su = Wn - 1 - su, sv = Wn - 1 - sv;
+      bilinear(samples, stride, C, w, h, i, j, o.row + su, o.col + sv, dst);
+    });
+  });
+  return out;
+}
+
+}  // namespace lf::hex

@@ -1,0 +1,81 @@
+#pragma once
+// The hexagonal renderers and estimator (docs/hexagonal-and-rotated-grids.md
+// sections 3-6), on a micro-image stack with staggered rows (columns are
+// transposed before, lfview/render/mi_stack.hpp): `stack` is that stack,
+// with its rectangular w x h grid and the camera's flip. Fast paths here,
+// double-precision references in hex::reference; parameters are validated as
+// on rectangular grids (lfview/render.hpp, all_in_focus.hpp, disparity.hpp).
+#include <cmath>
+
+#include "lfview/render/all_in_focus.hpp"
+#include "lfview/render/disparity.hpp"
+#include "lfview/render/hex_raster.hpp"
+#include "lfview/render/render.hpp"
+
+namespace lf::hex {
+
+// The stagger of the stack's rows: row spacing over row pitch, and s(0).
+struct Stagger {
+  double rho = 0.8660254037844386;
+  int shift0 = 0;
+};
+
+inline HexRaster raster(const LightField& stack, const Stagger& st, int cell) {
+  return HexRaster(stack.grid.rows(), stack.grid.cols(), st.rho, st.shift0, cell);
+}
+
+ImageF render_ssp(const LightField& stack, const Stagger& st, const SspParams& p);
+ImageF render_sspb(const LightField& stack, const Stagger& st, const SspbParams& p);
+ImageF render_dm(const LightField& stack, const Stagger& st, const DisparityMap& k,
+                 const DmParams& p);
+ImageF render_db(const LightField& stack, const Stagger& st, const DisparityMap& k,
+                 const DbParams& p);
+// The thesis's estimator with the six neighbours (section 6); `p` resolved.
+DisparityMap estimate_disparity(const LightField& stack, const Stagger& st,
+                                const DisparityParams& p, const EstimateHooks& hooks = {});
+
+namespace reference {
+ImageF render_ssp(const LightField& stack, const Stagger& st, const SspParams& p);
+ImageF render_sspb(const LightField& stack, const Stagger& st, const SspbParams& p);
+ImageF render_dm(const LightField& stack, const Stagger& st, const DisparityMap& k,
+                 const DmParams& p);
+ImageF render_db(const LightField& stack, const Stagger& st, const DisparityMap& k,
+                 const DbParams& p);
+DisparityMap estimate_disparity(const LightField& stack, const Stagger& st,
+                                const DisparityParams& p);
+}  // namespace reference
+
+// The six neighbours of MI (i, j) (section 6), in a fixed order: left,
+// right, the two above, the two below, those inside the grid. (dx, dy) is the
+// baseline over the row pitch, lambda * e of section 6: (+-1, 0) in the row,
+// (+-1/2, +-rho) to the rows above and below.
+struct Neighbour {
+  int i = 0, j = 0;
+  double dx = 0, dy = 0;
+};
+int hex_neighbours(const LensletGrid& stack_grid, const Stagger& st, int i, int j,
+                   Neighbour out[6]);
+
+// Where the candidate block at step t along a neighbour's baseline lies
+// (section 6): at the fractional offset t (dy, dx) from the reference block,
+// read bilinearly with weights in sixteenths: whole offset (dr, dc) and
+// fractions (qy, qx) in 0..15 sixteenths of a pixel, each rounded half up.
+struct CandidatePosition {
+  int dr = 0, dc = 0, qy = 0, qx = 0;
+};
+inline int sixteenths(double v, int& whole) {
+  const long q = long(std::floor(v * 16 + 0.5));
+  whole = int(q >= 0 ? q / 16 : -((-q + 15) / 16));
+  return int(q - 16L * whole);
+}
+inline CandidatePosition candidate_position(const Neighbour& n, int t) {
+  CandidatePosition c;
+  c.qy = sixteenths(t * n.dy, c.dr);
+  c.qx = sixteenths(t * n.dx, c.dc);
+  return c;
+}
+// The candidate's samples are in 1/256 of a native step; the reference
+// block's are scaled by 256 to match.
+constexpr int kBilinearScale = 256;
+
+}  // namespace lf::hex

@@ -1,0 +1,263 @@
+// Hexagonal and rotated grids (docs/hexagonal-and-rotated-grids.md): the
+// micro-image stack, the output raster's owners, every fast path against its
+// double-precision reference on random hexagonal and turned cameras (the
+// tolerances of the rectangular tests), and the synthetic ground truth.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "lfview/image/measures.hpp"
+#include "lfview/render/algorithms.hpp"
+#include "lfview/render/camera.hpp"
+#include "lfview/render/hex_raster.hpp"
+#include "lfview/render/mi_stack.hpp"
+#include "lfview/render/reference.hpp"
+#include "lfview/synth/synth.hpp"
+#include "lfview/util/error.hpp"
+#include "support/light_fields.hpp"
+
+namespace {
+
+constexpr double kHalfStep = 0.5 / 255;
+
+// A random hexagonal or turned camera over a random image.
+struct Case {
+  lf::LightField lf;
+  std::string description;
+};
+
+Case random_case(std::mt19937& rng, int k) {
+  std::uniform_real_distribution<double> u(0, 1);
+  lf::GridSpec s;
+  const bool hex = k % 3 != 2;
+  const double d = lftest::uniform(rng, 6, 22) + (k % 2 ? u(rng) : 0);
+  if (hex) {
+    s.layout = lf::GridLayout::Hexagonal;
+    s.stagger = k % 4 < 2 ? lf::Stagger::Rows : lf::Stagger::Columns;
+    s.shift_odd = lftest::uniform(rng, 0, 1);
+    lf::regular_hex_pitch(s.stagger, d, s.pitch_x, s.pitch_y);
+  } else {
+    s.pitch_x = d;
+    s.pitch_y = d + (k % 5 == 0 ? 1.5 : 0);
+  }
+  s.rotation = k % 5 == 1 ? 0 : (u(rng) - 0.5) * 10;
+  s.origin_x = 8 + 4 * u(rng);
+  s.origin_y = 8 + 4 * u(rng);
+  static const int kChannels[] = {1, 3, 4};
+  const int channels = kChannels[lftest::uniform(rng, 0, 2)], bits = k % 2 ? 16 : 8;
+  const int W = int(d * lftest::uniform(rng, 3, 6)) + 30,
+            H = int(d * lftest::uniform(rng, 3, 5)) + 30;
+  Case c{lftest::light_field_from(W, H, channels, bits, s, [&](int, int, int) { return u(rng); }),
+         ""};
+  c.lf.flip = lftest::uniform(rng, 0, 1);
+  c.description = std::string(hex ? "hexagonal " : "rectangular ") +
+                  (s.stagger == lf::Stagger::Rows ? "rows " : "columns ") +
+                  (s.shift_odd ? "odd " : "even ") + "D " + std::to_string(d) + " rotation " +
+                  std::to_string(s.rotation) + " grid " + std::to_string(c.lf.grid.rows()) + "x" +
+                  std::to_string(c.lf.grid.cols()) + (c.lf.flip ? " flip" : "") + " ch " +
+                  std::to_string(channels) + " bits " + std::to_string(bits);
+  return c;
+}
+
+lf::ViewParams random_view(std::mt19937& rng, const lf::LensletGrid& g, int n, bool flip) {
+  lf::ViewParams v;
+  v.pov_row =
+      lftest::uniform(rng, n / 2 - g.center_row(), g.mi_height() - n + n / 2 - g.center_row());
+  v.pov_col =
+      lftest::uniform(rng, n / 2 - g.center_col(), g.mi_width() - n + n / 2 - g.center_col());
+  v.flip = flip;
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("hex raster: the owners of docs/hexagonal-and-rotated-grids.md's figure") {
+  const lf::HexRaster r(3, 3, std::sqrt(3.0) / 2, 0, 4);
+  CHECK(r.width() == 14);
+  CHECK(r.height() == 11);
+  const char* rows[6] = {"AAAABBBBCCCCCC", "AAAABBBBCCCCCC", "AAAABBBBCCCCCF",
+                         "AAADDBBEECCFFF", "AADDDDEEEEFFFF", "DDDDDDEEEEFFFF"};
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 14; ++x) {
+      const auto [i, j] = r.owner(x, y);
+      CAPTURE(x);
+      CAPTURE(y);
+      CHECK(char('A' + 3 * i + j) == rows[y][x]);
+    }
+}
+
+TEST_CASE("micro-image stack: whole pixels unrotated, bilinear and rounded when turned") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  lf::GridSpec s;
+  s.layout = lf::GridLayout::Hexagonal;
+  lf::regular_hex_pitch(lf::Stagger::Columns, 11.3, s.pitch_x, s.pitch_y);
+  s.stagger = lf::Stagger::Columns;
+  s.origin_x = 3;
+  s.origin_y = 4;
+  lf::LightField lf =
+      lftest::light_field_from(90, 70, 3, 8, s, [&](int, int, int) { return u(rng); });
+  const lf::LightField st = lf::build_mi_stack(lf);
+  const lf::LensletGrid& g = lf.grid;
+  CHECK(lf::stack_transposed(g));
+  CHECK(st.grid.rows() == g.cols());
+  for (int i = 0; i < g.rows(); ++i)
+    for (int j = 0; j < g.cols(); ++j)
+      for (int r = 0; r < g.mi_height(); ++r)
+        for (int c = 0; c < g.mi_width(); ++c)  // transposed: MI (j, i), pixel (c, r)
+          CHECK(st.image.get(i * g.mi_height() + r, j * g.mi_width() + c, 1) ==
+                lf.image.get(g.mi_left(i, j) + c, g.mi_top(i, j) + r, 1));
+  lf.grid = lf::LensletGrid(90, 70, [&] {
+    lf::GridSpec t = s;
+    t.stagger = lf::Stagger::Rows;
+    lf::regular_hex_pitch(lf::Stagger::Rows, 11.3, t.pitch_x, t.pitch_y);
+    t.rotation = 3;
+    return t;
+  }());
+  const lf::LightField turned = lf::build_mi_stack(lf);
+  const double th = 3 * M_PI / 180;
+  const lf::LensletGrid& h = lf.grid;
+  const int w = h.mi_width();
+  for (int i = 0; i < h.rows(); ++i)
+    for (int j = 0; j < h.cols(); ++j) {
+      const int r = 2, c = 9;  // any MI pixel
+      const double dx = c - h.center_col(), dy = r - h.center_row();
+      const double x = h.mi_left(i, j) + h.center_col() + std::cos(th) * dx - std::sin(th) * dy;
+      const double y = h.mi_top(i, j) + h.center_row() + std::sin(th) * dx + std::cos(th) * dy;
+      const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+      const double tx = x - x0, ty = y - y0;
+      auto at = [&](int a, int b) { return lf.image.get(a, b, 0) * 255; };
+      const double v = (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x0 + 1, y0)) +
+                       ty * ((1 - tx) * at(x0, y0 + 1) + tx * at(x0 + 1, y0 + 1));
+      CHECK(std::fabs(turned.image.get(j * w + c, i * w + r, 0) * 255 - std::floor(v + 0.5)) <
+            1e-9);
+    }
+}
+
+TEST_CASE("hexagonal and rotated grids: every fast path equals its reference") {
+  std::mt19937 rng(20260601);
+  for (int k = 0; k < 36; ++k) {
+    const Case c = random_case(rng, k);
+    const lf::LensletGrid& g = c.lf.grid;
+    INFO(c.description);
+    const int small = std::min(g.mi_width(), g.mi_height());
+    const bool flip = c.lf.flip;
+    const lf::AvParams av{random_view(rng, g, 1, flip)};
+    CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), lf::reference::render_av(c.lf, av)) <=
+          1e-6);
+    const int P = lftest::uniform(rng, 1, small);
+    const lf::SspParams ssp{random_view(rng, g, P, flip), P};
+    INFO("SSP P " << P);
+    const lf::ImageF ssp_fast = lf::render_ssp(c.lf, ssp);
+    CHECK(lf::max_abs_difference(ssp_fast, lf::reference::render_ssp(c.lf, ssp)) <= 1e-6);
+    // The output's size is what render_size says.
+    lf::RenderSettings rs;
+    rs.algorithm = lf::Algorithm::SSP;
+    rs.patch = P;
+    rs.view = ssp.view;
+    const lf::RenderSize size = lf::render_size(c.lf, rs);
+    CHECK(size.width == ssp_fast.width);
+    CHECK(size.height == ssp_fast.height);
+
+    const int Ps = std::max(1, (lftest::uniform(rng, 1, small) - 1) | 1);
+    const int Wmax = small % 2 ? small : small - 1;
+    const int Ws = std::min(Wmax, Ps + 2 * lftest::uniform(rng, 0, 4));
+    lf::SspbParams sspb{random_view(rng, g, Ws, flip), Ps, Ws};
+    static const double kSigma[] = {1e-6, 0.7, 3, 8, 1e6};
+    sspb.sigma_x = kSigma[lftest::uniform(rng, 0, 4)];
+    sspb.sigma_y = kSigma[lftest::uniform(rng, 0, 4)];
+    INFO("SSPB P " << Ps << " W " << Ws << " sigma " << sspb.sigma_x << "," << sspb.sigma_y);
+    CHECK(lf::max_abs_difference(lf::render_sspb(c.lf, sspb),
+                                 lf::reference::render_sspb(c.lf, sspb)) <= kHalfStep);
+
+    // Estimation: identical maps, alpha 0 and > 0; then DM and DB from it.
+    lf::DisparityParams dp;
+    dp.block = std::max(1, (small / 3) | 1);
+    dp.alpha = k % 2 ? 0.0 : 0.0625;
+    const lf::DisparityMap kf = lf::estimate_disparity(c.lf, dp),
+                           kr = lf::reference::estimate_disparity(c.lf, dp);
+    CHECK(kf == kr);
+    lf::DisparityMap km = kf;
+    for (int& v : km.k) v = std::min(v, small);  // patches that fit at the centre
+    const lf::DmParams dm{};
+    CHECK(lf::max_abs_difference(lf::render_dm(c.lf, km, dm),
+                                 lf::reference::render_dm(c.lf, km, dm)) <= kHalfStep);
+    lf::DisparityMap kodd = km;
+    for (int& v : kodd.k) v = std::min(v, small % 2 ? small - 2 : small - 1);
+    lf::DbParams db;
+    db.wsp = 1 + 0.5 * lftest::uniform(rng, 0, 2);
+    db.sigma_x = kSigma[lftest::uniform(rng, 0, 4)];
+    db.sigma_y = kSigma[lftest::uniform(rng, 0, 4)];
+    if (*std::min_element(kodd.k.begin(), kodd.k.end()) >= 0)
+      CHECK(lf::max_abs_difference(lf::render_db(c.lf, kodd, db),
+                                   lf::reference::render_db(c.lf, kodd, db)) <= kHalfStep);
+  }
+}
+
+TEST_CASE("hexagonal grids: DM of a constant map is SSP; the robust method is refused") {
+  std::mt19937 rng(3);
+  const Case c = random_case(rng, 0);
+  lf::DisparityMap k(c.lf.grid.rows(), c.lf.grid.cols(), 5);
+  const lf::SspParams ssp{{0, 0, c.lf.flip}, 5};
+  CHECK(lf::max_abs_difference(lf::render_dm(c.lf, k, {{0, 0, c.lf.flip}}),
+                               lf::render_ssp(c.lf, ssp)) <= 1e-6);
+  lf::DisparityParams robust;
+  robust.method = lf::DisparityMethod::Robust;
+  bool refused = false;
+  try {
+    lf::estimate_disparity(c.lf, robust);
+  } catch (const lf::InputError& e) {
+    refused = std::string(e.what()).find("--method thesis") != std::string::npos;
+  }
+  CHECK(refused);
+}
+
+TEST_CASE("hexagonal grids: SSP of a flat synthetic layer is its ground truth") {
+  for (lf::Stagger st : {lf::Stagger::Rows, lf::Stagger::Columns})
+    for (bool flip : {false, true}) {
+      lf::synth::Scene s = lf::synth::make_preset("plane", {21, 6, 7});
+      s.grid.layout = lf::GridLayout::Hexagonal;
+      s.grid.stagger = st;
+      lf::regular_hex_pitch(st, 21, s.grid.pitch_x, s.grid.pitch_y);
+      s.flip = flip;
+      const int P = s.layers[0].patch;
+      const lf::synth::SynthResult r = lf::synth::generate(s);
+      lf::RenderSettings rs;
+      rs.algorithm = lf::Algorithm::SSP;
+      rs.patch = P;
+      const lf::ImageF out = lf::render(r.lf, rs), truth = lf::synth::render_all_in_focus(s, P);
+      CHECK(out.width == truth.width);
+      CHECK(out.height == truth.height);
+      // Exact but for the half cells at the raster's ragged ends.
+      CHECK(lf::max_abs_difference(lf::interior(out, P), lf::interior(truth, P)) <=
+            kHalfStep + 1e-6);
+    }
+}
+
+TEST_CASE(
+    "hexagonal and rotated grids: the estimation finds K about as well as on a rectangular grid") {
+  // The same scene on a rectangular, a hexagonal and a turned grid: the share
+  // of textured MIs with the right K (occlusion edges make all three miss some).
+  int right[3] = {}, textured = 0;
+  for (int kind = 0; kind < 3; ++kind) {
+    lf::synth::Scene s = lf::synth::make_preset("two-planes", {27, 10, 12});
+    if (kind == 1) {
+      s.grid.layout = lf::GridLayout::Hexagonal;
+      lf::regular_hex_pitch(lf::Stagger::Rows, 27, s.grid.pitch_x, s.grid.pitch_y);
+    } else if (kind == 2) {
+      s.grid.rotation = 1.5;
+      s.grid.origin_x = 12;
+    }
+    const lf::synth::SynthResult r = lf::synth::generate(s);
+    const lf::DisparityMap k = lf::estimate_disparity(r.lf, lf::DisparityParams{});
+    textured = 0;
+    for (size_t m = 0; m < k.k.size(); ++m)
+      if (r.truth.textured[m]) ++textured, right[kind] += k.k[m] == r.truth.k[m];
+  }
+  MESSAGE("right K of " << textured << ": rectangular " << right[0] << ", hexagonal " << right[1]
+                        << ", turned " << right[2]);
+  CHECK(right[0] >= 0.75 * textured);
+  CHECK(right[1] >= 0.9 * right[0]);
+  CHECK(right[2] >= 0.95 * right[0]);
+}
