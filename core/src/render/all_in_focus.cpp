@@ -301,7 +301,7 @@ using detail::require_target;
 void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
                const RenderTarget& target) {
   if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
-    return general::store(general::render_dm(lf, k, p, false), target, "DM");
+    return general::render_dm(lf, k, p, target);
   const DmLayout L = dm_layout(lf.grid, k, p);
   require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DM");
   HWY_DYNAMIC_DISPATCH(DmKernel)(lf, L, p, target);
@@ -310,7 +310,7 @@ void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
 void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
                const RenderTarget& target) {
   if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
-    return general::store(general::render_db(lf, k, p, false), target, "DB");
+    return general::render_db(lf, k, p, target);
   const DbLayout L = db_layout(lf.grid, k, p);
   require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DB");
   HWY_DYNAMIC_DISPATCH(DbKernel)(lf, L, p, target);

@@ -66,6 +66,14 @@ DisparityMap stack_map(const DisparityMap& k, bool t) {
   return t ? transposed(k) : k;
 }
 
+// Stores a float rendering into a target of its size, as the kernels do.
+void store(const ImageF& image, const RenderTarget& target, const char* algo) {
+  detail::require_target(target, image.width, image.height, image.channels, algo);
+  const detail::RowStore rows(target);
+  for (int y = 0; y < image.height; ++y)
+    rows.store(y, image.pixels.data() + size_t(y) * image.width * image.channels);
+}
+
 }  // namespace
 
 ImageF render_av(const LightField& lf, const AvParams& p, bool ref) {
@@ -149,11 +157,37 @@ RenderSize output_size(const LensletGrid& g, int cell) {
                              : RenderSize{r.width(), r.height()};
 }
 
-void store(const ImageF& image, const RenderTarget& target, const char* algo) {
-  detail::require_target(target, image.width, image.height, image.channels, algo);
-  const detail::RowStore rows(target);
-  for (int y = 0; y < image.height; ++y)
-    rows.store(y, image.pixels.data() + size_t(y) * image.width * image.channels);
+void render_av(const LightField& lf, const AvParams& p, const RenderTarget& target) {
+  if (!lf.grid.hexagonal()) {
+    validate(lf.grid, p);
+    return lf::render_av(*mi_stack(lf), p, target);
+  }
+  store(render_av(lf, p, false), target, "AV");
+}
+
+void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& target) {
+  if (!lf.grid.hexagonal()) {
+    validate(lf.grid, p);
+    return lf::render_ssp(*mi_stack(lf), p, target);
+  }
+  store(render_ssp(lf, p, false), target, "SSP");
+}
+
+void render_sspb(const LightField& lf, const SspbParams& p, const RenderTarget& target) {
+  if (!lf.grid.hexagonal()) return lf::render_sspb(*mi_stack(lf), resolve(lf.grid, p), target);
+  store(render_sspb(lf, p, false), target, "SSPB");
+}
+
+void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
+               const RenderTarget& target) {
+  if (!lf.grid.hexagonal()) return lf::render_dm(*mi_stack(lf), k, p, target);
+  store(render_dm(lf, k, p, false), target, "DM");
+}
+
+void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
+               const RenderTarget& target) {
+  if (!lf.grid.hexagonal()) return lf::render_db(*mi_stack(lf), k, p, target);
+  store(render_db(lf, k, p, false), target, "DB");
 }
 
 }  // namespace lf::general

@@ -17,12 +17,18 @@ ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p, bool reference);
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& p,
                                 const EstimateHooks& hooks, bool reference);
+// The fast paths straight into a target (a rotated rectangular grid's stack
+// renders into it directly; hexagonal outputs are stored row by row).
+void render_av(const LightField& lf, const AvParams& p, const RenderTarget& target);
+void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& target);
+void render_sspb(const LightField& lf, const SspbParams& p, const RenderTarget& target);
+void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
+               const RenderTarget& target);
+void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
+               const RenderTarget& target);
 
 // The output size at `cell` pixels per MI (SSP, SSPB: P; DM, DB: M): the
 // spec's cols*cell x rows*cell, or the hexagonal raster's.
 RenderSize output_size(const LensletGrid& grid, int cell);
-
-// Stores a float rendering into a target of its size, as the kernels do.
-void store(const ImageF& image, const RenderTarget& target, const char* algo);
 
 }  // namespace lf::general

@@ -188,7 +188,7 @@ using detail::require_target;
 
 void render_av(const LightField& lf, const AvParams& p, const RenderTarget& target) {
   if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
-    return general::store(general::render_av(lf, p, false), target, "AV");
+    return general::render_av(lf, p, target);
   validate(lf.grid, p);
   require_target(target, lf.grid.cols(), lf.grid.rows(), lf.image.channels(), "AV");
   HWY_DYNAMIC_DISPATCH(AvKernel)(lf, p, target);
@@ -196,7 +196,7 @@ void render_av(const LightField& lf, const AvParams& p, const RenderTarget& targ
 
 void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& target) {
   if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
-    return general::store(general::render_ssp(lf, p, false), target, "SSP");
+    return general::render_ssp(lf, p, target);
   validate(lf.grid, p);
   require_target(target, lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels(),
                  "SSP");
@@ -205,7 +205,7 @@ void render_ssp(const LightField& lf, const SspParams& p, const RenderTarget& ta
 
 void render_sspb(const LightField& lf, const SspbParams& params, const RenderTarget& target) {
   if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
-    return general::store(general::render_sspb(lf, params, false), target, "SSPB");
+    return general::render_sspb(lf, params, target);
   const SspbParams p = resolve(lf.grid, params);
   require_target(target, lf.grid.cols() * p.patch, lf.grid.rows() * p.patch, lf.image.channels(),
                  "SSPB");

@@ -61,6 +61,51 @@ inline void owner_of(const HexRaster& R, const RowCandidates& c, int x, int& oi,
   }
 }
 
+// Runs of output row y with one owner each: [x0, x1) owned by MI (i, j).
+struct Run {
+  int x0, x1, i, j;
+};
+
+// The owners of row y as runs. Away from the raster's ends the owners repeat
+// with period P, one column further each period (every candidate row's cells
+// do), so one period is searched and the rest follows; the ends are searched
+// pixel by pixel, where the rows' first and last cells are clamped.
+void owner_runs(const HexRaster& R, const RowCandidates& c, std::vector<Run>& runs) {
+  const int P = R.cell(), W = R.width();
+  runs.clear();
+  auto push = [&](int x, int i, int j) {
+    if (!runs.empty() && runs.back().i == i && runs.back().j == j && runs.back().x1 == x)
+      ++runs.back().x1;
+    else
+      runs.push_back({x, x + 1, i, j});
+  };
+  const int xa = P, xb = (R.cols() - 1) * P;  // no candidate row clamps its cell in [xa, xb)
+  if (xb - xa < 2 * P) {
+    for (int x = 0; x < W; ++x) {
+      int i = 0, j = 0;
+      owner_of(R, c, x, i, j);
+      push(x, i, j);
+    }
+    return;
+  }
+  std::vector<int> pi(static_cast<size_t>(P)), pj(static_cast<size_t>(P));  // one period
+  for (int x = 0; x < xa; ++x) {
+    int i = 0, j = 0;
+    owner_of(R, c, x, i, j);
+    push(x, i, j);
+  }
+  for (int k = 0; k < P; ++k) owner_of(R, c, xa + k, pi[k], pj[k]);
+  for (int x = xa; x < xb; ++x) {
+    const int k = (x - xa) % P, period = (x - xa) / P;
+    push(x, pi[k], pj[k] + period);
+  }
+  for (int x = xb; x < W; ++x) {
+    int i = 0, j = 0;
+    owner_of(R, c, x, i, j);
+    push(x, i, j);
+  }
+}
+
 inline int mirror(int u, int n, bool flip) {
   return flip ? n - 1 - u : u;
 }
@@ -78,15 +123,24 @@ ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     parallel_rows(R.height(), [&](int y) {
-      const RowCandidates c = row_candidates(R, st.rho, y);
-      float* dst = &out.at(0, y, 0);
-      for (int x = 0; x < R.width(); ++x, dst += C) {
-        int i = 0, j = 0;
-        owner_of(R, c, x, i, j);
-        const int r = std::clamp(o.row + mirror(y - R.cell_top(i), P, p.view.flip), 0, h - 1);
-        const int col = std::clamp(o.col + mirror(x - R.cell_left(i, j), P, p.view.flip), 0, w - 1);
-        const T* src = samples + size_t(i * h + r) * stride + size_t(j * w + col) * C;
-        for (int ch = 0; ch < C; ++ch) dst[ch] = src[ch] * kUnit<T>;
+      std::vector<Run> runs;
+      owner_runs(R, row_candidates(R, st.rho, y), runs);
+      float* row = &out.at(0, y, 0);
+      for (const Run& run : runs) {
+        const int r = std::clamp(o.row + mirror(y - R.cell_top(run.i), P, p.view.flip), 0, h - 1);
+        const T* mi_row = samples + size_t(run.i * h + r) * stride + size_t(run.j * w) * C;
+        const int left = R.cell_left(run.i, run.j);
+        const int c0 = o.col + run.x0 - left, c1 = o.col + run.x1 - 1 - left;
+        if (!p.view.flip && c0 >= 0 && c1 < w) {  // one contiguous stretch of the MI row
+          const T* __restrict src = mi_row + size_t(c0) * C;
+          float* __restrict dst = row + size_t(run.x0) * C;
+          for (int k = 0; k < (run.x1 - run.x0) * C; ++k) dst[k] = src[k] * kUnit<T>;
+          continue;
+        }
+        for (int x = run.x0; x < run.x1; ++x) {
+          const int c = std::clamp(o.col + mirror(x - left, P, p.view.flip), 0, w - 1);
+          for (int ch = 0; ch < C; ++ch) row[x * C + ch] = mi_row[c * C + ch] * kUnit<T>;
+        }
       }
     });
   });
@@ -201,17 +255,20 @@ ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, 
   ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
   with_samples(s.image, [&](const auto* samples) {
     parallel_rows(R.height(), [&](int y) {
-      const RowCandidates c = row_candidates(R, st.rho, y);
-      float* dst = &out.at(0, y, 0);
-      for (int x = 0; x < R.width(); ++x, dst += C) {
-        int i = 0, j = 0;
-        owner_of(R, c, x, i, j);
-        const int P = L.patch[size_t(i) * g.cols() + j];
+      std::vector<Run> runs;
+      owner_runs(R, row_candidates(R, st.rho, y), runs);
+      for (const Run& run : runs) {
+        const int P = L.patch[size_t(run.i) * g.cols() + run.j];
         const BlockOrigin o = block_origin(g, p.view, P);
-        double su = (y - R.cell_top(i) + 0.5) * P / M - 0.5;
-        double sv = (x - R.cell_left(i, j) + 0.5) * P / M - 0.5;
-        if (p.view.flip) su = P - 1 - su, sv = P - 1 - sv;
-        bilinear(samples, stride, C, w, h, i, j, o.row + su, o.col + sv, dst);
+        double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
+        if (p.view.flip) su = P - 1 - su;
+        const int left = R.cell_left(run.i, run.j);
+        for (int x = run.x0; x < run.x1; ++x) {
+          double sv = (x - left + 0.5) * P / M - 0.5;
+          if (p.view.flip) sv = P - 1 - sv;
+          bilinear(samples, stride, C, w, h, run.i, run.j, o.row + su, o.col + sv,
+                   &out.at(x, y, 0));
+        }
       }
     });
   });
