@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   lfapp::register_view(app);
   lfapp::register_shot(app);
   lfapp::register_simulate(app);
+  lfapp::register_calibrate(app);
   lfapp::register_thread_option(app);  // after every command
   std::vector<std::string> commands;
   for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))

@@ -17,6 +17,7 @@ void register_analyze(CLI::App& app);
 void register_view(CLI::App& app);
 void register_shot(CLI::App& app);
 void register_simulate(CLI::App& app);
+void register_calibrate(CLI::App& app);
 // `--threads N` on the root and every command registered before it.
 void register_thread_option(CLI::App& app);
 
