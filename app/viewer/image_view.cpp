@@ -174,6 +174,26 @@ void Viewer::draw_grid_overlay(ImDrawList* dl, float x0, float y0, float x1, flo
             j1 = std::min(g.cols() - 1, int(std::ceil(s1.x)) + 1);
   const int i0 = std::max(0, int(std::floor(s0.y)) - 1),
             i1 = std::min(g.rows() - 1, int(std::ceil(s1.y)) + 1);
+  if (!g.rectilinear()) {
+    // Hexagonal or turned: each visible MI's lens circle (diameter its pitch
+    // along the staggered lines), coloured by lens type on multi-focus arrays.
+    static const ImU32 kTypeColour[3] = {IM_COL32(255, 80, 80, 200), IM_COL32(80, 255, 80, 200),
+                                         IM_COL32(90, 140, 255, 200)};
+    const double d = g.spec().stagger == lf::Stagger::Columns && g.hexagonal()
+                         ? g.spec().pitch_y
+                         : std::min(g.spec().pitch_x, g.spec().pitch_y);
+    const float radius = float(sx(d) - sx(0)) / 2;
+    for (int i = 0; i < g.rows(); ++i)
+      for (int j = 0; j < g.cols(); ++j) {
+        const lf::PointD c = g.mi_centre(i, j);
+        const float cx = sx(c.x + 0.5), cy = sy(c.y + 0.5);
+        if (cx < x0 - radius || cx > x1 + radius || cy < y0 - radius || cy > y1 + radius) continue;
+        const ImU32 colour =
+            g.spec().lens_types == 3 ? kTypeColour[g.lens_type(i, j)] : kGridColour;
+        dl->AddCircle(ImVec2(cx, cy), radius, colour, 0, 1.0f);
+      }
+    return;
+  }
   if (j0 > j1 || i0 > i1) return;
   const float top = sy(g.mi_top(0)), bottom = sy(g.mi_top(g.rows() - 1) + g.mi_height());
   const float left = sx(g.mi_left(0)), right = sx(g.mi_left(g.cols() - 1) + g.mi_width());

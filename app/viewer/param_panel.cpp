@@ -181,17 +181,39 @@ void Viewer::draw_camera_editor() {
   ImGui::SetNextItemWidth(-1);
   ImGui::InputText("##camera_origin", &camera_origin_);
   apply |= ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::TextUnformatted("Rotation");
+  ImGui::SameLine(90);
+  ImGui::SetNextItemWidth(-1);
+  apply |= ImGui::InputDouble("##camera_rotation", &c.grid.rotation, 0, 0, "%.4f deg",
+                              ImGuiInputTextFlags_EnterReturnsTrue);
+  if (c.grid.hexagonal())
+    ImGui::TextDisabled("hexagonal, %s staggered (%s shifted)",
+                        lf::stagger_word(c.grid.stagger).c_str(),
+                        c.grid.shift_odd ? "odd" : "even");
+  if (c.grid.lens_types == 3) ImGui::TextDisabled("3 lens types (overlay colours)");
   apply |= ImGui::Checkbox("Flip 180 deg (Keplerian)", &c.flip);
   if (apply) {
     try {
       lf::parse_pitch(camera_pitch_, c.grid.pitch_x, c.grid.pitch_y, "MI pitch");
       lf::parse_origin(camera_origin_, c.grid.origin_x, c.grid.origin_y, "origin");
+      if (!(c.grid.rotation >= -45 && c.grid.rotation <= 45))
+        throw lf::InputError("rotation: -45..45 degrees");
       apply_camera(c);
     } catch (const lf::InputError& err) {
       message_ = err.what();
       camera_for_ = nullptr;  // show the camera as it is
     }
   }
+  // lfview calibrate on the open image: fills the fields, the overlay shows the result.
+  if (ImGui::SmallButton("Find grid")) {
+    try {
+      find_grid();
+      camera_for_ = nullptr;
+    } catch (const lf::InputError& err) {
+      message_ = err.what();
+    }
+  }
+  ImGui::SameLine();
   if (e->source.path != "demo" && ImGui::SmallButton("Save camera file")) {
     try {
       save_camera("");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "lfview/render/find_grid.hpp"
 #include "lfview/render/param_ranges.hpp"
 #include "lfview/util/error.hpp"
 
@@ -205,14 +206,31 @@ void Viewer::set_camera(const std::string& key, const std::string& value) {
     lf::parse_pitch(value, c.grid.pitch_x, c.grid.pitch_y, "camera mi");
   } else if (key == "offset") {
     lf::parse_origin(value, c.grid.origin_x, c.grid.origin_y, "camera offset");
+  } else if (key == "rotation") {
+    c.grid.rotation = lf::parse_rotation(value, "camera rotation");
   } else if (key == "flip") {
     if (value != "on" && value != "off")
       throw lf::InputError("camera flip '" + value + "': expected on or off");
     c.flip = value == "on";
   } else {
-    throw lf::InputError("camera " + key + ": valid: mi, offset, flip");
+    throw lf::InputError("camera " + key + ": valid: mi, offset, rotation, flip, save, find");
   }
   apply_camera(c);
+}
+
+void Viewer::find_grid() {
+  const LightFieldEntry* e = current();
+  if (!e || !e->lf) throw lf::InputError("camera find: no light field is loaded");
+  const lf::GridFinding f = lf::find_grid(e->lf->image, nullptr, "camera find");
+  apply_camera(f.camera);
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "grid found: %s, pitch %.3f x %.3f, rotation %.3f, flip %s; "
+                "confidence %.2f, residual %.2f px",
+                lf::layout_word(f.camera.grid.layout).c_str(), f.camera.grid.pitch_x,
+                f.camera.grid.pitch_y, f.camera.grid.rotation, f.camera.flip ? "on" : "off",
+                f.confidence, f.residual);
+  message_ = text;
 }
 
 void Viewer::save_camera(const std::string& path) {

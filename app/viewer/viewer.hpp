@@ -46,6 +46,9 @@ class Viewer {
   // The current light field's camera (one per light field: every tab
   // re-renders from it): "mi" (P or PxQ), "offset" (X,Y), "flip" (on/off).
   void set_camera(const std::string& key, const std::string& value);
+  // Finds the current light field's grid (lfview calibrate, docs/calibrate.md)
+  // and applies it, with the confidence in the status line.
+  void find_grid();
   // Writes the current light field's camera file (docs/camera-format.md);
   // empty path: NAME.camera.json beside the image.
   void save_camera(const std::string& path);

@@ -154,13 +154,16 @@ bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
   } else if (cmd == "open-field") {
     v.set_open_field(word(1), word(2));
   } else if (cmd == "camera") {
-    // camera mi P | offset X,Y | flip on|off | save [PATH]
+    // camera mi P | offset X,Y | rotation DEG | flip on|off | save [PATH] | find
     if (word(1) == "save")
       v.save_camera(c.words.size() > 2 ? word(2) : "");
+    else if (word(1) == "find")
+      v.find_grid();
     else if (c.words.size() < 3)
       throw lf::InputError(
           "script line " + std::to_string(c.line) + ": camera " + word(1) +
-          ": expected a value (camera mi P, offset X,Y, flip on|off, save [PATH])");
+          ": expected a value (camera mi P, offset X,Y, rotation DEG, flip on|off, save "
+          "[PATH], find)");
     else
       v.set_camera(word(1), word(2));
   } else if (cmd == "select") {

@@ -91,3 +91,18 @@ TEST_CASE("camera: the viewer's camera command re-grids the light field for ever
   CHECK(k["camera"]["flip"] == true);  // the same camera in every tab
   CHECK(j["width"] == 10 * 3);         // 80 / 8 columns of MIs
 }
+
+TEST_CASE("camera: the viewer's Find grid (camera find) fills the camera from the image") {
+  const std::string dir = lftest::scratch_dir("viewer_find_grid");
+  REQUIRE(run_lfview({"synth", "two-planes", "-q", "--mi", "31.3", "--grid", "26x32", "--rotation",
+                      "1.2", "--offset", "24.3,19.6", "--vignetting", "0.5", "-o", dir + "/t.png"})
+              .exit_code == 0);
+  const auto r = run_lfview({"shot", dir + "/t.png", "--size", "320x200", "--tab", "ssp", "--do",
+                             "camera mi 30; camera rotation 0; camera find; save " + dir + "/r.png",
+                             "-o", dir + "/a.png"});
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(dir + "/r.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  CHECK(j["camera"]["mi_pitch"][0].get<double>() == doctest::Approx(31.3).epsilon(0.002));
+  CHECK(j["camera"]["rotation"].get<double>() == doctest::Approx(1.2).epsilon(0.05));
+}
