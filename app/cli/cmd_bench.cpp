@@ -1,11 +1,14 @@
 // `lfview bench`: run time against error for every algorithm (docs in
 // README "Performance and accuracy").
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "bench/bench.hpp"
+#include "bench/real_cameras.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/camera.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/util/error.hpp"
@@ -139,8 +142,29 @@ void register_bench(CLI::App& app) {
                 "Do not draw the charts (no gnuplot needed). Default: draw them.");
   cmd->add_flag("--no-chart", c->no_chart)->group("");
   cmd->add_flag("-q,--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
-  cmd->callback([c] {
+  auto real = std::make_shared<int>(0);
+  integer_in(cmd->add_option("--real-cameras", *real,
+                             "Instead: the real-camera accuracy rows (issue 13): calibrate on N "
+                             "random synthetic cameras, the real image, and one scene on "
+                             "rectangular, hexagonal and rotated grids; writes "
+                             "OUT/real-cameras.md. N >= 3; 51 in the README."),
+             3, 100000)
+      ->type_name("N");
+  auto real_image = std::make_shared<std::string>();
+  cmd->add_option("--real-image", *real_image,
+                  "With --real-cameras: the real lenslet image to calibrate too "
+                  "(../shared/data/real/plenopticjs-253a-crop.jpg).")
+      ->type_name("FILE");
+  cmd->callback([c, real, real_image] {
     lf::require_output_folder("--out", c->out);
+    if (*real > 0) {
+      if (!real_image->empty()) lf::require_input_file("--real-image", *real_image);
+      const std::string md = bench::run_real_cameras(*real, 13, *real_image, !c->quiet);
+      std::filesystem::create_directories(c->out);
+      lf::save_text_atomically(c->out + "/real-cameras.md", md);
+      std::fputs(md.c_str(), stdout);
+      return;
+    }
     const bench::Options o = resolve(*c);
     if (o.mode == bench::Mode::Stress) {
       std::string md;

@@ -47,7 +47,7 @@ Signal signal_of(const Image& im) {
 // normalised and averaged over the strips, for lags 0..last.
 std::vector<double> profile_autocorrelation(const Signal& s, bool along_x, int last) {
   const int n = along_x ? s.w : s.h, across = along_x ? s.h : s.w;
-  const int strip = std::min(256, across), strips = std::max(1, across / strip);
+  const int strip = std::min(128, across), strips = std::max(1, across / strip);
   std::vector<double> total(size_t(last) + 1, 0.0);
   std::vector<std::vector<double>> parts(static_cast<size_t>(strips));
   tbb::parallel_for(0, strips, [&](int k) {
@@ -426,6 +426,35 @@ GridFinding find_grid(const Image& image, const Image* white, const std::string&
   out.kept = pf.tiles;
   out.confidence = std::min(1.0, 2 * pf.coherence) * std::min(1.0, 4 * peak_x);
   if (pf.coherence < 0.05) throw InputError(none);
+  // The shortest basis of the fitted lattice (Gauss's reduction): the fit
+  // may settle on a longer, skewed pair spanning the same lattice.
+  for (int round = 0; round < 16; ++round) {
+    if (norm(e2) < norm(e1)) std::swap(e1, e2);
+    const double t = std::round((e1.x * e2.x + e1.y * e2.y) / (e1.x * e1.x + e1.y * e1.y));
+    if (t == 0) break;
+    e2 = e2 + (-t) * e1;
+  }
+  // Along the staggered lines: the shortest vector nearest the lines' axis.
+  if (hex) {
+    const Vec third = e1 + (-1.0) * e2, fourth = e1 + e2;
+    Vec best = e1;
+    for (const Vec v : {e1, e2, third, fourth}) {
+      if (norm(v) > 1.05 * norm(e1)) continue;
+      const double off = rows ? std::fabs(v.y) / norm(v) : std::fabs(v.x) / norm(v);
+      const double best_off =
+          rows ? std::fabs(best.y) / norm(best) : std::fabs(best.x) / norm(best);
+      if (off < best_off) best = v;
+    }
+    if (rows ? best.x < 0 : best.y < 0) best = -1.0 * best;
+    const Vec other = (std::fabs(best.x - e1.x) + std::fabs(best.y - e1.y) < 1e-9) ? e2 : e1;
+    e1 = best;
+    e2 = other;
+  } else {
+    // Rectangular: E1 along x, E2 along y.
+    if (std::fabs(e1.x) < std::fabs(e2.x)) std::swap(e1, e2);
+    if (e1.x < 0) e1 = -1.0 * e1;
+    if (e2.y < 0) e2 = -1.0 * e2;
+  }
   // Section 5: the camera.
   Lattice l;
   l.layout = hex ? GridLayout::Hexagonal : GridLayout::Rectangular;
