@@ -48,13 +48,17 @@ Table table_at(const std::string& md, const std::string& header_start, size_t fr
 // Every cell the README shows equals the report's cell under the same header.
 void check_readme_rows(const Table& readme, const Table& report) {
   REQUIRE_FALSE(readme.empty());
-  for (const auto& [who, columns] : readme) {
+  // No structured bindings: doctest's CAPTURE is a lambda, and clang 14 (the
+  // sanitizer builds) cannot capture them.
+  for (const auto& row : readme) {
+    const std::string& who = row.first;
     CAPTURE(who);
     REQUIRE(report.count(who));
-    for (const auto& [header, value] : columns) {
+    for (const auto& cell : row.second) {
+      const std::string& header = cell.first;
       CAPTURE(header);
       REQUIRE(report.at(who).count(header));
-      CHECK(report.at(who).at(header) == value);
+      CHECK(report.at(who).at(header) == cell.second);
     }
   }
 }
