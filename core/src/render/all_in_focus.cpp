@@ -246,9 +246,12 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, const DbLayo
             rs[v * C + ch] = lo + cx.t * (hi - lo);
           }
         }
-        const float* __restrict w = wx.data() + size_t(j) * S * C;
-        float* __restrict o = out + size_t(j * M + shift) * C;
-        for (int t = v0 * C; t < v1 * C; ++t) o[t] += wyu * w[t] * rs[t];
+        if (v1 <= v0) continue;
+        // From the first visible column v0: j * M + shift may be negative at the left edge.
+        const float* __restrict w = wx.data() + (size_t(j) * S + v0) * C;
+        const float* __restrict r = rs + size_t(v0) * C;
+        float* __restrict o = out + size_t(j * M + shift + v0) * C;
+        for (int t = 0; t < (v1 - v0) * C; ++t) o[t] += wyu * w[t] * r[t];
       }
     }
 }
