@@ -8,7 +8,7 @@ packages=(
   libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
   libdeflate-dev libjpeg62-turbo-dev libtiff-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core
-  libboost-math-dev
+  libboost-math-dev libnlopt-dev
   clang-14 libclang-rt-14-dev llvm-14  # fuzz targets (libFuzzer), scripts/sanitize.sh fuzz
 )
 missing=()

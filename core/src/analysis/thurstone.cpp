@@ -189,7 +189,7 @@ ScaleResult pw_scale(const ComparisonMatrix& input, const ScaleOptions& options)
   mo.gradient_tolerance = options.gradient_tolerance;
   std::vector<double> q0(n, 0.0);
   if (options.start.size() == static_cast<size_t>(n)) q0 = options.start;
-  MinimizeResult m = minimize_bfgs(f, q0, mo);
+  MinimizeResult m = minimize(f, q0, mo);
   r.jod = m.x;
   r.converged = m.converged;
   r.objective = m.value;

@@ -33,9 +33,7 @@ std::vector<double> thurstone_mle(const ComparisonMatrix& wins, double epsilon) 
       }
     return e;
   };
-  MinimizeOptions mo;
-  mo.gradient_tolerance = 1e-10;
-  std::vector<double> v = minimize_bfgs(f, std::vector<double>(n, 0.0), mo).x;
+  std::vector<double> v = minimize(f, std::vector<double>(n, 0.0)).x;
   // The likelihood only sees differences: fix each component's mean at 0.
   const std::vector<int> comp = comparison_components(wins);
   const int count = n ? *std::max_element(comp.begin(), comp.end()) + 1 : 0;

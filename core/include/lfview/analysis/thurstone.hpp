@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "lfview/analysis/optimize.hpp"
+
 namespace lf::analysis {
 
 // 1 JOD: a distance that 75% of observers see, sigma = 1 / Phi^-1(0.75).
@@ -37,8 +39,8 @@ enum class Prior { None, Gaussian };
 
 struct ScaleOptions {
   Prior prior = Prior::Gaussian;
-  double gradient_tolerance = 1e-9;  // of the minimiser (max |dE/dq|)
-  std::vector<double> start;         // initial scores; empty: all 0 (as pwcmp)
+  double gradient_tolerance = kLibraryGradientTolerance;  // of the minimiser (max |dE/dq|)
+  std::vector<double> start;                              // initial scores; empty: all 0 (as pwcmp)
 };
 
 struct ScaleResult {
