@@ -75,6 +75,8 @@ lf::Image take_shot(const ShotOptions& o) {
         return !viewer.busy();
       },
       settle);
+  // A file that did not load is an error, not a picture of the error screen.
+  if (const std::string error = viewer.load_error(); !error.empty()) throw lf::InputError(error);
   return image;
 }
 

@@ -96,6 +96,12 @@ bool Viewer::loading() const {
   return false;
 }
 
+std::string Viewer::load_error() const {
+  for (const LightFieldEntry& e : entries_)
+    if (e.state == LightFieldEntry::State::Failed) return e.error;
+  return {};
+}
+
 void Viewer::set_tab(Tab t) {
   tab_ = t;
   force_tab_ = true;

@@ -64,6 +64,8 @@ class Viewer {
   bool busy() const;
   // A light field is being loaded.
   bool loading() const;
+  // The error of the first light field that failed to load; empty if none.
+  std::string load_error() const;
   // Blocks up to `ms` for the background work to finish (headless waits
   // without drawing frames nobody sees).
   void wait_for_worker(int ms) { worker_->wait_idle_for(ms); }

@@ -1,11 +1,14 @@
 // Issue 16's "Bad input" list end to end: each is one line on stderr naming
 // what is wrong, exit status 2, checked before any work and leaving no file.
 #include <doctest/doctest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 
+#include "lfview/image/image_io.hpp"
 #include "lfview/study/vote_session.hpp"
 #include "support/run_command.hpp"
+#include "support/test_images.hpp"
 #include "support/vote_fixture.hpp"
 
 namespace fs = std::filesystem;
@@ -88,6 +91,29 @@ TEST_CASE("shot on a missing file fails instead of taking a picture of the error
   check_one_line_error({"shot", dir + "/missing.png", "--mi", "5", "-o", dir + "/shot.png"},
                        {"FILE '" + dir + "/missing.png': cannot open"});
   CHECK_FALSE(fs::exists(dir + "/shot.png"));
+}
+
+TEST_CASE("shot on a corrupt image, a non-image, a FIFO or a directory is one line and exit 2") {
+  const std::string dir = lftest::scratch_dir("bad_input_shot_files");
+  lf::save_png(dir + "/good.png", lftest::random_image(40, 30, 3, 8, 1));
+  const std::string png = lftest::read_text(dir + "/good.png");
+  lftest::write_text(dir + "/cut.png", png.substr(0, png.size() * 2 / 3));
+  lftest::write_text(dir + "/text.png", "not an image\n");
+  REQUIRE(mkfifo((dir + "/fifo.png").c_str(), 0600) == 0);
+  fs::create_directory(dir + "/folder.png");
+  const std::string out = dir + "/shot.png";
+  check_one_line_error({"shot", dir + "/cut.png", "--mi", "5", "-o", out},
+                       {"'" + dir + "/cut.png' is a truncated PNG"});
+  check_one_line_error({"shot", dir + "/text.png", "--mi", "5", "-o", out},
+                       {"'" + dir + "/text.png' is not an image"});
+  check_one_line_error({"shot", dir + "/fifo.png", "--mi", "5", "-o", out}, {"is a FIFO"});
+  check_one_line_error({"shot", dir + "/folder.png", "--mi", "5", "-o", out}, {"is a directory"});
+  // Opened by the script, too.
+  check_one_line_error({"shot", "--do", "open " + dir + "/cut.png 5", "-o", out},
+                       {"is a truncated PNG"});
+  CHECK_FALSE(fs::exists(out));
+  // The good file still gives its shot.
+  CHECK(lftest::run_lfview({"shot", dir + "/good.png", "--mi", "5", "-o", out}).exit_code == 0);
 }
 
 TEST_CASE("vote: the session is checked before the display") {
