@@ -139,9 +139,9 @@ Report run_bench(const Options& o) {
     const auto t_gen = Clock::now();
     const lf::synth::SynthResult synth = lf::synth::generate(se.scene);
     if (o.progress)
-      std::fprintf(stderr, "bench: scene %s (%s, %dx%d px) generated in %.0f ms\n", se.name.c_str(),
-                   group_name(se.scene).c_str(), synth.lf.image.width(), synth.lf.image.height(),
-                   elapsed_ms(t_gen));
+      std::fprintf(stderr, "lfview bench: scene %s (%s, %dx%d px) generated in %.0f ms\n",
+                   se.name.c_str(), group_name(se.scene).c_str(), synth.lf.image.width(),
+                   synth.lf.image.height(), elapsed_ms(t_gen));
     const std::vector<Case> cases = plan(se.scene, o.mode, o.algorithms);
 
     // The estimator, at every alpha a case needs (and the grid's alphas).
@@ -162,12 +162,13 @@ Report run_bench(const Options& o) {
         }
         const EstimateRun& e = rep.estimates.back();
         if (o.progress)
-          std::fprintf(stderr,
-                       "bench: %-10s est  %-22s %8.2f ms (+-%3.0f%%)  K exact %5.1f%% of textured  "
-                       "x%.0f vs ref"
-                       "  x%.1f vs floor\n",
-                       se.name.c_str(), e.params.c_str(), e.time_median_ms, e.spread_pct,
-                       100 * e.exact_textured, e.vs_reference, e.vs_floor);
+          std::fprintf(
+              stderr,
+              "lfview bench: %-10s est  %-22s %8.2f ms (+-%3.0f%%)  K exact %5.1f%% of textured  "
+              "x%.0f vs ref"
+              "  x%.1f vs floor\n",
+              se.name.c_str(), e.params.c_str(), e.time_median_ms, e.spread_pct,
+              100 * e.exact_textured, e.vs_reference, e.vs_floor);
         maps[setting.label()] = std::make_shared<const lf::DisparityMap>(std::move(map));
       }
 
@@ -244,11 +245,12 @@ Report run_bench(const Options& o) {
       run.floor_ms = memory_floor_ms(tr.read_bytes, tr.write_bytes);
       run.vs_floor = run.time_median_ms / std::max(run.floor_ms, 1e-6);
       if (o.progress)
-        std::fprintf(stderr,
-                     "bench: %-10s %-4s %-22s %8.2f ms (+-%3.0f%%)  %6.2f dB (%5.2f at M)  x%.0f "
-                     "vs ref  x%.1f vs floor\n",
-                     se.name.c_str(), algo.c_str(), c.params.c_str(), run.time_median_ms,
-                     run.spread_pct, run.psnr, run.psnr_common, run.vs_reference, run.vs_floor);
+        std::fprintf(
+            stderr,
+            "lfview bench: %-10s %-4s %-22s %8.2f ms (+-%3.0f%%)  %6.2f dB (%5.2f at M)  x%.0f "
+            "vs ref  x%.1f vs floor\n",
+            se.name.c_str(), algo.c_str(), c.params.c_str(), run.time_median_ms, run.spread_pct,
+            run.psnr, run.psnr_common, run.vs_reference, run.vs_floor);
       rep.runs.push_back(run);
     }
   }

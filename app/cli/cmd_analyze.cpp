@@ -9,6 +9,7 @@
 #include "analyze/session_map.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
+#include "cli/progress.hpp"
 #include "lfview/analysis/analysis.hpp"
 #include "lfview/analysis/votes.hpp"
 #include "lfview/study/session.hpp"
@@ -23,7 +24,7 @@ namespace {
 struct AnalyzeOptions {
   std::vector<std::string> votes;
   std::string session, output;
-  bool skip_bad_rows = false, no_charts = false;
+  bool skip_bad_rows = false, no_charts = false, quiet = false;
   int bootstrap = 1000;
   std::uint64_t seed = 1;
   double min_consistency = 0.5, outlier_dist = 1.5;
@@ -101,7 +102,13 @@ void run(const AnalyzeOptions& o) {
   ao.outlier_dist = o.outlier_dist;
   ao.screening.min_agreement = o.min_consistency;
   ao.screening.max_dist_l = o.outlier_dist;
+  Progress progress("analyze", o.quiet);
+  progress.stage("scaling " + std::to_string(votes.votes.size()) + " votes with " +
+                 std::to_string(o.bootstrap) + " bootstrap resamples");
+  ao.progress = progress.share();
   const la::Analysis analysis = la::analyze(data, ao);
+  progress.stage(std::string("writing the report") +
+                 (o.no_charts ? " and tables" : ", tables and charts") + " to " + o.output);
   report::ReportInput in;
   in.files = o.votes;
   in.session_file = o.session;
@@ -115,6 +122,7 @@ void run(const AnalyzeOptions& o) {
   lf::PublishGroup outputs;  // the report, its tables and charts appear together
   const report::ReportFiles files = report::write_report(in, o.output);
   outputs.publish();
+  progress.done();
   std::printf("wrote %s/report.md, %zu tables (CSV) and %zu charts (PNG)\n", o.output.c_str(),
               files.tables.size(), files.charts.size());
 }
@@ -173,6 +181,7 @@ void register_analyze(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-charts", o->no_charts,
                 "Write no PNG charts (they need gnuplot); default: write them.");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->callback([o] { run(*o); });
 }
 

@@ -31,7 +31,7 @@ void register_batch(CLI::App& app) {
   integer_in(
       cmd->add_option("--jobs", o->jobs, "Images rendered in parallel. Default 0: one per core."),
       0, 256);
-  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines.");
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->callback([o] {
     lf::require_input_file("PLAN", o->plan);
     lf::require_output_folder("-o", o->out_dir);
@@ -45,9 +45,8 @@ void register_batch(CLI::App& app) {
     options.jobs = o->jobs;
     if (!o->quiet)
       options.progress = [](const lf::BatchProgress& p) {
-        std::printf("[%d/%d] %.1f s elapsed, about %.0f s left: %s\n", p.done, p.total, p.elapsed_s,
-                    p.remaining_s, p.last_image.c_str());
-        std::fflush(stdout);
+        std::fprintf(stderr, "lfview batch: [%d/%d] %.1f s elapsed, about %.0f s left: %s\n",
+                     p.done, p.total, p.elapsed_s, p.remaining_s, p.last_image.c_str());
       };
     const lf::BatchReport r = lf::run_batch(plan, options);
     if (!r.warning.empty()) std::fprintf(stderr, "lfview batch: warning: %s\n", r.warning.c_str());

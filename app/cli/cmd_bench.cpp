@@ -15,7 +15,7 @@ namespace lfapp {
 namespace {
 
 struct BenchCli {
-  bool quick = false, stress = false, no_chart = false, quiet = false;
+  bool quick = false, stress = false, no_charts = false, quiet = false;
   std::vector<std::string> presets, scenes;
   std::string algos, mi, grid, out = "bench-out";
   int repeats = 0;
@@ -42,7 +42,7 @@ bench::Options resolve(const BenchCli& c) {
   o.repeats = c.repeats > 0 ? c.repeats : c.quick ? 3 : 5;
   o.algorithms = parse_algorithms(c.algos);
   o.out_dir = c.out;
-  o.chart = !c.no_chart;
+  o.chart = !c.no_charts;
   o.progress = !c.quiet;
   if (c.ref_crop.size() == 2) {
     if (c.ref_crop[0] < 1 || c.ref_crop[1] < 1)
@@ -121,15 +121,15 @@ void register_bench(CLI::App& app) {
                   "Rows,cols of micro images the reference implementation runs on. Default 4,6.")
       ->delimiter(',')
       ->expected(2);
-  cmd->add_option("--out", c->out,
+  cmd->add_option("-o,--output,--out", c->out,
                   "Folder for bench.csv, bench.md and the charts (stress.csv, stress.md). Default "
                   "bench-out.")
       ->capture_default_str();
-  cmd->add_flag("--no-chart", c->no_chart,
+  cmd->add_flag("--no-charts,--no-chart", c->no_charts,
                 "Do not draw the charts (no gnuplot needed). Default: draw them.");
-  cmd->add_flag("--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
+  cmd->add_flag("-q,--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
   cmd->callback([c] {
-    lf::require_output_folder("--out", c->out);
+    lf::require_output_folder("-o", c->out);
     const bench::Options o = resolve(*c);
     if (o.mode == bench::Mode::Stress) {
       std::string md;
@@ -143,8 +143,9 @@ void register_bench(CLI::App& app) {
     }
     const bench::Report rep = bench::run_bench(o);
     std::fputs(bench::write_report(rep, o).c_str(), stdout);
-    std::fprintf(stderr, "bench: wrote %s/bench.csv, bench.md%s in %.1f s\n", o.out_dir.c_str(),
-                 o.chart ? " and charts" : "", rep.total_seconds);
+    if (o.progress)
+      std::fprintf(stderr, "lfview bench: wrote %s/bench.csv, bench.md%s in %.1f s\n",
+                   o.out_dir.c_str(), o.chart ? " and charts" : "", rep.total_seconds);
   });
 }
 

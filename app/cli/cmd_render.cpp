@@ -8,6 +8,7 @@
 #include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "cli/number_options.hpp"
+#include "cli/progress.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
@@ -24,7 +25,7 @@ struct RenderOptions {
   int patch = 0, window = 0;
   double sigma = lf::kDefaultSigma, sigma_x = 0, sigma_y = 0;
   int bits = 0;
-  bool reference = false;
+  bool reference = false, quiet = false;
   // DM / DB
   int block = 0, max_disparity = -1;
   double alpha = lf::kDefaultAlpha, wsp = lf::kDefaultWsp;
@@ -92,12 +93,15 @@ void register_render(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, std::string("Output image; ") + kImageOutputHelp + ".")
       ->required();
   add_png_level_option(cmd, o->png_level);
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->callback([o, cmd, sx, sy] {
     lf::check_output_name(o->output);
     lf::RenderSettings s;
     s.algorithm = lf::parse_algorithm(o->algo);
     if (o->output != "-") lf::require_output_file("-o", o->output);
     if (!o->kmap.empty()) lf::require_input_file("--kmap", o->kmap);
+    Progress progress("render", o->quiet);
+    progress.stage(o->lf.file == "demo" ? "making the demo light field" : "reading " + o->lf.file);
     const lf::LightField lf = open_light_field(o->lf);
     s.view = view_params(o->lf);
     s.patch = o->patch;
@@ -125,13 +129,20 @@ void register_render(CLI::App& app) {
                              " (rows x cols) but the grid has " + std::to_string(lf.grid.rows()) +
                              "x" + std::to_string(lf.grid.cols()) + " micro images");
     }
+    progress.stage("rendering " + o->algo + " from " + std::to_string(lf.grid.rows()) + "x" +
+                   std::to_string(lf.grid.cols()) + " micro images" +
+                   (all_in_focus && !s.disparity ? " (estimating the disparity first)" : ""));
+    lf::EstimateHooks hooks;
+    hooks.progress = progress.share();
     const auto t0 = std::chrono::steady_clock::now();
-    const lf::ImageF out =
-        lf::render(lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast);
+    const lf::ImageF out = lf::render(
+        lf, s, o->reference ? lf::Implementation::Reference : lf::Implementation::Fast, hooks);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const int bits = o->bits ? o->bits : lf.image.bits();
+    progress.stage("writing " + (o->output == "-" ? "the image to standard output" : o->output));
     lf::save_image(o->output, lf::quantize(out, bits), lf::SaveOptions{o->png_level});
+    progress.done();
     std::fprintf(lfapp::status_stream(o->output),
                  "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(),
                  o->algo.c_str(), out.width, out.height, out.channels, bits, ms);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 #include "lfview/analysis/adaptive.hpp"
 #include "lfview/analysis/simulate.hpp"
 #include "lfview/image/image_io.hpp"
@@ -26,6 +27,7 @@ struct SimulateOptions {
   int careful = 18, random = 1, constant = 1;
   int trials = 112, seeds = 8;
   std::uint64_t seed = 1;
+  bool quiet = false;
 };
 
 std::vector<double> parse_truth(const std::string& text) {
@@ -82,20 +84,34 @@ void compare_designs(const SimulateOptions& o) {
   const std::vector<double> truth = parse_truth(o.truth);
   if (o.trials < 1 || o.trials > 100000) throw lf::InputError("--trials must be in 1..100000");
   if (o.seeds < 1 || o.seeds > 1000) throw lf::InputError("--seeds must be in 1..1000");
-  std::printf("| design | mean JOD RMSE | min | max | vs adaptive |\n|---|---:|---:|---:|---:|\n");
+  Progress progress("simulate", o.quiet);
+  progress.stage("3 designs x " + std::to_string(o.seeds) + " seeds of " +
+                 std::to_string(o.trials) + " trials");
+  const auto share = progress.share();
+  std::vector<std::string> rows;
   std::vector<double> means;
-  for (la::DesignKind kind :
-       {la::DesignKind::Adaptive, la::DesignKind::Random, la::DesignKind::Full}) {
+  const la::DesignKind kinds[] = {la::DesignKind::Adaptive, la::DesignKind::Random,
+                                  la::DesignKind::Full};
+  for (int d = 0; d < 3; ++d) {
+    const la::DesignKind kind = kinds[d];
     double sum = 0, lo = 1e300, hi = 0;
     for (int s = 1; s <= o.seeds; ++s) {
+      if (share) share(double(d * o.seeds + s - 1) / (3.0 * o.seeds));
       const double r =
           la::simulated_design_rmse(kind, truth, o.trials, o.seed + std::uint64_t(s) - 1);
       sum += r, lo = std::min(lo, r), hi = std::max(hi, r);
     }
     means.push_back(sum / o.seeds);
-    std::printf("| %s | %.3f | %.3f | %.3f | %+.0f %% |\n", la::design_name(kind).c_str(),
-                means.back(), lo, hi, 100 * (means.back() / means.front() - 1));
+    char row[200];
+    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %+.0f %% |\n",
+                  la::design_name(kind).c_str(), means.back(), lo, hi,
+                  100 * (means.back() / means.front() - 1));
+    rows.push_back(row);
   }
+  progress.done();
+  // The table after the progress, so that the two do not interleave on a terminal.
+  std::printf("| design | mean JOD RMSE | min | max | vs adaptive |\n|---|---:|---:|---:|---:|\n");
+  for (const std::string& row : rows) std::fputs(row.c_str(), stdout);
   // The time of one choice with every trial's votes in (the interstitial is 500 ms).
   la::ComparisonMatrix w(static_cast<int>(truth.size()));
   std::vector<la::PairCandidate> pairs;
@@ -138,6 +154,7 @@ void register_simulate(CLI::App& app) {
   designs->add_option("--trials", o->trials,
                       "Trials per design and seed; default 112 (two rounds of 8 conditions).");
   designs->add_option("--seeds", o->seeds, "Seeds averaged; default 8.");
+  designs->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   for (CLI::App* sub : {votes, designs}) {
     sub->add_option("--truth", o->truth,
                     "True JOD of each condition, comma-separated; default " + o->truth + ".");

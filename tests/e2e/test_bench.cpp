@@ -33,10 +33,11 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 
 TEST_CASE("bench: a tiny run fills every CSV column and writes the table and chart") {
   const std::string dir = lftest::scratch_dir("bench-tiny");
-  auto r = lftest::run_lfview({"bench", "--preset", "plane", "--preset", "two-planes", "--mi", "15",
-                               "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2", "--quiet",
-                               "--out", dir});
+  auto r =
+      lftest::run_lfview({"bench", "--preset", "plane", "--preset", "two-planes", "--mi", "15",
+                          "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2", "-q", "-o", dir});
   REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());  // -q
   const auto rows = read_csv(dir + "/bench.csv");
   REQUIRE(rows.size() > 5);
   const size_t columns = rows[0].size();

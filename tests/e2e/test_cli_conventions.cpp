@@ -83,4 +83,43 @@ TEST_CASE("long commands report progress on stderr, and -q silences it") {
   CHECK(r.err.find("lfview depth: estimating 24x32 micro images\n") != std::string::npos);
   r = lftest::run_lfview({"depth", "demo", "--quiet", "-o", dir + "/k.csv"});
   CHECK(r.err.empty());
+  r = lftest::run_lfview({"render", "demo", "--algo", "db", "-o", dir + "/db.png"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("lfview render: rendering db from 24x32 micro images (estimating the disparity "
+                   "first)\n") != std::string::npos);
+  CHECK(r.err.find("lfview render: writing " + dir + "/db.png\n") != std::string::npos);
+  CHECK(r.err.find("lfview render: done in ") != std::string::npos);
+  r = lftest::run_lfview({"render", "demo", "-q", "--algo", "db", "-o", dir + "/db.png"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  const std::string votes = std::string(LFVIEW_SOURCE_DIR) + "/examples/analysis/votes.csv";
+  r = lftest::run_lfview(
+      {"analyze", votes, "-o", dir + "/report", "--no-charts", "--bootstrap", "500"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("lfview analyze: scaling 528 votes with 500 bootstrap resamples\n") !=
+        std::string::npos);
+  CHECK(r.err.find("lfview analyze: done in ") != std::string::npos);
+  r = lftest::run_lfview(
+      {"analyze", votes, "-q", "-o", dir + "/report", "--no-charts", "--bootstrap", "500"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  r = lftest::run_lfview({"simulate", "designs", "--seeds", "1"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("lfview simulate: 3 designs x 1 seeds of 112 trials\n") != std::string::npos);
+  CHECK(r.out.rfind("| design |", 0) == 0);
+  r = lftest::run_lfview({"simulate", "designs", "--seeds", "1", "-q"});
+  CHECK(r.err.empty());
+}
+
+TEST_CASE("batch reports each image on stderr, -q silences it, stdout keeps the summary") {
+  const std::string dir = lftest::scratch_dir("cli_progress_batch");
+  const std::string plan = std::string(LFVIEW_SOURCE_DIR) + "/examples/tiny-plan.json";
+  auto r = lftest::run_lfview({"batch", plan, "-o", dir + "/a"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("lfview batch: [1/") != std::string::npos);
+  CHECK(r.out.find("[1/") == std::string::npos);
+  CHECK(r.out.find(" images: ") != std::string::npos);
+  r = lftest::run_lfview({"batch", plan, "-q", "-o", dir + "/b"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());
 }

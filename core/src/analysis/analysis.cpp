@@ -129,12 +129,15 @@ Analysis analyze(const Dataset& d, const AnalysisOptions& opt) {
     throw InputError("--bootstrap must be at least 1 (got " + std::to_string(opt.bootstrap) + ")");
   Analysis a;
   a.options = opt;
+  a.options.progress = nullptr;  // the caller's, not part of the result
   for (size_t t = 0; t < d.tests.size(); ++t) {
     a.tests.push_back(test_tables(d, static_cast<int>(t)));
     for (Unit& u : analysis_units(d, static_cast<int>(t))) a.units.push_back(std::move(u));
   }
   std::vector<OutlierGroup> groups;
   for (size_t k = 0; k < a.units.size(); ++k) {
+    // The outlier analysis after the loop costs about one more unit.
+    if (opt.progress) opt.progress(double(k) / double(a.units.size() + 1));
     const Unit& u = a.units[k];
     a.scheffe.push_back(scheffe_for(d, u, static_cast<int>(k)));
     if (u.conditions.size() < 2) continue;

@@ -40,12 +40,14 @@ DisparityParams disparity_params(const RenderSettings& s) {
 }
 
 std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const RenderSettings& s,
-                                                  Implementation impl) {
+                                                  Implementation impl, const EstimateHooks& hooks) {
   if (s.disparity) return s.disparity;
-  return shared_disparity_cache().get(lf, disparity_params(s), impl == Implementation::Reference);
+  return shared_disparity_cache().get(lf, disparity_params(s), impl == Implementation::Reference,
+                                      hooks);
 }
 
-ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl) {
+ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl,
+              const EstimateHooks& hooks) {
   const bool ref = impl == Implementation::Reference;
   const int patch = s.patch > 0 ? s.patch : default_patch(lf.grid);
   switch (s.algorithm) {
@@ -63,13 +65,13 @@ ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl
     }
     case Algorithm::DM: {
       DmParams p{s.view};
-      const auto k = disparity_for(lf, s, impl);
+      const auto k = disparity_for(lf, s, impl, hooks);
       return ref ? reference::render_dm(lf, *k, p) : render_dm(lf, *k, p);
     }
     case Algorithm::DB: {
       DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
       validate(p);  // a bad WSP or sigma fails before estimating
-      const auto k = disparity_for(lf, s, impl);
+      const auto k = disparity_for(lf, s, impl, hooks);
       return ref ? reference::render_db(lf, *k, p) : render_db(lf, *k, p);
     }
   }

@@ -4,6 +4,7 @@
 // (Ura) and Thurstone Case V scales in JOD with bootstrap CIs, plus observer
 // screening (XY/YX consistency, pwcmp's leave-one-out outlier analysis).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ struct AnalysisOptions {
   double min_consistency = 0.5;  // flag participants below this XY/YX consistency
   double outlier_dist = 1.5;     // flag participants with dist_L above this
   ScreeningThresholds screening;
+  // Called with the share of the scaling done (0..1) before each unit; may be empty.
+  std::function<void(double)> progress;
 };
 
 // A set of conditions scaled together: the images of one content (or one

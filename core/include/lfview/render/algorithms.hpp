@@ -44,16 +44,19 @@ DisparityParams disparity_params(const RenderSettings& settings);
 
 // The map DM/DB with these settings render from: the given one, or the
 // cached estimate (estimated now if needed).
+// `hooks` (fast path) report the estimation's progress.
 std::shared_ptr<const DisparityMap> disparity_for(
     const LightField& lf, const RenderSettings& settings,
-    Implementation implementation = Implementation::Fast);
+    Implementation implementation = Implementation::Fast, const EstimateHooks& hooks = {});
 
 // Default patch size when none is given: the largest odd size <= min(w, h)/5
 // (13 for the thesis's 74-pixel MIs, 7 for the demo's 37).
 int default_patch(const LensletGrid& grid);
 
-// Renders with the fast or the reference implementation.
+// Renders with the fast or the reference implementation; `hooks` reach a
+// DM/DB estimation (fast path), e.g. for progress.
 ImageF render(const LightField& lf, const RenderSettings& settings,
-              Implementation implementation = Implementation::Fast);
+              Implementation implementation = Implementation::Fast,
+              const EstimateHooks& hooks = {});
 
 }  // namespace lf
