@@ -239,3 +239,27 @@ TEST_CASE("cli analyze: --exclude leaves participants out and the report says wh
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("--exclude P99: no participant") != std::string::npos);
 }
+
+TEST_CASE("cli analyze: a report that fails while being written leaves the earlier one whole") {
+  namespace fs = std::filesystem;
+  const std::string dir = lftest::scratch_dir("analyze-set") + "/report";
+  auto r = lftest::run_lfview(
+      {"analyze", kExample + "votes.csv", "-o", dir, "--no-charts", "--bootstrap", "500", "-q"});
+  REQUIRE(r.exit_code == 0);
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) before[e.path().string()] = slurp(e.path().string());
+  // report.md is written last: a folder in its place fails the run after
+  // every table of the new (other seed's) report was written.
+  fs::remove(dir + "/report.md");
+  fs::create_directory(dir + "/report.md");
+  r = lftest::run_lfview({"analyze", kExample + "votes.csv", "-o", dir, "--no-charts",
+                          "--bootstrap", "500", "--seed", "9", "-q"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("report.md") != std::string::npos);
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) after[e.path().string()] = slurp(e.path().string());
+  before.erase(dir + "/report.md");
+  CHECK(after == before);  // no table of the failed run, no temporary
+}

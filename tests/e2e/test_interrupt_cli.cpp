@@ -1,6 +1,6 @@
-// Interrupted, lfview leaves nothing partial: `lfview synth` killed by SIGTERM
-// or SIGINT while it writes leaves neither a temporary nor part of its set of
-// five files (the set is complete or absent).
+// Interrupted, lfview leaves nothing partial: `lfview synth` or `lfview batch`
+// killed by SIGTERM or SIGINT while it writes leaves neither a temporary nor
+// part of its set of files (the set is complete or absent).
 #include <doctest/doctest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "support/run_command.hpp"
 #include "support/spawn.hpp"
 
 namespace fs = std::filesystem;
@@ -51,6 +52,53 @@ TEST_CASE("interrupted: synth stopped while writing leaves no temporary and no p
       MESSAGE("the signal arrived after synth had finished");
       CHECK(left == std::vector<std::string>{"big-gt.png", "big-k.csv", "big-textured.csv",
                                              "big.json", "big.png"});
+    }
+  }
+}
+
+namespace {
+
+// Staged images of a running batch: files in images/.staging.tmp-*/.
+bool has_staged_image(const std::string& images) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(images, ec))
+    if (e.path().filename().string().rfind(".staging.tmp-", 0) == 0)
+      for (const auto& f : fs::directory_iterator(e.path(), ec))
+        if (f.path().extension() == ".png") return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("interrupted: batch stopped with images staged publishes none of them") {
+  for (int sig : {SIGTERM, SIGINT}) {
+    INFO("signal " << sig);
+    const std::string dir = lftest::scratch_dir("interrupt-batch-" + std::to_string(sig));
+    // Twelve images of a demo at the thesis's grid, one at a time: seconds.
+    std::string images;
+    for (int ps = 3; ps <= 25; ps += 2)
+      images += std::string(images.empty() ? "" : ", ") +
+                "{ \"content\": \"demo\", \"algorithm\": \"ssp\", \"ps\": " + std::to_string(ps) +
+                " }";
+    lftest::write_text(dir + "/plan.json",
+                       R"({ "lfview_plan": 1, "name": "big", "seed": 1, "image_height": 200,
+                            "contents": { "demo": { "demo": { "mi": 37, "rows": 72, "cols": 96 } } },
+                            "tests": [ { "id": "t", "rule": "combinations", "images": [ )" +
+                           images + R"( ] } ], "versions": 1 })");
+    const std::string out = dir + "/out";
+    const lftest::Spawned s =
+        lftest::spawn_lfview({"batch", dir + "/plan.json", "-o", out, "--jobs", "1", "-q"});
+    // The event: a finished image is staged, so the run is half way.
+    REQUIRE(lftest::wait_until(s, [&] { return has_staged_image(out + "/images"); }));
+    const int status = lftest::kill_and_reap(s, sig);
+    if (WIFSIGNALED(status)) {
+      CHECK(WTERMSIG(status) == sig);
+      CHECK(names_in(out) == std::vector<std::string>{"images"});
+      CHECK(names_in(out + "/images").empty());  // no staged image, no temporary
+    } else {
+      MESSAGE("the signal arrived after batch had finished");
+      CHECK(names_in(out + "/images").size() == 12);
+      CHECK(fs::exists(out + "/session.json"));
     }
   }
 }

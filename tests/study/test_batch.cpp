@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "lfview/analysis/design.hpp"
 #include "lfview/image/image_io.hpp"
@@ -12,6 +13,7 @@
 #include "lfview/study/session.hpp"
 #include "lfview/util/error.hpp"
 #include "support/run_command.hpp"
+#include "support/test_images.hpp"
 
 using nlohmann::json;
 
@@ -320,4 +322,61 @@ TEST_CASE(
   } catch (const lf::InputError& e) {
     CHECK(std::string(e.what()).find(".method: must be \"thesis\"") != std::string::npos);
   }
+}
+
+namespace {
+
+// Every file under `dir` (recursively, hidden ones too) with its bytes.
+std::map<std::string, std::string> files_under(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    out[std::filesystem::relative(e.path(), dir).string()] =
+        e.is_regular_file() ? lftest::read_text(e.path().string()) : "(folder)";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("batch: a run that fails while rendering leaves the earlier set exactly as it was") {
+  const std::string dir = lftest::scratch_dir("batch_failed_run");
+  lf::save_png(dir + "/lf.png", lftest::random_image(75, 60, 3, 8, 4));
+  json p = json::parse(R"({
+    "lfview_plan": 1, "name": "file", "seed": 1, "image_height": 40,
+    "contents": { "lf": { "file": "lf.png", "mi": 15 },
+                  "demo": { "demo": { "mi": 15, "rows": 4, "cols": 5 } } },
+    "tests": [ { "id": "t", "rule": "combinations",
+                 "images": [ { "content": "demo", "algorithm": "sspb", "ps": 3 },
+                             { "content": "demo", "algorithm": "sspb", "ps": 5 },
+                             { "content": "lf", "algorithm": "sspb", "ps": 3 },
+                             { "content": "lf", "algorithm": "sspb", "ps": 5 } ] } ],
+    "versions": 1 })");
+  std::ofstream(dir + "/plan.json") << p.dump(2);
+  auto r = lftest::run_lfview({"batch", dir + "/plan.json", "-o", dir + "/out", "-q"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto before = files_under(dir + "/out");
+  CHECK(before.count("session.json"));
+  CHECK(before.count("manifest.json"));
+  CHECK(before.count("images/demo-sspb-ps3-ws3.png"));
+  // New demo images are rendered (and staged), then the light field file,
+  // cut short, fails to decode: nothing of the new set may appear.
+  p["tests"][0]["images"][0]["ps"] = 7;
+  p["tests"][0]["images"][1]["ps"] = 9;
+  p["tests"][0]["images"][3]["ps"] = 7;
+  std::ofstream(dir + "/plan.json") << p.dump(2);
+  const std::string png = lftest::read_text(dir + "/lf.png");
+  lftest::write_text(dir + "/lf.png", png.substr(0, png.size() / 2));
+  r = lftest::run_lfview({"batch", dir + "/plan.json", "-o", dir + "/out", "--jobs", "1"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("batch stopped: ") != std::string::npos);
+  CHECK(files_under(dir + "/out") == before);  // no staged image, no temporary, old set whole
+  // Fixed, the run publishes the whole new set and removes the images it replaced.
+  lf::save_png(dir + "/lf.png", lftest::random_image(75, 60, 3, 8, 4));
+  r = lftest::run_lfview({"batch", dir + "/plan.json", "-o", dir + "/out", "-q"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("4 images: 3 rendered, 1 unchanged kept, 3 stale removed") != std::string::npos);
+  const auto after = files_under(dir + "/out");
+  CHECK(after.count("images/demo-sspb-ps7-ws9.png"));
+  CHECK_FALSE(after.count("images/demo-sspb-ps3-ws3.png"));
+  CHECK(after.size() == 2 + 1 + 4);  // manifest, session, images/ and its 4 images
 }

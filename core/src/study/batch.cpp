@@ -14,6 +14,7 @@
 #include "lfview/image/resize.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
+#include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/json_reader.hpp"
 
@@ -144,19 +145,10 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
       todo.push_back(&im);
     }
   }
-  // Images of an earlier plan that this one no longer has.
-  for (const auto& [id, key] : previous) {
-    bool used = false;
-    for (const PlanImage& im : plan.images) used = used || im.id == id;
-    if (!used && remove_stale_image(out, id)) ++report.removed;
-  }
-  std::mutex mutex;  // guards finished, the manifest file and progress
-  auto save_manifest = [&] {
-    save_text_atomically((out / "manifest.json").string(),
-                         manifest_json(plan, finished).dump(2) + "\n");
-  };
-  save_manifest();
-
+  // New images are rendered into a staging folder and published with the
+  // manifest and session at the end, so that the folder always holds one
+  // complete set: the earlier one until the new one is whole.
+  StagingFolder staging((out / "images").string());
   // Contents are loaded once, by the first image that needs them, and dropped
   // when their last image is done.
   std::map<std::string, int> pending;
@@ -169,6 +161,7 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
   if (options.jobs > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   options.jobs);
+  std::mutex mutex;  // guards finished, loaded, pending and progress
   int done = 0;
   std::string first_error;
   tbb::parallel_for_each(todo.begin(), todo.end(), [&](const PlanImage* im) {
@@ -185,10 +178,9 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
       }
       const ImageF rendered = render(*lf, im->settings);
       const ImageF shown = resize_to_height(rendered, plan.image_height);
-      save_png((out / image_path(*im)).string(), quantize(shown, 8));
+      save_png(staging.path(im->id + ".png"), quantize(shown, 8));
       std::lock_guard<std::mutex> lock(mutex);
       finished[im->id] = im->key;
-      save_manifest();  // after every image: a stopped run keeps what it finished
       ++done;
       ++report.rendered;
       if (--pending[im->content] == 0) loaded.erase(im->content);
@@ -207,8 +199,27 @@ BatchReport run_batch(const Plan& plan, const BatchOptions& options) {
       if (first_error.empty()) first_error = im->id + ": " + e.what();
     }
   });
-  if (!first_error.empty()) throw InputError("batch stopped: " + first_error);
-  save_text_atomically((out / "session.json").string(), session_json(plan).dump(2) + "\n");
+  if (!first_error.empty()) throw InputError("batch stopped: " + first_error);  // nothing published
+  {
+    PublishGroup files;
+    save_text_atomically((out / "manifest.json").string(),
+                         manifest_json(plan, finished).dump(2) + "\n");
+    save_text_atomically((out / "session.json").string(), session_json(plan).dump(2) + "\n");
+    // Without a session the folder is no test at all until the set is whole
+    // (also if the process is killed between the renames below).
+    fs::remove(out / "session.json", ec);
+    std::vector<std::string> names;
+    for (const PlanImage* im : todo) names.push_back(im->id + ".png");
+    staging.publish(names);
+    // Images of an earlier plan that this one no longer has (until the new
+    // manifest is in, the old one still lists them for a later run).
+    for (const auto& [id, key] : previous) {
+      bool used = false;
+      for (const PlanImage& im : plan.images) used = used || im.id == id;
+      if (!used && remove_stale_image(out, id)) ++report.removed;
+    }
+    files.publish();  // the manifest, then the session
+  }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -1,5 +1,6 @@
 #include "lfview/util/atomic_file.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <limits.h>
 #include <pthread.h>
@@ -31,10 +32,37 @@ constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct Slot {
   std::atomic<int> state{kFree};
   bool directory = false;  // removed after the files (rmdir)
+  bool purge = false;      // a directory whose files are removed first (StagingFolder)
   char path[PATH_MAX];
 };
 Slot g_slots[kSlots];
 static_assert(std::atomic<int>::is_always_lock_free);
+
+// Unlinks every entry of a flat folder with system calls only (no opendir:
+// it allocates). Entries removed while reading may shift the listing, so the
+// folder is read again until nothing is left to remove.
+void purge_directory(const char* path) {
+  const int fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  alignas(dirent64) char buffer[4096];
+  for (int pass = 0; pass < 1000; ++pass) {
+    bool removed = false;
+    lseek(fd, 0, SEEK_SET);
+    for (;;) {
+      const ssize_t n = getdents64(fd, buffer, sizeof buffer);
+      if (n <= 0) break;
+      for (ssize_t at = 0; at < n;) {
+        const auto* d = reinterpret_cast<const dirent64*>(buffer + at);
+        at += d->d_reclen;
+        const char* name = d->d_name;
+        if (name[0] == '.' && (name[1] == 0 || (name[1] == '.' && name[2] == 0))) continue;
+        removed |= unlinkat(fd, name, 0) == 0;
+      }
+    }
+    if (!removed) break;
+  }
+  close(fd);
+}
 
 void on_interrupt(int sig) {
   for (bool directories : {false, true})
@@ -45,9 +73,10 @@ void on_interrupt(int sig) {
       }
       if (slot.state.load(std::memory_order_acquire) != kLive || slot.directory != directories)
         continue;
-      if (directories)
+      if (directories) {
+        if (slot.purge) purge_directory(slot.path);
         rmdir(slot.path);
-      else
+      } else
         unlink(slot.path);
     }
   struct sigaction dfl {};
@@ -78,7 +107,8 @@ class SignalsHeld {
 // (the temporary is then made all the same, only not removed by a signal);
 // `name` becomes the temporary's name, `ok` whether make succeeded.
 template <class Make>
-int make_registered(std::string& name, bool directory, Make make, bool& ok, int& err) {
+int make_registered(std::string& name, bool directory, Make make, bool& ok, int& err,
+                    bool purge = false) {
   const SignalsHeld held;
   int slot = -1;
   for (int i = 0; i < kSlots && slot < 0 && name.size() < PATH_MAX; ++i) {
@@ -91,6 +121,7 @@ int make_registered(std::string& name, bool directory, Make make, bool& ok, int&
   if (slot >= 0) {
     std::memcpy(buffer, local.data(), local.size());
     g_slots[slot].directory = directory;
+    g_slots[slot].purge = purge;
   }
   ok = make(buffer);
   err = errno;
@@ -275,6 +306,49 @@ void PrivateTempDir::publish() {
     return;
   }
   if (std::rename(file_.c_str(), target_.c_str()) != 0) fail(target_, errno);
+}
+
+StagingFolder::StagingFolder(const std::string& target_dir) : target_dir_(target_dir) {
+  dir_ = (std::filesystem::path(target_dir) / ".staging.tmp-XXXXXX").string();
+  bool made = false;
+  int err = 0;
+  slot_ = make_registered(
+      dir_, true, [](char* name) { return mkdtemp(name) != nullptr; }, made, err, true);
+  if (!made) fail(target_dir, err);
+  if (slot_ < 0) {  // a signal could not remove it: refuse rather than leave a set behind
+    std::error_code ec;
+    std::filesystem::remove(dir_, ec);
+    throw InputError("cannot stage files in '" + target_dir + "': too many temporaries open");
+  }
+}
+
+StagingFolder::~StagingFolder() {
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+  release(slot_);
+}
+
+std::string StagingFolder::path(const std::string& name) const {
+  return dir_ + "/" + name;
+}
+
+void StagingFolder::publish(const std::vector<std::string>& names) {
+  {
+    const SignalsHeld held;
+    // Another thread's handler waits until the renames are done.
+    g_slots[slot_].state.store(kPublishing, std::memory_order_release);
+    std::string failed;
+    int err = 0;
+    for (const std::string& name : names) {
+      const std::string target = target_dir_ + "/" + name;
+      if (std::rename(path(name).c_str(), target.c_str()) != 0) {
+        failed = target, err = errno;
+        break;
+      }
+    }
+    g_slots[slot_].state.store(kLive, std::memory_order_release);
+    if (!failed.empty()) fail(failed, err);
+  }
 }
 
 }  // namespace lf

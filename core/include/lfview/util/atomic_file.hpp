@@ -89,4 +89,27 @@ class PrivateTempDir {
   int dir_slot_ = -1, file_slot_ = -1;  // in the registry of live temporaries
 };
 
+// A private folder (mkdtemp, mode 0700) inside `target_dir` for many files
+// written in parallel (batch's images) and published together: each file is
+// written to path(NAME) (with AtomicFile, so none is ever partial there
+// either), then publish() renames them into target_dir with the interrupting
+// signals held off. Interrupted before, the signal handler removes the folder
+// with everything in it; destroyed, it removes what is left.
+class StagingFolder {
+ public:
+  explicit StagingFolder(const std::string& target_dir);
+  ~StagingFolder();
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+
+  std::string path(const std::string& name) const;
+  // Renames path(N) to target_dir/N for every N; throws lf::InputError
+  // naming the first target that failed.
+  void publish(const std::vector<std::string>& names);
+
+ private:
+  std::string target_dir_, dir_;
+  int slot_ = -1;  // in the registry of live temporaries
+};
+
 }  // namespace lf
