@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>
 
 #include "cli/command_names.hpp"
 #include "cli/commands.hpp"
+#include "cli/help_formatter.hpp"
 #include "gl/glfw_window.hpp"
 #include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
@@ -18,6 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "lfview: render, inspect, benchmark and subjectively test focused-plenoptic light fields.\n"
       "Give FILE as 'demo' to use the embedded demo light field."};
+  app.formatter(std::make_shared<lfapp::HelpFormatter>());  // before the commands: they inherit it
   app.set_help_all_flag("--help-all", "Print the help of every command.");
   app.set_version_flag("--version", "lfview " LFVIEW_VERSION, "Print the version and exit.");
   app.require_subcommand(0, 1);

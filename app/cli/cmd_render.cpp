@@ -100,8 +100,6 @@ void register_render(CLI::App& app) {
     s.algorithm = lf::parse_algorithm(o->algo);
     if (o->output != "-") lf::require_output_file("-o", o->output);
     if (!o->kmap.empty()) lf::require_input_file("--kmap", o->kmap);
-    Progress progress("render", o->quiet);
-    progress.stage(o->lf.file == "demo" ? "making the demo light field" : "reading " + o->lf.file);
     const lf::LightField lf = open_light_field(o->lf);
     s.view = view_params(o->lf);
     s.patch = o->patch;
@@ -129,6 +127,8 @@ void register_render(CLI::App& app) {
                              " (rows x cols) but the grid has " + std::to_string(lf.grid.rows()) +
                              "x" + std::to_string(lf.grid.cols()) + " micro images");
     }
+    lf::validate_settings(lf.grid, s);  // bad input is one line, before any progress line
+    Progress progress("render", o->quiet);
     progress.stage("rendering " + o->algo + " from " + std::to_string(lf.grid.rows()) + "x" +
                    std::to_string(lf.grid.cols()) + " micro images" +
                    (all_in_focus && !s.disparity ? " (estimating the disparity first)" : ""));

@@ -61,6 +61,8 @@ void parse_pitch(const std::string& text, double& px, double& py) {
 lf::LightField open_light_field(const LightFieldOptions& o) {
   lf::LightField lf;
   lf::GridSpec spec;
+  double pitch_x = 0, pitch_y = 0;
+  if (!o.mi.empty()) parse_pitch(o.mi, pitch_x, pitch_y);  // before a long decode
   if (o.file == "demo") {
     lf = lf::make_demo_light_field();
     spec = lf.grid.spec();
@@ -71,7 +73,7 @@ lf::LightField open_light_field(const LightFieldOptions& o) {
                            "': the micro-image pitch in pixels (P or PxQ)");
     lf.image = lf::load_image(o.file, lf::LoadOptions{o.max_pixels});
   }
-  if (!o.mi.empty()) parse_pitch(o.mi, spec.pitch_x, spec.pitch_y);
+  if (!o.mi.empty()) spec.pitch_x = pitch_x, spec.pitch_y = pitch_y;
   if (o.offset.size() == 2) {
     spec.origin_x = o.offset[0];
     spec.origin_y = o.offset[1];

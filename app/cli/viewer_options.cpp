@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/light_field_options.hpp"
 #include "cli/number_options.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -87,6 +88,10 @@ void add_viewer_options(CLI::App* cmd, ViewerCliOptions& o, bool headless) {
 }
 
 std::vector<LightFieldSource> viewer_sources(const ViewerCliOptions& o) {
+  if (!o.mi.empty()) {  // checked here, not first where a file loads in the viewer
+    double px = 0, py = 0;
+    parse_pitch(o.mi, px, py);
+  }
   std::vector<std::string> files = o.files.empty() ? std::vector<std::string>{"demo"} : o.files;
   std::vector<LightFieldSource> out;
   for (const std::string& f : files) {

@@ -78,9 +78,20 @@ TEST_CASE("bench: --stress on a tiny scene finds no NaN or Inf") {
   const std::string dir = lftest::scratch_dir("bench-stress");
   auto r = lftest::run_lfview(
       {"bench", "--stress", "--mi", "11", "--grid", "4x5", "--ref-crop", "2,2", "--out", dir});
+  // --out is kept beside -o; the option names match analyze's.
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("**NaN: 0, Inf: 0**") != std::string::npos);
   CHECK(std::filesystem::exists(dir + "/stress.csv"));
+}
+
+TEST_CASE("bench: --no-charts writes the tables without charts, like analyze's option") {
+  const std::string dir = lftest::scratch_dir("bench-no-charts");
+  const auto r =
+      lftest::run_lfview({"bench", "--preset", "plane", "--mi", "15", "--grid", "4x5", "--repeats",
+                          "1", "--ref-crop", "2,2", "-q", "--no-charts", "-o", dir});
+  REQUIRE(r.exit_code == 0);
+  CHECK(std::filesystem::exists(dir + "/bench.csv"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/bench-15px-4x5.png"));
 }
 
 TEST_CASE("bench: bad options exit 2") {

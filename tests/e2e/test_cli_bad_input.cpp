@@ -169,5 +169,9 @@ TEST_CASE("viewer values beyond int are refused before any conversion") {
                        {"--pov 3e9", "-65535..65535"});
   check_one_line_error({"shot", "--sigma", "nan", "-o", dir + "/s.png"},
                        {"set sigma nan: must be a number"});
+  // --mi is checked before anything loads (also when only the demo is shown),
+  // and by view before it looks for a display.
+  check_one_line_error({"shot", "--mi", "3e9", "-o", dir + "/s.png"}, {"--mi '3e9'", "1..65535"});
+  check_one_line_error({"view", "--mi", "2147483648"}, {"--mi '2147483648'", "1..65535"});
   CHECK_FALSE(fs::exists(dir + "/s.png"));
 }

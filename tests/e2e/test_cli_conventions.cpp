@@ -123,3 +123,17 @@ TEST_CASE("batch reports each image on stderr, -q silences it, stdout keeps the 
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.empty());
 }
+
+TEST_CASE("help shows no parser type labels: an option with a value shows VALUE") {
+  const auto r = lftest::run_lfview({"--help-all"});
+  REQUIRE(r.exit_code == 0);
+  for (const char* label : {" TEXT", " INT", " UINT", " FLOAT", " REQUIRED", "INT:", ":{", " in [",
+                            " x 2", "=268435456"}) {
+    INFO(label);
+    CHECK(r.out.find(label) == std::string::npos);
+  }
+  CHECK(r.out.find("--mi VALUE ") != std::string::npos);
+  CHECK(r.out.find("--dead VALUE ... ") != std::string::npos);
+  CHECK(r.out.find("-q,--quiet ") != std::string::npos);   // a flag takes none
+  CHECK(r.out.find("    FILE    ") != std::string::npos);  // a positional: its name
+}

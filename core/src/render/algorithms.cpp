@@ -46,6 +46,27 @@ std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const Re
                                       hooks);
 }
 
+void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
+  switch (s.algorithm) {
+    case Algorithm::AV:
+      validate(grid, AvParams{s.view});
+      return;
+    case Algorithm::SSP:
+      validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)});
+      return;
+    case Algorithm::SSPB:
+      resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x,
+                               s.sigma_y});
+      return;
+    case Algorithm::DM:
+    case Algorithm::DB:
+      // The estimator's and DB's own checks.
+      resolve(grid, disparity_params(s));
+      if (s.algorithm == Algorithm::DB) validate(DbParams{s.view, s.wsp, s.sigma_x, s.sigma_y});
+      return;
+  }
+}
+
 ImageF render(const LightField& lf, const RenderSettings& s, Implementation impl,
               const EstimateHooks& hooks) {
   const bool ref = impl == Implementation::Reference;

@@ -580,26 +580,4 @@ Plan load_plan(const std::string& path) {
   return parse_plan(j, path, dir.empty() ? "." : dir);
 }
 
-void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
-  switch (s.algorithm) {
-    case Algorithm::AV:
-      validate(grid, AvParams{s.view});
-      return;
-    case Algorithm::SSP:
-      validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)});
-      return;
-    case Algorithm::SSPB:
-      resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x,
-                               s.sigma_y});
-      return;
-    case Algorithm::DM:
-    case Algorithm::DB:
-      // The estimator's and DB's own checks; whether each MI's patch fits
-      // depends on the estimated map and is checked when rendering.
-      resolve(grid, disparity_params(s));
-      if (s.algorithm == Algorithm::DB) validate(DbParams{s.view, s.wsp, s.sigma_x, s.sigma_y});
-      return;
-  }
-}
-
 }  // namespace lf

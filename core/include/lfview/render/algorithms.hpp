@@ -53,6 +53,11 @@ std::shared_ptr<const DisparityMap> disparity_for(
 // (13 for the thesis's 74-pixel MIs, 7 for the demo's 37).
 int default_patch(const LensletGrid& grid);
 
+// Any renderer's parameters against a grid, without rendering: throws
+// InputError (the first problem). Whether each MI's DM/DB patch fits depends
+// on the estimated map and is checked when rendering.
+void validate_settings(const LensletGrid& grid, const RenderSettings& settings);
+
 // Renders with the fast or the reference implementation; `hooks` reach a
 // DM/DB estimation (fast path), e.g. for progress.
 ImageF render(const LightField& lf, const RenderSettings& settings,

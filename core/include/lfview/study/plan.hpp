@@ -81,7 +81,4 @@ synth::Scene content_scene(const PlanContent& content);
 // The grid a content will have, without rendering or decoding it.
 LensletGrid content_grid(const PlanContent& content);
 
-// Any renderer's parameters against a grid: throws InputError (the first problem).
-void validate_settings(const LensletGrid& grid, const RenderSettings& settings);
-
 }  // namespace lf
