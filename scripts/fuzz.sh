@@ -6,6 +6,8 @@
 # small useful ones to the corpus); a crash is written to
 # build-asan/tests/fuzz/artifacts/NAME-crash-*: fix it and commit the input to
 # tests/fuzz/corpus/NAME/ as a regression input.
+# The last line is one summary to collect (grep '^fuzz-result:'):
+#   fuzz-result: target=NAME seconds=S execs=N exec_per_s=R new_units=U peak_rss_mb=M exit=E
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -ne 2 ]; then
@@ -22,5 +24,15 @@ cmake --build build-asan -j "$(nproc)" --target "fuzz_$name"
 out=build-asan/tests/fuzz
 mkdir -p "$out/work/$name" "$out/artifacts"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-exec nice -n 10 "$out/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix="$out/artifacts/$name-" "$out/work/$name" "tests/fuzz/corpus/$name"
+log="$out/$name.log"
+set +e
+nice -n 10 "$out/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 -artifact_prefix="$out/artifacts/$name-" "$out/work/$name" \
+  "tests/fuzz/corpus/$name" 2>&1 | tee "$log"
+status=${PIPESTATUS[0]}
+set -e
+stat() { grep -o "^stat::$1: *[0-9]*" "$log" | tail -1 | grep -o '[0-9]*$' || echo 0; }
+echo "fuzz-result: target=$name seconds=$seconds execs=$(stat number_of_executed_units)" \
+  "exec_per_s=$(stat average_exec_per_sec) new_units=$(stat new_units_added)" \
+  "peak_rss_mb=$(stat peak_rss_mb) exit=$status"
+exit "$status"

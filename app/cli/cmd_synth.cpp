@@ -178,6 +178,11 @@ void register_synth(CLI::App& app) {
     lf::require_output_file("-o", o->output);
     const std::string gt_path =
         base + "-gt" + std::filesystem::path(o->output).extension().string();
+    // The four files beside it, before any work: a problem is one line.
+    for (const std::string& beside :
+         {base + "-k.csv", base + "-textured.csv", gt_path, base + ".json"})
+      lf::require_output_file("-o (" + std::filesystem::path(beside).filename().string() + ")",
+                              beside);
     const lf::SaveOptions save{o->png_level};
     const lf::synth::Scene scene = resolve_scene(*o);
     const int scale = o->scale > 0 ? o->scale : lf::synth::max_patch(scene);

@@ -93,3 +93,16 @@ TEST_CASE("synth cli: bad input exits 2 with one line and writes nothing") {
   }
   CHECK(std::filesystem::is_empty(dir));
 }
+
+TEST_CASE("synth cli: the four files beside -o are checked before any work") {
+  namespace fs = std::filesystem;
+  const std::string dir = lftest::scratch_dir("synth-set");
+  fs::create_directory(dir + "/s.json");  // the sidecar's name is taken by a folder
+  const auto r = lftest::run_lfview_expecting_one_line_error(
+      {"synth", "plane", "--mi", "5", "--grid", "4x4", "-o", dir + "/s.png"});
+  CHECK(r.err.find("-o (s.json) '" + dir + "/s.json': cannot write: it is a directory") !=
+        std::string::npos);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  CHECK(left == std::vector<std::string>{"s.json"});  // no image, map or temporary
+}

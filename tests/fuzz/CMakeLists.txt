@@ -1,5 +1,5 @@
 # libFuzzer targets (clang, ASan + UBSan): configured by -DLFVIEW_FUZZ=ON in
-# build-fuzz/ (scripts/sanitize.sh fuzz, scripts/fuzz.sh NAME SECONDS).
+# build-asan/ (scripts/sanitize.sh asan; scripts/fuzz.sh NAME SECONDS).
 # Each target's seed corpus is corpus/NAME/ (committed, with every crash found
 # kept as a regression input); `ctest -L fuzz` runs each briefly over it.
 enable_testing()
