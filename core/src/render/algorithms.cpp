@@ -59,11 +59,18 @@ void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
                                s.sigma_y});
       return;
     case Algorithm::DM:
-    case Algorithm::DB:
-      // The estimator's and DB's own checks.
-      resolve(grid, disparity_params(s));
-      if (s.algorithm == Algorithm::DB) validate(DbParams{s.view, s.wsp, s.sigma_x, s.sigma_y});
+    case Algorithm::DB: {
+      const DbParams db{s.view, s.wsp, s.sigma_x, s.sigma_y};
+      if (s.algorithm == Algorithm::DB) validate(db);
+      if (!s.disparity) {
+        resolve(grid, disparity_params(s));  // the estimator's checks
+      } else if (s.algorithm == Algorithm::DM) {
+        dm_layout(grid, *s.disparity, DmParams{s.view});  // a given map's patches must fit
+      } else {
+        db_layout(grid, *s.disparity, db);
+      }
       return;
+    }
   }
 }
 

@@ -54,8 +54,8 @@ std::shared_ptr<const DisparityMap> disparity_for(
 int default_patch(const LensletGrid& grid);
 
 // Any renderer's parameters against a grid, without rendering: throws
-// InputError (the first problem). Whether each MI's DM/DB patch fits depends
-// on the estimated map and is checked when rendering.
+// InputError (the first problem). A given DM/DB map is checked too; whether
+// each MI's patch fits an estimated map is checked when rendering.
 void validate_settings(const LensletGrid& grid, const RenderSettings& settings);
 
 // Renders with the fast or the reference implementation; `hooks` reach a
