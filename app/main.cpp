@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/help_formatter.hpp"
 #include "gl/glfw_window.hpp"
+#include "gl/platform_error.hpp"
 #include "lfview/util/atomic_file.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/thread_limit.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   lfapp::register_view(app);
   lfapp::register_shot(app);
   lfapp::register_simulate(app);
+  lfapp::register_thread_option(app);  // after every command
   std::vector<std::string> commands;
   for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
     commands.push_back(c->get_name());
@@ -75,12 +77,15 @@ int main(int argc, char** argv) {
   } catch (const lf::InputError& e) {
     say(e.what());
     return 2;
+  } catch (const lfgl::PlatformError& e) {
+    say(std::string("platform unavailable: ") + e.what());
+    return lfapp::kExitPlatform;
   } catch (const std::bad_alloc&) {
     say("out of memory (lower the image size or --max-pixels)");
     return 2;
   } catch (const std::exception& e) {
     say(std::string("internal error: ") + e.what());
-    return 1;
+    return lfapp::kExitInternal;
   }
   return 0;
 }

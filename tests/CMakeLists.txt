@@ -18,6 +18,7 @@ set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 # it fail or are reported as skipped without it.
 set(LFVIEW_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder (data/real, data/pc)")
 # Paths the tests need: the binary under test, the shared data, a scratch dir.
+set(LFVIEW_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared data (../shared of the checkout)")
 target_compile_definitions(lfview_tests PRIVATE
   LFVIEW_BINARY="$<TARGET_FILE:lfview>"
   LFVIEW_SHARED_DIR="${LFVIEW_SHARED_DIR}"

@@ -34,6 +34,7 @@ lf::LightField crop_light_field(const lf::LightField& lf, int rows, int cols) {
       src.bits() == 16 ? reinterpret_cast<uint8_t*>(out.image.data16()) : out.image.data8();
   for (int y = 0; y < h; ++y) std::memcpy(d + y * row_bytes, s + y * src_stride, row_bytes);
   out.grid = lf::LensletGrid(w, h, g.spec());
+  out.flip = lf.flip;
   return out;
 }
 
@@ -253,6 +254,14 @@ Report run_bench(const Options& o) {
             run.psnr, run.psnr_common, run.vs_reference, run.vs_floor);
       rep.runs.push_back(run);
     }
+  }
+  if (o.design_seeds > 0) {
+    const auto t_designs = Clock::now();
+    rep.designs =
+        run_designs(lf::analysis::kDesignTruth, o.design_trials, o.design_seeds, /*first_seed=*/1);
+    if (o.progress)
+      std::fprintf(stderr, "bench: designs (adaptive, random, full) over %d seeds in %.0f ms\n",
+                   o.design_seeds, elapsed_ms(t_designs));
   }
   rep.total_seconds = elapsed_ms(t_start) / 1000.0;
   return rep;

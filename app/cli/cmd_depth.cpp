@@ -7,9 +7,10 @@
 #include "cli/commands.hpp"
 #include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
-#include "cli/number_options.hpp"
+#include "cli/param_options.hpp"
 #include "cli/progress.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/disparity_io.hpp"
 #include "lfview/render/reference.hpp"
@@ -22,10 +23,9 @@ namespace {
 
 struct DepthOptions {
   LightFieldOptions lf;
-  int block = 0, max_disparity = -1;
-  double alpha = lf::kDefaultAlpha;
+  ParamOptions params;  // the estimator's rows of the parameter table
   bool raw = false, reference = false, quiet = false;
-  std::string output, method = "thesis";
+  std::string output;
   int png_level = lf::kDefaultPngLevel;
 };
 
@@ -41,27 +41,7 @@ void register_depth(CLI::App& app) {
                                      "Estimate the patch-size (disparity) map K, one integer per "
                                      "micro image, and print its statistics.");
   add_light_field_options(cmd, o->lf);
-  cmd->add_option("--method", o->method,
-                  "Estimator: thesis (spec section 5, the default) or robust (docs/"
-                  "robust-estimator.md: ZNCC against all neighbours, semi-global matching, "
-                  "textureless MIs filled from their neighbours; ignores --alpha).");
-  integer_in(cmd->add_option(
-                 "--block", o->block,
-                 "Odd block size B compared with the neighbours, 1..MI size. Default the largest "
-                 "odd size <= 3/8 "
-                 "of the MI (27 for 74-pixel MIs)."),
-             1, kMaxPixelSize);
-  number_in(cmd->add_option("--alpha", o->alpha,
-                            "Regularisation alpha >= 0 towards the left and top neighbours' K (eq. "
-                            "16); 0 is the plain "
-                            "model. Default 0.0625."),
-            {0, HUGE_VAL});
-  integer_in(
-      cmd->add_option(
-          "--max-disparity", o->max_disparity,
-          "Search disparities 0..N only. Faster, but CHANGES the map wherever the scene has larger "
-          "disparities. Default: every candidate (the spec)."),
-      0, kMaxPixelSize);
+  add_param_options(cmd, o->params, [](const lf::ParamDef& d) { return d.estimator; });
   cmd->add_flag(
       "--raw", o->raw,
       "With a .png output: write K itself as 16-bit gray, one pixel per MI. Default off.");
@@ -86,15 +66,12 @@ void register_depth(CLI::App& app) {
       }
     }
     if (o->raw && !png) throw lf::InputError("--raw: applies to a picture output only");
+    lf::RenderSettings settings;
+    settings.algorithm = lf::Algorithm::DM;  // the estimator's parameters are DM's
+    apply_param_options(o->params, settings);
     if (o->output != "-") lf::require_output_file("-o", o->output);
     const lf::LightField lf = open_light_field(o->lf);
-    lf::DisparityParams p;
-    p.view = view_params(o->lf);
-    p.block = o->block;
-    p.alpha = o->alpha;
-    p.max_disparity = o->max_disparity;
-    p.method = lf::parse_disparity_method(o->method);
-    p = lf::resolve(lf.grid, p);
+    const lf::DisparityParams p = lf::resolve(lf.grid, lf::disparity_params(settings));
     const auto t0 = std::chrono::steady_clock::now();
     Progress progress("depth", o->quiet);
     progress.stage("estimating " + std::to_string(lf.grid.rows()) + "x" +

@@ -2,30 +2,37 @@
 // trying the analysis and comparing designs (docs/adaptive.md).
 //   lfview simulate votes -o FILE   a votes CSV of careful and careless voters
 //   lfview simulate designs         JOD RMSE of the adaptive, random and full designs
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 
+#include "bench/designs.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
-#include "lfview/analysis/adaptive.hpp"
 #include "lfview/analysis/simulate.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/study/votes_file.hpp"
 #include "lfview/util/error.hpp"
+#include "lfview/util/format.hpp"
 
 namespace lfapp {
 namespace {
 
 namespace la = lf::analysis;
 
+std::string truth_text(const std::vector<double>& truth) {
+  std::string text;
+  for (double v : truth) text += (text.empty() ? "" : ",") + lf::fmt_num(v);
+  return text;
+}
+
 struct SimulateOptions {
-  std::string truth = "0,0.4,0.9,1.5,2.4,3.5,5,7";
+  std::string truth = truth_text(la::kDesignTruth);
   std::string output;
   int careful = 18, random = 1, constant = 1;
-  int trials = 112, seeds = 8;
+  std::vector<int> trials = {112};
+  int seeds = 8;
   std::uint64_t seed = 1;
   bool quiet = false;
 };
@@ -80,52 +87,19 @@ void write_votes(const SimulateOptions& o) {
                   la::voter_kind_name(kinds[k]).c_str());
 }
 
-void compare_designs(const SimulateOptions& o) {
+void print_design_comparison(const SimulateOptions& o) {
   const std::vector<double> truth = parse_truth(o.truth);
-  if (o.trials < 1 || o.trials > 100000) throw lf::InputError("--trials must be in 1..100000");
+  if (o.trials.empty()) throw lf::InputError("--trials: give one number of trials or more");
+  for (int t : o.trials)
+    if (t < 1 || t > 100000) throw lf::InputError("--trials must be in 1..100000");
   if (o.seeds < 1 || o.seeds > 1000) throw lf::InputError("--seeds must be in 1..1000");
   Progress progress("simulate", o.quiet);
-  progress.stage("3 designs x " + std::to_string(o.seeds) + " seeds of " +
-                 std::to_string(o.trials) + " trials");
-  const auto share = progress.share();
-  std::vector<std::string> rows;
-  std::vector<double> means;
-  const la::DesignKind kinds[] = {la::DesignKind::Adaptive, la::DesignKind::Random,
-                                  la::DesignKind::Full};
-  for (int d = 0; d < 3; ++d) {
-    const la::DesignKind kind = kinds[d];
-    double sum = 0, lo = 1e300, hi = 0;
-    for (int s = 1; s <= o.seeds; ++s) {
-      if (share) share(double(d * o.seeds + s - 1) / (3.0 * o.seeds));
-      const double r =
-          la::simulated_design_rmse(kind, truth, o.trials, o.seed + std::uint64_t(s) - 1);
-      sum += r, lo = std::min(lo, r), hi = std::max(hi, r);
-    }
-    means.push_back(sum / o.seeds);
-    char row[200];
-    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %+.0f %% |\n",
-                  la::design_name(kind).c_str(), means.back(), lo, hi,
-                  100 * (means.back() / means.front() - 1));
-    rows.push_back(row);
-  }
-  progress.done();
-  // The table after the progress, so that the two do not interleave on a terminal.
-  std::printf("| design | mean JOD RMSE | min | max | vs adaptive |\n|---|---:|---:|---:|---:|\n");
-  for (const std::string& row : rows) std::fputs(row.c_str(), stdout);
-  // The time of one choice with every trial's votes in (the interstitial is 500 ms).
-  la::ComparisonMatrix w(static_cast<int>(truth.size()));
-  std::vector<la::PairCandidate> pairs;
-  for (int i = 0; i < w.n; ++i)
-    for (int j = i + 1; j < w.n; ++j)
-      pairs.push_back({0, i, j}), w(i, j) = o.trials / double(w.n * (w.n - 1)), w(j, i) = 1;
-  const auto start = std::chrono::steady_clock::now();
-  la::choose_pair({w}, pairs, 1);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf(
-      "\n%zu conditions, %d trials per design, %d seeds (from %llu); one adaptive choice took %.1f "
-      "ms\n",
-      truth.size(), o.trials, o.seeds, (unsigned long long)o.seed, ms);
+  progress.stage("3 designs x " + std::to_string(o.seeds) + " seeds at " +
+                 std::to_string(o.trials.size()) + " number(s) of trials");
+  const bench::DesignRows rows =
+      bench::run_designs(truth, o.trials, o.seeds, o.seed, progress.share());
+  progress.done();  // before the table, so that the two do not interleave on a terminal
+  std::fputs(bench::designs_markdown(rows).c_str(), stdout);
 }
 
 }  // namespace
@@ -151,8 +125,11 @@ void register_simulate(CLI::App& app) {
                                           "Compare the adaptive, random and full designs: JOD RMSE "
                                           "against the truth for the same number "
                                           "of trials, over several seeds (a markdown table).");
-  designs->add_option("--trials", o->trials,
-                      "Trials per design and seed; default 112 (two rounds of 8 conditions).");
+  designs
+      ->add_option("--trials", o->trials,
+                   "Trials per design and seed, comma-separated for several rows; default 112 "
+                   "(two rounds of 8 conditions).")
+      ->delimiter(',');
   designs->add_option("--seeds", o->seeds, "Seeds averaged; default 8.");
   designs->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   for (CLI::App* sub : {votes, designs}) {
@@ -161,7 +138,7 @@ void register_simulate(CLI::App& app) {
     sub->add_option("--seed", o->seed, "First seed; default 1.");
   }
   votes->callback([o] { write_votes(*o); });
-  designs->callback([o] { compare_designs(*o); });
+  designs->callback([o] { print_design_comparison(*o); });
 }
 
 }  // namespace lfapp

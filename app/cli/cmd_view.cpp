@@ -6,10 +6,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
+#include "cli/size_option.hpp"
 #include "cli/viewer_options.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/glfw_window.hpp"
 #include "gl/imgui_driver.hpp"
+#include "gl/platform_error.hpp"
 #include "gl/window_loop.hpp"
 #include "lfview/util/error.hpp"
 
@@ -24,21 +26,15 @@ struct ViewOptions {
 
 void run_view(const ViewOptions& o) {
   int w = 0, h = 0;
-  if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w < 320 || h < 240)
-    throw lf::InputError("--size " + o.size + ": expected WxH, at least 320x240 (e.g. 1280x800)");
+  parse_size(o.size, {320, 240}, w, h, "1280x800");
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
   if (!lfgl::GlfwWindow::display_available())
-    throw lf::InputError(
-        "no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot "
-        "headless");
-  std::unique_ptr<lfgl::GlfwWindow> window;
-  try {
-    window = std::make_unique<lfgl::GlfwWindow>(lfgl::GlfwWindow::Options{w, h, "lfview", false});
-    lfgl::load_gl(lfgl::GlfwWindow::get_proc());
-  } catch (const std::runtime_error& e) {
-    throw lf::InputError(e.what());
-  }
+    throw lfgl::PlatformError(
+        "no display (DISPLAY and WAYLAND_DISPLAY are unset); use lfview shot headless");
+  auto window =
+      std::make_unique<lfgl::GlfwWindow>(lfgl::GlfwWindow::Options{w, h, "lfview", false});
+  lfgl::load_gl(lfgl::GlfwWindow::get_proc());
   lfgl::ImGuiDriver driver(*window);
   Viewer viewer(ViewerOptions{}, [] { lfgl::GlfwWindow::wake(); });
   for (size_t i = 0; i < sources.size(); ++i) viewer.add_source(sources[i], i == 0);

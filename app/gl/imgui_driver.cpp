@@ -10,6 +10,7 @@
 
 #include "gl/gl_api.hpp"
 #include "gl/glfw_window.hpp"
+#include "gl/platform_error.hpp"
 
 namespace lfgl {
 namespace {
@@ -92,7 +93,7 @@ void ImGuiDriver::init_common() {
 ImGuiDriver::ImGuiDriver(GlfwWindow& window) : window_(&window) {
   init_common();
   if (!ImGui_ImplGlfw_InitForOpenGL(window.handle(), true) || !ImGui_ImplOpenGL3_Init(kGlslVersion))
-    throw std::runtime_error("cannot initialise the ImGui OpenGL3 renderer");
+    throw PlatformError("cannot initialise the ImGui OpenGL3 renderer");
 }
 
 ImGuiDriver::ImGuiDriver(int width, int height, float frame_time_s)
@@ -105,7 +106,7 @@ ImGuiDriver::ImGuiDriver(int width, int height, float frame_time_s)
   io.BackendPlatformName = "lfview_headless";
   map_keys(io);
   if (!ImGui_ImplOpenGL3_Init(kGlslVersion))
-    throw std::runtime_error("cannot initialise the ImGui OpenGL3 renderer");
+    throw PlatformError("cannot initialise the ImGui OpenGL3 renderer");
 }
 
 ImGuiDriver::~ImGuiDriver() {

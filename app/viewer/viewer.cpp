@@ -25,7 +25,10 @@ Viewer::Viewer(const ViewerOptions& options, std::function<void()> wake)
     : options_(options),
       max_texture_(lfgl::max_texture_size()),
       wake_(std::move(wake)),
-      worker_(std::make_unique<RenderWorker>(wake_)) {}
+      worker_(std::make_unique<RenderWorker>(wake_, [this](int slot, const std::string& what) {
+        std::lock_guard lock(mailbox_mutex_);
+        failed_.push_back({slot, what});
+      })) {}
 
 Viewer::~Viewer() {
   worker_.reset();
@@ -42,12 +45,15 @@ lf::RenderSettings& Viewer::settings(Tab t) {
   return current()->settings[int(t)];
 }
 
-void Viewer::add_source(const LightFieldSource& source, bool select_it) {
+void Viewer::add_source(const lf::LightFieldSource& source, bool select_it) {
   LightFieldEntry e;
   e.source = source;
   e.label = source_label(source);
-  if (!source.pitch.empty())
-    pitch_input_ = source.pitch;  // the next file opened likely has the same camera
+  if (!source.pitch.empty()) {  // the next file opened likely has the same camera
+    pitch_input_ = source.pitch;
+    origin_input_ = source.origin;
+    flip_input_ = source.flip.value_or(false);
+  }
   entries_.push_back(std::move(e));
   if (select_it || selected_ < 0) select(int(entries_.size()) - 1);
 }
@@ -64,17 +70,19 @@ void Viewer::select(int index) {
 void Viewer::start_load(int index) {
   LightFieldEntry& e = entries_[index];
   e.state = LightFieldEntry::State::Loading;
-  const LightFieldSource source = e.source;
+  const lf::LightFieldSource source = e.source;
   const int max_texture = max_texture_;
   worker_->submit(kLoadSlot, [this, index, source, max_texture](const CancelToken&) {
     Loaded l{index, nullptr, {}, ""};
     try {
-      l.lf = std::make_shared<const lf::LightField>(load_light_field(source));
+      l.lf = std::make_shared<const lf::LightField>(lf::open_light_field(source));
       l.raw = lfgl::prepare_texture(l.lf->image, max_texture);
     } catch (const lf::InputError& err) {
       l.error = err.what();
     } catch (const std::bad_alloc&) {
       l.error = "out of memory loading " + source.path;
+    } catch (const std::exception& err) {
+      l.error = "internal error loading " + source.path + ": " + err.what();
     }
     std::lock_guard lock(mailbox_mutex_);
     loaded_.push_back(std::move(l));
@@ -160,16 +168,19 @@ void Viewer::request(Tab t) {
         f.depth = key.confidence ? confidence_image(*s.disparity) : depth_image(*s.disparity);
         f.image = f.depth.colour;
       } else {
-        f.image = lf::render(*lf, s);
+        // Straight into the texture's RGBA8 (its mipmaps are made by the GPU).
+        f.pixels = lfgl::render_texture(*lf, s, max_texture);
       }
       f.render_ms = ms_since(t0);
       const auto t1 = Clock::now();
-      if (!cancel.cancelled()) f.pixels = lfgl::prepare_texture(f.image, max_texture);
+      if (key.depth && !cancel.cancelled()) f.pixels = lfgl::prepare_texture(f.image, max_texture);
       f.prepare_ms = ms_since(t1);
     } catch (const lf::InputError& err) {
       f.error = err.what();
     } catch (const std::bad_alloc&) {
       f.error = "out of memory rendering " + std::string(tab_label(t));
+    } catch (const std::exception& err) {
+      f.error = "internal error rendering " + std::string(tab_label(t)) + ": " + err.what();
     }
     progress_ = -1;
     if (cancel.cancelled()) return;  // abandoned: a newer request replaces it
@@ -177,6 +188,46 @@ void Viewer::request(Tab t) {
     std::lock_guard lock(mailbox_mutex_);
     finished_.push_back(std::move(f));
   });
+}
+
+void Viewer::apply_camera(const lf::Camera& camera) {
+  LightFieldEntry* e = current();
+  if (!e || e->state != LightFieldEntry::State::Loaded)
+    throw lf::InputError("camera: no light field is loaded" + (e ? ": " + e->error : ""));
+  if (camera == lf::camera_of(*e->lf)) return;
+  auto lf = std::make_shared<const lf::LightField>(lf::with_camera(*e->lf, camera));
+  if (raw_for_ == e->lf.get()) raw_for_ = lf.get();  // the same image: the texture stays
+  e->lf = std::move(lf);
+  // Every tab re-renders from the new camera, its parameters kept where they still fit.
+  for (int t = 0; t < kTabCount; ++t) e->settings[t] = lf::make_valid(e->lf->grid, e->settings[t]);
+  fit_mode_ = true;
+}
+
+void Viewer::set_camera(const std::string& key, const std::string& value) {
+  const LightFieldEntry* e = current();
+  if (!e || !e->lf) throw lf::InputError("camera " + key + ": no light field is loaded");
+  lf::Camera c = lf::camera_of(*e->lf);
+  if (key == "mi") {
+    lf::parse_pitch(value, c.grid.pitch_x, c.grid.pitch_y, "camera mi");
+  } else if (key == "offset") {
+    lf::parse_origin(value, c.grid.origin_x, c.grid.origin_y, "camera offset");
+  } else if (key == "flip") {
+    if (value != "on" && value != "off")
+      throw lf::InputError("camera flip '" + value + "': expected on or off");
+    c.flip = value == "on";
+  } else {
+    throw lf::InputError("camera " + key + ": valid: mi, offset, flip");
+  }
+  apply_camera(c);
+}
+
+void Viewer::save_camera(const std::string& path) {
+  const LightFieldEntry* e = current();
+  if (!e || !e->lf || e->source.path == "demo")
+    throw lf::InputError("camera save: no light field file is loaded");
+  const std::string to = path.empty() ? lf::camera_file_for(e->source.path) : path;
+  lf::save_camera_file(to, lf::camera_of(*e->lf));
+  message_ = "saved " + to;
 }
 
 bool Viewer::up_to_date(Tab t) const {
@@ -199,10 +250,32 @@ void Viewer::request_renders() {
 void Viewer::collect_results() {
   std::vector<Finished> finished;
   std::vector<Loaded> loaded;
+  std::vector<std::pair<int, std::string>> failed;
   {
     std::lock_guard lock(mailbox_mutex_);
     finished.swap(finished_);
     loaded.swap(loaded_);
+    failed.swap(failed_);
+  }
+  // A task that ended in an exception it did not catch: its tab shows the
+  // error (and stops waiting), a load marks the light field failed.
+  for (const auto& [slot, what] : failed) {
+    message_ = "internal error: " + what;
+    if (slot == kLoadSlot) {
+      for (LightFieldEntry& e : entries_)
+        if (e.state == LightFieldEntry::State::Loading) {
+          e.state = LightFieldEntry::State::Failed;
+          e.error = message_;
+        }
+      continue;
+    }
+    TabResult& r = results_[slot - 1];
+    if (!r.requested) continue;
+    r.shown = r.requested;  // as shown, with its error: not requested again
+    r.requested.reset();
+    r.error = message_;
+    r.image = {};
+    r.texture.reset();
   }
   for (Loaded& l : loaded) {
     LightFieldEntry& e = entries_[l.index];
@@ -230,8 +303,10 @@ void Viewer::collect_results() {
     if (f.error.empty()) {
       r.image = std::move(f.image);
       r.texture.upload(f.pixels);
+      r.pixels = f.pixels.gpu_mipmaps ? std::move(f.pixels.levels[0]) : lfgl::TextureLevel{};
     } else {
       r.image = {};
+      r.pixels = {};
       r.texture.reset();
     }
     if (changed_at_[int(f.tab)])

@@ -1,12 +1,13 @@
 // The viewer's commands that scripts and the CLI use: parameters by name,
 // zoom and pan, and saving the rendering with its JSON sidecar.
-#include <cmath>
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/render/param_ranges.hpp"
+#include "lfview/render/param_table.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/format.hpp"
 #include "lfview/util/numbers.hpp"
@@ -15,40 +16,10 @@
 namespace lfapp {
 namespace {
 
-// The parameters each tab has, in the order the panel shows them.
-std::vector<std::string> params_of(Tab t) {
-  switch (t) {
-    case Tab::LightField:
-      return {};
-    case Tab::AV:
-      return {"pov", "flip"};
-    case Tab::SSP:
-      return {"pov", "flip", "ps"};
-    case Tab::SSPB:
-      return {"pov", "flip", "ps", "ws", "sigma", "sigma-x", "sigma-y"};
-    case Tab::DM:
-    case Tab::Depth:
-      return {"pov", "flip", "block", "alpha", "method"};
-    case Tab::DB:
-      return {"pov", "flip", "block", "alpha", "method", "wsp", "sigma", "sigma-x", "sigma-y"};
-  }
-  return {};
-}
-
-std::string join(const std::vector<std::string>& v) {
+std::string join(const std::vector<const lf::ParamDef*>& v) {
   std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (const auto* d : v) s += (s.empty() ? "" : ", ") + d->name;
   return s.empty() ? "none" : s;
-}
-
-// Through lf::parse_integer, before any conversion: "set ps 3e9" is an
-// error; the range that is valid here is check_int's to name.
-int parse_int(const std::string& what, const std::string& text) {
-  try {
-    return int(lf::parse_integer(what, text, -(1 << 30), 1 << 30));
-  } catch (const lf::InputError&) {
-    throw lf::InputError(what + " " + text + ": expected an integer of magnitude at most 2^30");
-  }
 }
 
 void check_int(const std::string& what, int v, const lf::IntRange& r) {
@@ -58,8 +29,10 @@ void check_int(const std::string& what, int v, const lf::IntRange& r) {
                          std::to_string(r.hi));
 }
 
-double check_double(const std::string& what, const std::string& text, double lo, double hi) {
-  return lf::parse_number(what, text, {lo, hi});
+void check_slider(const std::string& what, double v, double lo, double hi) {
+  if (v < lo || v > hi)
+    throw lf::InputError(what + " " + lf::fmt_num(v) + ": valid in the viewer " + lf::fmt_num(lo) +
+                         ".." + lf::fmt_num(hi));
 }
 
 }  // namespace
@@ -68,55 +41,50 @@ void Viewer::set_param(const std::string& name, const std::string& value) {
   LightFieldEntry* e = current();
   if (!e || e->state != LightFieldEntry::State::Loaded)
     throw lf::InputError("set " + name + ": no light field is loaded" + (e ? ": " + e->error : ""));
-  const auto names = params_of(tab_);
-  if (std::find(names.begin(), names.end(), name) == names.end())
+  if (name == "flip")
+    throw lf::InputError(
+        "set flip: the flip belongs to the camera, the same for every tab: use "
+        "'camera flip on' (or the Light field tab)");
+  const auto defs = tab_params(tab_);
+  const lf::OldSpelling* old = nullptr;
+  const lf::ParamDef* def = lf::find_param(name, &old);
+  if (!def || std::find(defs.begin(), defs.end(), def) == defs.end())
     throw lf::InputError("set " + name + ": the " + tab_label(tab_) +
-                         " tab has no such parameter; it has: " + join(names));
+                         " tab has no such parameter; it has: " + join(defs));
   const lf::LensletGrid& g = e->lf->grid;
   lf::RenderSettings s = settings(tab_);
   const lf::ParamRanges r = lf::param_ranges(g, s);
   const std::string what = "set " + name;
-  if (name == "pov") {
-    const size_t comma = value.find(',');
-    if (comma == std::string::npos)
-      throw lf::InputError(what + " '" + value + "': expected ROW,COL");
-    const int row = parse_int(what, value.substr(0, comma)),
-              col = parse_int(what, value.substr(comma + 1));
-    check_int(what + " row", row, r.pov_row);
-    s.view.pov_row = row;
-    check_int(what + " column", col, lf::param_ranges(g, s).pov_col);
-    s.view.pov_col = col;
-  } else if (name == "flip") {
-    if (value != "on" && value != "off")
-      throw lf::InputError(what + " '" + value + "': expected on or off");
-    s.view.flip = value == "on";
-  } else if (name == "ps") {
-    s.patch = parse_int(what, value);
+  if (old) {
+    old->read(s, value, what);
+    message_ = what + " is " + old->note;
+  } else {
+    def->read(s, value, what);
+  }
+  // The table checked the value's form; the grid and the viewer's controls limit it further.
+  if (def->name == "pov") {
+    check_int(what + " row", s.view.pov_row, r.pov_row);
+    lf::RenderSettings row_only = settings(tab_);
+    row_only.view.pov_row = s.view.pov_row;
+    check_int(what + " column", s.view.pov_col, lf::param_ranges(g, row_only).pov_col);
+  } else if (def->name == "ps") {
     check_int(what, s.patch, r.patch);
-  } else if (name == "ws") {
-    if (value == "auto") {
-      s.window = 0;
-    } else {
-      s.window = parse_int(what, value);
-      lf::RenderSettings probe = s;
-      probe.window = lf::default_window(g, s.view, s.patch);
-      check_int(what, s.window, lf::param_ranges(g, probe).window);
-    }
-  } else if (name == "sigma" || name == "sigma-x" || name == "sigma-y") {
-    const double v = check_double(what, value, lf::kSigmaMin, lf::kSigmaMax);
-    if (name != "sigma-y") s.sigma_x = v;
-    if (name != "sigma-x") s.sigma_y = v;
-  } else if (name == "block") {
-    s.block = parse_int(what, value);
+  } else if (def->name == "ws" && s.window != 0) {
+    lf::RenderSettings probe = s;
+    probe.window = lf::default_window(g, s.view, s.patch);
+    check_int(what, s.window, lf::param_ranges(g, probe).window);
+  } else if (def->name == "sigma") {
+    check_slider(what, s.sigma_x, lf::kSigmaMin, lf::kSigmaMax);
+    check_slider(what, s.sigma_y, lf::kSigmaMin, lf::kSigmaMax);
+  } else if (def->name == "block") {
     check_int(what, s.block, r.block);
-  } else if (name == "alpha") {
-    s.alpha = check_double(what, value, 0, lf::kAlphaMax);
-  } else if (name == "method") {
-    const lf::DisparityMethod m = lf::parse_disparity_method(value);
-    if (m != s.method) s.block = lf::method_default_block(g, m);  // each method's own default
-    s.method = m;
-  } else if (name == "wsp") {
-    s.wsp = check_double(what, value, 1, lf::kWspMax);
+  } else if (def->name == "alpha") {
+    check_slider(what, s.alpha, 0, lf::kAlphaMax);
+  } else if (def->name == "method") {
+    // Each method's own default block (robust's is smaller).
+    if (s.method != settings(tab_).method) s.block = lf::method_default_block(g, s.method);
+  } else if (def->name == "wsp") {
+    check_slider(what, s.wsp, 1, lf::kWspMax);
   }
   if (!lf::settings_valid(g, s))
     throw lf::InputError(what + " " + value + ": out of range with the other parameters");
@@ -157,39 +125,27 @@ void Viewer::pan_by(double dx, double dy) {
 void Viewer::save(const std::string& path) {
   const LightFieldEntry* e = current();
   const TabResult& r = results_[int(tab_)];
-  if (!renders_image(tab_) || !e || !r.shown || r.image.empty())
+  if (!renders_image(tab_) || !e || !r.shown || (r.image.empty() && r.pixels.rgba.empty()))
     throw lf::InputError("save " + path + ": the " + std::string(tab_label(tab_)) +
                          " tab has no rendering to save");
   const lf::RenderSettings& s = r.shown->settings;
   const int bits = r.shown->depth ? 8 : e->lf->image.bits();
-  lf::save_png(path, lf::quantize(r.image, bits));
+  // A rendering is shown in 8 bits only: rendered again at the file's depth
+  // (DM/DB from the cached map).
+  const lf::Image saved =
+      r.shown->depth ? lf::quantize(r.image, bits) : lf::render_image(*e->lf, s, bits);
+  lf::save_png(path, saved);
   nlohmann::json j;
   j["image"] = std::filesystem::path(path).filename().string();
   j["source"] = e->source.path;
   j["content"] = r.shown->depth ? "depth" : "rendering";
   j["algorithm"] = tab_ == Tab::Depth ? "depth" : lf::algorithm_name(s.algorithm);
-  const lf::GridSpec& g = e->lf->grid.spec();
-  j["mi_pitch"] = {g.pitch_x, g.pitch_y};
-  j["grid_origin"] = {g.origin_x, g.origin_y};
-  j["width"] = r.image.width;
-  j["height"] = r.image.height;
+  j["camera"] = lf::camera_to_json(lf::camera_of(*e->lf));
+  j["width"] = saved.width();
+  j["height"] = saved.height();
   j["bits"] = bits;
   nlohmann::json p;
-  p["pov"] = {s.view.pov_row, s.view.pov_col};
-  p["flip"] = s.view.flip;
-  const auto names = params_of(tab_);
-  auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-  if (has("ps")) p["ps"] = s.patch;
-  if (has("ws"))
-    p["ws"] =
-        lf::resolve(e->lf->grid, lf::SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y})
-            .window;
-  if (has("sigma")) p["sigma"] = {s.sigma_x, s.sigma_y};
-  if (has("block")) p["block"] = s.block;
-  if (has("alpha")) p["alpha"] = s.alpha;
-  if (has("method") && s.method != lf::DisparityMethod::Thesis)
-    p["method"] = lf::disparity_method_name(s.method);
-  if (has("wsp")) p["wsp"] = s.wsp;
+  for (const lf::ParamDef* d : tab_params(tab_)) p[d->json_key] = d->write(s, e->lf->grid);
   j["parameters"] = p;
   std::filesystem::path sidecar(path);
   sidecar.replace_extension(".json");

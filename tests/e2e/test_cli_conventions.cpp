@@ -105,8 +105,9 @@ TEST_CASE("long commands report progress on stderr, and -q silences it") {
   CHECK(r.err.empty());
   r = lftest::run_lfview({"simulate", "designs", "--seeds", "1"});
   CHECK(r.exit_code == 0);
-  CHECK(r.err.find("lfview simulate: 3 designs x 1 seeds of 112 trials\n") != std::string::npos);
-  CHECK(r.out.rfind("| design |", 0) == 0);
+  CHECK(r.err.find("lfview simulate: 3 designs x 1 seeds at 1 number(s) of trials\n") !=
+        std::string::npos);
+  CHECK(r.out.rfind("| trials |", 0) == 0);
   r = lftest::run_lfview({"simulate", "designs", "--seeds", "1", "-q"});
   CHECK(r.err.empty());
 }
@@ -124,7 +125,7 @@ TEST_CASE("batch reports each image on stderr, -q silences it, stdout keeps the 
   CHECK(r.err.empty());
 }
 
-TEST_CASE("help shows no parser type labels: an option with a value shows VALUE") {
+TEST_CASE("help shows no parser type labels: an option shows its value name or VALUE") {
   const auto r = lftest::run_lfview({"--help-all"});
   REQUIRE(r.exit_code == 0);
   for (const char* label : {" TEXT", " INT", " UINT", " FLOAT", " REQUIRED", "INT:", ":{", " in [",
@@ -132,7 +133,7 @@ TEST_CASE("help shows no parser type labels: an option with a value shows VALUE"
     INFO(label);
     CHECK(r.out.find(label) == std::string::npos);
   }
-  CHECK(r.out.find("--mi VALUE ") != std::string::npos);
+  CHECK(r.out.find("--mi P|PxQ ") != std::string::npos);  // a name the project gave
   CHECK(r.out.find("--dead VALUE ... ") != std::string::npos);
   CHECK(r.out.find("-q,--quiet ") != std::string::npos);   // a flag takes none
   CHECK(r.out.find("    FILE    ") != std::string::npos);  // a positional: its name

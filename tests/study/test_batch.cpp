@@ -136,11 +136,13 @@ TEST_CASE("plan: wrong types and out-of-range numbers join the problem list, bef
       {[](json& p) {
          p["contents"]["f"] = {{"file", "x.png"}, {"mi", 1e300}};
        },
-       "plan.json: contents.f.mi: expected a number 1..4096, got 1e+300"},
+       "plan.json: contents.f: mi_pitch: must be a pitch in pixels 1..65535"},  // the old "mi": the
+                                                                                // camera's
       {[](json& p) { p["tests"][1]["images"][0]["ps"] = 3.5; },
-       "plan.json: tests[1].images[0].ps: expected an integer 0..4096, got 3.5"},
+       "plan.json: tests[1].images[0].ps: ps 3.5: must be an integer 1..65535"},  // the parameter
+                                                                                  // table's check
       {[](json& p) { p["tests"][1]["images"][0]["ps"] = 1e20; },
-       "plan.json: tests[1].images[0].ps: expected an integer 0..4096, got 1e+20"},
+       "plan.json: tests[1].images[0].ps: ps 1e+20: must be an integer 1..65535"},
       {[](json& p) { p["tests"][0]["groups"] = 1e300; },
        "plan.json: tests[0].groups: expected an integer 1..26, got 1e+300"},
       {[](json& p) { p["image_height"] = 1e300; },
@@ -276,9 +278,8 @@ TEST_CASE("plan: a training section gives a session whose practice rows the anal
   CHECK(lf::parse_plan(j, "tiny.json", ".").training[1].b ==
         random.training[1].b);  // the seed's draw
 
-  j["training"] =
-      json::parse(R"({ "rule": "against", "a": { "algorithm": "av" }, "b": { "algorithm": "ssp" },
-                                   "cases": [ { "content": "demo", "ps": 3 } ] })");
+  j["training"] = json::parse(R"({ "rule": "against", "a": { "algorithm": "av" },
+                      "b": { "algorithm": "ssp", "ps": 3 }, "cases": [ { "content": "demo" } ] })");
   const lf::Plan chosen = lf::parse_plan(j, "tiny.json", ".");
   REQUIRE(chosen.training.size() == 1);
   CHECK(chosen.training[0].a == "demo-av");
@@ -320,7 +321,9 @@ TEST_CASE(
     lf::parse_plan(p, "bad.json", ".");
     FAIL("a bad method was accepted");
   } catch (const lf::InputError& e) {
-    CHECK(std::string(e.what()).find(".method: must be \"thesis\"") != std::string::npos);
+    CAPTURE(std::string(e.what()));
+    CHECK(std::string(e.what()).find(".method: method sgm: the estimator must be thesis") !=
+          std::string::npos);
   }
 }
 

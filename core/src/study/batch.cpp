@@ -12,6 +12,7 @@
 
 #include "lfview/image/image_io.hpp"
 #include "lfview/image/resize.hpp"
+#include "lfview/render/light_field_source.hpp"
 #include "lfview/study/session.hpp"
 #include "lfview/synth/synth.hpp"
 #include "lfview/util/atomic_file.hpp"
@@ -85,8 +86,7 @@ LightField load_content(const PlanContent& c) {
   if (c.kind == "preset") return synth::generate(content_scene(c)).lf;
   LightField lf;
   lf.image = load_image(c.path);
-  lf.grid = LensletGrid(lf.image.width(), lf.image.height(), c.grid);
-  return lf;
+  return with_camera(std::move(lf), c.camera);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lfview/render/algorithms.hpp"
+#include "lfview/render/camera.hpp"
 #include "lfview/synth/demo.hpp"
 
 namespace lf {
@@ -24,9 +25,9 @@ struct PlanContent {
   double preset_mi = 37;
   int preset_rows = 24, preset_cols = 32;
   uint64_t preset_seed = 1;
-  std::string path;  // kind "file", resolved
-  GridSpec grid;     // kind "file"
-  bool flip = false;
+  std::string path;   // kind "file", resolved
+  Camera camera;      // kind "file": its camera file, "camera", or mi_pitch/grid_origin/flip
+  bool flip = false;  // the flip of every kind (camera.flip for files)
 };
 
 // One image to render; shared by every pair that uses it.
@@ -60,6 +61,7 @@ struct Plan {
   std::string design = "full";     // copied into the session, with `budget` when "adaptive"
   int budget = 0;
   std::vector<std::map<std::string, std::string>> versions;  // version k+1: test -> group
+  std::vector<std::string> notes;  // deprecated spellings read: "SOURCE: PLACE: note"
 
   const PlanContent& content(const std::string& id) const;
   const PlanImage& image(const std::string& id) const;
