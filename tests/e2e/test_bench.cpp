@@ -37,7 +37,7 @@ TEST_CASE("bench: a tiny run fills every CSV column and writes the table and cha
                                "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2", "-q",
                                "--design-seeds", "0", "-o", dir});
   REQUIRE(r.exit_code == 0);
-  CHECK(r.err.empty());  // -q
+  CHECK(r.err.empty());                                              // -q
   CHECK_FALSE(std::filesystem::exists(dir + "/bench-designs.csv"));  // --design-seeds 0
   const auto rows = read_csv(dir + "/bench.csv");
   REQUIRE(rows.size() > 5);
@@ -122,9 +122,9 @@ TEST_CASE("bench: --stress on a tiny scene finds no NaN or Inf") {
 
 TEST_CASE("bench: --no-charts writes the tables without charts, like analyze's option") {
   const std::string dir = lftest::scratch_dir("bench-no-charts");
-  const auto r =
-      lftest::run_lfview({"bench", "--preset", "plane", "--mi", "15", "--grid", "4x5", "--repeats",
-                          "1", "--ref-crop", "2,2", "-q", "--no-charts", "--design-seeds", "0", "-o", dir});
+  const auto r = lftest::run_lfview({"bench", "--preset", "plane", "--mi", "15", "--grid", "4x5",
+                                     "--repeats", "1", "--ref-crop", "2,2", "-q", "--no-charts",
+                                     "--design-seeds", "0", "-o", dir});
   REQUIRE(r.exit_code == 0);
   CHECK(std::filesystem::exists(dir + "/bench.csv"));
   CHECK_FALSE(std::filesystem::exists(dir + "/bench-15px-4x5.png"));
