@@ -130,10 +130,11 @@ TEST_CASE("help shows no parser type labels: an option shows its value name or V
   REQUIRE(r.exit_code == 0);
   for (const char* label : {" TEXT", " INT", " UINT", " FLOAT", " REQUIRED", "INT:", ":{", " in [",
                             " x 2", "=268435456"}) {
-    INFO(label);
+    INFO(std::string(label));
     CHECK(r.out.find(label) == std::string::npos);
   }
-  CHECK(r.out.find("--mi P|PxQ ") != std::string::npos);  // a name the project gave
+  CHECK(r.out.find("--mi P|PxQ ") != std::string::npos);   // a name the project gave
+  CHECK(r.out.find("--bits 8|16 ") != std::string::npos);  // without the validator's part
   CHECK(r.out.find("--dead VALUE ... ") != std::string::npos);
   CHECK(r.out.find("-q,--quiet ") != std::string::npos);   // a flag takes none
   CHECK(r.out.find("    FILE    ") != std::string::npos);  // a positional: its name
