@@ -40,9 +40,38 @@ DisparityParams disparity_params(const RenderSettings& s) {
 }
 
 std::shared_ptr<const DisparityMap> disparity_for(const LightField& lf, const RenderSettings& s,
-                                                  Implementation impl) {
+                                                  Implementation impl, const EstimateHooks& hooks) {
   if (s.disparity) return s.disparity;
-  return shared_disparity_cache().get(lf, disparity_params(s), impl == Implementation::Reference);
+  return shared_disparity_cache().get(lf, disparity_params(s), impl == Implementation::Reference,
+                                      hooks);
+}
+
+void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
+  switch (s.algorithm) {
+    case Algorithm::AV:
+      validate(grid, AvParams{s.view});
+      return;
+    case Algorithm::SSP:
+      validate(grid, SspParams{s.view, s.patch ? s.patch : default_patch(grid)});
+      return;
+    case Algorithm::SSPB:
+      resolve(grid, SspbParams{s.view, s.patch ? s.patch : default_patch(grid), s.window, s.sigma_x,
+                               s.sigma_y});
+      return;
+    case Algorithm::DM:
+    case Algorithm::DB: {
+      const DbParams db{s.view, s.wsp, s.sigma_x, s.sigma_y};
+      if (s.algorithm == Algorithm::DB) validate(db);
+      if (!s.disparity) {
+        resolve(grid, disparity_params(s));  // the estimator's checks
+      } else if (s.algorithm == Algorithm::DM) {
+        dm_layout(grid, *s.disparity, DmParams{s.view});  // a given map's patches must fit
+      } else {
+        db_layout(grid, *s.disparity, db);
+      }
+      return;
+    }
+  }
 }
 
 namespace {
