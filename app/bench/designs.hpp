@@ -4,6 +4,7 @@
 // (lf::analysis::compare_designs), JOD RMSE against the truth for the same
 // number of trials over several seeds, and the time of one adaptive choice.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,10 @@ struct DesignRows {
   bool empty() const { return comparisons.empty(); }
 };
 
+// `progress` (may be empty) gets the share done before each number of trials.
 DesignRows run_designs(const std::vector<double>& truth, const std::vector<int>& trials, int seeds,
-                       std::uint64_t first_seed = 1);
+                       std::uint64_t first_seed = 1,
+                       const std::function<void(double)>& progress = {});
 
 // A Markdown table (one row per number of trials: each design's mean RMSE
 // (min-max), adaptive / random and adaptive / full with the seeds where
