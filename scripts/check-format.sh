@@ -5,8 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLANG_FORMAT=${CLANG_FORMAT:-clang-format-14}
-# gl_loader.cpp: clang-format 14 does not reach a fixed point on its X-macro table.
-mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h' '*.cc' ':!app/gl/gl_loader.cpp')
+mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h' '*.cc')
 if [ "${1:-}" = "--fix" ]; then
   "$CLANG_FORMAT" -i "${files[@]}"
   exit 0

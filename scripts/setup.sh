@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
   libglfw3-dev libosmesa6-dev libimgui-dev libstb-dev doctest-dev
+  libegl-dev libegl-mesa0  # headless EGL (surfaceless), beside OSMesa
   libtbb-dev libcli11-dev nlohmann-json3-dev libspng-dev
   libdeflate-dev libjpeg62-turbo-dev libtiff-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core

@@ -11,5 +11,6 @@ grep -E '^[a-z0-9-]+:' screenshots/cases.txt | while IFS= read -r line; do
   args=${args//@SHARED@/${LFVIEW_SHARED_DIR:-$PWD/../shared}}
   if [ $# -gt 0 ] && [[ ! " $* " =~ " $name " ]]; then continue; fi
   # The options are shell words (quotes group a --do script), as CMake's separate_arguments reads them.
-  eval "./build/lfview shot $args -o build/screenshots/$name.png --reference screenshots/$name.png --update"
+  # llvmpipe, as the tests use (tests/screenshots.cmake).
+  eval "LIBGL_ALWAYS_SOFTWARE=1 ./build/lfview shot $args -o build/screenshots/$name.png --reference screenshots/$name.png --update"
 done

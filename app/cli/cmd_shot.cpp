@@ -1,4 +1,4 @@
-// `lfview shot`: the viewer's UI rendered headless through OSMesa into a PNG,
+// `lfview shot`: the viewer's UI rendered headless (EGL or OSMesa) into a PNG,
 // deterministically (no ini file, fixed size, DPI and frame time, frames until
 // the layout settles), and optionally compared with a reference picture: the
 // screenshot tests' harness.
@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/backend_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/image_output.hpp"
 #include "cli/number_options.hpp"
@@ -24,6 +25,7 @@ namespace {
 struct ShotOptions {
   ViewerCliOptions viewer;
   std::string size = "960x600";
+  lfgl::HeadlessBackend backend = lfgl::HeadlessBackend::Auto;
   std::string output, reference, diff;
   bool update = false;
   lf::CompareTolerance tolerance;
@@ -31,14 +33,16 @@ struct ShotOptions {
   int png_level = lf::kDefaultPngLevel;
 };
 
-// Runs the script and settles; returns the final picture.
-lf::Image take_shot(const ShotOptions& o) {
+// Runs the script and settles; returns the final picture and, in *used, the
+// back end that drew it (what auto chose).
+lf::Image take_shot(const ShotOptions& o, lfgl::HeadlessBackend* used) {
   int w = 0, h = 0;
   parse_size(o.size, {64, 64}, w, h, "960x600");
   std::vector<ScriptCommand> script = viewer_script(o.viewer);
   const auto sources = viewer_sources(o.viewer);
-  std::unique_ptr<lfgl::HeadlessSession> session;
-  session = std::make_unique<lfgl::HeadlessSession>(w, h);  // lfgl::PlatformError: exit 3
+  // lfgl::PlatformError (exit 3) when the back end is missing.
+  auto session = std::make_unique<lfgl::HeadlessSession>(o.backend, w, h);
+  *used = session->backend();
   ViewerOptions vo;
   vo.deterministic = true;
   Viewer viewer(vo, nullptr);
@@ -75,10 +79,11 @@ lf::Image take_shot(const ShotOptions& o) {
 void register_shot(CLI::App& app) {
   auto o = std::make_shared<ShotOptions>();
   CLI::App* cmd = app.add_subcommand("shot",
-                                     "Render the viewer's UI headless (OSMesa) into a PNG, "
+                                     "Render the viewer's UI headless (EGL or OSMesa) into a PNG, "
                                      "deterministically; optionally compare it.");
   add_viewer_options(cmd, o->viewer, true);
   cmd->add_option("--size", o->size, "Window size WxH in pixels. Default 960x600.");
+  add_backend_option(cmd, o->backend);
   cmd->add_option("-o,--output", o->output,
                   std::string("Output image of the shot (8-bit RGB); ") + kImageOutputHelp + ".")
       ->required();
@@ -107,11 +112,13 @@ void register_shot(CLI::App& app) {
     lf::check_output_name(o->output);
     if (o->output != "-") lf::require_output_file("-o", o->output);
     if (!o->diff.empty()) lf::require_output_file("--diff", o->diff);
-    const lf::Image shot = take_shot(*o);
+    lfgl::HeadlessBackend used{};
+    const lf::Image shot = take_shot(*o, &used);
     const lf::SaveOptions save{o->png_level};
     lf::save_image(o->output, shot, save);
     FILE* status = status_stream(o->output);
-    std::fprintf(status, "%s: %dx%d shot\n", o->output.c_str(), shot.width(), shot.height());
+    std::fprintf(status, "%s: %dx%d shot on %s\n", o->output.c_str(), shot.width(), shot.height(),
+                 lfgl::backend_name(used));
     if (o->reference.empty()) return;
     if (o->update) {
       lf::save_image(o->reference, shot, save);

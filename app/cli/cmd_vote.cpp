@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/backend_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
 #include "cli/size_option.hpp"
@@ -26,6 +27,8 @@ struct VoteOptions {
   static constexpr int kNoVersion = std::numeric_limits<int>::min();
   int interstitial_ms = -1;
   bool windowed = false, print_schedule = false;
+  lfgl::HeadlessBackend backend = lfgl::HeadlessBackend::Auto;
+  CLI::Option* backend_option = nullptr;  // to tell whether --backend was given
 };
 
 void print_schedule(const lf::PreparedVote& p) {
@@ -80,10 +83,12 @@ void register_vote(CLI::App& app) {
           "Length of the mid-gray screen after each vote, 0..10000 ms. Default: the session's "
           "presentation.interstitial_ms, or 500."),
       0, 10000);
-  cmd->add_option("--script", o->script,
-                  "Run headless (OSMesa) with input from this script file and a simulated clock, "
-                  "printing every "
-                  "state change; for tests and dry runs (commands in app/vote/vote_script.hpp).");
+  cmd->add_option(
+      "--script", o->script,
+      "Run headless (--backend) with input from this script file and a simulated clock, "
+      "printing every "
+      "state change; for tests and dry runs (commands in app/vote/vote_script.hpp).");
+  o->backend_option = add_backend_option(cmd, o->backend);
   cmd->add_option("--size", o->size,
                   "Screen size WxH of a --script run (default 1920x1080), or the window's with "
                   "--windowed (default "
@@ -94,6 +99,8 @@ void register_vote(CLI::App& app) {
   cmd->callback([o] {
     lf::require_input_file("SESSION", o->session);
     if (!o->script.empty()) lf::require_input_file("--script", o->script);
+    if (o->script.empty() && o->backend_option->count() > 0)
+      throw lf::InputError("--backend applies to --script runs only (the kiosk draws in a window)");
     lf::VoteRequest req;
     req.session_path = o->session;
     req.participant = o->participant;
@@ -110,6 +117,7 @@ void register_vote(CLI::App& app) {
                            ": expected 0..10000");
     run.windowed = o->windowed;
     run.script = o->script;
+    run.backend = o->backend;
     if (!run.script.empty()) {
       run.steps = vote::load_script(run.script);
       run.faults = std::make_shared<vote::ScriptedFaults>();

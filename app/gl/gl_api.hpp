@@ -21,6 +21,16 @@ struct Extra {
                         const void*) = nullptr;
   void (*GenerateMipmap)(GLenum) = nullptr;
   void (*Finish)() = nullptr;
+  // The headless sessions' framebuffer object (gl/offscreen_target.hpp).
+  void (*GenFramebuffers)(GLsizei, GLuint*) = nullptr;
+  void (*DeleteFramebuffers)(GLsizei, const GLuint*) = nullptr;
+  void (*BindFramebuffer)(GLenum, GLuint) = nullptr;
+  void (*GenRenderbuffers)(GLsizei, GLuint*) = nullptr;
+  void (*DeleteRenderbuffers)(GLsizei, const GLuint*) = nullptr;
+  void (*BindRenderbuffer)(GLenum, GLuint) = nullptr;
+  void (*RenderbufferStorage)(GLenum, GLenum, GLsizei, GLsizei) = nullptr;
+  void (*FramebufferRenderbuffer)(GLenum, GLenum, GLenum, GLuint) = nullptr;
+  GLenum (*CheckFramebufferStatus)(GLenum) = nullptr;
 };
 extern Extra extra;
 
@@ -56,4 +66,10 @@ extern Extra extra;
 #endif
 #ifndef GL_READ_BUFFER
 #define GL_BACK 0x0405
+#endif
+#ifndef GL_FRAMEBUFFER
+#define GL_FRAMEBUFFER 0x8D40
+#define GL_RENDERBUFFER 0x8D41
+#define GL_COLOR_ATTACHMENT0 0x8CE0
+#define GL_FRAMEBUFFER_COMPLETE 0x8CD5
 #endif

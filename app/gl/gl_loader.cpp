@@ -27,7 +27,8 @@ void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
   if (!fn) throw PlatformError(std::string("OpenGL function ") + name + " is missing");
 }
 
-// clang-format off (a table: clang-format 14 is not stable on it)
+// A table: clang-format 14 does not reach a fixed point on it.
+// clang-format off
 // Every member of GL3WProcs::gl, in the header's order.
 #define LFGL_IMGUI_FUNCTIONS(X) \
   X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindSampler) X(BindTexture) \
@@ -62,6 +63,15 @@ void load_gl(GetProcAddressFn get_proc) {
   load_one(extra.TexSubImage2D, get_proc, "glTexSubImage2D");
   load_one(extra.GenerateMipmap, get_proc, "glGenerateMipmap");
   load_one(extra.Finish, get_proc, "glFinish");
+  load_one(extra.GenFramebuffers, get_proc, "glGenFramebuffers");
+  load_one(extra.DeleteFramebuffers, get_proc, "glDeleteFramebuffers");
+  load_one(extra.BindFramebuffer, get_proc, "glBindFramebuffer");
+  load_one(extra.GenRenderbuffers, get_proc, "glGenRenderbuffers");
+  load_one(extra.DeleteRenderbuffers, get_proc, "glDeleteRenderbuffers");
+  load_one(extra.BindRenderbuffer, get_proc, "glBindRenderbuffer");
+  load_one(extra.RenderbufferStorage, get_proc, "glRenderbufferStorage");
+  load_one(extra.FramebufferRenderbuffer, get_proc, "glFramebufferRenderbuffer");
+  load_one(extra.CheckFramebufferStatus, get_proc, "glCheckFramebufferStatus");
 }
 
 }  // namespace lfgl

@@ -5,9 +5,10 @@
 
 namespace lfgl {
 
-HeadlessSession::HeadlessSession(int width, int height, float frame_time_s)
-    : context_(width, height) {
-  load_gl(context_.get_proc());
+HeadlessSession::HeadlessSession(HeadlessBackend backend, int width, int height, float frame_time_s)
+    : context_(make_headless_context(backend, width, height)) {
+  load_gl(context_->get_proc());
+  target_ = std::make_unique<OffscreenTarget>(width, height);
   driver_ = std::make_unique<ImGuiDriver>(width, height, frame_time_s);
 }
 

@@ -1,13 +1,15 @@
 #pragma once
-// A headless UI session: an OSMesa context, the GL functions and an ImGui
-// driver in headless mode, ready for frames. settle() renders frames until the
+// A headless UI session: a headless GL context (EGL or OSMesa, chosen by name:
+// gl/headless_context.hpp), the GL functions and an ImGui driver in headless
+// mode, ready for frames. settle() renders frames until the
 // app says its data is ready and the layout stops changing, then reads the
 // picture back: what `lfview shot` (and any headless screenshot) needs.
 #include <functional>
 #include <memory>
 
+#include "gl/headless_context.hpp"
 #include "gl/imgui_driver.hpp"
-#include "gl/osmesa_context.hpp"
+#include "gl/offscreen_target.hpp"
 #include "lfview/image/image.hpp"
 
 namespace lfgl {
@@ -19,11 +21,13 @@ struct SettleOptions {
 
 class HeadlessSession {
  public:
-  // Throws std::runtime_error when OSMesa cannot provide GL 3.3.
-  HeadlessSession(int width, int height, float frame_time_s = 1.f / 60);
+  // Throws PlatformError when the back end cannot provide GL 3.3.
+  HeadlessSession(HeadlessBackend backend, int width, int height, float frame_time_s = 1.f / 60);
 
-  int width() const { return context_.width(); }
-  int height() const { return context_.height(); }
+  int width() const { return context_->width(); }
+  int height() const { return context_->height(); }
+  // The back end in use (never Auto).
+  HeadlessBackend backend() const { return context_->backend(); }
   ImGuiDriver& driver() { return *driver_; }
 
   // One frame: begin, ui(), end.
@@ -36,8 +40,9 @@ class HeadlessSession {
                    int* frames = nullptr);
 
  private:
-  OsMesaContext context_;
-  std::unique_ptr<ImGuiDriver> driver_;
+  std::unique_ptr<HeadlessContext> context_;
+  std::unique_ptr<OffscreenTarget> target_;
+  std::unique_ptr<ImGuiDriver> driver_;  // destroyed first, then the target, then the context
 };
 
 }  // namespace lfgl

@@ -1,5 +1,6 @@
 #pragma once
-// A headless OpenGL 3.3 core context on Mesa's software rasteriser (llvmpipe).
+// The OSMesa back end of HeadlessContext: Mesa's software rasteriser
+// (llvmpipe) drawing into a buffer in client memory, its default framebuffer.
 // libOSMesa.so.8 is opened with dlopen at run time, never linked: linking it
 // beside libGL would break the windowed path (shared/notes/headless-gl.md).
 // GL/osmesa.h stays inside osmesa_context.cpp because its GL types clash with
@@ -7,28 +8,28 @@
 #include <cstdint>
 #include <vector>
 
-#include "gl/get_proc.hpp"
+#include "gl/dynamic_library.hpp"
+#include "gl/headless_context.hpp"
 
 namespace lfgl {
 
-class OsMesaContext {
+class OsMesaContext final : public HeadlessContext {
  public:
-  // Creates the context on a width x height RGBA buffer and makes it current
-  // on this thread. Throws std::runtime_error if OSMesa is missing or fails.
+  // Throws PlatformError if OSMesa is missing or cannot give GL 3.3 core.
   OsMesaContext(int width, int height);
-  ~OsMesaContext();
+  ~OsMesaContext() override;
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-  // What load_gl() needs: OSMesaGetProcAddress.
-  GetProcAddressFn get_proc() const { return get_proc_; }
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  GetProcAddressFn get_proc() const override { return get_proc_; }
+  HeadlessBackend backend() const override { return HeadlessBackend::OsMesa; }
 
  private:
   int width_, height_;
   std::vector<uint8_t> buffer_;  // the default framebuffer, RGBA, bottom-up
-  void* library_ = nullptr;
+  DynamicLibrary library_;
   void* context_ = nullptr;
   GetProcAddressFn get_proc_ = nullptr;
 };

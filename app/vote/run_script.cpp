@@ -1,4 +1,4 @@
-// Scripted headless sessions: OSMesa frames, a simulated clock, input from a
+// Scripted headless sessions: headless frames (EGL or OSMesa), a simulated clock, input from a
 // script (vote_script.hpp), a trace of every state change on stdout.
 #include <sys/resource.h>
 #include <unistd.h>
@@ -19,7 +19,7 @@ class ScriptRunner {
  public:
   ScriptRunner(lf::PreparedVote& p, const RunOptions& o)
       : faults_(o.faults),
-        session_(o.width, o.height),
+        session_(o.backend, o.width, o.height),
         screen_{o.width, o.height, p.session->presentation.image_height},
         app_(p, clock_, screen_, o.interstitial_ms, stdout) {
     frame({});

@@ -1,10 +1,11 @@
 #pragma once
 // The two ways a vote session runs: a full-screen (or windowed) kiosk on the
-// real clock, or headless under OSMesa from a script on a simulated clock.
+// real clock, or headless (EGL or OSMesa) from a script on a simulated clock.
 // Both return the process exit status.
 #include <memory>
 #include <string>
 
+#include "gl/headless_context.hpp"
 #include "lfview/study/vote_session.hpp"
 #include "vote/vote_script.hpp"
 
@@ -14,7 +15,8 @@ struct RunOptions {
   int interstitial_ms = 500;
   int width = 1920, height = 1080;  // headless screen, or the window when windowed
   bool windowed = false;
-  std::string script;                      // headless when set
+  std::string script;                                           // headless when set
+  lfgl::HeadlessBackend backend = lfgl::HeadlessBackend::Auto;  // of a headless run
   std::vector<ScriptStep> steps;           // the script, parsed before anything else
   std::shared_ptr<ScriptedFaults> faults;  // the votes file's calls in a scripted run
 };

@@ -34,13 +34,16 @@ TEST_CASE("GL loader: fills every function the ImGui backend calls, by name, and
   missing_name = nullptr;
   reported_major = 3;
   lfgl::load_gl(&fake_get_proc);
-  CHECK(asked.size() == 54 + 3);  // the header's 54 and glTexSubImage2D, glGenerateMipmap, glFinish
+  // The header's 54; glTexSubImage2D, glGenerateMipmap, glFinish; the 9 of the offscreen target.
+  CHECK(asked.size() == 54 + 3 + 9);
+  CHECK(asked.count("glCheckFramebufferStatus") == 1);
   CHECK(asked.count("glViewport") == 1);
   CHECK(asked.count("glDrawElementsBaseVertex") == 1);
   CHECK(bool(imgl3wProcs.gl.Viewport));
   CHECK(reinterpret_cast<void*>(imgl3wProcs.gl.GetIntegerv) ==
         reinterpret_cast<void*>(&get_integerv));
   CHECK(bool(lfgl::extra.Finish));
+  CHECK(bool(lfgl::extra.BindFramebuffer));
 }
 
 TEST_CASE("GL loader: a missing function or an OpenGL below 3 is an error that names it") {
