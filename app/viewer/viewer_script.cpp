@@ -1,13 +1,12 @@
 #include "viewer/viewer_script.hpp"
 
-#define GLFW_INCLUDE_NONE  // key codes only
-#include <GLFW/glfw3.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "gl/key_names.hpp"
 #include "lfview/util/error.hpp"
 
 namespace lfapp {
@@ -42,26 +41,12 @@ double number(const ScriptCommand& c, size_t i) {
   return v;
 }
 
-int key_code(const ScriptCommand& c, std::string name, bool& ctrl) {
-  static const std::map<std::string, int> keys = {{"f", GLFW_KEY_F},
-                                                  {"g", GLFW_KEY_G},
-                                                  {"c", GLFW_KEY_C},
-                                                  {"d", GLFW_KEY_D},
-                                                  {"s", GLFW_KEY_S},
-                                                  {"1", GLFW_KEY_1},
-                                                  {"f11", GLFW_KEY_F11},
-                                                  {"escape", GLFW_KEY_ESCAPE},
-                                                  {"plus", GLFW_KEY_EQUAL},
-                                                  {"minus", GLFW_KEY_MINUS},
-                                                  {"[", GLFW_KEY_LEFT_BRACKET},
-                                                  {"]", GLFW_KEY_RIGHT_BRACKET}};
-  ctrl = name.rfind("ctrl+", 0) == 0;
-  if (ctrl) name = name.substr(5);
-  auto it = keys.find(name);
-  if (it == keys.end())
-    throw lf::InputError("script line " + std::to_string(c.line) + ": key '" + name +
-                         "': valid f, g, c, d, 1, f11, escape, plus, minus, [, ], ctrl+s");
-  return it->second;
+lfgl::KeyChord key_chord(const ScriptCommand& c, const std::string& name) {
+  const std::optional<lfgl::KeyChord> chord = lfgl::parse_key_chord(name);
+  if (!chord)
+    throw lf::InputError("script line " + std::to_string(c.line) + ": key '" + name + "': valid " +
+                         lfgl::kKeyNames);
+  return *chord;
 }
 
 }  // namespace
@@ -215,10 +200,12 @@ bool ScriptRunner::execute(Viewer& v, const ScriptCommand& c) {
   } else if (cmd == "key") {
     lfgl::HeadlessInput in;
     in.mouse_x = mouse_x_, in.mouse_y = mouse_y_;
-    in.keys_down.push_back(key_code(c, word(1), in.ctrl));
+    const lfgl::KeyChord chord = key_chord(c, word(1));
+    in.keys_down.push_back(chord.key);
+    in.ctrl = chord.ctrl, in.shift = chord.shift, in.alt = chord.alt;
     script_input_.push_back(in);
     in.keys_down.clear();
-    in.ctrl = false;
+    in.ctrl = in.shift = in.alt = false;
     script_input_.push_back(in);  // released
   } else if (cmd == "frames") {
     frames_left_ = int(number(c, 1));

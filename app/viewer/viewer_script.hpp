@@ -10,7 +10,8 @@
 //   time-change PARAM VALUE              quit
 // Every command first waits until loading and rendering are done, so a script
 // gives the same pictures on every run. Input commands (hover, wheel, drag,
-// click, key) act through ImGui's input like a mouse and keyboard.
+// click, key) act through ImGui's input like a mouse and keyboard; key names
+// are the kiosk's too (gl/key_names.hpp: F11, Escape, Ctrl+S, any case).
 #include <functional>
 #include <string>
 #include <vector>

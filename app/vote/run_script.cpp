@@ -89,11 +89,8 @@ class ScriptRunner {
         click(s.text, s, source);
         break;
       case K::Vote: {
-        KeyPress digit, enter;
-        parse_key(std::to_string(s.number - lf::kMinScore + 1), digit);
-        parse_key("Enter", enter);
-        press(digit);
-        press(enter);
+        press(*lfgl::parse_key_chord(std::to_string(s.number - lf::kMinScore + 1)));
+        press(*lfgl::parse_key_chord("Enter"));
         break;
       }
       case K::Wait:

@@ -2,9 +2,6 @@
 
 #include <GLFW/glfw3.h>
 
-#include <cctype>
-#include <map>
-
 namespace lfapp::vote {
 
 Command command_for_key(const KeyPress& p, lf::KioskState state) {
@@ -48,44 +45,6 @@ bool apply(lf::Kiosk& k, const Command& c) {
     case Action::Quit:
     case Action::None:
       return false;
-  }
-  return false;
-}
-
-bool parse_key(const std::string& name, KeyPress& p) {
-  static const std::map<std::string, int> named = {
-      {"Enter", GLFW_KEY_ENTER},   {"KPEnter", GLFW_KEY_KP_ENTER},
-      {"Left", GLFW_KEY_LEFT},     {"Right", GLFW_KEY_RIGHT},
-      {"Up", GLFW_KEY_UP},         {"Down", GLFW_KEY_DOWN},
-      {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},
-      {"Tab", GLFW_KEY_TAB}};
-  p = KeyPress{};
-  std::string rest = name;
-  for (;;) {
-    const size_t plus = rest.find('+');
-    if (plus == std::string::npos || plus + 1 == rest.size()) break;
-    const std::string mod = rest.substr(0, plus);
-    if (mod == "Ctrl")
-      p.ctrl = true;
-    else if (mod == "Shift")
-      p.shift = true;
-    else if (mod == "Alt")
-      p.alt = true;
-    else
-      return false;
-    rest = rest.substr(plus + 1);
-  }
-  if (auto it = named.find(rest); it != named.end()) {
-    p.key = it->second;
-    return true;
-  }
-  if (rest.size() == 1 && std::isdigit(static_cast<unsigned char>(rest[0]))) {
-    p.key = GLFW_KEY_0 + (rest[0] - '0');
-    return true;
-  }
-  if (rest.size() == 1 && std::isalpha(static_cast<unsigned char>(rest[0]))) {
-    p.key = GLFW_KEY_A + (std::toupper(static_cast<unsigned char>(rest[0])) - 'A');
-    return true;
   }
   return false;
 }

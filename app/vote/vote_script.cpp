@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "lfview/util/error.hpp"
@@ -42,10 +43,9 @@ std::vector<ScriptStep> parse_script(const std::string& text, const std::string&
       s.kind = ScriptStep::Kind::Key;
       if (args.empty()) fail("'key' needs at least one key name");
       for (const auto& a : args) {
-        KeyPress p;
-        if (!parse_key(a, p))
-          fail("unknown key '" + a + "' (keys: 1-9, A-Z, Enter, Left, Right, Escape, ...)");
-        s.keys.push_back(p);
+        const std::optional<KeyPress> p = lfgl::parse_key_chord(a);
+        if (!p) fail("unknown key '" + a + "' (valid: " + lfgl::kKeyNames + ")");
+        s.keys.push_back(*p);
       }
     } else if (cmd == "click") {
       s.kind = ScriptStep::Kind::Click;

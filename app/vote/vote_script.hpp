@@ -4,7 +4,7 @@
 // before participants come. One command per line, '#' starts a comment:
 //
 //   key NAME...       press keys in turn: 1-7, Left, Right, Enter, Escape,
-//                     Ctrl+Shift+Q, ...
+//                     Ctrl+Shift+Q, ... (gl/key_names.hpp, any case)
 //   click WIDGET      click with the mouse: start, vote, retry, continue, or
 //                     score:N (N in -3..3)
 //   vote N            select N (-3..3) with its key, then press Enter

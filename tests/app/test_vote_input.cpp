@@ -32,11 +32,9 @@ TEST_CASE("vote keys: 1-7 and arrows on the scale, Enter goes on, only the chord
   }
   for (int key : {GLFW_KEY_1, GLFW_KEY_ENTER, GLFW_KEY_LEFT})
     CHECK(command_for_key({key}, KioskState::Interstitial).action == Action::None);
-  KeyPress p;
-  REQUIRE(lfapp::vote::parse_key("Ctrl+Shift+Q", p));
-  CHECK((p.key == GLFW_KEY_Q && p.ctrl && p.shift && !p.alt));
-  CHECK_FALSE(lfapp::vote::parse_key("Hyper+Q", p));
-  CHECK_FALSE(lfapp::vote::parse_key("F13", p));
+  const auto quit = lfgl::parse_key_chord(lfapp::vote::kQuitChord);
+  REQUIRE(quit);
+  CHECK(command_for_key(*quit, KioskState::Trial).action == Action::Quit);
 }
 
 TEST_CASE("vote script: commands parse, mistakes name the line") {

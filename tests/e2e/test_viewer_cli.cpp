@@ -190,3 +190,20 @@ TEST_CASE("shot: the Depth tab shows the robust method's confidence on request")
   CHECK(j["parameters"]["method"] == "robust");
   CHECK(j["parameters"]["block"] == 5);  // switching takes the robust default (MI/6 of 37 px)
 }
+
+TEST_CASE("shot --do key: the viewer reads the kiosk's spellings of the one key table") {
+  const std::string dir = lftest::scratch_dir("shot_key_names");
+  REQUIRE(run_lfview({"shot", "--size", "320x200", "-o", dir + "/plain.png"}).exit_code == 0);
+  REQUIRE(run_lfview({"shot", "--size", "320x200", "--fullscreen", "on", "-o", dir + "/full.png"})
+              .exit_code == 0);
+  // F11 goes full screen, Escape leaves it: "Escape" and "F11" as the kiosk spells them.
+  const auto into = run_lfview({"shot", "--size", "320x200", "--do", "key F11", "-o",
+                                dir + "/into.png", "--reference", dir + "/full.png"});
+  CHECK(into.exit_code == 0);
+  const auto back = run_lfview({"shot", "--size", "320x200", "--do", "key F11; key Escape", "-o",
+                                dir + "/back.png", "--reference", dir + "/plain.png"});
+  CHECK(back.exit_code == 0);
+  const auto bad = lftest::run_lfview_expecting_one_line_error(
+      {"shot", "--do", "key Hyper+Q", "-o", dir + "/bad.png"});
+  CHECK(bad.err.find("key 'Hyper+Q': valid a-z, 0-9, F1-F12, Enter") != std::string::npos);
+}
