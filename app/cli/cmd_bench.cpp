@@ -6,7 +6,7 @@
 #include "bench/bench.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
-#include "lfview/render/camera.hpp"
+#include "cli/scene_options.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -17,9 +17,9 @@ namespace {
 struct BenchCli {
   bool quick = false, stress = false, no_chart = false, quiet = false;
   std::vector<std::string> presets, scenes;
-  std::string algos, mi, grid, out = "bench-out";
+  std::string algos, out = "bench-out";
   int repeats = 0;
-  double noise = 0, vignetting = 0;  // applied to the presets
+  SceneOptions presets_size_and_realism;  // --mi, --grid, --noise, --vignetting
   std::vector<int> ref_crop;
 };
 
@@ -54,19 +54,15 @@ bench::Options resolve(const BenchCli& c) {
   const bool stress = o.mode == bench::Mode::Stress;
   lf::synth::PresetSize size{stress ? 37.0 : 74.0, stress ? 12 : 24, stress ? 16 : 32};
   double py = 0;
-  if (!c.mi.empty()) lf::parse_pitch(c.mi, size.mi, py);
-  char tail = 0;
-  if (!c.grid.empty() &&
-      (std::sscanf(c.grid.c_str(), "%dx%d%c", &size.rows, &size.cols, &tail) != 2 ||
-       size.rows < 1 || size.cols < 1))
-    throw lf::InputError("--grid '" + c.grid + "': expected ROWSxCOLS, integers >= 1");
+  apply_scene_size(c.presets_size_and_realism, size, &py);
   o.stress_size = size;
   std::vector<std::string> presets = c.presets;
   if (presets.empty() && c.scenes.empty() && o.mode != bench::Mode::Stress)
     presets = lf::synth::preset_names();
   for (const std::string& p : presets) {
     lf::synth::Scene s = lf::synth::make_preset(p, size);
-    s.noise = c.noise, s.vignetting = c.vignetting;
+    if (py > 0) s.grid.pitch_y = py;
+    apply_scene_realism(c.presets_size_and_realism, s);
     o.scenes.push_back({p, s});
   }
   for (const std::string& f : c.scenes) {
@@ -101,17 +97,9 @@ void register_bench(CLI::App& app) {
                   "Bench only these presets (repeatable). Default: all presets.");
   cmd->add_option("--scene", c->scenes,
                   "Also bench this scene file (.json, docs/scene-format.md); repeatable.");
-  cmd->add_option(
-      "--mi", c->mi,
-      "Micro-image pitch of the presets in pixels. Default 74 (the thesis camera); --stress 37.");
-  cmd->add_option("--grid", c->grid,
-                  "Micro-image grid of the presets, ROWSxCOLS. Default 24x32; --stress 12x16.");
-  cmd->add_option("--noise", c->noise,
-                  "Sensor noise of the presets, standard deviation in 8-bit steps. Default 0.")
-      ->check(CLI::Range(0.0, 255.0));
-  cmd->add_option("--vignetting", c->vignetting,
-                  "Vignetting strength 0..1 of the presets (as lfview synth). Default 0.")
-      ->check(CLI::Range(0.0, 1.0));
+  add_scene_options(cmd, c->presets_size_and_realism,
+                    {"of the presets", "74 (the thesis camera; --stress 37, square)",
+                     "24x32 (--stress 12x16)", "0"});
   cmd->add_option("--algo", c->algos,
                   "Comma-separated algorithms to bench (av,ssp,sspb,dm,db). Default: all.");
   integer_in(cmd->add_option("--repeats", c->repeats,

@@ -11,6 +11,7 @@
 #include "cli/light_field_options.hpp"
 #include "cli/number_options.hpp"
 #include "cli/progress.hpp"
+#include "cli/scene_options.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/camera.hpp"
 #include "lfview/synth/scene_json.hpp"
@@ -24,32 +25,15 @@ namespace {
 
 struct SynthOptions {
   std::string scene;
-  std::string mi, grid;
-  std::vector<double> offset;
+  SceneOptions size_and_realism;  // --mi, --grid, --noise, --vignetting
+  std::string offset;             // X,Y, read by lf::parse_origin as --offset everywhere
   std::vector<std::string> dead;
   long long seed = -1;
-  double noise = -1, vignetting = -1;
   bool flip = false, list = false, quiet = false;
   int bits = 0, channels = 0, scale = 0;
   int png_level = lf::kDefaultPngLevel;
   std::string output;
 };
-
-void parse_grid(const std::string& text, int& rows, int& cols) {
-  const size_t x = text.find_first_of("xX");
-  char* end = nullptr;
-  if (x != std::string::npos) {
-    const long r = std::strtol(text.c_str(), &end, 10);
-    if (end == text.c_str() + x) {
-      const long c = std::strtol(text.c_str() + x + 1, &end, 10);
-      if (*end == '\0' && r >= 1 && c >= 1 && r <= 100000 && c <= 100000) {
-        rows = int(r), cols = int(c);
-        return;
-      }
-    }
-  }
-  throw lf::InputError("--grid '" + text + "': expected ROWSxCOLS, integers >= 1 (e.g. 72x96)");
-}
 
 std::pair<int, int> parse_dead(const std::string& text) {
   int i = -1, j = -1;
@@ -65,14 +49,11 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
   lf::synth::Scene s;
   const auto& names = lf::synth::preset_names();
   const bool preset = std::find(names.begin(), names.end(), o.scene) != names.end();
-  double px = 0, py = 0;
-  if (!o.mi.empty()) lf::parse_pitch(o.mi, px, py);
-  int rows = 0, cols = 0;
-  if (!o.grid.empty()) parse_grid(o.grid, rows, cols);
+  const SceneOptions& given = o.size_and_realism;
+  lf::synth::PresetSize size;
+  double py = 0;
+  apply_scene_size(given, size, &py);
   if (preset) {
-    lf::synth::PresetSize size;
-    if (px > 0) size.mi = px;
-    if (rows > 0) size.rows = rows, size.cols = cols;
     s = lf::synth::make_preset(o.scene, size);
     if (py > 0) s.grid.pitch_y = py;
   } else {
@@ -82,13 +63,12 @@ lf::synth::Scene resolve_scene(const SynthOptions& o) {
                            "nor an existing scene file");
     lf::require_input_file("SCENE", o.scene);
     s = lf::synth::load_scene(o.scene);
-    if (px > 0) s.grid.pitch_x = px, s.grid.pitch_y = py;
-    if (rows > 0) s.rows = rows, s.cols = cols;
+    if (!given.mi.empty()) s.grid.pitch_x = size.mi, s.grid.pitch_y = py;
+    if (!given.grid.empty()) s.rows = size.rows, s.cols = size.cols;
   }
-  if (o.offset.size() == 2) s.grid.origin_x = o.offset[0], s.grid.origin_y = o.offset[1];
+  if (!o.offset.empty()) lf::parse_origin(o.offset, s.grid.origin_x, s.grid.origin_y, "--offset");
   if (o.seed >= 0) s.seed = uint64_t(o.seed);
-  if (o.noise >= 0) s.noise = o.noise;
-  if (o.vignetting >= 0) s.vignetting = o.vignetting;
+  apply_scene_realism(given, s);
   for (const std::string& d : o.dead) s.dead.push_back(parse_dead(d));
   if (o.flip) s.flip = true;
   if (o.bits) s.bits = o.bits;
@@ -125,29 +105,18 @@ void register_synth(CLI::App& app) {
       "docs/scene-format.md).");
   cmd->add_flag("--list", o->list, "List the presets and exit.");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
-  cmd->add_option("--mi", o->mi,
-                  "Micro-image pitch in pixels, P or PxQ. Presets scale their patch sizes with it. "
-                  "Default: 37 for "
-                  "presets, the file's for scene files.");
-  cmd->add_option("--grid", o->grid,
-                  "Micro-image grid ROWSxCOLS (72x96 is the thesis's). Default 24x32 for presets.");
+  add_scene_options(cmd, o->size_and_realism,
+                    {"of the light field", "37 for presets, the file's for scene files",
+                     "24x32 for presets, the file's for scene files",
+                     "0 for presets, the file's for scene files"});
   cmd->add_option("--offset", o->offset,
-                  "Grid origin X,Y in pixels (top-left of MI (0,0)). Default 0,0.")
-      ->delimiter(',')
-      ->expected(2);
+                  "Grid origin X,Y in pixels (top-left of MI (0,0)), >= 0. Default 0,0.")
+      ->type_name("X,Y");
   integer_in(
       cmd->add_option("--seed", o->seed,
                       "Seed of the noise; it also offsets every texture seed (1 keeps them as "
                       "written). Default 1."),
       0, std::numeric_limits<long long>::max());
-  number_in(cmd->add_option("--noise", o->noise,
-                            "Gaussian sensor noise, standard deviation in 8-bit steps. Default 0."),
-            {0, 1e4});
-  number_in(
-      cmd->add_option("--vignetting", o->vignetting,
-                      "Vignetting strength 0..1: cos^4 falloff to black at min(w, h)/2 from the MI "
-                      "centre. Default 0."),
-      {0, 1});
   cmd->add_option("--dead", o->dead,
                   "A dead micro image ROW,COL, set to black; repeat for more. Default none.");
   cmd->add_flag("--flip", o->flip,

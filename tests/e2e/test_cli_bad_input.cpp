@@ -145,3 +145,21 @@ TEST_CASE("viewer values beyond int are refused before any conversion") {
                        {"set sigma nan: must be a number"});
   CHECK_FALSE(fs::exists(dir + "/s.png"));
 }
+
+TEST_CASE("synth and bench: --grid, --noise and --vignetting are one option each, one message") {
+  const std::string out = lftest::scratch_dir("scene_options") + "/s.png";
+  for (const std::vector<std::string>& command :
+       {std::vector<std::string>{"synth", "plane", "-o", out},
+        std::vector<std::string>{"bench", "--quick", "--out", lftest::scratch_dir("scene_b")}}) {
+    auto with = [&](std::vector<std::string> extra) {
+      std::vector<std::string> args = command;
+      args.insert(args.end(), extra.begin(), extra.end());
+      return args;
+    };
+    check_one_line_error(with({"--grid", "3"}),
+                         {"--grid '3': expected ROWSxCOLS, integers 1..100000 (e.g. 72x96)"});
+    check_one_line_error(with({"--grid", "3x0"}), {"--grid '3x0': expected ROWSxCOLS"});
+    check_one_line_error(with({"--noise", "-1"}), {"--noise -1: must be a number 0..10000"});
+    check_one_line_error(with({"--vignetting", "2"}), {"--vignetting 2: must be a number 0..1"});
+  }
+}

@@ -37,8 +37,9 @@ void validate(const Scene& s) {
               "the micro-image pitch must be 1..4096 pixels");
   check_range("offset x", s.grid.origin_x, 0, 1e5, "the grid origin must be >= 0");
   check_range("offset y", s.grid.origin_y, 0, 1e5, "the grid origin must be >= 0");
-  check_range("grid rows", s.rows, 1, 1e5, "the grid needs at least one micro-image row");
-  check_range("grid cols", s.cols, 1, 1e5, "the grid needs at least one micro-image column");
+  check_range("grid rows", s.rows, 1, kMaxGridSide, "the grid needs at least one micro-image row");
+  check_range("grid cols", s.cols, 1, kMaxGridSide,
+              "the grid needs at least one micro-image column");
   const double pixels = double(image_width(s)) * image_height(s);
   if (pixels > double(1u << 28))
     throw InputError("scene size " + std::to_string(image_width(s)) + "x" +
@@ -46,8 +47,10 @@ void validate(const Scene& s) {
                      ": more than 2^28 pixels; use a smaller grid or MI size");
   if (s.channels < 1 || s.channels > 4) bad("channels", s.channels, "valid: 1, 2, 3 or 4");
   if (s.bits != 8 && s.bits != 16) bad("bits", s.bits, "valid: 8 or 16");
-  check_range("noise", s.noise, 0, 1e4, "the noise standard deviation (8-bit steps) must be >= 0");
-  check_range("vignetting", s.vignetting, 0, 1, "the vignetting strength must be 0..1");
+  check_range("noise", s.noise, 0, kMaxNoise,
+              "the noise standard deviation (8-bit steps) must be >= 0");
+  check_range("vignetting", s.vignetting, 0, kMaxVignetting,
+              "the vignetting strength must be 0..1");
   for (const auto& [i, j] : s.dead)
     if (i < 0 || i >= s.rows || j < 0 || j >= s.cols)
       throw InputError("scene dead micro image (" + std::to_string(i) + ", " + std::to_string(j) +

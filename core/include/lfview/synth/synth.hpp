@@ -57,6 +57,13 @@ struct Scene {
   std::vector<Layer> layers;              // front to back; the last one covers everything
 };
 
+// The largest noise (8-bit steps) and vignetting validate() accepts: the
+// bounds of scene files and of the --noise / --vignetting options too.
+inline constexpr double kMaxNoise = 1e4;
+inline constexpr double kMaxVignetting = 1;
+// The most micro-image rows or columns a scene may have.
+inline constexpr int kMaxGridSide = 100000;
+
 // Throws InputError naming the field and what is valid.
 void validate(const Scene& scene);
 
