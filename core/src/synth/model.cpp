@@ -102,14 +102,15 @@ void Model::locate(const Layer& L, int i, int j, int r, int c, double& x, double
   y = i + 0.5 + (flip ? cr_ - r : r - cr_) / patch;
 }
 
-Rgb Model::lenslet(int i, int j, int r, int c) const {
+template <class Where>
+Rgb Model::composite(Where where) const {
   Rgb colour{0, 0, 0};
   double transmit = 1.0;
   const size_t n = scene_.layers.size();
   for (size_t k = 0; k < n; ++k) {
     const Layer& L = scene_.layers[k];
     double x, y, patch;
-    locate(L, i, j, r, c, x, y, patch);
+    where(L, x, y, patch);
     const double a =
         k + 1 == n ? 1.0 : coverage(L, x, y, patch);  // the back layer covers everything
     if (a <= 0) continue;
@@ -121,21 +122,17 @@ Rgb Model::lenslet(int i, int j, int r, int c) const {
   return colour;
 }
 
-Rgb Model::world_point(double x, double y) const {
-  Rgb colour{0, 0, 0};
-  double transmit = 1.0;
-  const size_t n = scene_.layers.size();
-  for (size_t k = 0; k < n; ++k) {
-    const Layer& L = scene_.layers[k];
-    const double patch = L.slanted ? slanted_patch(L, x, scene_.cols) : L.patch;
-    const double a = k + 1 == n ? 1.0 : coverage(L, x, y, patch);
-    if (a <= 0) continue;
-    const Rgb t = sample_texture(textures_[k], x, y);
-    for (int ch = 0; ch < 3; ++ch) colour[ch] += transmit * a * t[ch];
-    transmit *= 1.0 - a;
-    if (transmit <= 0) break;
-  }
-  return colour;
+Rgb Model::lenslet(int i, int j, int r, int c) const {
+  return composite([&](const Layer& L, double& x, double& y, double& patch) {
+    locate(L, i, j, r, c, x, y, patch);
+  });
+}
+
+Rgb Model::world_point(double wx, double wy) const {
+  return composite([&](const Layer& L, double& x, double& y, double& patch) {
+    x = wx, y = wy;
+    patch = L.slanted ? slanted_patch(L, wx, scene_.cols) : L.patch;
+  });
 }
 
 }  // namespace lf::synth::detail

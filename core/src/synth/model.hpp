@@ -44,6 +44,10 @@ class Model {
   // pixels per unit it samples it there.
   void locate(const Layer& L, int i, int j, int r, int c, double& x, double& y,
               double& patch) const;
+  // The layers composited front to back ("over"), each at the world point and
+  // patch size where(L, x, y, patch) gives for it.
+  template <class Where>
+  Rgb composite(Where where) const;
 
   const Scene& scene_;
   std::vector<Texture> textures_;  // effective: seeds mixed with the scene seed
