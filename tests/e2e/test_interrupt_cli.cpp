@@ -14,15 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> names_in(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 bool has_temporary(const std::string& dir) {
-  for (const auto& n : names_in(dir))
+  for (const auto& n : lftest::names_in(dir))
     if (n.find(".tmp-") != std::string::npos) return true;
   return false;
 }
@@ -42,7 +35,7 @@ TEST_CASE("interrupted: synth stopped while writing leaves no temporary and no p
     REQUIRE(lftest::wait_until(s, [&] { return has_temporary(out); }));
     const int status = lftest::kill_and_reap(s, sig);
     CHECK_FALSE(has_temporary(out));
-    const auto left = names_in(out);
+    const auto left = lftest::names_in(out);
     if (WIFSIGNALED(status)) {
       CHECK(WTERMSIG(status) == sig);
       CHECK(left.empty());  // nothing was published

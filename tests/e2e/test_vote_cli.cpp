@@ -16,13 +16,6 @@
 
 namespace {
 
-std::string write_script(const lftest::VoteFixture& f, const std::string& name,
-                         const std::string& text) {
-  const std::string path = f.dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 lftest::CommandResult vote(const lftest::VoteFixture& f, const std::string& script,
                            std::vector<std::string> extra = {}) {
   std::vector<std::string> args = {"vote", f.session_path, "--script", script, "--size", "800x450"};
@@ -51,11 +44,11 @@ TEST_CASE(
   const auto f = lftest::make_vote_fixture(
       "cli-exact", [](nlohmann::json& j) { j["presentation"]["order"] = "shuffle-all"; });
   const std::string script =
-      write_script(f, "s.txt",
-                   "key Enter\nwait 700\nvote 1\nwait 500\n"
-                   "click continue\nwait 1234\nclick score:-2\nclick vote\nwait 800\n"
-                   "key Right Right Right Right\nkey Enter\nwait 600\n"
-                   "vote -3\nwait 500\nkey 2 Left Right\nkey KPEnter\nwait 500\n");
+      lftest::write_script(f, "s.txt",
+                           "key Enter\nwait 700\nvote 1\nwait 500\n"
+                           "click continue\nwait 1234\nclick score:-2\nclick vote\nwait 800\n"
+                           "key Right Right Right Right\nkey Enter\nwait 600\n"
+                           "vote -3\nwait 500\nkey 2 Left Right\nkey KPEnter\nwait 500\n");
   const auto r = vote(f, script, {"--participant", "ann", "--version", "1"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -90,7 +83,7 @@ TEST_CASE(
     const auto f = lftest::make_vote_fixture("cli-gray-" + std::to_string(ms), no_training);
     const std::string shot0 = f.dir + "/gray-0.png", shot1 = f.dir + "/gray-last.png",
                       pair = f.dir + "/pair.png";
-    const std::string script = write_script(
+    const std::string script = lftest::write_script(
         f, "s.txt",
         "key Enter\nwait 100\nvote 2\nshot " + shot0 + "\nwait " + std::to_string(ms - 1) +
             "\nshot " + shot1 +
@@ -132,10 +125,10 @@ TEST_CASE(
 
 TEST_CASE("vote cli: the quit chord leaves and keeps the votes, a stray Esc does nothing") {
   const auto f = lftest::make_vote_fixture("cli-quit", no_training);
-  const std::string script =
-      write_script(f, "s.txt",
-                   "key Escape\nkey Enter\nkey Escape\nvote 1\nwait 500\nkey Ctrl+Q Escape\n"
-                   "vote 2\nwait 500\nkey Ctrl+Shift+Q\nvote 3\nwait 500\n");
+  const std::string script = lftest::write_script(
+      f, "s.txt",
+      "key Escape\nkey Enter\nkey Escape\nvote 1\nwait 500\nkey Ctrl+Q Escape\n"
+      "vote 2\nwait 500\nkey Ctrl+Shift+Q\nvote 3\nwait 500\n");
   const auto r = vote(f, script);
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
@@ -171,7 +164,7 @@ TEST_CASE("vote cli: problems are reported before the first pair, with the file 
     CHECK(r.err.find(f.votes_path + ":1: the header is 'name,score'") != std::string::npos);
     CHECK(lftest::read_text(f.votes_path) == "name,score\nx,1\n");
     std::filesystem::remove(f.votes_path);
-    const std::string script = write_script(f, "bad.txt", "key Enter\nvote 9\n");
+    const std::string script = lftest::write_script(f, "bad.txt", "key Enter\nvote 9\n");
     r = lftest::run_lfview({"vote", f.session_path, "--script", script});
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("bad.txt:2: 'vote 9': the score must be an integer in -3..3") !=
@@ -199,7 +192,7 @@ TEST_CASE("vote cli: --print-schedule shows the order and creates nothing") {
 
 TEST_CASE("vote cli: Enter and Vote record nothing before a level is chosen") {
   const auto f = lftest::make_vote_fixture("cli-no-default", no_training);
-  const std::string script = write_script(
+  const std::string script = lftest::write_script(
       f, "s.txt", "key Enter\nwait 1300\nkey Enter\nclick vote\nwait 500\nkey Ctrl+Shift+Q\n");
   const auto r = vote(f, script, {"--participant", "P1"});
   INFO(r.out << r.err);
@@ -216,8 +209,8 @@ TEST_CASE("vote cli: a session's minimum viewing time and default score") {
     j["presentation"]["default_score"] = 0;
   });
   // Enter at 999 ms is too early; at 1000 ms the pre-selected 0 is recorded.
-  const std::string script =
-      write_script(f, "s.txt", "key Enter\nwait 999\nkey Enter\nwait 1\nkey Enter\nwait 500\n");
+  const std::string script = lftest::write_script(
+      f, "s.txt", "key Enter\nwait 999\nkey Enter\nwait 1\nkey Enter\nwait 500\n");
   const auto r = vote(f, script, {"--participant", "P1"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -231,12 +224,12 @@ TEST_CASE("vote cli: a session's minimum viewing time and default score") {
 TEST_CASE("vote cli: resuming uses the counter's numbering (practice pairs not counted)") {
   const auto f = lftest::make_vote_fixture("cli-resume-numbering");
   const std::string first =
-      write_script(f, "a.txt",
-                   "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
-                   "vote 3\nwait 500\nkey Ctrl+Shift+Q\n");
+      lftest::write_script(f, "a.txt",
+                           "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
+                           "vote 3\nwait 500\nkey Ctrl+Shift+Q\n");
   REQUIRE(vote(f, first, {"--participant", "P1"}).exit_code == 0);
   REQUIRE(lf::read_votes_file(f.votes_path).size() == 3);  // T1, 1, 2
-  const std::string again = write_script(f, "b.txt", "key Enter\nvote 0\nwait 500\n");
+  const std::string again = lftest::write_script(f, "b.txt", "key Enter\nvote 0\nwait 500\n");
   const auto r = vote(f, again, {"--participant", "P1"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
@@ -252,15 +245,15 @@ TEST_CASE(
     j["budget"] = 5;
   });
   const std::string first =
-      write_script(f, "a.txt",
-                   "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
-                   "vote -1\nwait 500\nkey Ctrl+Shift+Q\n");
+      lftest::write_script(f, "a.txt",
+                           "key Enter\nvote 1\nwait 500\nkey Enter\nvote 2\nwait 500\n"
+                           "vote -1\nwait 500\nkey Ctrl+Shift+Q\n");
   const auto r1 = vote(f, first, {"--participant", "P1"});
   INFO(r1.out << r1.err);
   REQUIRE(r1.exit_code == 0);
   CHECK(r1.out.find("preloaded=no") ==
         std::string::npos);  // chosen and decoded during the interstitial
-  const std::string rest = write_script(
+  const std::string rest = lftest::write_script(
       f, "b.txt", "key Enter\nvote 0\nwait 500\nvote 3\nwait 500\nvote -2\nwait 500\n");
   const auto r2 = vote(f, rest, {"--participant", "P1"});
   INFO(r2.out << r2.err);

@@ -21,13 +21,6 @@
 
 namespace {
 
-std::string write_script(const lftest::VoteFixture& f, const std::string& name,
-                         const std::string& text) {
-  const std::string path = f.dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 std::vector<std::string> vote_args(const lftest::VoteFixture& f, const std::string& script) {
   return {"vote", f.session_path, "--participant", "kim", "--script", script, "--size", "640x360"};
 }
@@ -57,7 +50,7 @@ size_t resume_point(const lftest::VoteFixture& f) {
 TEST_CASE("crash safety: SIGKILL after k votes leaves exactly k rows; resuming asks for vote k+1") {
   const auto f =
       lftest::make_vote_fixture("crash-k", [](nlohmann::json& j) { j.erase("training"); });
-  const std::string script = write_script(
+  const std::string script = lftest::write_script(
       f, "k.txt", "key Enter\nvote 1\nwait 500\nvote -2\nwait 500\nvote 3\nwait 500\npause\n");
   const lftest::Spawned s = lftest::spawn_lfview(vote_args(f, script));
   REQUIRE(lftest::wait_for_output(s, "paused"));
@@ -69,7 +62,7 @@ TEST_CASE("crash safety: SIGKILL after k votes leaves exactly k rows; resuming a
   CHECK(text.back() == '\n');
   CHECK(resume_point(f) == 3);
 
-  const std::string more = write_script(
+  const std::string more = lftest::write_script(
       f, "more.txt", "shot " + f.dir + "/welcome-back.png\nkey Enter\nvote 0\nwait 500\n");
   const auto r = lftest::run_lfview(vote_args(f, more));
   INFO(r.out << r.err);
@@ -88,7 +81,7 @@ TEST_CASE(
   const auto f = lftest::make_vote_fixture("crash-any", ten_pairs);
   std::string text = "key Enter\n";
   for (int i = 0; i < 20; ++i) text += "vote " + std::to_string(i % 7 - 3) + "\n";
-  const std::string script = write_script(f, "any.txt", text);
+  const std::string script = lftest::write_script(f, "any.txt", text);
   size_t before = 0;
   for (int k : {2, 6, 11}) {
     // Under load the kill lands later and more rows are saved; a round that
@@ -129,12 +122,12 @@ TEST_CASE(
   const std::string r3 = row(2, 3, 100, "2000-01-01T00:00:05.600Z");
   const size_t limit = header.size() + r1.size() + 10;  // the second row stops after 10 bytes
   const std::string fail_shot = f.dir + "/save-failed.png";
-  const std::string script =
-      write_script(f, "fsize.txt",
-                   "key Enter\nwait 200\nvote 1\nwait 500\nfsize-limit " + std::to_string(limit) +
-                       "\nwait 300\nvote -2\nshot " + fail_shot +
-                       "\nwait 3000\nkey Enter\nclick retry\nkey 7 Left\n" +
-                       "fsize-limit none\nwait 1000\nwait 500\nwait 100\nvote 3\nwait 500\n");
+  const std::string script = lftest::write_script(
+      f, "fsize.txt",
+      "key Enter\nwait 200\nvote 1\nwait 500\nfsize-limit " + std::to_string(limit) +
+          "\nwait 300\nvote -2\nshot " + fail_shot +
+          "\nwait 3000\nkey Enter\nclick retry\nkey 7 Left\n" +
+          "fsize-limit none\nwait 1000\nwait 500\nwait 100\nvote 3\nwait 500\n");
   const auto r = lftest::run_lfview(vote_args(f, script));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
@@ -153,10 +146,11 @@ TEST_CASE(
 TEST_CASE("failing writes: an injected disk-full is shown, retried, and the session waits for it") {
   const auto f =
       lftest::make_vote_fixture("fail-writes", [](nlohmann::json& j) { j.erase("training"); });
-  const std::string script = write_script(f, "w.txt",
-                                          "key Enter\nfail-writes always\nwait 100\nvote 2\nwait "
-                                          "2500\nkey Enter\nfail-writes 1\nwait 1000\n"
-                                          "click retry\nwait 600\nvote -1\nwait 500\n");
+  const std::string script =
+      lftest::write_script(f, "w.txt",
+                           "key Enter\nfail-writes always\nwait 100\nvote 2\nwait "
+                           "2500\nkey Enter\nfail-writes 1\nwait 1000\n"
+                           "click retry\nwait 600\nvote -1\nwait 500\n");
   const auto r = lftest::run_lfview(vote_args(f, script));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
@@ -177,7 +171,7 @@ TEST_CASE("failing writes: an injected disk-full is shown, retried, and the sess
 TEST_CASE("failing writes: leaving with a vote unsaved prints it and exits 1") {
   const auto f =
       lftest::make_vote_fixture("fail-quit", [](nlohmann::json& j) { j.erase("training"); });
-  const std::string script = write_script(
+  const std::string script = lftest::write_script(
       f, "q.txt", "fail-writes always\nkey Enter\nvote 2\nwait 2000\nkey Ctrl+Shift+Q\n");
   const auto r = lftest::run_lfview(vote_args(f, script));
   CHECK(r.exit_code == 1);
@@ -195,9 +189,10 @@ TEST_CASE(
   const std::string header = std::string(lf::kVotesHeader) + "\n";
   // Room for the header, the first row and 10 bytes of the second.
   const std::string limit = std::to_string(header.size() + 120 + 10);
-  const std::string quit = write_script(f, "quit.txt",
-                                        "key Enter\nvote 1\nwait 500\nfsize-limit " + limit +
-                                            "\nvote -2\nwait 2000\nkey Ctrl+Shift+Q\n");
+  const std::string quit =
+      lftest::write_script(f, "quit.txt",
+                           "key Enter\nvote 1\nwait 500\nfsize-limit " + limit +
+                               "\nvote -2\nwait 2000\nkey Ctrl+Shift+Q\n");
   const auto r = lftest::run_lfview(vote_args(f, quit));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 1);
@@ -210,15 +205,15 @@ TEST_CASE(
   // Killed on the "save failed" screen: the same, and the next start needs no repair.
   // The limit refuses the trace on stdout too; a screenshot is exempt: the event.
   const std::string shot = f.dir + "/failed.png";
-  const std::string kill = write_script(
+  const std::string kill = lftest::write_script(
       f, "kill.txt",
       "key Enter\nfsize-limit " + limit + "\nvote 2\nwait 2000\nshot " + shot + "\npause\n");
   const lftest::Spawned s = lftest::spawn_lfview(vote_args(f, kill));
   REQUIRE(lftest::wait_until(s, [&] { return std::filesystem::exists(shot); }));
   lftest::kill_and_reap(s, SIGKILL);
   CHECK(lftest::read_text(f.votes_path) == after_quit);
-  const auto again =
-      lftest::run_lfview(vote_args(f, write_script(f, "go.txt", "key Enter\nvote 3\nwait 500\n")));
+  const auto again = lftest::run_lfview(
+      vote_args(f, lftest::write_script(f, "go.txt", "key Enter\nvote 3\nwait 500\n")));
   INFO(again.out << again.err);
   CHECK(again.exit_code == 0);
   CHECK(again.err.find("cut short") == std::string::npos);
@@ -228,7 +223,7 @@ TEST_CASE(
 TEST_CASE("failing writes: a torn tail left by another program is repaired on start, with a note") {
   const auto f =
       lftest::make_vote_fixture("torn-start", [](nlohmann::json& j) { j.erase("training"); });
-  const std::string go = write_script(f, "go.txt", "key Enter\nvote 1\nwait 500\n");
+  const std::string go = lftest::write_script(f, "go.txt", "key Enter\nvote 1\nwait 500\n");
   REQUIRE(lftest::run_lfview(vote_args(f, go)).exit_code == 0);
   const std::string saved = lftest::read_text(f.votes_path);
   lftest::write_text(f.votes_path, saved + "kim,fixture,1,2,p2,XY");  // 6 of 11 columns

@@ -28,6 +28,9 @@ std::string read_text(const std::string& path);
 // Writes a whole file (truncating it).
 void write_text(const std::string& path, const std::string& text);
 
+// The names of the entries of a directory, sorted.
+std::vector<std::string> names_in(const std::string& dir);
+
 // Path to a file in ../shared (the real data), and whether it exists.
 std::string shared_path(const std::string& relative);
 

@@ -75,4 +75,10 @@ VoteFixture make_vote_fixture(const std::string& name, void (*edit)(nlohmann::js
   return f;
 }
 
+std::string write_script(const VoteFixture& f, const std::string& name, const std::string& text) {
+  const std::string path = f.dir + "/" + name;
+  write_text(path, text);
+  return path;
+}
+
 }  // namespace lftest

@@ -20,6 +20,10 @@ VoteFixture make_vote_fixture(const std::string& name, void (*edit)(nlohmann::js
 // The fixture's session JSON alone (no files), for tests that only parse it.
 nlohmann::json vote_fixture_json();
 
+// Writes a file (a kiosk script) into the fixture's folder; returns its path.
+std::string write_script(const VoteFixture& fixture, const std::string& name,
+                         const std::string& text);
+
 // Rewrites the session file from fixture.session.
 void write_session(const VoteFixture& fixture);
 

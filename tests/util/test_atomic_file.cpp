@@ -16,16 +16,7 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::vector<std::string> names_in(const std::string& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("publish group: files committed in a group appear together on publish()") {
   const std::string dir = lftest::scratch_dir("publish-group");
@@ -33,12 +24,12 @@ TEST_CASE("publish group: files committed in a group appear together on publish(
     lf::PublishGroup group;
     lf::save_text_atomically(dir + "/a.txt", "a");
     lf::save_text_atomically(dir + "/b.txt", "b");
-    const auto staged = names_in(dir);  // only the two hidden temporaries
+    const auto staged = lftest::names_in(dir);  // only the two hidden temporaries
     REQUIRE(staged.size() == 2);
     for (const auto& n : staged) CHECK(n.find(".tmp-") != std::string::npos);
     group.publish();
   }
-  CHECK(names_in(dir) == std::vector<std::string>{"a.txt", "b.txt"});
+  CHECK(lftest::names_in(dir) == std::vector<std::string>{"a.txt", "b.txt"});
   {
     // A helper program's output (gnuplot's chart) joins the group too.
     lf::PublishGroup group;
@@ -49,7 +40,7 @@ TEST_CASE("publish group: files committed in a group appear together on publish(
     group.publish();
   }
   CHECK(lftest::read_text(dir + "/chart.png") == "png");
-  CHECK(names_in(dir) == std::vector<std::string>{"a.txt", "b.txt", "chart.png"});
+  CHECK(lftest::names_in(dir) == std::vector<std::string>{"a.txt", "b.txt", "chart.png"});
   CHECK(lftest::read_text(dir + "/b.txt") == "b");
   // Outside a group a commit renames at once, as before.
   lf::save_text_atomically(dir + "/c.txt", "c");
@@ -66,7 +57,7 @@ TEST_CASE("publish group: a group left unpublished (an error midway) leaves noth
     FAIL("no error");
   } catch (const lf::InputError&) {
   }
-  CHECK(names_in(dir).empty());
+  CHECK(lftest::names_in(dir).empty());
 }
 
 TEST_CASE(
@@ -97,6 +88,6 @@ TEST_CASE(
     INFO("signal " << sig);
     CHECK(WIFSIGNALED(status));
     CHECK(WTERMSIG(status) == sig);
-    CHECK(names_in(dir).empty());
+    CHECK(lftest::names_in(dir).empty());
   }
 }
