@@ -10,7 +10,10 @@ add_executable(lfview_tests ${LFVIEW_TEST_SOURCES} support/test_main.cpp support
   support/light_fields.cpp support/vote_fixture.cpp support/spawn.cpp)
 target_include_directories(lfview_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/core/src)  # internal headers (exact cost comparison) tested directly
-target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE)
+# Each target names what it uses itself: the tests call TBB (parallel_for,
+# global_control) and nlohmann/json (sidecars, sessions) directly.
+target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest TBB::tbb
+  nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE)
 add_dependencies(lfview_tests lfview)
 set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 # The shared data (never in the repo): ../shared beside the checkout, or set

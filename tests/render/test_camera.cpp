@@ -45,14 +45,24 @@ TEST_CASE("camera: pitch and origin texts, and JSON, round-trip; bad values name
   const lf::Camera c{{74.56, 74.47, 1.25, 71}, true};
   CHECK(lf::pitch_text(c.grid) == "74.56x74.47");
   CHECK(lf::origin_text(c.grid) == "1.25,71");
-  CHECK(lf::camera_from_json(lf::camera_to_json(c), "") == c);
-  CHECK(lf::camera_from_json(nlohmann::json{{"mi_pitch", 74}}, "").grid.pitch_y == 74);
+  CHECK(lf::camera_from_json(lf::camera_to_json(c), "x") == c);
+  CHECK(lf::camera_from_json(nlohmann::json{{"mi_pitch", 74}}, "x").grid.pitch_y == 74);
+  // The one JSON reader's messages: "SOURCE: PLACE: expected WHAT, got VALUE".
   CHECK(error_of([] {
-          lf::camera_from_json(nlohmann::json{{"flip", 1}}, "x: ");
-        }).find("mi_pitch: required") != std::string::npos);
+          lf::camera_from_json(nlohmann::json{{"flip", 1}}, "x");
+        }) == "x: mi_pitch: missing: the micro-image pitch in pixels, [x, y] or one number");
   CHECK(error_of([] {
-          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"flip", nullptr}}, "x: ");
-        }).find("x: flip: must be true or false") == 0);
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"flip", nullptr}}, "x");
+        }) == "x: flip: expected true or false, got null");
+  CHECK(error_of([] {
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", {9, 0.5}}}, "x");
+        }) == "x: mi_pitch[1]: expected a number 1..65535, got 0.5");
+  CHECK(error_of([] {
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"grid_origin", {1}}}, "x");
+        }) == "x: grid_origin: expected an array of 2 elements, got an array of 1");
+  CHECK(error_of([] {
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", "9"}}, "x");
+        }).find("x: mi_pitch: expected a pitch in pixels 1..65535, [x, y] or one number") == 0);
 }
 
 TEST_CASE(
@@ -88,6 +98,14 @@ TEST_CASE(
   CHECK(error_of([&] { lf::open_light_field(s); }).find("pitch: unknown key") != std::string::npos);
   lftest::write_text(dir + "/bad.json", R"({"mi_pitch": [10, 10]})");
   CHECK(error_of([&] { lf::open_light_field(s); }).find("\"lfview_camera\": 1 is required") !=
+        std::string::npos);
+  // The one JSON reader: line and column of a syntax error, a key given twice.
+  lftest::write_text(dir + "/bad.json", "{\"lfview_camera\": 1,\n \"mi_pitch\": [10, 10],}");
+  CHECK(error_of([&] {
+          lf::open_light_field(s);
+        }).find(dir + "/bad.json: not valid JSON: line 2") == 0);
+  lftest::write_text(dir + "/bad.json", R"({"lfview_camera": 1, "flip": true, "flip": false})");
+  CHECK(error_of([&] { lf::open_light_field(s); }).find("the key \"flip\" appears twice") !=
         std::string::npos);
 }
 

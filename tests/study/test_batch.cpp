@@ -134,8 +134,8 @@ TEST_CASE("plan: wrong types and out-of-range numbers join the problem list, bef
       {[](json& p) {
          p["contents"]["f"] = {{"file", "x.png"}, {"mi", 1e300}};
        },
-       "plan.json: contents.f: mi_pitch: must be a pitch in pixels 1..65535"},  // the old "mi": the
-                                                                                // camera's
+       // The old "mi", read as the camera's mi_pitch by the one JSON reader.
+       "plan.json: contents.f.mi_pitch: expected a number 1..65535, got 1e+300"},
       {[](json& p) { p["tests"][1]["images"][0]["ps"] = 3.5; },
        "plan.json: tests[1].images[0].ps: ps 3.5: must be an integer 1..65535"},  // the parameter
                                                                                   // table's check

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 
 #include "lfview/image/image_io.hpp"
@@ -24,14 +23,6 @@ bool number_in(const std::string& s, double lo, double hi, double& out) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return false;
-  out = v;
-  return true;
-}
-
-bool json_number_in(const json& j, double lo, double hi, double& out) {
-  if (!j.is_number()) return false;
-  const double v = j.get<double>();
-  if (!std::isfinite(v) || v < lo || v > hi) return false;
   out = v;
   return true;
 }
@@ -80,35 +71,57 @@ const std::vector<std::string>& camera_keys() {
   return keys;
 }
 
-Camera camera_from_json(const json& j, const std::string& where, bool pitch_required) {
+std::optional<Camera> camera_from_json(const JsonPlace& place, bool pitch_required) {
   Camera c;
-  const std::string& at = where;
-  if (!j.is_object()) throw InputError(at + "a camera is a JSON object (docs/camera-format.md)");
-  if (j.contains("mi_pitch")) {
-    const json& p = j["mi_pitch"];
-    const bool ok = json_number_in(p, 1, kMaxPixels, c.grid.pitch_x)
-                        ? (c.grid.pitch_y = c.grid.pitch_x, true)
-                        : p.is_array() && p.size() == 2 &&
-                              json_number_in(p[0], 1, kMaxPixels, c.grid.pitch_x) &&
-                              json_number_in(p[1], 1, kMaxPixels, c.grid.pitch_y);
-    if (!ok)
-      throw InputError(at +
-                       "mi_pitch: must be a pitch in pixels 1..65535, a number or [x, y] "
-                       "(e.g. [74.56, 74.47])");
-  } else if (pitch_required) {
-    throw InputError(at + "mi_pitch: required: the micro-image pitch in pixels, [x, y]");
+  if (!place.value().is_object()) {
+    place.fail("expected a camera, an object (docs/camera-format.md), got " + place.got());
+    return std::nullopt;
   }
-  if (j.contains("grid_origin")) {
-    const json& o = j["grid_origin"];
-    if (!(o.is_array() && o.size() == 2 && json_number_in(o[0], 0, kMaxPixels, c.grid.origin_x) &&
-          json_number_in(o[1], 0, kMaxPixels, c.grid.origin_y)))
-      throw InputError(at + "grid_origin: must be [x, y] in pixels, each 0..65535");
+  bool ok = true;
+  const JsonPlace pitch = place.member("mi_pitch");
+  if (pitch.missing()) {
+    if (pitch_required) {
+      pitch.fail("missing: the micro-image pitch in pixels, [x, y] or one number");
+      ok = false;
+    }
+  } else if (pitch.value().is_number()) {
+    const auto p = pitch.number(1, kMaxPixels);
+    if (p) c.grid.pitch_x = c.grid.pitch_y = *p;
+    ok = ok && p;
+  } else if (pitch.value().is_array()) {
+    const auto n = pitch.array(2, 2);
+    const auto x = n ? pitch[0].number(1, kMaxPixels) : std::nullopt;
+    const auto y = n ? pitch[1].number(1, kMaxPixels) : std::nullopt;
+    if (x && y) c.grid.pitch_x = *x, c.grid.pitch_y = *y;
+    ok = ok && x && y;
+  } else {
+    pitch.fail(
+        "expected a pitch in pixels 1..65535, [x, y] or one number (e.g. [74.56, 74.47]), "
+        "got " +
+        pitch.got());
+    ok = false;
   }
-  if (j.contains("flip")) {
-    if (!j["flip"].is_boolean()) throw InputError(at + "flip: must be true or false");
-    c.flip = j["flip"].get<bool>();
+  const JsonPlace origin = place.member("grid_origin");
+  if (!origin.missing()) {
+    const auto n = origin.array(2, 2);
+    const auto x = n ? origin[0].number(0, kMaxPixels) : std::nullopt;
+    const auto y = n ? origin[1].number(0, kMaxPixels) : std::nullopt;
+    if (x && y) c.grid.origin_x = *x, c.grid.origin_y = *y;
+    ok = ok && x && y;
   }
+  const JsonPlace flip = place.member("flip");
+  if (!flip.missing()) {
+    const auto f = flip.boolean();
+    if (f) c.flip = *f;
+    ok = ok && f;
+  }
+  if (!ok) return std::nullopt;
   return c;
+}
+
+Camera camera_from_json(const json& j, const std::string& source, bool pitch_required) {
+  JsonProblems problems(source);  // throws at the first problem
+  return *camera_from_json(JsonPlace(j, problems), pitch_required);
 }
 
 std::string camera_file_for(const std::string& image_path) {
@@ -117,24 +130,17 @@ std::string camera_file_for(const std::string& image_path) {
 }
 
 Camera load_camera_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("camera file '" + path + "': cannot read it");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception&) {
-    throw InputError("camera file '" + path + "': not valid JSON");
-  }
-  if (!j.is_object() || !j.contains("lfview_camera") || j["lfview_camera"] != 1)
-    throw InputError("camera file '" + path +
-                     "': \"lfview_camera\": 1 is required (docs/camera-format.md)");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const auto& keys = camera_keys();
-    if (it.key() != "lfview_camera" && std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-      throw InputError("camera file '" + path + "': " + it.key() +
-                       ": unknown key; valid: lfview_camera, mi_pitch, grid_origin, flip");
-  }
-  return camera_from_json(j, "camera file '" + path + "': ");
+  const json j = load_json_file(path, "camera file");
+  JsonProblems problems(path);  // throws at the first problem
+  const JsonPlace root(j, problems);
+  std::vector<std::string> keys = {"lfview_camera"};
+  keys.insert(keys.end(), camera_keys().begin(), camera_keys().end());
+  root.object(keys);
+  const JsonPlace version = root.member("lfview_camera");
+  if (version.missing())
+    version.fail("missing: \"lfview_camera\": 1 is required (docs/camera-format.md)");
+  version.integer(1, 1);
+  return *camera_from_json(root);
 }
 
 void save_camera_file(const std::string& path, const Camera& camera) {

@@ -158,16 +158,19 @@ class Expander {
     }
     try {
       if (!file.empty()) c.camera = load_camera_file(file);
-      const Camera w = camera_from_json(written, "", file.empty());
-      if (written.contains("mi_pitch"))
-        c.camera.grid.pitch_x = w.grid.pitch_x, c.camera.grid.pitch_y = w.grid.pitch_y;
-      if (written.contains("grid_origin"))
-        c.camera.grid.origin_x = w.grid.origin_x, c.camera.grid.origin_y = w.grid.origin_y;
-      if (written.contains("flip")) c.camera.flip = w.flip;
     } catch (const InputError& e) {
       j.fail(e.what());
       return false;
     }
+    // The keys written in the plan, read at the content's place.
+    const std::optional<Camera> w =
+        camera_from_json(JsonPlace(written, j.problems(), j.where()), file.empty());
+    if (!w) return false;
+    if (written.contains("mi_pitch"))
+      c.camera.grid.pitch_x = w->grid.pitch_x, c.camera.grid.pitch_y = w->grid.pitch_y;
+    if (written.contains("grid_origin"))
+      c.camera.grid.origin_x = w->grid.origin_x, c.camera.grid.origin_y = w->grid.origin_y;
+    if (written.contains("flip")) c.camera.flip = w->flip;
     c.flip = c.camera.flip;
     return true;
   }

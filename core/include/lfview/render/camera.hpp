@@ -4,10 +4,12 @@
 // light field, not to an algorithm: every command, the viewer, plans,
 // sidecars and the camera file NAME.camera.json read and write it the same way.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lfview/render/geometry.hpp"
+#include "lfview/util/json_reader.hpp"
 
 namespace lf {
 
@@ -39,11 +41,16 @@ std::string origin_text(const GridSpec& g);
 
 // The camera as JSON: {"mi_pitch": [x, y], "grid_origin": [x, y], "flip": b}.
 nlohmann::json camera_to_json(const Camera& camera);
-// Reads those keys from an object (a camera file, a plan content, a sidecar);
-// keys it does not know are left to the caller. "mi_pitch" may be one number.
-// Throws InputError "WHEREKEY: problem" (`where` is a prefix: "plan.json: contents.a."). A missing
-// pitch is an error unless `pitch_required` is false (then it stays 0).
-Camera camera_from_json(const nlohmann::json& j, const std::string& where,
+// Reads those keys from an object (a camera file, a plan content, a sidecar)
+// with the one JSON reader (util/json_reader.hpp): keys it does not know are
+// left to the caller, "mi_pitch" may be one number, and each problem goes to
+// the place's JsonProblems ("plan.json: contents.a.mi_pitch: expected ...").
+// nullopt when there was one. A missing pitch is a problem unless
+// `pitch_required` is false (then it stays 0).
+std::optional<Camera> camera_from_json(const JsonPlace& place, bool pitch_required = true);
+// The same on a bare object; the first problem is thrown as
+// "SOURCE: KEY: problem".
+Camera camera_from_json(const nlohmann::json& j, const std::string& source,
                         bool pitch_required = true);
 // The keys camera_from_json reads.
 const std::vector<std::string>& camera_keys();
