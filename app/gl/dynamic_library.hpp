@@ -33,4 +33,12 @@ class DynamicLibrary {
   void* handle_ = nullptr;
 };
 
+// Keeps every library loaded now whose file name ends with `suffix` mapped
+// until the process ends (dlopen RTLD_NOLOAD | RTLD_NODELETE), even when its
+// loader dlcloses it at exit. For Mesa's DRI drivers ("_dri.so"), which
+// libEGL_mesa unloads at exit with memory their globals still hold: unmapped,
+// LeakSanitizer sees that memory as leaked from "<unknown module>", and
+// ThreadSanitizer's called_from_lib suppression needs the driver mapped.
+void keep_loaded(const char* suffix);
+
 }  // namespace lfgl

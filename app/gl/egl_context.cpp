@@ -98,6 +98,7 @@ EglContext::EglContext(int width, int height)
       throw egl.failure("eglMakeCurrent (no surface)");
     // EGL 1.5 and Mesa give core GL functions too (EGL_KHR_get_all_proc_addresses).
     get_proc_ = reinterpret_cast<GetProcAddressFn>(egl.GetProcAddress);
+    keep_loaded("_dri.so");  // the driver Mesa chose (docs/sanitizers.md)
   } catch (...) {
     release();
     throw;
