@@ -42,6 +42,11 @@ void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
   X(IsEnabled) X(LinkProgram) X(PixelStorei) X(PolygonMode) X(ReadPixels) X(Scissor) \
   X(ShaderSource) X(TexImage2D) X(TexParameteri) X(Uniform1i) X(UniformMatrix4fv) X(UseProgram) \
   X(VertexAttribPointer) X(Viewport)
+// Every member of lfgl::Extra (gl_api.hpp), in its order.
+#define LFGL_EXTRA_FUNCTIONS(X) \
+  X(TexSubImage2D) X(GenerateMipmap) X(Finish) X(GenFramebuffers) X(DeleteFramebuffers) \
+  X(BindFramebuffer) X(GenRenderbuffers) X(DeleteRenderbuffers) X(BindRenderbuffer) \
+  X(RenderbufferStorage) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)
 // clang-format on
 
 #define LFGL_COUNT(name) +1
@@ -50,6 +55,12 @@ constexpr int kImguiFunctions = 0 LFGL_IMGUI_FUNCTIONS(LFGL_COUNT);
 // A header with another set of functions must be looked at, not half loaded.
 static_assert(sizeof(imgl3wProcs.gl) == kImguiFunctions * sizeof(GL3WglProc),
               "the ImGui loader header's function table changed: update LFGL_IMGUI_FUNCTIONS");
+#define LFGL_COUNT(name) +1
+constexpr int kExtraFunctions = 0 LFGL_EXTRA_FUNCTIONS(LFGL_COUNT);
+#undef LFGL_COUNT
+// A member added to Extra and not to the table would stay null.
+static_assert(sizeof(Extra) == kExtraFunctions * sizeof(void (*)()),
+              "lfgl::Extra and LFGL_EXTRA_FUNCTIONS differ");
 
 }  // namespace
 
@@ -60,18 +71,9 @@ void load_gl(GetProcAddressFn get_proc) {
   GLint major = 0;
   imgl3wProcs.gl.GetIntegerv(GL_MAJOR_VERSION, &major);
   if (major < 3) throw PlatformError("OpenGL 3.3 is not available in this context");
-  load_one(extra.TexSubImage2D, get_proc, "glTexSubImage2D");
-  load_one(extra.GenerateMipmap, get_proc, "glGenerateMipmap");
-  load_one(extra.Finish, get_proc, "glFinish");
-  load_one(extra.GenFramebuffers, get_proc, "glGenFramebuffers");
-  load_one(extra.DeleteFramebuffers, get_proc, "glDeleteFramebuffers");
-  load_one(extra.BindFramebuffer, get_proc, "glBindFramebuffer");
-  load_one(extra.GenRenderbuffers, get_proc, "glGenRenderbuffers");
-  load_one(extra.DeleteRenderbuffers, get_proc, "glDeleteRenderbuffers");
-  load_one(extra.BindRenderbuffer, get_proc, "glBindRenderbuffer");
-  load_one(extra.RenderbufferStorage, get_proc, "glRenderbufferStorage");
-  load_one(extra.FramebufferRenderbuffer, get_proc, "glFramebufferRenderbuffer");
-  load_one(extra.CheckFramebufferStatus, get_proc, "glCheckFramebufferStatus");
+#define LFGL_LOAD_EXTRA(name) load_one(extra.name, get_proc, "gl" #name);
+  LFGL_EXTRA_FUNCTIONS(LFGL_LOAD_EXTRA)
+#undef LFGL_LOAD_EXTRA
 }
 
 }  // namespace lfgl
