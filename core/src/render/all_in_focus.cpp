@@ -28,6 +28,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "render/parallel_rows.hpp"
 #include "render/relative_gauss.hpp"
 #include "render/row_store.hpp"
 #include "render/sample_access.hpp"
@@ -148,16 +149,10 @@ namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
+using detail::parallel_rows;
 using detail::RowStore;
 using detail::with_channels;
 using detail::with_samples;
-
-template <class Body>
-void parallel_rows(int rows, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y != r.end(); ++y) body(y);
-  });
-}
 
 // Bilinear value of the block whose rows start at row0/row1 (samples of the
 // lo/hi source rows), channel ch, at columns cx.

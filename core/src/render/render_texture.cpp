@@ -13,8 +13,6 @@
 #include <hwy/highway.h>
 // clang-format on
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,6 +21,7 @@
 #include <vector>
 
 #include "lfview/render/render.hpp"
+#include "render/parallel_rows.hpp"
 #include "render/row_store.hpp"
 #include "render/sample_access.hpp"
 #include "render/sspb_taps.hpp"
@@ -33,22 +32,10 @@ namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
+using detail::parallel_rows;
 using detail::RowStore;
 using detail::with_channels;
 using detail::with_samples;
-
-// Rows in parallel; small outputs (AV's one pixel per MI) stay on this thread,
-// where starting workers would cost more than the work.
-template <class Body>
-void parallel_rows(int rows, Body&& body, size_t samples_per_row = 1 << 16) {
-  if (size_t(rows) * samples_per_row < (size_t(1) << 12)) {
-    for (int y = 0; y < rows; ++y) body(y);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y != r.end(); ++y) body(y);
-  });
-}
 
 void AvKernel(const LightField& lf, const AvParams& p, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
