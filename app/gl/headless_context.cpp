@@ -38,11 +38,20 @@ std::unique_ptr<HeadlessContext> make_headless_context(HeadlessBackend backend, 
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw std::runtime_error("headless framebuffer size " + std::to_string(width) + "x" +
                              std::to_string(height) + " is outside 1..16384");
+  // A back end asked for by name: what is missing, and the other names.
+  auto named = [&](auto make) -> std::unique_ptr<HeadlessContext> {
+    try {
+      return make();
+    } catch (const PlatformError& e) {
+      throw PlatformError(std::string("--backend ") + backend_name(backend) + ": " + e.what() +
+                          " (valid: " + kHeadlessBackendNames + ")");
+    }
+  };
   switch (backend) {
     case HeadlessBackend::Egl:
-      return std::make_unique<EglContext>(width, height);
+      return named([&] { return std::make_unique<EglContext>(width, height); });
     case HeadlessBackend::OsMesa:
-      return std::make_unique<OsMesaContext>(width, height);
+      return named([&] { return std::make_unique<OsMesaContext>(width, height); });
     case HeadlessBackend::Auto:
       break;
   }

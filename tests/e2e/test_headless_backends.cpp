@@ -70,8 +70,9 @@ TEST_CASE("shot --backend: a missing library is 'platform unavailable', exit 3, 
     const ScopedEnv no_egl("LFVIEW_EGL_LIBRARY", kNoFile);
     const auto r = lftest::run_lfview({"shot", "--backend", "egl", "-o", dir + "/e.png"});
     CHECK(r.exit_code == 3);
-    CHECK(r.err.find(std::string("lfview shot: platform unavailable: cannot load ") + kNoFile +
-                     " (install libegl1)") == 0);
+    CHECK(r.err.find(std::string("lfview shot: platform unavailable: --backend egl: cannot load ") +
+                     kNoFile + " (install libegl1)") == 0);
+    CHECK(r.err.find("(valid: auto, egl or osmesa)\n") != std::string::npos);
     CHECK(lines(r.err) == 1);
     // auto falls back to OSMesa.
     const auto fallback = lftest::run_lfview({"shot", "--size", "320x200", "-o", dir + "/a.png"});
@@ -100,8 +101,8 @@ TEST_CASE("shot --backend egl: libEGL without Mesa's vendor library names what t
       {"shot", "--backend", "egl", "-o", lftest::scratch_dir("backend_vendor") + "/e.png"});
   CHECK(r.exit_code == 3);
   CHECK(r.err ==
-        "lfview shot: platform unavailable: EGL has no surfaceless platform "
-        "(EGL_MESA_platform_surfaceless; install libegl-mesa0)\n");
+        "lfview shot: platform unavailable: --backend egl: EGL has no surfaceless platform "
+        "(EGL_MESA_platform_surfaceless; install libegl-mesa0) (valid: auto, egl or osmesa)\n");
 }
 
 TEST_CASE("vote --script --backend: runs on each back end; a missing one is exit 3, no votes") {
@@ -119,7 +120,7 @@ TEST_CASE("vote --script --backend: runs on each back end; a missing one is exit
   const auto r = lftest::run_lfview(
       {"vote", f.session_path, "--script", script, "--participant", "P7", "--backend", "osmesa"});
   CHECK(r.exit_code == 3);
-  CHECK(r.err.find("lfview vote: platform unavailable: cannot load") == 0);
+  CHECK(r.err.find("lfview vote: platform unavailable: --backend osmesa: cannot load") == 0);
   CHECK(lines(r.err) == 1);
   CHECK(lftest::read_text(f.votes_path).find("P7,") == std::string::npos);
 }
