@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/light_field_options.hpp"
 #include "cli/number_options.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -69,7 +70,8 @@ std::vector<lf::LightFieldSource> viewer_sources(const ViewerCliOptions& o) {
       lf::require_input_file("FILE", f);
       lf::source_camera(s);  // a missing pitch or a bad value fails before the window opens
     } else {
-      s.camera_file.clear(), s.pitch.clear(), s.origin.clear();  // the demo keeps --flip
+      lf::source_camera(s);  // bad values are errors, though the demo keeps only --flip
+      s.camera_file.clear(), s.pitch.clear(), s.origin.clear();
       if (o.demo_size.size() == 3) {
         for (int v : o.demo_size)
           if (v < 3 || v > 4096)

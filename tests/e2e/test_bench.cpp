@@ -34,9 +34,10 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 TEST_CASE("bench: a tiny run fills every CSV column and writes the table and chart") {
   const std::string dir = lftest::scratch_dir("bench-tiny");
   auto r = lftest::run_lfview({"bench", "--preset", "plane", "--preset", "two-planes", "--mi", "15",
-                               "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2", "--quiet",
-                               "--design-seeds", "0", "--out", dir});
+                               "--grid", "4x5", "--repeats", "1", "--ref-crop", "2,2", "-q",
+                               "--design-seeds", "0", "-o", dir});
   REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());                                              // -q
   CHECK_FALSE(std::filesystem::exists(dir + "/bench-designs.csv"));  // --design-seeds 0
   const auto rows = read_csv(dir + "/bench.csv");
   REQUIRE(rows.size() > 5);
@@ -113,9 +114,20 @@ TEST_CASE("bench: --stress on a tiny scene finds no NaN or Inf") {
   const std::string dir = lftest::scratch_dir("bench-stress");
   auto r = lftest::run_lfview(
       {"bench", "--stress", "--mi", "11", "--grid", "4x5", "--ref-crop", "2,2", "--out", dir});
+  // --out is kept beside -o; the option names match analyze's.
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("**NaN: 0, Inf: 0**") != std::string::npos);
   CHECK(std::filesystem::exists(dir + "/stress.csv"));
+}
+
+TEST_CASE("bench: --no-charts writes the tables without charts, like analyze's option") {
+  const std::string dir = lftest::scratch_dir("bench-no-charts");
+  const auto r = lftest::run_lfview({"bench", "--preset", "plane", "--mi", "15", "--grid", "4x5",
+                                     "--repeats", "1", "--ref-crop", "2,2", "-q", "--no-charts",
+                                     "--design-seeds", "0", "-o", dir});
+  REQUIRE(r.exit_code == 0);
+  CHECK(std::filesystem::exists(dir + "/bench.csv"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/bench-15px-4x5.png"));
 }
 
 TEST_CASE("bench: bad options exit 2") {
