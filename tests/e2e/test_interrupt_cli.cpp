@@ -86,11 +86,11 @@ TEST_CASE("interrupted: batch stopped with images staged publishes none of them"
     const int status = lftest::kill_and_reap(s, sig);
     if (WIFSIGNALED(status)) {
       CHECK(WTERMSIG(status) == sig);
-      CHECK(names_in(out) == std::vector<std::string>{"images"});
-      CHECK(names_in(out + "/images").empty());  // no staged image, no temporary
+      CHECK(lftest::names_in(out) == std::vector<std::string>{"images"});
+      CHECK(lftest::names_in(out + "/images").empty());  // no staged image, no temporary
     } else {
       MESSAGE("the signal arrived after batch had finished");
-      CHECK(names_in(out + "/images").size() == 12);
+      CHECK(lftest::names_in(out + "/images").size() == 12);
       CHECK(fs::exists(out + "/session.json"));
     }
   }

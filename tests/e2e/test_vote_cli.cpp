@@ -299,7 +299,7 @@ TEST_CASE(
       script += "shot " + f.dir + "/" + screen + ".png\n" + next;
     const std::string votes_path = f.dir + "/" + votes;
     std::filesystem::create_directories(std::filesystem::path(votes_path).parent_path());
-    const auto r = vote(f, write_script(f, "s.txt", script),
+    const auto r = vote(f, lftest::write_script(f, "s.txt", script),
                         {"--participant", "P1", "--version", "1", "--votes", votes_path});
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
