@@ -159,7 +159,11 @@ TEST_CASE(
       {"depth", lf_path, "--mi", "11", "--method", "robust", "--block", "3", "-o", dir + "/r.csv"});
   REQUIRE(robust.exit_code == 0);
   CHECK(robust.out.find("robust") != std::string::npos);
-  CHECK(lf::load_disparity_csv(dir + "/r.csv").k == std::vector<int>(20, 2));
+  lf::DisparityParams p;
+  p.method = lf::DisparityMethod::Robust;
+  p.block = 3;
+  CHECK(lf::load_disparity_csv(dir + "/r.csv").k ==
+        lf::estimate_disparity(lftest::shifted_scene(4, 5, 11, 2), p).k);
   const auto plain =
       lftest::run_lfview({"depth", lf_path, "--mi", "11", "--block", "3", "-o", dir + "/t.csv"});
   const auto thesis = lftest::run_lfview({"depth", lf_path, "--mi", "11", "--method", "thesis",

@@ -14,12 +14,14 @@
 
 namespace {
 
-lf::DisparityParams robust(int block = 0, int pov_row = 0, int pov_col = 0) {
+lf::DisparityParams robust(int block = 0, int pov_row = 0, int pov_col = 0,
+                           lf::DisparitySearch search = lf::DisparitySearch::Auto) {
   lf::DisparityParams p;
   p.method = lf::DisparityMethod::Robust;
   p.block = block;
   p.view.pov_row = pov_row;
   p.view.pov_col = pov_col;
+  p.search = search;
   return p;
 }
 
@@ -62,16 +64,38 @@ TEST_CASE("robust disparity: fast equals reference on random light fields") {
   struct Case {
     int rows, cols, n, channels, bits, block;
   };
+  // The last two take the fast path's 64-bit sums (8-bit, B*B*Cc > 2201) and
+  // its 128-bit products (16-bit, B = 37, RGB).
   const Case cases[] = {{5, 6, 11, 3, 8, 5},  {4, 4, 13, 1, 8, 3},  {3, 5, 9, 4, 8, 5},
-                        {4, 3, 12, 2, 16, 5}, {3, 4, 10, 3, 16, 3}, {1, 6, 9, 3, 8, 3}};
+                        {4, 3, 12, 2, 16, 5}, {3, 4, 10, 3, 16, 3}, {1, 6, 9, 3, 8, 3},
+                        {2, 3, 31, 3, 8, 29}, {2, 2, 37, 3, 16, 37}};
   uint32_t seed = 7;
   for (const Case& c : cases) {
     CAPTURE(c.channels);
     CAPTURE(c.bits);
-    const lf::LightField lf = lftest::random_scene(c.rows, c.cols, c.n, c.channels, c.bits, seed++);
-    check_identical(lf, robust(c.block));
-    check_identical(lf, robust(c.block, 1, -1));
+    CAPTURE(c.block);
+    lf::LightField lf = lftest::random_scene(c.rows, c.cols, c.n, c.channels, c.bits, seed++);
+    for (bool flip : {false, true}) {
+      CAPTURE(flip);
+      lf.flip = flip;
+      check_identical(lf, robust(c.block));
+      check_identical(lf, robust(c.block, 0, 0, lf::DisparitySearch::Full));
+      if (c.block + 2 <= c.n) check_identical(lf, robust(c.block, 1, -1));
+    }
   }
+}
+
+TEST_CASE("robust disparity: a flipped camera is searched the other way") {
+  // A shifted plane as a Keplerian camera records it: every MI rotated by
+  // 180 degrees, so a point moves by +3 towards the right neighbour.
+  const int n = 15, shift = 3;
+  lf::LightField lf = lftest::scene_from(4, 5, n, 3, 8, [&](int i, int j, int r, int c, int ch) {
+    return lftest::texture_value((n - 1 - c) + shift * j, (n - 1 - r) + shift * i, ch, 255);
+  });
+  lf.flip = true;
+  CHECK(check_identical(lf, robust(5)).k == std::vector<int>(20, shift));
+  lf.flip = false;  // the wrong direction finds no match at 3
+  CHECK(check_identical(lf, robust(5)).k != std::vector<int>(20, shift));
 }
 
 TEST_CASE(
@@ -91,7 +115,7 @@ TEST_CASE(
         if (r.truth.textured[q]) ++textured, exact += k.k[q] == r.truth.k[q];
       REQUIRE(textured > 0);
       MESSAGE(name << " noise " << noise << ": K exact on " << exact << " of " << textured);
-      CHECK(exact >= 0.6 * textured);  // a floor against regressions; the bench has the figures
+      CHECK(exact >= 0.85 * textured);  // a floor against regressions; the bench has the figures
     }
 }
 
@@ -100,7 +124,20 @@ TEST_CASE("robust disparity: a constant shift gives that K everywhere, 8 and 16 
     const lf::LightField lf = lftest::shifted_scene(4, 5, 15, 3, 3, bits);
     const lf::DisparityMap k = check_identical(lf, robust(5));
     CHECK(k.k == std::vector<int>(20, 3));
-    for (double c : k.confidence) CHECK(c > 0.5);
+  }
+}
+
+TEST_CASE("robust disparity: one textured plane, 8 and 16 bits: its K everywhere, confidently") {
+  // White noise (shifted_scene) leaves the colour-similarity weights few
+  // pixels to match on (section 3); a band-limited texture, as a lens
+  // records, gives every MI a confident K.
+  for (int bits : {8, 16}) {
+    lf::synth::Scene s = lf::synth::make_preset("plane", {37, 6, 8});
+    s.bits = bits;
+    const lf::synth::SynthResult r = lf::synth::generate(s);
+    const lf::DisparityMap k = check_identical(r.lf, robust());
+    CHECK(k.k == r.truth.k);
+    for (double c : k.confidence) CHECK(c > 0.9);
   }
 }
 

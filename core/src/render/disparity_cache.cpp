@@ -52,7 +52,8 @@ bool DisparityKey::operator==(const DisparityKey& o) const {
   return image == o.image && grid.pitch_x == o.grid.pitch_x && grid.pitch_y == o.grid.pitch_y &&
          grid.origin_x == o.grid.origin_x && grid.origin_y == o.grid.origin_y &&
          pov_row == o.pov_row && pov_col == o.pov_col && block == o.block && alpha == o.alpha &&
-         max_disparity == o.max_disparity && reference == o.reference && method == o.method;
+         max_disparity == o.max_disparity && reference == o.reference && method == o.method &&
+         search == o.search && flip == o.flip;
 }
 
 std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
@@ -60,6 +61,7 @@ std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
                                                         bool reference,
                                                         const EstimateHooks& hooks) {
   const DisparityParams p = resolve(lf.grid, params);  // invalid input throws before any caching
+  const bool robust = p.method == DisparityMethod::Robust;  // the thesis's is flip-invariant
   DisparityKey key{image_fingerprint(lf.image),
                    lf.grid.spec(),
                    p.view.pov_row,
@@ -68,7 +70,9 @@ std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
                    p.alpha,
                    p.max_disparity,
                    reference,
-                   p.method};
+                   p.method,
+                   robust ? p.search : DisparitySearch::Auto,
+                   robust && lf.flip};
   std::promise<std::shared_ptr<const DisparityMap>> promise;
   Future found;
   {

@@ -1,33 +1,93 @@
 #pragma once
 // The parts of the robust estimator (docs/robust-estimator.md) that the fast
-// path and the reference share: the double formulas applied to exact integer
-// sums (sections 2-3), and the aggregation and outputs (sections 4-5), which
-// cost O(MIs * D) and are negligible beside the matching.
+// path and the reference share: the geometry of the one-sided search
+// (section 1), the double formulas applied to exact integers (sections 2-5),
+// the coarse pass and its bound (section 6), and the aggregation and outputs
+// (sections 7-8), which cost O(MIs * D) and are negligible beside the
+// matching. Each implementation supplies only its data term.
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "lfview/render/disparity.hpp"
 
 namespace lf::detail {
 
-// Section 2: m = (1 - rho) / 2 from the exact cov, va, vc.
-double zncc_cost(__int128 cov, __int128 va, __int128 vc);
+// Section 1: one neighbour's candidates. The candidate of disparity d starts
+// at ref + step * d along the search axis (columns when horizontal, rows
+// otherwise), ref being the reference block's col or row; d <= limit.
+struct NeighbourSearch {
+  int di = 0, dj = 0;  // the neighbour is MI (i + di, j + dj)
+  bool horizontal = true;
+  int step = 1;   // +1 or -1
+  int limit = 0;  // the largest d inside the MI (and --max-disparity)
+  int ref = 0;    // geo.col or geo.row
+};
+// Right, left, top, bottom, for a flipped (Keplerian) camera or not.
+std::array<NeighbourSearch, 4> neighbour_searches(const LensletGrid& grid,
+                                                  const DisparityGeometry& geo, bool flip);
+// D: the largest d any neighbour allows.
+int robust_max_disparity(const std::array<NeighbourSearch, 4>& searches);
 
-// Section 3: omega from the reference block's exact va.
-double texture_weight(__int128 va, int64_t n, int colour_channels, int64_t maxv);
+// Section 6: the coarse MIs (every 3x3 group of MIs holds one); section 2
+// sums the flat field over them.
+constexpr int kCoarseStride = 3;
+inline bool is_coarse(int i, int j) {
+  return i % kCoarseStride == 0 && j % kCoarseStride == 0;
+}
+// Section 2: the MIs the flat field is summed over: the coarse ones when
+// there are at least 64, else every MI (a few MIs give too noisy a field).
+inline bool in_flat_field(int i, int j, int rows, int cols) {
+  const int coarse =
+      ((rows + kCoarseStride - 1) / kCoarseStride) * ((cols + kCoarseStride - 1) / kCoarseStride);
+  return coarse < 64 || is_coarse(i, j);
+}
 
-// Per-neighbour curves of one MI: c_n(d), +infinity where undefined.
+// Section 2: whether MI pixel (r, c) is in the cross the estimator reads.
+inline bool in_cross(const DisparityGeometry& geo, int r, int c) {
+  return (r >= geo.row && r < geo.row + geo.block) || (c >= geo.col && c < geo.col + geo.block);
+}
+// Section 2: the gain G of every cross pixel (w x h, row-major; 0 outside the
+// cross) from the flat-field sums F of the cross pixels (same layout).
+std::vector<int64_t> flat_gains(const std::vector<int64_t>& F, int w, int h,
+                                const DisparityGeometry& geo);
+// The working sample of native sample s under gain g.
+inline int64_t working_sample(int64_t s, int64_t g, int64_t maxv) {
+  const int64_t v = (s * g + 32768) >> 16;
+  return v < maxv ? v : maxv;
+}
+
+// Section 3: the weight of a pixel at colour distance delta from the centre.
+int support_weight(int64_t delta, int64_t maxv);
+
+// Section 4: m = (1 - rho) / 2 from the exact cov, va, vc (each converted to
+// the nearest double: the same double whichever integer type holds them).
+double zncc_cost(double cov, double va, double vc);
+
+// Section 5: omega from the reference block's exact unweighted va0.
+double texture_weight(__int128 va0, int64_t n, int colour_channels, int64_t maxv);
+
+// Per-neighbour curves of one MI over lo..hi: c_n(d) at [d - lo],
+// +infinity where undefined.
 struct NeighbourCurves {
   int count = 0;                 // neighbours inside the grid, in order right, left, top, bottom
-  std::vector<double> curve[4];  // D + 1 values each
+  std::vector<double> curve[4];  // hi - lo + 1 values each
 };
 
-// Section 3: the data term C(p, 0..D) of one MI into `out` (D + 1 values).
-void data_term(double omega, const NeighbourCurves& curves, int D, double* out);
+// Section 5: the data term C(p, lo..hi) of one MI into `out`.
+void data_term(double omega, const NeighbourCurves& curves, int lo, int hi, double* out);
 
-// Sections 4-5: SGM over the rows x cols grid of data terms (row-major, D + 1
-// per MI) and the integer map, sub-pixel map and confidence.
-DisparityMap aggregate_robust(int rows, int cols, int D, const std::vector<double>& data,
-                              const std::vector<double>& omega);
+// One implementation's data terms (section 5) of MI row i over lo..hi: for
+// every column j with want(j), C(p, lo..hi) into out + j * (hi - lo + 1) and
+// omega into omega[j]. Called for several rows at once from several threads.
+using RobustRowTerms = std::function<void(
+    int i, int lo, int hi, const std::function<bool(int j)>& want, double* out, double* omega)>;
+
+// Sections 6-8 around the data terms: the coarse pass and its bound (unless
+// search is Full), the data term of every MI inside it, SGM and the outputs.
+// Deterministic whatever the schedule; polls hooks.cancel between MI rows.
+DisparityMap estimate_robust(int rows, int cols, int D, DisparitySearch search,
+                             const RobustRowTerms& data, const EstimateHooks& hooks = {});
 
 }  // namespace lf::detail

@@ -23,9 +23,14 @@ namespace lf {
 constexpr double kDefaultAlpha = 0.0625;  // the thesis's best (appendix B)
 
 // Which estimator: the thesis's (spec section 5, the default) or the robust
-// one of docs/robust-estimator.md (ZNCC against all neighbours, SGM over the
-// MI grid, sub-pixel K and a confidence per MI).
+// one of docs/robust-estimator.md (flat-fielded, colour-weighted ZNCC against
+// all neighbours, a coarse pass bounding the search, SGM over the MI grid,
+// sub-pixel K and a confidence per MI).
 enum class DisparityMethod { Thesis, Robust };
+// The robust method's disparity range (docs/robust-estimator.md section 6):
+// bounded by its coarse pass (the method as defined), or every disparity (the
+// bench and the tests, to show what the bound saves and that K stays).
+enum class DisparitySearch { Auto, Full };
 const std::string& disparity_method_name(DisparityMethod m);  // "thesis" | "robust"
 // InputError naming --method and the valid names for anything else.
 DisparityMethod parse_disparity_method(const std::string& name);
@@ -39,6 +44,7 @@ struct DisparityParams {
   // larger disparities (those micro images get a wrong, smaller K).
   int max_disparity = -1;
   DisparityMethod method = DisparityMethod::Thesis;  // robust ignores alpha
+  DisparitySearch search = DisparitySearch::Auto;    // robust only
 };
 
 // The largest odd size <= 3*min(w, h)/8 (27 for 74-pixel MIs, 13 for 37).
@@ -65,12 +71,14 @@ struct DisparityGeometry {
 DisparityGeometry disparity_geometry(const LightField& lf, const DisparityParams& resolved);
 
 // The rows x cols integer map K, row-major. The robust estimator also fills
-// the sub-pixel map and the per-MI confidence (empty for the thesis's).
+// the sub-pixel map, the per-MI confidence (empty for the thesis's) and the
+// disparities it searched.
 struct DisparityMap {
   int rows = 0, cols = 0;
   std::vector<int> k;
-  std::vector<double> subpixel;    // Ks in K-0.5 .. K+0.5 (docs/robust-estimator.md 5)
-  std::vector<double> confidence;  // Q in 0..1
+  std::vector<double> subpixel;      // Ks in K-0.5 .. K+0.5 (docs/robust-estimator.md 8)
+  std::vector<double> confidence;    // Q in 0..1
+  int search_lo = 0, search_hi = 0;  // robust: the range lo..hi of section 6
 
   DisparityMap() = default;
   DisparityMap(int r, int c, int value = 0) : rows(r), cols(c), k(size_t(r) * c, value) {}

@@ -3,7 +3,7 @@
 // again with another WSP, sigma or flip, from the CLI, the viewer or a batch,
 // must not estimate again. Maps are keyed by everything the estimate depends
 // on: the image content, the grid, the PoV, the block, alpha, the search
-// limit and the implementation.
+// limit, the implementation and, for the robust method, the flip.
 #include <cstddef>
 #include <cstdint>
 #include <future>
@@ -29,6 +29,8 @@ struct DisparityKey {
   int max_disparity = -1;
   bool reference = false;
   DisparityMethod method = DisparityMethod::Thesis;
+  DisparitySearch search = DisparitySearch::Auto;  // robust only
+  bool flip = false;  // robust only: it searches in the direction the flip gives
   bool operator==(const DisparityKey& o) const;
 };
 

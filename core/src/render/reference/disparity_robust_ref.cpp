@@ -1,6 +1,7 @@
-// Reference robust estimation: docs/robust-estimator.md sections 1-3 written
-// out literally, every sum of every candidate from the samples; sections 4-5
-// are shared with the fast path (render/disparity_robust_common.hpp).
+// Reference robust estimation: docs/robust-estimator.md sections 1-5 written
+// out literally, the flat field summed pixel by pixel over the coarse MIs, every
+// working sample and every sum of every candidate from the image; sections 6-8 are shared
+// with the fast path (render/disparity_robust_common.hpp).
 #include <cstdlib>
 #include <limits>
 
@@ -10,72 +11,110 @@
 namespace lf::reference {
 namespace {
 
-int64_t raw_sample(const Image& image, int x, int y, int c) {
-  const size_t k = (size_t(y) * image.width() + x) * image.channels() + c;
-  return image.bits() == 16 ? image.data16()[k] : image.data8()[k];
-}
-
-// The sums of section 2 for the B x B block at (x0, y0) of the lenslet image
-// (A) against the one at (x1, y1) (C).
-struct Sums {
-  __int128 cov = 0, va = 0, vc = 0;
-};
-Sums block_sums(const Image& im, int B, int Cc, int x0, int y0, int x1, int y1) {
-  const int64_t N = int64_t(B) * B;
-  Sums s;
-  for (int ch = 0; ch < Cc; ++ch) {
-    int64_t sa = 0, saa = 0, sc = 0, scc = 0, sac = 0;
-    for (int u = 0; u < B; ++u)
-      for (int v = 0; v < B; ++v) {
-        const int64_t a = raw_sample(im, x0 + v, y0 + u, ch),
-                      c = raw_sample(im, x1 + v, y1 + u, ch);
-        sa += a, saa += a * a, sc += c, scc += c * c, sac += a * c;
-      }
-    s.cov += __int128(N) * sac - __int128(sa) * sc;
-    s.va += __int128(N) * saa - __int128(sa) * sa;
-    s.vc += __int128(N) * scc - __int128(sc) * sc;
+class Samples {
+ public:
+  Samples(const LightField& lf, const DisparityGeometry& geo)
+      : lf_(lf), g_(lf.grid), maxv_(lf.image.bits() == 16 ? 65535 : 255) {
+    // Section 2: the flat field at every pixel of the cross, then its gains.
+    const int w = g_.mi_width(), h = g_.mi_height();
+    std::vector<int64_t> f(size_t(w) * h, 0);
+    for (int i = 0; i < g_.rows(); ++i)
+      for (int j = 0; j < g_.cols(); ++j)
+        if (detail::in_flat_field(i, j, g_.rows(), g_.cols()))
+          for (int r = 0; r < h; ++r)
+            for (int c = 0; c < w; ++c)
+              for (int ch = 0; ch < geo.colour_channels; ++ch)
+                if (detail::in_cross(geo, r, c)) f[size_t(r) * w + c] += raw(i, j, r, c, ch);
+    gain_ = detail::flat_gains(f, w, h, geo);
   }
-  return s;
-}
+  int64_t maxv() const { return maxv_; }
+  // The native sample and the working sample of pixel (r, c) of MI (i, j).
+  int64_t raw(int i, int j, int r, int c, int ch) const {
+    const Image& im = lf_.image;
+    const size_t k =
+        (size_t(g_.mi_top(i) + r) * im.width() + g_.mi_left(j) + c) * im.channels() + ch;
+    return im.bits() == 16 ? im.data16()[k] : im.data8()[k];
+  }
+  int64_t at(int i, int j, int r, int c, int ch) const {
+    return detail::working_sample(raw(i, j, r, c, ch), gain_[size_t(r) * g_.mi_width() + c], maxv_);
+  }
+
+ private:
+  const LightField& lf_;
+  const LensletGrid& g_;
+  int64_t maxv_;
+  std::vector<int64_t> gain_;
+};
 
 }  // namespace
 
 DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityParams& p) {
   const DisparityGeometry geo = disparity_geometry(lf, p);
   const LensletGrid& g = lf.grid;
-  const int B = geo.block, D = std::max(geo.max_dh, geo.max_dv), rows = g.rows(), cols = g.cols();
-  const int64_t maxv = lf.image.bits() == 16 ? 65535 : 255;
+  const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
+  const int64_t N = int64_t(B) * B;
+  const auto searches = detail::neighbour_searches(g, geo, lf.flip);
+  const Samples s(lf, geo);
+  const int64_t maxv = s.maxv();
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> data(size_t(rows) * cols * (D + 1)), omega(size_t(rows) * cols);
-  const int di[4] = {0, 0, -1, 1}, dj[4] = {1, -1, 0, 0};  // right, left, top, bottom
-  for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) {
-      const int ax = g.mi_left(j) + geo.col, ay = g.mi_top(i) + geo.row;
-      const size_t q = size_t(i) * cols + j;
-      omega[q] =
-          detail::texture_weight(block_sums(lf.image, B, geo.colour_channels, ax, ay, ax, ay).va,
-                                 int64_t(B) * B, geo.colour_channels, maxv);
-      detail::NeighbourCurves curves;
-      for (int n = 0; n < 4 && omega[q] > 0; ++n) {
-        const int ni = i + di[n], nj = j + dj[n];
-        if (ni < 0 || ni >= rows || nj < 0 || nj >= cols) continue;
-        std::vector<double>& curve = curves.curve[curves.count++];
-        curve.assign(D + 1, inf);
-        const bool horizontal = di[n] == 0;
-        const int last = horizontal ? g.mi_width() - B : g.mi_height() - B;
-        const int limit = horizontal ? geo.max_dh : geo.max_dv;
-        for (int pos = 0; pos <= last; ++pos) {
-          const int d = std::abs((horizontal ? geo.col : geo.row) - pos);
-          if (d > limit) continue;
-          const int cx = g.mi_left(nj) + (horizontal ? pos : geo.col);
-          const int cy = g.mi_top(ni) + (horizontal ? geo.row : pos);
-          const Sums s = block_sums(lf.image, B, geo.colour_channels, ax, ay, cx, cy);
-          curve[d] = std::min(curve[d], detail::zncc_cost(s.cov, s.va, s.vc));
+  auto data = [&](int i, int j, int lo, int hi, double* out) {
+    // The reference block's texture (section 5, native samples), its working
+    // samples A and their weights (section 3).
+    __int128 va0 = 0;
+    for (int ch = 0; ch < Cc; ++ch) {
+      int64_t sum = 0, sq = 0;
+      for (int u = 0; u < B; ++u)
+        for (int v = 0; v < B; ++v) {
+          const int64_t x = s.raw(i, j, geo.row + u, geo.col + v, ch);
+          sum += x, sq += x * x;
         }
-      }
-      detail::data_term(omega[q], curves, D, &data[q * (D + 1)]);
+      va0 += __int128(N) * sq - __int128(sum) * sum;
     }
-  return detail::aggregate_robust(rows, cols, D, data, omega);
+    auto A = [&](int u, int v, int ch) { return s.at(i, j, geo.row + u, geo.col + v, ch); };
+    const double omega = detail::texture_weight(va0, N, Cc, maxv);
+    std::vector<int64_t> w(static_cast<size_t>(N));
+    for (int u = 0; u < B; ++u)
+      for (int v = 0; v < B; ++v) {
+        int64_t delta = 0;
+        for (int ch = 0; ch < Cc; ++ch) delta += std::abs(A(u, v, ch) - A(B / 2, B / 2, ch));
+        w[size_t(u) * B + v] = detail::support_weight(delta, maxv);
+      }
+    detail::NeighbourCurves curves;
+    for (const detail::NeighbourSearch& n : searches) {
+      const int ni = i + n.di, nj = j + n.dj;
+      if (omega == 0 || ni < 0 || ni >= rows || nj < 0 || nj >= cols) continue;
+      std::vector<double>& curve = curves.curve[curves.count++];
+      curve.assign(hi - lo + 1, inf);
+      for (int d = lo; d <= std::min(hi, n.limit); ++d) {
+        const int pos = n.ref + n.step * d;  // the candidate's first row or column
+        const int r0 = n.horizontal ? geo.row : pos, c0 = n.horizontal ? pos : geo.col;
+        __int128 cov = 0, va = 0, vc = 0;
+        for (int ch = 0; ch < Cc; ++ch) {
+          int64_t sw = 0, sa = 0, saa = 0, sc = 0, scc = 0, sac = 0;
+          for (int u = 0; u < B; ++u)
+            for (int v = 0; v < B; ++v) {
+              const int64_t wt = w[size_t(u) * B + v], a = A(u, v, ch),
+                            c = s.at(ni, nj, r0 + u, c0 + v, ch);
+              sw += wt, sa += wt * a, saa += wt * a * a, sc += wt * c, scc += wt * c * c,
+                  sac += wt * a * c;
+            }
+          cov += __int128(sw) * sac - __int128(sa) * sc;
+          va += __int128(sw) * saa - __int128(sa) * sa;
+          vc += __int128(sw) * scc - __int128(sc) * sc;
+        }
+        curve[d - lo] = detail::zncc_cost(double(cov), double(va), double(vc));
+      }
+    }
+    detail::data_term(omega, curves, lo, hi, out);
+    return omega;
+  };
+  auto row_terms = [&](int i, int lo, int hi, const std::function<bool(int)>& want, double* out,
+                       double* omega) {
+    for (int j = 0; j < cols; ++j)
+      if (want(j)) omega[j] = data(i, j, lo, hi, out + size_t(j) * (hi - lo + 1));
+  };
+  return detail::estimate_robust(rows, cols, detail::robust_max_disparity(searches), p.search,
+                                 row_terms);
 }
 
 }  // namespace lf::reference
