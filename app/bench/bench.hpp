@@ -50,7 +50,13 @@ struct Case {
 struct EstimatorSetting {
   lf::DisparityMethod method = lf::DisparityMethod::Thesis;
   double alpha = 0;
-  std::string label() const;  // "alpha=0.0625" or "robust": the rows' params
+  // Robust only: its skips switched off, to show what they save and that
+  // the map stays (docs/robust-estimator.md sections 5-6).
+  lf::DisparitySearch search = lf::DisparitySearch::Auto;
+  bool skip_textureless = true;
+  // "alpha=0.0625", "robust", "robust search=full" or "robust skip=off": the rows' params
+  std::string label() const;
+  bool is_default_robust() const;  // the robust method as defined (both skips on)
 };
 std::vector<EstimatorSetting> estimator_settings(Mode mode);
 // The setting whose map a DM/DB case renders from.
@@ -83,10 +89,27 @@ struct EstimateRun {
   double peak_mb = 0;
   double exact_textured = 0, mae_textured = 0, exact_all = 0, mae_all = 0;
   int textured = 0, total = 0;
+  // Share of the textured MIs whose sub-pixel K (the integer K for the
+  // thesis's method) lies within 0.25 of the unrounded true K.
+  double subpixel_within = 0;
+  // Robust: the disparities searched (lo..hi of 0..D) and the MIs without
+  // texture; for its variants, against the default robust map: MIs whose K
+  // differs, the largest change of the sub-pixel K and of the confidence.
+  int search_lo = 0, search_hi = 0, textureless = 0;
+  int k_differs = -1;
+  double subpixel_change = 0, confidence_change = 0;
   // Reference on the crop, scaled per micro image; share of the crop's MIs
   // where the fast map equals the reference map (1 = identical).
   double ref_crop_ms = 0, ref_scaled_ms = 0, vs_reference = 0, ref_agree = 0;
   double floor_read_mb = 0, floor_write_mb = 0, floor_ms = 0, vs_floor = 0;
+};
+
+// --region (docs/subpixel-rendering.md section 2): a DM/DB case rendered for
+// the central quarter of the grid only, against the whole rendering.
+struct RegionRun {
+  std::string scene, algorithm, params, region;  // region "R,C,H,W"
+  double whole_ms = 0, region_ms = 0;
+  bool byte_equal = false;  // the region's pixels are the whole rendering's
 };
 
 struct Report {
@@ -95,6 +118,7 @@ struct Report {
   int repeats = 0;
   std::vector<Run> runs;
   std::vector<EstimateRun> estimates;
+  std::vector<RegionRun> regions;
   DesignRows designs;
   std::vector<std::string> notes;  // skipped algorithms and cases
   double total_seconds = 0;

@@ -21,7 +21,14 @@ Case make(lf::Algorithm a, std::string params) {
 }  // namespace
 
 std::string EstimatorSetting::label() const {
-  return method == lf::DisparityMethod::Robust ? "robust" : "alpha=" + lf::fmt_num(alpha);
+  if (method != lf::DisparityMethod::Robust) return "alpha=" + lf::fmt_num(alpha);
+  return std::string("robust") + (search == lf::DisparitySearch::Full ? " search=full" : "") +
+         (skip_textureless ? "" : " skip=off");
+}
+
+bool EstimatorSetting::is_default_robust() const {
+  return method == lf::DisparityMethod::Robust && search == lf::DisparitySearch::Auto &&
+         skip_textureless;
 }
 
 std::vector<EstimatorSetting> estimator_settings(Mode mode) {
@@ -30,7 +37,9 @@ std::vector<EstimatorSetting> estimator_settings(Mode mode) {
   for (double a : mode == Mode::Quick ? std::vector<double>{0.0, 0.0625}
                                       : std::vector<double>{0.0, 0.0625, 0.25})
     s.push_back({DisparityMethod::Thesis, a});
-  s.push_back({DisparityMethod::Robust, lf::kDefaultAlpha});
+  s.push_back({DisparityMethod::Robust, lf::kDefaultAlpha});  // first: its variants compare with it
+  s.push_back({DisparityMethod::Robust, lf::kDefaultAlpha, lf::DisparitySearch::Full});
+  s.push_back({DisparityMethod::Robust, lf::kDefaultAlpha, lf::DisparitySearch::Auto, false});
   return s;
 }
 
@@ -84,10 +93,19 @@ std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode,
   };
   const EstimatorSetting thesis{lf::DisparityMethod::Thesis, lf::kDefaultAlpha},
       robust{lf::DisparityMethod::Robust, lf::kDefaultAlpha};
+  // The robust map's sub-pixel K rendered too (docs/subpixel-rendering.md).
+  auto subpixel = [](Case c) {
+    c.settings.subpixel = true;
+    c.params = "subpixel" + (c.params.empty() ? "" : " " + c.params);
+    return c;
+  };
   if (wanted(algorithms, Algorithm::DM)) {
     for (const EstimatorSetting& e : estimator_settings(mode))
-      cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Estimate, e));
+      if (e.method == lf::DisparityMethod::Thesis || e.is_default_robust())
+        cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Estimate, e));
+    cases.push_back(from_map(subpixel(make(Algorithm::DM, "")), MapSource::Estimate, robust));
     cases.push_back(from_map(make(Algorithm::DM, ""), MapSource::Truth, {}));
+    cases.push_back(from_map(subpixel(make(Algorithm::DM, "")), MapSource::Truth, {}));
   }
   if (wanted(algorithms, Algorithm::DB)) {
     const std::vector<double> wsps =
@@ -97,7 +115,9 @@ std::vector<Case> plan(const lf::synth::Scene& scene, Mode mode,
       c.settings.wsp = w;
       cases.push_back(from_map(c, MapSource::Estimate, thesis));
       cases.push_back(from_map(c, MapSource::Estimate, robust));
+      cases.push_back(from_map(subpixel(c), MapSource::Estimate, robust));
       cases.push_back(from_map(c, MapSource::Truth, thesis));
+      cases.push_back(from_map(subpixel(c), MapSource::Truth, thesis));
     }
   }
   return cases;

@@ -1,4 +1,5 @@
 // The estimator's part of the bench report, and the shared number formats.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -10,6 +11,100 @@ namespace {
 
 std::string pct(double share) {
   return std::isfinite(share) ? fixed(100 * share, 1) + "%" : "n/a";
+}
+
+const EstimateRun* find_estimate(const Report& rep, const std::string& scene,
+                                 const std::string& params) {
+  for (const EstimateRun& e : rep.estimates)
+    if (e.scene == scene && e.params == params) return &e;
+  return nullptr;
+}
+
+const Run* find_run(const Report& rep, const std::string& scene, const std::string& algorithm,
+                    const std::string& params) {
+  for (const Run& r : rep.runs)
+    if (r.scene == scene && r.algorithm == algorithm && r.params == params) return &r;
+  return nullptr;
+}
+
+// The robust method's skips (docs/robust-estimator.md sections 5-6): each
+// variant with one skip off, its time against the method's, and whether its
+// map is the method's.
+void robust_skip_table(std::ostringstream& md, const Report& rep) {
+  bool any = false;
+  for (const EstimateRun& e : rep.estimates) any |= e.k_differs >= 0;
+  if (!any) return;
+  md << "## Robust estimator: what each skip saves, and that the map stays\n\n";
+  md << "`robust` is the method as defined (coarse-pass bound, textureless MIs not searched); "
+        "`search=full` searches every disparity, `skip=off` searches textureless MIs too. "
+        "Saved: the variant's time minus the method's, as a share of the variant's. K differs: MIs "
+        "whose K is not the method's (0: the map is unchanged); Ks / Q change: the largest change "
+        "of the sub-pixel K and of the confidence.\n\n";
+  md << "| scene | variant | searched | textureless MIs | time ms | method's ms | saved | K "
+        "differs | Ks change | Q change |\n";
+  md << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const EstimateRun& e : rep.estimates) {
+    if (e.k_differs < 0) continue;
+    const EstimateRun* base = find_estimate(rep, e.scene, "robust");
+    if (!base) continue;
+    md << "| " << e.scene << " | " << e.params << " | " << base->search_lo << ".."
+       << base->search_hi << " of " << e.search_lo << ".." << e.search_hi << " | "
+       << base->textureless << " of " << base->total << " | " << num(e.time_median_ms) << " | "
+       << num(base->time_median_ms) << " | " << pct(1 - base->time_median_ms / e.time_median_ms)
+       << " | " << e.k_differs << " | " << num(e.subpixel_change, 2) << " | "
+       << num(e.confidence_change, 2) << " |\n";
+  }
+  md << "\n";
+}
+
+// Issue 15's targets, per scene: robust K exact and sub-pixel on textured MIs
+// (>= 99 %), DB from the robust map against DB from the true map (within
+// 0.5 dB, at the common scale), run time against the thesis estimator's
+// (at most 3x).
+void targets_table(std::ostringstream& md, const Report& rep) {
+  std::vector<std::string> scenes;
+  for (const EstimateRun& e : rep.estimates)
+    if (e.params == "robust" && std::find(scenes.begin(), scenes.end(), e.scene) == scenes.end())
+      scenes.push_back(e.scene);
+  if (scenes.empty()) return;
+  md << "## Robust estimator against issue 15's targets\n\n";
+  md << "| scene | K exact (textured) | sub-pixel within 0.25 | DB wsp=2 robust / K=truth "
+        "(PSNR@M) | DB wsp=1.5 robust / K=truth | time: robust / thesis alpha=0.0625 |\n";
+  md << "|---|---:|---:|---:|---:|---:|\n";
+  for (const std::string& sc : scenes) {
+    const EstimateRun* r = find_estimate(rep, sc, "robust");
+    const EstimateRun* t = find_estimate(rep, sc, "alpha=0.0625");
+    md << "| " << sc << " | " << pct(r->exact_textured) << " | " << pct(r->subpixel_within);
+    for (const char* wsp : {"2", "1.5"}) {
+      const Run* a = find_run(rep, sc, "db", std::string("robust wsp=") + wsp);
+      const Run* b = find_run(rep, sc, "db", std::string("K=truth wsp=") + wsp);
+      md << " | "
+         << (a && b ? fixed(a->psnr_common, 2) + " / " + fixed(b->psnr_common, 2) + " dB (" +
+                          fixed(a->psnr_common - b->psnr_common, 2) + ")"
+                    : std::string("-"));
+    }
+    md << " | "
+       << (t ? fixed(r->time_median_ms, 1) + " / " + fixed(t->time_median_ms, 1) +
+                   " ms = " + fixed(r->time_median_ms / t->time_median_ms, 2) + "x"
+             : std::string("-"))
+       << " |\n";
+  }
+  md << "\n";
+}
+
+// --region: the central quarter against the whole rendering.
+void region_table(std::ostringstream& md, const Report& rep) {
+  if (rep.regions.empty()) return;
+  md << "## DM and DB: what --region saves, and that its pixels stay\n\n";
+  md << "The central quarter of the grid (`--region R,C,H,W`) rendered on its own, against the "
+        "whole rendering; byte-equal: its pixels are exactly those of the whole rendering.\n\n";
+  md << "| scene | algorithm | params | region | whole ms | region ms | saved | byte-equal |\n";
+  md << "|---|---|---|---|---:|---:|---:|:-:|\n";
+  for (const RegionRun& r : rep.regions)
+    md << "| " << r.scene << " | " << r.algorithm << " | " << r.params << " | " << r.region << " | "
+       << num(r.whole_ms) << " | " << num(r.region_ms) << " | " << pct(1 - r.region_ms / r.whole_ms)
+       << " | " << (r.byte_equal ? "yes" : "NO") << " |\n";
+  md << "\n";
 }
 
 }  // namespace
@@ -34,7 +129,8 @@ std::string estimator_csv(const Report& rep) {
        "exact_textured,"
        "k_mae_textured,k_exact_all,k_mae_all,textured_mis,mis,ref_crop_ms,ref_scaled_ms,vs_"
        "reference,ref_agree,"
-       "floor_read_mb,floor_write_mb,floor_ms,vs_floor\n";
+       "floor_read_mb,floor_write_mb,floor_ms,vs_floor,subpixel_within_0.25,search_lo,search_hi,"
+       "textureless,k_differs,subpixel_change,confidence_change\n";
   for (const EstimateRun& e : rep.estimates)
     s << e.scene << "," << e.group << "," << e.params << "," << e.repeats << ","
       << num(e.time_median_ms, 6) << "," << num(e.time_min_ms, 6) << "," << num(e.time_max_ms, 6)
@@ -43,7 +139,9 @@ std::string estimator_csv(const Report& rep) {
       << "," << e.textured << "," << e.total << "," << num(e.ref_crop_ms, 6) << ","
       << num(e.ref_scaled_ms, 6) << "," << num(e.vs_reference, 5) << "," << num(e.ref_agree, 4)
       << "," << num(e.floor_read_mb, 5) << "," << num(e.floor_write_mb, 5) << ","
-      << num(e.floor_ms, 5) << "," << num(e.vs_floor, 5) << "\n";
+      << num(e.floor_ms, 5) << "," << num(e.vs_floor, 5) << "," << num(e.subpixel_within, 6) << ","
+      << e.search_lo << "," << e.search_hi << "," << e.textureless << "," << e.k_differs << ","
+      << num(e.subpixel_change, 4) << "," << num(e.confidence_change, 4) << "\n";
   return s.str();
 }
 
@@ -88,14 +186,18 @@ void estimator_tables(std::ostringstream& md, const Report& rep,
   }
   md << "\n| scene | params | time ms | spread | vs ref | ref agree | vs floor | K exact "
         "(textured) | MAE (textured) "
-        "| K exact (all) | MAE (all) |\n";
-  md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| K exact (all) | MAE (all) | sub-pixel within 0.25 (textured) |\n";
+  md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const EstimateRun& e : rep.estimates)
     md << "| " << e.scene << " | " << e.params << " | " << num(e.time_median_ms) << " | "
        << fixed(e.spread_pct, 0) << "% | " << fixed(e.vs_reference, 0) << "x | " << pct(e.ref_agree)
        << " | " << fixed(e.vs_floor, 1) << "x | " << pct(e.exact_textured) << " | "
-       << num(e.mae_textured) << " | " << pct(e.exact_all) << " | " << num(e.mae_all) << " |\n";
+       << num(e.mae_textured) << " | " << pct(e.exact_all) << " | " << num(e.mae_all) << " | "
+       << pct(e.subpixel_within) << " |\n";
   md << "\n";
+  robust_skip_table(md, rep);
+  targets_table(md, rep);
+  region_table(md, rep);
 }
 
 }  // namespace lfapp::bench::report

@@ -92,6 +92,30 @@ double reference_ms(F&& f) {
   return summarize(times).median;
 }
 
+// Share of the textured MIs whose sub-pixel K (K where there is none) lies
+// within `tolerance` of the unrounded true K.
+double subpixel_within(const lf::DisparityMap& map, const lf::synth::GroundTruth& truth,
+                       double tolerance) {
+  int textured = 0, within = 0;
+  for (size_t q = 0; q < map.k.size(); ++q) {
+    if (!truth.textured[q]) continue;
+    const double k = map.subpixel.empty() ? map.k[q] : map.subpixel[q];
+    ++textured, within += std::abs(k - truth.k_real[q]) <= tolerance;
+  }
+  return textured ? double(within) / textured : NAN;
+}
+
+// A robust variant's map against the default robust map of the same scene.
+void compare_with(EstimateRun& e, const lf::DisparityMap& map, const lf::DisparityMap& base) {
+  e.k_differs = 0;
+  for (size_t q = 0; q < map.k.size(); ++q) {
+    e.k_differs += map.k[q] != base.k[q];
+    e.subpixel_change = std::max(e.subpixel_change, std::abs(map.subpixel[q] - base.subpixel[q]));
+    e.confidence_change =
+        std::max(e.confidence_change, std::abs(map.confidence[q] - base.confidence[q]));
+  }
+}
+
 EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& synth,
                           const EstimatorSetting& setting, const Options& o,
                           lf::DisparityMap& map) {
@@ -100,6 +124,8 @@ EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& sy
   lf::DisparityParams p;
   p.alpha = setting.alpha;
   p.method = setting.method;
+  p.search = setting.search;
+  p.skip_textureless = setting.skip_textureless;
   map = lf::estimate_disparity(synth.lf, p);  // warm-up and validation
   Timing t;
   map = timed(o.repeats, t, e.peak_mb, [&] { return lf::estimate_disparity(synth.lf, p); });
@@ -110,6 +136,8 @@ EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& sy
       lf::patch_size_accuracy(map.k, synth.truth.k, synth.truth.textured);
   e.exact_textured = a.exact_textured, e.mae_textured = a.mae_textured;
   e.exact_all = a.exact_all, e.mae_all = a.mae_all, e.textured = a.textured, e.total = a.total;
+  e.subpixel_within = subpixel_within(map, synth.truth, 0.25);
+  e.search_lo = map.search_lo, e.search_hi = map.search_hi, e.textureless = map.textureless;
   const lf::LightField crop = crop_light_field(synth.lf, o.ref_rows, o.ref_cols);
   lf::DisparityMap ref;
   e.ref_crop_ms = reference_ms([&] { ref = lf::reference::estimate_disparity(crop, p); });
@@ -124,6 +152,34 @@ EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& sy
   e.floor_ms = memory_floor_ms(tr.read_bytes, tr.write_bytes);
   e.vs_floor = e.time_median_ms / std::max(e.floor_ms, 1e-6);
   return e;
+}
+
+// The central quarter of the grid rendered on its own, timed, and compared
+// with the same cells of the whole rendering `whole`.
+RegionRun run_region(const SceneEntry& se, const lf::LightField& lf, lf::RenderSettings s,
+                     const lf::ImageF& whole, const Run& run, const Options& o) {
+  const lf::LensletGrid& g = lf.grid;
+  s.region = {g.rows() / 4, g.cols() / 4, std::max(1, g.rows() / 2), std::max(1, g.cols() / 2)};
+  RegionRun r;
+  r.scene = se.name, r.algorithm = run.algorithm, r.params = run.params;
+  r.region = std::to_string(s.region.row) + "," + std::to_string(s.region.col) + "," +
+             std::to_string(s.region.rows) + "," + std::to_string(s.region.cols);
+  r.whole_ms = run.time_median_ms;
+  lf::ImageF part = lf::render(lf, s);  // warm-up
+  Timing t;
+  double peak = 0;
+  part = timed(o.repeats, t, peak, [&] { return lf::render(lf, s); });
+  r.region_ms = t.median;
+  const int M = whole.width / g.cols();
+  r.byte_equal = part.width == s.region.cols * M && part.height == s.region.rows * M;
+  for (int y = 0; r.byte_equal && y < part.height; ++y)
+    for (int x = 0; r.byte_equal && x < part.width; ++x)
+      for (int ch = 0; ch < part.channels; ++ch)
+        if (part.at(x, y, ch) != whole.at(s.region.col * M + x, s.region.row * M + y, ch)) {
+          r.byte_equal = false;
+          break;
+        }
+  return r;
 }
 
 }  // namespace
@@ -149,6 +205,7 @@ Report run_bench(const Options& o) {
     std::map<std::string, MapPtr> maps;  // by EstimatorSetting::label()
     const auto truth_map = std::make_shared<lf::DisparityMap>(se.scene.rows, se.scene.cols);
     truth_map->k = synth.truth.k;
+    truth_map->subpixel = synth.truth.k_real;  // for the sub-pixel renderings
     bool needs_maps = false;
     for (const Case& c : cases) needs_maps |= c.map != MapSource::None;
     if (needs_maps)
@@ -161,7 +218,10 @@ Report run_bench(const Options& o) {
                               ")");
           continue;
         }
-        const EstimateRun& e = rep.estimates.back();
+        EstimateRun& e = rep.estimates.back();
+        if (setting.method == lf::DisparityMethod::Robust && !setting.is_default_robust() &&
+            maps.count("robust"))
+          compare_with(e, map, *maps.at("robust"));
         if (o.progress)
           std::fprintf(stderr,
                        "bench: %-10s est  %-22s %8.2f ms (+-%3.0f%%)  K exact %5.1f%% of textured  "
@@ -251,6 +311,8 @@ Report run_bench(const Options& o) {
                      se.name.c_str(), algo.c_str(), c.params.c_str(), run.time_median_ms,
                      run.spread_pct, run.psnr, run.psnr_common, run.vs_reference, run.vs_floor);
       rep.runs.push_back(run);
+      if (run.params == "robust" || run.params == "robust wsp=2")
+        rep.regions.push_back(run_region(se, synth.lf, c.settings, out, run, o));
     }
   }
   if (o.design_seeds > 0) {

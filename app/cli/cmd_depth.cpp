@@ -91,7 +91,9 @@ void register_depth(CLI::App& app) {
     const lf::DisparityStats s = lf::disparity_stats(k);
     const std::string how = p.method == lf::DisparityMethod::Thesis
                                 ? "alpha " + lf::fmt_num(p.alpha)
-                                : std::string("robust");
+                                : "robust, searched " + std::to_string(k.search_lo) + ".." +
+                                      std::to_string(k.search_hi) + ", " +
+                                      std::to_string(k.textureless) + " textureless";
     FILE* status = status_stream(o->output);
     std::fprintf(status,
                  "%s: %dx%d patch-size map (block %d, %s, PoV %d,%d), estimated in %.1f ms\n",

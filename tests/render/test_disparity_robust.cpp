@@ -174,3 +174,64 @@ TEST_CASE("robust disparity: the thesis method fills no sub-pixel map or confide
   CHECK(k.subpixel.empty());
   CHECK(k.confidence.empty());
 }
+
+namespace {
+
+// A textured disc in front of a flat (constant) wall: the wall's MIs have no
+// texture, so the robust method skips their search.
+lf::synth::Scene disc_before_flat_wall(double mi, int rows, int cols) {
+  lf::synth::Scene s;
+  s.grid = {mi, mi, 0, 0};
+  s.rows = rows, s.cols = cols;
+  const int front = lf::synth::preset_patch(mi, 0.30), back = lf::synth::preset_patch(mi, 0.19);
+  lf::synth::Layer disc;
+  disc.patch = front;
+  disc.texture = {lf::TextureKind::Noise, 5, lf::band_limit_for_patch(front), {1.0, 0.8, 0.6}};
+  lf::synth::Shape d;
+  d.kind = lf::synth::ShapeKind::Disc;
+  d.cx = cols * 0.5, d.cy = rows * 0.5, d.r = rows * 0.3;
+  disc.mask = {d};
+  lf::synth::Layer wall;
+  wall.patch = back;
+  wall.texture = {lf::TextureKind::Constant, 1, 1.0, {0.5, 0.6, 0.7}};
+  s.layers = {disc, wall};
+  return s;
+}
+
+bool same_outputs(const lf::DisparityMap& a, const lf::DisparityMap& b) {
+  return a.k == b.k && a.subpixel == b.subpixel && a.confidence == b.confidence;
+}
+
+}  // namespace
+
+TEST_CASE("robust disparity: the automatic bound leaves K unchanged on the presets") {
+  // docs/robust-estimator.md section 6: the bounded search and the full one
+  // agree wherever the scene lies inside the bound (every preset, clean and
+  // noisy with vignetting); the bench reports the same on the bench's sizes.
+  for (const std::string& name : lf::synth::preset_names())
+    for (double noise : {0.0, 2.0}) {
+      CAPTURE(name);
+      CAPTURE(noise);
+      lf::synth::Scene s = lf::synth::make_preset(name, {74, 6, 9});
+      s.noise = noise;
+      s.vignetting = noise > 0 ? 0.5 : 0;
+      const lf::synth::SynthResult r = lf::synth::generate(s);
+      const lf::DisparityMap bounded = lf::estimate_disparity(r.lf, robust());
+      const lf::DisparityMap full =
+          lf::estimate_disparity(r.lf, robust(0, 0, 0, lf::DisparitySearch::Full));
+      CHECK(full.search_lo == 0);
+      CHECK(bounded.search_hi - bounded.search_lo < full.search_hi);  // it did bound
+      CHECK(bounded.k == full.k);
+    }
+}
+
+TEST_CASE("robust disparity: skipping textureless MIs changes no output, and is what it skips") {
+  const lf::synth::SynthResult r = lf::synth::generate(disc_before_flat_wall(37, 8, 10));
+  lf::DisparityParams no_skip = robust();
+  no_skip.skip_textureless = false;
+  const lf::DisparityMap skipped = check_identical(r.lf, robust());
+  const lf::DisparityMap searched = check_identical(r.lf, no_skip);
+  CHECK(skipped.textureless > 10);  // the wall's MIs
+  CHECK(skipped.textureless < 80);
+  CHECK(same_outputs(skipped, searched));
+}

@@ -55,8 +55,12 @@ RenderSettings effective(const LightField& lf, RenderSettings s) {
   return s;
 }
 
+DmParams dm_params(const RenderSettings& s) {
+  return DmParams{s.view, s.subpixel, s.region};
+}
+
 DbParams db_params(const RenderSettings& s) {
-  DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
+  DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y, s.subpixel, s.region};
   validate(p);  // a bad WSP or sigma fails before estimating
   return p;
 }
@@ -80,7 +84,7 @@ ImageF render(const LightField& lf, const RenderSettings& settings, Implementati
       return ref ? reference::render_sspb(lf, p) : render_sspb(lf, p);
     }
     case Algorithm::DM: {
-      DmParams p{s.view};
+      const DmParams p = dm_params(s);
       const auto k = disparity_for(lf, s, impl);
       return ref ? reference::render_dm(lf, *k, p) : render_dm(lf, *k, p);
     }
@@ -103,13 +107,15 @@ RenderSize render_size(const LightField& lf, const RenderSettings& settings) {
     case Algorithm::SSPB:
       return {g.cols() * s.patch, g.rows() * s.patch};
     case Algorithm::DM: {
-      const int M = dm_layout(g, *disparity_for(lf, s), DmParams{s.view}).M;
-      return {g.cols() * M, g.rows() * M};
+      const int M = dm_layout(g, *disparity_for(lf, s), dm_params(s)).M;
+      const CellRegion r = resolve(g, s.region);
+      return {r.cols * M, r.rows * M};
     }
     case Algorithm::DB: {
       const DbParams p = db_params(s);
       const int M = db_layout(g, *disparity_for(lf, s), p).M;
-      return {g.cols() * M, g.rows() * M};
+      const CellRegion r = resolve(g, s.region);
+      return {r.cols * M, r.rows * M};
     }
   }
   throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
@@ -125,7 +131,7 @@ void render_into(const LightField& lf, const RenderSettings& settings, const Ren
     case Algorithm::SSPB:
       return render_sspb(lf, SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y}, target);
     case Algorithm::DM:
-      return render_dm(lf, *disparity_for(lf, s), DmParams{s.view}, target);
+      return render_dm(lf, *disparity_for(lf, s), dm_params(s), target);
     case Algorithm::DB: {
       const DbParams p = db_params(s);
       return render_db(lf, *disparity_for(lf, s), p, target);

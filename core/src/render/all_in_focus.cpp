@@ -1,5 +1,7 @@
-// Fast DM and DB: the functions of src/render/reference/all_in_focus_ref.cpp
-// without cutting out every patch. DM reads each output pixel's four bilinear
+// Fast DM and DB, integer and sub-pixel (docs/subpixel-rendering.md), whole
+// or a region of cells: the functions of src/render/reference/all_in_focus_ref.cpp
+// without cutting out every patch. Both paths read through per-MI source
+// tables (Sources), so they are one kernel. DM reads each output pixel's four bilinear
 // source samples straight from the lenslet image through per-size coordinate
 // tables. DB works one row of cells at a time: each window row that lands in
 // it is resized once into a small contiguous buffer (the two source rows
@@ -111,19 +113,75 @@ WindowTaps window_taps(int cells, int M, int S, double sigma) {
   return t;
 }
 
-// Top-left sample, in the lenslet image, of each MI's block of sizes[q]
-// centred on the PoV (q = i * cols + j).
-void block_corners(const LensletGrid& g, const ViewParams& view, const std::vector<int>& sizes,
-                   std::vector<int>& top, std::vector<int>& left) {
-  top.resize(sizes.size());
-  left.resize(sizes.size());
+// Where each MI's output cell (DM) or window (DB) of m x m pixels reads, on
+// the integer path and the sub-pixel one alike: per MI q, the top-left
+// sample (in the lenslet image) of the source span it reads, the span's
+// width, and m lerps per axis relative to that corner (ty for rows, tx for
+// columns; the flip reads them mirrored).
+struct Sources {
+  std::vector<int> top, left, width;
+  int max_width = 0;
+  std::vector<const Lerp*> ty, tx;
+  std::vector<std::vector<Lerp>> tables;  // what ty and tx point into
+};
+
+// Spec sections 6-7: MI q's block of sizes[q] centred on the PoV, resized to m.
+Sources integer_sources(const LensletGrid& g, const ViewParams& view, const std::vector<int>& sizes,
+                        int m) {
+  Sources s;
+  s.tables = lerp_tables(sizes, m);
+  const size_t n = sizes.size();
+  s.top.resize(n), s.left.resize(n), s.width.resize(n), s.ty.resize(n), s.tx.resize(n);
   for (int i = 0; i < g.rows(); ++i)
     for (int j = 0; j < g.cols(); ++j) {
       const size_t q = size_t(i) * g.cols() + j;
       const BlockOrigin o = block_origin(g, view, sizes[q]);
-      top[q] = g.mi_top(i) + o.row;
-      left[q] = g.mi_left(j) + o.col;
+      s.top[q] = g.mi_top(i) + o.row;
+      s.left[q] = g.mi_left(j) + o.col;
+      s.width[q] = sizes[q];
+      s.max_width = std::max(s.max_width, sizes[q]);
+      s.ty[q] = s.tx[q] = s.tables[sizes[q]].data();
     }
+  return s;
+}
+
+// docs/subpixel-rendering.md section 1: pixel u of m shows the MI at offset
+// (u - (m-1)/2) * Ps / M from the block centre, clamped into the MI.
+Sources subpixel_sources(const LensletGrid& g, const ViewParams& view,
+                         const std::vector<double>& ps, int M, int m) {
+  Sources s;
+  const size_t n = ps.size();
+  s.top.resize(n), s.left.resize(n), s.width.resize(n), s.ty.resize(n), s.tx.resize(n);
+  s.tables.resize(2 * n);
+  const double yc = g.center_row() + view.pov_row, xc = g.center_col() + view.pov_col;
+  auto axis = [&](double centre, double scale, int extent, std::vector<Lerp>& tab) {
+    tab.resize(m);
+    for (int u = 0; u < m; ++u) {
+      const double x = std::clamp(centre + (u - (m - 1) / 2.0) * scale, 0.0, double(extent - 1));
+      Lerp& l = tab[u];
+      l.lo = int(std::floor(x));
+      l.hi = std::min(l.lo + 1, extent - 1);
+      l.t = float(x - l.lo);
+    }
+    const int first = tab[0].lo;  // the positions grow with u
+    for (Lerp& l : tab) l.lo -= first, l.hi -= first;
+    return std::pair{first, tab[m - 1].hi + 1};  // the span's start and width
+  };
+  for (int i = 0; i < g.rows(); ++i)
+    for (int j = 0; j < g.cols(); ++j) {
+      const size_t q = size_t(i) * g.cols() + j;
+      const double scale = ps[q] / M;
+      const auto [r0, rows] = axis(yc, scale, g.mi_height(), s.tables[2 * q]);
+      const auto [c0, cols] = axis(xc, scale, g.mi_width(), s.tables[2 * q + 1]);
+      (void)rows;
+      s.top[q] = g.mi_top(i) + r0;
+      s.left[q] = g.mi_left(j) + c0;
+      s.width[q] = cols;
+      s.max_width = std::max(s.max_width, cols);
+      s.ty[q] = s.tables[2 * q].data();
+      s.tx[q] = s.tables[2 * q + 1].data();
+    }
+  return s;
 }
 
 // DB's Gaussian weight of window k's pixel u along one axis, [k * S + u]
@@ -169,56 +227,56 @@ inline float bilerp(const T* row0, const T* row1, const Lerp& cx, float ty, int 
   return top + ty * (bottom - top);
 }
 
-void DmKernel(const LightField& lf, const DmLayout& L, const DmParams& p,
-              const RenderTarget& target) {
+void DmKernel(const LightField& lf, int M, const Sources& src, const ViewParams& view,
+              const CellRegion& region, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
-  const int M = L.M, cols = g.cols(), Cn = lf.image.channels();
+  const int cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
-  const auto tables = lerp_tables(L.patch, M);
-  std::vector<int> top, left;
-  block_corners(g, p.view, L.patch, top, left);
   const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      parallel_rows(target.height, [&](int y) {
+      parallel_rows(target.height, [&](int y_out) {
         thread_local std::vector<float> scratch;
-        const int i = y / M, u = p.view.flip ? M - 1 - y % M : y % M;
-        float* const out_row = store.row(y, scratch);
+        const int y = region.row * M + y_out;
+        const int i = y / M, u = view.flip ? M - 1 - y % M : y % M;
+        float* const out_row = store.row(y_out, scratch);
         float* dst = out_row;
-        for (int j = 0; j < cols; ++j) {
+        for (int j = region.col; j < region.col + region.cols; ++j) {
           const size_t q = size_t(i) * cols + j;
-          const std::vector<Lerp>& tab = tables[L.patch[q]];
-          const Lerp ry = tab[u];
-          const T* row0 = samples + size_t(top[q] + ry.lo) * stride + size_t(left[q]) * C;
-          const T* row1 = samples + size_t(top[q] + ry.hi) * stride + size_t(left[q]) * C;
+          const Lerp* tx = src.tx[q];
+          const Lerp ry = src.ty[q][u];
+          const T* row0 = samples + size_t(src.top[q] + ry.lo) * stride + size_t(src.left[q]) * C;
+          const T* row1 = samples + size_t(src.top[q] + ry.hi) * stride + size_t(src.left[q]) * C;
           for (int v = 0; v < M; ++v, dst += C) {
-            const Lerp& cx = tab[p.view.flip ? M - 1 - v : v];
+            const Lerp& cx = tx[view.flip ? M - 1 - v : v];
             for (int ch = 0; ch < C; ++ch)
               dst[ch] = bilerp<T, C>(row0, row1, cx, ry.t, ch) * kUnit<T>;
           }
         }
-        store.store(y, out_row);
+        store.store(y_out, out_row);
       });
     });
   });
 }
 
-// Adds to `band` (the M output rows of cell row i) every window row that
-// lands there: per window, its two source rows are blended (contiguous), the
-// blend resampled to the S pixels of the resized window row, and that row
-// added with its weights (contiguous).
+// Adds to `band` (the M output rows of cell row i, the region's columns)
+// every window row that lands there: per window, its two source rows are
+// blended (contiguous), the blend resampled to the S pixels of the resized
+// window row, and that row added with its weights (contiguous). Every output
+// pixel receives its contributions in the order of (window row, window
+// column) whatever the region, so a region's pixels equal the whole image's.
 template <class T, int C>
-void db_band(const T* samples, size_t stride, const LensletGrid& g, const DbLayout& L,
-             const std::vector<std::vector<Lerp>>& tables, const std::vector<int>& top,
-             const std::vector<int>& left, const std::vector<float>& wy,
-             const std::vector<float>& wx, int reach, bool flip, int i, float* __restrict band,
+void db_band(const T* samples, size_t stride, const LensletGrid& g, int M, int S,
+             const Sources& src, const std::vector<float>& wy, const std::vector<float>& wx,
+             int reach, bool flip, const CellRegion& region, int i, float* __restrict band,
              std::vector<float>& blend, std::vector<float>& resized) {
-  const int M = L.M, S = L.S, m = (S - 1) / 2, cols = g.cols(), width = cols * M;
+  const int m = (S - 1) / 2, cols = g.cols();
+  const int x_begin = region.col * M, width = region.cols * M;
   const int shift = (M - 1) / 2 - m;  // output coordinate of window pixel 0, relative to its cell
   std::fill(band, band + size_t(M) * width * C, 0.f);
-  blend.resize(size_t(S) * C);
+  blend.resize(size_t(src.max_width) * C);
   resized.resize(size_t(S) * C);
   for (int k = std::max(0, i - reach); k <= std::min(g.rows() - 1, i + reach); ++k)
     for (int u = 0; u < S; ++u) {
@@ -229,38 +287,39 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, const DbLayo
       const int uu = flip ? S - 1 - u : u;
       float* __restrict out = band + size_t(y) * width * C;
       for (int j = 0; j < cols; ++j) {
+        const int x0 = j * M + shift - x_begin;  // window pixel 0 in the band's columns
+        const int v0 = std::max(0, -x0), v1 = std::min(S, width - x0);
+        if (v0 >= v1) continue;  // this window misses the region
         const size_t q = size_t(k) * cols + j;
-        const int n = L.window[q];
-        const std::vector<Lerp>& tab = tables[n];
-        const Lerp ry = tab[uu];
-        const T* __restrict r0 = samples + size_t(top[q] + ry.lo) * stride + size_t(left[q]) * C;
-        const T* __restrict r1 = samples + size_t(top[q] + ry.hi) * stride + size_t(left[q]) * C;
+        const int n = src.width[q];
+        const Lerp* tx = src.tx[q];
+        const Lerp ry = src.ty[q][uu];
+        const T* __restrict r0 =
+            samples + size_t(src.top[q] + ry.lo) * stride + size_t(src.left[q]) * C;
+        const T* __restrict r1 =
+            samples + size_t(src.top[q] + ry.hi) * stride + size_t(src.left[q]) * C;
         float* __restrict b = blend.data();
         for (int t = 0; t < n * C; ++t) b[t] = r0[t] + ry.t * (float(r1[t]) - float(r0[t]));
-        const int v0 = std::max(0, -(j * M + shift)), v1 = std::min(S, width - (j * M + shift));
         float* __restrict rs = resized.data();
         for (int v = v0; v < v1; ++v) {
-          const Lerp& cx = tab[flip ? S - 1 - v : v];
+          const Lerp& cx = tx[flip ? S - 1 - v : v];
           for (int ch = 0; ch < C; ++ch) {
             const float lo = b[cx.lo * C + ch], hi = b[cx.hi * C + ch];
             rs[v * C + ch] = lo + cx.t * (hi - lo);
           }
         }
         const float* __restrict w = wx.data() + size_t(j) * S * C;
-        float* __restrict o = out + size_t(j * M + shift) * C;
+        float* __restrict o = out + size_t(x0) * C;
         for (int t = v0 * C; t < v1 * C; ++t) o[t] += wyu * w[t] * rs[t];
       }
     }
 }
 
-void DbKernel(const LightField& lf, const DbLayout& L, const DbParams& p,
-              const RenderTarget& target) {
+void DbKernel(const LightField& lf, int M, int S, const Sources& src, const DbParams& p,
+              const CellRegion& region, const RenderTarget& target) {
   const LensletGrid& g = lf.grid;
-  const int M = L.M, S = L.S, cols = g.cols(), Cn = lf.image.channels();
+  const int cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
-  const auto tables = lerp_tables(L.window, S);
-  std::vector<int> top, left;
-  block_corners(g, p.view, L.window, top, left);
   const WindowTaps ty = window_taps(g.rows(), M, S, p.sigma_y);
   const std::vector<float> wy = window_weights(ty, g.rows(), S, 1),
                            wx = window_weights(window_taps(cols, M, S, p.sigma_x), cols, S, Cn);
@@ -270,12 +329,13 @@ void DbKernel(const LightField& lf, const DbLayout& L, const DbParams& p,
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      tbb::parallel_for(0, g.rows(), [&](int i) {
+      tbb::parallel_for(region.row, region.row + region.rows, [&](int i) {
         thread_local std::vector<float> band, blend, resized;
-        band.resize(size_t(M) * cols * M * C);
-        db_band<T, C>(samples, stride, g, L, tables, top, left, wy, wx, reach, p.view.flip, i,
+        const size_t row = size_t(region.cols) * M * C;
+        band.resize(M * row);
+        db_band<T, C>(samples, stride, g, M, S, src, wy, wx, reach, p.view.flip, region, i,
                       band.data(), blend, resized);
-        for (int r = 0; r < M; ++r) store.store(i * M + r, band.data() + size_t(r) * cols * M * C);
+        for (int r = 0; r < M; ++r) store.store((i - region.row) * M + r, band.data() + r * row);
       });
     });
   });
@@ -300,27 +360,37 @@ using detail::require_target;
 void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
                const RenderTarget& target) {
   const DmLayout L = dm_layout(lf.grid, k, p);
-  require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DM");
-  HWY_DYNAMIC_DISPATCH(DmKernel)(lf, L, p, target);
+  const CellRegion region = resolve(lf.grid, p.region);
+  const Sources src =
+      p.subpixel ? subpixel_sources(lf.grid, p.view, subpixel_patches(lf.grid, k, p.view), L.M, L.M)
+                 : integer_sources(lf.grid, p.view, L.patch, L.M);
+  require_target(target, region.cols * L.M, region.rows * L.M, lf.image.channels(), "DM");
+  HWY_DYNAMIC_DISPATCH(DmKernel)(lf, L.M, src, p.view, region, target);
 }
 
 void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
                const RenderTarget& target) {
   const DbLayout L = db_layout(lf.grid, k, p);
-  require_target(target, lf.grid.cols() * L.M, lf.grid.rows() * L.M, lf.image.channels(), "DB");
-  HWY_DYNAMIC_DISPATCH(DbKernel)(lf, L, p, target);
+  const CellRegion region = resolve(lf.grid, p.region);
+  const Sources src =
+      p.subpixel ? subpixel_sources(lf.grid, p.view, subpixel_patches(lf.grid, k, p.view), L.M, L.S)
+                 : integer_sources(lf.grid, p.view, L.window, L.S);
+  require_target(target, region.cols * L.M, region.rows * L.M, lf.image.channels(), "DB");
+  HWY_DYNAMIC_DISPATCH(DbKernel)(lf, L.M, L.S, src, p, region, target);
 }
 
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
   const int M = dm_layout(lf.grid, k, p).M;
-  ImageF out = ImageF::uninitialized(lf.grid.cols() * M, lf.grid.rows() * M, lf.image.channels());
+  const CellRegion r = resolve(lf.grid, p.region);
+  ImageF out = ImageF::uninitialized(r.cols * M, r.rows * M, lf.image.channels());
   render_dm(lf, k, p, target_of(out));
   return out;
 }
 
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p) {
   const int M = db_layout(lf.grid, k, p).M;
-  ImageF out = ImageF::uninitialized(lf.grid.cols() * M, lf.grid.rows() * M, lf.image.channels());
+  const CellRegion r = resolve(lf.grid, p.region);
+  ImageF out = ImageF::uninitialized(r.cols * M, r.rows * M, lf.image.channels());
   render_db(lf, k, p, target_of(out));
   return out;
 }

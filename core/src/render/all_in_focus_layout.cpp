@@ -42,6 +42,43 @@ void require_nonnegative(int i, int j, int k) {
 
 }  // namespace
 
+CellRegion resolve(const LensletGrid& grid, const CellRegion& r) {
+  if (r.whole()) return {0, 0, grid.rows(), grid.cols()};
+  if (r.rows < 1 || r.cols < 1 || r.row < 0 || r.col < 0 || r.row + r.rows > grid.rows() ||
+      r.col + r.cols > grid.cols())
+    throw InputError("--region " + std::to_string(r.row) + "," + std::to_string(r.col) + "," +
+                     std::to_string(r.rows) + "," + std::to_string(r.cols) +
+                     ": the HxW micro images from MI (R, C) must lie inside the " +
+                     std::to_string(grid.rows()) + "x" + std::to_string(grid.cols()) +
+                     " grid (rows x cols), H and W >= 1");
+  return r;
+}
+
+std::vector<double> subpixel_patches(const LensletGrid& grid, const DisparityMap& k,
+                                     const ViewParams& view) {
+  require_map_matches(grid, k);
+  if (k.subpixel.size() != k.k.size())
+    throw InputError(
+        "--subpixel on needs a map with sub-pixel patch sizes, which the robust estimator gives "
+        "(--method robust); the thesis's map and --kmap files have whole K only");
+  const double yc = grid.center_row() + view.pov_row, xc = grid.center_col() + view.pov_col;
+  std::vector<double> ps(k.k.size());
+  for (int i = 0; i < k.rows; ++i)
+    for (int j = 0; j < k.cols; ++j) {
+      const double s = std::max(1.0, k.subpixel[size_t(i) * k.cols + j]);
+      // The patch [c - Ps/2, c + Ps/2] inside the MI's pixel area [-0.5, n - 0.5].
+      if (yc - s / 2 < -0.5 || yc + s / 2 > grid.mi_height() - 0.5 || xc - s / 2 < -0.5 ||
+          xc + s / 2 > grid.mi_width() - 0.5)
+        throw InputError("micro image (" + std::to_string(i) + ", " + std::to_string(j) +
+                         ") has sub-pixel K " + fmt_num(s) + ": its patch at --pov " +
+                         std::to_string(view.pov_row) + "," + std::to_string(view.pov_col) +
+                         " leaves the " + std::to_string(grid.mi_width()) + "x" +
+                         std::to_string(grid.mi_height()) + " micro image");
+      ps[size_t(i) * k.cols + j] = s;
+    }
+  return ps;
+}
+
 double resize_source(int x, int n, int m) {
   const double s = (x + 0.5) * double(n) / double(m) - 0.5;
   return std::clamp(s, 0.0, double(n - 1));

@@ -56,7 +56,7 @@ bool DisparityKey::operator==(const DisparityKey& o) const {
          grid.origin_x == o.grid.origin_x && grid.origin_y == o.grid.origin_y &&
          pov_row == o.pov_row && pov_col == o.pov_col && block == o.block && alpha == o.alpha &&
          max_disparity == o.max_disparity && reference == o.reference && method == o.method &&
-         search == o.search && flip == o.flip;
+         search == o.search && flip == o.flip && skip == o.skip;
 }
 
 std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
@@ -75,7 +75,8 @@ std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
                    reference,
                    p.method,
                    robust ? p.search : DisparitySearch::Auto,
-                   robust && lf.flip};
+                   robust && lf.flip,
+                   !robust || p.skip_textureless};
   std::promise<std::shared_ptr<const DisparityMap>> promise;
   Future found;
   {

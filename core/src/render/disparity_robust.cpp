@@ -76,8 +76,9 @@ class RobustMatcher {
   using Q = Acc;  // sum over the channels of a working sample squared
 
  public:
-  RobustMatcher(const LightField& lf, const DisparityGeometry& geo, const T* samples)
-      : g_(lf.grid),
+  RobustMatcher(const LightField& lf, const DisparityGeometry& geo, const T* samples, bool skip)
+      : skip_(skip),
+        g_(lf.grid),
         geo_(geo),
         samples_(samples),
         stride_(size_t(lf.image.width()) * C),
@@ -98,10 +99,13 @@ class RobustMatcher {
                  double* omega) const {
     const int cols = g_.cols(), n = hi - lo + 1;
     Scratch& s = scratch_.local();
-    // Which windows are needed: those of the wanted MIs' neighbours.
+    // Which windows are needed: those of the neighbours of the wanted MIs
+    // that have texture (a textureless MI costs no search, section 5).
     s.needed.assign(size_t(4) * cols, 0);
     for (int j = 0; j < cols; ++j) {
       if (!want(j)) continue;
+      omega[j] = texture(i, j);
+      if (omega[j] == 0 && skip_) continue;
       for (int k = 0; k < 4; ++k) {
         const NeighbourSearch& nb = searches_[k];
         const int ni = i + nb.di, nj = j + nb.dj;
@@ -110,7 +114,7 @@ class RobustMatcher {
     }
     for (int k = 0; k < 4; ++k) gather(s, k, i + searches_[k].di, lo, hi);
     for (int j = 0; j < cols; ++j)
-      if (want(j)) omega[j] = data_term(s, i, j, lo, hi, out + size_t(j) * n);
+      if (want(j)) data_term(s, i, j, omega[j], lo, hi, out + size_t(j) * n);
   }
 
  private:
@@ -235,8 +239,8 @@ class RobustMatcher {
     }
   }
 
-  // Section 5: omega of MI (i, j) and its data term over lo..hi into out.
-  double data_term(Scratch& s, int i, int j, int lo, int hi, double* out) const {
+  // Section 5: omega of MI (i, j), from its native reference block.
+  double texture(int i, int j) const {
     const int B = geo_.block, N = B * B;
     const T* own = mi(i, j) + size_t(geo_.row) * stride_ + size_t(geo_.col) * C;
     __int128 va0 = 0;
@@ -249,9 +253,15 @@ class RobustMatcher {
         }
       va0 += __int128(N) * sq - __int128(sum) * sum;
     }
-    const double omega = detail::texture_weight(va0, N, Cc, kMaxv);
+    return detail::texture_weight(va0, N, Cc, kMaxv);
+  }
+
+  // Section 5: the data term of MI (i, j) over lo..hi into out.
+  void data_term(Scratch& s, int i, int j, double omega, int lo, int hi, double* out) const {
+    const int B = geo_.block, N = B * B;
+    const T* own = mi(i, j) + size_t(geo_.row) * stride_ + size_t(geo_.col) * C;
     detail::NeighbourCurves curves;
-    if (omega > 0) {
+    if (omega > 0 || !skip_) {
       // Section 3's weights and the reference's weighted sums.
       s.w.resize(N);
       s.wa.resize(size_t(N) * Cc);
@@ -292,7 +302,6 @@ class RobustMatcher {
       }
     }
     detail::data_term(omega, curves, lo, hi, out);
-    return omega;
   }
 
   // c_n(lo..dhi) from the window's lines into curve[d - lo].
@@ -319,6 +328,7 @@ class RobustMatcher {
     }
   }
 
+  bool skip_;  // DisparityParams::skip_textureless
   const LensletGrid& g_;
   DisparityGeometry geo_;
   const T* samples_;
@@ -332,10 +342,10 @@ class RobustMatcher {
 
 template <class T, int C, int Cc, class Acc, class Wide>
 DisparityMap run(const LightField& lf, const DisparityGeometry& geo, const T* samples,
-                 DisparitySearch search, const EstimateHooks& hooks) {
-  const RobustMatcher<T, C, Cc, Acc, Wide> m(lf, geo, samples);
+                 const DisparityParams& p, const EstimateHooks& hooks) {
+  const RobustMatcher<T, C, Cc, Acc, Wide> m(lf, geo, samples, p.skip_textureless);
   return detail::estimate_robust(
-      lf.grid.rows(), lf.grid.cols(), m.D(), search,
+      lf.grid.rows(), lf.grid.cols(), m.D(), p.search,
       [&](int i, int lo, int hi, const std::function<bool(int)>& want, double* terms,
           double* omega) { m.row_terms(i, lo, hi, want, terms, omega); },
       hooks);
@@ -359,13 +369,13 @@ DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityPara
       using Wide = decltype(big);
       switch (lf.image.channels()) {
         case 1:
-          return run<T, 1, 1, Acc, Wide>(lf, geo, samples, resolved.search, hooks);
+          return run<T, 1, 1, Acc, Wide>(lf, geo, samples, resolved, hooks);
         case 2:
-          return run<T, 2, 1, Acc, Wide>(lf, geo, samples, resolved.search, hooks);
+          return run<T, 2, 1, Acc, Wide>(lf, geo, samples, resolved, hooks);
         case 3:
-          return run<T, 3, 3, Acc, Wide>(lf, geo, samples, resolved.search, hooks);
+          return run<T, 3, 3, Acc, Wide>(lf, geo, samples, resolved, hooks);
         default:
-          return run<T, 4, 3, Acc, Wide>(lf, geo, samples, resolved.search, hooks);
+          return run<T, 4, 3, Acc, Wide>(lf, geo, samples, resolved, hooks);
       }
     };
     // narrow implies !wide (N <= 2201 there).

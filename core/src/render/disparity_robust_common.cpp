@@ -225,7 +225,9 @@ DisparityMap estimate_robust(int rows, int cols, int D, DisparitySearch search,
     }
   });
   throw_if_cancelled(hooks);
-  return aggregate(rows, cols, lo, hi, terms, omega);
+  DisparityMap out = aggregate(rows, cols, lo, hi, terms, omega);
+  out.textureless = int(std::count(omega.begin(), omega.end(), 0.0));
+  return out;
 }
 
 }  // namespace lf::detail

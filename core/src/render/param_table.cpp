@@ -87,6 +87,30 @@ void read_max_disparity(RenderSettings& s, const std::string& t, const std::stri
   s.max_disparity = t == "all" ? -1 : int(parse_integer(what, t, 0, kMaxSize));
 }
 
+void read_subpixel(RenderSettings& s, const std::string& t, const std::string& what) {
+  if (t != "on" && t != "off") fail(what, t, "must be on or off");
+  s.subpixel = t == "on";
+}
+void read_region(RenderSettings& s, const std::string& t, const std::string& what) {
+  if (t == "all") {
+    s.region = {};
+    return;
+  }
+  std::string parts[4], rest = t;
+  for (int k = 0; k < 3; ++k) {
+    std::string a;
+    if (!two(rest, a, rest))
+      fail(what, t,
+           "expected R,C,H,W (micro images: top-left row and column, rows, columns) or all");
+    parts[k] = a;
+  }
+  parts[3] = rest;
+  s.region.row = int(parse_integer(what, parts[0], 0, kMaxSize));
+  s.region.col = int(parse_integer(what, parts[1], 0, kMaxSize));
+  s.region.rows = int(parse_integer(what, parts[2], 1, kMaxSize));
+  s.region.cols = int(parse_integer(what, parts[3], 1, kMaxSize));
+}
+
 int patch_of(const RenderSettings& s, const LensletGrid& g) {
   return s.patch > 0 ? s.patch : default_patch(g);
 }
@@ -199,6 +223,33 @@ const std::vector<ParamDef> kTable = {
      read_max_disparity,
      [](const RenderSettings& s, const LensletGrid&) {
        return s.max_disparity < 0 ? json("all") : json(s.max_disparity);
+     }},
+    {"subpixel",
+     "subpixel",
+     {A::DM, A::DB},
+     false,
+     false,
+     "on|off",
+     "off (the spec's whole-pixel patches)",
+     "Patches of the map's sub-pixel K, each MI magnified by M/Ks about its block centre "
+     "(docs/subpixel-rendering.md); needs --method robust.",
+     read_subpixel,
+     [](const RenderSettings& s, const LensletGrid&) { return json(s.subpixel ? "on" : "off"); }},
+    {"region",
+     "region",
+     {A::DM, A::DB},
+     false,
+     false,
+     "R,C,H,W|all",
+     "all",
+     "Render only the cells of the HxW micro images from MI (R, C): the same pixels as that part "
+     "of the whole rendering (docs/subpixel-rendering.md).",
+     read_region,
+     [](const RenderSettings& s, const LensletGrid&) {
+       const CellRegion& r = s.region;
+       return r.whole() ? json("all")
+                        : json(std::to_string(r.row) + "," + std::to_string(r.col) + "," +
+                               std::to_string(r.rows) + "," + std::to_string(r.cols));
      }},
 };
 

@@ -52,6 +52,7 @@ GroundTruth ground_truth(const Scene& scene) {
   gt.cols = scene.cols;
   gt.block = estimator_block(w, h);
   gt.k.assign(size_t(gt.rows) * gt.cols, 0);
+  gt.k_real.assign(gt.k.size(), 0.0);
   gt.textured.assign(gt.k.size(), 0);
   std::vector<uint8_t> dead(gt.k.size(), 0);
   for (const auto& [i, j] : scene.dead) dead[size_t(i) * gt.cols + j] = 1;
@@ -60,6 +61,7 @@ GroundTruth ground_truth(const Scene& scene) {
     for (int j = 0; j < gt.cols; ++j) {
       const size_t m = size_t(i) * gt.cols + j;
       gt.k[m] = detail::true_patch(scene, i, j);
+      gt.k_real[m] = detail::true_patch_real(scene, i, j);
       if (dead[m]) continue;
       // Standard deviation of the clean reference block, per colour channel.
       double sum[4] = {}, sq[4] = {}, v[4];

@@ -58,15 +58,18 @@ double slanted_patch(const Layer& L, double x, int cols) {
   return std::max(1.0, L.patch_left + (L.patch_right - L.patch_left) * x / cols);
 }
 
-int true_patch(const Scene& scene, int i, int j) {
+double true_patch_real(const Scene& scene, int i, int j) {
   const double x = j + 0.5, y = i + 0.5;
   for (size_t k = 0; k < scene.layers.size(); ++k) {
     const Layer& L = scene.layers[k];
     const double p = L.slanted ? slanted_patch(L, x, scene.cols) : L.patch;
-    if (k + 1 == scene.layers.size() || coverage(L, x, y, p) >= 0.5)
-      return L.slanted ? int(std::floor(p + 0.5)) : L.patch;
+    if (k + 1 == scene.layers.size() || coverage(L, x, y, p) >= 0.5) return p;
   }
   return 0;
+}
+
+int true_patch(const Scene& scene, int i, int j) {
+  return int(std::floor(true_patch_real(scene, i, j) + 0.5));  // a layer's own P is whole
 }
 
 Model::Model(const Scene& scene) : scene_(scene) {

@@ -27,8 +27,9 @@ double coverage(const Layer& layer, double x, double y, double patch);
 double slanted_patch(const Layer& layer, double x, int cols);
 
 // The front-most layer's patch size at the middle of MI (i, j), rounded half
-// up for a slanted layer (spec "Ground truth").
+// up for a slanted layer (spec "Ground truth"), and unrounded.
 int true_patch(const Scene& scene, int i, int j);
+double true_patch_real(const Scene& scene, int i, int j);
 
 class Model {
  public:

@@ -32,6 +32,10 @@ struct RenderSettings {
   double wsp = kDefaultWsp;      // DB window size percentage (a factor >= 1)
   int max_disparity = -1;        // < 0: every candidate (the spec); >= 0 changes the map
   DisparityMethod method = DisparityMethod::Thesis;  // thesis (spec 5) or robust
+  // DM/DB (docs/subpixel-rendering.md): patches of the map's sub-pixel K
+  // (robust maps only), and the cells to render (whole() = all).
+  bool subpixel = false;
+  CellRegion region;
   // DM/DB: a given map (e.g. from --kmap), used as it is. Null: estimate it
   // through shared_disparity_cache(), so rendering again with another WSP,
   // sigma or flip never estimates again.

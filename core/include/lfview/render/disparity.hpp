@@ -45,6 +45,10 @@ struct DisparityParams {
   int max_disparity = -1;
   DisparityMethod method = DisparityMethod::Thesis;  // robust ignores alpha
   DisparitySearch search = DisparitySearch::Auto;    // robust only
+  // Robust only, for the bench: false evaluates the candidates of textureless
+  // MIs too and discards them (docs/robust-estimator.md section 5), to show
+  // what the skip saves; the map is the same.
+  bool skip_textureless = true;
 };
 
 // The largest odd size <= 3*min(w, h)/8 (27 for 74-pixel MIs, 13 for 37).
@@ -79,6 +83,7 @@ struct DisparityMap {
   std::vector<double> subpixel;      // Ks in K-0.5 .. K+0.5 (docs/robust-estimator.md 8)
   std::vector<double> confidence;    // Q in 0..1
   int search_lo = 0, search_hi = 0;  // robust: the range lo..hi of section 6
+  int textureless = 0;               // robust: MIs with omega = 0 (no data term)
 
   DisparityMap() = default;
   DisparityMap(int r, int c, int value = 0) : rows(r), cols(c), k(size_t(r) * c, value) {}

@@ -33,6 +33,7 @@ struct DisparityKey {
   DisparityMethod method = DisparityMethod::Thesis;
   DisparitySearch search = DisparitySearch::Auto;  // robust only
   bool flip = false;  // robust only: it searches in the direction the flip gives
+  bool skip = true;   // robust only: DisparityParams::skip_textureless
   bool operator==(const DisparityKey& o) const;
 };
 

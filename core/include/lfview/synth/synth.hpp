@@ -73,6 +73,7 @@ constexpr double kTexturedStd = 0.02;
 struct GroundTruth {
   int rows = 0, cols = 0;
   std::vector<int> k;             // K_true, row-major (spec "Ground truth")
+  std::vector<double> k_real;     // unrounded (a slanted layer's P at the MI's middle)
   std::vector<uint8_t> textured;  // 1 where the reference block is textured
   int block = 0;                  // B used for `textured`
   int at(int i, int j) const { return k[size_t(i) * cols + j]; }

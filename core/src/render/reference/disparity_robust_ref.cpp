@@ -82,7 +82,8 @@ DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityPara
     detail::NeighbourCurves curves;
     for (const detail::NeighbourSearch& n : searches) {
       const int ni = i + n.di, nj = j + n.dj;
-      if (omega == 0 || ni < 0 || ni >= rows || nj < 0 || nj >= cols) continue;
+      if ((omega == 0 && p.skip_textureless) || ni < 0 || ni >= rows || nj < 0 || nj >= cols)
+        continue;
       std::vector<double>& curve = curves.curve[curves.count++];
       curve.assign(hi - lo + 1, inf);
       for (int d = lo; d <= std::min(hi, n.limit); ++d) {
