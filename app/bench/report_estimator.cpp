@@ -40,15 +40,15 @@ void robust_skip_table(std::ostringstream& md, const Report& rep) {
         "Saved: the variant's time minus the method's, as a share of the variant's. K differs: MIs "
         "whose K is not the method's (0: the map is unchanged); Ks / Q change: the largest change "
         "of the sub-pixel K and of the confidence.\n\n";
-  md << "| scene | variant | searched | textureless MIs | time ms | method's ms | saved | K "
-        "differs | Ks change | Q change |\n";
-  md << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "| scene | variant | method searches | variant searches | textureless MIs | time ms | "
+        "method's ms | saved | K differs | Ks change | Q change |\n";
+  md << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const EstimateRun& e : rep.estimates) {
     if (e.k_differs < 0) continue;
     const EstimateRun* base = find_estimate(rep, e.scene, "robust");
     if (!base) continue;
     md << "| " << e.scene << " | " << e.params << " | " << base->search_lo << ".."
-       << base->search_hi << " of " << e.search_lo << ".." << e.search_hi << " | "
+       << base->search_hi << " | " << e.search_lo << ".." << e.search_hi << " | "
        << base->textureless << " of " << base->total << " | " << num(e.time_median_ms) << " | "
        << num(base->time_median_ms) << " | " << pct(1 - base->time_median_ms / e.time_median_ms)
        << " | " << e.k_differs << " | " << num(e.subpixel_change, 2) << " | "

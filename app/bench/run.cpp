@@ -54,8 +54,12 @@ bool not_implemented(const lf::InputError& e) {
 
 lf::DisparityMap crop_map(const lf::DisparityMap& k, int rows, int cols) {
   lf::DisparityMap out(std::min(rows, k.rows), std::min(cols, k.cols));
+  const bool sub = !k.subpixel.empty();
   for (int i = 0; i < out.rows; ++i)
-    for (int j = 0; j < out.cols; ++j) out.at(i, j) = k.at(i, j);
+    for (int j = 0; j < out.cols; ++j) {
+      out.at(i, j) = k.at(i, j);
+      if (sub) out.subpixel.push_back(k.subpixel[size_t(i) * k.cols + j]);
+    }
   return out;
 }
 

@@ -4,6 +4,7 @@
 // thesis method untouched by the new parameter.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lfview/render/disparity.hpp"
@@ -116,6 +117,15 @@ TEST_CASE(
       REQUIRE(textured > 0);
       MESSAGE(name << " noise " << noise << ": K exact on " << exact << " of " << textured);
       CHECK(exact >= 0.85 * textured);  // a floor against regressions; the bench has the figures
+      // Section 8: no sub-pixel offset at a depth edge.
+      for (int i = 0; i < k.rows; ++i)
+        for (int j = 0; j < k.cols; ++j) {
+          bool edge = false;
+          for (int a = std::max(0, i - 1); a <= std::min(k.rows - 1, i + 1); ++a)
+            for (int b = std::max(0, j - 1); b <= std::min(k.cols - 1, j + 1); ++b)
+              edge |= std::abs(k.at(a, b) - k.at(i, j)) >= 2;
+          if (edge) CHECK(k.subpixel[size_t(i) * k.cols + j] == k.at(i, j));
+        }
     }
 }
 

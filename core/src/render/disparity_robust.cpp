@@ -161,7 +161,6 @@ class RobustMatcher {
         const bool across = r >= geo_.row && r < geo_.row + geo_.block;
         const int c0 = across ? 0 : geo_.col, c1 = across ? w : geo_.col + geo_.block;
         for (int j = 0; j < cols; ++j) {
-          if (!detail::in_flat_field(i, j, rows, cols)) continue;
           if (!f) f = &sums.local();
           const T* src = mi(i, j) + size_t(r) * stride_;
           int64_t* fr = f->data() + size_t(r) * w;

@@ -59,18 +59,29 @@ DisparityMap aggregate(int rows, int cols, int lo, int hi, const std::vector<dou
     for (int d = 1; d < n; ++d)
       if (s[d] < s[K]) K = d;  // strict: ties keep the smaller d
     out.k[p] = lo + K;
-    double ks = K;
-    if (K > 0 && K < n - 1) {
-      const double a = s[K - 1], b = s[K], c = s[K + 1], den = a - 2 * b + c;
-      if (den > 0) ks = K + std::clamp((a - c) / (2 * den), -0.5, 0.5);
-    }
-    out.subpixel[p] = lo + ks;
     double s2 = kInf;
     for (int d = 0; d < n; ++d)
       if (std::abs(d - K) >= 2) s2 = std::min(s2, s[d]);
     out.confidence[p] =
         s2 != kInf && s2 > 0 ? omega[p] * std::clamp(1.0 - s[K] / s2, 0.0, 1.0) : 0.0;
   }
+  // Sub-pixel K, once every K is known: none at a depth edge.
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      const size_t p = size_t(i) * cols + j;
+      const int K = out.k[p] - lo;
+      const double* s = &S[p * n];
+      bool edge = false;
+      for (int a = std::max(0, i - 1); a <= std::min(rows - 1, i + 1); ++a)
+        for (int b = std::max(0, j - 1); b <= std::min(cols - 1, j + 1); ++b)
+          edge |= std::abs(out.k[size_t(a) * cols + b] - out.k[p]) >= 2;
+      double ks = K;
+      if (!edge && K > 0 && K < n - 1) {
+        const double a = s[K - 1], b = s[K], c = s[K + 1], den = a - 2 * b + c;
+        if (den > 0) ks = K + std::clamp((a - c) / (2 * den), -0.5, 0.5);
+      }
+      out.subpixel[p] = lo + ks;
+    }
   return out;
 }
 

@@ -36,14 +36,6 @@ constexpr int kCoarseStride = 3;
 inline bool is_coarse(int i, int j) {
   return i % kCoarseStride == 0 && j % kCoarseStride == 0;
 }
-// Section 2: the MIs the flat field is summed over: the coarse ones when
-// there are at least 64, else every MI (a few MIs give too noisy a field).
-inline bool in_flat_field(int i, int j, int rows, int cols) {
-  const int coarse =
-      ((rows + kCoarseStride - 1) / kCoarseStride) * ((cols + kCoarseStride - 1) / kCoarseStride);
-  return coarse < 64 || is_coarse(i, j);
-}
-
 // Section 2: whether MI pixel (r, c) is in the cross the estimator reads.
 inline bool in_cross(const DisparityGeometry& geo, int r, int c) {
   return (r >= geo.row && r < geo.row + geo.block) || (c >= geo.col && c < geo.col + geo.block);

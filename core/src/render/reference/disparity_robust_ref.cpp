@@ -20,11 +20,10 @@ class Samples {
     std::vector<int64_t> f(size_t(w) * h, 0);
     for (int i = 0; i < g_.rows(); ++i)
       for (int j = 0; j < g_.cols(); ++j)
-        if (detail::in_flat_field(i, j, g_.rows(), g_.cols()))
-          for (int r = 0; r < h; ++r)
-            for (int c = 0; c < w; ++c)
-              for (int ch = 0; ch < geo.colour_channels; ++ch)
-                if (detail::in_cross(geo, r, c)) f[size_t(r) * w + c] += raw(i, j, r, c, ch);
+        for (int r = 0; r < h; ++r)
+          for (int c = 0; c < w; ++c)
+            for (int ch = 0; ch < geo.colour_channels; ++ch)
+              if (detail::in_cross(geo, r, c)) f[size_t(r) * w + c] += raw(i, j, r, c, ch);
     gain_ = detail::flat_gains(f, w, h, geo);
   }
   int64_t maxv() const { return maxv_; }
