@@ -175,3 +175,40 @@ TEST_CASE(
   check_input_error({"depth", lf_path, "--mi", "11", "--method", "sgm", "-o", dir + "/x.csv"},
                     "--method sgm: the estimator must be thesis");
 }
+
+TEST_CASE(
+    "lfview render --subpixel and --region: a region's picture is that part of the whole one; "
+    "bad use is one line with exit 2") {
+  const std::string dir = lftest::scratch_dir("render_subpixel_region");
+  const std::string file = small_light_field(dir);
+  const std::vector<std::string> base = {"render", file,       "--mi",   "11",      "--algo",
+                                         "db",     "--method", "robust", "--block", "3"};
+  auto with = [&](std::vector<std::string> tail) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), tail.begin(), tail.end());
+    return a;
+  };
+  REQUIRE(lftest::run_lfview(with({"--subpixel", "on", "-o", dir + "/sub.png"})).exit_code == 0);
+  REQUIRE(lftest::run_lfview(with({"-o", dir + "/whole.png"})).exit_code == 0);
+  REQUIRE(lftest::run_lfview(with({"--region", "1,2,2,3", "-o", dir + "/part.png"})).exit_code ==
+          0);
+  const lf::Image whole = lf::load_image(dir + "/whole.png"),
+                  part = lf::load_image(dir + "/part.png");
+  const int M = whole.width() / 5;
+  REQUIRE(part.width() == 3 * M);
+  REQUIRE(part.height() == 2 * M);
+  int differ = 0;
+  for (int y = 0; y < part.height(); ++y)
+    for (int x = 0; x < part.width(); ++x)
+      for (int ch = 0; ch < 3; ++ch)
+        differ += part.get(x, y, ch) != whole.get(2 * M + x, M + y, ch);
+  CHECK(differ == 0);
+  check_input_error(
+      {"render", file, "--mi", "11", "--algo", "db", "--subpixel", "on", "-o", dir + "/x.png"},
+      "--subpixel on needs a map with sub-pixel patch sizes");
+  check_input_error(with({"--region", "3,0,2,1", "-o", dir + "/x.png"}), "--region 3,0,2,1");
+  check_input_error(with({"--region", "1,2", "-o", dir + "/x.png"}), "--region 1,2: expected");
+  check_input_error(
+      {"render", file, "--mi", "11", "--algo", "sspb", "--region", "0,0,1,1", "-o", dir + "/x.png"},
+      "--region applies to dm and db only");
+}
