@@ -40,6 +40,33 @@ TEST_CASE("disparity cache: one estimate per key, shared by every caller") {
   CHECK(cache.estimations() == 7);
 }
 
+TEST_CASE("disparity cache: the robust method's map is keyed by the camera's flip and its skips") {
+  // The robust method searches in the direction the flip gives
+  // (docs/robust-estimator.md section 1); the thesis's ignores the flip.
+  lf::LightField lf = lftest::shifted_scene(4, 5, 13, 2);
+  lf::DisparityCache cache;
+  lf::DisparityParams p;
+  p.method = lf::DisparityMethod::Robust;
+  p.block = 5;
+  const auto a = cache.get(lf, p);
+  lf.flip = true;
+  const auto b = cache.get(lf, p);
+  CHECK(cache.estimations() == 2);
+  CHECK(*b == lf::estimate_disparity(lf, p));
+  p.search = lf::DisparitySearch::Full;
+  cache.get(lf, p);
+  p.skip_textureless = false;
+  cache.get(lf, p);
+  CHECK(cache.estimations() == 4);
+  lf::DisparityParams thesis;
+  thesis.block = 5;
+  const auto t = cache.get(lf, thesis);
+  lf.flip = false;
+  CHECK(cache.get(lf, thesis) == t);  // the thesis's map: one entry for both
+  CHECK(cache.estimations() == 5);
+  CHECK(a != b);
+}
+
 TEST_CASE("disparity cache: concurrent callers share one estimate") {
   const lf::LightField lf = lftest::random_scene(6, 6, 11, 3, 8, 2);
   lf::DisparityCache cache;
