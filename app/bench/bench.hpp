@@ -86,6 +86,9 @@ struct EstimateRun {
   std::string scene, group, params;
   int repeats = 0;
   double time_median_ms = 0, time_min_ms = 0, time_max_ms = 0, spread_pct = 0;
+  // Median CPU time of the process (every thread) per call: steadier than
+  // the wall time on a loaded machine.
+  double cpu_ms = 0;
   double peak_mb = 0;
   double exact_textured = 0, mae_textured = 0, exact_all = 0, mae_all = 0;
   int textured = 0, total = 0;

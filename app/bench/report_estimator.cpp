@@ -41,8 +41,8 @@ void robust_skip_table(std::ostringstream& md, const Report& rep) {
         "whose K is not the method's (0: the map is unchanged); Ks / Q change: the largest change "
         "of the sub-pixel K and of the confidence.\n\n";
   md << "| scene | variant | method searches | variant searches | textureless MIs | time ms | "
-        "method's ms | saved | K differs | Ks change | Q change |\n";
-  md << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        "method's ms | saved | CPU saved | K differs | Ks change | Q change |\n";
+  md << "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const EstimateRun& e : rep.estimates) {
     if (e.k_differs < 0) continue;
     const EstimateRun* base = find_estimate(rep, e.scene, "robust");
@@ -51,8 +51,8 @@ void robust_skip_table(std::ostringstream& md, const Report& rep) {
        << base->search_hi << " | " << e.search_lo << ".." << e.search_hi << " | "
        << base->textureless << " of " << base->total << " | " << num(e.time_median_ms) << " | "
        << num(base->time_median_ms) << " | " << pct(1 - base->time_median_ms / e.time_median_ms)
-       << " | " << e.k_differs << " | " << num(e.subpixel_change, 2) << " | "
-       << num(e.confidence_change, 2) << " |\n";
+       << " | " << pct(1 - base->cpu_ms / e.cpu_ms) << " | " << e.k_differs << " | "
+       << num(e.subpixel_change, 2) << " | " << num(e.confidence_change, 2) << " |\n";
   }
   md << "\n";
 }
@@ -69,8 +69,9 @@ void targets_table(std::ostringstream& md, const Report& rep) {
   if (scenes.empty()) return;
   md << "## Robust estimator against issue 15's targets\n\n";
   md << "| scene | K exact (textured) | sub-pixel within 0.25 | DB wsp=2 robust / K=truth "
-        "(PSNR@M) | DB wsp=1.5 robust / K=truth | time: robust / thesis alpha=0.0625 |\n";
-  md << "|---|---:|---:|---:|---:|---:|\n";
+        "(PSNR@M) | DB wsp=1.5 robust / K=truth | wall time: robust / thesis alpha=0.0625 | CPU "
+        "time: robust / thesis |\n";
+  md << "|---|---:|---:|---:|---:|---:|---:|\n";
   for (const std::string& sc : scenes) {
     const EstimateRun* r = find_estimate(rep, sc, "robust");
     const EstimateRun* t = find_estimate(rep, sc, "alpha=0.0625");
@@ -130,7 +131,7 @@ std::string estimator_csv(const Report& rep) {
        "k_mae_textured,k_exact_all,k_mae_all,textured_mis,mis,ref_crop_ms,ref_scaled_ms,vs_"
        "reference,ref_agree,"
        "floor_read_mb,floor_write_mb,floor_ms,vs_floor,subpixel_within_0.25,search_lo,search_hi,"
-       "textureless,k_differs,subpixel_change,confidence_change\n";
+       "textureless,k_differs,subpixel_change,confidence_change,cpu_median_ms\n";
   for (const EstimateRun& e : rep.estimates)
     s << e.scene << "," << e.group << "," << e.params << "," << e.repeats << ","
       << num(e.time_median_ms, 6) << "," << num(e.time_min_ms, 6) << "," << num(e.time_max_ms, 6)

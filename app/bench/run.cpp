@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <set>
@@ -67,19 +68,22 @@ lf::DisparityMap crop_map(const lf::DisparityMap& k, int rows, int cols) {
 // caller's warm-up); f returns what it computed so that the result of the
 // last call can be kept.
 template <class F>
-auto timed(int repeats, Timing& timing, double& peak_mb, F&& f) {
-  std::vector<double> times;
+auto timed(int repeats, Timing& timing, double& peak_mb, F&& f, double* cpu_median_ms = nullptr) {
+  std::vector<double> times, cpu;
   decltype(f()) result{};
   for (int k = 0; k < repeats; ++k) {
     result = {};  // the previous result is not part of this call's memory
     PeakMemory mem;
     mem.start();
+    const std::clock_t c0 = std::clock();  // the process's CPU time, every thread
     const auto t0 = Clock::now();
     result = f();
     times.push_back(elapsed_ms(t0));
+    cpu.push_back(1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
     peak_mb = std::max(peak_mb, mem.stop_mb());
   }
   timing = summarize(times);
+  if (cpu_median_ms) *cpu_median_ms = summarize(cpu).median;
   return result;
 }
 
@@ -132,7 +136,8 @@ EstimateRun run_estimator(const SceneEntry& se, const lf::synth::SynthResult& sy
   p.skip_textureless = setting.skip_textureless;
   map = lf::estimate_disparity(synth.lf, p);  // warm-up and validation
   Timing t;
-  map = timed(o.repeats, t, e.peak_mb, [&] { return lf::estimate_disparity(synth.lf, p); });
+  map = timed(
+      o.repeats, t, e.peak_mb, [&] { return lf::estimate_disparity(synth.lf, p); }, &e.cpu_ms);
   e.repeats = o.repeats;
   e.time_median_ms = t.median, e.time_min_ms = t.min, e.time_max_ms = t.max,
   e.spread_pct = t.spread_pct;
