@@ -60,8 +60,11 @@ TEST_CASE("bench: a tiny run fills every CSV column and writes the table and cha
   CHECK(algorithms.count("db"));
   CHECK(std::filesystem::file_size(dir + "/bench-15px-4x5.png") > 1000);
   const auto est = read_csv(dir + "/bench-estimator.csv");
-  REQUIRE(est.size() == 1 + 2 * 4);  // two scenes, three alphas and the robust method
+  // Two scenes: three alphas, the robust method and its two variants with a skip off.
+  REQUIRE(est.size() == 1 + 2 * 6);
   CHECK(est[4][2] == "robust");
+  CHECK(est[5][2] == "robust search=full");
+  CHECK(est[6][2] == "robust skip=off");
   for (size_t i = 1; i < est.size(); ++i) {
     REQUIRE(est[i].size() == est[0].size());
     for (size_t c = 0; c < est[0].size(); ++c) {
