@@ -84,11 +84,12 @@ void targets_table(std::ostringstream& md, const Report& rep) {
                           fixed(a->psnr_common - b->psnr_common, 2) + ")"
                     : std::string("-"));
     }
-    md << " | "
-       << (t ? fixed(r->time_median_ms, 1) + " / " + fixed(t->time_median_ms, 1) +
-                   " ms = " + fixed(r->time_median_ms / t->time_median_ms, 2) + "x"
-             : std::string("-"))
-       << " |\n";
+    auto ratio = [&](double a, double b) {
+      return t ? fixed(a, 1) + " / " + fixed(b, 1) + " ms = " + fixed(a / b, 2) + "x"
+               : std::string("-");
+    };
+    md << " | " << ratio(r->time_median_ms, t ? t->time_median_ms : 0) << " | "
+       << ratio(r->cpu_ms, t ? t->cpu_ms : 0) << " |\n";
   }
   md << "\n";
 }
@@ -142,7 +143,8 @@ std::string estimator_csv(const Report& rep) {
       << "," << num(e.floor_read_mb, 5) << "," << num(e.floor_write_mb, 5) << ","
       << num(e.floor_ms, 5) << "," << num(e.vs_floor, 5) << "," << num(e.subpixel_within, 6) << ","
       << e.search_lo << "," << e.search_hi << "," << e.textureless << "," << e.k_differs << ","
-      << num(e.subpixel_change, 4) << "," << num(e.confidence_change, 4) << "\n";
+      << num(e.subpixel_change, 4) << "," << num(e.confidence_change, 4) << "," << num(e.cpu_ms, 6)
+      << "\n";
   return s.str();
 }
 
