@@ -13,7 +13,8 @@ namespace {
 
 constexpr double kP1 = 0.02, kP2 = 0.1;  // section 7
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kBoundMargin = 2;  // section 6
+constexpr int kBoundMargin = 2;           // section 6
+constexpr double kCoarseAmbiguity = 0.5;  // section 6: a coarse winner's cost at most half the next
 
 // Sections 7-8 over lo..hi.
 DisparityMap aggregate(int rows, int cols, int lo, int hi, const std::vector<double>& data,
@@ -210,6 +211,12 @@ DisparityMap estimate_robust(int rows, int cols, int D, DisparitySearch search,
         if (coarse_omega[p] != 1.0) continue;
         const double* c = &coarse[p * full];
         const int best = int(std::min_element(c, c + full) - c);  // the first of equal minima
+        // Only an unambiguous winner: no other disparity (2 or more away)
+        // within a factor 2 of its cost (a periodic texture has several).
+        double second = kInf;
+        for (int d = 0; d < full; ++d)
+          if (std::abs(d - best) >= 2) second = std::min(second, c[d]);
+        if (second != kInf && c[best] > second * kCoarseAmbiguity) continue;
         found_lo = std::min(found_lo, best), found_hi = std::max(found_hi, best);
       }
     if (found_hi >= 0)
