@@ -27,7 +27,8 @@ void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
   if (!fn) throw PlatformError(std::string("OpenGL function ") + name + " is missing");
 }
 
-// clang-format off (a table: clang-format 14 is not stable on it)
+// A table: clang-format 14 does not reach a fixed point on it.
+// clang-format off
 // Every member of GL3WProcs::gl, in the header's order.
 #define LFGL_IMGUI_FUNCTIONS(X) \
   X(ActiveTexture) X(AttachShader) X(BindBuffer) X(BindSampler) X(BindTexture) \
@@ -41,6 +42,11 @@ void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
   X(IsEnabled) X(LinkProgram) X(PixelStorei) X(PolygonMode) X(ReadPixels) X(Scissor) \
   X(ShaderSource) X(TexImage2D) X(TexParameteri) X(Uniform1i) X(UniformMatrix4fv) X(UseProgram) \
   X(VertexAttribPointer) X(Viewport)
+// Every member of lfgl::Extra (gl_api.hpp), in its order.
+#define LFGL_EXTRA_FUNCTIONS(X) \
+  X(TexSubImage2D) X(GenerateMipmap) X(Finish) X(GenFramebuffers) X(DeleteFramebuffers) \
+  X(BindFramebuffer) X(GenRenderbuffers) X(DeleteRenderbuffers) X(BindRenderbuffer) \
+  X(RenderbufferStorage) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)
 // clang-format on
 
 #define LFGL_COUNT(name) +1
@@ -49,6 +55,12 @@ constexpr int kImguiFunctions = 0 LFGL_IMGUI_FUNCTIONS(LFGL_COUNT);
 // A header with another set of functions must be looked at, not half loaded.
 static_assert(sizeof(imgl3wProcs.gl) == kImguiFunctions * sizeof(GL3WglProc),
               "the ImGui loader header's function table changed: update LFGL_IMGUI_FUNCTIONS");
+#define LFGL_COUNT(name) +1
+constexpr int kExtraFunctions = 0 LFGL_EXTRA_FUNCTIONS(LFGL_COUNT);
+#undef LFGL_COUNT
+// A member added to Extra and not to the table would stay null.
+static_assert(sizeof(Extra) == kExtraFunctions * sizeof(void (*)()),
+              "lfgl::Extra and LFGL_EXTRA_FUNCTIONS differ");
 
 }  // namespace
 
@@ -59,9 +71,9 @@ void load_gl(GetProcAddressFn get_proc) {
   GLint major = 0;
   imgl3wProcs.gl.GetIntegerv(GL_MAJOR_VERSION, &major);
   if (major < 3) throw PlatformError("OpenGL 3.3 is not available in this context");
-  load_one(extra.TexSubImage2D, get_proc, "glTexSubImage2D");
-  load_one(extra.GenerateMipmap, get_proc, "glGenerateMipmap");
-  load_one(extra.Finish, get_proc, "glFinish");
+#define LFGL_LOAD_EXTRA(name) load_one(extra.name, get_proc, "gl" #name);
+  LFGL_EXTRA_FUNCTIONS(LFGL_LOAD_EXTRA)
+#undef LFGL_LOAD_EXTRA
 }
 
 }  // namespace lfgl

@@ -162,19 +162,19 @@ TEST_CASE("camera file: layout, stagger, shifted, rotation and lens_types round-
   CHECK(h.grid.pitch_y == doctest::Approx(15 * std::sqrt(3.0)));
   // Bad values name the key and what is valid.
   CHECK(error_of([] {
-          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"layout", "hex"}}, "c: ");
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"layout", "hex"}}, "c");
         }).find("c: layout 'hex': unknown layout; valid: rectangular, hexagonal") == 0);
   CHECK(error_of([] {
-          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"stagger", "rows"}}, "c: ");
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"stagger", "rows"}}, "c");
         }).find("c: stagger: only for") == 0);
   CHECK(error_of([] {
-          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"rotation", 90}}, "c: ");
-        }).find("c: rotation: must be") == 0);
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"rotation", 90}}, "c");
+        }).find("c: rotation: expected a number -45..45, got 90") == 0);
   CHECK(error_of([] {
-          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"lens_types", {0, 1, 1}}}, "c: ");
-        }).find("c: lens_types: must be") == 0);
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"lens_types", {0, 1, 1}}}, "c");
+        }).find("c: lens_types: expected a permutation of 0, 1, 2") == 0);
   CHECK(error_of([] {
-          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"grid_origin", {-1, 0}}}, "c: ");
+          lf::camera_from_json(nlohmann::json{{"mi_pitch", 9}, {"grid_origin", {-1, 0}}}, "c");
         }).find("c: grid_origin") == 0);
 }
 

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "lfview/image/measures.hpp"
@@ -211,6 +212,55 @@ TEST_CASE("hexagonal grids: DM of a constant map is SSP; the robust method is re
     refused = std::string(e.what()).find("--method thesis") != std::string::npos;
   }
   CHECK(refused);
+}
+
+TEST_CASE("hexagonal grids refuse --subpixel and --region; a rotated grid renders a region") {
+  std::mt19937 rng(5);
+  auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const lf::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const Case hex = random_case(rng, 0);
+  const lf::DisparityMap k(hex.lf.grid.rows(), hex.lf.grid.cols(), 2);
+  lf::DmParams dm{{0, 0, hex.lf.flip}};
+  dm.region = {0, 0, 1, 1};
+  CHECK(message([&] { lf::render_dm(hex.lf, k, dm); }).find("--region: defined on rectangular") ==
+        0);
+  CHECK(message([&] { lf::reference::render_dm(hex.lf, k, dm); }).find("--region:") == 0);
+  lf::DbParams db;
+  db.view = {0, 0, hex.lf.flip};
+  db.subpixel = true;
+  CHECK(message([&] { lf::render_db(hex.lf, k, db); }).find("--subpixel: defined on rectangular") ==
+        0);
+  lf::RenderSettings settings;
+  settings.algorithm = lf::Algorithm::DM;
+  settings.view = dm.view;
+  settings.disparity = std::make_shared<const lf::DisparityMap>(k);
+  settings.region = dm.region;
+  CHECK(message([&] { lf::render_size(hex.lf, settings); }).find("--region:") == 0);
+
+  // A rotated rectangular grid: the region is its part of the whole rendering.
+  const Case rot = random_case(rng, 2);
+  REQUIRE(!rot.lf.grid.rectilinear());
+  CAPTURE(rot.description);
+  const lf::DisparityMap k2(rot.lf.grid.rows(), rot.lf.grid.cols(), 2);
+  lf::DmParams w{{0, 0, rot.lf.flip}};
+  const lf::ImageF whole = lf::render_dm(rot.lf, k2, w);
+  w.region = {1, 1, 2, 2};
+  const lf::ImageF part = lf::render_dm(rot.lf, k2, w);
+  const int M = lf::dm_layout(rot.lf.grid, k2, w).M;
+  REQUIRE(part.width == 2 * M);
+  REQUIRE(part.height == 2 * M);
+  int differing = 0;
+  for (int y = 0; y < part.height; ++y)
+    for (int x = 0; x < part.width; ++x)
+      for (int c = 0; c < part.channels; ++c)
+        differing += part.at(x, y, c) != whole.at(x + M, y + M, c);
+  CHECK(differing == 0);
 }
 
 TEST_CASE("hexagonal grids: SSP of a flat synthetic layer is its ground truth") {

@@ -85,8 +85,12 @@ RenderSettings effective(const LightField& lf, RenderSettings s) {
   return s;
 }
 
+DmParams dm_params(const RenderSettings& s) {
+  return DmParams{s.view, s.subpixel, s.region};
+}
+
 DbParams db_params(const RenderSettings& s) {
-  DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y};
+  DbParams p{s.view, s.wsp, s.sigma_x, s.sigma_y, s.subpixel, s.region};
   validate(p);  // a bad WSP or sigma fails before estimating
   return p;
 }
@@ -110,7 +114,7 @@ ImageF render(const LightField& lf, const RenderSettings& settings, Implementati
       return ref ? reference::render_sspb(lf, p) : render_sspb(lf, p);
     }
     case Algorithm::DM: {
-      DmParams p{s.view};
+      const DmParams p = dm_params(s);
       const auto k = disparity_for(lf, s, impl);
       return ref ? reference::render_dm(lf, *k, p) : render_dm(lf, *k, p);
     }
@@ -133,10 +137,10 @@ RenderSize render_size(const LightField& lf, const RenderSettings& settings) {
     case Algorithm::SSPB:
       return general::output_size(g, s.patch);
     case Algorithm::DM:
-      return general::output_size(g, dm_layout(g, *disparity_for(lf, s), DmParams{s.view}).M);
+      return general::output_size(g, dm_layout(g, *disparity_for(lf, s), dm_params(s)).M, s.region);
     case Algorithm::DB: {
       const DbParams p = db_params(s);
-      return general::output_size(g, db_layout(g, *disparity_for(lf, s), p).M);
+      return general::output_size(g, db_layout(g, *disparity_for(lf, s), p).M, s.region);
     }
   }
   throw InputError("--algo " + algorithm_name(s.algorithm) + ": unknown algorithm");
@@ -152,7 +156,7 @@ void render_into(const LightField& lf, const RenderSettings& settings, const Ren
     case Algorithm::SSPB:
       return render_sspb(lf, SspbParams{s.view, s.patch, s.window, s.sigma_x, s.sigma_y}, target);
     case Algorithm::DM:
-      return render_dm(lf, *disparity_for(lf, s), DmParams{s.view}, target);
+      return render_dm(lf, *disparity_for(lf, s), dm_params(s), target);
     case Algorithm::DB: {
       const DbParams p = db_params(s);
       return render_db(lf, *disparity_for(lf, s), p, target);

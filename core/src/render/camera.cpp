@@ -2,12 +2,11 @@
 #include "lfview/render/camera.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "lfview/image/image_io.hpp"
 #include "lfview/util/error.hpp"
@@ -25,14 +24,6 @@ bool number_in(const std::string& s, double lo, double hi, double& out) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) return false;
-  out = v;
-  return true;
-}
-
-bool json_number_in(const json& j, double lo, double hi, double& out) {
-  if (!j.is_number()) return false;
-  const double v = j.get<double>();
-  if (!std::isfinite(v) || v < lo || v > hi) return false;
   out = v;
   return true;
 }
@@ -136,93 +127,126 @@ const std::vector<std::string>& camera_keys() {
   return keys;
 }
 
-// A string-valued camera key, parsed by `parse`; absent: `fallback`.
+// A string-valued camera key read by `parse`, the words of --layout, --stagger
+// and --shifted; its message names the place ("SOURCE: layout 'hex': unknown
+// layout; valid: ..."). Absent or wrong: `fallback`.
 template <class Parse, class T>
-T word_key(const json& j, const char* key, const std::string& at, Parse parse, T fallback) {
-  if (!j.contains(key)) return fallback;
-  const std::string what = at + key;
-  if (!j[key].is_string()) return parse("(not a string)", what);
-  return parse(j[key].get<std::string>(), what);
+T word_member(const JsonPlace& place, const char* key, Parse parse, T fallback, bool& ok) {
+  const JsonPlace m = place.member(key);
+  if (m.missing()) return fallback;
+  const auto word = m.string();
+  if (!word) return ok = false, fallback;
+  try {
+    return parse(*word, m.where());
+  } catch (const InputError& e) {
+    m.problems().add("", e.what());
+    return ok = false, fallback;
+  }
 }
 
-Camera camera_from_json(const json& j, const std::string& where, bool pitch_required) {
+std::optional<Camera> camera_from_json(const JsonPlace& place, bool pitch_required) {
   Camera c;
-  const std::string& at = where;
-  if (!j.is_object()) throw InputError(at + "a camera is a JSON object (docs/camera-format.md)");
+  if (!place.value().is_object()) {
+    place.fail("expected a camera, an object (docs/camera-format.md), got " + place.got());
+    return std::nullopt;
+  }
+  bool ok = true;
   GridSpec& g = c.grid;
-  g.layout = word_key(j, "layout", at, parse_layout, GridLayout::Rectangular);
-  g.stagger = word_key(j, "stagger", at, parse_stagger, Stagger::Rows);
-  g.shift_odd = word_key(j, "shifted", at, parse_shift_odd, true);
+  g.layout = word_member(place, "layout", parse_layout, GridLayout::Rectangular, ok);
+  g.stagger = word_member(place, "stagger", parse_stagger, Stagger::Rows, ok);
+  g.shift_odd = word_member(place, "shifted", parse_shift_odd, true, ok);
   if (!g.hexagonal())
     for (const char* key : {"stagger", "shifted"})
-      if (j.contains(key))
-        throw InputError(at + key +
-                         ": only for \"layout\": \"hexagonal\" (this camera is "
-                         "rectangular)");
-  if (j.contains("mi_pitch")) {
-    const json& p = j["mi_pitch"];
+      if (place.has(key)) {
+        place.member(key).fail("only for \"layout\": \"hexagonal\" (this camera is rectangular)");
+        ok = false;
+      }
+  const JsonPlace pitch = place.member("mi_pitch");
+  if (pitch.missing()) {
+    if (pitch_required) {
+      pitch.fail("missing: the micro-image pitch in pixels, [x, y] or one number");
+      ok = false;
+    }
+  } else if (pitch.value().is_number()) {
     // One number: both pitches, or for a hexagonal array its diameter D (the
     // pitch across the staggered lines then D * sqrt(3) / 2).
-    const bool ok =
-        json_number_in(p, 1, kMaxPixels, c.grid.pitch_x)
-            ? (g.hexagonal() ? regular_hex_pitch(g.stagger, g.pitch_x, g.pitch_x, g.pitch_y)
-                             : void(c.grid.pitch_y = c.grid.pitch_x),
-               true)
-            : p.is_array() && p.size() == 2 &&
-                  json_number_in(p[0], 1, kMaxPixels, c.grid.pitch_x) &&
-                  json_number_in(p[1], 1, kMaxPixels, c.grid.pitch_y);
-    if (!ok)
-      throw InputError(at +
-                       "mi_pitch: must be a pitch in pixels 1..65535, a number or [x, y] "
-                       "(e.g. [74.56, 74.47])");
-  } else if (pitch_required) {
-    throw InputError(at + "mi_pitch: required: the micro-image pitch in pixels, [x, y]");
+    const auto p = pitch.number(1, kMaxPixels);
+    if (p && g.hexagonal()) regular_hex_pitch(g.stagger, *p, g.pitch_x, g.pitch_y);
+    if (p && !g.hexagonal()) g.pitch_x = g.pitch_y = *p;
+    ok = ok && p;
+  } else if (pitch.value().is_array()) {
+    const auto n = pitch.array(2, 2);
+    const auto x = n ? pitch[0].number(1, kMaxPixels) : std::nullopt;
+    const auto y = n ? pitch[1].number(1, kMaxPixels) : std::nullopt;
+    if (x && y) g.pitch_x = *x, g.pitch_y = *y;
+    ok = ok && x && y;
+  } else {
+    pitch.fail(
+        "expected a pitch in pixels 1..65535, [x, y] or one number (e.g. [74.56, 74.47]), "
+        "got " +
+        pitch.got());
+    ok = false;
   }
-  if (j.contains("grid_origin")) {
-    const json& o = j["grid_origin"];
-    if (!(o.is_array() && o.size() == 2 &&
-          json_number_in(o[0], -kMaxPixels, kMaxPixels, c.grid.origin_x) &&
-          json_number_in(o[1], -kMaxPixels, kMaxPixels, c.grid.origin_y)))
-      throw InputError(at + "grid_origin: must be [x, y] in pixels, each 0..65535" +
-                       " (-65535..65535 for a hexagonal or rotated grid)");
+  const JsonPlace origin = place.member("grid_origin");
+  if (!origin.missing()) {
+    const auto n = origin.array(2, 2);
+    // Negative only for a hexagonal or rotated grid (checked below, once the layout is known).
+    const auto x = n ? origin[0].number(-kMaxPixels, kMaxPixels) : std::nullopt;
+    const auto y = n ? origin[1].number(-kMaxPixels, kMaxPixels) : std::nullopt;
+    if (x && y) c.grid.origin_x = *x, c.grid.origin_y = *y;
+    ok = ok && x && y;
   }
-  if (j.contains("flip")) {
-    if (!j["flip"].is_boolean()) throw InputError(at + "flip: must be true or false");
-    c.flip = j["flip"].get<bool>();
+  const JsonPlace rotation = place.member("rotation");
+  if (!rotation.missing()) {
+    // Degrees; positive turns the rows clockwise as displayed.
+    const auto r = rotation.number(-45, 45);
+    if (r) g.rotation = *r;
+    ok = ok && r;
   }
-  if (j.contains("rotation") && !json_number_in(j["rotation"], -45, 45, g.rotation))
-    throw InputError(at +
-                     "rotation: must be the grid rotation in degrees, -45..45 (positive turns "
-                     "the rows clockwise as displayed)");
-  if (j.contains("lens_types")) {
-    const json& t = j["lens_types"];
+  const JsonPlace types = place.member("lens_types");
+  if (!types.missing()) {
+    // The types of MIs (0, 0), (0, 1), (0, 2) of a three-type array.
+    bool good = types.array(3, 3).has_value();
     std::array<int, 3> seen{};
-    bool ok = t.is_array() && t.size() == 3;
-    for (size_t k = 0; ok && k < 3; ++k) {
-      ok = t[k].is_number_integer() && t[k].get<long>() >= 0 && t[k].get<long>() <= 2 &&
-           seen[t[k].get<int>()]++ == 0;
-      if (ok) g.first_types[k] = t[k].get<int>();
+    for (size_t k = 0; good && k < 3; ++k) {
+      const auto t = types[k].integer(0, 2);
+      good = t && seen[size_t(*t)]++ == 0;
+      if (t && !good)
+        types.fail("expected a permutation of 0, 1, 2 (e.g. [0, 1, 2]), got " + types.got());
+      if (good) g.first_types[k] = int(*t);
     }
-    if (!ok)
-      throw InputError(at +
-                       "lens_types: must be the types of MIs (0, 0), (0, 1), (0, 2) of a "
-                       "three-type array, a permutation of 0, 1, 2 (e.g. [0, 1, 2])");
-    g.lens_types = 3;
+    if (good) g.lens_types = 3;
+    ok = ok && good;
   }
-  if (j.contains("grid_size")) {
-    const json& n = j["grid_size"];
-    if (!(n.is_array() && n.size() == 2 && n[0].is_number_integer() && n[1].is_number_integer() &&
-          n[0].get<long>() >= 0 && n[0].get<long>() <= 65535 && n[1].get<long>() >= 0 &&
-          n[1].get<long>() <= 65535))
-      throw InputError(at +
-                       "grid_size: must be [rows, cols], the most MIs the grid holds, integers "
-                       "0..65535 (0: as many as fit)");
-    g.grid_rows = n[0].get<int>();
-    g.grid_cols = n[1].get<int>();
+  const JsonPlace size = place.member("grid_size");
+  if (!size.missing()) {
+    // [rows, cols], the most MIs the grid holds (0: as many as fit).
+    const auto n = size.array(2, 2);
+    const auto rows = n ? size[0].integer(0, 65535) : std::nullopt;
+    const auto cols = n ? size[1].integer(0, 65535) : std::nullopt;
+    if (rows && cols) g.grid_rows = int(*rows), g.grid_cols = int(*cols);
+    ok = ok && rows && cols;
   }
-  if (g.rectilinear() && (g.origin_x < 0 || g.origin_y < 0))
-    throw InputError(at + "grid_origin: must be [x, y] in pixels, each 0..65535");
+  const JsonPlace flip = place.member("flip");
+  if (!flip.missing()) {
+    const auto f = flip.boolean();
+    if (f) c.flip = *f;
+    ok = ok && f;
+  }
+  if (ok && g.rectilinear() && (g.origin_x < 0 || g.origin_y < 0)) {
+    origin.fail(
+        "expected [x, y] in pixels, each 0..65535 (-65535..65535 for a hexagonal or "
+        "rotated grid), got " +
+        origin.got());
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
   return c;
+}
+
+Camera camera_from_json(const json& j, const std::string& source, bool pitch_required) {
+  JsonProblems problems(source);  // throws at the first problem
+  return *camera_from_json(JsonPlace(j, problems), pitch_required);
 }
 
 std::string camera_file_for(const std::string& image_path) {
@@ -230,30 +254,29 @@ std::string camera_file_for(const std::string& image_path) {
   return (p.parent_path() / (p.stem().string() + ".camera.json")).string();
 }
 
+namespace {
+
+Camera camera_file_from_json(const json& j, const std::string& source) {
+  JsonProblems problems(source);  // throws at the first problem
+  const JsonPlace root(j, problems);
+  std::vector<std::string> keys = {"lfview_camera"};
+  keys.insert(keys.end(), camera_keys().begin(), camera_keys().end());
+  root.object(keys);
+  const JsonPlace version = root.member("lfview_camera");
+  if (version.missing())
+    version.fail("missing: \"lfview_camera\": 1 is required (docs/camera-format.md)");
+  version.integer(1, 1);
+  return *camera_from_json(root);
+}
+
+}  // namespace
+
 Camera parse_camera_file(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception&) {
-    throw InputError(source + ": not valid JSON");
-  }
-  if (!j.is_object() || !j.contains("lfview_camera") || j["lfview_camera"] != 1)
-    throw InputError(source + ": \"lfview_camera\": 1 is required (docs/camera-format.md)");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const auto& keys = camera_keys();
-    if (it.key() != "lfview_camera" && std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-      throw InputError(source + ": " + it.key() + ": unknown key; valid: lfview_camera, " +
-                       join(camera_keys()));
-  }
-  return camera_from_json(j, source + ": ");
+  return camera_file_from_json(parse_json(text, source), source);
 }
 
 Camera load_camera_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("camera file '" + path + "': cannot read it");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_camera_file(text.str(), "camera file '" + path + "'");
+  return camera_file_from_json(load_json_file(path, "camera file"), path);
 }
 
 void save_camera_file(const std::string& path, const Camera& camera) {

@@ -74,6 +74,21 @@ void store(const ImageF& image, const RenderTarget& target, const char* algo) {
     rows.store(y, image.pixels.data() + size_t(y) * image.width * image.channels);
 }
 
+// Sub-pixel DM/DB and --region (docs/subpixel-rendering.md) are defined on
+// the spec's raster of rows x cols cells: a rotated rectangular grid has it
+// (its stack), a hexagonal one does not.
+void require_cells(const LensletGrid& g, bool subpixel, const CellRegion& region) {
+  if (!g.hexagonal()) return;
+  if (subpixel)
+    throw InputError(
+        "--subpixel: defined on rectangular grids (rotated ones included); this grid is "
+        "hexagonal: leave it out");
+  if (!region.whole())
+    throw InputError(
+        "--region: defined on rectangular grids (rotated ones included); this grid is "
+        "hexagonal: leave it out");
+}
+
 }  // namespace
 
 ImageF render_av(const LightField& lf, const AvParams& p, bool ref) {
@@ -108,8 +123,10 @@ ImageF render_sspb(const LightField& lf, const SspbParams& params, bool ref) {
 
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p, bool ref) {
   (void)dm_layout(lf.grid, k, p);  // the map and the patches checked in the camera's terms
+  require_cells(lf.grid, p.subpixel, p.region);
   const Frame f = frame_of(lf);
-  const DmParams q{stack_view(p.view, f.transposed)};
+  DmParams q = p;
+  q.view = stack_view(p.view, f.transposed);
   const DisparityMap ks = stack_map(k, f.transposed);
   if (!f.hexagonal)
     return ref ? reference::render_dm(*f.stack, ks, q) : lf::render_dm(*f.stack, ks, q);
@@ -120,6 +137,7 @@ ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
 
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p, bool ref) {
   (void)db_layout(lf.grid, k, p);
+  require_cells(lf.grid, p.subpixel, p.region);
   const Frame f = frame_of(lf);
   DbParams q = p;
   q.view = stack_view(p.view, f.transposed);
@@ -150,8 +168,12 @@ DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& par
                    f.transposed);
 }
 
-RenderSize output_size(const LensletGrid& g, int cell) {
-  if (!g.hexagonal()) return {g.cols() * cell, g.rows() * cell};
+RenderSize output_size(const LensletGrid& g, int cell, const CellRegion& region) {
+  require_cells(g, false, region);
+  if (!g.hexagonal()) {
+    const CellRegion r = resolve(g, region);
+    return {r.cols * cell, r.rows * cell};
+  }
   const HexRaster r = HexRaster::of(g, cell);
   return stack_transposed(g) ? RenderSize{r.height(), r.width()}
                              : RenderSize{r.width(), r.height()};

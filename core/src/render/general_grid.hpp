@@ -28,7 +28,8 @@ void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
                const RenderTarget& target);
 
 // The output size at `cell` pixels per MI (SSP, SSPB: P; DM, DB: M): the
-// spec's cols*cell x rows*cell, or the hexagonal raster's.
-RenderSize output_size(const LensletGrid& grid, int cell);
+// spec's cols*cell x rows*cell (the region's cells only), or the hexagonal
+// raster's. InputError naming --region for a region on a hexagonal grid.
+RenderSize output_size(const LensletGrid& grid, int cell, const CellRegion& region = {});
 
 }  // namespace lf::general

@@ -68,16 +68,19 @@ PointD mi_world(const GridSpec& g, int i, int j) {
   return {j * g.pitch_x / g.pitch_y, i + t / 2.0};
 }
 
-int true_patch(const Scene& scene, int i, int j) {
+double true_patch_real(const Scene& scene, int i, int j) {
   const PointD w = mi_world(scene.grid, i, j);
   const double x = w.x + 0.5, y = w.y + 0.5;
   for (size_t k = 0; k < scene.layers.size(); ++k) {
     const Layer& L = scene.layers[k];
     const double p = L.slanted ? slanted_patch(L, x, scene.cols) : L.patch;
-    if (k + 1 == scene.layers.size() || coverage(L, x, y, p) >= 0.5)
-      return L.slanted ? int(std::floor(p + 0.5)) : L.patch;
+    if (k + 1 == scene.layers.size() || coverage(L, x, y, p) >= 0.5) return p;
   }
   return 0;
+}
+
+int true_patch(const Scene& scene, int i, int j) {
+  return int(std::floor(true_patch_real(scene, i, j) + 0.5));  // a layer's own P is whole
 }
 
 Model::Model(const Scene& scene) : scene_(scene) {
@@ -132,14 +135,15 @@ void Model::locate(size_t layer, int i, int j, double r, double c, double& x, do
   y = at.y + 0.5 + (flip ? cr_ - r : r - cr_) / patch;
 }
 
-Rgb Model::lenslet(int i, int j, double r, double c) const {
+template <class Where>
+Rgb Model::composite(Where where) const {
   Rgb colour{0, 0, 0};
   double transmit = 1.0;
   const size_t n = scene_.layers.size();
   for (size_t k = 0; k < n; ++k) {
     const Layer& L = scene_.layers[k];
     double x, y, patch;
-    locate(k, i, j, r, c, x, y, patch);
+    where(k, x, y, patch);
     const double a =
         k + 1 == n ? 1.0 : coverage(L, x, y, patch);  // the back layer covers everything
     if (a <= 0) continue;
@@ -151,21 +155,17 @@ Rgb Model::lenslet(int i, int j, double r, double c) const {
   return colour;
 }
 
-Rgb Model::world_point(double x, double y) const {
-  Rgb colour{0, 0, 0};
-  double transmit = 1.0;
-  const size_t n = scene_.layers.size();
-  for (size_t k = 0; k < n; ++k) {
+Rgb Model::lenslet(int i, int j, double r, double c) const {
+  return composite(
+      [&](size_t k, double& x, double& y, double& patch) { locate(k, i, j, r, c, x, y, patch); });
+}
+
+Rgb Model::world_point(double wx, double wy) const {
+  return composite([&](size_t k, double& x, double& y, double& patch) {
     const Layer& L = scene_.layers[k];
-    const double patch = L.slanted ? slanted_patch(L, x, scene_.cols) : L.patch;
-    const double a = k + 1 == n ? 1.0 : coverage(L, x, y, patch);
-    if (a <= 0) continue;
-    const Rgb t = sample_texture(textures_[k], x, y);
-    for (int ch = 0; ch < 3; ++ch) colour[ch] += transmit * a * t[ch];
-    transmit *= 1.0 - a;
-    if (transmit <= 0) break;
-  }
-  return colour;
+    x = wx, y = wy;
+    patch = L.slanted ? slanted_patch(L, wx, scene_.cols) : L.patch;
+  });
 }
 
 }  // namespace lf::synth::detail

@@ -28,8 +28,9 @@ double coverage(const Layer& layer, double x, double y, double patch);
 double slanted_patch(const Layer& layer, double x, int cols);
 
 // The front-most layer's patch size at the middle of MI (i, j), rounded half
-// up for a slanted layer (spec "Ground truth").
+// up for a slanted layer (spec "Ground truth"), and unrounded.
 int true_patch(const Scene& scene, int i, int j);
+double true_patch_real(const Scene& scene, int i, int j);
 
 // Where MI (i, j) sits in the world, exactly (docs/synthetic-hexagonal.md):
 // (j, i) on a rectangular grid; hexagonal rows (j + s(i)/2, i rho), columns
@@ -54,6 +55,10 @@ class Model {
   // The world point of MI (i, j)'s cell at the layer's patch size: its cell's
   // anchor on that layer's output raster (section 3), over the patch size.
   PointD cell_world(size_t layer, int i, int j) const;
+  // The layers composited front to back ("over"), each at the world point and
+  // patch size where(layer index, x, y, patch) gives for it.
+  template <class Where>
+  Rgb composite(Where where) const;
 
   const Scene& scene_;
   std::vector<Texture> textures_;   // effective: seeds mixed with the scene seed

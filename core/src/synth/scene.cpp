@@ -74,8 +74,9 @@ void validate(const Scene& s) {
   const double lowest = s.grid.rectilinear() ? 0 : -1e5;
   check_range("offset x", s.grid.origin_x, lowest, 1e5, "the grid origin must be >= 0");
   check_range("offset y", s.grid.origin_y, lowest, 1e5, "the grid origin must be >= 0");
-  check_range("grid rows", s.rows, 1, 1e5, "the grid needs at least one micro-image row");
-  check_range("grid cols", s.cols, 1, 1e5, "the grid needs at least one micro-image column");
+  check_range("grid rows", s.rows, 1, kMaxGridSide, "the grid needs at least one micro-image row");
+  check_range("grid cols", s.cols, 1, kMaxGridSide,
+              "the grid needs at least one micro-image column");
   check_range("rotation", s.grid.rotation, -45, 45, "the grid rotation must be -45..45 degrees");
   if (s.grid.lens_types != 1 && s.grid.lens_types != 3)
     bad("lens_types", s.grid.lens_types, "valid: 1 or 3 lens types");
@@ -96,8 +97,10 @@ void validate(const Scene& s) {
                      ": more than 2^28 pixels; use a smaller grid or MI size");
   if (s.channels < 1 || s.channels > 4) bad("channels", s.channels, "valid: 1, 2, 3 or 4");
   if (s.bits != 8 && s.bits != 16) bad("bits", s.bits, "valid: 8 or 16");
-  check_range("noise", s.noise, 0, 1e4, "the noise standard deviation (8-bit steps) must be >= 0");
-  check_range("vignetting", s.vignetting, 0, 1, "the vignetting strength must be 0..1");
+  check_range("noise", s.noise, 0, kMaxNoise,
+              "the noise standard deviation (8-bit steps) must be >= 0");
+  check_range("vignetting", s.vignetting, 0, kMaxVignetting,
+              "the vignetting strength must be 0..1");
   for (const auto& [i, j] : s.dead)
     if (i < 0 || i >= s.rows || j < 0 || j >= s.cols)
       throw InputError("scene dead micro image (" + std::to_string(i) + ", " + std::to_string(j) +

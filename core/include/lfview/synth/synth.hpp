@@ -57,6 +57,13 @@ struct Scene {
   std::vector<Layer> layers;              // front to back; the last one covers everything
 };
 
+// The largest noise (8-bit steps) and vignetting validate() accepts: the
+// bounds of scene files and of the --noise / --vignetting options too.
+inline constexpr double kMaxNoise = 1e4;
+inline constexpr double kMaxVignetting = 1;
+// The most micro-image rows or columns a scene may have.
+inline constexpr int kMaxGridSide = 100000;
+
 // Throws InputError naming the field and what is valid.
 void validate(const Scene& scene);
 
@@ -73,6 +80,7 @@ constexpr double kTexturedStd = 0.02;
 struct GroundTruth {
   int rows = 0, cols = 0;
   std::vector<int> k;             // K_true, row-major (spec "Ground truth")
+  std::vector<double> k_real;     // unrounded (a slanted layer's P at the MI's middle)
   std::vector<uint8_t> textured;  // 1 where the reference block is textured
   int block = 0;                  // B used for `textured`
   int at(int i, int j) const { return k[size_t(i) * cols + j]; }

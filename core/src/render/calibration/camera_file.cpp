@@ -64,7 +64,8 @@ Camera load_any_camera_file(const std::string& path, const ImageSizeSource& imag
   text.resize(size_t(in.gcount()));
   if (text.size() > kMaxCameraFile)
     throw InputError("camera file '" + path + "': larger than 4 MiB; not a camera file");
-  return read_camera_text(text, "camera file '" + path + "'", image_size);
+  // The path starts every message, as the JSON reader's do ("PATH: KEY: problem").
+  return read_camera_text(text, path, image_size);
 }
 
 }  // namespace lf
