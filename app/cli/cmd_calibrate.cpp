@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/devignette.hpp"
 #include "lfview/render/find_grid.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -46,7 +47,7 @@ void register_calibrate(CLI::App& app) {
                              std::to_string(image.width()) + "x" + std::to_string(image.height()) +
                              "; a white image must be of the same camera");
     }
-    const lf::GridFinding f =
+    lf::GridFinding f =
         lf::find_grid(image, o->white.empty() ? nullptr : &white, "FILE '" + o->path + "'");
     const lf::GridSpec& g = f.camera.grid;
     const lf::LensletGrid grid(image.width(), image.height(), g);
@@ -62,6 +63,14 @@ void register_calibrate(CLI::App& app) {
                 f.camera.flip ? "on" : "off", f.seam_plain, f.seam_flipped);
     std::printf("fit:         %d tiles kept, residual %.3f px, confidence %.2f\n", f.kept,
                 f.residual, f.confidence);
+    // The vignetting model (docs/devignetting.md section 3), on the white when given.
+    lf::LightField measured;
+    measured.image = o->white.empty() ? image : white;
+    measured.grid = grid;
+    const lf::VignettingFit v = lf::fit_vignetting(measured);
+    if (v.strength >= 0.005) f.camera.vignetting = v.strength;
+    std::printf("vignetting:  %.3f (fit residual %.1f %%)%s\n", v.strength, 100 * v.residual,
+                v.strength >= 0.005 ? "" : ", no model written");
     if (!o->output.empty()) {
       lf::save_camera_file(o->output, f.camera);
       std::printf("wrote %s\n", o->output.c_str());

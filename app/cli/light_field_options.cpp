@@ -44,6 +44,15 @@ void add_camera_options(CLI::App* cmd, LightFieldOptions& o, const std::string& 
                 "Keplerian camera: every MI upside down (patches rotated 180 degrees), for every "
                 "algorithm. Default the camera file's, or off.");
   cmd->add_flag("--no-flip", o.no_flip, "Not flipped, whatever the camera file says.");
+  cmd->add_option("--white", o.source.white,
+                  "Divide " + whose +
+                      " by this white image of the same camera and size (docs/devignetting.md). "
+                      "Default: no devignetting.")
+      ->type_name("FILE");
+  cmd->add_flag("--devignette", o.source.devignette,
+                "Divide " + whose +
+                    " by the camera file's vignetting model (\"vignetting\", fitted by lfview "
+                    "calibrate; docs/devignetting.md). Default off.");
   integer_in(cmd->add_option("--max-pixels", o.source.max_pixels,
                              "Refuse images with more pixels than this. Default 2^28."),
              1, 1000000000000)

@@ -11,10 +11,6 @@
 namespace lf {
 namespace {
 
-int colour_channels(int channels) {
-  return channels == 2 || channels == 4 ? channels - 1 : channels;
-}
-
 void require_same_shape(const ImageF& a, const ImageF& b, const char* what) {
   if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.empty())
     throw InputError(std::string(what) + ": images of different shapes (" +

@@ -117,13 +117,14 @@ json camera_to_json(const Camera& c) {
   if (g.rotation != 0) j["rotation"] = g.rotation;
   if (g.lens_types == 3) j["lens_types"] = g.first_types;
   if (g.grid_rows > 0 || g.grid_cols > 0) j["grid_size"] = {g.grid_rows, g.grid_cols};
+  if (c.vignetting > 0) j["vignetting"] = c.vignetting;
   return j;
 }
 
 const std::vector<std::string>& camera_keys() {
-  static const std::vector<std::string> keys = {"mi_pitch", "grid_origin", "flip",
-                                                "layout",   "stagger",     "shifted",
-                                                "rotation", "lens_types",  "grid_size"};
+  static const std::vector<std::string> keys = {
+      "mi_pitch", "grid_origin", "flip",       "layout",    "stagger",
+      "shifted",  "rotation",    "lens_types", "grid_size", "vignetting"};
   return keys;
 }
 
@@ -226,6 +227,13 @@ std::optional<Camera> camera_from_json(const JsonPlace& place, bool pitch_requir
     const auto cols = n ? size[1].integer(0, 65535) : std::nullopt;
     if (rows && cols) g.grid_rows = int(*rows), g.grid_cols = int(*cols);
     ok = ok && rows && cols;
+  }
+  const JsonPlace vignetting = place.member("vignetting");
+  if (!vignetting.missing()) {
+    // The vignetting model's strength (docs/devignetting.md section 2).
+    const auto v = vignetting.number(0, 1);
+    if (v) c.vignetting = *v;
+    ok = ok && v;
   }
   const JsonPlace flip = place.member("flip");
   if (!flip.missing()) {

@@ -72,7 +72,7 @@ DisparityGeometry disparity_geometry(const LightField& lf, const DisparityParams
     geo.max_dv = std::min(geo.max_dv, p.max_disparity);
   }
   const int C = lf.image.channels();
-  geo.colour_channels = (C == 2 || C == 4) ? C - 1 : C;
+  geo.colour_channels = colour_channels(C);
   return geo;
 }
 

@@ -5,6 +5,7 @@
 
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/calibration_file.hpp"
+#include "lfview/render/devignette.hpp"
 #include "lfview/render/mi_stack.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -70,12 +71,26 @@ LightField with_camera(LightField lf, const Camera& camera) {
 
 LightField open_light_field(const LightFieldSource& s) {
   const Camera camera = source_camera(s);  // bad camera values fail before decoding
+  if (!s.white.empty() && s.devignette)
+    throw InputError("--white and --devignette: give one of them (docs/devignetting.md)");
+  if (s.devignette && camera.vignetting <= 0)
+    throw InputError(
+        "--devignette: the camera has no vignetting model (\"vignetting\" in its camera file, "
+        "fitted by lfview calibrate); give --white FILE instead");
+  if (!s.white.empty()) require_input_file("--white", s.white);
   LightField lf;
   if (s.path == "demo")
     lf = make_demo_light_field(s.demo_size);
   else
     lf.image = (require_input_file("FILE", s.path), load_image(s.path, LoadOptions{s.max_pixels}));
-  return with_camera(std::move(lf), camera);
+  // Once (docs/devignetting.md): a white divides the image, before the stack of a
+  // hexagonal or rotated grid is read from it; the model divides the image or that stack.
+  if (!s.white.empty())
+    lf.image =
+        divided_by_white(lf.image, load_image(s.white, LoadOptions{s.max_pixels}), s.white, s.path);
+  lf = with_camera(std::move(lf), camera);
+  if (s.devignette) divide_by_model(lf, camera.vignetting);
+  return lf;
 }
 
 }  // namespace lf

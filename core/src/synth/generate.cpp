@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "lfview/render/devignette.hpp"
 #include "lfview/render/hex_raster.hpp"
 #include "lfview/render/mi_stack.hpp"
 #include "lfview/synth/synth.hpp"
@@ -27,15 +28,6 @@ double gaussian(uint64_t seed, uint64_t index) {
   const double u1 = (double(h1 >> 11) + 1.0) * (1.0 / 9007199254740992.0);  // (0, 1]
   const double u2 = double(h2 >> 11) * (1.0 / 9007199254740992.0);
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
-}
-
-// cos^4 falloff from the MI centre, reaching 0 at min(w, h) / 2 and staying dark beyond.
-double vignetting_factor(double strength, int w, int h, double r, double c) {
-  if (strength <= 0) return 1.0;
-  const double radius = std::min(w, h) / 2.0;
-  const double d = std::hypot(r - (h - 1) / 2.0, c - (w - 1) / 2.0);
-  const double t = std::min(d / radius, 1.0), f = std::pow(std::cos(M_PI / 2 * t), 4);
-  return 1.0 - strength * (1.0 - f);
 }
 
 int estimator_block(int w, int h) {
@@ -105,7 +97,7 @@ struct PixelWriter {
       detail::to_channels(Rgb{1, 1, 1}, C, v);
     else
       detail::to_channels(model.lenslet(i, j, r, c), C, v);
-    const double f = vignetting_factor(scene.vignetting, w, h, r, c);
+    const double f = vignetting_falloff(scene.vignetting, w, h, r, c);
     for (int ch = 0; ch < C; ++ch) {
       double value = v[ch];
       if (ch < colour) {

@@ -77,9 +77,6 @@ inline void to_channels(const Rgb& rgb, int channels, double* out) {
   if (channels == 4) out[3] = 1.0;
 }
 
-// Colour channels: every channel but an alpha channel.
-inline int colour_channels(int channels) {
-  return channels == 2 || channels == 4 ? channels - 1 : channels;
-}
+using lf::colour_channels;
 
 }  // namespace lf::synth::detail

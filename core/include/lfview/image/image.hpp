@@ -12,6 +12,11 @@ namespace lf {
 
 // A decoded image kept in 8- or 16-bit samples: a 7104x5328 RGB light field
 // is 113 MB as bytes but would be 454 MB as floats.
+// Colour channels: every channel but an alpha channel (the 2nd of 2, the 4th of 4).
+inline int colour_channels(int channels) {
+  return channels == 2 || channels == 4 ? channels - 1 : channels;
+}
+
 class Image {
  public:
   Image() = default;

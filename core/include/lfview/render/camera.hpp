@@ -19,6 +19,9 @@ struct Camera {
   // (docs/hexagonal-and-rotated-grids.md).
   GridSpec grid;
   bool flip = false;  // Keplerian: every MI upside down (patches rotated 180 degrees)
+  // The vignetting model's strength 0..1 that calibrate fitted; 0: none
+  // (docs/devignetting.md section 2; used with --devignette).
+  double vignetting = 0;
   bool operator==(const Camera&) const = default;
 };
 

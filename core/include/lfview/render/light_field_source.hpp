@@ -4,7 +4,8 @@
 // light field's own camera file NAME.camera.json beside the image (picked up
 // when present) or the --camera FILE given instead (lfview's JSON, a Raytrix
 // XML or a TLCT calib.cfg, by content), then the --layout, --stagger,
-// --shifted, --mi, --offset, --rotation and --flip values given over it.
+// --shifted, --mi, --offset, --rotation and --flip values given over it;
+// then divided by a white image or the camera's vignetting model when asked.
 #include <optional>
 #include <string>
 
@@ -22,6 +23,10 @@ struct LightFieldSource {
   // --layout, --stagger, --shifted, --rotation texts; empty: the camera file's
   // (or rectangular, rows, odd, 0).
   std::string layout, stagger, shifted, rotation;
+  // Devignetting (docs/devignetting.md): --white FILE, or --devignette (the
+  // camera's vignetting model); neither: the image as decoded.
+  std::string white;
+  bool devignette = false;
   DemoSize demo_size;
   unsigned long long max_pixels = 1ull << 28;
 };
