@@ -41,11 +41,7 @@ void register_calibrate(CLI::App& app) {
     if (!o->white.empty()) {
       lf::require_input_file("--white", o->white);
       white = lf::load_image(o->white, lf::LoadOptions{o->max_pixels});
-      if (white.width() != image.width() || white.height() != image.height())
-        throw lf::InputError("--white '" + o->white + "': " + std::to_string(white.width()) + "x" +
-                             std::to_string(white.height()) + ", but FILE is " +
-                             std::to_string(image.width()) + "x" + std::to_string(image.height()) +
-                             "; a white image must be of the same camera");
+      lf::require_white_size(white, image, o->white, o->path);
     }
     lf::GridFinding f =
         lf::find_grid(image, o->white.empty() ? nullptr : &white, "FILE '" + o->path + "'");

@@ -11,6 +11,7 @@
 
 #include "lfview/render/calibration_file.hpp"
 #include "lfview/util/error.hpp"
+#include "support/input_error.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -21,14 +22,7 @@ std::string file(const std::string& name) {
 
 const lf::ImageSizeSource k640 = [] { return lf::ImageSize{640, 480}; };
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lf::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using lftest::error_of;
 
 // The MI of the grid whose centre is nearest p, and how far it is.
 struct Nearest {

@@ -11,18 +11,12 @@
 #include "lfview/render/light_field_source.hpp"
 #include "lfview/synth/demo.hpp"
 #include "lfview/util/error.hpp"
+#include "support/input_error.hpp"
 #include "support/run_command.hpp"
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lf::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using lftest::error_of;
 
 }  // namespace
 

@@ -10,17 +10,11 @@
 #include "lfview/render/camera.hpp"
 #include "lfview/render/lattice.hpp"
 #include "lfview/util/error.hpp"
+#include "support/input_error.hpp"
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lf::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using lftest::error_of;
 
 lf::GridSpec hex_rows(double d, double ox, double oy) {
   lf::GridSpec s;

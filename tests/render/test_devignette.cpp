@@ -17,6 +17,7 @@
 #include "lfview/render/render.hpp"
 #include "lfview/synth/synth.hpp"
 #include "lfview/util/error.hpp"
+#include "support/input_error.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -50,14 +51,7 @@ lf::synth::Scene vignetted_scene(double vignetting) {
   return s;
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lf::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using lftest::error_of;
 
 }  // namespace
 
@@ -125,7 +119,7 @@ TEST_CASE("devignetting: the model on a hexagonal, turned grid divides its micro
   CHECK(after.mean <= 1.5);
   CHECK(before.mean >= 10 * after.mean);
   CHECK(difference(hex.image, decoded).max == 0);  // the lenslet image itself is left as it is
-  CHECK(message_of([&] {
+  CHECK(error_of([&] {
           lf::divided_by_model(hex.image, hex.grid, 0.5);
         }).find("--devignette: the vignetting model is defined on rectangular") == 0);
 }
@@ -152,7 +146,7 @@ TEST_CASE("devignetting: dark white pixels give 0, never a division blow-up") {
       std::all_of(ssp.pixels.begin(), ssp.pixels.end(), [](float v) { return std::isfinite(v); }));
   // A white black everywhere is refused.
   lf::Image black(white.width(), white.height(), 3, 8);
-  CHECK(message_of([&] {
+  CHECK(error_of([&] {
           lf::divided_by_white(bright, black, "b.png", "lf");
         }).find("--white 'b.png': channel 0 is black everywhere") == 0);
 }

@@ -5,7 +5,6 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <functional>
 #include <random>
 
 #include "lfview/image/measures.hpp"
@@ -16,6 +15,7 @@
 #include "lfview/render/reference.hpp"
 #include "lfview/synth/synth.hpp"
 #include "lfview/util/error.hpp"
+#include "support/input_error.hpp"
 #include "support/light_fields.hpp"
 
 namespace {
@@ -216,32 +216,26 @@ TEST_CASE("hexagonal grids: DM of a constant map is SSP; the robust method is re
 
 TEST_CASE("hexagonal grids refuse --subpixel and --region; a rotated grid renders a region") {
   std::mt19937 rng(5);
-  auto message = [](const std::function<void()>& f) {
-    try {
-      f();
-    } catch (const lf::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   const Case hex = random_case(rng, 0);
   const lf::DisparityMap k(hex.lf.grid.rows(), hex.lf.grid.cols(), 2);
   lf::DmParams dm{{0, 0, hex.lf.flip}};
   dm.region = {0, 0, 1, 1};
-  CHECK(message([&] { lf::render_dm(hex.lf, k, dm); }).find("--region: defined on rectangular") ==
-        0);
-  CHECK(message([&] { lf::reference::render_dm(hex.lf, k, dm); }).find("--region:") == 0);
+  CHECK(lftest::error_of([&] {
+          lf::render_dm(hex.lf, k, dm);
+        }).find("--region: defined on rectangular") == 0);
+  CHECK(lftest::error_of([&] { lf::reference::render_dm(hex.lf, k, dm); }).find("--region:") == 0);
   lf::DbParams db;
   db.view = {0, 0, hex.lf.flip};
   db.subpixel = true;
-  CHECK(message([&] { lf::render_db(hex.lf, k, db); }).find("--subpixel: defined on rectangular") ==
-        0);
+  CHECK(lftest::error_of([&] {
+          lf::render_db(hex.lf, k, db);
+        }).find("--subpixel: defined on rectangular") == 0);
   lf::RenderSettings settings;
   settings.algorithm = lf::Algorithm::DM;
   settings.view = dm.view;
   settings.disparity = std::make_shared<const lf::DisparityMap>(k);
   settings.region = dm.region;
-  CHECK(message([&] { lf::render_size(hex.lf, settings); }).find("--region:") == 0);
+  CHECK(lftest::error_of([&] { lf::render_size(hex.lf, settings); }).find("--region:") == 0);
 
   // A rotated rectangular grid: the region is its part of the whole rendering.
   const Case rot = random_case(rng, 2);

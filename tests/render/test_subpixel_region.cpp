@@ -10,6 +10,7 @@
 #include "lfview/render/reference.hpp"
 #include "lfview/synth/synth.hpp"
 #include "lfview/util/error.hpp"
+#include "support/input_error.hpp"
 #include "support/scenes.hpp"
 #include "support/simd.hpp"
 
@@ -44,14 +45,7 @@ lf::ImageF cut(const lf::ImageF& whole, const lf::CellRegion& r, int M) {
   return out;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const lf::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using lftest::error_of;
 
 }  // namespace
 

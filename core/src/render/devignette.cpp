@@ -71,12 +71,17 @@ double vignetting_falloff(double strength, int w, int h, double r, double c) {
   return 1.0 - strength * falloff_shape(w, h, r, c);
 }
 
-Image divided_by_white(const Image& image, const Image& white, const std::string& white_name,
-                       const std::string& image_name) {
+void require_white_size(const Image& white, const Image& image, const std::string& white_name,
+                        const std::string& image_name) {
   if (white.width() != image.width() || white.height() != image.height())
     throw InputError("--white '" + white_name + "': " + size_text(white) +
                      ", but the lenslet image '" + image_name + "' is " + size_text(image) +
                      "; a white image of the same camera and size");
+}
+
+Image divided_by_white(const Image& image, const Image& white, const std::string& white_name,
+                       const std::string& image_name) {
+  require_white_size(white, image, white_name, image_name);
   const int colour = colour_channels(image.channels()), wc = colour_channels(white.channels());
   if (wc != colour && wc != 1)
     throw InputError("--white '" + white_name + "': " + std::to_string(wc) +

@@ -13,6 +13,11 @@ namespace lf {
 // w x h block, 1 - strength (1 - cos^4(pi t / 2)), t = min(d / R, 1).
 double vignetting_falloff(double strength, int w, int h, double r, double c);
 
+// InputError "--white 'W': WxH, but the lenslet image 'I' is WxH; ..." unless
+// the white image is the lenslet image's size (devignetting, calibrate --white).
+void require_white_size(const Image& white, const Image& image, const std::string& white_name,
+                        const std::string& image_name);
+
 // Section 1. `white_name` and `image_name` name the files in messages;
 // InputError (one line) for a size or channel mismatch or a black white.
 Image divided_by_white(const Image& image, const Image& white, const std::string& white_name,
