@@ -6,6 +6,8 @@
 #include "cli/commands.hpp"
 #include "cli/light_field_options.hpp"
 #include "lfview/image/image_io.hpp"
+#include "lfview/render/light_field_source.hpp"
+#include "lfview/synth/demo.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
 
@@ -35,17 +37,28 @@ void register_info(CLI::App& app) {
           "grid:        give --mi P (the micro-image pitch) or a camera file for the grid\n");
       return;
     }
-    const lf::LightField lf = open_light_field(*opts);
-    const lf::LensletGrid& g = lf.grid;
-    std::printf("file:        %s\n", opts->source.path.c_str());
-    std::printf("size:        %d x %d pixels\n", lf.image.width(), lf.image.height());
-    std::printf("channels:    %d\n", lf.image.channels());
-    std::printf("bit depth:   %d\n", lf.image.bits());
+    // The grid follows from the image's size and the camera: only the header
+    // is read (a 113 MB light field is never decoded to describe it).
+    const lf::LightFieldSource source = light_field_source(*opts);
+    const lf::Camera camera = lf::source_camera(source);
+    lf::ImageHeader h;
+    if (source.path == "demo") {
+      const lf::LightField demo = lf::make_demo_light_field(source.demo_size);
+      h = {demo.image.width(), demo.image.height(), demo.image.channels(), demo.image.bits()};
+    } else {
+      lf::require_input_file("FILE", source.path);
+      h = lf::probe_image(source.path);
+    }
+    const lf::LensletGrid g(h.width, h.height, camera.grid);
+    std::printf("file:        %s\n", source.path.c_str());
+    std::printf("size:        %d x %d pixels\n", h.width, h.height);
+    std::printf("channels:    %d\n", h.channels);
+    std::printf("bit depth:   %d\n", h.bits);
     std::printf("MI pitch:    %.4g x %.4g pixels (block %d x %d)\n", g.spec().pitch_x,
                 g.spec().pitch_y, g.mi_width(), g.mi_height());
     std::printf("grid origin: %.4g, %.4g\n", g.spec().origin_x, g.spec().origin_y);
     std::printf("grid:        %d rows x %d cols\n", g.rows(), g.cols());
-    std::printf("flip:        %s\n", lf.flip ? "on (Keplerian)" : "off");
+    std::printf("flip:        %s\n", camera.flip ? "on (Keplerian)" : "off");
     std::printf("unused:      %d px right, %d px bottom\n", g.margin_right(), g.margin_bottom());
   });
 }

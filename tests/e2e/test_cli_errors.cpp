@@ -154,3 +154,21 @@ TEST_CASE("render --algo db with a tiny sigma is the sigma -> 0 limit, not a bla
           1.0 / 255);
   }
 }
+
+TEST_CASE("info --mi reads the header only: a PNG cut after its header still shows its grid") {
+  const std::string dir = lftest::scratch_dir("cli_info_header");
+  REQUIRE(lftest::run_lfview({"render", "demo", "--algo", "ssp", "--ps", "7", "--png-level", "0",
+                              "-o", dir + "/a.png"})
+              .exit_code == 0);
+  const std::string png = lftest::read_text(dir + "/a.png");
+  lftest::write_text(dir + "/cut.png", png.substr(0, 200));  // signature, IHDR, a little data
+  // Decoding it fails (so the pixels are what info no longer reads)...
+  const auto render =
+      lftest::run_lfview({"render", dir + "/cut.png", "--mi", "7", "-o", dir + "/out.png"});
+  CHECK(render.exit_code == 2);
+  // ...while info describes it from the header.
+  const auto r = lftest::run_lfview({"info", dir + "/cut.png", "--mi", "7"});
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("224 x 168 pixels") != std::string::npos);
+  CHECK(r.out.find("24 rows x 32 cols") != std::string::npos);
+}

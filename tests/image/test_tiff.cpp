@@ -139,7 +139,8 @@ TEST_CASE(
     const std::string e = load_error(dir + "/" + name);
     CHECK(e.find(name) != std::string::npos);
     CHECK(e.find('\n') == std::string::npos);
-    const lftest::CommandResult r = lftest::run_lfview({"info", dir + "/" + name, "--mi", "8"});
+    const lftest::CommandResult r =
+        lftest::run_lfview({"render", dir + "/" + name, "--mi", "8", "-o", dir + "/out.png"});
     CHECK(r.exit_code == 2);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
