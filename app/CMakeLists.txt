@@ -11,7 +11,8 @@ target_include_directories(lfview_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Each target names what it uses itself: the app uses TBB directly (the
 # render worker's task groups), not only through core.
 target_link_libraries(lfview_app PUBLIC lfview_core imgui_gl3_backend PkgConfig::IMGUI PkgConfig::GLFW
-                      CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb Threads::Threads ${CMAKE_DL_LIBS})
+                      CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb Threads::Threads ${CMAKE_DL_LIBS}
+                      PRIVATE PkgConfig::STB)  # stb_image_write: the bench's BMP, TGA, JPEG inputs
 target_compile_options(lfview_app PRIVATE $<$<CONFIG:Release>:-O2>)
 
 add_executable(lfview main.cpp)

@@ -6,12 +6,13 @@
 #include <vector>
 
 #include "bench/designs.hpp"
+#include "bench/speed.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/synth/synth.hpp"
 
 namespace lfapp::bench {
 
-enum class Mode { Full, Quick, Stress };
+enum class Mode { Full, Quick, Stress, Speed };  // Speed: the speed group alone
 
 struct SceneEntry {
   std::string name;
@@ -31,6 +32,10 @@ struct Options {
   // The design rows (bench/designs.hpp): seeds per number of trials (0: none).
   int design_seeds = 16;
   std::vector<int> design_trials = {56, 112, 224};
+  // The speed group (bench/speed.hpp): in the full and quick runs unless
+  // --preset, --scene or --no-speed; alone with --speed.
+  bool speed = false;
+  SpeedOptions speed_options;
 };
 
 // Where DM and DB take their patch-size map from.
@@ -96,6 +101,8 @@ struct Report {
   std::vector<Run> runs;
   std::vector<EstimateRun> estimates;
   DesignRows designs;
+  bool has_speed = false;
+  SpeedReport speed;
   std::vector<std::string> notes;  // skipped algorithms and cases
   double total_seconds = 0;
 };

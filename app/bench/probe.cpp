@@ -6,6 +6,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -71,39 +72,45 @@ double PeakMemory::stop_mb() {
   return std::max(0L, hwm - base) / 1024.0;
 }
 
-double memory_floor_ms(size_t read_bytes, size_t write_bytes) {
+double copy_once_ms(size_t read_bytes, size_t write_bytes) {
   static std::vector<uint8_t> src, dst;
   if (src.size() < read_bytes) src.assign(read_bytes, 1);  // assign touches every page
   if (dst.size() < write_bytes) dst.assign(write_bytes, 0);
+  static int run = 0;
+  ++run;
   const size_t common = std::min(read_bytes, write_bytes);
   const size_t chunk = size_t(1) << 20;
-  std::vector<double> times;
   volatile uint64_t sink = 0;
-  for (int run = 0; run < 5; ++run) {
-    const auto t0 = Clock::now();
-    tbb::parallel_for(size_t(0), (common + chunk - 1) / chunk, [&](size_t k) {
-      const size_t b = k * chunk, n = std::min(chunk, common - b);
-      std::memcpy(dst.data() + b, src.data() + b, n);
+  const auto t0 = Clock::now();
+  tbb::parallel_for(size_t(0), (common + chunk - 1) / chunk, [&](size_t k) {
+    const size_t b = k * chunk, n = std::min(chunk, common - b);
+    std::memcpy(dst.data() + b, src.data() + b, n);
+  });
+  if (write_bytes > common) {
+    tbb::parallel_for(size_t(0), (write_bytes - common + chunk - 1) / chunk, [&](size_t k) {
+      const size_t b = common + k * chunk, n = std::min(chunk, write_bytes - b);
+      std::memset(dst.data() + b, run & 0xff, n);
     });
-    if (write_bytes > common) {
-      tbb::parallel_for(size_t(0), (write_bytes - common + chunk - 1) / chunk, [&](size_t k) {
-        const size_t b = common + k * chunk, n = std::min(chunk, write_bytes - b);
-        std::memset(dst.data() + b, int(run), n);
-      });
-    } else if (read_bytes > common) {
-      sink =
-          sink + tbb::parallel_reduce(
-                     tbb::blocked_range<size_t>(common / 8, read_bytes / 8, chunk / 8), uint64_t(0),
-                     [&](const tbb::blocked_range<size_t>& r, uint64_t acc) {
-                       const uint64_t* p = reinterpret_cast<const uint64_t*>(src.data());
-                       for (size_t i = r.begin(); i != r.end(); ++i) acc += p[i];
-                       return acc;
-                     },
-                     [](uint64_t a, uint64_t b) { return a + b; });
-    }
-    times.push_back(elapsed_ms(t0));
+  } else if (read_bytes > common) {
+    sink =
+        sink + tbb::parallel_reduce(
+                   tbb::blocked_range<size_t>(common / 8, read_bytes / 8, chunk / 8), uint64_t(0),
+                   [&](const tbb::blocked_range<size_t>& r, uint64_t acc) {
+                     const uint64_t* p = reinterpret_cast<const uint64_t*>(src.data());
+                     for (size_t i = r.begin(); i != r.end(); ++i) acc += p[i];
+                     return acc;
+                   },
+                   [](uint64_t a, uint64_t b) { return a + b; });
   }
-  return summarize(times).median;
+  return elapsed_ms(t0);
+}
+
+double memory_floor_ms(size_t read_bytes, size_t write_bytes) {
+  copy_once_ms(read_bytes, write_bytes);  // warm: buffers faulted, threads started
+  double best = HUGE_VAL;
+  for (int k = 0; k < kFloorCopies; ++k)
+    best = std::min(best, copy_once_ms(read_bytes, write_bytes));
+  return best;
 }
 
 std::string machine_description() {

@@ -38,10 +38,15 @@ class PeakMemory {
   long rss0_kb_ = 0, hwm0_kb_ = 0;
 };
 
-// Time of a multi-threaded plain copy that reads `read_bytes` and writes
+// One multi-threaded plain copy that reads `read_bytes` and writes
 // `write_bytes` (memcpy of the common part, memset or a summing read of the
-// rest), median of a few runs over pre-faulted buffers: a lower bound for
-// any algorithm that must move those bytes.
+// rest), timed, over buffers kept between calls and pre-faulted: one term of
+// a floor that the speed rows interleave with the kernel they compare.
+double copy_once_ms(size_t read_bytes, size_t write_bytes);
+// The memory floor, a lower bound for any algorithm that must move those
+// bytes, measured robustly: the minimum of kFloorCopies warm copies (one
+// unmeasured copy first).
+constexpr int kFloorCopies = 15;
 double memory_floor_ms(size_t read_bytes, size_t write_bytes);
 
 // "model name" of /proc/cpuinfo and the thread count TBB uses.

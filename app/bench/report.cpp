@@ -26,7 +26,10 @@ std::string slug(const std::string& s) {
 }
 
 const char* mode_name(Mode m) {
-  return m == Mode::Quick ? "quick" : m == Mode::Stress ? "stress" : "full";
+  return m == Mode::Quick    ? "quick"
+         : m == Mode::Stress ? "stress"
+         : m == Mode::Speed  ? "speed"
+                             : "full";
 }
 
 std::string csv(const Report& rep) {
@@ -103,6 +106,43 @@ void chart(const std::vector<SummaryRow>& rows, const std::string& group, const 
   chart::save_png(c, path, 1100, 680);
 }
 
+void legend(std::ostringstream& md, const Report& rep, const Options& o) {
+  md << "- **vs ref**: the reference implementation's time on a crop of " << o.ref_rows << "x"
+     << o.ref_cols
+     << " micro images, scaled to the full output per output pixel, divided by the fast time (how "
+        "many times "
+        "faster).\n";
+  md << "- **vs floor**: the fast time divided by the time of a plain multi-threaded copy of the "
+        "bytes the algorithm must read and write, the fastest of "
+     << kFloorCopies << " warm copies (1 = as fast as memory allows).\n";
+  md << "- **PSNR / SSIM**: against the all-in-focus ground truth at the rendering's own scale, "
+        "one micro-image "
+        "cell of margin dropped. SSP/SSPB only match the layer whose patch size they use; AV (one "
+        "pixel per micro "
+        "image) reproduces its tiny ground truth exactly.\n";
+  md << "- **PSNR@M / SSIM@M**: the same after resizing every output (bilinear) to the common "
+        "scale M, the "
+        "scene's largest patch size, which DM and DB render at: outputs of every size compared "
+        "alike. The chart "
+        "and the Pareto front use PSNR@M.\n";
+  md << "- **peak MB**: " << rep.memory_method << ".\n\n";
+}
+
+void every_run(std::ostringstream& md, const Report& rep) {
+  md << "## Every run\n\n";
+  md << "| scene | group | algorithm | params | output | time ms | spread | peak MB | PSNR dB | "
+        "SSIM | PSNR@M | "
+        "vs ref | ref diff | vs floor |\n";
+  md << "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const Run& r : rep.runs)
+    md << "| " << r.scene << " | " << r.group << " | " << r.algorithm << " | " << r.params << " | "
+       << r.out_width << "x" << r.out_height << " | " << num(r.time_median_ms) << " | "
+       << fixed(r.spread_pct, 0) << "% | " << fixed(r.peak_mb, 1) << " | " << fixed(r.psnr, 2)
+       << " | " << fixed(r.ssim, 3) << " | " << fixed(r.psnr_common, 2) << " | "
+       << fixed(r.vs_reference, 0) << "x | " << num(r.ref_max_diff, 2) << " | "
+       << fixed(r.vs_floor, 1) << "x |\n";
+}
+
 }  // namespace
 
 std::vector<SummaryRow> summarize_runs(const std::vector<Run>& runs) {
@@ -152,25 +192,7 @@ std::string write_report(const Report& rep, const Options& o) {
   md << "# lfview bench (" << mode_name(rep.mode) << ")\n\n";
   md << "Machine: " << rep.machine << ". Median of " << rep.repeats
      << " timed runs after one warm-up; total " << fixed(rep.total_seconds, 1) << " s.\n\n";
-  md << "- **vs ref**: the reference implementation's time on a crop of " << o.ref_rows << "x"
-     << o.ref_cols
-     << " micro images, scaled to the full output per output pixel, divided by the fast time (how "
-        "many times "
-        "faster).\n";
-  md << "- **vs floor**: the fast time divided by the time of a plain multi-threaded copy of the "
-        "bytes the "
-        "algorithm must read and write (1 = as fast as memory allows).\n";
-  md << "- **PSNR / SSIM**: against the all-in-focus ground truth at the rendering's own scale, "
-        "one micro-image "
-        "cell of margin dropped. SSP/SSPB only match the layer whose patch size they use; AV (one "
-        "pixel per micro "
-        "image) reproduces its tiny ground truth exactly.\n";
-  md << "- **PSNR@M / SSIM@M**: the same after resizing every output (bilinear) to the common "
-        "scale M, the "
-        "scene's largest patch size, which DM and DB render at: outputs of every size compared "
-        "alike. The chart "
-        "and the Pareto front use PSNR@M.\n";
-  md << "- **peak MB**: " << rep.memory_method << ".\n\n";
+  if (!rep.runs.empty()) legend(md, rep, o);
   for (const std::string& g : groups) {
     const std::string png = "bench-" + slug(g) + ".png";
     md << "## " << g << " micro images: mean over the scenes\n\n";
@@ -191,24 +213,17 @@ std::string write_report(const Report& rep, const Options& o) {
       md << "![time against error, " << g << "](" << png << ")\n\n";
     }
   }
+  if (rep.has_speed) {
+    lf::save_text_atomically(o.out_dir + "/bench-speed.csv", speed_csv(rep.speed));
+    md << speed_markdown(rep.speed);
+  }
   report::estimator_tables(md, rep, groups);
   if (!rep.designs.empty()) {
     lf::save_text_atomically(o.out_dir + "/bench-designs.csv", designs_csv(rep.designs));
     md << "## Subjective test designs: adaptive against random and full\n\n"
        << designs_markdown(rep.designs) << "\n";
   }
-  md << "## Every run\n\n";
-  md << "| scene | group | algorithm | params | output | time ms | spread | peak MB | PSNR dB | "
-        "SSIM | PSNR@M | "
-        "vs ref | ref diff | vs floor |\n";
-  md << "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const Run& r : rep.runs)
-    md << "| " << r.scene << " | " << r.group << " | " << r.algorithm << " | " << r.params << " | "
-       << r.out_width << "x" << r.out_height << " | " << num(r.time_median_ms) << " | "
-       << fixed(r.spread_pct, 0) << "% | " << fixed(r.peak_mb, 1) << " | " << fixed(r.psnr, 2)
-       << " | " << fixed(r.ssim, 3) << " | " << fixed(r.psnr_common, 2) << " | "
-       << fixed(r.vs_reference, 0) << "x | " << num(r.ref_max_diff, 2) << " | "
-       << fixed(r.vs_floor, 1) << "x |\n";
+  if (!rep.runs.empty()) every_run(md, rep);
   if (!rep.notes.empty()) {
     md << "\n## Notes\n\n";
     for (const std::string& n : rep.notes) md << "- " << n << "\n";

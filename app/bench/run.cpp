@@ -253,6 +253,10 @@ Report run_bench(const Options& o) {
       rep.runs.push_back(run);
     }
   }
+  if (o.speed) {
+    rep.speed = run_speed(o.speed_options);
+    rep.has_speed = true;
+  }
   if (o.design_seeds > 0) {
     const auto t_designs = Clock::now();
     rep.designs =

@@ -7,6 +7,11 @@ namespace lfapp::bench {
 
 Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf::DisparityMap* map,
                 const lf::ImageF& out) {
+  return traffic(lf, s, map, out.pixels.size() * sizeof(float));
+}
+
+Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf::DisparityMap* map,
+                size_t write_bytes) {
   const lf::LensletGrid& g = lf.grid;
   const size_t mis = size_t(g.rows()) * g.cols(),
                sample = size_t(lf.image.channels()) * (lf.image.bits() / 8);
@@ -16,7 +21,7 @@ Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf:
                            [](size_t a, int n) { return a + size_t(n) * n; });
   };
   Traffic t;
-  t.write_bytes = out.pixels.size() * sizeof(float);
+  t.write_bytes = write_bytes;
   switch (s.algorithm) {
     case lf::Algorithm::AV:
       t.read_bytes = mis * sample;

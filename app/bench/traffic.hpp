@@ -17,6 +17,9 @@ struct Traffic {
 // at their native 1 or 2 bytes.
 Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf::DisparityMap* map,
                 const lf::ImageF& out);
+// The same reads, writing `write_bytes` (an output in another storage).
+Traffic traffic(const lf::LightField& lf, const lf::RenderSettings& s, const lf::DisparityMap* map,
+                size_t write_bytes);
 
 // The estimator reads the union of the rows and columns its block and the
 // candidates cover (B x w + h x B - B x B pixels per MI) and writes one

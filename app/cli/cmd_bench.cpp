@@ -1,9 +1,14 @@
 // `lfview bench`: run time against error for every algorithm (docs in
 // README "Performance and accuracy").
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "bench/bench.hpp"
+#include "bench/process.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
 #include "lfview/render/camera.hpp"
@@ -15,12 +20,16 @@ namespace lfapp {
 namespace {
 
 struct BenchCli {
-  bool quick = false, stress = false, no_chart = false, quiet = false;
+  bool quick = false, stress = false, speed = false, no_speed = false, no_chart = false,
+       quiet = false;
   std::vector<std::string> presets, scenes;
-  std::string algos, mi, grid, out = "bench-out";
+  std::string algos, mi, grid, out = "bench-out", baseline;
   int repeats = 0, design_seeds = -1;
   double noise = 0, vignetting = 0;  // applied to the presets
   std::vector<int> ref_crop;
+  // The speed group's process helper (bench/process.hpp), not for users.
+  std::string measure_child;
+  std::vector<std::string> child;
 };
 
 std::vector<lf::Algorithm> parse_algorithms(const std::string& list) {
@@ -35,10 +44,44 @@ std::vector<lf::Algorithm> parse_algorithms(const std::string& list) {
   return out;
 }
 
+// The speed group: alone (--speed, at --mi/--grid, default thesis size), or
+// at thesis size in the full and quick runs of every preset; the process
+// rows at about half the in-process repetitions.
+void resolve_speed(const BenchCli& c, bench::Options& o) {
+  const bool alone = o.mode == bench::Mode::Speed;
+  o.speed = alone ||
+            (o.mode != bench::Mode::Stress && c.presets.empty() && c.scenes.empty() && !c.no_speed);
+  if (!c.baseline.empty() && !o.speed)
+    throw lf::InputError(
+        "--baseline: applies to the speed group (--speed, or a full or quick "
+        "run without --preset, --scene or --no-speed)");
+  if (!o.speed) return;
+  bench::SpeedOptions& s = o.speed_options;
+  if (alone) {
+    o.design_seeds = 0;
+    double py = 0;
+    if (!c.mi.empty()) lf::parse_pitch(c.mi, s.size.mi, py);
+    if (!c.grid.empty()) std::sscanf(c.grid.c_str(), "%dx%d", &s.size.rows, &s.size.cols);
+  }
+  s.repeats = o.repeats;
+  s.process_repeats = std::max(1, (o.repeats + 1) / 2);
+  s.work_dir = o.out_dir + "/speed";
+  s.progress = o.progress;
+  if (!c.baseline.empty()) {
+    if (access(c.baseline.c_str(), X_OK) != 0 || !std::filesystem::is_regular_file(c.baseline))
+      throw lf::InputError("--baseline '" + c.baseline + "': not an executable file");
+    s.baseline = std::filesystem::absolute(c.baseline).string();
+  }
+}
+
 bench::Options resolve(const BenchCli& c) {
-  if (c.quick && c.stress) throw lf::InputError("--quick and --stress: choose one mode");
+  if (c.quick + c.stress + c.speed > 1)
+    throw lf::InputError("--quick, --stress and --speed: choose one mode");
   bench::Options o;
-  o.mode = c.stress ? bench::Mode::Stress : c.quick ? bench::Mode::Quick : bench::Mode::Full;
+  o.mode = c.stress  ? bench::Mode::Stress
+           : c.speed ? bench::Mode::Speed
+           : c.quick ? bench::Mode::Quick
+                     : bench::Mode::Full;
   o.repeats = c.repeats > 0 ? c.repeats : c.quick ? 3 : 5;
   o.algorithms = parse_algorithms(c.algos);
   o.out_dir = c.out;
@@ -65,7 +108,8 @@ bench::Options resolve(const BenchCli& c) {
     throw lf::InputError("--grid '" + c.grid + "': expected ROWSxCOLS, integers >= 1");
   o.stress_size = size;
   std::vector<std::string> presets = c.presets;
-  if (presets.empty() && c.scenes.empty() && o.mode != bench::Mode::Stress)
+  if (presets.empty() && c.scenes.empty() && o.mode != bench::Mode::Stress &&
+      o.mode != bench::Mode::Speed)
     presets = lf::synth::preset_names();
   for (const std::string& p : presets) {
     lf::synth::Scene s = lf::synth::make_preset(p, size);
@@ -79,6 +123,7 @@ bench::Options resolve(const BenchCli& c) {
   // The full run adds the thesis-size scene: the portrait at 72 x 96 MIs of 74 px.
   if (o.mode == bench::Mode::Full && c.presets.empty() && c.scenes.empty())
     o.scenes.push_back({"portrait-thesis", lf::synth::make_preset("portrait", {74, 72, 96})});
+  resolve_speed(c, o);
   return o;
 }
 
@@ -100,6 +145,17 @@ void register_bench(CLI::App& app) {
       "Numerical stress run: sigma 1e-6..1e6, alpha 0..1e6, WSP 1..4, noise up to 20% of full "
       "scale, "
       "constant, saturated and 16-bit images. Reports every NaN/Inf (exit status 1 if any).");
+  cmd->add_flag("--speed", c->speed,
+                "Only the speed group: at thesis size (or --mi, --grid) each kernel against its "
+                "copy floor, the estimator, whole `render` and `info` processes, the viewer's "
+                "change-to-frame latency, peak memory per input format, 1 against 2 threads. "
+                "The full and quick runs include it at thesis size unless --preset, --scene or "
+                "--no-speed.");
+  cmd->add_flag("--no-speed", c->no_speed, "Leave the speed group out of a full or quick run.");
+  cmd->add_option("--baseline", c->baseline,
+                  "Another lfview binary (an older build) whose processes the speed group runs "
+                  "beside this one's, alternately, for before/after figures.")
+      ->type_name("FILE");
   cmd->add_option("--preset", c->presets,
                   "Bench only these presets (repeatable). Default: all presets.");
   cmd->add_option("--scene", c->scenes,
@@ -139,7 +195,12 @@ void register_bench(CLI::App& app) {
                 "Do not draw the charts (no gnuplot needed). Default: draw them.");
   cmd->add_flag("--no-chart", c->no_chart)->group("");
   cmd->add_flag("-q,--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
+  cmd->add_option("--measure-child", c->measure_child)->group("");
+  cmd->add_option("child", c->child)->group("");
   cmd->callback([c] {
+    if (!c->measure_child.empty()) std::exit(bench::measure_child(c->measure_child, c->child));
+    if (!c->child.empty())
+      throw lf::InputError("unexpected argument '" + c->child[0] + "' (see --help)");
     lf::require_output_folder("--out", c->out);
     const bench::Options o = resolve(*c);
     if (o.mode == bench::Mode::Stress) {

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -18,12 +19,37 @@
 namespace lfapp {
 namespace {
 
+// Wall and CPU (every thread's, the process's) milliseconds since the last
+// lap: on a shared machine the CPU time is the steadier of the two.
+class PhaseClock {
+ public:
+  struct Lap {
+    double wall_ms = 0, cpu_ms = 0;
+  };
+  Lap lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double cpu = cpu_ms();
+    const Lap l{std::chrono::duration<double, std::milli>(now - wall_).count(), cpu - cpu_};
+    wall_ = now, cpu_ = cpu;
+    return l;
+  }
+
+ private:
+  static double cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+  }
+  std::chrono::steady_clock::time_point wall_ = std::chrono::steady_clock::now();
+  double cpu_ = cpu_ms();
+};
+
 struct RenderOptions {
   LightFieldOptions lf;
   std::string algo = "sspb";
   ParamOptions params;
   int bits = 0;
-  bool reference = false;
+  bool reference = false, timings = false;
   std::string kmap;
   std::string output;
   int png_level = lf::kDefaultPngLevel;
@@ -53,6 +79,9 @@ void register_render(CLI::App& app) {
       ->required()
       ->type_name("FILE");
   add_png_level_option(cmd, o->png_level);
+  cmd->add_flag("--timings", o->timings,
+                "Also print where the time went: decode, estimate, render, quantise, encode "
+                "(ms; `lfview bench` reads it).");
   cmd->callback([o] {
     lf::check_output_name(o->output);
     lf::RenderSettings s;
@@ -64,7 +93,9 @@ void register_render(CLI::App& app) {
     if (!o->kmap.empty() && !all_in_focus)
       throw lf::InputError("--kmap '" + o->kmap +
                            "': a patch-size map applies to --algo dm and db only");
+    PhaseClock clock;
     const lf::LightField lf = open_light_field(o->lf);
+    const PhaseClock::Lap decode = clock.lap();
     if (!o->kmap.empty()) {
       s.disparity = std::make_shared<const lf::DisparityMap>(lf::load_disparity_csv(o->kmap));
       if (s.disparity->rows != lf.grid.rows() || s.disparity->cols != lf.grid.cols())
@@ -74,18 +105,41 @@ void register_render(CLI::App& app) {
                              " (rows x cols) but the grid has " + std::to_string(lf.grid.rows()) +
                              "x" + std::to_string(lf.grid.cols()) + " micro images");
     }
+    const lf::Implementation impl =
+        o->reference ? lf::Implementation::Reference : lf::Implementation::Fast;
+    clock.lap();
+    if (all_in_focus) s.disparity = lf::disparity_for(lf, s, impl);  // the map, timed on its own
+    const PhaseClock::Lap estimate = clock.lap();
     const int bits = o->bits ? o->bits : lf.image.bits();
-    const auto t0 = std::chrono::steady_clock::now();
     // The fast path renders straight into 8/16 bits (equal to quantising its floats).
-    const lf::Image out = o->reference
-                              ? lf::quantize(lf::render(lf, s, lf::Implementation::Reference), bits)
-                              : lf::render_image(lf, s, bits);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    lf::Image out;
+    PhaseClock::Lap render, quantise;
+    if (o->reference) {
+      const lf::ImageF f = lf::render(lf, s, impl);
+      render = clock.lap();
+      out = lf::quantize(f, bits);
+      quantise = clock.lap();
+    } else {
+      out = lf::render_image(lf, s, bits);
+      render = clock.lap();
+    }
     lf::save_image(o->output, out, lf::SaveOptions{o->png_level});
-    std::fprintf(lfapp::status_stream(o->output),
-                 "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(),
-                 o->algo.c_str(), out.width(), out.height(), out.channels(), bits, ms);
+    const PhaseClock::Lap encode = clock.lap();
+    FILE* status = lfapp::status_stream(o->output);
+    std::fprintf(status, "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n",
+                 o->output.c_str(), o->algo.c_str(), out.width(), out.height(), out.channels(),
+                 bits, estimate.wall_ms + render.wall_ms + quantise.wall_ms);
+    if (o->timings) {
+      std::fprintf(status, "timings (wall ms / CPU ms):");
+      const std::pair<const char*, PhaseClock::Lap> phases[] = {{"decode", decode},
+                                                                {"estimate", estimate},
+                                                                {"render", render},
+                                                                {"quantise", quantise},
+                                                                {"encode", encode}};
+      for (const auto& [name, l] : phases)
+        std::fprintf(status, " %s %.1f / %.1f%s", name, l.wall_ms, l.cpu_ms,
+                     name == std::string("encode") ? "\n" : ",");
+    }
   });
 }
 
