@@ -11,6 +11,7 @@
 #include "image/quantize_samples.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/util/simd.hpp"
+#include "render/sample_access.hpp"
 #include "support/light_fields.hpp"
 #include "support/simd.hpp"
 
@@ -61,6 +62,14 @@ TEST_CASE("quantize_scaled rounds like nearbyint of the clamped value; NaN and i
   for (float v : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
                   -std::numeric_limits<float>::infinity()})
     CHECK(lf::detail::quantize_scaled(v, 255.f) == 0.f);
+}
+
+TEST_CASE("every 8- and 16-bit sample rounds back to itself through its float value") {
+  // Why SSP may copy samples straight into a target of the input's depth.
+  for (int v = 0; v <= 255; ++v)
+    REQUIRE(lf::detail::quantize_scaled(float(v) * lf::detail::kUnit<uint8_t>, 255.f) == v);
+  for (int v = 0; v <= 65535; ++v)
+    REQUIRE(lf::detail::quantize_scaled(float(v) * lf::detail::kUnit<uint16_t>, 65535.f) == v);
 }
 
 TEST_CASE("direct 8-bit, 16-bit and RGBA8 outputs equal rounding the float rendering") {

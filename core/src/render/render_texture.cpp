@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -78,6 +79,9 @@ void SspKernel(const LightField& lf, const SspParams& p, const RenderTarget& tar
   const int P = p.patch, stride = lf.image.width() * lf.image.channels();
   const BlockOrigin o = block_origin(g, p.view, P);
   const RowStore store(target);
+  std::vector<size_t> col_offset(g.cols());
+  for (int j = 0; j < g.cols(); ++j)
+    col_offset[j] = size_t(g.mi_left(j) + o.col) * lf.image.channels();
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(lf.image.channels(), [&](auto channels) {
@@ -85,14 +89,37 @@ void SspKernel(const LightField& lf, const SspParams& p, const RenderTarget& tar
       // Iterate over source rows in ascending order (the flip mirrors the
       // destination row instead), which keeps the hardware prefetcher on track.
       parallel_rows(target.height, [&](int y_src) {
-        thread_local std::vector<float> scratch;
         const int i = y_src / P, u = y_src % P;
         const int y = p.view.flip ? i * P + P - 1 - u : y_src;
         const T* row = samples + size_t(g.mi_top(i) + o.row + u) * stride;
+        if (T* __restrict native = store.template native_row<T>(y)) {  // samples copied as they are
+          for (int j = 0; j < g.cols(); ++j, native += P * C) {
+            const T* __restrict src = row + col_offset[j];
+            if (!p.view.flip) {
+              std::memcpy(native, src, sizeof(T) * P * C);
+            } else {
+              for (int v = 0; v < P; ++v)
+                for (int ch = 0; ch < C; ++ch) native[v * C + ch] = src[(P - 1 - v) * C + ch];
+            }
+          }
+          return;
+        }
+        if (uint8_t* __restrict rgba = store.template rgba_row<T>(y)) {  // the viewer's texture
+          for (int j = 0; j < g.cols(); ++j, rgba += P * 4) {
+            const T* __restrict src = row + col_offset[j];
+            for (int v = 0; v < P; ++v) {
+              const T* px = src + (p.view.flip ? P - 1 - v : v) * C;
+              for (int c = 0; c < 3; ++c) rgba[v * 4 + c] = uint8_t(px[C >= 3 ? c : 0]);
+              rgba[v * 4 + 3] = 255;
+            }
+          }
+          return;
+        }
+        thread_local std::vector<float> scratch;
         float* const out_row = store.row(y, scratch);
         float* __restrict dst = out_row;  // 8-bit samples could alias floats otherwise
         for (int j = 0; j < g.cols(); ++j, dst += P * C) {
-          const T* __restrict src = row + size_t(g.mi_left(j) + o.col) * C;
+          const T* __restrict src = row + col_offset[j];
           if (!p.view.flip) {
             for (int k = 0; k < P * C; ++k) dst[k] = src[k] * kUnit<T>;  // vectorises
           } else {

@@ -27,11 +27,40 @@ class RowStore {
   explicit RowStore(const RenderTarget& t) : t_(t) {}
   const RenderTarget& target() const { return t_; }
 
+  // Row y of an integer target whose samples have type T (that of the light
+  // field), or null. A sample copied there unchanged equals quantising its
+  // float value (v * kUnit<T> rounds back to v for every v of T, tested), so
+  // kernels that only move samples (AV, SSP) copy them straight in.
+  template <class T>
+  T* native_row(int y) const {
+    const PixelFormat native = sizeof(T) == 2 ? PixelFormat::U16 : PixelFormat::U8;
+    if (t_.format != native) return nullptr;
+    return static_cast<T*>(t_.data) + size_t(y) * t_.row_stride;
+  }
+
+  // Row y of an RGBA8 target when the light field has 8-bit samples (which
+  // go there unchanged, as in native_row), or null.
+  template <class T>
+  uint8_t* rgba_row(int y) const {
+    if (t_.format != PixelFormat::Rgba8 || sizeof(T) != 1) return nullptr;
+    return static_cast<uint8_t*>(t_.data) + size_t(y) * t_.row_stride;
+  }
+
   // Where to compute row y: `scratch` is resized for integer targets.
   LF_ALWAYS_INLINE float* row(int y, std::vector<float>& scratch) const {
     if (t_.format == PixelFormat::Float)
       return static_cast<float*>(t_.data) + size_t(y) * t_.row_stride;
     scratch.resize(size_t(t_.width) * t_.channels);
+    return scratch.data();
+  }
+
+  // Where to compute rows [y, y + n) at once (a band, row after row): the
+  // float image's own rows, or `scratch`. store() each row afterwards.
+  LF_ALWAYS_INLINE float* rows(int y, int n, std::vector<float>& scratch) const {
+    const size_t row = size_t(t_.width) * t_.channels;
+    if (t_.format == PixelFormat::Float && t_.row_stride == row)
+      return static_cast<float*>(t_.data) + size_t(y) * row;
+    scratch.resize(size_t(n) * row);
     return scratch.data();
   }
 
