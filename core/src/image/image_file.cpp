@@ -65,7 +65,7 @@ ByteBuffer::ByteBuffer(size_t size)
     : data_(static_cast<uint8_t*>(huge_page_allocate(size ? size : 1))), size_(size) {}
 
 ByteBuffer::~ByteBuffer() {
-  huge_page_deallocate(data_, size_ ? size_ : 1);
+  huge_page_release(data_, size_ ? size_ : 1);  // file bytes: not kept for reuse
 }
 
 }  // namespace lf::detail

@@ -3,7 +3,9 @@
 // huge pages. On the virtual machines this project runs on, a first touch of
 // a 4 KiB page costs ~20 us, so zero-filling a 52 MB render target took 290 ms
 // with 4 KiB pages and 4 ms with 2 MiB pages (measured here). Buffers under
-// 256 KiB use the ordinary heap.
+// 256 KiB use the ordinary heap. A mapping freed is kept (up to 64 MiB each,
+// 128 MiB in all) for the next buffer of the same size, so a renderer's fresh
+// output of a size seen before costs no faults at all.
 #include <cstddef>
 #include <new>
 #include <utility>
@@ -14,6 +16,10 @@ namespace lf {
 namespace detail {
 void* huge_page_allocate(std::size_t bytes);
 void huge_page_deallocate(void* p, std::size_t bytes) noexcept;
+// The same, never kept for reuse: for one-off buffers (a file's bytes).
+void huge_page_release(void* p, std::size_t bytes) noexcept;
+// The bytes of freed mappings kept for reuse (for tests).
+std::size_t huge_page_recycled_bytes();
 constexpr std::size_t kHugePage = std::size_t(1) << 21;  // 2 MiB
 // Buffers from this size up get whole huge pages: one 2 MiB fault (~0.2 ms)
 // beats the ~500 faults of 4 KiB (~10 ms) that glibc's own mmap would take.
