@@ -1,7 +1,8 @@
 // Fast DM and DB: the functions of src/render/reference/all_in_focus_ref.cpp
-// without cutting out every patch. DM reads each output pixel's four bilinear
-// source samples straight from the lenslet image through per-size coordinate
-// tables. DB works one row of cells at a time: each window row that lands in
+// without cutting out every patch. DM works one row of cells at a time: each
+// patch row is resized along x once (through per-size index tables, a
+// gathering loop), then each output row blends two of them. DB works one row
+// of cells at a time: each window row that lands in
 // it is resized once into a small contiguous buffer (the two source rows
 // blended, then resampled) and added with its separable Gaussian weight in a
 // contiguous loop. A 180-degree flip before resizing equals resizing and then
@@ -64,6 +65,33 @@ std::vector<std::vector<Lerp>> lerp_tables(const std::vector<int>& sizes, int m)
     }
   }
   return tables;
+}
+
+// The same resize as sample indices into one interleaved row of C channels,
+// output sample s = x * C + c (x mirrored when `flip`): out[s] = row[lo[s]] +
+// t[s] * (row[hi[s]] - row[lo[s]]), a loop the compiler vectorises (gathers).
+struct LerpIndex {
+  std::vector<int> lo, hi;
+  std::vector<float> t;
+};
+
+std::vector<LerpIndex> lerp_indices(const std::vector<std::vector<Lerp>>& tables, int C,
+                                    bool flip) {
+  std::vector<LerpIndex> out(tables.size());
+  for (size_t n = 0; n < tables.size(); ++n) {
+    const std::vector<Lerp>& tab = tables[n];
+    const int m = int(tab.size());
+    LerpIndex& ix = out[n];
+    for (int x = 0; x < m; ++x) {
+      const Lerp& l = tab[flip ? m - 1 - x : x];
+      for (int c = 0; c < C; ++c) {
+        ix.lo.push_back(l.lo * C + c);
+        ix.hi.push_back(l.hi * C + c);
+        ix.t.push_back(l.t);
+      }
+    }
+  }
+  return out;
 }
 
 // SSPB's per-axis taps for cell size M and window S (spec section 4):
@@ -152,21 +180,63 @@ using detail::RowStore;
 using detail::with_channels;
 using detail::with_samples;
 
-template <class Body>
-void parallel_rows(int rows, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y != r.end(); ++y) body(y);
-  });
+namespace hn = hwy::HWY_NAMESPACE;
+
+// out[t] = b[lo[t]] + w[t] * (b[hi[t]] - b[lo[t]]) for t in [begin, end):
+// the resize along x, with the target's gathers (GCC does not vectorise the
+// plain loop). Multiply and add stay separate (no FMA), so a sample's value is
+// the same in the vector body and the scalar tail, on every target.
+inline void gather_lerp(const float* HWY_RESTRICT b, const int* HWY_RESTRICT lo,
+                        const int* HWY_RESTRICT hi, const float* HWY_RESTRICT w,
+                        float* HWY_RESTRICT out, size_t begin, size_t end) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const size_t N = hn::Lanes(df);
+  size_t t = begin;
+  for (; t + N <= end; t += N) {
+    const auto a = hn::GatherIndex(df, b, hn::LoadU(di, lo + t));
+    const auto c = hn::GatherIndex(df, b, hn::LoadU(di, hi + t));
+    hn::StoreU(hn::Add(a, hn::Mul(hn::LoadU(df, w + t), hn::Sub(c, a))), df, out + t);
+  }
+  for (; t < end; ++t) {
+    const float a = b[lo[t]];
+    out[t] = a + w[t] * (b[hi[t]] - a);
+  }
 }
 
-// Bilinear value of the block whose rows start at row0/row1 (samples of the
-// lo/hi source rows), channel ch, at columns cx.
+// The M output rows of cell row i: each cell's patch resized along x row by
+// row once (its samples as floats, then gathered through the lerp indices),
+// then every output row blends two of those rows (contiguous). The same
+// arithmetic, in the same order, as a bilinear sample per output pixel.
 template <class T, int C>
-inline float bilerp(const T* row0, const T* row1, const Lerp& cx, float ty, int ch) {
-  const float a = row0[cx.lo * C + ch], b = row0[cx.hi * C + ch];
-  const float c = row1[cx.lo * C + ch], d = row1[cx.hi * C + ch];
-  const float top = a + cx.t * (b - a), bottom = c + cx.t * (d - c);
-  return top + ty * (bottom - top);
+void dm_band(const T* samples, size_t stride, const LensletGrid& g, const DmLayout& L,
+             const std::vector<std::vector<Lerp>>& tables, const std::vector<LerpIndex>& index,
+             const std::vector<int>& top, const std::vector<int>& left, bool flip, int i,
+             float* __restrict band, std::vector<float>& row, std::vector<float>& resized) {
+  const int M = L.M, cols = g.cols();
+  const size_t cell = size_t(M) * C, width = size_t(cols) * cell;
+  for (int j = 0; j < cols; ++j) {
+    const size_t q = size_t(i) * cols + j;
+    const int n = L.patch[q];
+    const LerpIndex& ix = index[n];
+    const std::vector<Lerp>& tab = tables[n];
+    row.resize(size_t(n) * C);
+    resized.resize(size_t(n) * cell);
+    for (int r = 0; r < n; ++r) {
+      const T* __restrict src = samples + size_t(top[q] + r) * stride + size_t(left[q]) * C;
+      float* __restrict f = row.data();
+      for (int t = 0; t < n * C; ++t) f[t] = float(src[t]);
+      gather_lerp(f, ix.lo.data(), ix.hi.data(), ix.t.data(), resized.data() + size_t(r) * cell, 0,
+                  cell);
+    }
+    for (int u = 0; u < M; ++u) {
+      const Lerp& ry = tab[flip ? M - 1 - u : u];
+      const float* __restrict a = resized.data() + size_t(ry.lo) * cell;
+      const float* __restrict b = resized.data() + size_t(ry.hi) * cell;
+      float* __restrict d = band + size_t(u) * width + size_t(j) * cell;
+      for (size_t s = 0; s < cell; ++s) d[s] = (a[s] + ry.t * (b[s] - a[s])) * kUnit<T>;
+    }
+  }
 }
 
 void DmKernel(const LightField& lf, const DmLayout& L, const DmParams& p,
@@ -175,6 +245,7 @@ void DmKernel(const LightField& lf, const DmLayout& L, const DmParams& p,
   const int M = L.M, cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
   const auto tables = lerp_tables(L.patch, M);
+  const auto index = lerp_indices(tables, Cn, p.view.flip);
   std::vector<int> top, left;
   block_corners(g, p.view, L.patch, top, left);
   const RowStore store(target);
@@ -182,24 +253,12 @@ void DmKernel(const LightField& lf, const DmLayout& L, const DmParams& p,
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      parallel_rows(target.height, [&](int y) {
-        thread_local std::vector<float> scratch;
-        const int i = y / M, u = p.view.flip ? M - 1 - y % M : y % M;
-        float* const out_row = store.row(y, scratch);
-        float* dst = out_row;
-        for (int j = 0; j < cols; ++j) {
-          const size_t q = size_t(i) * cols + j;
-          const std::vector<Lerp>& tab = tables[L.patch[q]];
-          const Lerp ry = tab[u];
-          const T* row0 = samples + size_t(top[q] + ry.lo) * stride + size_t(left[q]) * C;
-          const T* row1 = samples + size_t(top[q] + ry.hi) * stride + size_t(left[q]) * C;
-          for (int v = 0; v < M; ++v, dst += C) {
-            const Lerp& cx = tab[p.view.flip ? M - 1 - v : v];
-            for (int ch = 0; ch < C; ++ch)
-              dst[ch] = bilerp<T, C>(row0, row1, cx, ry.t, ch) * kUnit<T>;
-          }
-        }
-        store.store(y, out_row);
+      tbb::parallel_for(0, g.rows(), [&](int i) {
+        thread_local std::vector<float> scratch, row, resized;
+        float* band = store.rows(i * M, M, scratch);
+        dm_band<T, C>(samples, stride, g, L, tables, index, top, left, p.view.flip, i, band, row,
+                      resized);
+        for (int r = 0; r < M; ++r) store.store(i * M + r, band + size_t(r) * cols * M * C);
       });
     });
   });
@@ -211,10 +270,11 @@ void DmKernel(const LightField& lf, const DmLayout& L, const DmParams& p,
 // added with its weights (contiguous).
 template <class T, int C>
 void db_band(const T* samples, size_t stride, const LensletGrid& g, const DbLayout& L,
-             const std::vector<std::vector<Lerp>>& tables, const std::vector<int>& top,
-             const std::vector<int>& left, const std::vector<float>& wy,
-             const std::vector<float>& wx, int reach, bool flip, int i, float* __restrict band,
-             std::vector<float>& blend, std::vector<float>& resized) {
+             const std::vector<std::vector<Lerp>>& tables, const std::vector<LerpIndex>& index,
+             const std::vector<int>& top, const std::vector<int>& left,
+             const std::vector<float>& wy, const std::vector<float>& wx, int reach, bool flip,
+             int i, float* __restrict band, std::vector<float>& blend,
+             std::vector<float>& resized) {
   const int M = L.M, S = L.S, m = (S - 1) / 2, cols = g.cols(), width = cols * M;
   const int shift = (M - 1) / 2 - m;  // output coordinate of window pixel 0, relative to its cell
   std::fill(band, band + size_t(M) * width * C, 0.f);
@@ -239,13 +299,8 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, const DbLayo
         for (int t = 0; t < n * C; ++t) b[t] = r0[t] + ry.t * (float(r1[t]) - float(r0[t]));
         const int v0 = std::max(0, -(j * M + shift)), v1 = std::min(S, width - (j * M + shift));
         float* __restrict rs = resized.data();
-        for (int v = v0; v < v1; ++v) {
-          const Lerp& cx = tab[flip ? S - 1 - v : v];
-          for (int ch = 0; ch < C; ++ch) {
-            const float lo = b[cx.lo * C + ch], hi = b[cx.hi * C + ch];
-            rs[v * C + ch] = lo + cx.t * (hi - lo);
-          }
-        }
+        const LerpIndex& ix = index[n];  // the mirrored window read through it when flipped
+        gather_lerp(b, ix.lo.data(), ix.hi.data(), ix.t.data(), rs, size_t(v0) * C, size_t(v1) * C);
         const float* __restrict w = wx.data() + size_t(j) * S * C;
         float* __restrict o = out + size_t(j * M + shift) * C;
         for (int t = v0 * C; t < v1 * C; ++t) o[t] += wyu * w[t] * rs[t];
@@ -259,6 +314,7 @@ void DbKernel(const LightField& lf, const DbLayout& L, const DbParams& p,
   const int M = L.M, S = L.S, cols = g.cols(), Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
   const auto tables = lerp_tables(L.window, S);
+  const auto index = lerp_indices(tables, Cn, p.view.flip);
   std::vector<int> top, left;
   block_corners(g, p.view, L.window, top, left);
   const WindowTaps ty = window_taps(g.rows(), M, S, p.sigma_y);
@@ -271,11 +327,11 @@ void DbKernel(const LightField& lf, const DbLayout& L, const DbParams& p,
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
       tbb::parallel_for(0, g.rows(), [&](int i) {
-        thread_local std::vector<float> band, blend, resized;
-        band.resize(size_t(M) * cols * M * C);
-        db_band<T, C>(samples, stride, g, L, tables, top, left, wy, wx, reach, p.view.flip, i,
-                      band.data(), blend, resized);
-        for (int r = 0; r < M; ++r) store.store(i * M + r, band.data() + size_t(r) * cols * M * C);
+        thread_local std::vector<float> scratch, blend, resized;
+        float* band = store.rows(i * M, M, scratch);
+        db_band<T, C>(samples, stride, g, L, tables, index, top, left, wy, wx, reach, p.view.flip,
+                      i, band, blend, resized);
+        for (int r = 0; r < M; ++r) store.store(i * M + r, band + size_t(r) * cols * M * C);
       });
     });
   });
