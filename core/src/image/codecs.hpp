@@ -4,6 +4,9 @@
 // decoder works on bytes in memory, checks the header against the byte count
 // and the pixel limit before it allocates, and throws lf::InputError naming
 // `name`. Internal: the tests include it to compare fast paths with libspng.
+// load_image decodes PNG from memory (its compressed bytes are small beside
+// its pixels, and the fast path gathers IDAT in place) and streams the
+// others from the file.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -52,15 +55,18 @@ ImageHeader probe_png(const ImageBytes& bytes);
 using ByteSink = std::function<void(const void* data, size_t size)>;
 void encode_png(const Image& image, int level, const ByteSink& sink);
 
-Image decode_jpeg(const ImageBytes& bytes, const LoadOptions& options);
+// The decoders below read from `bytes` or, given a file (fd >= 0), stream from
+// it (`bytes` then holds its first bytes): no copy of the file beside the image.
+Image decode_jpeg(const ImageBytes& bytes, const LoadOptions& options, int fd = -1);
 ImageHeader probe_jpeg(const ImageBytes& bytes);
 
-Image decode_bmp_or_tga(ImageFormat format, const ImageBytes& bytes, const LoadOptions& options);
+Image decode_bmp_or_tga(ImageFormat format, const ImageBytes& bytes, const LoadOptions& options,
+                        int fd = -1);
 ImageHeader probe_bmp_or_tga(ImageFormat format, const ImageBytes& bytes);
 
-// TIFF reads from memory or, for probing, from an open file (fd >= 0), where
-// libtiff reads only the directory it needs.
-Image decode_tiff(const ImageBytes& bytes, const LoadOptions& options);
+// TIFF reads from memory or from an open file (fd >= 0), where libtiff reads
+// only the directory it needs when probing.
+Image decode_tiff(const ImageBytes& bytes, const LoadOptions& options, int fd = -1);
 ImageHeader probe_tiff(const ImageBytes& bytes, int fd);
 void encode_tiff(const Image& image, int level, int fd, const std::string& name);
 

@@ -111,6 +111,22 @@ Image load_image(const std::string& path, const LoadOptions& options) {
     throw InputError("'" + path + "' has " + std::to_string(file.size()) +
                      " bytes, more than any image within the pixel limit of " +
                      std::to_string(options.max_pixels) + " (--max-pixels) can have");
+  // Only PNG is decoded from memory; the others stream from the file.
+  std::vector<uint8_t> head(size_t(std::min<uint64_t>(file.size(), 64 << 10)));
+  file.read_at(0, head.data(), head.size());
+  const ImageBytes prefix{head.data(), head.size(), file.size(), path};
+  switch (detail::detect_format(prefix)) {
+    case ImageFormat::png:
+      break;
+    case ImageFormat::jpeg:
+      return detail::decode_jpeg(prefix, options, file.fd());
+    case ImageFormat::tiff:
+      return detail::decode_tiff(prefix, options, file.fd());
+    case ImageFormat::bmp:
+      return detail::decode_bmp_or_tga(ImageFormat::bmp, prefix, options, file.fd());
+    case ImageFormat::tga:
+      return detail::decode_bmp_or_tga(ImageFormat::tga, prefix, options, file.fd());
+  }
   detail::ByteBuffer bytes(size_t(file.size()));
   file.read_at(0, bytes.data(), bytes.size());
   // The buffer is ours: the PNG decoder may gather its IDAT chunks in place.

@@ -7,6 +7,7 @@
 // jpeglib.h needs size_t and FILE declared first.
 #include <jerror.h>
 #include <jpeglib.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <string>
@@ -34,23 +35,30 @@ void on_message(j_common_ptr cinfo, int level) {
   if (level < 0) on_error(cinfo);  // a warning: corrupt or truncated data
 }
 
-// The decompressor, destroyed on every way out.
+// The decompressor, destroyed on every way out; `file`, when streaming.
 struct Decompressor {
   jpeg_decompress_struct cinfo{};
   ErrorManager err{};
+  FILE* file = nullptr;
   Decompressor() {
     cinfo.err = jpeg_std_error(&err.pub);
     err.pub.error_exit = on_error;
     err.pub.emit_message = on_message;
   }
-  ~Decompressor() { jpeg_destroy_decompress(&cinfo); }
+  ~Decompressor() {
+    jpeg_destroy_decompress(&cinfo);
+    if (file) std::fclose(file);
+  }
 };
 
 // Each step returns false after an error (the message is in d.err).
 bool read_header(Decompressor& d, const ImageBytes& b) {
   if (setjmp(d.err.jump)) return false;
   jpeg_create_decompress(&d.cinfo);
-  jpeg_mem_src(&d.cinfo, b.data, (unsigned long)b.size);
+  if (d.file)
+    jpeg_stdio_src(&d.cinfo, d.file);
+  else
+    jpeg_mem_src(&d.cinfo, b.data, (unsigned long)b.size);
   jpeg_read_header(&d.cinfo, TRUE);
   return true;
 }
@@ -107,8 +115,15 @@ void check_size(const ImageBytes& b, const jpeg_decompress_struct& c) {
 
 }  // namespace
 
-Image decode_jpeg(const ImageBytes& b, const LoadOptions& options) {
+Image decode_jpeg(const ImageBytes& b, const LoadOptions& options, int fd) {
   Decompressor d;
+  if (fd >= 0) {  // libjpeg's own stdio source, on a descriptor of our own from the start
+    const int own = dup(fd);
+    if (own < 0 || lseek(own, 0, SEEK_SET) != 0 || !(d.file = fdopen(own, "rb"))) {
+      if (own >= 0 && !d.file) close(own);
+      fail(b, "cannot be read");
+    }
+  }
   if (!read_header(d, b)) fail_jpeg(b, d);
   check_pixel_limit(b, d.cinfo.image_width, d.cinfo.image_height, options);
   check_size(b, d.cinfo);

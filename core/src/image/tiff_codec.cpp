@@ -18,7 +18,7 @@
 namespace lf::detail {
 namespace {
 
-// Where libtiff reads: bytes in memory, or an open file (for probing).
+// Where libtiff reads: bytes in memory, or an open file.
 struct Source {
   const uint8_t* data = nullptr;
   uint64_t size = 0;
@@ -231,8 +231,8 @@ void read_pixels(const ImageBytes& b, TIFF* tif, const Source& source, const Lay
 
 }  // namespace
 
-Image decode_tiff(const ImageBytes& b, const LoadOptions& options) {
-  Source source{b.data, b.size, -1, 0, {}};
+Image decode_tiff(const ImageBytes& b, const LoadOptions& options, int fd) {
+  Source source{b.data, fd >= 0 ? b.file_size : b.size, fd, 0, {}};
   Tiff tif = open_tiff(b, source);
   const Layout l = read_layout(b, tif.get());
   check_pixel_limit(b, l.width, l.height, options);
