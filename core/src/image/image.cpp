@@ -19,13 +19,13 @@ Image::Image(int width, int height, int channels, int bits, size_t spare_bytes)
     u8_.assign(sample_count() + spare_bytes, 0);
 }
 
-Image Image::uninitialized(int width, int height, int channels, int bits) {
+Image Image::uninitialized(int width, int height, int channels, int bits, size_t spare_bytes) {
   Image im;
   im.width_ = width, im.height_ = height, im.channels_ = channels, im.bits_ = bits;
   if (bits == 16)
-    im.u16_.resize(im.sample_count());  // default-initialised (HugePageAllocator)
+    im.u16_.resize(im.sample_count() + (spare_bytes + 1) / 2);  // default-initialised
   else
-    im.u8_.resize(im.sample_count());
+    im.u8_.resize(im.sample_count() + spare_bytes);
   return im;
 }
 

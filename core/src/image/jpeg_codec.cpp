@@ -128,7 +128,9 @@ Image decode_jpeg(const ImageBytes& b, const LoadOptions& options, int fd) {
   check_pixel_limit(b, d.cinfo.image_width, d.cinfo.image_height, options);
   check_size(b, d.cinfo);
   const int channels = output_channels(b, d);
-  Image image(int(d.cinfo.image_width), int(d.cinfo.image_height), channels, 8);
+  // Every row is decoded into it, or the decoding fails.
+  Image image =
+      Image::uninitialized(int(d.cinfo.image_width), int(d.cinfo.image_height), channels, 8);
   if (!decode_rows(d, image.data8(), size_t(image.width()) * channels)) fail_jpeg(b, d);
   return image;
 }

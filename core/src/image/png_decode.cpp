@@ -185,7 +185,7 @@ bool decode_fast(const ImageBytes& b, const PngLayout& l, const std::vector<Piec
   moved = idat.moved;
   const size_t w = l.ihdr.width, h = l.ihdr.height, bytes = size_t(l.bits / 8);
   const size_t bpp = size_t(l.channels) * bytes, row = w * bpp, filtered = h * (row + 1);
-  image = Image(int(w), int(h), l.channels, l.bits, h);
+  image = Image::uninitialized(int(w), int(h), l.channels, l.bits, h);  // inflate writes it all
   uint8_t* buf = l.bits == 16 ? reinterpret_cast<uint8_t*>(image.data16()) : image.data8();
   std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> d(
       libdeflate_alloc_decompressor(), libdeflate_free_decompressor);

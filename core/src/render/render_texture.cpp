@@ -133,6 +133,34 @@ void SspKernel(const LightField& lf, const SspParams& p, const RenderTarget& tar
   });
 }
 
+namespace hn = hwy::HWY_NAMESPACE;
+
+// d[t] += (wy * w[t]) * s[t] for t in [at, at + Lanes(df)), one vector.
+template <class D, class T>
+HWY_INLINE void madd_vector(D df, const T* HWY_RESTRICT s, const float* HWY_RESTRICT w, float wy,
+                            float* HWY_RESTRICT d, size_t at) {
+  const hn::Rebind<T, D> dt;
+  const hn::Rebind<int32_t, D> di;
+  const auto sv = hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(dt, s + at)));
+  const auto prod = hn::Mul(hn::Mul(hn::Set(df, wy), hn::LoadU(df, w + at)), sv);
+  hn::StoreU(hn::Add(hn::LoadU(df, d + at), prod), df, d + at);
+}
+
+// d[t] += (wy * w[t]) * s[t] for t in [0, n): full vectors, then vectors of
+// four, then single samples (SSPB's runs are short: most of a run would be
+// the scalar tail of the plain loop). The same operations in the same order
+// in every part, so a sample's value does not depend on where it falls.
+template <class T>
+inline void madd_run(const T* HWY_RESTRICT s, const float* HWY_RESTRICT w, float wy,
+                     float* HWY_RESTRICT d, size_t n) {
+  const hn::ScalableTag<float> df;
+  const hn::CappedTag<float, 4> d4;
+  size_t t = 0;
+  for (const size_t N = hn::Lanes(df); t + N <= n; t += N) madd_vector(df, s, w, wy, d, t);
+  for (const size_t N = hn::Lanes(d4); t + N <= n; t += N) madd_vector(d4, s, w, wy, d, t);
+  for (; t < n; ++t) d[t] += wy * w[t] * float(s[t]);
+}
+
 // One row of SSPB: for each window row reaching it (vertical taps) and each
 // window column reaching each cell (horizontal taps), a contiguous run of
 // source samples times a contiguous run of weights (sspb_taps.hpp).
@@ -141,6 +169,9 @@ void sspb_row(const T* samples, size_t stride, const detail::SspbAxis& ty,
               const detail::SspbAxis& tx, int y, bool flip, float* __restrict dst) {
   const int P = tx.P, n = tx.cells * P * C;
   std::fill(dst, dst + n, 0.f);
+  thread_local std::vector<T> mirror_buffer;
+  mirror_buffer.resize(size_t(P) * C);
+  T* __restrict mirrored = mirror_buffer.data();
   const int i = y / P, vy = y % P;
   const float* wys = ty.weights(i);
   for (int dy = 0; dy < ty.taps; ++dy) {
@@ -158,14 +189,14 @@ void sspb_row(const T* samples, size_t stride, const detail::SspbAxis& ty,
         const detail::SspbAxis::Span& sx = tx.span[dx];
         const int kx = j - tx.reach + dx, b = sx.v0 * C, len = (sx.v1 - sx.v0) * C;
         const float* __restrict w = wxs + size_t(dx) * P * C;
-        if (!flip) {  // contiguous: vectorises
+        if (!flip) {  // contiguous
           const T* __restrict s = row + size_t(tx.source(kx, sx.u0, false)) * C;
-          for (int t = 0; t < len; ++t) d[b + t] += wy * w[b + t] * s[t];
-        } else {  // the window mirrored: source pixels run backwards
+          madd_run(s, w + b, wy, d + b, size_t(len));
+        } else {  // the window mirrored: its pixels reversed into `mirrored` first
           const T* __restrict s = row + size_t(tx.source(kx, sx.u0, true)) * C;
           for (int v = 0; v < len / C; ++v)
-            for (int ch = 0; ch < C; ++ch)
-              d[b + v * C + ch] += wy * w[b + v * C + ch] * s[ch - ptrdiff_t(v) * C];
+            for (int ch = 0; ch < C; ++ch) mirrored[v * C + ch] = s[ch - ptrdiff_t(v) * C];
+          madd_run(mirrored, w + b, wy, d + b, size_t(len));
         }
       }
     }

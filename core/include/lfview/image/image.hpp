@@ -19,8 +19,9 @@ class Image {
   // With room for `spare_bytes` more bytes after the samples, for a decoder
   // that works in place (a PNG's filter bytes, one per row).
   Image(int width, int height, int channels, int bits, size_t spare_bytes);
-  // Samples left unset, for a writer that sets every one (a renderer).
-  static Image uninitialized(int width, int height, int channels, int bits);
+  // Samples left unset, for a writer that sets every one (a renderer, a
+  // decoder), with room for `spare_bytes` more as above.
+  static Image uninitialized(int width, int height, int channels, int bits, size_t spare_bytes = 0);
 
   int width() const { return width_; }
   int height() const { return height_; }
