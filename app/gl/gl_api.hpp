@@ -19,7 +19,6 @@ void load_gl(GetProcAddressFn get_proc);
 struct Extra {
   void (*TexSubImage2D)(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum,
                         const void*) = nullptr;
-  void (*GenerateMipmap)(GLenum) = nullptr;
   void (*Finish)() = nullptr;
 };
 extern Extra extra;

@@ -60,7 +60,6 @@ void load_gl(GetProcAddressFn get_proc) {
   imgl3wProcs.gl.GetIntegerv(GL_MAJOR_VERSION, &major);
   if (major < 3) throw PlatformError("OpenGL 3.3 is not available in this context");
   load_one(extra.TexSubImage2D, get_proc, "glTexSubImage2D");
-  load_one(extra.GenerateMipmap, get_proc, "glGenerateMipmap");
   load_one(extra.Finish, get_proc, "glFinish");
 }
 

@@ -29,9 +29,7 @@ GlTexture& GlTexture::operator=(GlTexture&& o) noexcept {
     width_ = o.width_;
     height_ = o.height_;
     reduction_ = o.reduction_;
-    gpu_mipmaps_ = o.gpu_mipmaps_;
-    level0_width_ = o.level0_width_;
-    level0_height_ = o.level0_height_;
+    level_sizes_ = std::move(o.level_sizes_);
   }
   return *this;
 }
@@ -41,41 +39,34 @@ void GlTexture::reset() {
   name_ = 0;
   width_ = height_ = 0;
   reduction_ = 1;
-  gpu_mipmaps_ = false;
-  level0_width_ = level0_height_ = 0;
+  level_sizes_.clear();
 }
 
 void GlTexture::upload(const TexturePixels& t) {
   if (t.empty()) throw std::runtime_error("cannot upload an empty texture");
   const int limit = max_texture_size();
   if (t.levels[0].width > limit || t.levels[0].height > limit) return upload_too_large(t, limit);
-  const bool same_size = name_ && t.gpu_mipmaps && gpu_mipmaps_ &&
-                         level0_width_ == t.levels[0].width && level0_height_ == t.levels[0].height;
+  // The texture kept from the last upload, when its levels have these sizes,
+  // is updated in place (glTexSubImage2D: no reallocation).
+  bool same = name_ && level_sizes_.size() == t.levels.size();
+  for (size_t i = 0; same && i < t.levels.size(); ++i)
+    same = level_sizes_[i] == std::pair(t.levels[i].width, t.levels[i].height);
   if (!name_) glGenTextures(1, &name_);
   glBindTexture(GL_TEXTURE_2D, name_);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  if (t.gpu_mipmaps) {
-    // One level sent (into the texture kept from the last change when it has
-    // the same size), the mipmaps built by the GPU.
-    const TextureLevel& l = t.levels[0];
-    if (same_size)
-      extra.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, l.width, l.height, GL_RGBA, GL_UNSIGNED_BYTE,
+  level_sizes_.clear();
+  for (size_t i = 0; i < t.levels.size(); ++i) {
+    const TextureLevel& l = t.levels[i];
+    if (same)
+      extra.TexSubImage2D(GL_TEXTURE_2D, int(i), 0, 0, l.width, l.height, GL_RGBA, GL_UNSIGNED_BYTE,
                           l.rgba.data());
     else
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, l.width, l.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+      glTexImage2D(GL_TEXTURE_2D, int(i), GL_RGBA8, l.width, l.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                    l.rgba.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1000);  // GL's default: every level
-    extra.GenerateMipmap(GL_TEXTURE_2D);
-  } else {
-    for (size_t i = 0; i < t.levels.size(); ++i)
-      glTexImage2D(GL_TEXTURE_2D, int(i), GL_RGBA8, t.levels[i].width, t.levels[i].height, 0,
-                   GL_RGBA, GL_UNSIGNED_BYTE, t.levels[i].rgba.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, int(t.levels.size()) - 1);
+    level_sizes_.push_back({l.width, l.height});
   }
-  gpu_mipmaps_ = t.gpu_mipmaps;
-  level0_width_ = t.levels[0].width;
-  level0_height_ = t.levels[0].height;
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, int(t.levels.size()) - 1);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

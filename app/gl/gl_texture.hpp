@@ -1,15 +1,17 @@
 #pragma once
 // An OpenGL texture holding an lf::Image or lf::ImageF for ImGui to draw
 // (ImGui::Image / ImDrawList::AddImage take id()). Uploads convert to RGBA8
-// (in parallel) and come with mipmaps built on the CPU, or (renderings made
-// straight into RGBA8) only level 0, updated in place with glTexSubImage2D
-// and mipmapped by glGenerateMipmap; so the GPU shows any size at screen
-// resolution: zoomed out it
+// (in parallel) and come with mipmaps built on the CPU (renderings straight
+// into RGBA8 on the worker, render_texture), the texture updated in place
+// with glTexSubImage2D when its levels keep their sizes; so the GPU shows any
+// size at screen resolution: zoomed out it
 // samples a smaller level, zoomed in it magnifies with nearest texels (sharp
 // pixels). An image larger than GL_MAX_TEXTURE_SIZE is box-filtered down by
 // powers of two first; uv coordinates stay 0..1 either way.
 // Needs a current context and load_gl(). Alpha is ignored: textures are opaque.
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "gl/texture_pixels.hpp"
 #include "lfview/image/image.hpp"
@@ -44,8 +46,7 @@ class GlTexture {
   void upload_too_large(const TexturePixels& pixels, int limit);
   unsigned name_ = 0;
   int width_ = 0, height_ = 0, reduction_ = 1;
-  bool gpu_mipmaps_ = false;                  // level 0 only, mipmaps by glGenerateMipmap
-  int level0_width_ = 0, level0_height_ = 0;  // kept for glTexSubImage2D
+  std::vector<std::pair<int, int>> level_sizes_;  // of the levels uploaded, for glTexSubImage2D
 };
 
 // GL_MAX_TEXTURE_SIZE of the current context.

@@ -50,24 +50,31 @@ void texture_row(const Sampler& s, int width, int height, int reduction, int ty,
 }
 
 // The next mipmap level: 2x2 box means (an odd last row/column repeats).
+// Level sizes halve rounding down, so texel x reads columns 2x and 2x + 1,
+// both inside the level above unless it is one texel wide (then repeated).
 TextureLevel half_level(const TextureLevel& l) {
   TextureLevel n{std::max(1, l.width / 2), std::max(1, l.height / 2), {}};
   n.rgba.resize(size_t(n.width) * n.height * 4);
-  auto at = [&](int x, int y, int c) {
-    return int(
-        l.rgba[(size_t(std::min(y, l.height - 1)) * l.width + std::min(x, l.width - 1)) * 4 + c]);
-  };
-  tbb::parallel_for(tbb::blocked_range<int>(0, n.height, 16),
-                    [&](const tbb::blocked_range<int>& r) {
-                      for (int y = r.begin(); y != r.end(); ++y)
-                        for (int x = 0; x < n.width; ++x)
-                          for (int c = 0; c < 4; ++c) {
-                            const int sum = at(2 * x, 2 * y, c) + at(2 * x + 1, 2 * y, c) +
-                                            at(2 * x, 2 * y + 1, c) + at(2 * x + 1, 2 * y + 1, c);
-                            n.rgba[(size_t(y) * n.width + x) * 4 + c] = uint8_t((sum + 2) / 4);
-                          }
-                    });
+  const size_t right = l.width > 1 ? 4 : 0, row = size_t(l.width) * 4;
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, n.height, 16), [&](const tbb::blocked_range<int>& r) {
+        for (int y = r.begin(); y != r.end(); ++y) {
+          const uint8_t* a = l.rgba.data() + size_t(2 * y) * row;
+          const uint8_t* b = a + (2 * y + 1 < l.height ? row : 0);
+          uint8_t* out = n.rgba.data() + size_t(y) * n.width * 4;
+          for (int x = 0; x < n.width; ++x)
+            for (int c = 0; c < 4; ++c) {
+              const size_t i = size_t(x) * 8 + c;
+              out[x * 4 + c] = uint8_t((a[i] + a[i + right] + b[i] + b[i + right] + 2) / 4);
+            }
+        }
+      });
   return n;
+}
+
+void add_mipmaps(TexturePixels& t) {
+  while (t.levels.back().width > 1 || t.levels.back().height > 1)
+    t.levels.push_back(half_level(t.levels.back()));
 }
 
 template <class Sampler>
@@ -88,8 +95,7 @@ TexturePixels prepare(const Sampler& s, int width, int height, int max_size) {
           texture_row(s, width, height, t.reduction, y, &l0.rgba[size_t(y) * l0.width * 4]);
       });
   t.levels.push_back(std::move(l0));
-  while (t.levels.back().width > 1 || t.levels.back().height > 1)
-    t.levels.push_back(half_level(t.levels.back()));
+  add_mipmaps(t);
   return t;
 }
 
@@ -111,13 +117,14 @@ TexturePixels render_texture(const lf::LightField& lf, const lf::RenderSettings&
   TexturePixels t;
   t.width = size.width;
   t.height = size.height;
-  t.gpu_mipmaps = true;
+  t.rendered = true;
   TextureLevel l0{size.width, size.height, {}};
   l0.rgba.resize(size_t(size.width) * size.height * 4);  // no zero-fill: the renderer writes all
   lf::render_into(lf, settings,
                   lf::rgba8_target(l0.rgba.data(), size.width, size.height, lf.image.channels(),
                                    size_t(size.width) * 4));
   t.levels.push_back(std::move(l0));
+  add_mipmaps(t);
   return t;
 }
 

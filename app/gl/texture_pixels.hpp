@@ -20,8 +20,9 @@ struct TexturePixels {
   int width = 0, height = 0;  // of the image given
   int reduction = 1;          // image pixels per texel of level 0
   std::vector<TextureLevel> levels;
-  // Only level 0 is given: GlTexture::upload builds the mipmaps on the GPU.
-  bool gpu_mipmaps = false;
+  // Level 0 is the rendering itself (render_texture): the viewer keeps it
+  // for the status bar's pixel values instead of a float image.
+  bool rendered = false;
   bool empty() const { return levels.empty(); }
 };
 
@@ -31,8 +32,11 @@ TexturePixels prepare_texture(const lf::Image& image, int max_size = 16384);
 TexturePixels prepare_texture(const lf::ImageF& image, int max_size = 16384);
 
 // The fast rendering straight into level 0 (RGBA8: exactly lf::quantize of
-// the float rendering, so 1:1 shows the rendering), mipmaps left to the GPU.
-// A rendering larger than max_size falls back to prepare_texture.
+// the float rendering, so 1:1 shows the rendering), then the mipmap levels
+// as prepare_texture's (on the worker, in parallel: glGenerateMipmap on the
+// UI thread took 6-50 ms of llvmpipe per change at thesis size, the whole
+// upload with these levels under 1 ms). A rendering larger than max_size
+// falls back to prepare_texture.
 TexturePixels render_texture(const lf::LightField& lf, const lf::RenderSettings& settings,
                              int max_size = 16384);
 

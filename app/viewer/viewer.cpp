@@ -297,7 +297,7 @@ void Viewer::collect_results() {
     if (f.error.empty()) {
       r.image = std::move(f.image);
       r.texture.upload(f.pixels);
-      r.pixels = f.pixels.gpu_mipmaps ? std::move(f.pixels.levels[0]) : lfgl::TextureLevel{};
+      r.pixels = f.pixels.rendered ? std::move(f.pixels.levels[0]) : lfgl::TextureLevel{};
     } else {
       r.image = {};
       r.pixels = {};
