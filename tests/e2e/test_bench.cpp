@@ -156,3 +156,45 @@ TEST_CASE("bench: the Pareto front, the memory floor and the traffic model") {
   CHECK(crop.grid.cols() == 2);
   CHECK(crop.image.get(16, 3, 1) == synth.lf.image.get(16, 3, 1));
 }
+
+TEST_CASE("bench: --speed on a tiny scene, beside a baseline binary, fills every row") {
+  const std::string dir = lftest::scratch_dir("bench-speed");
+  // The baseline is this binary too: the rows must then hold both columns.
+  auto r = lftest::run_lfview({"bench", "--speed", "--mi", "11", "--grid", "4x5", "--repeats", "1",
+                               "--baseline", LFVIEW_BINARY, "--quiet", "--out", dir});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = read_csv(dir + "/bench-speed.csv");
+  REQUIRE(rows.size() > 10);
+  REQUIRE(rows[0].size() == 9);
+  std::set<std::string> sections, self, base;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    CAPTURE(i);
+    REQUIRE(rows[i].size() == rows[0].size());
+    sections.insert(rows[i][0]);
+    (rows[i][3] == "self" ? self : base).insert(rows[i][0] + " " + rows[i][1] + " " + rows[i][2]);
+    CHECK(rows[i][4] != "nan");
+  }
+  CHECK(sections == std::set<std::string>{"kernel", "estimate", "process", "viewer", "memory"});
+  for (const char* q :
+       {"kernel ssp ps=3 render_ms", "estimate thesis defaults depth_ms",
+        "process render --algo db wall_ms", "process info --mi 11 peak_mb",
+        "viewer ssp ps 5 <-> 3 change_to_frame_ms", "memory png peak_mb", "memory bmp peak_mb"}) {
+    CHECK_MESSAGE(self.count(q), q);
+    CHECK_MESSAGE(base.count(q), q);
+  }
+  CHECK(self.count("process render --algo db decode_ms"));  // render --timings, this binary's
+  for (const char* text : {"## Speed: where the user waits", "| | baseline | this build | target |",
+                           "SSP (PS", "viewer sspb", "map identical", "peak memory beyond"})
+    CHECK_MESSAGE(r.out.find(text) != std::string::npos, text);
+}
+
+TEST_CASE("render --timings prints the phases, wall and CPU") {
+  const std::string dir = lftest::scratch_dir("render-timings");
+  auto r =
+      lftest::run_lfview({"render", "demo", "--algo", "dm", "--timings", "-o", dir + "/a.png"});
+  REQUIRE(r.exit_code == 0);
+  for (const char* phase : {"decode ", "estimate ", "render ", "quantise ", "encode "})
+    CHECK_MESSAGE(r.out.find(phase) != std::string::npos, phase);
+  CHECK(r.out.find("timings (wall ms / CPU ms):") != std::string::npos);
+}
