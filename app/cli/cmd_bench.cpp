@@ -135,11 +135,10 @@ void register_bench(CLI::App& app) {
                                      "Benchmark every algorithm: time, memory and error against "
                                      "synthetic ground truth, with yardsticks.");
   cmd->add_flag("--quick", c->quick,
-                "Quick run (under two minutes on 2 cores): the presets at 24x32 MIs of 74 px, a "
-                "smaller parameter grid, 3 "
-                "repeats. Default: the full run, which adds more parameters and the thesis-size "
-                "portrait (72x96 MIs "
-                "of 74 px).");
+                "Quick run: the presets at 24x32 MIs of 74 px, a smaller parameter grid, 3 "
+                "repeats, and the speed group at thesis size (see --speed) at 3 repetitions and "
+                "2 runs per process. Default: the full run, which adds more parameters and the "
+                "thesis-size portrait (72x96 MIs of 74 px).");
   cmd->add_flag(
       "--stress", c->stress,
       "Numerical stress run: sigma 1e-6..1e6, alpha 0..1e6, WSP 1..4, noise up to 20% of full "
