@@ -9,6 +9,7 @@
 #include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "cli/param_options.hpp"
+#include "cli/progress.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
@@ -49,7 +50,7 @@ struct RenderOptions {
   std::string algo = "sspb";
   ParamOptions params;
   int bits = 0;
-  bool reference = false, timings = false;
+  bool reference = false, quiet = false, timings = false;
   std::string kmap;
   std::string output;
   int png_level = lf::kDefaultPngLevel;
@@ -79,6 +80,7 @@ void register_render(CLI::App& app) {
       ->required()
       ->type_name("FILE");
   add_png_level_option(cmd, o->png_level);
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->add_flag("--timings", o->timings,
                 "Also print where the time went: decode, estimate, render, quantise, encode "
                 "(ms; `lfview bench` reads it).");
@@ -105,17 +107,28 @@ void register_render(CLI::App& app) {
                              " (rows x cols) but the grid has " + std::to_string(lf.grid.rows()) +
                              "x" + std::to_string(lf.grid.cols()) + " micro images");
     }
-    const lf::Implementation impl =
-        o->reference ? lf::Implementation::Reference : lf::Implementation::Fast;
-    clock.lap();
-    if (all_in_focus) s.disparity = lf::disparity_for(lf, s, impl);  // the map, timed on its own
-    const PhaseClock::Lap estimate = clock.lap();
+    lf::RenderSettings with_camera = s;  // as lf::render sees them: the camera's flip
+    with_camera.view.flip = lf.flip;
+    lf::validate_settings(lf.grid, with_camera);  // bad input: one line, before any progress line
+    const bool estimate = all_in_focus && !s.disparity;
+    Progress progress("render", o->quiet);
+    progress.stage("rendering " + o->algo + " from " + std::to_string(lf.grid.rows()) + "x" +
+                   std::to_string(lf.grid.cols()) + " micro images" +
+                   (estimate ? " (estimating the disparity first)" : ""));
     const int bits = o->bits ? o->bits : lf.image.bits();
+    clock.lap();
+    if (estimate && !o->reference) {
+      // Estimated here with progress; the rendering finds the map in the cache.
+      lf::EstimateHooks hooks;
+      hooks.progress = progress.share();
+      lf::disparity_for(lf, with_camera, lf::Implementation::Fast, hooks);
+    }
+    const PhaseClock::Lap estimating = clock.lap();  // the reference estimates inside render
     // The fast path renders straight into 8/16 bits (equal to quantising its floats).
     lf::Image out;
     PhaseClock::Lap render, quantise;
     if (o->reference) {
-      const lf::ImageF f = lf::render(lf, s, impl);
+      const lf::ImageF f = lf::render(lf, s, lf::Implementation::Reference);
       render = clock.lap();
       out = lf::quantize(f, bits);
       quantise = clock.lap();
@@ -123,16 +136,18 @@ void register_render(CLI::App& app) {
       out = lf::render_image(lf, s, bits);
       render = clock.lap();
     }
+    progress.stage("writing " + (o->output == "-" ? "the image to standard output" : o->output));
     lf::save_image(o->output, out, lf::SaveOptions{o->png_level});
+    progress.done();
     const PhaseClock::Lap encode = clock.lap();
     FILE* status = lfapp::status_stream(o->output);
     std::fprintf(status, "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n",
                  o->output.c_str(), o->algo.c_str(), out.width(), out.height(), out.channels(),
-                 bits, estimate.wall_ms + render.wall_ms + quantise.wall_ms);
+                 bits, estimating.wall_ms + render.wall_ms + quantise.wall_ms);
     if (o->timings) {
       std::fprintf(status, "timings (wall ms / CPU ms):");
       const std::pair<const char*, PhaseClock::Lap> phases[] = {{"decode", decode},
-                                                                {"estimate", estimate},
+                                                                {"estimate", estimating},
                                                                 {"render", render},
                                                                 {"quantise", quantise},
                                                                 {"encode", encode}};

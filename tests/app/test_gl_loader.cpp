@@ -34,13 +34,14 @@ TEST_CASE("GL loader: fills every function the ImGui backend calls, by name, and
   missing_name = nullptr;
   reported_major = 3;
   lfgl::load_gl(&fake_get_proc);
-  CHECK(asked.size() == 54 + 3);  // the header's 54 and glTexSubImage2D, glGenerateMipmap, glFinish
+  CHECK(asked.size() == 54 + 2);  // the header's 54 and glTexSubImage2D, glFinish
   CHECK(asked.count("glViewport") == 1);
   CHECK(asked.count("glDrawElementsBaseVertex") == 1);
   CHECK(bool(imgl3wProcs.gl.Viewport));
   CHECK(reinterpret_cast<void*>(imgl3wProcs.gl.GetIntegerv) ==
         reinterpret_cast<void*>(&get_integerv));
   CHECK(bool(lfgl::extra.Finish));
+  CHECK(bool(lfgl::extra.TexSubImage2D));
 }
 
 TEST_CASE("GL loader: a missing function or an OpenGL below 3 is an error that names it") {

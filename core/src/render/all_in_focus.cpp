@@ -299,11 +299,14 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, const DbLayo
         for (int t = 0; t < n * C; ++t) b[t] = r0[t] + ry.t * (float(r1[t]) - float(r0[t]));
         const int v0 = std::max(0, -(j * M + shift)), v1 = std::min(S, width - (j * M + shift));
         float* __restrict rs = resized.data();
+        if (v1 <= v0) continue;
         const LerpIndex& ix = index[n];  // the mirrored window read through it when flipped
         gather_lerp(b, ix.lo.data(), ix.hi.data(), ix.t.data(), rs, size_t(v0) * C, size_t(v1) * C);
-        const float* __restrict w = wx.data() + size_t(j) * S * C;
-        float* __restrict o = out + size_t(j * M + shift) * C;
-        for (int t = v0 * C; t < v1 * C; ++t) o[t] += wyu * w[t] * rs[t];
+        // From the first visible column v0: j * M + shift may be negative at the left edge.
+        const float* __restrict w = wx.data() + (size_t(j) * S + v0) * C;
+        const float* __restrict r = rs + size_t(v0) * C;
+        float* __restrict o = out + size_t(j * M + shift + v0) * C;
+        for (int t = 0; t < (v1 - v0) * C; ++t) o[t] += wyu * w[t] * r[t];
       }
     }
 }
