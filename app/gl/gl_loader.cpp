@@ -44,7 +44,7 @@ void load_one(Fn& fn, GetProcAddressFn get_proc, const char* name) {
   X(VertexAttribPointer) X(Viewport)
 // Every member of lfgl::Extra (gl_api.hpp), in its order.
 #define LFGL_EXTRA_FUNCTIONS(X) \
-  X(TexSubImage2D) X(GenerateMipmap) X(Finish) X(GenFramebuffers) X(DeleteFramebuffers) \
+  X(TexSubImage2D) X(Finish) X(GenFramebuffers) X(DeleteFramebuffers) \
   X(BindFramebuffer) X(GenRenderbuffers) X(DeleteRenderbuffers) X(BindRenderbuffer) \
   X(RenderbufferStorage) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)
 // clang-format on

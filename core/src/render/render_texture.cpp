@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -65,6 +66,9 @@ void SspKernel(const LightField& lf, const SspParams& p, const RenderTarget& tar
   const int P = p.patch, stride = lf.image.width() * lf.image.channels();
   const BlockOrigin o = block_origin(g, p.view, P);
   const RowStore store(target);
+  std::vector<size_t> col_offset(g.cols());
+  for (int j = 0; j < g.cols(); ++j)
+    col_offset[j] = size_t(g.mi_left(j) + o.col) * lf.image.channels();
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(lf.image.channels(), [&](auto channels) {
@@ -72,14 +76,37 @@ void SspKernel(const LightField& lf, const SspParams& p, const RenderTarget& tar
       // Iterate over source rows in ascending order (the flip mirrors the
       // destination row instead), which keeps the hardware prefetcher on track.
       parallel_rows(target.height, [&](int y_src) {
-        thread_local std::vector<float> scratch;
         const int i = y_src / P, u = y_src % P;
         const int y = p.view.flip ? i * P + P - 1 - u : y_src;
         const T* row = samples + size_t(g.mi_top(i) + o.row + u) * stride;
+        if (T* __restrict native = store.template native_row<T>(y)) {  // samples copied as they are
+          for (int j = 0; j < g.cols(); ++j, native += P * C) {
+            const T* __restrict src = row + col_offset[j];
+            if (!p.view.flip) {
+              std::memcpy(native, src, sizeof(T) * P * C);
+            } else {
+              for (int v = 0; v < P; ++v)
+                for (int ch = 0; ch < C; ++ch) native[v * C + ch] = src[(P - 1 - v) * C + ch];
+            }
+          }
+          return;
+        }
+        if (uint8_t* __restrict rgba = store.template rgba_row<T>(y)) {  // the viewer's texture
+          for (int j = 0; j < g.cols(); ++j, rgba += P * 4) {
+            const T* __restrict src = row + col_offset[j];
+            for (int v = 0; v < P; ++v) {
+              const T* px = src + (p.view.flip ? P - 1 - v : v) * C;
+              for (int c = 0; c < 3; ++c) rgba[v * 4 + c] = uint8_t(px[C >= 3 ? c : 0]);
+              rgba[v * 4 + 3] = 255;
+            }
+          }
+          return;
+        }
+        thread_local std::vector<float> scratch;
         float* const out_row = store.row(y, scratch);
         float* __restrict dst = out_row;  // 8-bit samples could alias floats otherwise
         for (int j = 0; j < g.cols(); ++j, dst += P * C) {
-          const T* __restrict src = row + size_t(g.mi_left(j) + o.col) * C;
+          const T* __restrict src = row + col_offset[j];
           if (!p.view.flip) {
             for (int k = 0; k < P * C; ++k) dst[k] = src[k] * kUnit<T>;  // vectorises
           } else {
@@ -93,6 +120,34 @@ void SspKernel(const LightField& lf, const SspParams& p, const RenderTarget& tar
   });
 }
 
+namespace hn = hwy::HWY_NAMESPACE;
+
+// d[t] += (wy * w[t]) * s[t] for t in [at, at + Lanes(df)), one vector.
+template <class D, class T>
+HWY_INLINE void madd_vector(D df, const T* HWY_RESTRICT s, const float* HWY_RESTRICT w, float wy,
+                            float* HWY_RESTRICT d, size_t at) {
+  const hn::Rebind<T, D> dt;
+  const hn::Rebind<int32_t, D> di;
+  const auto sv = hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(dt, s + at)));
+  const auto prod = hn::Mul(hn::Mul(hn::Set(df, wy), hn::LoadU(df, w + at)), sv);
+  hn::StoreU(hn::Add(hn::LoadU(df, d + at), prod), df, d + at);
+}
+
+// d[t] += (wy * w[t]) * s[t] for t in [0, n): full vectors, then vectors of
+// four, then single samples (SSPB's runs are short: most of a run would be
+// the scalar tail of the plain loop). The same operations in the same order
+// in every part, so a sample's value does not depend on where it falls.
+template <class T>
+inline void madd_run(const T* HWY_RESTRICT s, const float* HWY_RESTRICT w, float wy,
+                     float* HWY_RESTRICT d, size_t n) {
+  const hn::ScalableTag<float> df;
+  const hn::CappedTag<float, 4> d4;
+  size_t t = 0;
+  for (const size_t N = hn::Lanes(df); t + N <= n; t += N) madd_vector(df, s, w, wy, d, t);
+  for (const size_t N = hn::Lanes(d4); t + N <= n; t += N) madd_vector(d4, s, w, wy, d, t);
+  for (; t < n; ++t) d[t] += wy * w[t] * float(s[t]);
+}
+
 // One row of SSPB: for each window row reaching it (vertical taps) and each
 // window column reaching each cell (horizontal taps), a contiguous run of
 // source samples times a contiguous run of weights (sspb_taps.hpp).
@@ -101,6 +156,9 @@ void sspb_row(const T* samples, size_t stride, const detail::SspbAxis& ty,
               const detail::SspbAxis& tx, int y, bool flip, float* __restrict dst) {
   const int P = tx.P, n = tx.cells * P * C;
   std::fill(dst, dst + n, 0.f);
+  thread_local std::vector<T> mirror_buffer;
+  mirror_buffer.resize(size_t(P) * C);
+  T* __restrict mirrored = mirror_buffer.data();
   const int i = y / P, vy = y % P;
   const float* wys = ty.weights(i);
   for (int dy = 0; dy < ty.taps; ++dy) {
@@ -118,14 +176,14 @@ void sspb_row(const T* samples, size_t stride, const detail::SspbAxis& ty,
         const detail::SspbAxis::Span& sx = tx.span[dx];
         const int kx = j - tx.reach + dx, b = sx.v0 * C, len = (sx.v1 - sx.v0) * C;
         const float* __restrict w = wxs + size_t(dx) * P * C;
-        if (!flip) {  // contiguous: vectorises
+        if (!flip) {  // contiguous
           const T* __restrict s = row + size_t(tx.source(kx, sx.u0, false)) * C;
-          for (int t = 0; t < len; ++t) d[b + t] += wy * w[b + t] * s[t];
-        } else {  // the window mirrored: source pixels run backwards
+          madd_run(s, w + b, wy, d + b, size_t(len));
+        } else {  // the window mirrored: its pixels reversed into `mirrored` first
           const T* __restrict s = row + size_t(tx.source(kx, sx.u0, true)) * C;
           for (int v = 0; v < len / C; ++v)
-            for (int ch = 0; ch < C; ++ch)
-              d[b + v * C + ch] += wy * w[b + v * C + ch] * s[ch - ptrdiff_t(v) * C];
+            for (int ch = 0; ch < C; ++ch) mirrored[v * C + ch] = s[ch - ptrdiff_t(v) * C];
+          madd_run(mirrored, w + b, wy, d + b, size_t(len));
         }
       }
     }
