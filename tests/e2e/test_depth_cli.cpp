@@ -177,7 +177,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "lfview render --subpixel and --region: a region's picture is that part of the whole one; "
+    "lfview render --subpixel and --region: a region's picture is that part of the whole one, "
     "bad use is one line with exit 2") {
   const std::string dir = lftest::scratch_dir("render_subpixel_region");
   const std::string file = small_light_field(dir);

@@ -62,6 +62,9 @@ CellRegion resolve(const LensletGrid& grid, const CellRegion& region);
 // that leaves its MI (naming the MI, its Ks and the PoV).
 std::vector<double> subpixel_patches(const LensletGrid& grid, const DisparityMap& k,
                                      const ViewParams& view);
+// The InputError of subpixel_patches for a map without Ks, when the map that
+// the rendering will read cannot have them: checked before any work starts.
+void require_subpixel_map(bool map_has_subpixel);
 
 // Source coordinate of output pixel x when an n-pixel line is resized to m
 // pixels with pixel-centre alignment: (x + 0.5) * n / m - 0.5, clamped to
