@@ -105,7 +105,7 @@ TEST_CASE("shot --backend egl: libEGL without Mesa's vendor library names what t
         "(EGL_MESA_platform_surfaceless; install libegl-mesa0) (valid: auto, egl or osmesa)\n");
 }
 
-TEST_CASE("vote --script --backend: runs on each back end; a missing one is exit 3, no votes") {
+TEST_CASE("vote --script --backend: runs on each back end, a missing one is exit 3, no votes") {
   const auto f = lftest::make_vote_fixture("backend_vote");
   const std::string script = f.dir + "/s.txt";
   std::ofstream(script) << "key Enter\nwait 700\nvote 1\nwait 500\n";

@@ -56,7 +56,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "param table: a viewer script with the old spellings still runs; the old per-tab flip names "
+    "param table: a viewer script with the old spellings still runs, the old per-tab flip names "
     "the camera") {
   const std::string dir = lftest::scratch_dir("param_old");
   auto r =

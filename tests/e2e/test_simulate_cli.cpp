@@ -27,7 +27,7 @@ TEST_CASE(
   CHECK(review <= 3);  // the two careless voters and at most one careful one
 }
 
-TEST_CASE("cli simulate: designs prints the RMSE table; bad input exits 2") {
+TEST_CASE("cli simulate: designs prints the RMSE table, bad input exits 2") {
   const auto r = lftest::run_lfview({"simulate", "designs", "--trials", "28,56", "--seeds", "2"});
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);

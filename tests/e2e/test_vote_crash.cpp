@@ -47,7 +47,7 @@ size_t resume_point(const lftest::VoteFixture& f) {
 
 }  // namespace
 
-TEST_CASE("crash safety: SIGKILL after k votes leaves exactly k rows; resuming asks for vote k+1") {
+TEST_CASE("crash safety: SIGKILL after k votes leaves exactly k rows, resuming asks for vote k+1") {
   const auto f =
       lftest::make_vote_fixture("crash-k", [](nlohmann::json& j) { j.erase("training"); });
   const std::string script = lftest::write_script(
@@ -183,7 +183,7 @@ TEST_CASE("failing writes: leaving with a vote unsaved prints it and exits 1") {
 }
 
 TEST_CASE(
-    "failing writes: a row cut short by a full disk is cut back; quit and kill leave whole rows") {
+    "failing writes: a row cut short by a full disk is cut back, quit and kill leave whole rows") {
   const auto f =
       lftest::make_vote_fixture("fsize-quit", [](nlohmann::json& j) { j.erase("training"); });
   const std::string header = std::string(lf::kVotesHeader) + "\n";
@@ -193,7 +193,7 @@ TEST_CASE(
       lftest::write_script(f, "quit.txt",
                            "key Enter\nvote 1\nwait 500\nfsize-limit " + limit +
                                "\nvote -2\nwait 2000\nkey Ctrl+Shift+Q\n");
-  const auto r = lftest::run_lfview(vote_args(f, quit));
+  const auto r = lftest::run_lfview_stderr_piped(vote_args(f, quit));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 1);
   CHECK(r.err.find(f.votes_path + " ends with the last saved vote") != std::string::npos);

@@ -26,7 +26,7 @@ std::string error_of(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST_CASE("camera: pitch and origin texts, and JSON, round-trip; bad values name what is valid") {
+TEST_CASE("camera: pitch and origin texts, and JSON, round-trip, bad values name what is valid") {
   double px = 0, py = 0;
   lf::parse_pitch("74.56x74.47", px, py);
   CHECK(px == 74.56);
@@ -66,7 +66,7 @@ TEST_CASE("camera: pitch and origin texts, and JSON, round-trip; bad values name
 }
 
 TEST_CASE(
-    "camera: NAME.camera.json beside the image is picked up; --camera and options override it") {
+    "camera: NAME.camera.json beside the image is picked up, --camera and options override it") {
   const std::string dir = lftest::scratch_dir("camera_file");
   const std::string png = dir + "/lf.png";
   lf::save_png(png, lf::make_demo_light_field({10, 3, 4}).image);  // 40x30

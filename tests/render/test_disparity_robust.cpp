@@ -170,7 +170,7 @@ TEST_CASE("robust disparity: a flat image has K = 0 and no confidence anywhere")
   for (double c : k.confidence) CHECK(c == 0);
 }
 
-TEST_CASE("robust disparity: default block is the largest odd <= MI/6; the thesis default stays") {
+TEST_CASE("robust disparity: default block is the largest odd <= MI/6, the thesis default stays") {
   const lf::LightField lf = lftest::flat_scene(2, 2, 74);
   CHECK(lf::resolve(lf.grid, robust()).block == 11);
   CHECK(lf::resolve(lf.grid, lf::DisparityParams{}).block == 27);

@@ -44,7 +44,7 @@ TEST_CASE("IntRange::clamp snaps into the range and to odd values") {
 }
 
 TEST_CASE(
-    "every value inside the texture renderers' ranges renders; the ones outside are rejected") {
+    "every value inside the texture renderers' ranges renders, the ones outside are rejected") {
   const lf::LightField& lf = small_lf();
   for (lf::Algorithm a : {lf::Algorithm::AV, lf::Algorithm::SSP, lf::Algorithm::SSPB}) {
     for (int window : {0, 9}) {

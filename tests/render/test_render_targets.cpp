@@ -42,7 +42,7 @@ bool same_samples(const lf::Image& a, const lf::Image& b) {
 
 }  // namespace
 
-TEST_CASE("quantize_scaled rounds like nearbyint of the clamped value; NaN and infinities give 0") {
+TEST_CASE("quantize_scaled rounds like nearbyint of the clamped value, NaN and infinities give 0") {
   const float tie8 = 0.5f / 255.f, tie16 = 2.5f / 65535.f;
   for (float v : {0.f, 1.f, -0.f, -1e-9f, 1.0000001f, 0.5f, tie8, 3 * tie8, tie16, 0.123456f,
                   0.999999f, std::nextafter(tie8, 1.f), std::nextafter(tie8, 0.f)})

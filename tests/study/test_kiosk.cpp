@@ -100,7 +100,7 @@ TEST_CASE("kiosk: start, training, training done, test trials, end") {
   CHECK(r.sink.rows[1].left == r.schedule[1].left->path);
 }
 
-TEST_CASE("kiosk: nothing is selected when a pair appears; Vote records nothing before a choice") {
+TEST_CASE("kiosk: nothing is selected when a pair appears, Vote records nothing before a choice") {
   Rig r;
   auto& k = r.kiosk;
   k.start();
@@ -228,7 +228,7 @@ TEST_CASE("kiosk: a failed save holds the session until the vote is saved") {
 }
 
 TEST_CASE(
-    "kiosk: resuming starts at the given trial; the upcoming trial is known for decoding ahead") {
+    "kiosk: resuming starts at the given trial, the upcoming trial is known for decoding ahead") {
   Rig r(3);
   auto& k = r.kiosk;
   std::vector<std::string> log;

@@ -40,7 +40,7 @@ TEST_CASE("prefetch: a requested pair is decoded in the background before it is 
   CHECK(decodes == 2);
 }
 
-TEST_CASE("prefetch: decode errors reach take(); decode_pair sizes both images for the screen") {
+TEST_CASE("prefetch: decode errors reach take(), decode_pair sizes both images for the screen") {
   lf::PairPrefetcher p([](size_t) -> lf::DecodedPair { throw lf::InputError("gone"); });
   p.request(0);
   CHECK_THROWS_WITH_AS(p.take(0), "gone", lf::InputError);

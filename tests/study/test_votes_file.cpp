@@ -111,7 +111,7 @@ TEST_CASE("votes file: a new file gets the header, rows are appended and read ba
 }
 
 TEST_CASE(
-    "votes file: an empty existing file gets the header; a foreign or damaged file is refused") {
+    "votes file: an empty existing file gets the header, a foreign or damaged file is refused") {
   const std::string dir = lftest::scratch_dir("votes-check");
   std::ofstream(dir + "/empty.csv").close();
   lf::VotesFile{dir + "/empty.csv"};
@@ -184,7 +184,7 @@ TEST_CASE("votes file: lenient reading collects bad rows with their lines") {
   CHECK(problems[0] == "v.csv:3: score '9' is not an integer in -3..3");
 }
 
-TEST_CASE("votes file: a failed write keeps the vote; retrying saves it exactly once") {
+TEST_CASE("votes file: a failed write keeps the vote, retrying saves it exactly once") {
   const std::string path = lftest::scratch_dir("votes-fail") + "/v.csv";
   auto calls = std::make_shared<FaultyCalls>();
   lf::VotesFile f(path, calls);

@@ -1,9 +1,12 @@
 #include "support/run_command.hpp"
 
 #include <doctest/doctest.h>
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,6 +54,34 @@ std::vector<std::string> names_in(const std::string& dir) {
 
 std::string shared_path(const std::string& relative) {
   return std::string(LFVIEW_SHARED_DIR) + "/" + relative;
+}
+
+CommandResult run_lfview_stderr_piped(const std::vector<std::string>& args) {
+  int fds[2];
+  REQUIRE(pipe2(fds, O_CLOEXEC) == 0);  // the child gets fds[1] as its stderr only
+  static int counter = 0;
+  const std::string out_path = std::string(LFVIEW_SCRATCH_DIR) + "/piped-" +
+                               std::to_string(getpid()) + "-" + std::to_string(counter++) + ".out";
+  std::vector<std::string> argv = {LFVIEW_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const pid_t pid = spawn_process(std::move(argv), out_path, "", {}, "", fds[1]);
+  close(fds[1]);
+  CommandResult r;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) != 0;)
+    if (n > 0)
+      r.err.append(buf, size_t(n));
+    else if (errno != EINTR)
+      break;
+  close(fds[0]);
+  if (pid > 0) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  r.out = read_text(out_path);
+  std::filesystem::remove(out_path);
+  return r;
 }
 
 CommandResult run_lfview(const std::vector<std::string>& args) {

@@ -14,6 +14,11 @@ struct CommandResult {
 // Runs `lfview ARGS...` (no shell: arguments are passed as they are).
 CommandResult run_lfview(const std::vector<std::string>& args);
 
+// The same with stderr read through a pipe: for runs that limit the size of
+// the files they write (a vote script's fsize-limit), which a stderr file
+// would be cut at too.
+CommandResult run_lfview_stderr_piped(const std::vector<std::string>& args);
+
 // Runs `lfview ARGS...` expecting bad input: checks (doctest CHECKs, with the
 // command line and stderr as context) exit status 2 and exactly one line on
 // stderr, and returns the result for the message's own checks.

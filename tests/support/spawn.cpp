@@ -20,7 +20,7 @@ Spawned spawn_lfview(const std::vector<std::string>& args) {
 
 pid_t spawn_process(std::vector<std::string> argv_s, const std::string& out_path,
                     const std::string& err_path, const std::vector<std::string>& env_extra,
-                    const std::string& fd3_path) {
+                    const std::string& fd3_path, int err_fd) {
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -31,7 +31,10 @@ pid_t spawn_process(std::vector<std::string> argv_s, const std::string& out_path
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 1, or_null(out_path), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, or_null(err_path), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (err_fd >= 0)
+    posix_spawn_file_actions_adddup2(&fa, err_fd, 2);
+  else
+    posix_spawn_file_actions_addopen(&fa, 2, or_null(err_path), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (!fd3_path.empty())
     posix_spawn_file_actions_addopen(&fa, 3, fd3_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<std::string> env_s;

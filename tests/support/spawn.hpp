@@ -19,9 +19,10 @@ struct Spawned {
 // Starts ARGV (argv[0] a path, no shell) with stdin from /dev/null, stdout and
 // stderr into the files ("" for /dev/null), fd 3 into `fd3_path` when given,
 // and the environment plus `env_extra`. The pid, or -1 when it did not start.
+// With `err_fd` >= 0, stderr is that descriptor (a pipe) instead of err_path.
 pid_t spawn_process(std::vector<std::string> argv, const std::string& out_path,
                     const std::string& err_path, const std::vector<std::string>& env_extra = {},
-                    const std::string& fd3_path = "");
+                    const std::string& fd3_path = "", int err_fd = -1);
 // Starts `lfview ARGS...` with stdout and stderr in files under the scratch dir.
 Spawned spawn_lfview(const std::vector<std::string>& args);
 // Waits until the process's stdout contains `text` (true) or it exits or

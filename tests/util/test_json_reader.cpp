@@ -111,7 +111,7 @@ TEST_CASE("json reader: unsigned integers (seeds) take the whole 64-bit range an
                        lf::InputError);
 }
 
-TEST_CASE("json reader: every wrong type is one placed problem; collected ones come together") {
+TEST_CASE("json reader: every wrong type is one placed problem, collected ones come together") {
   const json doc = lf::parse_json(
       R"({"name": 5, "flip": null, "list": {"a": 1}, "n": "x", "obj": [1], "extra": 1})", "p.json");
   lf::JsonProblems problems("p.json", lf::JsonProblems::Mode::Collect);
