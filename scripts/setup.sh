@@ -9,7 +9,7 @@ packages=(
   libdeflate-dev libjpeg62-turbo-dev libtiff-dev
   xvfb xauth gnuplot-nox fonts-dejavu-core
   clang-format-14
-  libboost-math-dev
+  libboost-math-dev libnlopt-dev
   clang-14 libclang-rt-14-dev llvm-14  # fuzz targets (libFuzzer), scripts/sanitize.sh fuzz
 )
 missing=()

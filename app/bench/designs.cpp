@@ -49,10 +49,13 @@ std::string percent_below(double ratio) {
 }  // namespace
 
 DesignRows run_designs(const std::vector<double>& truth, const std::vector<int>& trials, int seeds,
-                       std::uint64_t first_seed) {
+                       std::uint64_t first_seed, const std::function<void(double)>& progress) {
   DesignRows rows;
   rows.seeds = seeds;
-  for (int t : trials) rows.comparisons.push_back(la::compare_designs(truth, t, seeds, first_seed));
+  for (size_t i = 0; i < trials.size(); ++i) {
+    if (progress) progress(double(i) / double(trials.size()));
+    rows.comparisons.push_back(la::compare_designs(truth, trials[i], seeds, first_seed));
+  }
   if (!trials.empty()) {
     rows.choice_trials = *std::max_element(trials.begin(), trials.end());
     rows.choice_ms = adaptive_choice_ms(static_cast<int>(truth.size()), rows.choice_trials);

@@ -8,6 +8,7 @@
 #include "cli/image_output.hpp"
 #include "cli/light_field_options.hpp"
 #include "cli/param_options.hpp"
+#include "cli/progress.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/algorithms.hpp"
 #include "lfview/render/disparity_io.hpp"
@@ -23,7 +24,7 @@ struct RenderOptions {
   std::string algo = "sspb";
   ParamOptions params;
   int bits = 0;
-  bool reference = false;
+  bool reference = false, quiet = false;
   std::string kmap;
   std::string output;
   int png_level = lf::kDefaultPngLevel;
@@ -53,6 +54,7 @@ void register_render(CLI::App& app) {
       ->required()
       ->type_name("FILE");
   add_png_level_option(cmd, o->png_level);
+  cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   cmd->callback([o] {
     lf::check_output_name(o->output);
     lf::RenderSettings s;
@@ -74,15 +76,31 @@ void register_render(CLI::App& app) {
                              " (rows x cols) but the grid has " + std::to_string(lf.grid.rows()) +
                              "x" + std::to_string(lf.grid.cols()) + " micro images");
     }
+    lf::RenderSettings with_camera = s;  // as lf::render sees them: the camera's flip
+    with_camera.view.flip = lf.flip;
+    lf::validate_settings(lf.grid, with_camera);  // bad input: one line, before any progress line
+    const bool estimate = all_in_focus && !s.disparity;
+    Progress progress("render", o->quiet);
+    progress.stage("rendering " + o->algo + " from " + std::to_string(lf.grid.rows()) + "x" +
+                   std::to_string(lf.grid.cols()) + " micro images" +
+                   (estimate ? " (estimating the disparity first)" : ""));
     const int bits = o->bits ? o->bits : lf.image.bits();
     const auto t0 = std::chrono::steady_clock::now();
+    if (estimate && !o->reference) {
+      // Estimated here with progress; the rendering finds the map in the cache.
+      lf::EstimateHooks hooks;
+      hooks.progress = progress.share();
+      lf::disparity_for(lf, with_camera, lf::Implementation::Fast, hooks);
+    }
     // The fast path renders straight into 8/16 bits (equal to quantising its floats).
     const lf::Image out = o->reference
                               ? lf::quantize(lf::render(lf, s, lf::Implementation::Reference), bits)
                               : lf::render_image(lf, s, bits);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    progress.stage("writing " + (o->output == "-" ? "the image to standard output" : o->output));
     lf::save_image(o->output, out, lf::SaveOptions{o->png_level});
+    progress.done();
     std::fprintf(lfapp::status_stream(o->output),
                  "%s: %s %dx%d, %d channels, %d-bit, rendered in %.1f ms\n", o->output.c_str(),
                  o->algo.c_str(), out.width(), out.height(), out.channels(), bits, ms);

@@ -9,6 +9,7 @@
 
 #include "bench/designs.hpp"
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
 #include "lfview/analysis/simulate.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/study/votes_file.hpp"
@@ -33,6 +34,7 @@ struct SimulateOptions {
   std::vector<int> trials = {112};
   int seeds = 8;
   std::uint64_t seed = 1;
+  bool quiet = false;
 };
 
 std::vector<double> parse_truth(const std::string& text) {
@@ -91,8 +93,13 @@ void print_design_comparison(const SimulateOptions& o) {
   for (int t : o.trials)
     if (t < 1 || t > 100000) throw lf::InputError("--trials must be in 1..100000");
   if (o.seeds < 1 || o.seeds > 1000) throw lf::InputError("--seeds must be in 1..1000");
-  std::fputs(bench::designs_markdown(bench::run_designs(truth, o.trials, o.seeds, o.seed)).c_str(),
-             stdout);
+  Progress progress("simulate", o.quiet);
+  progress.stage("3 designs x " + std::to_string(o.seeds) + " seeds at " +
+                 std::to_string(o.trials.size()) + " number(s) of trials");
+  const bench::DesignRows rows =
+      bench::run_designs(truth, o.trials, o.seeds, o.seed, progress.share());
+  progress.done();  // before the table, so that the two do not interleave on a terminal
+  std::fputs(bench::designs_markdown(rows).c_str(), stdout);
 }
 
 }  // namespace
@@ -124,6 +131,7 @@ void register_simulate(CLI::App& app) {
                    "(two rounds of 8 conditions).")
       ->delimiter(',');
   designs->add_option("--seeds", o->seeds, "Seeds averaged; default 8.");
+  designs->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr.");
   for (CLI::App* sub : {votes, designs}) {
     sub->add_option("--truth", o->truth,
                     "True JOD of each condition, comma-separated; default " + o->truth + ".");
