@@ -62,6 +62,10 @@ void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
     case Algorithm::DB: {
       const DbParams db{s.view, s.wsp, s.sigma_x, s.sigma_y};
       if (s.algorithm == Algorithm::DB) validate(db);
+      resolve(grid, s.region);  // before estimating, and before any progress line
+      if (s.subpixel)
+        require_subpixel_map(s.disparity ? s.disparity->subpixel.size() == s.disparity->k.size()
+                                         : s.method == DisparityMethod::Robust);
       if (!s.disparity) {
         resolve(grid, disparity_params(s));  // the estimator's checks
       } else if (s.algorithm == Algorithm::DM) {

@@ -54,13 +54,17 @@ CellRegion resolve(const LensletGrid& grid, const CellRegion& r) {
   return r;
 }
 
-std::vector<double> subpixel_patches(const LensletGrid& grid, const DisparityMap& k,
-                                     const ViewParams& view) {
-  require_map_matches(grid, k);
-  if (k.subpixel.size() != k.k.size())
+void require_subpixel_map(bool has_subpixel) {
+  if (!has_subpixel)
     throw InputError(
         "--subpixel on needs a map with sub-pixel patch sizes, which the robust estimator gives "
         "(--method robust); the thesis's map and --kmap files have whole K only");
+}
+
+std::vector<double> subpixel_patches(const LensletGrid& grid, const DisparityMap& k,
+                                     const ViewParams& view) {
+  require_map_matches(grid, k);
+  require_subpixel_map(k.subpixel.size() == k.k.size());
   const double yc = grid.center_row() + view.pov_row, xc = grid.center_col() + view.pov_col;
   std::vector<double> ps(k.k.size());
   for (int i = 0; i < k.rows; ++i)

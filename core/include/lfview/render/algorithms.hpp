@@ -58,7 +58,8 @@ std::shared_ptr<const DisparityMap> disparity_for(
 int default_patch(const LensletGrid& grid);
 
 // Any renderer's parameters against a grid, without rendering: throws
-// InputError (the first problem). A given DM/DB map is checked too; whether
+// InputError (the first problem). A given DM/DB map is checked too, and
+// --region and --subpixel (a map with sub-pixel K: given, or robust); whether
 // each MI's patch fits an estimated map is checked when rendering.
 void validate_settings(const LensletGrid& grid, const RenderSettings& settings);
 

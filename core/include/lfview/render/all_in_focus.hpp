@@ -57,6 +57,10 @@ DbLayout db_layout(const LensletGrid& grid, const DisparityMap& k, const DbParam
 // naming --region and the grid when it does not lie inside.
 CellRegion resolve(const LensletGrid& grid, const CellRegion& region);
 
+// --subpixel on needs a map with sub-pixel K (the robust estimator's):
+// InputError naming --subpixel when `has_subpixel` is false.
+void require_subpixel_map(bool has_subpixel);
+
 // Sub-pixel patch sizes Ps = max(1, Ks) of a map (docs/subpixel-rendering.md
 // section 1): InputError naming --subpixel when the map has no Ks, or a patch
 // that leaves its MI (naming the MI, its Ks and the PoV).
