@@ -68,22 +68,30 @@ void targets_table(std::ostringstream& md, const Report& rep) {
       scenes.push_back(e.scene);
   if (scenes.empty()) return;
   md << "## Robust estimator against issue 15's targets\n\n";
-  md << "| scene | K exact (textured) | sub-pixel within 0.25 | DB wsp=2 robust / K=truth "
-        "(PSNR@M) | DB wsp=1.5 robust / K=truth | wall time: robust / thesis alpha=0.0625 | CPU "
-        "time: robust / thesis |\n";
-  md << "|---|---:|---:|---:|---:|---:|---:|\n";
+  md << "Targets: K exact and sub-pixel within 0.25 on >= 99 % of the textured MIs; DB from the "
+        "robust map within 0.5 dB of DB from the true map (the gap in brackets); robust time at "
+        "most 3x the thesis's. The thesis estimator beside it: its K exact at alpha 0 / 0.0625, "
+        "and DB from its map at alpha 0.0625.\n\n";
+  md << "| scene | K exact (textured): robust | thesis alpha=0 / 0.0625 | sub-pixel within 0.25 | "
+        "DB wsp=2 robust / K=truth (PSNR@M) | DB wsp=1.5 robust / K=truth | DB wsp=2 from the "
+        "thesis map | wall time: robust / thesis alpha=0.0625 | CPU time: robust / thesis |\n";
+  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const std::string& sc : scenes) {
     const EstimateRun* r = find_estimate(rep, sc, "robust");
+    const EstimateRun* t0 = find_estimate(rep, sc, "alpha=0");
     const EstimateRun* t = find_estimate(rep, sc, "alpha=0.0625");
-    md << "| " << sc << " | " << pct(r->exact_textured) << " | " << pct(r->subpixel_within);
-    for (const char* wsp : {"2", "1.5"}) {
-      const Run* a = find_run(rep, sc, "db", std::string("robust wsp=") + wsp);
+    md << "| " << sc << " | " << pct(r->exact_textured) << " | "
+       << (t0 ? pct(t0->exact_textured) : "-") << " / " << (t ? pct(t->exact_textured) : "-")
+       << " | " << pct(r->subpixel_within);
+    auto gap = [&](const std::string& map, const char* wsp) {
+      const Run* a = find_run(rep, sc, "db", map + " wsp=" + wsp);
       const Run* b = find_run(rep, sc, "db", std::string("K=truth wsp=") + wsp);
-      md << " | "
-         << (a && b ? fixed(a->psnr_common, 2) + " / " + fixed(b->psnr_common, 2) + " dB (" +
+      return a && b ? fixed(a->psnr_common, 2) + " / " + fixed(b->psnr_common, 2) + " dB (" +
                           fixed(a->psnr_common - b->psnr_common, 2) + ")"
-                    : std::string("-"));
-    }
+                    : std::string("-");
+    };
+    md << " | " << gap("robust", "2") << " | " << gap("robust", "1.5") << " | "
+       << gap("alpha=0.0625", "2");
     auto ratio = [&](double a, double b) {
       return t ? fixed(a, 1) + " / " + fixed(b, 1) + " ms = " + fixed(a / b, 2) + "x"
                : std::string("-");

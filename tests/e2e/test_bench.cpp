@@ -2,6 +2,7 @@
 // column filled (timings are not asserted: they are the bench's business).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -76,6 +77,20 @@ TEST_CASE("bench: a tiny run fills every CSV column and writes the table and cha
   }
   CHECK(r.out.find("| algorithm | params |") != std::string::npos);
   CHECK(r.out.find("Pareto") != std::string::npos);
+  // The targets table: one row per scene, the thesis estimator's K exact and
+  // DB from its map beside the robust one's, every cell filled.
+  const size_t targets = r.out.find("## Robust estimator against issue 15's targets");
+  REQUIRE(targets != std::string::npos);
+  CHECK(r.out.find("| thesis alpha=0 / 0.0625 |", targets) != std::string::npos);
+  for (const char* scene : {"\n| plane | ", "\n| two-planes | "}) {
+    const size_t row = r.out.find(scene, targets);
+    REQUIRE_MESSAGE(row != std::string::npos, scene);
+    const std::string line = r.out.substr(row + 1, r.out.find('\n', row + 1) - row - 1);
+    INFO(line);
+    CHECK(std::count(line.begin(), line.end(), '|') == 10);
+    CHECK(line.find("| - ") == std::string::npos);
+    CHECK(line.find("% / ") != std::string::npos);  // thesis alpha=0 / 0.0625
+  }
 }
 
 TEST_CASE(
