@@ -62,7 +62,7 @@ void validate_settings(const LensletGrid& grid, const RenderSettings& s) {
     case Algorithm::DB: {
       const DbParams db{s.view, s.wsp, s.sigma_x, s.sigma_y};
       if (s.algorithm == Algorithm::DB) validate(db);
-      resolve(grid, s.region);
+      resolve(grid, s.region);  // before estimating, and before any progress line
       if (s.subpixel)
         require_subpixel_map(s.disparity ? s.disparity->subpixel.size() == s.disparity->k.size()
                                          : s.method == DisparityMethod::Robust);
