@@ -9,9 +9,11 @@
 
 #include "bench/bench.hpp"
 #include "bench/process.hpp"
+#include "bench/real_cameras.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_options.hpp"
 #include "cli/scene_options.hpp"
+#include "lfview/image/image_io.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/util/error.hpp"
 #include "lfview/util/paths.hpp"
@@ -183,11 +185,32 @@ void register_bench(CLI::App& app) {
   cmd->add_flag("-q,--quiet", c->quiet, "No progress lines on stderr. Default: one line per run.");
   cmd->add_option("--measure-child", c->measure_child)->group("");
   cmd->add_option("child", c->child)->group("");
-  cmd->callback([c] {
+  auto real = std::make_shared<int>(0);
+  integer_in(cmd->add_option("--real-cameras", *real,
+                             "Instead: the real-camera accuracy rows (issue 13): calibrate on N "
+                             "random synthetic cameras, the real image, and one scene on "
+                             "rectangular, hexagonal and rotated grids; writes "
+                             "OUT/real-cameras.md. N >= 3; 51 in the README."),
+             3, 100000)
+      ->type_name("N");
+  auto real_image = std::make_shared<std::string>();
+  cmd->add_option("--real-image", *real_image,
+                  "With --real-cameras: the real lenslet image to calibrate too "
+                  "(../shared/data/real/plenopticjs-253a-crop.jpg).")
+      ->type_name("FILE");
+  cmd->callback([c, real, real_image] {
     if (!c->measure_child.empty()) std::exit(bench::measure_child(c->measure_child, c->child));
     if (!c->child.empty())
       throw lf::InputError("unexpected argument '" + c->child[0] + "' (see --help)");
     lf::require_output_folder("-o", c->out);
+    if (*real > 0) {
+      if (!real_image->empty()) lf::require_input_file("--real-image", *real_image);
+      const std::string md = bench::run_real_cameras(*real, 13, *real_image, !c->quiet);
+      std::filesystem::create_directories(c->out);
+      lf::save_text_atomically(c->out + "/real-cameras.md", md);
+      std::fputs(md.c_str(), stdout);
+      return;
+    }
     const bench::Options o = resolve(*c);
     if (o.mode == bench::Mode::Stress) {
       std::string md;

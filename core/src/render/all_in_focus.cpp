@@ -31,6 +31,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "render/general_grid.hpp"
 #include "render/relative_gauss.hpp"
 #include "render/row_store.hpp"
 #include "render/sample_access.hpp"
@@ -429,6 +430,8 @@ using detail::require_target;
 
 void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
                const RenderTarget& target) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_dm(lf, k, p, target);
   const DmLayout L = dm_layout(lf.grid, k, p);
   const CellRegion region = resolve(lf.grid, p.region);
   const Sources src =
@@ -440,6 +443,8 @@ void render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p,
 
 void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
                const RenderTarget& target) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_db(lf, k, p, target);
   const DbLayout L = db_layout(lf.grid, k, p);
   const CellRegion region = resolve(lf.grid, p.region);
   const Sources src =
@@ -450,6 +455,8 @@ void render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
 }
 
 ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_dm(lf, k, p, false);
   const int M = dm_layout(lf.grid, k, p).M;
   const CellRegion r = resolve(lf.grid, p.region);
   ImageF out = ImageF::uninitialized(r.cols * M, r.rows * M, lf.image.channels());
@@ -458,6 +465,8 @@ ImageF render_dm(const LightField& lf, const DisparityMap& k, const DmParams& p)
 }
 
 ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::render_db(lf, k, p, false);
   const int M = db_layout(lf.grid, k, p).M;
   const CellRegion r = resolve(lf.grid, p.region);
   ImageF out = ImageF::uninitialized(r.cols * M, r.rows * M, lf.image.channels());

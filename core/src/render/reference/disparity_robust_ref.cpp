@@ -7,6 +7,7 @@
 
 #include "lfview/render/reference.hpp"
 #include "render/disparity_robust_common.hpp"
+#include "render/general_grid.hpp"
 
 namespace lf::reference {
 namespace {
@@ -48,6 +49,8 @@ class Samples {
 }  // namespace
 
 DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityParams& p) {
+  if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
+    return general::estimate_disparity(lf, p, {}, true);
   const DisparityGeometry geo = disparity_geometry(lf, p);
   const LensletGrid& g = lf.grid;
   const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
