@@ -326,6 +326,10 @@ Report run_bench(const Options& o) {
         rep.regions.push_back(run_region(se, synth.lf, c.settings, out, run, o));
     }
   }
+  if (o.speed) {
+    rep.speed = run_speed(o.speed_options);
+    rep.has_speed = true;
+  }
   if (o.design_seeds > 0) {
     const auto t_designs = Clock::now();
     rep.designs =

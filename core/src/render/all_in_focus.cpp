@@ -1,9 +1,10 @@
 // Fast DM and DB, integer and sub-pixel (docs/subpixel-rendering.md), whole
 // or a region of cells: the functions of src/render/reference/all_in_focus_ref.cpp
 // without cutting out every patch. Both paths read through per-MI source
-// tables (Sources), so they are one kernel. DM reads each output pixel's four bilinear
-// source samples straight from the lenslet image through per-size coordinate
-// tables. DB works one row of cells at a time: each window row that lands in
+// tables (Sources), so they are one kernel. DM works one row of cells at a
+// time: each patch row is resized along x once (through index tables, a
+// gathering loop), then each output row blends two of them. DB works one row
+// of cells at a time: each window row that lands in
 // it is resized once into a small contiguous buffer (the two source rows
 // blended, then resampled) and added with its separable Gaussian weight in a
 // contiguous loop. A 180-degree flip before resizing equals resizing and then
@@ -31,7 +32,6 @@
 #include <vector>
 
 #include "render/general_grid.hpp"
-#include "render/parallel_rows.hpp"
 #include "render/relative_gauss.hpp"
 #include "render/row_store.hpp"
 #include "render/sample_access.hpp"
@@ -68,6 +68,33 @@ std::vector<std::vector<Lerp>> lerp_tables(const std::vector<int>& sizes, int m)
     }
   }
   return tables;
+}
+
+// The same resize as sample indices into one interleaved row of C channels,
+// output sample s = x * C + c (x mirrored when `flip`): out[s] = row[lo[s]] +
+// t[s] * (row[hi[s]] - row[lo[s]]), a loop the compiler vectorises (gathers).
+struct LerpIndex {
+  std::vector<int> lo, hi;
+  std::vector<float> t;
+};
+
+std::vector<LerpIndex> lerp_indices(const std::vector<std::vector<Lerp>>& tables, int C,
+                                    bool flip) {
+  std::vector<LerpIndex> out(tables.size());
+  for (size_t n = 0; n < tables.size(); ++n) {
+    const std::vector<Lerp>& tab = tables[n];
+    const int m = int(tab.size());
+    LerpIndex& ix = out[n];
+    for (int x = 0; x < m; ++x) {
+      const Lerp& l = tab[flip ? m - 1 - x : x];
+      for (int c = 0; c < C; ++c) {
+        ix.lo.push_back(l.lo * C + c);
+        ix.hi.push_back(l.hi * C + c);
+        ix.t.push_back(l.t);
+      }
+    }
+  }
+  return out;
 }
 
 // SSPB's per-axis taps for cell size M and window S (spec section 4):
@@ -125,7 +152,16 @@ struct Sources {
   int max_width = 0;
   std::vector<const Lerp*> ty, tx;
   std::vector<std::vector<Lerp>> tables;  // what ty and tx point into
+  std::vector<int> tx_table;              // tx[q] == tables[tx_table[q]].data()
 };
+
+// The lerp_indices of every table some MI's tx reads (the others left empty).
+std::vector<LerpIndex> column_indices(const Sources& s, int C, bool flip) {
+  std::vector<std::vector<Lerp>> used(s.tables.size());
+  for (int t : s.tx_table)
+    if (used[t].empty()) used[t] = s.tables[t];
+  return lerp_indices(used, C, flip);
+}
 
 // Spec sections 6-7: MI q's block of sizes[q] centred on the PoV, resized to m.
 Sources integer_sources(const LensletGrid& g, const ViewParams& view, const std::vector<int>& sizes,
@@ -134,6 +170,7 @@ Sources integer_sources(const LensletGrid& g, const ViewParams& view, const std:
   s.tables = lerp_tables(sizes, m);
   const size_t n = sizes.size();
   s.top.resize(n), s.left.resize(n), s.width.resize(n), s.ty.resize(n), s.tx.resize(n);
+  s.tx_table.assign(sizes.begin(), sizes.end());
   for (int i = 0; i < g.rows(); ++i)
     for (int j = 0; j < g.cols(); ++j) {
       const size_t q = size_t(i) * g.cols() + j;
@@ -155,6 +192,7 @@ Sources subpixel_sources(const LensletGrid& g, const ViewParams& view,
   const size_t n = ps.size();
   s.top.resize(n), s.left.resize(n), s.width.resize(n), s.ty.resize(n), s.tx.resize(n);
   s.tables.resize(2 * n);
+  s.tx_table.resize(n);
   const double yc = g.center_row() + view.pov_row, xc = g.center_col() + view.pov_col;
   auto axis = [&](double centre, double scale, int extent, std::vector<Lerp>& tab) {
     tab.resize(m);
@@ -182,6 +220,7 @@ Sources subpixel_sources(const LensletGrid& g, const ViewParams& view,
       s.max_width = std::max(s.max_width, cols);
       s.ty[q] = s.tables[2 * q].data();
       s.tx[q] = s.tables[2 * q + 1].data();
+      s.tx_table[q] = int(2 * q + 1);
     }
   return s;
 }
@@ -208,50 +247,87 @@ namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
-using detail::parallel_rows;
 using detail::RowStore;
 using detail::with_channels;
 using detail::with_samples;
 
-// Bilinear value of the block whose rows start at row0/row1 (samples of the
-// lo/hi source rows), channel ch, at columns cx.
+namespace hn = hwy::HWY_NAMESPACE;
+
+// out[t] = b[lo[t]] + w[t] * (b[hi[t]] - b[lo[t]]) for t in [begin, end):
+// the resize along x, with the target's gathers (GCC does not vectorise the
+// plain loop). Multiply and add stay separate (no FMA), so a sample's value is
+// the same in the vector body and the scalar tail, on every target.
+inline void gather_lerp(const float* HWY_RESTRICT b, const int* HWY_RESTRICT lo,
+                        const int* HWY_RESTRICT hi, const float* HWY_RESTRICT w,
+                        float* HWY_RESTRICT out, size_t begin, size_t end) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const size_t N = hn::Lanes(df);
+  size_t t = begin;
+  for (; t + N <= end; t += N) {
+    const auto a = hn::GatherIndex(df, b, hn::LoadU(di, lo + t));
+    const auto c = hn::GatherIndex(df, b, hn::LoadU(di, hi + t));
+    hn::StoreU(hn::Add(a, hn::Mul(hn::LoadU(df, w + t), hn::Sub(c, a))), df, out + t);
+  }
+  for (; t < end; ++t) {
+    const float a = b[lo[t]];
+    out[t] = a + w[t] * (b[hi[t]] - a);
+  }
+}
+
+// The M output rows of cell row i (the region's columns): each cell's source
+// rows resized along x once (its samples as floats, then gathered through the
+// lerp indices), then every output row blends two of those rows
+// (contiguous). The same arithmetic, in the same order, as a bilinear sample
+// per output pixel: top = a + tx (b - a), bottom likewise, top + ty (bottom - top).
 template <class T, int C>
-inline float bilerp(const T* row0, const T* row1, const Lerp& cx, float ty, int ch) {
-  const float a = row0[cx.lo * C + ch], b = row0[cx.hi * C + ch];
-  const float c = row1[cx.lo * C + ch], d = row1[cx.hi * C + ch];
-  const float top = a + cx.t * (b - a), bottom = c + cx.t * (d - c);
-  return top + ty * (bottom - top);
+void dm_band(const T* samples, size_t stride, const LensletGrid& g, int M, const Sources& src,
+             const std::vector<LerpIndex>& index, bool flip, const CellRegion& region, int i,
+             float* __restrict band, std::vector<float>& row, std::vector<float>& resized) {
+  const int cols = g.cols();
+  const size_t cell = size_t(M) * C, width = size_t(region.cols) * cell;
+  for (int j = region.col; j < region.col + region.cols; ++j) {
+    const size_t q = size_t(i) * cols + j;
+    const int n = src.width[q];
+    const int rows = src.ty[q][M - 1].hi + 1;  // the positions grow with u
+    const LerpIndex& ix = index[src.tx_table[q]];
+    row.resize(size_t(n) * C);
+    resized.resize(size_t(rows) * cell);
+    for (int r = 0; r < rows; ++r) {
+      const T* __restrict s = samples + size_t(src.top[q] + r) * stride + size_t(src.left[q]) * C;
+      float* __restrict f = row.data();
+      for (int t = 0; t < n * C; ++t) f[t] = float(s[t]);
+      gather_lerp(f, ix.lo.data(), ix.hi.data(), ix.t.data(), resized.data() + size_t(r) * cell, 0,
+                  cell);
+    }
+    for (int u = 0; u < M; ++u) {
+      const Lerp& ry = src.ty[q][flip ? M - 1 - u : u];
+      const float* __restrict a = resized.data() + size_t(ry.lo) * cell;
+      const float* __restrict b = resized.data() + size_t(ry.hi) * cell;
+      float* __restrict d = band + size_t(u) * width + size_t(j - region.col) * cell;
+      for (size_t t = 0; t < cell; ++t) d[t] = (a[t] + ry.t * (b[t] - a[t])) * kUnit<T>;
+    }
+  }
 }
 
 void DmKernel(const LightField& lf, int M, const Sources& src, const ViewParams& view,
               const CellRegion& region, const RenderTarget& target) {
-  const LensletGrid& g = lf.grid;
-  const int cols = g.cols(), Cn = lf.image.channels();
+  const int Cn = lf.image.channels();
   const size_t stride = size_t(lf.image.width()) * Cn;
+  const std::vector<LerpIndex> index = column_indices(src, Cn, view.flip);
   const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
-      parallel_rows(target.height, [&](int y_out) {
-        thread_local std::vector<float> scratch;
-        const int y = region.row * M + y_out;
-        const int i = y / M, u = view.flip ? M - 1 - y % M : y % M;
-        float* const out_row = store.row(y_out, scratch);
-        float* dst = out_row;
-        for (int j = region.col; j < region.col + region.cols; ++j) {
-          const size_t q = size_t(i) * cols + j;
-          const Lerp* tx = src.tx[q];
-          const Lerp ry = src.ty[q][u];
-          const T* row0 = samples + size_t(src.top[q] + ry.lo) * stride + size_t(src.left[q]) * C;
-          const T* row1 = samples + size_t(src.top[q] + ry.hi) * stride + size_t(src.left[q]) * C;
-          for (int v = 0; v < M; ++v, dst += C) {
-            const Lerp& cx = tx[view.flip ? M - 1 - v : v];
-            for (int ch = 0; ch < C; ++ch)
-              dst[ch] = bilerp<T, C>(row0, row1, cx, ry.t, ch) * kUnit<T>;
-          }
-        }
-        store.store(y_out, out_row);
+      tbb::parallel_for(region.row, region.row + region.rows, [&](int i) {
+        thread_local std::vector<float> scratch, row, resized;
+        const int y0 = (i - region.row) * M;
+        float* band = store.rows(y0, M, scratch);
+        dm_band<T, C>(samples, stride, lf.grid, M, src, index, view.flip, region, i, band, row,
+                      resized);
+        const size_t width = size_t(region.cols) * M * C;
+        for (int r = 0; r < M; ++r) store.store(y0 + r, band + size_t(r) * width);
       });
     });
   });
@@ -266,8 +342,9 @@ void DmKernel(const LightField& lf, int M, const Sources& src, const ViewParams&
 template <class T, int C>
 void db_band(const T* samples, size_t stride, const LensletGrid& g, int M, int S,
              const Sources& src, const std::vector<float>& wy, const std::vector<float>& wx,
-             int reach, bool flip, const CellRegion& region, int i, float* __restrict band,
-             std::vector<float>& blend, std::vector<float>& resized) {
+             const std::vector<LerpIndex>& index, int reach, bool flip, const CellRegion& region,
+             int i, float* __restrict band, std::vector<float>& blend,
+             std::vector<float>& resized) {
   const int m = (S - 1) / 2, cols = g.cols();
   const int x_begin = region.col * M, width = region.cols * M;
   const int shift = (M - 1) / 2 - m;  // output coordinate of window pixel 0, relative to its cell
@@ -288,7 +365,6 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, int M, int S
         if (v0 >= v1) continue;  // this window misses the region
         const size_t q = size_t(k) * cols + j;
         const int n = src.width[q];
-        const Lerp* tx = src.tx[q];
         const Lerp ry = src.ty[q][uu];
         const T* __restrict r0 =
             samples + size_t(src.top[q] + ry.lo) * stride + size_t(src.left[q]) * C;
@@ -297,13 +373,8 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, int M, int S
         float* __restrict b = blend.data();
         for (int t = 0; t < n * C; ++t) b[t] = r0[t] + ry.t * (float(r1[t]) - float(r0[t]));
         float* __restrict rs = resized.data();
-        for (int v = v0; v < v1; ++v) {
-          const Lerp& cx = tx[flip ? S - 1 - v : v];
-          for (int ch = 0; ch < C; ++ch) {
-            const float lo = b[cx.lo * C + ch], hi = b[cx.hi * C + ch];
-            rs[v * C + ch] = lo + cx.t * (hi - lo);
-          }
-        }
+        const LerpIndex& ix = index[src.tx_table[q]];  // mirrored when flipped
+        gather_lerp(b, ix.lo.data(), ix.hi.data(), ix.t.data(), rs, size_t(v0) * C, size_t(v1) * C);
         // From the first visible column v0: x0 may be negative at the band's left edge.
         const float* __restrict w = wx.data() + (size_t(j) * S + v0) * C;
         const float* __restrict r = rs + size_t(v0) * C;
@@ -322,18 +393,20 @@ void DbKernel(const LightField& lf, int M, int S, const Sources& src, const DbPa
   const std::vector<float> wy = window_weights(ty, g.rows(), S, 1),
                            wx = window_weights(window_taps(cols, M, S, p.sigma_x), cols, S, Cn);
   const int reach = (ty.taps - 1) / 2;
+  const std::vector<LerpIndex> index = column_indices(src, Cn, p.view.flip);
   const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
       tbb::parallel_for(region.row, region.row + region.rows, [&](int i) {
-        thread_local std::vector<float> band, blend, resized;
+        thread_local std::vector<float> scratch, blend, resized;
         const size_t row = size_t(region.cols) * M * C;
-        band.resize(M * row);
-        db_band<T, C>(samples, stride, g, M, S, src, wy, wx, reach, p.view.flip, region, i,
-                      band.data(), blend, resized);
-        for (int r = 0; r < M; ++r) store.store((i - region.row) * M + r, band.data() + r * row);
+        const int y0 = (i - region.row) * M;
+        float* band = store.rows(y0, M, scratch);
+        db_band<T, C>(samples, stride, g, M, S, src, wy, wx, index, reach, p.view.flip, region, i,
+                      band, blend, resized);
+        for (int r = 0; r < M; ++r) store.store(y0 + r, band + r * row);
       });
     });
   });
