@@ -13,6 +13,7 @@
 #include "lfview/image/image_io.hpp"
 #include "lfview/render/camera.hpp"
 #include "lfview/render/devignette.hpp"
+#include "lfview/render/disparity_cache.hpp"
 #include "lfview/render/light_field_source.hpp"
 #include "lfview/render/render.hpp"
 #include "lfview/synth/synth.hpp"
@@ -113,7 +114,10 @@ TEST_CASE("devignetting: the model on a hexagonal, turned grid divides its micro
   CHECK(fit.strength == doctest::Approx(0.5).epsilon(0.1));
   const Difference before = difference(hex.stack->image, clean.stack->image);
   const lf::Image decoded = hex.image;
+  const auto map_before = lf::shared_disparity_cache().get(hex, lf::DisparityParams{});
   lf::divide_by_model(hex, fit.strength);
+  // The cache keys what the estimator reads: the divided stack is another entry.
+  CHECK(lf::shared_disparity_cache().get(hex, lf::DisparityParams{}) != map_before);
   const Difference after = difference(hex.stack->image, clean.stack->image);
   MESSAGE("hexagonal stack: mean ", after.mean, " steps; without: mean ", before.mean);
   CHECK(after.mean <= 1.5);

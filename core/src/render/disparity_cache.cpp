@@ -64,7 +64,9 @@ std::shared_ptr<const DisparityMap> DisparityCache::get(const LightField& lf,
                                                         const EstimateHooks& hooks) {
   const DisparityParams p = resolve(lf.grid, params);  // invalid input throws before any caching
   const bool robust = p.method == DisparityMethod::Robust;  // the thesis's is flip-invariant
-  DisparityKey key{image_fingerprint(lf.image),
+  // The samples the estimator reads: a hexagonal or rotated grid's stack (which
+  // devignetting may have divided, docs/devignetting.md), else the image.
+  DisparityKey key{image_fingerprint(lf.stack ? lf.stack->image : lf.image),
                    lf.grid.spec(),
                    p.view.pov_row,
                    p.view.pov_col,

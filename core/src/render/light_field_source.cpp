@@ -54,6 +54,14 @@ Camera source_camera(const LightFieldSource& s) {
   }
   if (!s.origin.empty()) parse_origin(s.origin, c.grid.origin_x, c.grid.origin_y, "--offset");
   if (s.flip) c.flip = *s.flip;
+  // Devignetting's options (docs/devignetting.md), checked with the camera.
+  if (!s.white.empty() && s.devignette)
+    throw InputError("--white and --devignette: give one of them (docs/devignetting.md)");
+  if (s.devignette && c.vignetting <= 0)
+    throw InputError(
+        "--devignette: the camera has no vignetting model (\"vignetting\" in its camera file, "
+        "fitted by lfview calibrate); give --white FILE instead");
+  if (!s.white.empty()) require_input_file("--white", s.white);
   if (!have_pitch)
     throw InputError("--mi is required for '" + s.path +
                      "': the micro-image pitch in pixels (P or PxQ), or a camera file " +
@@ -71,13 +79,6 @@ LightField with_camera(LightField lf, const Camera& camera) {
 
 LightField open_light_field(const LightFieldSource& s) {
   const Camera camera = source_camera(s);  // bad camera values fail before decoding
-  if (!s.white.empty() && s.devignette)
-    throw InputError("--white and --devignette: give one of them (docs/devignetting.md)");
-  if (s.devignette && camera.vignetting <= 0)
-    throw InputError(
-        "--devignette: the camera has no vignetting model (\"vignetting\" in its camera file, "
-        "fitted by lfview calibrate); give --white FILE instead");
-  if (!s.white.empty()) require_input_file("--white", s.white);
   LightField lf;
   if (s.path == "demo")
     lf = make_demo_light_field(s.demo_size);
