@@ -112,7 +112,7 @@ TEST_CASE("calibrate: the real image (rectangular, flipped, pitch about 74.5)") 
   CHECK(std::fabs(f.camera.grid.rotation) < 0.1);
 }
 
-TEST_CASE("calibrate: the CLI writes the camera; no periodic structure is exit 2, one line") {
+TEST_CASE("calibrate: the CLI writes the camera, no periodic structure is exit 2, one line") {
   const std::string dir = lftest::scratch_dir("calibrate_cli");
   REQUIRE(lftest::run_lfview({"synth", "plane", "-q", "--mi", "31", "--grid", "24x30", "--layout",
                               "hexagonal", "--vignetting", "0.5", "--white", "-o", dir + "/h.png"})

@@ -209,7 +209,7 @@ TEST_CASE("calibration files: each wrong, missing or contradictory field is name
   }
 }
 
-TEST_CASE("calibration files: --camera reads each kind; a bad field is exit 2, one line") {
+TEST_CASE("calibration files: --camera reads each kind, a bad field is exit 2, one line") {
   const std::string dir = lftest::scratch_dir("calibration_cli");
   const std::string png = dir + "/lf.png";
   CHECK(lftest::run_lfview({"synth", "plane", "-q", "--mi", "32", "--grid", "15x20", "-o", png})

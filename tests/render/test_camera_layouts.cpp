@@ -108,7 +108,7 @@ TEST_CASE("grid layouts: a rotated grid turns about MI (0, 0) and keeps the larg
   CHECK(error_of([&] { lf::LensletGrid(640, 480, s); }).find("-45..45") != std::string::npos);
 }
 
-TEST_CASE("lens types: no two hexagonal neighbours share a type; each type every third MI") {
+TEST_CASE("lens types: no two hexagonal neighbours share a type, each type every third MI") {
   for (bool odd : {true, false})
     for (lf::Stagger st : {lf::Stagger::Rows, lf::Stagger::Columns}) {
       lf::GridSpec s = hex_rows(20, 15, 15);

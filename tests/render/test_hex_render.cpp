@@ -196,7 +196,7 @@ TEST_CASE("hexagonal and rotated grids: every fast path equals its reference") {
   }
 }
 
-TEST_CASE("hexagonal grids: DM of a constant map is SSP; the robust method is refused") {
+TEST_CASE("hexagonal grids: DM of a constant map is SSP, the robust method is refused") {
   std::mt19937 rng(3);
   const Case c = random_case(rng, 0);
   lf::DisparityMap k(c.lf.grid.rows(), c.lf.grid.cols(), 5);
@@ -214,7 +214,7 @@ TEST_CASE("hexagonal grids: DM of a constant map is SSP; the robust method is re
   CHECK(refused);
 }
 
-TEST_CASE("hexagonal grids refuse --subpixel and --region; a rotated grid renders a region") {
+TEST_CASE("hexagonal grids refuse --subpixel and --region, a rotated grid renders a region") {
   std::mt19937 rng(5);
   auto message = [](const std::function<void()>& f) {
     try {
