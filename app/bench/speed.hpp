@@ -87,6 +87,9 @@ struct SpeedReport {
   ProcessRow render_db, render_db_1_thread, info;
   std::vector<ViewerRow> viewer;
   std::vector<MemoryRow> memory;
+  // Each binary's own footprint, loading no image: the peak of `lfview
+  // --version` (not of `info`, which an older build decodes whole).
+  Measure footprint_self, footprint_base;
   std::vector<std::string> notes;
   double seconds = 0;
 };

@@ -238,6 +238,15 @@ void run_speed_processes(const SpeedInputs& in, const SpeedOptions& o, SpeedRepo
     rep.viewer.push_back(row);
   }
 
+  {  // Each binary alone, for the memory rows' footprint
+    Pair rss;
+    run.run(
+        1, [](const Binary&) { return std::vector<std::string>{"--version"}; },
+        [&](size_t b, const ProcessResult& res) { rss.add(b, res.max_rss_mb); });
+    rep.footprint_self = rss.self(), rep.footprint_base = rss.base();
+    progress(o, "peak memory, --version", rep.footprint_self, rep.footprint_base, "MB");
+  }
+
   // Peak memory per input format: SSP, whose own buffers are small.
   for (const std::string& f : in.formats) {
     MemoryRow row;

@@ -55,8 +55,8 @@ std::string range_text(std::pair<double, double> r, int decimals, const char* un
   return fixed(r.first, decimals) + "-" + fixed(r.second, decimals) + unit;
 }
 
-// Peak memory beyond the binary's own footprint (the peak of `info`, which
-// decodes nothing) over the input's and output's samples.
+// Peak memory beyond the binary's own footprint (the peak of `--version`)
+// over the input's and output's samples.
 double memory_ratio(const Measure& peak, const Measure& footprint, const MemoryRow& m) {
   if (!peak.n) return NAN;
   return (peak.t.median - (footprint.n ? footprint.t.median : 0)) / (m.input_mb + m.output_mb);
@@ -121,8 +121,8 @@ void summary(std::ostringstream& md, const SpeedReport& rep) {
     std::string self, b;
     double worst = 0;
     for (const MemoryRow& m : rep.memory) {
-      const double s = memory_ratio(m.rss_self, rep.info.rss_self, m),
-                   r = memory_ratio(m.rss_base, rep.info.rss_base, m);
+      const double s = memory_ratio(m.rss_self, rep.footprint_self, m),
+                   r = memory_ratio(m.rss_base, rep.footprint_base, m);
       self += (self.empty() ? "" : ", ") + m.format + " " + fixed(s, 2) + "x";
       if (m.rss_base.n) b += (b.empty() ? "" : ", ") + m.format + " " + fixed(r, 2) + "x";
       worst = std::max(worst, s);
@@ -195,8 +195,8 @@ void details(std::ostringstream& md, const SpeedReport& rep) {
     md << "| " << v.tab << " | " << v.change << " | " << med_range(v.self) << " | "
        << med_range(v.base) << " |\n";
   md << "\nPeak memory of `lfview render FILE --algo ssp` (wait4's maximum resident set) less "
-        "the binary's own footprint (the peak of `info`: "
-     << med(rep.info.rss_self, 0) << " MB this, " << med(rep.info.rss_base, 0)
+        "the binary's own footprint (the peak of `lfview --version`: "
+     << med(rep.footprint_self, 0) << " MB this, " << med(rep.footprint_base, 0)
      << " MB baseline), over the samples of input and output.\n\n";
   md << "| input | samples MB | output MB | peak MB, this | x (in + out) | peak MB, baseline | x "
         "(in + out) |\n";
@@ -204,9 +204,9 @@ void details(std::ostringstream& md, const SpeedReport& rep) {
   for (const MemoryRow& m : rep.memory)
     md << "| " << m.format << " | " << fixed(m.input_mb, 1) << " | " << fixed(m.output_mb, 1)
        << " | " << med(m.rss_self, 0) << " | "
-       << fixed(memory_ratio(m.rss_self, rep.info.rss_self, m), 2) << "x | " << med(m.rss_base, 0)
+       << fixed(memory_ratio(m.rss_self, rep.footprint_self, m), 2) << "x | " << med(m.rss_base, 0)
        << " | "
-       << (m.rss_base.n ? fixed(memory_ratio(m.rss_base, rep.info.rss_base, m), 2) + "x" : "-")
+       << (m.rss_base.n ? fixed(memory_ratio(m.rss_base, rep.footprint_base, m), 2) + "x" : "-")
        << " |\n";
   if (!rep.notes.empty()) {
     md << "\n";
@@ -274,6 +274,8 @@ std::string speed_csv(const SpeedReport& rep) {
     csv_line(s, "viewer", v.tab + " " + v.change, "change_to_frame_ms", "self", v.self);
     csv_line(s, "viewer", v.tab + " " + v.change, "change_to_frame_ms", "base", v.base);
   }
+  csv_line(s, "memory", "footprint", "peak_mb", "self", rep.footprint_self);
+  csv_line(s, "memory", "footprint", "peak_mb", "base", rep.footprint_base);
   for (const MemoryRow& m : rep.memory) {
     csv_line(s, "memory", m.format, "peak_mb", "self", m.rss_self);
     csv_line(s, "memory", m.format, "peak_mb", "base", m.rss_base);

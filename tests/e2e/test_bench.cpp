@@ -191,10 +191,10 @@ TEST_CASE("bench: --speed on a tiny scene, beside a baseline binary, fills every
     CHECK(rows[i][4] != "nan");
   }
   CHECK(sections == std::set<std::string>{"kernel", "estimate", "process", "viewer", "memory"});
-  for (const char* q :
-       {"kernel ssp ps=3 render_ms", "estimate thesis defaults depth_ms",
-        "process render --algo db wall_ms", "process info --mi 11 peak_mb",
-        "viewer ssp ps 5 <-> 3 change_to_frame_ms", "memory png peak_mb", "memory bmp peak_mb"}) {
+  for (const char* q : {"kernel ssp ps=3 render_ms", "estimate thesis defaults depth_ms",
+                        "process render --algo db wall_ms", "process info --mi 11 peak_mb",
+                        "viewer ssp ps 5 <-> 3 change_to_frame_ms", "memory footprint peak_mb",
+                        "memory png peak_mb", "memory bmp peak_mb"}) {
     CHECK_MESSAGE(self.count(q), q);
     CHECK_MESSAGE(base.count(q), q);
   }
