@@ -155,3 +155,15 @@ TEST_CASE("json reader: a file that is missing or not a regular file is one line
   CHECK_THROWS_WITH_AS(lf::load_json_file("/tmp", "plan"),
                        "cannot open plan '/tmp': not a regular file", lf::InputError);
 }
+
+TEST_CASE("json reader: a long string is cut for a message at a character, never inside one") {
+  // 39 ASCII bytes, then a two-byte character across the 40-byte cut (the
+  // fuzzer's finding: the cut one made nlohmann's dump() throw type_error 316).
+  const std::string text = std::string(39, 'a') + "\xd0\x9c" + std::string(10, 'b');
+  const std::string message =
+      read_error_of("{\"v\": \"" + text + "\"}", [](const lf::JsonPlace& p) { p.number(0, 1); });
+  CHECK(message == "f.json: v: expected a number 0..1, got \"" + std::string(39, 'a') + "\"...");
+  const std::string whole =
+      read_error_of("{\"v\": \"\xd0\x9c\"}", [](const lf::JsonPlace& p) { p.number(0, 1); });
+  CHECK(whole == "f.json: v: expected a number 0..1, got \"\xd0\x9c\"");
+}

@@ -328,6 +328,16 @@ std::optional<double> JsonPlace::number(double lo, double hi) const {
   return std::nullopt;
 }
 
+namespace {
+
+// A string as JSON text, for messages; a byte that is not UTF-8 becomes U+FFFD
+// (the parser accepts only UTF-8, but a message must never throw).
+std::string quoted(const std::string& s) {
+  return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+}  // namespace
+
 std::string JsonPlace::got() const {
   if (missing_) return "nothing";
   const json& v = *value_;
@@ -335,7 +345,10 @@ std::string JsonPlace::got() const {
   if (v.is_object()) return "an object";
   if (v.is_string()) {
     const std::string s = v.get<std::string>();
-    return s.size() <= 40 ? json(s).dump() : json(s.substr(0, 40)).dump() + "...";
+    if (s.size() <= 40) return quoted(s);
+    size_t cut = 40;  // not inside a UTF-8 sequence: dump() throws on a cut one
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    return quoted(s.substr(0, cut)) + "...";
   }
   return v.dump();  // numbers as written (3.5, 1e+20), true, false, null
 }
