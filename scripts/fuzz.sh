@@ -24,6 +24,7 @@ cmake --build build-asan -j "$(nproc)" --target "fuzz_$name"
 out=build-asan/tests/fuzz
 mkdir -p "$out/work/$name" "$out/artifacts"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-intercept_tls_get_addr=0}"  # as in scripts/sanitize.sh
 log="$out/$name.log"
 set +e
 nice -n 10 "$out/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \

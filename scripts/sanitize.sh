@@ -27,7 +27,10 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/test
 run_asan() {
   configure build-asan -DLFVIEW_SANITIZE=address,undefined -DLFVIEW_FUZZ=ON
   cmake --build build-asan -j "$jobs"
-  local asan="strict_string_checks=1:detect_stack_use_after_return=1"
+  # intercept_tls_get_addr=0: clang-14's LeakSanitizer misreads some dynamic TLS
+  # blocks (Mesa's) as glibc-2.19 headers and its tracer then dies on exit
+  # ("Tracer caught signal 11"), failing a test that passed (docs/sanitizers.md).
+  local asan="strict_string_checks=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0"
   export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
   ASAN_OPTIONS="detect_leaks=1:$asan" \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 900 -E '^viewer\.window_smoke$'
