@@ -9,7 +9,7 @@ target_include_directories(lfview_core PUBLIC include PRIVATE src)
 target_link_libraries(lfview_core
   PUBLIC TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE pugixml::pugixml PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE PkgConfig::JPEG
-          PkgConfig::TIFF PkgConfig::HWY Boost::headers NLopt::nlopt)
+          PkgConfig::TIFF PkgConfig::HWY PkgConfig::FFTW Boost::headers NLopt::nlopt)
 target_compile_options(lfview_core PRIVATE $<$<CONFIG:Release>:-O3>)
 # The dispatched kernels: no fused multiply-add contraction, so a sample's
 # float value does not depend on whether it fell in a vector body or a scalar

@@ -12,6 +12,7 @@ packages=(
   clang-format-14
   libboost-math-dev libnlopt-dev
   libpugixml-dev  # Raytrix XML calibrations
+  libfftw3-dev  # the 2-D spectrum of lfview calibrate
   clang-14 libclang-rt-14-dev llvm-14  # fuzz targets (libFuzzer), scripts/sanitize.sh fuzz
 )
 missing=()

@@ -19,26 +19,6 @@
 namespace lfapp::bench {
 namespace {
 
-// The worst distance from the true grid's MI centres to the found lattice.
-double worst_centre_error(const lf::LensletGrid& truth, const lf::GridSpec& found) {
-  const lf::LensletGrid probe(truth.image_width(), truth.image_height(), found);
-  const lf::PointD c00 = probe.mi_centre(0, 0), l00 = probe.lattice_point(0, 0);
-  double worst = 0;
-  for (int i = 0; i < truth.rows(); ++i)
-    for (int j = 0; j < truth.cols(); ++j) {
-      const lf::PointD t = truth.mi_centre(i, j);
-      double nearest = 1e9;
-      for (int a = -3; a < probe.rows() + 3; ++a)
-        for (int b = -3; b < probe.cols() + 3; ++b) {
-          const lf::PointD l = lf::lattice_point(found, a, b);
-          nearest =
-              std::min(nearest, std::hypot(l.x + c00.x - l00.x - t.x, l.y + c00.y - l00.y - t.y));
-        }
-      worst = std::max(worst, nearest);
-    }
-  return worst;
-}
-
 struct Tally {
   int n = 0, layout_right = 0, within = 0, failed = 0;
   std::vector<double> worst;
@@ -97,7 +77,7 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
         const bool layout = f.camera.grid.layout == s.grid.layout &&
                             (kind == 0 || f.camera.grid.stagger == s.grid.stagger);
         t.layout_right += layout;
-        const double worst = layout ? worst_centre_error(r.lf.grid, f.camera.grid) : 1e9;
+        const double worst = layout ? lf::synth::worst_centre_error(r.lf.grid, f.camera.grid) : 1e9;
         t.within += worst <= 0.3;
         t.worst.push_back(std::min(worst, 999.0));
       } catch (const lf::InputError&) {

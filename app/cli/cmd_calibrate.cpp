@@ -57,8 +57,8 @@ void register_calibrate(CLI::App& app) {
                 grid.rows(), grid.cols());
     std::printf("flip:        %s (seam ratio %.3f unflipped, %.3f flipped)\n",
                 f.camera.flip ? "on" : "off", f.seam_plain, f.seam_flipped);
-    std::printf("fit:         %d tiles kept, residual %.3f px, confidence %.2f\n", f.kept,
-                f.residual, f.confidence);
+    std::printf("fit:         %d of %d MIs kept, residual %.3f px, confidence %.2f\n", f.kept,
+                f.measured, f.residual, f.confidence);
     // The vignetting model (docs/devignetting.md section 3), on the white when given.
     lf::LightField measured;
     measured.image = o->white.empty() ? image : white;

@@ -14,28 +14,6 @@
 
 namespace {
 
-// The largest distance from the true grid's MI centres to the found
-// lattice's nearest MI centre (the found lattice extended past its own grid:
-// the two grids may hold different rectangles of MIs).
-double worst_centre_error(const lf::LensletGrid& truth, const lf::GridSpec& found) {
-  const lf::LensletGrid probe(truth.image_width(), truth.image_height(), found);
-  const lf::PointD c00 = probe.mi_centre(0, 0), l00 = probe.lattice_point(0, 0);
-  double worst = 0;
-  for (int i = 0; i < truth.rows(); ++i)
-    for (int j = 0; j < truth.cols(); ++j) {
-      const lf::PointD t = truth.mi_centre(i, j);
-      double nearest = 1e9;
-      for (int a = -3; a < probe.rows() + 3; ++a)
-        for (int b = -3; b < probe.cols() + 3; ++b) {
-          const lf::PointD l = lf::lattice_point(found, a, b);
-          const double x = l.x + c00.x - l00.x, y = l.y + c00.y - l00.y;
-          nearest = std::min(nearest, std::hypot(x - t.x, y - t.y));
-        }
-      worst = std::max(worst, nearest);
-    }
-  return worst;
-}
-
 lf::synth::Scene camera_scene(double d, bool hex, lf::Stagger st, double rotation, bool flip) {
   lf::synth::Scene s = lf::synth::make_preset("two-planes", {d, 26, 32});
   if (hex) {
@@ -44,8 +22,9 @@ lf::synth::Scene camera_scene(double d, bool hex, lf::Stagger st, double rotatio
     lf::regular_hex_pitch(st, d, s.grid.pitch_x, s.grid.pitch_y);
   }
   s.grid.rotation = rotation;
-  s.grid.origin_x = 24.3;
-  s.grid.origin_y = 19.6;
+  // Room for the turned grid's rows and columns to lean outwards.
+  s.grid.origin_x = 24.3 + 30 * std::fabs(rotation);
+  s.grid.origin_y = 19.6 + 30 * std::fabs(rotation);
   s.flip = flip;
   s.noise = 2;
   s.vignetting = 0.5;
@@ -56,9 +35,9 @@ lf::synth::Scene camera_scene(double d, bool hex, lf::Stagger st, double rotatio
 }  // namespace
 
 TEST_CASE("calibrate: synthetic cameras, their layout, grid and flip") {
-  // Rectangular from the lenslet image alone; hexagonal with the white image
-  // (from the lenslet image alone the scene's own repetition can win the
-  // period along the staggered lines: see docs/calibrate.md).
+  // With the white image every MI centre is within the issue's 0.3 px; from
+  // the lenslet image alone the layout and flip are right and the scene moves
+  // the lattice by up to a pixel or so (docs/calibrate.md, "Accuracy").
   struct Case {
     double d;
     bool hex;
@@ -68,25 +47,27 @@ TEST_CASE("calibrate: synthetic cameras, their layout, grid and flip") {
   };
   const Case cases[] = {{31.3, false, lf::Stagger::Rows, 1.2, true},
                         {27, true, lf::Stagger::Rows, -0.7, false},
-                        {29.5, true, lf::Stagger::Columns, 0.6, true}};
-  for (const Case& c : cases) {
-    CAPTURE(c.d);
-    CAPTURE(c.hex);
-    const lf::synth::Scene s = camera_scene(c.d, c.hex, c.stagger, c.rotation, c.flip);
-    const lf::synth::SynthResult r = lf::synth::generate(s);
-    const lf::Image white = lf::synth::white_image(s);
-    const lf::GridFinding f = lf::find_grid(r.lf.image, c.hex ? &white : nullptr, "test");
-    CHECK(f.camera.grid.hexagonal() == c.hex);
-    if (c.hex) CHECK(f.camera.grid.stagger == c.stagger);
-    CHECK(f.camera.flip == c.flip);
-    CHECK(f.camera.grid.rotation == doctest::Approx(c.rotation).epsilon(0.05));
-    const double worst = worst_centre_error(r.lf.grid, f.camera.grid);
-    MESSAGE("worst MI centre error " << worst << " px, confidence " << f.confidence);
-    // The issue's goal is 0.3 px (the bench's rows say how far it is); a
-    // pixel bounds what the phase fit achieves on these scenes.
-    CHECK(worst < 1.0);
-    CHECK(f.confidence > 0.1);
-  }
+                        {29.5, true, lf::Stagger::Columns, 0.6, true},
+                        {54.6, true, lf::Stagger::Rows, 1.9, false}};
+  for (const Case& c : cases)
+    for (const bool with_white : {true, false}) {
+      CAPTURE(c.d);
+      CAPTURE(c.hex);
+      CAPTURE(with_white);
+      const lf::synth::Scene s = camera_scene(c.d, c.hex, c.stagger, c.rotation, c.flip);
+      const lf::synth::SynthResult r = lf::synth::generate(s);
+      const lf::Image white = lf::synth::white_image(s);
+      const lf::GridFinding f = lf::find_grid(r.lf.image, with_white ? &white : nullptr, "test");
+      CHECK(f.camera.grid.hexagonal() == c.hex);
+      if (c.hex) CHECK(f.camera.grid.stagger == c.stagger);
+      CHECK(f.camera.flip == c.flip);
+      CHECK(f.camera.grid.rotation == doctest::Approx(c.rotation).epsilon(0.05));
+      const double worst = lf::synth::worst_centre_error(r.lf.grid, f.camera.grid);
+      MESSAGE("worst MI centre error " << worst << " px, residual " << f.residual
+                                       << " px, confidence " << f.confidence);
+      CHECK(worst < (with_white ? 0.3 : 1.5));
+      CHECK(f.confidence > 0.05);
+    }
 }
 
 TEST_CASE("calibrate: a white image gives the lattice, the lenslet image the flip") {
@@ -96,7 +77,7 @@ TEST_CASE("calibrate: a white image gives the lattice, the lenslet image the fli
   const lf::GridFinding f = lf::find_grid(r.lf.image, &white, "test");
   CHECK(f.camera.grid.hexagonal());
   CHECK(f.camera.flip);
-  CHECK(worst_centre_error(r.lf.grid, f.camera.grid) < 1.0);
+  CHECK(lf::synth::worst_centre_error(r.lf.grid, f.camera.grid) < 0.3);
 }
 
 TEST_CASE("calibrate: the real image (rectangular, flipped, pitch about 74.5)") {

@@ -183,7 +183,9 @@ TEST_CASE("devignetting from the command line: --white, --devignette after calib
   const lftest::CommandResult cal =
       lftest::run_lfview({"calibrate", lf, "--white", white, "-o", dir + "/found.camera.json"});
   REQUIRE(cal.exit_code == 0);
-  CHECK(cal.out.find("vignetting:  0.5") != std::string::npos);
+  const size_t at = cal.out.find("vignetting:  ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stod(cal.out.substr(at + 13)) == doctest::Approx(0.5).epsilon(0.01));
   CHECK(lftest::read_text(dir + "/found.camera.json").find("\"vignetting\"") != std::string::npos);
   CHECK(lftest::run_lfview({"render", lf, "--camera", dir + "/found.camera.json", "--devignette",
                             "--algo", "ssp", "-o", dir + "/model.png"})

@@ -11,10 +11,10 @@ namespace lf {
 
 struct GridFinding {
   Camera camera;
-  double confidence = 0;              // 0..1
-  double residual = 0;                // RMS of the MI centres against the fitted lattice, pixels
-  int kept = 0;                       // tiles of the phase fit (docs/calibrate.md 4)
-  double period_x = 0, period_y = 0;  // the autocorrelation periods (section 2)
+  double confidence = 0;  // 0..1
+  double residual = 0;    // RMS of the MI centres against the fitted lattice, pixels
+  int measured = 0;       // MIs measured (docs/calibrate.md 4)
+  int kept = 0;           // of them, those the lattice was fitted to
   double seam_plain = 0, seam_flipped = 0;  // SSP seam ratios (section 6)
 };
 

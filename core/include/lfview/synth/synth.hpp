@@ -101,6 +101,18 @@ GroundTruth ground_truth(const Scene& scene);
 // `calibrate --white` read).
 Image white_image(const Scene& scene);
 
+// Where the forward model centres MI (i, j), averaged over the rounding of
+// its block's corner: it draws each MI as its whole w x h block (floor of the
+// pitch) at the lattice point's nearest pixel, so its rims and vignetting
+// are centred on L(i, j) + ((w - 1) / 2, (h - 1) / 2), up to the rotation,
+// while a physical lens spans the fractional pitch (LensletGrid::mi_centre,
+// L + ((px - 1) / 2, ...)). The truth that `calibrate` is measured against
+// (docs/calibrate.md, "Accuracy").
+PointD drawn_mi_centre(const LensletGrid& grid, int i, int j);
+// The largest distance from a drawn MI centre of `truth` to the nearest MI
+// centre of the lattice `found` (extended past its own grid of MIs).
+double worst_centre_error(const LensletGrid& truth, const GridSpec& found);
+
 // The all-in-focus ground truth at `scale` output pixels per MI, float [0, 1],
 // the scene's channels, (cols * scale) x (rows * scale) (hexagonal grids: the
 // output raster at cell size `scale`, docs/hexagonal-and-rotated-grids.md 3). No noise, no
