@@ -14,20 +14,13 @@
 
 namespace {
 
-constexpr double kHalfStep = 0.5 / 255;  // half an 8-bit step
+using lftest::kHalfStep;
+using lftest::view;
 
 bool all_finite(const lf::ImageF& im) {
   for (float v : im.pixels)
     if (!std::isfinite(v)) return false;
   return true;
-}
-
-lf::ViewParams view(int r, int c, bool flip) {
-  lf::ViewParams v;
-  v.pov_row = r;
-  v.pov_col = c;
-  v.flip = flip;
-  return v;
 }
 
 }  // namespace

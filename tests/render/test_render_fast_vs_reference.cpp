@@ -11,11 +11,12 @@
 #include "lfview/render/render.hpp"
 #include "lfview/synth/demo.hpp"
 #include "support/light_fields.hpp"
+#include "support/scenes.hpp"
 #include "support/simd.hpp"
 
 namespace {
 
-constexpr double kHalfStep = 0.5 / 255;  // half an 8-bit step
+using lftest::kHalfStep;
 
 struct Case {
   lf::LightField lf;

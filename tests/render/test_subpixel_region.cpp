@@ -16,15 +16,8 @@
 
 namespace {
 
-constexpr double kHalfStep = 0.5 / 255;  // half an 8-bit step
-
-lf::ViewParams view(int r, int c, bool flip) {
-  lf::ViewParams v;
-  v.pov_row = r;
-  v.pov_col = c;
-  v.flip = flip;
-  return v;
-}
+using lftest::kHalfStep;
+using lftest::view;
 
 // A random integer map and a sub-pixel map within half a pixel of it.
 lf::DisparityMap random_subpixel_map(int rows, int cols, int kmax, uint32_t seed) {

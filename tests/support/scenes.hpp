@@ -69,6 +69,19 @@ inline lf::LightField flat_scene(int rows, int cols, int n, int value = 128) {
   return scene_from(rows, cols, n, 3, 8, [&](int, int, int, int, int) { return value; });
 }
 
+// The fast paths' tolerance against the double references (spec): half an
+// 8-bit step.
+constexpr double kHalfStep = 0.5 / 255;
+
+// A point of view (pov_row, pov_col) and flip.
+inline lf::ViewParams view(int r, int c, bool flip) {
+  lf::ViewParams v;
+  v.pov_row = r;
+  v.pov_col = c;
+  v.flip = flip;
+  return v;
+}
+
 // A rows x cols patch-size map with every K drawn uniformly from 0..kmax.
 inline lf::DisparityMap random_map(int rows, int cols, int kmax, uint32_t seed) {
   std::mt19937 rng(seed);
