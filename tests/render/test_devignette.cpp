@@ -209,3 +209,49 @@ TEST_CASE("devignetting from the command line: --white, --devignette after calib
   CHECK(std::find(names.begin(), names.end(), "x.png") == names.end());
   CHECK(std::find(names.begin(), names.end(), "k.csv") == names.end());
 }
+
+TEST_CASE("devignetting follows the camera: a new camera divides the decoded image again, once") {
+  // The viewer's camera edits go through lf::with_camera; the model must then
+  // be divided out for the new grid, from the decoded pixels.
+  const std::string dir = lftest::scratch_dir("devignette_camera");
+  for (const bool hex : {false, true}) {
+    CAPTURE(hex);
+    lf::synth::Scene s = vignetted_scene(0.5);
+    if (hex) {
+      s.grid.layout = lf::GridLayout::Hexagonal;
+      lf::regular_hex_pitch(s.grid.stagger, 25, s.grid.pitch_x, s.grid.pitch_y);
+      s.grid.rotation = 1;
+      s.grid.origin_x = 10;
+      s.grid.origin_y = 10;
+    }
+    const lf::synth::SynthResult r = lf::synth::generate(s);
+    const std::string path = dir + (hex ? "/h.png" : "/r.png");
+    lf::save_image(path, r.lf.image);
+    lf::Camera camera = lf::camera_of(r.lf);
+    camera.vignetting = 0.5;
+    const std::string camera_path = dir + (hex ? "/h.camera.json" : "/r.camera.json");
+    lf::save_camera_file(camera_path, camera);
+    lf::LightFieldSource src;
+    src.path = path;
+    src.camera_file = camera_path;
+    src.devignette = true;
+    const lf::LightField opened = lf::open_light_field(src);
+    CHECK(lf::camera_of(opened) == camera);  // what "Save camera file" writes keeps the model
+    auto read = [&](const lf::LightField& lf) -> const lf::Image& {
+      return hex ? lf.stack->image : lf.image;  // what the renderers read
+    };
+    lf::Camera moved = camera;
+    moved.grid.origin_x += 1;
+    const lf::LightField back = lf::with_camera(lf::with_camera(opened, moved), camera);
+    CHECK(difference(read(back), read(opened)).max == 0);
+    src.devignette = false;
+    const lf::LightField plain = lf::open_light_field(src);
+    CHECK(difference(read(plain), read(opened)).mean > 1);
+    // A camera without a model cannot stay devignetted.
+    lf::Camera none = camera;
+    none.vignetting = 0;
+    CHECK(error_of([&] {
+            lf::with_camera(opened, none);
+          }).find("--devignette: the camera has no") == 0);
+  }
+}

@@ -71,9 +71,20 @@ Camera source_camera(const LightFieldSource& s) {
 }
 
 LightField with_camera(LightField lf, const Camera& camera) {
+  // Devignetted by the model: from the decoded image, with the new grid.
+  if (lf.undivided) lf.image = *lf.undivided, lf.undivided.reset();
   lf.grid = LensletGrid(lf.image.width(), lf.image.height(), camera.grid);
   lf.flip = camera.flip;
+  lf.vignetting = camera.vignetting;
   attach_mi_stack(lf);  // hexagonal or rotated: read once, rendered from every tab
+  if (lf.devignetted) {
+    if (!(lf.vignetting > 0))
+      throw InputError(
+          "--devignette: the camera has no vignetting model (\"vignetting\" in its camera file, "
+          "fitted by lfview calibrate); give --white FILE instead");
+    if (lf.grid.rectilinear()) lf.undivided = std::make_shared<const Image>(lf.image);
+    divide_by_model(lf, lf.vignetting);
+  }
   return lf;
 }
 
@@ -89,9 +100,8 @@ LightField open_light_field(const LightFieldSource& s) {
   if (!s.white.empty())
     lf.image =
         divided_by_white(lf.image, load_image(s.white, LoadOptions{s.max_pixels}), s.white, s.path);
-  lf = with_camera(std::move(lf), camera);
-  if (s.devignette) divide_by_model(lf, camera.vignetting);
-  return lf;
+  lf.devignetted = s.devignette;
+  return with_camera(std::move(lf), camera);
 }
 
 }  // namespace lf

@@ -25,9 +25,9 @@ struct Camera {
   bool operator==(const Camera&) const = default;
 };
 
-// The camera of a loaded light field (its grid's spec and its flip).
+// The camera of a loaded light field (its grid's spec, flip and vignetting model).
 inline Camera camera_of(const LightField& lf) {
-  return {lf.grid.spec(), lf.flip};
+  return {lf.grid.spec(), lf.flip, lf.vignetting};
 }
 
 // "P" or "PxQ" (pitch x by y in pixels, fractional, each 1..65535); throws

@@ -128,6 +128,14 @@ struct LightField {
   Image image;
   LensletGrid grid;
   bool flip = false;  // Keplerian camera: every patch rotated 180 degrees
+  // The camera's vignetting model strength (its camera file's "vignetting",
+  // fitted by calibrate), 0: none; and whether it is divided out
+  // (--devignette, docs/devignetting.md): from `image` on rectangular,
+  // unrotated grids, then `undivided` keeps the decoded image, so that a new
+  // camera (lf::with_camera) divides that again; from `stack` otherwise.
+  double vignetting = 0;
+  bool devignetted = false;
+  std::shared_ptr<const Image> undivided;
   // Hexagonal or rotated grids: the micro-image stack the renderers read
   // (lfview/render/mi_stack.hpp), attached when the light field is opened;
   // null otherwise (then built on demand).
