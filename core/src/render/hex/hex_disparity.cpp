@@ -1,7 +1,17 @@
 // Fast hexagonal disparity estimation (docs/hexagonal-and-rotated-grids.md
-// section 6): the reference's candidates and exact comparison, each SSD
-// stopped as soon as it can no longer win, micro images in parallel
-// (wavefronts of constant 2i + j when alpha > 0, so that raster order holds).
+// section 6): the reference's candidates and exact comparison, as the
+// rectangular fast path (disparity_fast.cpp) computes the spec's:
+//  - candidates are visited from the most likely disparity outwards (the
+//    regularised mean, else the previous neighbour's K), so the best is found
+//    early and every other candidate's SSD stops after a row or two;
+//  - whole-pixel candidates (every in-row one, and t = 0) sum plain integer
+//    differences, scaled by 256^2 afterwards; fractional ones interpolate;
+//  - the channel count is a template parameter, 8-bit sums run in 32 bits
+//    per row where they cannot overflow;
+//  - micro images run in parallel (wavefronts of constant 2i + j when
+//    alpha > 0, so that raster order holds).
+// Visiting order never changes the result: better() is a total order and
+// every stop is a conservative SSD limit.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -19,26 +29,228 @@
 namespace lf::hex {
 namespace {
 
-// The SSD of the reference block (scaled to 1/256 steps) against the
-// candidate read bilinearly in sixteenths; stops once above `limit`.
-template <class T>
-int64_t block_ssd(const T* a, const T* b, size_t stride, int B, int C, int Cc, int qy, int qx,
-                  int64_t limit) {
-  const int w00 = (16 - qx) * (16 - qy), w01 = qx * (16 - qy), w10 = (16 - qx) * qy, w11 = qx * qy;
-  int64_t sum = 0;
-  for (int u = 0; u < B; ++u, a += stride, b += stride) {
-    const T* b1 = qy ? b + stride : b;
+// Exact SSD of one block row of B pixels, whole-pixel candidate, unscaled.
+template <class T, int C, int Cc>
+inline int64_t row_ssd_whole(const T* a, const T* b, int B) {
+  if (sizeof(T) == 1 && B * C <= 32768) {
+    int32_t acc = 0;  // 8-bit: at most 32768 * 255^2 < 2^31
+    if constexpr (C == Cc) {
+      for (int k = 0; k < B * C; ++k) {
+        const int32_t d = int32_t(a[k]) - int32_t(b[k]);
+        acc += d * d;
+      }
+    } else {
+      for (int v = 0; v < B; ++v)
+        for (int ch = 0; ch < Cc; ++ch) {
+          const int32_t d = int32_t(a[v * C + ch]) - int32_t(b[v * C + ch]);
+          acc += d * d;
+        }
+    }
+    return acc;
+  } else {
+    int64_t acc = 0;
     for (int v = 0; v < B; ++v)
       for (int ch = 0; ch < Cc; ++ch) {
-        const int k = v * C + ch, k1 = qx ? k + C : k;
-        const int64_t interpolated = int64_t(w00) * b[k] + int64_t(w01) * b[k1] +
-                                     int64_t(w10) * b1[k] + int64_t(w11) * b1[k1];
-        const int64_t d = int64_t(a[k]) * kBilinearScale - interpolated;
-        sum += d * d;
+        const int64_t d = int64_t(a[v * C + ch]) - int64_t(b[v * C + ch]);
+        acc += d * d;
       }
-    if (sum > limit) return sum;  // already worse than the best: stop
+    return acc;
   }
-  return sum;
+}
+
+// Exact SSD of one block row against the candidate read bilinearly in
+// sixteenths (weights w00..w11, next row b1, next column `next` samples on),
+// in 1/256 steps.
+template <class T, int C, int Cc>
+inline int64_t row_ssd_bilinear(const T* a, const T* b, const T* b1, int next, int B, int w00,
+                                int w01, int w10, int w11) {
+  if constexpr (sizeof(T) == 1) {
+    // |256 a - interpolated| <= 65280, so each square fits 32 unsigned bits.
+    uint64_t acc = 0;
+    for (int v = 0; v < B; ++v)
+      for (int ch = 0; ch < Cc; ++ch) {
+        const int k = v * C + ch;
+        const int32_t interpolated =
+            w00 * b[k] + w01 * b[k + next] + w10 * b1[k] + w11 * b1[k + next];
+        const uint32_t d = uint32_t(int32_t(a[k]) * kBilinearScale - interpolated);
+        acc += uint64_t(d * d);
+      }
+    return int64_t(acc);
+  } else {
+    int64_t acc = 0;
+    for (int v = 0; v < B; ++v)
+      for (int ch = 0; ch < Cc; ++ch) {
+        const int k = v * C + ch;
+        const int64_t interpolated = int64_t(w00) * b[k] + int64_t(w01) * b[k + next] +
+                                     int64_t(w10) * b1[k] + int64_t(w11) * b1[k + next];
+        const int64_t d = int64_t(a[k]) * kBilinearScale - interpolated;
+        acc += d * d;
+      }
+    return acc;
+  }
+}
+
+// One neighbour direction's candidates: step t's position, t in -reach..reach.
+struct Direction {
+  std::vector<CandidatePosition> at;  // index t + reach
+};
+
+template <class T, int C, int Cc>
+class Estimator {
+ public:
+  Estimator(const LightField& s, const Stagger& st, const DisparityParams& p, const T* samples,
+            int64_t D)
+      : s_(s),
+        st_(st),
+        geo_(disparity_geometry(s, p)),
+        alpha_(p.alpha),
+        D_(D),
+        samples_(samples),
+        stride_(size_t(s.image.width()) * C),
+        limit_(p.max_disparity < 0 ? std::numeric_limits<int>::max() : p.max_disparity) {
+    const LensletGrid& g = s.grid;
+    reach_ = std::max(g.mi_width(), g.mi_height()) * 2 + 2;
+    // The six baselines of section 6, the same (dx, dy) for every MI.
+    const double dirs[6][2] = {{-1, 0},        {1, 0},         {-0.5, -st.rho},
+                               {0.5, -st.rho}, {-0.5, st.rho}, {0.5, st.rho}};
+    for (int n = 0; n < 6; ++n) {
+      Neighbour nb;
+      nb.dx = dirs[n][0];
+      nb.dy = dirs[n][1];
+      dirs_[n].at.resize(size_t(2 * reach_ + 1));
+      for (int t = -reach_; t <= reach_; ++t) dirs_[n].at[t + reach_] = candidate_position(nb, t);
+    }
+  }
+
+  // K of MI (i, j) given the final K map of the MIs before it (raster order).
+  int estimate(int i, int j, const DisparityMap& K) const {
+    Neighbour nb[6];
+    const int count = hex_neighbours(s_.grid, st_, i, j, nb);
+    int earlier[3], e = 0;
+    for (int n = 0; n < count; ++n)
+      if (nb[n].i < i || (nb[n].i == i && nb[n].j < j)) earlier[e++] = K.at(nb[n].i, nb[n].j);
+    const detail::CostContext ctx =
+        detail::make_cost_context_mean(D_, alpha_, geo_.maxd, earlier, e);
+    int guess = ctx.regularised ? (ctx.twice_n + ctx.den / 2) / ctx.den : (e ? earlier[0] : 0);
+    const T* a = mi(i, j) + size_t(geo_.row) * stride_ + size_t(geo_.col) * C;
+    int sum = 0;
+    for (int n = 0; n < count; ++n) {
+      const int d = search(ctx, a, mi(nb[n].i, nb[n].j), dirs_[direction(nb[n])], guess);
+      guess = d;  // the neighbours of one MI mostly agree
+      sum += d;
+    }
+    return (2 * sum + count) / (2 * count);  // round half up of the mean
+  }
+
+ private:
+  const T* mi(int i, int j) const {
+    const LensletGrid& g = s_.grid;
+    return samples_ + size_t(i * g.mi_height()) * stride_ + size_t(j * g.mi_width()) * C;
+  }
+
+  static int direction(const Neighbour& n) {
+    if (n.dy == 0) return n.dx < 0 ? 0 : 1;
+    return (n.dy < 0 ? 2 : 4) + (n.dx < 0 ? 0 : 1);
+  }
+
+  // SSD in 1/256 steps of the reference block against the candidate at
+  // cp's position in the neighbour's MI `b` (its block's top-left); any value
+  // above `limit` once the partial sum passes it.
+  int64_t block_ssd(const T* a, const T* b, const CandidatePosition& cp, int64_t limit) const {
+    const int B = geo_.block;
+    int64_t sum = 0;
+    if (cp.qx == 0 && cp.qy == 0) {
+      constexpr int64_t scale = int64_t(kBilinearScale) * kBilinearScale;
+      const int64_t whole_limit = limit / scale;  // sum * scale > limit <=> sum > limit / scale
+      for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
+        sum += row_ssd_whole<T, C, Cc>(a, b, B);
+        if (sum > whole_limit) break;
+      }
+      return sum * scale;
+    }
+    const int w00 = (16 - cp.qx) * (16 - cp.qy), w01 = cp.qx * (16 - cp.qy),
+              w10 = (16 - cp.qx) * cp.qy, w11 = cp.qx * cp.qy;
+    const int next = cp.qx ? C : 0;
+    const size_t down = cp.qy ? stride_ : 0;
+    for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
+      sum += row_ssd_bilinear<T, C, Cc>(a, b, b + down, next, B, w00, w01, w10, w11);
+      if (sum > limit) break;
+    }
+    return sum;
+  }
+
+  // The best disparity against one neighbour (whose MI starts at `nb`).
+  int search(const detail::CostContext& ctx, const T* a, const T* nb, const Direction& dir,
+             int guess) const {
+    const int B = geo_.block, h = s_.grid.mi_height(), w = s_.grid.mi_width();
+    bool have = false;
+    detail::Candidate best;
+    auto visit = [&](int t) {
+      const CandidatePosition& cp = dir.at[t + reach_];
+      const int r0 = geo_.row + cp.dr, c0 = geo_.col + cp.dc;
+      if (r0 < 0 || c0 < 0 || r0 + B + (cp.qy > 0) > h || c0 + B + (cp.qx > 0) > w) return;
+      const int d = std::abs(t);
+      const int64_t cap =
+          have ? detail::ssd_limit(ctx, best, d) : std::numeric_limits<int64_t>::max();
+      if (cap < 0) return;  // even a perfect match loses
+      const int64_t ssd = block_ssd(a, nb + size_t(r0) * stride_ + size_t(c0) * C, cp, cap);
+      if (have && ssd > cap) return;
+      const detail::Candidate c{ssd, d};
+      if (!have || detail::better(ctx, c, best)) best = c;
+      have = true;
+    };
+    const int dmax = std::min(reach_, limit_);
+    auto visit_d = [&](int d) {
+      visit(d);
+      if (d > 0) visit(-d);
+    };
+    const int g = std::clamp(guess, 0, dmax);
+    visit_d(g);
+    for (int step = 1; g - step >= 0 || g + step <= dmax; ++step) {
+      if (g + step <= dmax) visit_d(g + step);
+      if (g - step >= 0) visit_d(g - step);
+    }
+    return best.d;  // t = 0 always fits: every neighbour has a candidate
+  }
+
+  const LightField& s_;
+  Stagger st_;
+  DisparityGeometry geo_;
+  double alpha_;
+  int64_t D_;
+  const T* samples_;
+  size_t stride_;
+  int limit_, reach_ = 0;
+  Direction dirs_[6];
+};
+
+template <class T, int C, int Cc>
+void run(const LightField& s, const Stagger& st, const DisparityParams& p, const T* samples,
+         int64_t D, const EstimateHooks& hooks, DisparityMap& K) {
+  const LensletGrid& g = s.grid;
+  const Estimator<T, C, Cc> est(s, st, p, samples, D);
+  std::atomic<long> done{0};
+  const long total = long(g.rows()) * g.cols();
+  auto one = [&](int i, int j) {
+    K.at(i, j) = est.estimate(i, j, K);
+    const long now = ++done;
+    if (hooks.progress && now % 64 == 0) hooks.progress(double(now) / total);
+  };
+  auto cancelled = [&] { return hooks.cancel && hooks.cancel->load(); };
+  if (p.alpha == 0) {
+    tbb::parallel_for(0, g.rows(), [&](int i) {
+      if (cancelled()) return;
+      for (int j = 0; j < g.cols(); ++j) one(i, j);
+    });
+    return;
+  }
+  // (i, j) needs (i, j-1), (i-1, j-1+s) and (i-1, j+s): all on wavefront 2i + j - 1 or less.
+  for (int front = 0; front <= 2 * (g.rows() - 1) + g.cols() - 1; ++front) {
+    if (cancelled()) break;
+    const int lo = std::max(0, (front - (g.cols() - 1) + 1) / 2),
+              hi = std::min(g.rows() - 1, front / 2);
+    tbb::parallel_for(lo, hi + 1, [&](int i) { one(i, front - 2 * i); });
+  }
 }
 
 }  // namespace
@@ -49,7 +261,7 @@ DisparityMap estimate_disparity(const LightField& s, const Stagger& st, const Di
   if (g.rows() * g.cols() < 2)
     throw InputError("the grid has a single micro image: no neighbour to estimate disparity from");
   const DisparityGeometry geo = disparity_geometry(s, p);
-  const int B = geo.block, h = g.mi_height(), w = g.mi_width(), C = s.image.channels();
+  const int B = geo.block;
   const int64_t maxv = s.image.bits() == 16 ? 65535 : 255;
   if (__int128(B) * B * geo.colour_channels * (maxv * kBilinearScale) * (maxv * kBilinearScale) >
       __int128(INT64_MAX))
@@ -58,65 +270,18 @@ DisparityMap estimate_disparity(const LightField& s, const Stagger& st, const Di
                      "103 for colour images)");
   const int64_t D =
       int64_t(B) * B * geo.colour_channels * (maxv * kBilinearScale) * (maxv * kBilinearScale);
-  const int limit = p.max_disparity < 0 ? std::numeric_limits<int>::max() : p.max_disparity;
-  const size_t stride = size_t(s.image.width()) * C;
-  const int reach = std::max(w, h) * 2 + 2;
   DisparityMap K(g.rows(), g.cols());
-  std::atomic<long> done{0};
-  const long total = long(g.rows()) * g.cols();
   detail::with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
-    auto estimate = [&](int i, int j) {
-      Neighbour nb[6];
-      const int count = hex_neighbours(g, st, i, j, nb);
-      int earlier[3], e = 0;
-      for (int n = 0; n < count; ++n)
-        if (nb[n].i < i || (nb[n].i == i && nb[n].j < j)) earlier[e++] = K.at(nb[n].i, nb[n].j);
-      const detail::CostContext ctx =
-          detail::make_cost_context_mean(D, p.alpha, geo.maxd, earlier, e);
-      const T* a = samples + size_t(i * h + geo.row) * stride + size_t(j * w + geo.col) * C;
-      int sum = 0;
-      for (int n = 0; n < count; ++n) {
-        bool have = false;
-        detail::Candidate best;
-        const T* base = samples + size_t(nb[n].i * h) * stride + size_t(nb[n].j * w) * C;
-        for (int t = -reach; t <= reach; ++t) {
-          const CandidatePosition cp = candidate_position(nb[n], t);
-          const int r0 = geo.row + cp.dr, c0 = geo.col + cp.dc;
-          if (r0 < 0 || c0 < 0 || r0 + B + (cp.qy > 0) > h || c0 + B + (cp.qx > 0) > w ||
-              std::abs(t) > limit)
-            continue;
-          const int d = std::abs(t);
-          const int64_t cap =
-              have ? detail::ssd_limit(ctx, best, d) : std::numeric_limits<int64_t>::max();
-          if (cap < 0) continue;  // even a perfect match loses
-          const int64_t ssd = block_ssd(a, base + size_t(r0) * stride + size_t(c0) * C, stride, B,
-                                        C, geo.colour_channels, cp.qy, cp.qx, cap);
-          if (have && ssd > cap) continue;
-          const detail::Candidate c{ssd, d};
-          if (!have || detail::better(ctx, c, best)) best = c;
-          have = true;
-        }
-        sum += best.d;
-      }
-      K.at(i, j) = (2 * sum + count) / (2 * count);
-      const long now = ++done;
-      if (hooks.progress && now % 64 == 0) hooks.progress(double(now) / total);
-    };
-    auto cancelled = [&] { return hooks.cancel && hooks.cancel->load(); };
-    if (p.alpha == 0) {
-      tbb::parallel_for(0, g.rows(), [&](int i) {
-        if (cancelled()) return;
-        for (int j = 0; j < g.cols(); ++j) estimate(i, j);
-      });
-    } else {
-      // (i, j) needs (i, j-1), (i-1, j-1+s) and (i-1, j+s): all on wavefront 2i + j - 1 or less.
-      for (int front = 0; front <= 2 * (g.rows() - 1) + g.cols() - 1; ++front) {
-        if (cancelled()) break;
-        const int lo = std::max(0, (front - (g.cols() - 1) + 1) / 2),
-                  hi = std::min(g.rows() - 1, front / 2);
-        tbb::parallel_for(lo, hi + 1, [&](int i) { estimate(i, front - 2 * i); });
-      }
+    switch (s.image.channels()) {
+      case 1:
+        return run<T, 1, 1>(s, st, p, samples, D, hooks, K);
+      case 2:
+        return run<T, 2, 1>(s, st, p, samples, D, hooks, K);
+      case 3:
+        return run<T, 3, 3>(s, st, p, samples, D, hooks, K);
+      default:
+        return run<T, 4, 3>(s, st, p, samples, D, hooks, K);
     }
   });
   if (hooks.cancel && hooks.cancel->load()) throw EstimationCancelled();

@@ -167,12 +167,72 @@ inline void bilinear(const T* samples, int stride, int C, int w, int h, int i, i
   }
 }
 
+// The largest E (section 4) for which the weights exp(-E) themselves, not
+// renormalised to the largest, stay normal floats with room for a sum: then
+// every window pixel can be added with its own weight, the windows of a row
+// at a time; beyond it each pixel finds its E_min first (blend_exact).
+constexpr double kDirectWeights = 60;
+
+// Window pixels of one MI row: `row(i, j, u, span)` fills span[v * C + ch]
+// for v in 0..size-1 with window row u of MI (i, j), normalised.
+// Weights exp(-E) = exp(-ey) exp(-ex), summed in float per output row; a
+// pixel no window reaches reads its owner's window where it would lie.
+template <class Row, class Read>
+void blend_direct(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
+                  double sigma_y, ImageF& out, Row row, Read read) {
+  const HexRaster R = raster(s, st, cell);
+  const int m = (size - 1) / 2, C = s.image.channels(), half = (cell - 1) / 2, W = R.width();
+  const double ky = 1 / (2 * sigma_y * sigma_y), kx = 1 / (2 * sigma_x * sigma_x);
+  std::vector<float> wy(static_cast<size_t>(size)), wx(static_cast<size_t>(size) * C);
+  for (int u = 0; u < size; ++u) wy[u] = float(std::exp(-double(long(u - m) * (u - m)) * ky));
+  for (int v = 0; v < size; ++v)
+    for (int ch = 0; ch < C; ++ch)
+      wx[size_t(v) * C + ch] = float(std::exp(-double(long(v - m) * (v - m)) * kx));
+  out = ImageF::uninitialized(R.width(), R.height(), C);
+  const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2;
+  parallel_rows(R.height(), [&](int y) {
+    std::vector<float> acc(size_t(W) * C, 0.f), wsum(size_t(W) * C, 0.f);
+    std::vector<float> span(size_t(size) * C);
+    const int guess = int(std::floor((y + 0.5 - cell / 2.0) / (st.rho * cell) + 0.5));
+    const int i0 = std::max(0, guess - reach_rows), i1 = std::min(R.rows() - 1, guess + reach_rows);
+    for (int i = i0; i <= i1; ++i) {
+      const int u = y - R.cell_top(i) - half + m;
+      if (u < 0 || u >= size) continue;
+      const float a = wy[u];
+      for (int j = 0; j < R.cols(); ++j) {
+        const int x0 = R.cell_left(i, j) + half - m;  // window pixel v = 0
+        const int v0 = std::max(0, -x0), v1 = std::min(size, W - x0);
+        if (v0 >= v1) continue;
+        row(i, j, u, span.data());
+        float* __restrict dst = acc.data() + size_t(x0) * C;
+        float* __restrict ws = wsum.data() + size_t(x0) * C;
+        const float* __restrict src = span.data();
+        for (int k = v0 * C; k < v1 * C; ++k) {
+          const float w = a * wx[k];
+          dst[k] += w * src[k];
+          ws[k] += w;
+        }
+      }
+    }
+    float* o = &out.at(0, y, 0);
+    for (int x = 0; x < W; ++x) {
+      if (wsum[size_t(x) * C] > 0) {
+        for (int ch = 0; ch < C; ++ch) o[x * C + ch] = acc[x * C + ch] / wsum[x * C + ch];
+        continue;
+      }
+      int oi = 0, oj = 0;
+      owner_of(R, row_candidates(R, st.rho, y), x, oi, oj);
+      read(oi, oj, y - R.cell_top(oi) - half + m, x - R.cell_left(oi, oj) - half + m, o + x * C);
+    }
+  });
+}
+
 // SSPB and DB (section 4) per output pixel: the windows of the rows and
 // columns around it, weights exp(E_min - E), the owner's window where none
 // reaches. `read(i, j, u, v, float* dst)` gives window pixel (u, v) of MI (i, j).
 template <class Read>
-void blend(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
-           double sigma_y, ImageF& out, Read read) {
+void blend_exact(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
+                 double sigma_y, ImageF& out, Read read) {
   const HexRaster R = raster(s, st, cell);
   const int m = (size - 1) / 2, C = s.image.channels(), half = (cell - 1) / 2;
   const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2, reach_cols = m / cell + 2;
@@ -224,6 +284,18 @@ void blend(const LightField& s, const Stagger& st, int cell, int size, double si
   });
 }
 
+// The direct weights when the window's largest E allows them, else the exact rule.
+template <class Row, class Read>
+void blend(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
+           double sigma_y, ImageF& out, Row row, Read read) {
+  const int m = (size - 1) / 2;
+  const double emax = double(m) * m * (1 / (2 * sigma_y * sigma_y) + 1 / (2 * sigma_x * sigma_x));
+  if (emax <= kDirectWeights)
+    blend_direct(s, st, cell, size, sigma_x, sigma_y, out, row, read);
+  else
+    blend_exact(s, st, cell, size, sigma_x, sigma_y, out, read);
+}
+
 }  // namespace
 
 ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& params) {
@@ -232,16 +304,28 @@ ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& par
   const int W = p.window, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
   const int stride = s.image.width() * C;
   const BlockOrigin o = block_origin(g, p.view, W);
+  // Window column v reads MI column cols[v] (mirrored, clamped): the same for every MI.
+  std::vector<int> cols(static_cast<size_t>(W));
+  for (int v = 0; v < W; ++v) cols[v] = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1) * C;
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
-    blend(s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
-          [&](int i, int j, int u, int v, float* dst) {
-            const int r = std::clamp(o.row + mirror(u, W, p.view.flip), 0, h - 1);
-            const int c = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1);
-            const T* src = samples + size_t(i * h + r) * stride + size_t(j * w + c) * C;
-            for (int ch = 0; ch < C; ++ch) dst[ch] = src[ch] * kUnit<T>;
-          });
+    auto mi_row = [&](int i, int j, int u) {
+      const int r = std::clamp(o.row + mirror(u, W, p.view.flip), 0, h - 1);
+      return samples + size_t(i * h + r) * stride + size_t(j * w) * C;
+    };
+    blend(
+        s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
+        [&](int i, int j, int u, float* span) {
+          const T* src = mi_row(i, j, u);
+          for (int v = 0; v < W; ++v)
+            for (int ch = 0; ch < C; ++ch) span[v * C + ch] = src[cols[v] + ch] * kUnit<T>;
+        },
+        [&](int i, int j, int u, int v, float* dst) {
+          const int c = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1);
+          const T* src = mi_row(i, j, u) + size_t(c) * C;
+          for (int ch = 0; ch < C; ++ch) dst[ch] = src[ch] * kUnit<T>;
+        });
   });
   return out;
 }
@@ -275,20 +359,72 @@ ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, 
   return out;
 }
 
+namespace {
+
+// Where window pixel u of an Wn -> S resize reads the MI (section 5, flipped
+// and clamped to the block as bilinear() does): samples lo, hi and hi's weight.
+struct Tap {
+  int lo = 0, hi = 0;
+  float t = 0;
+};
+std::vector<Tap> window_taps(int Wn, int S, int origin, int n, bool flip) {
+  std::vector<Tap> taps(static_cast<size_t>(S));
+  for (int u = 0; u < S; ++u) {
+    double su = (u + 0.5) * Wn / S - 0.5;
+    if (flip) su = Wn - 1 - su;
+    const double r = std::clamp(origin + su, 0.0, double(n - 1));
+    taps[u].lo = int(r);
+    taps[u].hi = std::min(taps[u].lo + 1, n - 1);
+    taps[u].t = float(r - taps[u].lo);
+  }
+  return taps;
+}
+
+}  // namespace
+
 ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
   const DbLayout L = db_layout(s.grid, k, p);
   const LensletGrid& g = s.grid;
   const int S = L.S, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
   const int stride = s.image.width() * C;
+  // The row and column taps of every window size the map uses.
+  int largest = 0;
+  for (int n : L.window) largest = std::max(largest, n);
+  std::vector<std::vector<Tap>> row_taps(size_t(largest) + 1), col_taps(size_t(largest) + 1);
+  for (int n : L.window) {
+    if (!row_taps[n].empty()) continue;
+    const BlockOrigin o = block_origin(g, p.view, n);
+    row_taps[n] = window_taps(n, S, o.row, h, p.view.flip);
+    col_taps[n] = window_taps(n, S, o.col, w, p.view.flip);
+  }
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
-    blend(s, st, L.M, S, p.sigma_x, p.sigma_y, out, [&](int i, int j, int u, int v, float* dst) {
-      const int Wn = L.window[size_t(i) * g.cols() + j];
-      const BlockOrigin o = block_origin(g, p.view, Wn);
-      double su = (u + 0.5) * Wn / S - 0.5, sv = (v + 0.5) * Wn / S - 0.5;
-      if (p.view.flip) su = Wn - 1 - su, sv = Wn - 1 - sv;
-      bilinear(samples, stride, C, w, h, i, j, o.row + su, o.col + sv, dst);
-    });
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    blend(
+        s, st, L.M, S, p.sigma_x, p.sigma_y, out,
+        [&](int i, int j, int u, float* span) {
+          const int Wn = L.window[size_t(i) * g.cols() + j];
+          const Tap& rt = row_taps[Wn][u];
+          const T* a = samples + size_t(i * h + rt.lo) * stride + size_t(j * w) * C;
+          const T* b = samples + size_t(i * h + rt.hi) * stride + size_t(j * w) * C;
+          const std::vector<Tap>& ct = col_taps[Wn];
+          for (int v = 0; v < S; ++v) {
+            const int c0 = ct[v].lo * C, c1 = ct[v].hi * C;
+            const float tc = ct[v].t;
+            for (int ch = 0; ch < C; ++ch) {
+              const float top = a[c0 + ch] + tc * (float(a[c1 + ch]) - a[c0 + ch]);
+              const float bottom = b[c0 + ch] + tc * (float(b[c1 + ch]) - b[c0 + ch]);
+              span[v * C + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
+            }
+          }
+        },
+        [&](int i, int j, int u, int v, float* dst) {
+          const int Wn = L.window[size_t(i) * g.cols() + j];
+          const BlockOrigin o = block_origin(g, p.view, Wn);
+          double su = (u + 0.5) * Wn / S - 0.5, sv = (v + 0.5) * Wn / S - 0.5;
+          if (p.view.flip) su = Wn - 1 - su, sv = Wn - 1 - sv;
+          bilinear(samples, stride, C, w, h, i, j, o.row + su, o.col + sv, dst);
+        });
   });
   return out;
 }
