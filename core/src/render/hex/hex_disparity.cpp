@@ -9,9 +9,21 @@
 //  - the channel count is a template parameter, 8-bit sums run in 32 bits
 //    per row where they cannot overflow;
 //  - micro images run in parallel (wavefronts of constant 2i + j when
-//    alpha > 0, so that raster order holds).
+//    alpha > 0, so that raster order holds);
+//  - compiled once per SIMD target and dispatched at run time (the sums are
+//    exact integers, so every target gives the same map).
 // Visiting order never changes the result: better() is a total order and
 // every stop is a conservative SSD limit.
+// The order is required: the targets, then foreach_target (which re-includes
+// this file once per target), then highway.
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "render/hex/hex_disparity.cpp"
+#include "render/simd_targets.hpp"
+#include <hwy/foreach_target.h>
+#include <hwy/highway.h>
+// clang-format on
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -26,7 +38,9 @@
 #include "render/hex/hex_render.hpp"
 #include "render/sample_access.hpp"
 
+HWY_BEFORE_NAMESPACE();
 namespace lf::hex {
+namespace HWY_NAMESPACE {
 namespace {
 
 // Exact SSD of one block row of B pixels, whole-pixel candidate, unscaled.
@@ -67,6 +81,15 @@ inline int64_t row_ssd_bilinear(const T* a, const T* b, const T* b1, int next, i
   if constexpr (sizeof(T) == 1) {
     // |256 a - interpolated| <= 65280, so each square fits 32 unsigned bits.
     uint64_t acc = 0;
+    if constexpr (C == Cc) {  // one contiguous run of B * C samples
+      for (int k = 0; k < B * C; ++k) {
+        const int32_t interpolated =
+            w00 * b[k] + w01 * b[k + next] + w10 * b1[k] + w11 * b1[k + next];
+        const uint32_t d = uint32_t(int32_t(a[k]) * kBilinearScale - interpolated);
+        acc += uint64_t(d * d);
+      }
+      return int64_t(acc);
+    }
     for (int v = 0; v < B; ++v)
       for (int ch = 0; ch < Cc; ++ch) {
         const int k = v * C + ch;
@@ -90,9 +113,14 @@ inline int64_t row_ssd_bilinear(const T* a, const T* b, const T* b1, int next, i
   }
 }
 
-// One neighbour direction's candidates: step t's position, t in -reach..reach.
+// One neighbour direction's candidates, the same for every MI: those whose
+// block (and the extra row or column a fraction reads) lies inside the MI,
+// as (position, t) for t = +-d at index 2d and 2d + 1 (d = |t|), and the
+// largest d that fits.
 struct Direction {
-  std::vector<CandidatePosition> at;  // index t + reach
+  std::vector<CandidatePosition> at;  // index 2|t| + (t < 0)
+  std::vector<char> fits;
+  int dmax = 0;
 };
 
 template <class T, int C, int Cc>
@@ -113,12 +141,25 @@ class Estimator {
     // The six baselines of section 6, the same (dx, dy) for every MI.
     const double dirs[6][2] = {{-1, 0},        {1, 0},         {-0.5, -st.rho},
                                {0.5, -st.rho}, {-0.5, st.rho}, {0.5, st.rho}};
+    const int B = geo_.block, h = g.mi_height(), w = g.mi_width();
+    const int dlimit = std::min(reach_, limit_);
     for (int n = 0; n < 6; ++n) {
       Neighbour nb;
       nb.dx = dirs[n][0];
       nb.dy = dirs[n][1];
-      dirs_[n].at.resize(size_t(2 * reach_ + 1));
-      for (int t = -reach_; t <= reach_; ++t) dirs_[n].at[t + reach_] = candidate_position(nb, t);
+      Direction& dir = dirs_[n];
+      dir.at.resize(size_t(2 * dlimit + 2));
+      dir.fits.assign(dir.at.size(), 0);
+      for (int d = 0; d <= dlimit; ++d)
+        for (int side = 0; side < 2; ++side) {
+          const CandidatePosition cp = candidate_position(nb, side ? -d : d);
+          const int r0 = geo_.row + cp.dr, c0 = geo_.col + cp.dc;
+          const size_t k = size_t(2 * d + side);
+          dir.at[k] = cp;
+          dir.fits[k] = (d > 0 || side == 0) && r0 >= 0 && c0 >= 0 && r0 + B + (cp.qy > 0) <= h &&
+                        c0 + B + (cp.qx > 0) <= w;
+          if (dir.fits[k]) dir.dmax = std::max(dir.dmax, d);
+        }
     }
   }
 
@@ -136,7 +177,7 @@ class Estimator {
     int sum = 0;
     for (int n = 0; n < count; ++n) {
       const int d = search(ctx, a, mi(nb[n].i, nb[n].j), dirs_[direction(nb[n])], guess);
-      guess = d;  // the neighbours of one MI mostly agree
+      if (!ctx.regularised) guess = d;  // the neighbours of one MI mostly agree
       sum += d;
     }
     return (2 * sum + count) / (2 * count);  // round half up of the mean
@@ -182,33 +223,49 @@ class Estimator {
   // The best disparity against one neighbour (whose MI starts at `nb`).
   int search(const detail::CostContext& ctx, const T* a, const T* nb, const Direction& dir,
              int guess) const {
-    const int B = geo_.block, h = s_.grid.mi_height(), w = s_.grid.mi_width();
     bool have = false;
     detail::Candidate best;
-    auto visit = [&](int t) {
-      const CandidatePosition& cp = dir.at[t + reach_];
-      const int r0 = geo_.row + cp.dr, c0 = geo_.col + cp.dc;
-      if (r0 < 0 || c0 < 0 || r0 + B + (cp.qy > 0) > h || c0 + B + (cp.qx > 0) > w) return;
-      const int d = std::abs(t);
+    auto visit = [&](int d, int side) {
+      const size_t k = size_t(2 * d + side);
+      if (!dir.fits[k]) return;
+      const CandidatePosition& cp = dir.at[k];
       const int64_t cap =
           have ? detail::ssd_limit(ctx, best, d) : std::numeric_limits<int64_t>::max();
       if (cap < 0) return;  // even a perfect match loses
-      const int64_t ssd = block_ssd(a, nb + size_t(r0) * stride_ + size_t(c0) * C, cp, cap);
+      const T* b = nb + size_t(geo_.row + cp.dr) * stride_ + size_t(geo_.col + cp.dc) * C;
+      const int64_t ssd = block_ssd(a, b, cp, cap);
       if (have && ssd > cap) return;
       const detail::Candidate c{ssd, d};
       if (!have || detail::better(ctx, c, best)) best = c;
       have = true;
     };
-    const int dmax = std::min(reach_, limit_);
+    const int dmax = dir.dmax;
     auto visit_d = [&](int d) {
-      visit(d);
-      if (d > 0) visit(-d);
+      visit(d, 0);
+      visit(d, 1);
+    };
+    // With alpha, g = round(n) (estimate() passes it) and |d - n| grows with the step on either
+    // side of g = round(n), so once the alpha term alone loses against the best so far (which only
+    // improves), it loses for every further step on that side.
+    auto ruled_out = [&](int d) {
+      return have && ctx.regularised && detail::ssd_limit(ctx, best, d) < 0;
     };
     const int g = std::clamp(guess, 0, dmax);
     visit_d(g);
-    for (int step = 1; g - step >= 0 || g + step <= dmax; ++step) {
-      if (g + step <= dmax) visit_d(g + step);
-      if (g - step >= 0) visit_d(g - step);
+    bool up = true, down = true;
+    for (int step = 1; (up && g + step <= dmax) || (down && g - step >= 0); ++step) {
+      if (up && g + step <= dmax) {
+        if (ruled_out(g + step))
+          up = false;
+        else
+          visit_d(g + step);
+      }
+      if (down && g - step >= 0) {
+        if (ruled_out(g - step))
+          down = false;
+        else
+          visit_d(g - step);
+      }
     }
     return best.d;  // t = 0 always fits: every neighbour has a candidate
   }
@@ -255,6 +312,32 @@ void run(const LightField& s, const Stagger& st, const DisparityParams& p, const
 
 }  // namespace
 
+void Estimate(const LightField& s, const Stagger& st, const DisparityParams& p, int64_t D,
+              const EstimateHooks& hooks, DisparityMap& K) {
+  detail::with_samples(s.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    switch (s.image.channels()) {
+      case 1:
+        return run<T, 1, 1>(s, st, p, samples, D, hooks, K);
+      case 2:
+        return run<T, 2, 1>(s, st, p, samples, D, hooks, K);
+      case 3:
+        return run<T, 3, 3>(s, st, p, samples, D, hooks, K);
+      default:
+        return run<T, 4, 3>(s, st, p, samples, D, hooks, K);
+    }
+  });
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace lf::hex
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lf::hex {
+
+HWY_EXPORT(Estimate);
+
 DisparityMap estimate_disparity(const LightField& s, const Stagger& st, const DisparityParams& p,
                                 const EstimateHooks& hooks) {
   const LensletGrid& g = s.grid;
@@ -271,22 +354,11 @@ DisparityMap estimate_disparity(const LightField& s, const Stagger& st, const Di
   const int64_t D =
       int64_t(B) * B * geo.colour_channels * (maxv * kBilinearScale) * (maxv * kBilinearScale);
   DisparityMap K(g.rows(), g.cols());
-  detail::with_samples(s.image, [&](const auto* samples) {
-    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
-    switch (s.image.channels()) {
-      case 1:
-        return run<T, 1, 1>(s, st, p, samples, D, hooks, K);
-      case 2:
-        return run<T, 2, 1>(s, st, p, samples, D, hooks, K);
-      case 3:
-        return run<T, 3, 3>(s, st, p, samples, D, hooks, K);
-      default:
-        return run<T, 4, 3>(s, st, p, samples, D, hooks, K);
-    }
-  });
+  HWY_DYNAMIC_DISPATCH(Estimate)(s, st, p, D, hooks, K);
   if (hooks.cancel && hooks.cancel->load()) throw EstimationCancelled();
   if (hooks.progress) hooks.progress(1.0);
   return K;
 }
 
 }  // namespace lf::hex
+#endif  // HWY_ONCE
