@@ -2,6 +2,17 @@
 // functions of hex_reference.cpp computed in float from the stack's native
 // samples, output rows in parallel, each pixel's owner found from its two or
 // three candidate rows (its cell is the one containing it in each row).
+// Compiled once per SIMD target and dispatched at run time. The order is
+// required: the targets, then foreach_target (which re-includes this file
+// once per target), then highway.
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "render/hex/hex_fast.cpp"
+#include "render/simd_targets.hpp"
+#include <hwy/foreach_target.h>
+#include <hwy/highway.h>
+// clang-format on
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -13,7 +24,9 @@
 #include "render/hex/hex_render.hpp"
 #include "render/sample_access.hpp"
 
+HWY_BEFORE_NAMESPACE();
 namespace lf::hex {
+namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
@@ -68,7 +81,7 @@ struct Run {
 
 // The owners of row y as runs. Away from the raster's ends the owners repeat
 // with period P, one column further each period (every candidate row's cells
-// do), so one period is searched and the rest follows; the ends are searched
+// do), so one period is searched and its runs repeated; the ends are searched
 // pixel by pixel, where the rows' first and last cells are clamped.
 void owner_runs(const HexRaster& R, const RowCandidates& c, std::vector<Run>& runs) {
   const int P = R.cell(), W = R.width();
@@ -88,17 +101,30 @@ void owner_runs(const HexRaster& R, const RowCandidates& c, std::vector<Run>& ru
     }
     return;
   }
-  std::vector<int> pi(static_cast<size_t>(P)), pj(static_cast<size_t>(P));  // one period
   for (int x = 0; x < xa; ++x) {
     int i = 0, j = 0;
     owner_of(R, c, x, i, j);
     push(x, i, j);
   }
-  for (int k = 0; k < P; ++k) owner_of(R, c, xa + k, pi[k], pj[k]);
-  for (int x = xa; x < xb; ++x) {
-    const int k = (x - xa) % P, period = (x - xa) / P;
-    push(x, pi[k], pj[k] + period);
+  // One period's runs at period 0, then repeated one column further per period.
+  thread_local std::vector<Run> period;
+  period.clear();
+  for (int k = 0; k < P; ++k) {
+    int i = 0, j = 0;
+    owner_of(R, c, xa + k, i, j);
+    if (!period.empty() && period.back().i == i && period.back().j == j)
+      ++period.back().x1;
+    else
+      period.push_back({k, k + 1, i, j});
   }
+  for (int base = xa, shift = 0; base < xb; base += P, ++shift)  // xb - xa is a multiple of P
+    for (const Run& q : period) {
+      const int i = q.i, j = q.j + shift;
+      if (runs.back().i == i && runs.back().j == j && runs.back().x1 == base + q.x0)
+        runs.back().x1 = base + q.x1;
+      else
+        runs.push_back({base + q.x0, base + q.x1, i, j});
+    }
   for (int x = xb; x < W; ++x) {
     int i = 0, j = 0;
     owner_of(R, c, x, i, j);
@@ -112,7 +138,7 @@ inline int mirror(int u, int n, bool flip) {
 
 }  // namespace
 
-ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
+ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
   validate(s.grid, p);
   const LensletGrid& g = s.grid;
   const int P = p.patch, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
@@ -123,7 +149,7 @@ ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     parallel_rows(R.height(), [&](int y) {
-      std::vector<Run> runs;
+      thread_local std::vector<Run> runs;
       owner_runs(R, row_candidates(R, st.rho, y), runs);
       float* row = &out.at(0, y, 0);
       for (const Run& run : runs) {
@@ -298,7 +324,7 @@ void blend(const LightField& s, const Stagger& st, int cell, int size, double si
 
 }  // namespace
 
-ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& params) {
+ImageF RenderSspb(const LightField& s, const Stagger& st, const SspbParams& params) {
   const SspbParams p = resolve(s.grid, params);
   const LensletGrid& g = s.grid;
   const int W = p.window, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
@@ -307,6 +333,8 @@ ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& par
   // Window column v reads MI column cols[v] (mirrored, clamped): the same for every MI.
   std::vector<int> cols(static_cast<size_t>(W));
   for (int v = 0; v < W; ++v) cols[v] = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1) * C;
+  bool contiguous = true;  // unflipped and inside the MI: one run of the MI row
+  for (int v = 1; v < W; ++v) contiguous = contiguous && cols[v] == cols[0] + v * C;
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
@@ -316,8 +344,13 @@ ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& par
     };
     blend(
         s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
-        [&](int i, int j, int u, float* span) {
-          const T* src = mi_row(i, j, u);
+        [&](int i, int j, int u, float* __restrict span) {
+          const T* __restrict src = mi_row(i, j, u);
+          if (contiguous) {
+            src += cols[0];
+            for (int k = 0; k < W * C; ++k) span[k] = src[k] * kUnit<T>;
+            return;
+          }
           for (int v = 0; v < W; ++v)
             for (int ch = 0; ch < C; ++ch) span[v * C + ch] = src[cols[v] + ch] * kUnit<T>;
         },
@@ -330,28 +363,83 @@ ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& par
   return out;
 }
 
-ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
+namespace {
+
+// Where a bilinear read at MI row (or column) `pos` reads, clamped to the
+// block of n as bilinear() does: samples lo, hi and hi's weight.
+struct Tap {
+  int lo = 0, hi = 0;
+  float t = 0;
+};
+inline Tap tap_at(double pos, int n) {
+  const double r = std::clamp(pos, 0.0, double(n - 1));
+  Tap t;
+  t.lo = int(r);
+  t.hi = std::min(t.lo + 1, n - 1);
+  t.t = float(r - t.lo);
+  return t;
+}
+// Window pixel u of a Wn -> S resize (section 5), flipped, from `origin`.
+std::vector<Tap> window_taps(int Wn, int S, int origin, int n, bool flip) {
+  std::vector<Tap> taps(static_cast<size_t>(S));
+  for (int u = 0; u < S; ++u) {
+    double su = (u + 0.5) * Wn / S - 0.5;
+    if (flip) su = Wn - 1 - su;
+    taps[u] = tap_at(origin + su, n);
+  }
+  return taps;
+}
+
+}  // namespace
+
+ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
   const DmLayout L = dm_layout(s.grid, k, p);
   const LensletGrid& g = s.grid;
   const int M = L.M, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
   const int stride = s.image.width() * C;
   const HexRaster R = raster(s, st, M);
+  // Column taps of every patch size for cell offsets v in -2M .. 3M - 1 (a
+  // run's pixels lie there; further ones, not expected, are computed).
+  int largest = 0;
+  for (int n : L.patch) largest = std::max(largest, n);
+  const int lo = -2 * M, span = 5 * M;
+  std::vector<std::vector<Tap>> col_taps(size_t(largest) + 1);
+  auto column_tap = [&](int P, int v) {
+    const BlockOrigin o = block_origin(g, p.view, P);
+    double sv = (v + 0.5) * P / M - 0.5;
+    if (p.view.flip) sv = P - 1 - sv;
+    return tap_at(o.col + sv, w);
+  };
+  for (int P : L.patch) {
+    if (!col_taps[P].empty()) continue;
+    col_taps[P].resize(size_t(span));
+    for (int v = lo; v < lo + span; ++v) col_taps[P][v - lo] = column_tap(P, v);
+  }
   ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
   with_samples(s.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     parallel_rows(R.height(), [&](int y) {
-      std::vector<Run> runs;
+      thread_local std::vector<Run> runs;
       owner_runs(R, row_candidates(R, st.rho, y), runs);
+      float* row = &out.at(0, y, 0);
       for (const Run& run : runs) {
         const int P = L.patch[size_t(run.i) * g.cols() + run.j];
         const BlockOrigin o = block_origin(g, p.view, P);
         double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
         if (p.view.flip) su = P - 1 - su;
+        const Tap rt = tap_at(o.row + su, h);
+        const T* a = samples + size_t(run.i * h + rt.lo) * stride + size_t(run.j * w) * C;
+        const T* b = samples + size_t(run.i * h + rt.hi) * stride + size_t(run.j * w) * C;
         const int left = R.cell_left(run.i, run.j);
         for (int x = run.x0; x < run.x1; ++x) {
-          double sv = (x - left + 0.5) * P / M - 0.5;
-          if (p.view.flip) sv = P - 1 - sv;
-          bilinear(samples, stride, C, w, h, run.i, run.j, o.row + su, o.col + sv,
-                   &out.at(x, y, 0));
+          const int v = x - left;
+          const Tap ct = v >= lo && v < lo + span ? col_taps[P][v - lo] : column_tap(P, v);
+          const int c0 = ct.lo * C, c1 = ct.hi * C;
+          for (int ch = 0; ch < C; ++ch) {
+            const float top = a[c0 + ch] + ct.t * (float(a[c1 + ch]) - a[c0 + ch]);
+            const float bottom = b[c0 + ch] + ct.t * (float(b[c1 + ch]) - b[c0 + ch]);
+            row[x * C + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
+          }
         }
       }
     });
@@ -359,30 +447,52 @@ ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, 
   return out;
 }
 
-namespace {
-
-// Where window pixel u of an Wn -> S resize reads the MI (section 5, flipped
-// and clamped to the block as bilinear() does): samples lo, hi and hi's weight.
-struct Tap {
-  int lo = 0, hi = 0;
-  float t = 0;
+// A resize along a row as sample indices into one interleaved MI row of C
+// channels: out[k] = f[lo[k]] + t[k] (f[hi[k]] - f[lo[k]]), k = v * C + ch,
+// reading samples first .. last - 1 of the row.
+struct Gather {
+  std::vector<int> lo, hi;
+  std::vector<float> t;
+  int first = 0, last = 0;
 };
-std::vector<Tap> window_taps(int Wn, int S, int origin, int n, bool flip) {
-  std::vector<Tap> taps(static_cast<size_t>(S));
-  for (int u = 0; u < S; ++u) {
-    double su = (u + 0.5) * Wn / S - 0.5;
-    if (flip) su = Wn - 1 - su;
-    const double r = std::clamp(origin + su, 0.0, double(n - 1));
-    taps[u].lo = int(r);
-    taps[u].hi = std::min(taps[u].lo + 1, n - 1);
-    taps[u].t = float(r - taps[u].lo);
-  }
-  return taps;
+
+Gather gather_of(const std::vector<Tap>& taps, int C) {
+  Gather g;
+  g.first = std::numeric_limits<int>::max();
+  for (size_t v = 0; v < taps.size(); ++v)
+    for (int ch = 0; ch < C; ++ch) {
+      g.lo.push_back(taps[v].lo * C + ch);
+      g.hi.push_back(taps[v].hi * C + ch);
+      g.t.push_back(taps[v].t);
+      g.first = std::min(g.first, taps[v].lo * C + ch);
+      g.last = std::max(g.last, taps[v].hi * C + ch + 1);
+    }
+  return g;
 }
 
-}  // namespace
+namespace hn = hwy::HWY_NAMESPACE;
 
-ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
+// out[k] = f[lo[k]] + t[k] (f[hi[k]] - f[lo[k]]) for k < n, with the target's
+// gathers (GCC does not vectorise the plain loop).
+inline void gather_lerp(const float* HWY_RESTRICT f, const int* HWY_RESTRICT lo,
+                        const int* HWY_RESTRICT hi, const float* HWY_RESTRICT t,
+                        float* HWY_RESTRICT out, size_t n) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const size_t N = hn::Lanes(df);
+  size_t k = 0;
+  for (; k + N <= n; k += N) {
+    const auto a = hn::GatherIndex(df, f, hn::LoadU(di, lo + k));
+    const auto b = hn::GatherIndex(df, f, hn::LoadU(di, hi + k));
+    hn::StoreU(hn::Add(a, hn::Mul(hn::LoadU(df, t + k), hn::Sub(b, a))), df, out + k);
+  }
+  for (; k < n; ++k) {
+    const float a = f[lo[k]];
+    out[k] = a + t[k] * (f[hi[k]] - a);
+  }
+}
+
+ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
   const DbLayout L = db_layout(s.grid, k, p);
   const LensletGrid& g = s.grid;
   const int S = L.S, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
@@ -390,12 +500,13 @@ ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, 
   // The row and column taps of every window size the map uses.
   int largest = 0;
   for (int n : L.window) largest = std::max(largest, n);
-  std::vector<std::vector<Tap>> row_taps(size_t(largest) + 1), col_taps(size_t(largest) + 1);
+  std::vector<std::vector<Tap>> row_taps(size_t(largest) + 1);
+  std::vector<Gather> gathers(size_t(largest) + 1);
   for (int n : L.window) {
     if (!row_taps[n].empty()) continue;
     const BlockOrigin o = block_origin(g, p.view, n);
     row_taps[n] = window_taps(n, S, o.row, h, p.view.flip);
-    col_taps[n] = window_taps(n, S, o.col, w, p.view.flip);
+    gathers[n] = gather_of(window_taps(n, S, o.col, w, p.view.flip), C);
   }
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
@@ -405,18 +516,18 @@ ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, 
         [&](int i, int j, int u, float* span) {
           const int Wn = L.window[size_t(i) * g.cols() + j];
           const Tap& rt = row_taps[Wn][u];
-          const T* a = samples + size_t(i * h + rt.lo) * stride + size_t(j * w) * C;
-          const T* b = samples + size_t(i * h + rt.hi) * stride + size_t(j * w) * C;
-          const std::vector<Tap>& ct = col_taps[Wn];
-          for (int v = 0; v < S; ++v) {
-            const int c0 = ct[v].lo * C, c1 = ct[v].hi * C;
-            const float tc = ct[v].t;
-            for (int ch = 0; ch < C; ++ch) {
-              const float top = a[c0 + ch] + tc * (float(a[c1 + ch]) - a[c0 + ch]);
-              const float bottom = b[c0 + ch] + tc * (float(b[c1 + ch]) - b[c0 + ch]);
-              span[v * C + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
-            }
-          }
+          const T* __restrict a = samples + size_t(i * h + rt.lo) * stride + size_t(j * w) * C;
+          const T* __restrict b = samples + size_t(i * h + rt.hi) * stride + size_t(j * w) * C;
+          // The two MI rows blended once over the columns the window reads,
+          // then resized along the row through the gather indices.
+          const Gather& gx = gathers[Wn];
+          thread_local std::vector<float> blended;
+          blended.resize(size_t(w) * C);
+          float* __restrict f = blended.data();
+          const float tr = rt.t;
+          for (int q = gx.first; q < gx.last; ++q)
+            f[q] = (a[q] + tr * (float(b[q]) - a[q])) * kUnit<T>;
+          gather_lerp(f, gx.lo.data(), gx.hi.data(), gx.t.data(), span, size_t(S) * C);
         },
         [&](int i, int j, int u, int v, float* dst) {
           const int Wn = L.window[size_t(i) * g.cols() + j];
@@ -429,4 +540,30 @@ ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, 
   return out;
 }
 
+}  // namespace HWY_NAMESPACE
 }  // namespace lf::hex
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lf::hex {
+
+HWY_EXPORT(RenderSsp);
+HWY_EXPORT(RenderSspb);
+HWY_EXPORT(RenderDm);
+HWY_EXPORT(RenderDb);
+
+ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderSsp)(s, st, p);
+}
+ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderSspb)(s, st, p);
+}
+ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderDm)(s, st, k, p);
+}
+ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderDb)(s, st, k, p);
+}
+
+}  // namespace lf::hex
+#endif  // HWY_ONCE
