@@ -60,6 +60,25 @@ double ms_of(const std::function<void()>& f) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The median of `kRepeats` runs after one warm-up: the machine is shared and
+// a single sub-millisecond run says little.
+constexpr int kRepeats = 9;
+double median_ms(const std::function<void()>& f) {
+  f();
+  std::vector<double> t;
+  for (int k = 0; k < kRepeats; ++k) t.push_back(ms_of(f));
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// The share of textured MIs whose K is the ground truth's, in percent.
+double k_right(const lf::DisparityMap& k, const lf::synth::GroundTruth& truth) {
+  int textured = 0, right = 0;
+  for (size_t m = 0; m < k.k.size(); ++m)
+    if (truth.textured[m]) ++textured, right += k.k[m] == truth.k[m];
+  return 100.0 * right / std::max(1, textured);
+}
+
 }  // namespace
 
 std::string run_real_cameras(int count, unsigned seed, const std::string& real, bool progress) {
@@ -141,12 +160,20 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
   // The same scene on rectangular, hexagonal and rotated grids.
   md +=
       "\n## Real cameras: the same scene on three grids\n\n"
-      "two-planes at 37 px, 30 x 40 MIs (hexagonal: 35 x 40, the same pixel count), noise 2; "
-      "the thesis's estimator (block default, alpha 0.0625); DB at its defaults from the "
-      "estimate; times of the fast paths on this machine (the rotated grid's stack is read "
-      "when the file opens, not counted).\n\n"
-      "| grid | K right (textured MIs) | DB PSNR dB | SSP ms | SSPB ms | estimate ms | DB ms |\n"
-      "|---|---|---|---|---|---|---|\n";
+      "two-planes at 37 px, 30 x 40 MIs (hexagonal: 35 x 40, the same pixel count), noise 2. "
+      "K right: the share of textured MIs whose K is the truth's, from the thesis's estimator "
+      "(block default, alpha 0.0625, the default), the same with alpha 0, and the robust "
+      "estimator (`--method robust`, defined on rectangular grids, rotated ones included). DB "
+      "at its defaults from the thesis's estimate; times of the fast paths (SSP and SSPB at "
+      "patch 7, DM and DB from the estimate), each the median of " +
+      std::to_string(kRepeats) +
+      " runs after a warm-up (the rotated grid's stack is read when the file opens, not "
+      "counted); the last rows divide each time by the rectangular grid's.\n\n"
+      "| grid | K right, thesis | K right, thesis alpha 0 | K right, robust | DB PSNR dB | SSP ms "
+      "| SSPB ms | estimate ms | DM ms | DB ms |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  double times[3][5] = {};
+  const char* grid_names[3] = {"rectangular", "hexagonal", "rotated 1.5 deg"};
   for (int kind = 0; kind < 3; ++kind) {
     lf::synth::Scene s = lf::synth::make_preset("two-planes", {37, kind == 1 ? 35 : 30, 40});
     s.noise = 2;
@@ -157,23 +184,40 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
     if (kind == 2) s.grid.rotation = 1.5, s.grid.origin_x = 40;
     const lf::synth::SynthResult r = lf::synth::generate(s);
     lf::DisparityMap k;
-    const double est = ms_of([&] { k = lf::estimate_disparity(r.lf, lf::DisparityParams{}); });
-    int textured = 0, right = 0;
-    for (size_t m = 0; m < k.k.size(); ++m)
-      if (r.truth.textured[m]) ++textured, right += k.k[m] == r.truth.k[m];
+    double* t = times[kind];
+    t[2] = median_ms([&] { k = lf::estimate_disparity(r.lf, lf::DisparityParams{}); });
+    lf::DisparityParams plain;
+    plain.alpha = 0;
+    const double right_plain = k_right(lf::estimate_disparity(r.lf, plain), r.truth);
+    std::string robust = "not defined";
+    if (kind != 1) {
+      lf::DisparityParams rp;
+      rp.method = lf::DisparityMethod::Robust;
+      char v[32];
+      std::snprintf(v, sizeof v, "%.1f %%", k_right(lf::estimate_disparity(r.lf, rp), r.truth));
+      robust = v;
+    }
     lf::ImageF db;
-    const double db_ms = ms_of([&] { db = lf::render_db(r.lf, k, lf::DbParams{}); });
+    t[4] = median_ms([&] { db = lf::render_db(r.lf, k, lf::DbParams{}); });
+    t[3] = median_ms([&] { lf::render_dm(r.lf, k, lf::DmParams{}); });
     const lf::DbLayout L = lf::db_layout(r.lf.grid, k, lf::DbParams{});
     const lf::ImageF truth = lf::synth::render_all_in_focus(s, L.M);
     const double psnr = lf::psnr(lf::interior(db, L.M), lf::interior(truth, L.M));
-    const double ssp = ms_of([&] { lf::render_ssp(r.lf, lf::SspParams{{}, 7}); });
-    const double sspb = ms_of([&] { lf::render_sspb(r.lf, lf::SspbParams{{}, 7}); });
+    t[0] = median_ms([&] { lf::render_ssp(r.lf, lf::SspParams{{}, 7}); });
+    t[1] = median_ms([&] { lf::render_sspb(r.lf, lf::SspbParams{{}, 7}); });
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "| %s | %.1f %% | %.1f %% | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
+                  grid_names[kind], k_right(k, r.truth), right_plain, robust.c_str(), psnr, t[0],
+                  t[1], t[2], t[3], t[4]);
+    md += line;
+  }
+  for (int kind = 1; kind < 3; ++kind) {
     char line[256];
-    std::snprintf(line, sizeof line, "| %s | %.1f %% | %.2f | %.1f | %.1f | %.1f | %.1f |\n",
-                  kind == 0   ? "rectangular"
-                  : kind == 1 ? "hexagonal"
-                              : "rotated 1.5 deg",
-                  100.0 * right / std::max(1, textured), psnr, ssp, sspb, est, db_ms);
+    std::snprintf(
+        line, sizeof line, "| %s / rectangular | | | | | %.1fx | %.1fx | %.1fx | %.1fx | %.1fx |\n",
+        grid_names[kind], times[kind][0] / times[0][0], times[kind][1] / times[0][1],
+        times[kind][2] / times[0][2], times[kind][3] / times[0][3], times[kind][4] / times[0][4]);
     md += line;
   }
   return md;

@@ -44,7 +44,8 @@ ImageF transposed(const ImageF& in) {
 }
 
 ImageF back(ImageF image, bool t) {
-  return t ? transposed(image) : image;
+  if (t) return transposed(image);
+  return image;  // moved (a conditional expression would copy it)
 }
 
 DisparityMap transposed(const DisparityMap& k) {
