@@ -30,6 +30,7 @@ namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
+using detail::with_channels;
 using detail::with_samples;
 
 template <class Body>
@@ -410,8 +411,10 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
     if (p.view.flip) sv = P - 1 - sv;
     return tap_at(o.col + sv, w);
   };
+  std::vector<BlockOrigin> origins(size_t(largest) + 1);
   for (int P : L.patch) {
     if (!col_taps[P].empty()) continue;
+    origins[P] = block_origin(g, p.view, P);
     col_taps[P].resize(size_t(span));
     for (int v = lo; v < lo + span; ++v) col_taps[P][v - lo] = column_tap(P, v);
   }
@@ -420,27 +423,45 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     parallel_rows(R.height(), [&](int y) {
       thread_local std::vector<Run> runs;
-      owner_runs(R, row_candidates(R, st.rho, y), runs);
+      const RowCandidates rc = row_candidates(R, st.rho, y);
+      owner_runs(R, rc, runs);
+      // Per candidate row and patch size: the row taps (lazily), and the
+      // row's shift; so a run costs a few lookups.
+      thread_local std::vector<Tap> row_tap;
+      thread_local std::vector<char> have;
+      const size_t sizes = size_t(largest) + 1;
+      row_tap.resize(3 * sizes);
+      have.assign(3 * sizes, 0);
+      int shift[3] = {};
+      for (int i = rc.first; i <= rc.last; ++i) shift[i - rc.first] = R.cell_left(i, 0);
       float* row = &out.at(0, y, 0);
       for (const Run& run : runs) {
-        const int P = L.patch[size_t(run.i) * g.cols() + run.j];
-        const BlockOrigin o = block_origin(g, p.view, P);
-        double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
-        if (p.view.flip) su = P - 1 - su;
-        const Tap rt = tap_at(o.row + su, h);
+        const int P = L.patch[size_t(run.i) * g.cols() + run.j], ci = run.i - rc.first;
+        const size_t slot = size_t(ci) * sizes + P;
+        if (!have[slot]) {
+          double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
+          if (p.view.flip) su = P - 1 - su;
+          row_tap[slot] = tap_at(origins[P].row + su, h);
+          have[slot] = 1;
+        }
+        const Tap rt = row_tap[slot];
         const T* a = samples + size_t(run.i * h + rt.lo) * stride + size_t(run.j * w) * C;
         const T* b = samples + size_t(run.i * h + rt.hi) * stride + size_t(run.j * w) * C;
-        const int left = R.cell_left(run.i, run.j);
-        for (int x = run.x0; x < run.x1; ++x) {
-          const int v = x - left;
-          const Tap ct = v >= lo && v < lo + span ? col_taps[P][v - lo] : column_tap(P, v);
-          const int c0 = ct.lo * C, c1 = ct.hi * C;
-          for (int ch = 0; ch < C; ++ch) {
-            const float top = a[c0 + ch] + ct.t * (float(a[c1 + ch]) - a[c0 + ch]);
-            const float bottom = b[c0 + ch] + ct.t * (float(b[c1 + ch]) - b[c0 + ch]);
-            row[x * C + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
+        const int left = run.j * M + shift[ci];
+        const Tap* taps = col_taps[P].data() - lo;
+        with_channels(C, [&](auto channels) {
+          constexpr int Cn = decltype(channels)::value;
+          for (int x = run.x0; x < run.x1; ++x) {
+            const int v = x - left;
+            const Tap ct = v >= lo && v < lo + span ? taps[v] : column_tap(P, v);
+            const int c0 = ct.lo * Cn, c1 = ct.hi * Cn;
+            for (int ch = 0; ch < Cn; ++ch) {
+              const float top = a[c0 + ch] + ct.t * (float(a[c1 + ch]) - a[c0 + ch]);
+              const float bottom = b[c0 + ch] + ct.t * (float(b[c1 + ch]) - b[c0 + ch]);
+              row[x * Cn + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
+            }
           }
-        }
+        });
       }
     });
   });
