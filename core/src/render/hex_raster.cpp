@@ -25,11 +25,6 @@ HexRaster HexRaster::of(const LensletGrid& g, int cell) {
               : HexRaster(g.cols(), g.rows(), s.pitch_x / s.pitch_y, g.shifted(0), cell);
 }
 
-int HexRaster::cell_left(int i, int j) const {
-  // floor((j + s/2) P + 0.5) = j P + floor(s P / 2 + 0.5), exactly.
-  return j * p_ + (shifted(i) ? half_ : 0);
-}
-
 std::pair<int, int> HexRaster::owner(int x, int y) const {
   // The nearest row by its cell centre, then the rows around it.
   const int guess = int(std::floor((y + 0.5 - p_ / 2.0) / (rho_ * p_) + 0.5));

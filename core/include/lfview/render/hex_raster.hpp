@@ -25,8 +25,9 @@ class HexRaster {
   int width() const { return width_; }
   int height() const { return height_; }
   int shifted(int i) const { return (i % 2 == 0) == (s0_ == 1) ? 1 : 0; }
-  // Top-left output pixel of MI (i, j)'s cell: floor((j + s(i)/2) P + 0.5), floor(i rho P + 0.5).
-  int cell_left(int i, int j) const;
+  // Top-left output pixel of MI (i, j)'s cell: floor((j + s(i)/2) P + 0.5), floor(i rho P + 0.5)
+  // (the first is j P + floor(s P / 2 + 0.5), exactly).
+  int cell_left(int i, int j) const { return j * p_ + (shifted(i) ? half_ : 0); }
   int cell_top(int i) const { return tops_[i]; }
   // The MI whose cell centre is nearest output pixel (x, y) (exact integer
   // distances; ties to the smaller i, then j). Any (x, y) of the raster.

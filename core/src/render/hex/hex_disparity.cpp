@@ -113,6 +113,56 @@ inline int64_t row_ssd_bilinear(const T* a, const T* b, const T* b1, int next, i
   }
 }
 
+// The same for 8-bit samples in one contiguous run of n <= 128 samples, in
+// 16-bit lanes: with H0 = (16 - qx) b + qx b' (the row, and b' its next
+// column) and H1 likewise on the next row, both <= 4080, the difference is
+// 256 a - ((16 - qy) H0 + qy H1) = 16 e + qy f with e = 16 a - H0 and
+// f = H0 - H1, so its square sums to 256 See + 32 qy Sef + qy^2 Sff: three
+// 16-bit dot products (each term <= 4080^2, n of them < 2^31), exact.
+inline int64_t row_ssd_split(const uint8_t* a, const uint8_t* b, const uint8_t* b1, int next, int n,
+                             int qx, int qy) {
+  const int16_t wl = int16_t(16 - qx), wr = int16_t(qx);
+  int32_t see = 0, sef = 0, sff = 0;
+  for (int k = 0; k < n; ++k) {
+    const int16_t h0 = int16_t(wl * b[k] + wr * b[k + next]);
+    const int16_t h1 = int16_t(wl * b1[k] + wr * b1[k + next]);
+    const int16_t e = int16_t(16 * a[k] - h0), f = int16_t(h0 - h1);
+    see += e * e;
+    sef += e * f;
+    sff += f * f;
+  }
+  return 256 * int64_t(see) + 32 * int64_t(qy) * sef + int64_t(qy) * qy * sff;
+}
+constexpr int kSplitSamples = 128;
+
+// The same two sums over n rounded up to whole vectors (kPad samples), the
+// samples past n (read, never counted) masked out by mask[k] = k < n ? ~0 : 0:
+// no scalar remainder, the vector body only.
+constexpr int kPad = 32;
+inline int64_t row_ssd_split_masked(const uint8_t* a, const uint8_t* b, const uint8_t* b1, int next,
+                                    int padded, int qx, int qy, const int16_t* mask) {
+  const int16_t wl = int16_t(16 - qx), wr = int16_t(qx);
+  int32_t see = 0, sef = 0, sff = 0;
+  for (int k = 0; k < padded; ++k) {
+    const int16_t h0 = int16_t(wl * b[k] + wr * b[k + next]);
+    const int16_t h1 = int16_t(wl * b1[k] + wr * b1[k + next]);
+    const int16_t e = int16_t((16 * a[k] - h0) & mask[k]), f = int16_t((h0 - h1) & mask[k]);
+    see += e * e;
+    sef += e * f;
+    sff += f * f;
+  }
+  return 256 * int64_t(see) + 32 * int64_t(qy) * sef + int64_t(qy) * qy * sff;
+}
+inline int32_t row_ssd_whole_masked(const uint8_t* a, const uint8_t* b, int padded,
+                                    const int16_t* mask) {
+  int32_t acc = 0;
+  for (int k = 0; k < padded; ++k) {
+    const int16_t d = int16_t((int16_t(a[k]) - int16_t(b[k])) & mask[k]);
+    acc += d * d;
+  }
+  return acc;
+}
+
 // One neighbour direction's candidates, the same for every MI: those whose
 // block (and the extra row or column a fraction reads) lies inside the MI,
 // as (position, t) for t = +-d at index 2d and 2d + 1 (d = |t|), and the
@@ -137,6 +187,11 @@ class Estimator {
         stride_(size_t(s.image.width()) * C),
         limit_(p.max_disparity < 0 ? std::numeric_limits<int>::max() : p.max_disparity) {
     const LensletGrid& g = s.grid;
+    end_ = samples + size_t(s.image.height()) * stride_;
+    const int n = geo_.block * C;
+    padded_ = (n + kPad - 1) / kPad * kPad;
+    mask_.assign(size_t(padded_), 0);
+    for (int k = 0; k < n; ++k) mask_[k] = -1;
     reach_ = std::max(g.mi_width(), g.mi_height()) * 2 + 2;
     // The six baselines of section 6, the same (dx, dy) for every MI.
     const double dirs[6][2] = {{-1, 0},        {1, 0},         {-0.5, -st.rho},
@@ -194,6 +249,13 @@ class Estimator {
     return (n.dy < 0 ? 2 : 4) + (n.dx < 0 ? 0 : 1);
   }
 
+  // Whether the padded reads of both blocks (their last rows, the candidate's
+  // extra row `down` and column `next` included) stay inside the image.
+  bool fits_padded(const T* a, const T* b, size_t down, int next) const {
+    const size_t last = size_t(geo_.block - 1) * stride_ + size_t(padded_);
+    return a + last <= end_ && b + last + down + size_t(next) <= end_;
+  }
+
   // SSD in 1/256 steps of the reference block against the candidate at
   // cp's position in the neighbour's MI `b` (its block's top-left); any value
   // above `limit` once the partial sum passes it.
@@ -203,6 +265,15 @@ class Estimator {
     if (cp.qx == 0 && cp.qy == 0) {
       constexpr int64_t scale = int64_t(kBilinearScale) * kBilinearScale;
       const int64_t whole_limit = limit / scale;  // sum * scale > limit <=> sum > limit / scale
+      if constexpr (sizeof(T) == 1 && C == Cc) {
+        if (B * C <= kSplitSamples && fits_padded(a, b, 0, 0)) {
+          for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
+            sum += row_ssd_whole_masked(a, b, padded_, mask_.data());
+            if (sum > whole_limit) break;
+          }
+          return sum * scale;
+        }
+      }
       for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
         sum += row_ssd_whole<T, C, Cc>(a, b, B);
         if (sum > whole_limit) break;
@@ -213,6 +284,22 @@ class Estimator {
               w10 = (16 - cp.qx) * cp.qy, w11 = cp.qx * cp.qy;
     const int next = cp.qx ? C : 0;
     const size_t down = cp.qy ? stride_ : 0;
+    if constexpr (sizeof(T) == 1 && C == Cc) {
+      if (B * C <= kSplitSamples && fits_padded(a, b, down, next)) {
+        for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
+          sum += row_ssd_split_masked(a, b, b + down, next, padded_, cp.qx, cp.qy, mask_.data());
+          if (sum > limit) break;
+        }
+        return sum;
+      }
+      if (B * C <= kSplitSamples) {
+        for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
+          sum += row_ssd_split(a, b, b + down, next, B * C, cp.qx, cp.qy);
+          if (sum > limit) break;
+        }
+        return sum;
+      }
+    }
     for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
       sum += row_ssd_bilinear<T, C, Cc>(a, b, b + down, next, B, w00, w01, w10, w11);
       if (sum > limit) break;
@@ -225,47 +312,44 @@ class Estimator {
              int guess) const {
     bool have = false;
     detail::Candidate best;
-    auto visit = [&](int d, int side) {
-      const size_t k = size_t(2 * d + side);
-      if (!dir.fits[k]) return;
-      const CandidatePosition& cp = dir.at[k];
-      const int64_t cap =
-          have ? detail::ssd_limit(ctx, best, d) : std::numeric_limits<int64_t>::max();
-      if (cap < 0) return;  // even a perfect match loses
-      const T* b = nb + size_t(geo_.row + cp.dr) * stride_ + size_t(geo_.col + cp.dc) * C;
-      const int64_t ssd = block_ssd(a, b, cp, cap);
-      if (have && ssd > cap) return;
-      const detail::Candidate c{ssd, d};
-      if (!have || detail::better(ctx, c, best)) best = c;
-      have = true;
+    auto cap_of = [&](int d) {
+      return have ? detail::ssd_limit(ctx, best, d) : std::numeric_limits<int64_t>::max();
     };
-    const int dmax = dir.dmax;
+    // Both candidates of disparity d (t = +-d) against one SSD limit, renewed
+    // only when the first changed the best; false when the alpha term alone
+    // loses (the limit is negative).
     auto visit_d = [&](int d) {
-      visit(d, 0);
-      visit(d, 1);
+      const size_t k0 = size_t(2 * d);
+      if (!dir.fits[k0] && !dir.fits[k0 + 1]) return true;
+      int64_t cap = cap_of(d);
+      if (cap < 0) return false;  // even a perfect match loses
+      for (size_t k = k0; k <= k0 + 1; ++k) {
+        if (!dir.fits[k]) continue;
+        const CandidatePosition& cp = dir.at[k];
+        const T* b = nb + size_t(geo_.row + cp.dr) * stride_ + size_t(geo_.col + cp.dc) * C;
+        const int64_t ssd = block_ssd(a, b, cp, cap);
+        if (have && ssd > cap) continue;
+        const detail::Candidate c{ssd, d};
+        if (!have || detail::better(ctx, c, best)) {
+          best = c;
+          have = true;
+          cap = cap_of(d);
+          if (cap < 0) break;
+        }
+      }
+      return true;
     };
-    // With alpha, g = round(n) (estimate() passes it) and |d - n| grows with the step on either
-    // side of g = round(n), so once the alpha term alone loses against the best so far (which only
-    // improves), it loses for every further step on that side.
-    auto ruled_out = [&](int d) {
-      return have && ctx.regularised && detail::ssd_limit(ctx, best, d) < 0;
-    };
+    // With alpha, g = round(n) (estimate() passes it) and |d - n| grows with
+    // the step on either side of it, so once the alpha term alone loses
+    // against the best so far (which only improves), it loses for every
+    // further step on that side.
+    const int dmax = dir.dmax;
     const int g = std::clamp(guess, 0, dmax);
     visit_d(g);
     bool up = true, down = true;
     for (int step = 1; (up && g + step <= dmax) || (down && g - step >= 0); ++step) {
-      if (up && g + step <= dmax) {
-        if (ruled_out(g + step))
-          up = false;
-        else
-          visit_d(g + step);
-      }
-      if (down && g - step >= 0) {
-        if (ruled_out(g - step))
-          down = false;
-        else
-          visit_d(g - step);
-      }
+      if (up && g + step <= dmax) up = visit_d(g + step) || !ctx.regularised;
+      if (down && g - step >= 0) down = visit_d(g - step) || !ctx.regularised;
     }
     return best.d;  // t = 0 always fits: every neighbour has a candidate
   }
@@ -278,6 +362,9 @@ class Estimator {
   const T* samples_;
   size_t stride_;
   int limit_, reach_ = 0;
+  const T* end_ = nullptr;  // past the last sample: padded reads stop before it
+  int padded_ = 0;          // B * C rounded up to kPad
+  std::vector<int16_t> mask_;
   Direction dirs_[6];
 };
 

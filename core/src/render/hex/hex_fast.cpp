@@ -33,9 +33,10 @@ using detail::kUnit;
 using detail::with_channels;
 using detail::with_samples;
 
+// Output rows in parallel, 8 at a time (a row is a few microseconds of work).
 template <class Body>
 void parallel_rows(int rows, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 2), [&](const tbb::blocked_range<int>& r) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 8), [&](const tbb::blocked_range<int>& r) {
     for (int y = r.begin(); y != r.end(); ++y) body(y);
   });
 }
