@@ -32,6 +32,7 @@ namespace {
 using detail::kUnit;
 using detail::with_channels;
 using detail::with_samples;
+namespace hn = hwy::HWY_NAMESPACE;
 
 // Output rows in parallel, 8 at a time (a row is a few microseconds of work).
 template <class Body>
@@ -201,8 +202,46 @@ inline void bilinear(const T* samples, int stride, int C, int w, int h, int i, i
 // at a time; beyond it each pixel finds its E_min first (blend_exact).
 constexpr double kDirectWeights = 60;
 
-// Window pixels of one MI row: `row(i, j, u, span)` fills span[v * C + ch]
-// for v in 0..size-1 with window row u of MI (i, j), normalised.
+// dst[k] += w[k] src[k] scale and ws[k] += w[k], w[k] = a wx[k], for k in
+// [k0, k1): whole vectors, the last one masked. dst, ws and wx have a vector
+// of room past k1; src is read up to k1 only (its tail copied into a
+// vector-sized buffer), so it may be an MI row of the image.
+template <class S>
+inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HWY_RESTRICT wx,
+                         float a, float* HWY_RESTRICT dst, float* HWY_RESTRICT ws, int k0, int k1) {
+  const hn::ScalableTag<float> df;
+  const int N = int(hn::Lanes(df));
+  const auto va = hn::Set(df, a), vs = hn::Set(df, scale);
+  auto load = [&](const S* p) {
+    if constexpr (std::is_same_v<S, float>) {
+      return hn::LoadU(df, p);
+    } else {
+      const hn::Rebind<S, decltype(df)> ds;
+      const hn::Rebind<int32_t, decltype(df)> di;
+      return hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, p)));
+    }
+  };
+  int k = k0;
+  for (; k + N <= k1; k += N) {
+    const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
+    hn::StoreU(hn::MulAdd(w, hn::Mul(load(src + k), vs), hn::LoadU(df, dst + k)), df, dst + k);
+    hn::StoreU(hn::Add(hn::LoadU(df, ws + k), w), df, ws + k);
+  }
+  if (k < k1) {
+    HWY_ALIGN S tail[hn::MaxLanes(df)] = {};
+    for (int q = k; q < k1; ++q) tail[q - k] = src[q];
+    const auto m = hn::FirstN(df, size_t(k1 - k));
+    const auto w = hn::IfThenElseZero(m, hn::Mul(va, hn::LoadU(df, wx + k)));
+    hn::BlendedStore(hn::MulAdd(w, hn::Mul(load(tail), vs), hn::LoadU(df, dst + k)), m, df,
+                     dst + k);
+    hn::BlendedStore(hn::Add(hn::LoadU(df, ws + k), w), m, df, ws + k);
+  }
+}
+
+// Window pixels of one MI row: `row(i, j, u, span, add)` gives window row u
+// of MI (i, j) as add(src, scale) with src[v * C + ch] * scale the
+// normalised window pixel (v, ch), v in 0..size-1: native samples straight
+// from the MI where they lie in one run, else a float row it filled in span.
 // Weights exp(-E) = exp(-ey) exp(-ex), summed in float per output row; a
 // pixel no window reaches reads its owner's window where it would lie.
 template <class Row, class Read>
@@ -211,7 +250,8 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
   const HexRaster R = raster(s, st, cell);
   const int m = (size - 1) / 2, C = s.image.channels(), half = (cell - 1) / 2, W = R.width();
   const double ky = 1 / (2 * sigma_y * sigma_y), kx = 1 / (2 * sigma_x * sigma_x);
-  std::vector<float> wy(static_cast<size_t>(size)), wx(static_cast<size_t>(size) * C);
+  const size_t room = hn::MaxLanes(hn::ScalableTag<float>());
+  std::vector<float> wy(static_cast<size_t>(size)), wx(static_cast<size_t>(size) * C + room);
   for (int u = 0; u < size; ++u) wy[u] = float(std::exp(-double(long(u - m) * (u - m)) * ky));
   for (int v = 0; v < size; ++v)
     for (int ch = 0; ch < C; ++ch)
@@ -219,8 +259,11 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
   out = ImageF::uninitialized(R.width(), R.height(), C);
   const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2;
   parallel_rows(R.height(), [&](int y) {
-    std::vector<float> acc(size_t(W) * C, 0.f), wsum(size_t(W) * C, 0.f);
-    std::vector<float> span(size_t(size) * C);
+    thread_local std::vector<float> acc, wsum, span;
+    const size_t room = hn::MaxLanes(hn::ScalableTag<float>());  // add_weighted's masked vector
+    acc.assign(size_t(W) * C + room, 0.f);
+    wsum.assign(size_t(W) * C + room, 0.f);
+    span.resize(size_t(size) * C + room);
     const int guess = int(std::floor((y + 0.5 - cell / 2.0) / (st.rho * cell) + 0.5));
     const int i0 = std::max(0, guess - reach_rows), i1 = std::min(R.rows() - 1, guess + reach_rows);
     for (int i = i0; i <= i1; ++i) {
@@ -231,23 +274,19 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
         const int x0 = R.cell_left(i, j) + half - m;  // window pixel v = 0
         const int v0 = std::max(0, -x0), v1 = std::min(size, W - x0);
         if (v0 >= v1) continue;
-        row(i, j, u, span.data());
-        float* __restrict dst = acc.data() + size_t(x0) * C;
-        float* __restrict ws = wsum.data() + size_t(x0) * C;
-        const float* __restrict src = span.data();
-        for (int k = v0 * C; k < v1 * C; ++k) {
-          const float w = a * wx[k];
-          dst[k] += w * src[k];
-          ws[k] += w;
-        }
+        float* dst = acc.data() + ptrdiff_t(x0) * C;
+        float* ws = wsum.data() + ptrdiff_t(x0) * C;
+        row(i, j, u, span.data(), [&](const auto* src, float scale) {
+          add_weighted(src, scale, wx.data(), a, dst, ws, v0 * C, v1 * C);
+        });
       }
     }
-    float* o = &out.at(0, y, 0);
+    float* __restrict o = &out.at(0, y, 0);
+    const float* __restrict sums = acc.data();
+    const float* __restrict weights = wsum.data();
+    for (int k = 0; k < W * C; ++k) o[k] = weights[k] > 0 ? sums[k] / weights[k] : 0.f;
     for (int x = 0; x < W; ++x) {
-      if (wsum[size_t(x) * C] > 0) {
-        for (int ch = 0; ch < C; ++ch) o[x * C + ch] = acc[x * C + ch] / wsum[x * C + ch];
-        continue;
-      }
+      if (wsum[size_t(x) * C] > 0) continue;
       int oi = 0, oj = 0;
       owner_of(R, row_candidates(R, st.rho, y), x, oi, oj);
       read(oi, oj, y - R.cell_top(oi) - half + m, x - R.cell_left(oi, oj) - half + m, o + x * C);
@@ -346,15 +385,12 @@ ImageF RenderSspb(const LightField& s, const Stagger& st, const SspbParams& para
     };
     blend(
         s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
-        [&](int i, int j, int u, float* __restrict span) {
+        [&](int i, int j, int u, float* __restrict span, auto&& add) {
           const T* __restrict src = mi_row(i, j, u);
-          if (contiguous) {
-            src += cols[0];
-            for (int k = 0; k < W * C; ++k) span[k] = src[k] * kUnit<T>;
-            return;
-          }
+          if (contiguous) return add(src + cols[0], kUnit<T>);
           for (int v = 0; v < W; ++v)
             for (int ch = 0; ch < C; ++ch) span[v * C + ch] = src[cols[v] + ch] * kUnit<T>;
+          add(static_cast<const float*>(span), 1.f);
         },
         [&](int i, int j, int u, int v, float* dst) {
           const int c = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1);
@@ -492,8 +528,6 @@ Gather gather_of(const std::vector<Tap>& taps, int C) {
   return g;
 }
 
-namespace hn = hwy::HWY_NAMESPACE;
-
 // out[k] = f[lo[k]] + t[k] (f[hi[k]] - f[lo[k]]) for k < n, with the target's
 // gathers (GCC does not vectorise the plain loop).
 inline void gather_lerp(const float* HWY_RESTRICT f, const int* HWY_RESTRICT lo,
@@ -535,7 +569,7 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     blend(
         s, st, L.M, S, p.sigma_x, p.sigma_y, out,
-        [&](int i, int j, int u, float* span) {
+        [&](int i, int j, int u, float* span, auto&& add) {
           const int Wn = L.window[size_t(i) * g.cols() + j];
           const Tap& rt = row_taps[Wn][u];
           const T* __restrict a = samples + size_t(i * h + rt.lo) * stride + size_t(j * w) * C;
@@ -550,6 +584,7 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
           for (int q = gx.first; q < gx.last; ++q)
             f[q] = (a[q] + tr * (float(b[q]) - a[q])) * kUnit<T>;
           gather_lerp(f, gx.lo.data(), gx.hi.data(), gx.t.data(), span, size_t(S) * C);
+          add(static_cast<const float*>(span), 1.f);
         },
         [&](int i, int j, int u, int v, float* dst) {
           const int Wn = L.window[size_t(i) * g.cols() + j];
