@@ -151,19 +151,37 @@ ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
   ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const hn::ScalableTag<float> df;
+    const hn::Rebind<T, decltype(df)> ds;
+    const hn::Rebind<int32_t, decltype(df)> di;
+    const int N = int(hn::Lanes(df));
+    const auto unit = hn::Set(df, kUnit<T>);
+    const T* end = samples + size_t(s.image.height()) * stride;
     parallel_rows(R.height(), [&](int y) {
       thread_local std::vector<Run> runs;
       owner_runs(R, row_candidates(R, st.rho, y), runs);
       float* row = &out.at(0, y, 0);
+      // The last run ends the row: its copy must not pass it (another row).
+      const int row_end = runs.empty() ? 0 : runs.back().x0 * C;
       for (const Run& run : runs) {
         const int r = std::clamp(o.row + mirror(y - R.cell_top(run.i), P, p.view.flip), 0, h - 1);
         const T* mi_row = samples + size_t(run.i * h + r) * stride + size_t(run.j * w) * C;
         const int left = R.cell_left(run.i, run.j);
         const int c0 = o.col + run.x0 - left, c1 = o.col + run.x1 - 1 - left;
         if (!p.view.flip && c0 >= 0 && c1 < w) {  // one contiguous stretch of the MI row
-          const T* __restrict src = mi_row + size_t(c0) * C;
-          float* __restrict dst = row + size_t(run.x0) * C;
-          for (int k = 0; k < (run.x1 - run.x0) * C; ++k) dst[k] = src[k] * kUnit<T>;
+          const T* src = mi_row + size_t(c0) * C;
+          float* dst = row + size_t(run.x0) * C;
+          const int n = (run.x1 - run.x0) * C, padded = (n + N - 1) / N * N;
+          // Whole vectors where the copy may run past the run (into the next
+          // runs of this row, written after it) and the read stays in the image.
+          if (run.x0 * C + padded <= row_end && src + padded <= end) {
+            for (int k = 0; k < padded; k += N)
+              hn::StoreU(
+                  hn::Mul(hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, src + k))), unit), df,
+                  dst + k);
+            continue;
+          }
+          for (int k = 0; k < n; ++k) dst[k] = src[k] * kUnit<T>;
           continue;
         }
         for (int x = run.x0; x < run.x1; ++x) {
