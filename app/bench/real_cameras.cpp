@@ -60,16 +60,9 @@ double ms_of(const std::function<void()>& f) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The median of `kRepeats` runs after one warm-up: the machine is shared and
-// a single sub-millisecond run says little.
-constexpr int kRepeats = 9;
-double median_ms(const std::function<void()>& f) {
-  f();
-  std::vector<double> t;
-  for (int k = 0; k < kRepeats; ++k) t.push_back(ms_of(f));
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+// Each time is the median of kRepeats runs after a warm-up: the machine is
+// shared and a single sub-millisecond run says little.
+constexpr int kRepeats = 15;
 
 // The share of textured MIs whose K is the ground truth's, in percent.
 double k_right(const lf::DisparityMap& k, const lf::synth::GroundTruth& truth) {
@@ -167,13 +160,19 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
       "at its defaults from the thesis's estimate; times of the fast paths (SSP and SSPB at "
       "patch 7, DM and DB from the estimate), each the median of " +
       std::to_string(kRepeats) +
-      " runs after a warm-up (the rotated grid's stack is read when the file opens, not "
-      "counted); the last rows divide each time by the rectangular grid's.\n\n"
+      " runs after a warm-up, the three grids taking turns (the rotated grid's stack is read "
+      "when the file opens, not counted); the last rows divide each time by the rectangular "
+      "grid's.\n\n"
       "| grid | K right, thesis | K right, thesis alpha 0 | K right, robust | DB PSNR dB | SSP ms "
       "| SSPB ms | estimate ms | DM ms | DB ms |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n";
-  double times[3][5] = {};
   const char* grid_names[3] = {"rectangular", "hexagonal", "rotated 1.5 deg"};
+  struct Grid {
+    lf::synth::Scene scene;
+    lf::synth::SynthResult r;
+    lf::DisparityMap k;
+  };
+  std::vector<Grid> grids;
   for (int kind = 0; kind < 3; ++kind) {
     lf::synth::Scene s = lf::synth::make_preset("two-planes", {37, kind == 1 ? 35 : 30, 40});
     s.noise = 2;
@@ -182,34 +181,58 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
       lf::regular_hex_pitch(lf::Stagger::Rows, 37, s.grid.pitch_x, s.grid.pitch_y);
     }
     if (kind == 2) s.grid.rotation = 1.5, s.grid.origin_x = 40;
-    const lf::synth::SynthResult r = lf::synth::generate(s);
-    lf::DisparityMap k;
-    double* t = times[kind];
-    t[2] = median_ms([&] { k = lf::estimate_disparity(r.lf, lf::DisparityParams{}); });
+    lf::synth::SynthResult r = lf::synth::generate(s);
+    lf::DisparityMap k = lf::estimate_disparity(r.lf, lf::DisparityParams{});
+    grids.push_back({s, std::move(r), std::move(k)});
+  }
+  // The times: each repetition runs the three grids in turn, so that the
+  // machine's changing load falls on all three alike; medians of kRepeats.
+  const std::function<void(const Grid&)> steps[5] = {
+      [](const Grid& g) {
+        lf::render_ssp(g.r.lf, lf::SspParams{{}, 7});
+      },
+      [](const Grid& g) {
+        lf::render_sspb(g.r.lf, lf::SspbParams{{}, 7});
+      },
+      [](const Grid& g) { lf::estimate_disparity(g.r.lf, lf::DisparityParams{}); },
+      [](const Grid& g) { lf::render_dm(g.r.lf, g.k, lf::DmParams{}); },
+      [](const Grid& g) { lf::render_db(g.r.lf, g.k, lf::DbParams{}); }};
+  double times[3][5] = {};
+  for (int step = 0; step < 5; ++step) {
+    std::vector<double> t[3];
+    for (int rep = 0; rep <= kRepeats; ++rep)
+      for (int kind = 0; kind < 3; ++kind) {
+        const double ms = ms_of([&] { steps[step](grids[kind]); });
+        if (rep > 0) t[kind].push_back(ms);  // the first is the warm-up
+      }
+    for (int kind = 0; kind < 3; ++kind) {
+      std::sort(t[kind].begin(), t[kind].end());
+      times[kind][step] = t[kind][t[kind].size() / 2];
+    }
+  }
+  for (int kind = 0; kind < 3; ++kind) {
+    const Grid& g = grids[kind];
     lf::DisparityParams plain;
     plain.alpha = 0;
-    const double right_plain = k_right(lf::estimate_disparity(r.lf, plain), r.truth);
+    const double right_plain = k_right(lf::estimate_disparity(g.r.lf, plain), g.r.truth);
     std::string robust = "not defined";
     if (kind != 1) {
       lf::DisparityParams rp;
       rp.method = lf::DisparityMethod::Robust;
       char v[32];
-      std::snprintf(v, sizeof v, "%.1f %%", k_right(lf::estimate_disparity(r.lf, rp), r.truth));
+      std::snprintf(v, sizeof v, "%.1f %%", k_right(lf::estimate_disparity(g.r.lf, rp), g.r.truth));
       robust = v;
     }
-    lf::ImageF db;
-    t[4] = median_ms([&] { db = lf::render_db(r.lf, k, lf::DbParams{}); });
-    t[3] = median_ms([&] { lf::render_dm(r.lf, k, lf::DmParams{}); });
-    const lf::DbLayout L = lf::db_layout(r.lf.grid, k, lf::DbParams{});
-    const lf::ImageF truth = lf::synth::render_all_in_focus(s, L.M);
+    const lf::ImageF db = lf::render_db(g.r.lf, g.k, lf::DbParams{});
+    const lf::DbLayout L = lf::db_layout(g.r.lf.grid, g.k, lf::DbParams{});
+    const lf::ImageF truth = lf::synth::render_all_in_focus(g.scene, L.M);
     const double psnr = lf::psnr(lf::interior(db, L.M), lf::interior(truth, L.M));
-    t[0] = median_ms([&] { lf::render_ssp(r.lf, lf::SspParams{{}, 7}); });
-    t[1] = median_ms([&] { lf::render_sspb(r.lf, lf::SspbParams{{}, 7}); });
+    const double* t = times[kind];
     char line[320];
     std::snprintf(line, sizeof line,
                   "| %s | %.1f %% | %.1f %% | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
-                  grid_names[kind], k_right(k, r.truth), right_plain, robust.c_str(), psnr, t[0],
-                  t[1], t[2], t[3], t[4]);
+                  grid_names[kind], k_right(g.k, g.r.truth), right_plain, robust.c_str(), psnr,
+                  t[0], t[1], t[2], t[3], t[4]);
     md += line;
   }
   for (int kind = 1; kind < 3; ++kind) {
