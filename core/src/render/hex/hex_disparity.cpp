@@ -312,8 +312,15 @@ class Estimator {
              int guess) const {
     bool have = false;
     detail::Candidate best;
+    // Without the alpha term the limit is the best SSD and the order plain
+    // (ssd, d): ssd_limit() and better() reduce to that, inline here.
     auto cap_of = [&](int d) {
-      return have ? detail::ssd_limit(ctx, best, d) : std::numeric_limits<int64_t>::max();
+      if (!have) return std::numeric_limits<int64_t>::max();
+      return ctx.regularised ? detail::ssd_limit(ctx, best, d) : best.ssd;
+    };
+    auto wins = [&](const detail::Candidate& c) {
+      if (!ctx.regularised) return c.ssd < best.ssd || (c.ssd == best.ssd && c.d < best.d);
+      return detail::better(ctx, c, best);
     };
     // Both candidates of disparity d (t = +-d) against one SSD limit, renewed
     // only when the first changed the best; false when the alpha term alone
@@ -330,7 +337,7 @@ class Estimator {
         const int64_t ssd = block_ssd(a, b, cp, cap);
         if (have && ssd > cap) continue;
         const detail::Candidate c{ssd, d};
-        if (!have || detail::better(ctx, c, best)) {
+        if (!have || wins(c)) {
           best = c;
           have = true;
           cap = cap_of(d);
