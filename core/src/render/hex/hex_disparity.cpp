@@ -3,11 +3,12 @@
 // rectangular fast path (disparity_fast.cpp) computes the spec's:
 //  - candidates are visited from the most likely disparity outwards (the
 //    regularised mean, else the previous neighbour's K), so the best is found
-//    early and every other candidate's SSD stops after a row or two;
+//    early and every other candidate's SSD stops as soon as it loses; with
+//    alpha each side stops once the alpha term alone loses;
 //  - whole-pixel candidates (every in-row one, and t = 0) sum plain integer
-//    differences, scaled by 256^2 afterwards; fractional ones interpolate;
-//  - the channel count is a template parameter, 8-bit sums run in 32 bits
-//    per row where they cannot overflow;
+//    differences, scaled by 256^2 afterwards; fractional ones interpolate,
+//    8-bit rows in 16-bit lanes (row_ssd_split), padded to whole vectors;
+//  - the channel count is a template parameter;
 //  - micro images run in parallel (wavefronts of constant 2i + j when
 //    alpha > 0, so that raster order holds);
 //  - compiled once per SIMD target and dispatched at run time (the sums are
