@@ -181,12 +181,14 @@ TEST_CASE("hexagonal and rotated grids: every fast path equals its reference") {
     CHECK(kf == kr);
     lf::DisparityMap km = kf;
     for (int& v : km.k) v = std::min(v, small);  // patches that fit at the centre
-    const lf::DmParams dm{};
+    lf::DmParams dm{};
+    dm.view.flip = flip;
     CHECK(lf::max_abs_difference(lf::render_dm(c.lf, km, dm),
                                  lf::reference::render_dm(c.lf, km, dm)) <= kHalfStep);
     lf::DisparityMap kodd = km;
     for (int& v : kodd.k) v = std::min(v, small % 2 ? small - 2 : small - 1);
     lf::DbParams db;
+    db.view.flip = flip;
     db.wsp = 1 + 0.5 * lftest::uniform(rng, 0, 2);
     db.sigma_x = kSigma[lftest::uniform(rng, 0, 4)];
     db.sigma_y = kSigma[lftest::uniform(rng, 0, 4)];
