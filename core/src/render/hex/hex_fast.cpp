@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -135,6 +136,45 @@ void owner_runs(const HexRaster& R, const RowCandidates& c, std::vector<Run>& ru
   }
 }
 
+// The owner runs of every output row, each distinct pattern searched once:
+// a row's runs depend only on its candidate rows' count, their (2y + 1 - 2Y
+// - P)^2 and the stagger of the first (every other thing is the same in
+// every row of cells), and repeat down the raster with the rows' indices
+// moved; stored with i relative to the row's first candidate.
+class OwnerPatterns {
+ public:
+  OwnerPatterns(const HexRaster& R, double rho)
+      : first_(size_t(R.height())), index_(first_.size()) {
+    std::vector<std::array<long, 5>> keys;
+    std::vector<Run> runs;
+    for (int y = 0; y < R.height(); ++y) {
+      const RowCandidates c = row_candidates(R, rho, y);
+      const std::array<long, 5> key{c.last - c.first, c.dy2[0], c.dy2[1], c.dy2[2],
+                                    R.shifted(c.first)};
+      first_[y] = c.first;
+      const auto at = std::find(keys.begin(), keys.end(), key);
+      if (at != keys.end()) {
+        index_[y] = int(at - keys.begin());
+        continue;
+      }
+      owner_runs(R, c, runs);
+      for (Run& r : runs) r.i -= c.first;
+      index_[y] = int(keys.size());
+      keys.push_back(key);
+      patterns_.push_back(runs);
+    }
+  }
+  // Row y's runs, as owner_runs gives them.
+  void runs_of(int y, std::vector<Run>& out) const {
+    out = patterns_[index_[y]];
+    for (Run& r : out) r.i += first_[y];
+  }
+
+ private:
+  std::vector<int> first_, index_;
+  std::vector<std::vector<Run>> patterns_;
+};
+
 inline int mirror(int u, int n, bool flip) {
   return flip ? n - 1 - u : u;
 }
@@ -157,9 +197,10 @@ ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
     const int N = int(hn::Lanes(df));
     const auto unit = hn::Set(df, kUnit<T>);
     const T* end = samples + size_t(s.image.height()) * stride;
+    const OwnerPatterns owners(R, st.rho);
     parallel_rows(R.height(), [&](int y) {
       thread_local std::vector<Run> runs;
-      owner_runs(R, row_candidates(R, st.rho, y), runs);
+      owners.runs_of(y, runs);
       float* row = &out.at(0, y, 0);
       // The last run ends the row: its copy must not pass it (another row).
       const int row_end = runs.empty() ? 0 : runs.back().x0 * C;
@@ -476,10 +517,11 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
   ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const OwnerPatterns owners(R, st.rho);
     parallel_rows(R.height(), [&](int y) {
       thread_local std::vector<Run> runs;
       const RowCandidates rc = row_candidates(R, st.rho, y);
-      owner_runs(R, rc, runs);
+      owners.runs_of(y, runs);
       // Per candidate row and patch size: the row taps (lazily), and the
       // row's shift; so a run costs a few lookups.
       thread_local std::vector<Tap> row_tap;
