@@ -2,9 +2,21 @@
 // functions of hex_reference.cpp computed in float from the stack's native
 // samples, output rows in parallel, each pixel's owner found from its two or
 // three candidate rows (its cell is the one containing it in each row).
+// Compiled once per SIMD target and dispatched at run time. The order is
+// required: the targets, then foreach_target (which re-includes this file
+// once per target), then highway.
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "render/hex/hex_fast.cpp"
+#include "render/simd_targets.hpp"
+#include <hwy/foreach_target.h>
+#include <hwy/highway.h>
+// clang-format on
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -13,15 +25,20 @@
 #include "render/hex/hex_render.hpp"
 #include "render/sample_access.hpp"
 
+HWY_BEFORE_NAMESPACE();
 namespace lf::hex {
+namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
+using detail::with_channels;
 using detail::with_samples;
+namespace hn = hwy::HWY_NAMESPACE;
 
+// Output rows in parallel, 8 at a time (a row is a few microseconds of work).
 template <class Body>
 void parallel_rows(int rows, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 2), [&](const tbb::blocked_range<int>& r) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 8), [&](const tbb::blocked_range<int>& r) {
     for (int y = r.begin(); y != r.end(); ++y) body(y);
   });
 }
@@ -68,7 +85,7 @@ struct Run {
 
 // The owners of row y as runs. Away from the raster's ends the owners repeat
 // with period P, one column further each period (every candidate row's cells
-// do), so one period is searched and the rest follows; the ends are searched
+// do), so one period is searched and its runs repeated; the ends are searched
 // pixel by pixel, where the rows' first and last cells are clamped.
 void owner_runs(const HexRaster& R, const RowCandidates& c, std::vector<Run>& runs) {
   const int P = R.cell(), W = R.width();
@@ -88,17 +105,30 @@ void owner_runs(const HexRaster& R, const RowCandidates& c, std::vector<Run>& ru
     }
     return;
   }
-  std::vector<int> pi(static_cast<size_t>(P)), pj(static_cast<size_t>(P));  // one period
   for (int x = 0; x < xa; ++x) {
     int i = 0, j = 0;
     owner_of(R, c, x, i, j);
     push(x, i, j);
   }
-  for (int k = 0; k < P; ++k) owner_of(R, c, xa + k, pi[k], pj[k]);
-  for (int x = xa; x < xb; ++x) {
-    const int k = (x - xa) % P, period = (x - xa) / P;
-    push(x, pi[k], pj[k] + period);
+  // One period's runs at period 0, then repeated one column further per period.
+  thread_local std::vector<Run> period;
+  period.clear();
+  for (int k = 0; k < P; ++k) {
+    int i = 0, j = 0;
+    owner_of(R, c, xa + k, i, j);
+    if (!period.empty() && period.back().i == i && period.back().j == j)
+      ++period.back().x1;
+    else
+      period.push_back({k, k + 1, i, j});
   }
+  for (int base = xa, shift = 0; base < xb; base += P, ++shift)  // xb - xa is a multiple of P
+    for (const Run& q : period) {
+      const int i = q.i, j = q.j + shift;
+      if (runs.back().i == i && runs.back().j == j && runs.back().x1 == base + q.x0)
+        runs.back().x1 = base + q.x1;
+      else
+        runs.push_back({base + q.x0, base + q.x1, i, j});
+    }
   for (int x = xb; x < W; ++x) {
     int i = 0, j = 0;
     owner_of(R, c, x, i, j);
@@ -106,13 +136,52 @@ void owner_runs(const HexRaster& R, const RowCandidates& c, std::vector<Run>& ru
   }
 }
 
+// The owner runs of every output row, each distinct pattern searched once:
+// a row's runs depend only on its candidate rows' count, their (2y + 1 - 2Y
+// - P)^2 and the stagger of the first (every other thing is the same in
+// every row of cells), and repeat down the raster with the rows' indices
+// moved; stored with i relative to the row's first candidate.
+class OwnerPatterns {
+ public:
+  OwnerPatterns(const HexRaster& R, double rho)
+      : first_(size_t(R.height())), index_(first_.size()) {
+    std::vector<std::array<long, 5>> keys;
+    std::vector<Run> runs;
+    for (int y = 0; y < R.height(); ++y) {
+      const RowCandidates c = row_candidates(R, rho, y);
+      const std::array<long, 5> key{c.last - c.first, c.dy2[0], c.dy2[1], c.dy2[2],
+                                    R.shifted(c.first)};
+      first_[y] = c.first;
+      const auto at = std::find(keys.begin(), keys.end(), key);
+      if (at != keys.end()) {
+        index_[y] = int(at - keys.begin());
+        continue;
+      }
+      owner_runs(R, c, runs);
+      for (Run& r : runs) r.i -= c.first;
+      index_[y] = int(keys.size());
+      keys.push_back(key);
+      patterns_.push_back(runs);
+    }
+  }
+  // Row y's runs, as owner_runs gives them.
+  void runs_of(int y, std::vector<Run>& out) const {
+    out = patterns_[index_[y]];
+    for (Run& r : out) r.i += first_[y];
+  }
+
+ private:
+  std::vector<int> first_, index_;
+  std::vector<std::vector<Run>> patterns_;
+};
+
 inline int mirror(int u, int n, bool flip) {
   return flip ? n - 1 - u : u;
 }
 
 }  // namespace
 
-ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
+ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
   validate(s.grid, p);
   const LensletGrid& g = s.grid;
   const int P = p.patch, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
@@ -122,19 +191,38 @@ ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
   ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const hn::ScalableTag<float> df;
+    const hn::Rebind<T, decltype(df)> ds;
+    const hn::Rebind<int32_t, decltype(df)> di;
+    const int N = int(hn::Lanes(df));
+    const auto unit = hn::Set(df, kUnit<T>);
+    const T* end = samples + size_t(s.image.height()) * stride;
+    const OwnerPatterns owners(R, st.rho);
     parallel_rows(R.height(), [&](int y) {
-      std::vector<Run> runs;
-      owner_runs(R, row_candidates(R, st.rho, y), runs);
+      thread_local std::vector<Run> runs;
+      owners.runs_of(y, runs);
       float* row = &out.at(0, y, 0);
+      // The last run ends the row: its copy must not pass it (another row).
+      const int row_end = runs.empty() ? 0 : runs.back().x0 * C;
       for (const Run& run : runs) {
         const int r = std::clamp(o.row + mirror(y - R.cell_top(run.i), P, p.view.flip), 0, h - 1);
         const T* mi_row = samples + size_t(run.i * h + r) * stride + size_t(run.j * w) * C;
         const int left = R.cell_left(run.i, run.j);
         const int c0 = o.col + run.x0 - left, c1 = o.col + run.x1 - 1 - left;
         if (!p.view.flip && c0 >= 0 && c1 < w) {  // one contiguous stretch of the MI row
-          const T* __restrict src = mi_row + size_t(c0) * C;
-          float* __restrict dst = row + size_t(run.x0) * C;
-          for (int k = 0; k < (run.x1 - run.x0) * C; ++k) dst[k] = src[k] * kUnit<T>;
+          const T* src = mi_row + size_t(c0) * C;
+          float* dst = row + size_t(run.x0) * C;
+          const int n = (run.x1 - run.x0) * C, padded = (n + N - 1) / N * N;
+          // Whole vectors where the copy may run past the run (into the next
+          // runs of this row, written after it) and the read stays in the image.
+          if (run.x0 * C + padded <= row_end && src + padded <= end) {
+            for (int k = 0; k < padded; k += N)
+              hn::StoreU(
+                  hn::Mul(hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, src + k))), unit), df,
+                  dst + k);
+            continue;
+          }
+          for (int k = 0; k < n; ++k) dst[k] = src[k] * kUnit<T>;
           continue;
         }
         for (int x = run.x0; x < run.x1; ++x) {
@@ -167,12 +255,110 @@ inline void bilinear(const T* samples, int stride, int C, int w, int h, int i, i
   }
 }
 
+// The largest E (section 4) for which the weights exp(-E) themselves, not
+// renormalised to the largest, stay normal floats with room for a sum: then
+// every window pixel can be added with its own weight, the windows of a row
+// at a time; beyond it each pixel finds its E_min first (blend_exact).
+constexpr double kDirectWeights = 60;
+
+// dst[k] += w[k] src[k] scale and ws[k] += w[k], w[k] = a wx[k], for k in
+// [k0, k1): whole vectors, the last one masked. dst, ws and wx have a vector
+// of room past k1; src is read up to k1 only (its tail copied into a
+// vector-sized buffer), so it may be an MI row of the image.
+template <class S>
+inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HWY_RESTRICT wx,
+                         float a, float* HWY_RESTRICT dst, float* HWY_RESTRICT ws, int k0, int k1) {
+  const hn::ScalableTag<float> df;
+  const int N = int(hn::Lanes(df));
+  const auto va = hn::Set(df, a), vs = hn::Set(df, scale);
+  auto load = [&](const S* p) {
+    if constexpr (std::is_same_v<S, float>) {
+      return hn::LoadU(df, p);
+    } else {
+      const hn::Rebind<S, decltype(df)> ds;
+      const hn::Rebind<int32_t, decltype(df)> di;
+      return hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, p)));
+    }
+  };
+  int k = k0;
+  for (; k + N <= k1; k += N) {
+    const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
+    hn::StoreU(hn::MulAdd(w, hn::Mul(load(src + k), vs), hn::LoadU(df, dst + k)), df, dst + k);
+    hn::StoreU(hn::Add(hn::LoadU(df, ws + k), w), df, ws + k);
+  }
+  if (k < k1) {
+    HWY_ALIGN S tail[hn::MaxLanes(df)] = {};
+    for (int q = k; q < k1; ++q) tail[q - k] = src[q];
+    const auto m = hn::FirstN(df, size_t(k1 - k));
+    const auto w = hn::IfThenElseZero(m, hn::Mul(va, hn::LoadU(df, wx + k)));
+    hn::BlendedStore(hn::MulAdd(w, hn::Mul(load(tail), vs), hn::LoadU(df, dst + k)), m, df,
+                     dst + k);
+    hn::BlendedStore(hn::Add(hn::LoadU(df, ws + k), w), m, df, ws + k);
+  }
+}
+
+// Window pixels of one MI row: `row(i, j, u, span, add)` gives window row u
+// of MI (i, j) as add(src, scale) with src[v * C + ch] * scale the
+// normalised window pixel (v, ch), v in 0..size-1: native samples straight
+// from the MI where they lie in one run, else a float row it filled in span.
+// Weights exp(-E) = exp(-ey) exp(-ex), summed in float per output row; a
+// pixel no window reaches reads its owner's window where it would lie.
+template <class Row, class Read>
+void blend_direct(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
+                  double sigma_y, ImageF& out, Row row, Read read) {
+  const HexRaster R = raster(s, st, cell);
+  const int m = (size - 1) / 2, C = s.image.channels(), half = (cell - 1) / 2, W = R.width();
+  const double ky = 1 / (2 * sigma_y * sigma_y), kx = 1 / (2 * sigma_x * sigma_x);
+  const size_t room = hn::MaxLanes(hn::ScalableTag<float>());
+  std::vector<float> wy(static_cast<size_t>(size)), wx(static_cast<size_t>(size) * C + room);
+  for (int u = 0; u < size; ++u) wy[u] = float(std::exp(-double(long(u - m) * (u - m)) * ky));
+  for (int v = 0; v < size; ++v)
+    for (int ch = 0; ch < C; ++ch)
+      wx[size_t(v) * C + ch] = float(std::exp(-double(long(v - m) * (v - m)) * kx));
+  out = ImageF::uninitialized(R.width(), R.height(), C);
+  const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2;
+  parallel_rows(R.height(), [&](int y) {
+    thread_local std::vector<float> acc, wsum, span;
+    const size_t room = hn::MaxLanes(hn::ScalableTag<float>());  // add_weighted's masked vector
+    acc.assign(size_t(W) * C + room, 0.f);
+    wsum.assign(size_t(W) * C + room, 0.f);
+    span.resize(size_t(size) * C + room);
+    const int guess = int(std::floor((y + 0.5 - cell / 2.0) / (st.rho * cell) + 0.5));
+    const int i0 = std::max(0, guess - reach_rows), i1 = std::min(R.rows() - 1, guess + reach_rows);
+    for (int i = i0; i <= i1; ++i) {
+      const int u = y - R.cell_top(i) - half + m;
+      if (u < 0 || u >= size) continue;
+      const float a = wy[u];
+      for (int j = 0; j < R.cols(); ++j) {
+        const int x0 = R.cell_left(i, j) + half - m;  // window pixel v = 0
+        const int v0 = std::max(0, -x0), v1 = std::min(size, W - x0);
+        if (v0 >= v1) continue;
+        float* dst = acc.data() + ptrdiff_t(x0) * C;
+        float* ws = wsum.data() + ptrdiff_t(x0) * C;
+        row(i, j, u, span.data(), [&](const auto* src, float scale) {
+          add_weighted(src, scale, wx.data(), a, dst, ws, v0 * C, v1 * C);
+        });
+      }
+    }
+    float* __restrict o = &out.at(0, y, 0);
+    const float* __restrict sums = acc.data();
+    const float* __restrict weights = wsum.data();
+    for (int k = 0; k < W * C; ++k) o[k] = weights[k] > 0 ? sums[k] / weights[k] : 0.f;
+    for (int x = 0; x < W; ++x) {
+      if (wsum[size_t(x) * C] > 0) continue;
+      int oi = 0, oj = 0;
+      owner_of(R, row_candidates(R, st.rho, y), x, oi, oj);
+      read(oi, oj, y - R.cell_top(oi) - half + m, x - R.cell_left(oi, oj) - half + m, o + x * C);
+    }
+  });
+}
+
 // SSPB and DB (section 4) per output pixel: the windows of the rows and
 // columns around it, weights exp(E_min - E), the owner's window where none
 // reaches. `read(i, j, u, v, float* dst)` gives window pixel (u, v) of MI (i, j).
 template <class Read>
-void blend(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
-           double sigma_y, ImageF& out, Read read) {
+void blend_exact(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
+                 double sigma_y, ImageF& out, Read read) {
   const HexRaster R = raster(s, st, cell);
   const int m = (size - 1) / 2, C = s.image.channels(), half = (cell - 1) / 2;
   const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2, reach_cols = m / cell + 2;
@@ -224,73 +410,277 @@ void blend(const LightField& s, const Stagger& st, int cell, int size, double si
   });
 }
 
+// The direct weights when the window's largest E allows them, else the exact rule.
+template <class Row, class Read>
+void blend(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
+           double sigma_y, ImageF& out, Row row, Read read) {
+  const int m = (size - 1) / 2;
+  const double emax = double(m) * m * (1 / (2 * sigma_y * sigma_y) + 1 / (2 * sigma_x * sigma_x));
+  if (emax <= kDirectWeights)
+    blend_direct(s, st, cell, size, sigma_x, sigma_y, out, row, read);
+  else
+    blend_exact(s, st, cell, size, sigma_x, sigma_y, out, read);
+}
+
 }  // namespace
 
-ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& params) {
+ImageF RenderSspb(const LightField& s, const Stagger& st, const SspbParams& params) {
   const SspbParams p = resolve(s.grid, params);
   const LensletGrid& g = s.grid;
   const int W = p.window, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
   const int stride = s.image.width() * C;
   const BlockOrigin o = block_origin(g, p.view, W);
+  // Window column v reads MI column cols[v] (mirrored, clamped): the same for every MI.
+  std::vector<int> cols(static_cast<size_t>(W));
+  for (int v = 0; v < W; ++v) cols[v] = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1) * C;
+  bool contiguous = true;  // unflipped and inside the MI: one run of the MI row
+  for (int v = 1; v < W; ++v) contiguous = contiguous && cols[v] == cols[0] + v * C;
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
-    blend(s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
-          [&](int i, int j, int u, int v, float* dst) {
-            const int r = std::clamp(o.row + mirror(u, W, p.view.flip), 0, h - 1);
-            const int c = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1);
-            const T* src = samples + size_t(i * h + r) * stride + size_t(j * w + c) * C;
-            for (int ch = 0; ch < C; ++ch) dst[ch] = src[ch] * kUnit<T>;
-          });
+    auto mi_row = [&](int i, int j, int u) {
+      const int r = std::clamp(o.row + mirror(u, W, p.view.flip), 0, h - 1);
+      return samples + size_t(i * h + r) * stride + size_t(j * w) * C;
+    };
+    blend(
+        s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
+        [&](int i, int j, int u, float* __restrict span, auto&& add) {
+          const T* __restrict src = mi_row(i, j, u);
+          if (contiguous) return add(src + cols[0], kUnit<T>);
+          for (int v = 0; v < W; ++v)
+            for (int ch = 0; ch < C; ++ch) span[v * C + ch] = src[cols[v] + ch] * kUnit<T>;
+          add(static_cast<const float*>(span), 1.f);
+        },
+        [&](int i, int j, int u, int v, float* dst) {
+          const int c = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1);
+          const T* src = mi_row(i, j, u) + size_t(c) * C;
+          for (int ch = 0; ch < C; ++ch) dst[ch] = src[ch] * kUnit<T>;
+        });
   });
   return out;
 }
 
-ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
+namespace {
+
+// Where a bilinear read at MI row (or column) `pos` reads, clamped to the
+// block of n as bilinear() does: samples lo, hi and hi's weight.
+struct Tap {
+  int lo = 0, hi = 0;
+  float t = 0;
+};
+inline Tap tap_at(double pos, int n) {
+  const double r = std::clamp(pos, 0.0, double(n - 1));
+  Tap t;
+  t.lo = int(r);
+  t.hi = std::min(t.lo + 1, n - 1);
+  t.t = float(r - t.lo);
+  return t;
+}
+// Window pixel u of a Wn -> S resize (section 5), flipped, from `origin`.
+std::vector<Tap> window_taps(int Wn, int S, int origin, int n, bool flip) {
+  std::vector<Tap> taps(static_cast<size_t>(S));
+  for (int u = 0; u < S; ++u) {
+    double su = (u + 0.5) * Wn / S - 0.5;
+    if (flip) su = Wn - 1 - su;
+    taps[u] = tap_at(origin + su, n);
+  }
+  return taps;
+}
+
+}  // namespace
+
+ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
   const DmLayout L = dm_layout(s.grid, k, p);
   const LensletGrid& g = s.grid;
   const int M = L.M, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
   const int stride = s.image.width() * C;
   const HexRaster R = raster(s, st, M);
+  // Column taps of every patch size for cell offsets v in -2M .. 3M - 1 (a
+  // run's pixels lie there; further ones, not expected, are computed).
+  int largest = 0;
+  for (int n : L.patch) largest = std::max(largest, n);
+  const int lo = -2 * M, span = 5 * M;
+  std::vector<std::vector<Tap>> col_taps(size_t(largest) + 1);
+  auto column_tap = [&](int P, int v) {
+    const BlockOrigin o = block_origin(g, p.view, P);
+    double sv = (v + 0.5) * P / M - 0.5;
+    if (p.view.flip) sv = P - 1 - sv;
+    return tap_at(o.col + sv, w);
+  };
+  std::vector<BlockOrigin> origins(size_t(largest) + 1);
+  for (int P : L.patch) {
+    if (!col_taps[P].empty()) continue;
+    origins[P] = block_origin(g, p.view, P);
+    col_taps[P].resize(size_t(span));
+    for (int v = lo; v < lo + span; ++v) col_taps[P][v - lo] = column_tap(P, v);
+  }
   ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
   with_samples(s.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const OwnerPatterns owners(R, st.rho);
     parallel_rows(R.height(), [&](int y) {
-      std::vector<Run> runs;
-      owner_runs(R, row_candidates(R, st.rho, y), runs);
+      thread_local std::vector<Run> runs;
+      const RowCandidates rc = row_candidates(R, st.rho, y);
+      owners.runs_of(y, runs);
+      // Per candidate row and patch size: the row taps (lazily), and the
+      // row's shift; so a run costs a few lookups.
+      thread_local std::vector<Tap> row_tap;
+      thread_local std::vector<char> have;
+      const size_t sizes = size_t(largest) + 1;
+      row_tap.resize(3 * sizes);
+      have.assign(3 * sizes, 0);
+      int shift[3] = {};
+      for (int i = rc.first; i <= rc.last; ++i) shift[i - rc.first] = R.cell_left(i, 0);
+      float* row = &out.at(0, y, 0);
       for (const Run& run : runs) {
-        const int P = L.patch[size_t(run.i) * g.cols() + run.j];
-        const BlockOrigin o = block_origin(g, p.view, P);
-        double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
-        if (p.view.flip) su = P - 1 - su;
-        const int left = R.cell_left(run.i, run.j);
-        for (int x = run.x0; x < run.x1; ++x) {
-          double sv = (x - left + 0.5) * P / M - 0.5;
-          if (p.view.flip) sv = P - 1 - sv;
-          bilinear(samples, stride, C, w, h, run.i, run.j, o.row + su, o.col + sv,
-                   &out.at(x, y, 0));
+        const int P = L.patch[size_t(run.i) * g.cols() + run.j], ci = run.i - rc.first;
+        const size_t slot = size_t(ci) * sizes + P;
+        if (!have[slot]) {
+          double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
+          if (p.view.flip) su = P - 1 - su;
+          row_tap[slot] = tap_at(origins[P].row + su, h);
+          have[slot] = 1;
         }
+        const Tap rt = row_tap[slot];
+        const T* a = samples + size_t(run.i * h + rt.lo) * stride + size_t(run.j * w) * C;
+        const T* b = samples + size_t(run.i * h + rt.hi) * stride + size_t(run.j * w) * C;
+        const int left = run.j * M + shift[ci];
+        const Tap* taps = col_taps[P].data() - lo;
+        with_channels(C, [&](auto channels) {
+          constexpr int Cn = decltype(channels)::value;
+          for (int x = run.x0; x < run.x1; ++x) {
+            const int v = x - left;
+            const Tap ct = v >= lo && v < lo + span ? taps[v] : column_tap(P, v);
+            const int c0 = ct.lo * Cn, c1 = ct.hi * Cn;
+            for (int ch = 0; ch < Cn; ++ch) {
+              const float top = a[c0 + ch] + ct.t * (float(a[c1 + ch]) - a[c0 + ch]);
+              const float bottom = b[c0 + ch] + ct.t * (float(b[c1 + ch]) - b[c0 + ch]);
+              row[x * Cn + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
+            }
+          }
+        });
       }
     });
   });
   return out;
 }
 
-ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
+// A resize along a row as sample indices into one interleaved MI row of C
+// channels: out[k] = f[lo[k]] + t[k] (f[hi[k]] - f[lo[k]]), k = v * C + ch,
+// reading samples first .. last - 1 of the row.
+struct Gather {
+  std::vector<int> lo, hi;
+  std::vector<float> t;
+  int first = 0, last = 0;
+};
+
+Gather gather_of(const std::vector<Tap>& taps, int C) {
+  Gather g;
+  g.first = std::numeric_limits<int>::max();
+  for (size_t v = 0; v < taps.size(); ++v)
+    for (int ch = 0; ch < C; ++ch) {
+      g.lo.push_back(taps[v].lo * C + ch);
+      g.hi.push_back(taps[v].hi * C + ch);
+      g.t.push_back(taps[v].t);
+      g.first = std::min(g.first, taps[v].lo * C + ch);
+      g.last = std::max(g.last, taps[v].hi * C + ch + 1);
+    }
+  return g;
+}
+
+// out[k] = f[lo[k]] + t[k] (f[hi[k]] - f[lo[k]]) for k < n, with the target's
+// gathers (GCC does not vectorise the plain loop).
+inline void gather_lerp(const float* HWY_RESTRICT f, const int* HWY_RESTRICT lo,
+                        const int* HWY_RESTRICT hi, const float* HWY_RESTRICT t,
+                        float* HWY_RESTRICT out, size_t n) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const size_t N = hn::Lanes(df);
+  size_t k = 0;
+  for (; k + N <= n; k += N) {
+    const auto a = hn::GatherIndex(df, f, hn::LoadU(di, lo + k));
+    const auto b = hn::GatherIndex(df, f, hn::LoadU(di, hi + k));
+    hn::StoreU(hn::Add(a, hn::Mul(hn::LoadU(df, t + k), hn::Sub(b, a))), df, out + k);
+  }
+  for (; k < n; ++k) {
+    const float a = f[lo[k]];
+    out[k] = a + t[k] * (f[hi[k]] - a);
+  }
+}
+
+ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
   const DbLayout L = db_layout(s.grid, k, p);
   const LensletGrid& g = s.grid;
   const int S = L.S, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
   const int stride = s.image.width() * C;
+  // The row and column taps of every window size the map uses.
+  int largest = 0;
+  for (int n : L.window) largest = std::max(largest, n);
+  std::vector<std::vector<Tap>> row_taps(size_t(largest) + 1);
+  std::vector<Gather> gathers(size_t(largest) + 1);
+  for (int n : L.window) {
+    if (!row_taps[n].empty()) continue;
+    const BlockOrigin o = block_origin(g, p.view, n);
+    row_taps[n] = window_taps(n, S, o.row, h, p.view.flip);
+    gathers[n] = gather_of(window_taps(n, S, o.col, w, p.view.flip), C);
+  }
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
-    blend(s, st, L.M, S, p.sigma_x, p.sigma_y, out, [&](int i, int j, int u, int v, float* dst) {
-      const int Wn = L.window[size_t(i) * g.cols() + j];
-      const BlockOrigin o = block_origin(g, p.view, Wn);
-      double su = (u + 0.5) * Wn / S - 0.5, sv = (v + 0.5) * Wn / S - 0.5;
-      if (p.view.flip) su = Wn - 1 - su, sv = Wn - 1 - sv;
-      bilinear(samples, stride, C, w, h, i, j, o.row + su, o.col + sv, dst);
-    });
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    blend(
+        s, st, L.M, S, p.sigma_x, p.sigma_y, out,
+        [&](int i, int j, int u, float* span, auto&& add) {
+          const int Wn = L.window[size_t(i) * g.cols() + j];
+          const Tap& rt = row_taps[Wn][u];
+          const T* __restrict a = samples + size_t(i * h + rt.lo) * stride + size_t(j * w) * C;
+          const T* __restrict b = samples + size_t(i * h + rt.hi) * stride + size_t(j * w) * C;
+          // The two MI rows blended once over the columns the window reads,
+          // then resized along the row through the gather indices.
+          const Gather& gx = gathers[Wn];
+          thread_local std::vector<float> blended;
+          blended.resize(size_t(w) * C);
+          float* __restrict f = blended.data();
+          const float tr = rt.t;
+          for (int q = gx.first; q < gx.last; ++q)
+            f[q] = (a[q] + tr * (float(b[q]) - a[q])) * kUnit<T>;
+          gather_lerp(f, gx.lo.data(), gx.hi.data(), gx.t.data(), span, size_t(S) * C);
+          add(static_cast<const float*>(span), 1.f);
+        },
+        [&](int i, int j, int u, int v, float* dst) {
+          const int Wn = L.window[size_t(i) * g.cols() + j];
+          const BlockOrigin o = block_origin(g, p.view, Wn);
+          double su = (u + 0.5) * Wn / S - 0.5, sv = (v + 0.5) * Wn / S - 0.5;
+          if (p.view.flip) su = Wn - 1 - su, sv = Wn - 1 - sv;
+          bilinear(samples, stride, C, w, h, i, j, o.row + su, o.col + sv, dst);
+        });
   });
   return out;
 }
 
+}  // namespace HWY_NAMESPACE
 }  // namespace lf::hex
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace lf::hex {
+
+HWY_EXPORT(RenderSsp);
+HWY_EXPORT(RenderSspb);
+HWY_EXPORT(RenderDm);
+HWY_EXPORT(RenderDb);
+
+ImageF render_ssp(const LightField& s, const Stagger& st, const SspParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderSsp)(s, st, p);
+}
+ImageF render_sspb(const LightField& s, const Stagger& st, const SspbParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderSspb)(s, st, p);
+}
+ImageF render_dm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderDm)(s, st, k, p);
+}
+ImageF render_db(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
+  return HWY_DYNAMIC_DISPATCH(RenderDb)(s, st, k, p);
+}
+
+}  // namespace lf::hex
+#endif  // HWY_ONCE
