@@ -14,6 +14,7 @@ namespace lf {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr size_t kCandidates = 12;  // for MI (0, 0), nearest the image's top-left corner
 
 bool is_rows(const Lattice& l) {
   return l.layout == GridLayout::Rectangular || l.stagger == Stagger::Rows;
@@ -154,14 +155,16 @@ Camera lattice_camera(const Lattice& input, int W, int H, const std::string& sou
     first = false;
   }
   using Scored = std::pair<double, std::pair<long, long>>;
-  std::priority_queue<Scored> nearest;  // the 128 nearest, farthest on top
+  // The kCandidates nearest, farthest on top: each is counted by resolving its
+  // whole grid, so few (a camera file of millions of MIs must not take minutes).
+  std::priority_queue<Scored> nearest;
   for (long n = lo.n - 2; n <= hi.n + 2; ++n)
     for (long k = lo.h - 4; k <= hi.h + 4; ++k) {
       if (hex && (k - n) % 2 != 0) continue;
       const PointD c = node_centre(l, Node{n, k});
       if (!block_fits(c)) continue;
       nearest.push({std::hypot(c.x, c.y), {n, k}});
-      if (nearest.size() > 128) nearest.pop();
+      if (nearest.size() > kCandidates) nearest.pop();
     }
   std::vector<Scored> order;
   for (; !nearest.empty(); nearest.pop()) order.push_back(nearest.top());
