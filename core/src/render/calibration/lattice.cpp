@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr size_t kCandidates = 12;  // for MI (0, 0), nearest the image's top-left corner
+constexpr long kReach = 8;          // lines (and pitches along them) searched for them
 
 bool is_rows(const Lattice& l) {
   return l.layout == GridLayout::Rectangular || l.stagger == Stagger::Rows;
@@ -144,22 +145,15 @@ Camera lattice_camera(const Lattice& input, int W, int H, const std::string& sou
     return x >= 0 && y >= 0 && x + w <= W && y + h <= H;
   };
   // Candidates for MI (0, 0): the fitting nodes nearest the image's top-left
-  // corner (the grid is the largest rectangle of indices from there).
-  Node lo{0, 0}, hi{0, 0};
-  bool first = true;
-  for (PointD corner :
-       {PointD{0, 0}, PointD{double(W), 0}, PointD{0, double(H)}, PointD{double(W), double(H)}}) {
-    const Node q = nearest_node(l, corner);
-    lo = first ? q : Node{std::min(lo.n, q.n), std::min(lo.h, q.h)};
-    hi = first ? q : Node{std::max(hi.n, q.n), std::max(hi.h, q.h)};
-    first = false;
-  }
+  // corner (the grid is the largest rectangle of indices from there), looked
+  // for within kReach lines of the node nearest that corner; each candidate is
+  // counted by resolving its whole grid, so few (a camera file of millions of
+  // MIs must not take minutes).
+  const Node corner = nearest_node(l, PointD{0, 0});
   using Scored = std::pair<double, std::pair<long, long>>;
-  // The kCandidates nearest, farthest on top: each is counted by resolving its
-  // whole grid, so few (a camera file of millions of MIs must not take minutes).
-  std::priority_queue<Scored> nearest;
-  for (long n = lo.n - 2; n <= hi.n + 2; ++n)
-    for (long k = lo.h - 4; k <= hi.h + 4; ++k) {
+  std::priority_queue<Scored> nearest;  // the kCandidates nearest, farthest on top
+  for (long n = corner.n - kReach; n <= corner.n + kReach; ++n)
+    for (long k = corner.h - 2 * kReach; k <= corner.h + 2 * kReach; ++k) {
       if (hex && (k - n) % 2 != 0) continue;
       const PointD c = node_centre(l, Node{n, k});
       if (!block_fits(c)) continue;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "lfview/image/image_io.hpp"
 #include "lfview/render/calibration_file.hpp"
 #include "lfview/render/lattice.hpp"
 #include "lfview/util/error.hpp"
@@ -154,6 +155,12 @@ Camera read_tlct_cfg(const std::string& text, const std::string& source,
                      "TLCT calib.cfg (Key: value lines with MIDiameter)");
   const int width = int(f.integer("LensletWidth", 1, 65535, "the lenslet image width, pixels"));
   const int height = int(f.integer("LensletHeight", 1, 65535, "the lenslet image height, pixels"));
+  // No larger than an image lfview opens (its default --max-pixels).
+  const uint64_t most = LoadOptions{}.max_pixels;
+  if (uint64_t(width) * uint64_t(height) > most)
+    throw InputError(source + ": LensletWidth x LensletHeight " + std::to_string(width) + "x" +
+                     std::to_string(height) + ": more than the " + std::to_string(most) +
+                     " pixels of the largest image lfview opens");
   if (image_size) {
     const ImageSize im = image_size();
     if (im.width != width || im.height != height)
