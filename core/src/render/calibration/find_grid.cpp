@@ -1,8 +1,6 @@
 // lfview calibrate: docs/calibrate.md, sections 1 to 6 in order.
 #include "lfview/render/find_grid.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>

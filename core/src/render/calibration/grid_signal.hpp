@@ -20,6 +20,13 @@ struct Signal {
 // Section 1: the mean of the colour channels (alpha excluded), in 0..1.
 Signal signal_of(const Image& image);
 
+// The Hann window's weight at sample k of n (pixel centres k + 1/2): the
+// windows of the spectrum and of the phase sums, which leak no energy from a
+// crop's borders.
+inline double hann(int k, int n) {
+  return 0.5 - 0.5 * std::cos(2 * 3.14159265358979323846 * (k + 0.5) / n);
+}
+
 struct Vec {
   double x = 0, y = 0;
 };

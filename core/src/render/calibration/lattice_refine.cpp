@@ -41,7 +41,7 @@ void measure(const Signal& s, Vec g1, Vec g2, Vec e1, Vec e2, int T, Point& p) {
             y0 = int(std::lround(p.predicted.y)) - T / 2;
   thread_local std::vector<double> win;
   win.resize(size_t(T));
-  for (int k = 0; k < T; ++k) win[k] = 0.5 - 0.5 * std::cos(2 * kPi * (k + 0.5) / T);
+  for (int k = 0; k < T; ++k) win[k] = hann(k, T);
   double mean = 0, wsum = 0;
   for (int y = 0; y < T; ++y)
     for (int x = 0; x < T; ++x) {
@@ -104,8 +104,8 @@ Vec refine_frequency(const Signal& s, const Vec start) {
   Vec g = start;
   const double xc = (s.w - 1) / 2.0, yc = (s.h - 1) / 2.0;
   std::vector<double> wx(size_t(s.w)), wy(size_t(s.h));
-  for (int x = 0; x < s.w; ++x) wx[x] = 0.5 - 0.5 * std::cos(2 * kPi * (x + 0.5) / s.w);
-  for (int y = 0; y < s.h; ++y) wy[y] = 0.5 - 0.5 * std::cos(2 * kPi * (y + 0.5) / s.h);
+  for (int x = 0; x < s.w; ++x) wx[x] = hann(x, s.w);
+  for (int y = 0; y < s.h; ++y) wy[y] = hann(y, s.h);
   double mean = 0;
   for (float v : s.v) mean += v;
   mean /= double(s.v.size());
@@ -164,9 +164,9 @@ Vec lattice_offset(const Signal& s, Vec g1, Vec g2) {
   double re[2] = {}, im[2] = {};
   const Vec g[2] = {g1, g2};
   for (int y = 0; y < h; ++y) {
-    const double wy = 0.5 - 0.5 * std::cos(2 * kPi * (y + 0.5) / h);
+    const double wy = hann(y, h);
     for (int x = 0; x < w; ++x) {
-      const double wx = 0.5 - 0.5 * std::cos(2 * kPi * (x + 0.5) / w);
+      const double wx = hann(x, w);
       const double v = wx * wy * s.at(x0 + x, y0 + y);
       for (int i = 0; i < 2; ++i) {
         const double a = -2 * kPi * (g[i].x * (x0 + x) + g[i].y * (y0 + y));

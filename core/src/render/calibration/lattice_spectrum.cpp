@@ -10,7 +10,6 @@
 namespace lf::calibration {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxCrop = 2048;  // the lattice is global: a central crop suffices
 constexpr double kMinPeriod = 6, kMaxPeriod = 400;
 constexpr double kMinRelativePower = 0.02;  // of the strongest peak, for a finer lattice
@@ -50,8 +49,8 @@ Spectrum spectrum_of(const Signal& s) {
   mean /= double(sp.w) * sp.h;
   // A Hann window in both directions: the crop's borders leak no energy.
   std::vector<double> wx(size_t(sp.w)), wy(size_t(sp.h));
-  for (int x = 0; x < sp.w; ++x) wx[x] = 0.5 - 0.5 * std::cos(2 * kPi * (x + 0.5) / sp.w);
-  for (int y = 0; y < sp.h; ++y) wy[y] = 0.5 - 0.5 * std::cos(2 * kPi * (y + 0.5) / sp.h);
+  for (int x = 0; x < sp.w; ++x) wx[x] = hann(x, sp.w);
+  for (int y = 0; y < sp.h; ++y) wy[y] = hann(y, sp.h);
   for (int y = 0; y < sp.h; ++y)
     for (int x = 0; x < sp.w; ++x)
       in[size_t(y) * sp.w + x] = (s.at(x0 + x, y0 + y) - mean) * wx[x] * wy[y];
