@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
@@ -17,7 +18,6 @@
 namespace lf::analysis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const boost::math::normal_distribution<double> kStandardNormal(0.0, 1.0);
 
 // 16-point Gauss-Legendre rule on [-1, 1] from Boost.Math (its tables hold the
@@ -99,7 +99,7 @@ double log_normal_cdf(double x) {
   const double x2 = x * x;
   const double x4 = x2 * x2;
   const double series = 1 - 1 / x2 + 3 / x4 - 15 / (x4 * x2) + 105 / (x4 * x4);
-  return -0.5 * x2 - std::log(-x) - 0.5 * std::log(2 * kPi) + std::log(series);
+  return -0.5 * x2 - std::log(-x) - 0.5 * std::log(2 * std::numbers::pi) + std::log(series);
 }
 
 double inverse_mills(double x) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "lfview/util/error.hpp"
@@ -12,8 +13,6 @@
 namespace lf {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void require_lens_types(const GridSpec& s) {
   if (s.lens_types != 1 && s.lens_types != 3)
@@ -150,7 +149,7 @@ PointD lattice_point(const GridSpec& s, int i, int j) {
       ay += shifted * s.pitch_y / 2;
   }
   if (s.rotation == 0) return {s.origin_x + ax, s.origin_y + ay};
-  const double t = s.rotation * kPi / 180.0, c = std::cos(t), n = std::sin(t);
+  const double t = s.rotation * std::numbers::pi / 180.0, c = std::cos(t), n = std::sin(t);
   return {s.origin_x + c * ax - n * ay, s.origin_y + n * ax + c * ay};
 }
 

@@ -7,18 +7,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace lf {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 template <class T>
 void fill(const LightField& lf, T* out, const T* in, bool transposed) {
   const LensletGrid& g = lf.grid;
   const int W = lf.image.width(), H = lf.image.height(), C = lf.image.channels();
   const int w = g.mi_width(), h = g.mi_height(), cc = g.center_col(), cr = g.center_row();
-  const double t = g.spec().rotation * kPi / 180, cs = std::cos(t), sn = std::sin(t);
+  const double t = g.spec().rotation * std::numbers::pi / 180, cs = std::cos(t), sn = std::sin(t);
   const bool turned = g.spec().rotation != 0;
   const int stack_w = (transposed ? g.rows() * h : g.cols() * w);
   tbb::parallel_for(0, g.rows(), [&](int i) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "lfview/render/algorithms.hpp"
@@ -17,8 +18,6 @@
 
 namespace lf {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 using calibration::Vec;
 
@@ -36,7 +35,7 @@ Lattice lattice_of(Vec e1, Vec e2) {
   const double area = std::fabs(cross(e1, e2));
   const double cosine = dot(e1, e2) / (norm(e1) * norm(e2));
   auto axis_angle = [](Vec v, bool x_axis) {  // degrees from the nearer direction of an axis
-    const double a = std::atan2(x_axis ? v.y : v.x, x_axis ? v.x : v.y) * 180 / kPi;
+    const double a = std::atan2(x_axis ? v.y : v.x, x_axis ? v.x : v.y) * 180 / std::numbers::pi;
     return std::fabs(std::remainder(a, 180.0));
   };
   if (cosine < 0.25) {
@@ -45,7 +44,7 @@ Lattice lattice_of(Vec e1, Vec e2) {
     if (e1.x < 0) e1 = -1.0 * e1;
     l.layout = GridLayout::Rectangular;
     l.pitch_x = norm(e1), l.pitch_y = area / norm(e1);
-    l.rotation = std::atan2(e1.y, e1.x) * 180 / kPi;
+    l.rotation = std::atan2(e1.y, e1.x) * 180 / std::numbers::pi;
     return l;
   }
   // Hexagonal: of the three shortest vectors e1, e2, e2 - e1, the staggered
@@ -75,10 +74,10 @@ Lattice lattice_of(Vec e1, Vec e2) {
   l.stagger = rows ? Stagger::Rows : Stagger::Columns;
   if (rows) {
     l.pitch_x = norm(a), l.pitch_y = area / norm(a);
-    l.rotation = std::atan2(a.y, a.x) * 180 / kPi;
+    l.rotation = std::atan2(a.y, a.x) * 180 / std::numbers::pi;
   } else {
     l.pitch_y = norm(a), l.pitch_x = area / norm(a);
-    l.rotation = std::atan2(-a.x, a.y) * 180 / kPi;
+    l.rotation = std::atan2(-a.x, a.y) * 180 / std::numbers::pi;
   }
   return l;
 }
@@ -154,7 +153,7 @@ GridFinding find_grid(const Image& image, const Image* white, const std::string&
   Lattice l = lattice_of(e1, e2);
   const double reach =
       std::hypot(std::max(fit.c0.x, s.w - fit.c0.x), std::max(fit.c0.y, s.h - fit.c0.y));
-  if (std::fabs(l.rotation) * kPi / 180 * reach < 0.1) l.rotation = 0;
+  if (std::fabs(l.rotation) * std::numbers::pi / 180 * reach < 0.1) l.rotation = 0;
   l.centre = {fit.c0.x, fit.c0.y};
   l.flip = false;
   out.camera = lattice_camera(l, image.width(), image.height(), source);

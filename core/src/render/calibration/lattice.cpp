@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <queue>
 #include <vector>
 
@@ -13,7 +14,6 @@
 namespace lf {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr size_t kCandidates = 12;  // for MI (0, 0), nearest the image's top-left corner
 constexpr long kReach = 8;          // lines (and pitches along them) searched for them
 
@@ -38,7 +38,7 @@ PointD node_offset(const Lattice& l, Node q) {
 
 PointD turn(double degrees, PointD v) {
   if (degrees == 0) return v;
-  const double t = degrees * kPi / 180, c = std::cos(t), s = std::sin(t);
+  const double t = degrees * std::numbers::pi / 180, c = std::cos(t), s = std::sin(t);
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <vector>
 
 namespace lf::calibration {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxCrop = 2048;
 
 double median(std::vector<double> v) {
@@ -56,13 +56,13 @@ void measure(const Signal& s, Vec g1, Vec g2, Vec e1, Vec e2, int T, Point& p) {
       const double v = win[x] * win[y] * (s.at(x0 + x, y0 + y) - mean);
       energy += v * v;
       for (int i = 0; i < 2; ++i) {
-        const double a = -2 * kPi * (g[i].x * (x0 + x) + g[i].y * (y0 + y));
+        const double a = -2 * std::numbers::pi * (g[i].x * (x0 + x) + g[i].y * (y0 + y));
         re[i] += v * std::cos(a), im[i] += v * std::sin(a);
       }
     }
   double u[2], amp = 0;
   for (int i = 0; i < 2; ++i) {
-    const double phase = std::atan2(im[i], re[i]) / (2 * kPi);
+    const double phase = std::atan2(im[i], re[i]) / (2 * std::numbers::pi);
     u[i] = wrap(-phase - dot(g[i], p.predicted));  // G_i . (centre - predicted)
     amp += std::hypot(re[i], im[i]);
   }
@@ -119,10 +119,10 @@ Vec refine_frequency(const Signal& s, const Vec start) {
     const int rows = s.h;
     std::vector<Sums> part{size_t(rows)};
     std::vector<C> px(size_t(s.w));
-    for (int x = 0; x < s.w; ++x) px[x] = std::polar(1.0, -2 * kPi * g.x * (x - xc));
+    for (int x = 0; x < s.w; ++x) px[x] = std::polar(1.0, -2 * std::numbers::pi * g.x * (x - xc));
     tbb::parallel_for(0, rows, [&](int y) {
       const double dy = y - yc;
-      const C py = std::polar(1.0, -2 * kPi * g.y * dy);
+      const C py = std::polar(1.0, -2 * std::numbers::pi * g.y * dy);
       C z, zx, zy, zxx, zxy, zyy;
       const float* row = &s.v[size_t(y) * s.w];
       for (int x = 0; x < s.w; ++x) {
@@ -137,7 +137,7 @@ Vec refine_frequency(const Signal& s, const Vec start) {
     for (const Sums& p : part)
       t.z += p.z, t.zx += p.zx, t.zy += p.zy, t.zxx += p.zxx, t.zxy += p.zxy, t.zyy += p.zyy;
     // dZ/dg = -2 pi i (x, y) Z-terms; |Z|^2's gradient and Hessian.
-    const C k(0, -2 * kPi);
+    const C k(0, -2 * std::numbers::pi);
     const C dx = k * t.zx, dy = k * t.zy, dxx = k * k * t.zxx, dxy = k * k * t.zxy,
             dyy = k * k * t.zyy;
     const double gx = 2 * std::real(std::conj(t.z) * dx), gy = 2 * std::real(std::conj(t.z) * dy);
@@ -169,15 +169,15 @@ Vec lattice_offset(const Signal& s, Vec g1, Vec g2) {
       const double wx = hann(x, w);
       const double v = wx * wy * s.at(x0 + x, y0 + y);
       for (int i = 0; i < 2; ++i) {
-        const double a = -2 * kPi * (g[i].x * (x0 + x) + g[i].y * (y0 + y));
+        const double a = -2 * std::numbers::pi * (g[i].x * (x0 + x) + g[i].y * (y0 + y));
         re[i] += v * std::cos(a), im[i] += v * std::sin(a);
       }
     }
   }
   // s ~ sum cos(2 pi G . (x - c0)) peaks on the lens centres, so the sum's
   // phase is -G . c0: solve G_i . c0 = -phase_i for c0.
-  const double p1 = -std::atan2(im[0], re[0]) / (2 * kPi),
-               p2 = -std::atan2(im[1], re[1]) / (2 * kPi);
+  const double p1 = -std::atan2(im[0], re[0]) / (2 * std::numbers::pi),
+               p2 = -std::atan2(im[1], re[1]) / (2 * std::numbers::pi);
   Vec e1, e2;
   dual_basis(g1, g2, e1, e2);  // the dual of the dual: c0 = p1 E1 + p2 E2
   return p1 * e1 + p2 * e2;

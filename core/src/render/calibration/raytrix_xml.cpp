@@ -1,6 +1,7 @@
 // Raytrix XML calibrations (<RayCalibData>): docs/camera-format.md,
 // "Raytrix XML". pugixml parses; every field is checked here.
 #include <cmath>
+#include <numbers>
 #include <pugixml.hpp>
 #include <string>
 
@@ -11,8 +12,6 @@
 
 namespace lf {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string trimmed(const char* s) {
   std::string t(s);
@@ -62,8 +61,8 @@ Camera read_raytrix_xml(const std::string& text, const std::string& source, Imag
   regular_hex_pitch(Stagger::Rows, d, l.pitch_x, l.pitch_y);
   // Raytrix turns counter-clockwise with y up: lfview's sign is the opposite.
   const double rho = number_child(root, "rotation", at, source, "the grid rotation in radians",
-                                  NumberRange{-4 * kPi, 4 * kPi});
-  l.rotation = -rho * 180 / kPi;
+                                  NumberRange{-4 * std::numbers::pi, 4 * std::numbers::pi});
+  l.rotation = -rho * 180 / std::numbers::pi;
   const pugi::xml_node offset =
       only_child(root, "offset", at, source, "the central MI's offset from the image centre");
   const double ox = number_child(offset, "x", at + "offset/", source, "pixels, right", pixels);

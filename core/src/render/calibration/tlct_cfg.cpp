@@ -3,6 +3,7 @@
 // checked here, each error naming its key.
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -15,8 +16,6 @@
 
 namespace lf {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string trim(const std::string& t) {
   const size_t a = t.find_first_not_of(" \t\r"), b = t.find_last_not_of(" \t\r");
@@ -115,7 +114,7 @@ void corner_lattice(const Fields& f, double d, bool columns, Lattice& l) {
                      "corner is " +
                      fmt_num(std::hypot(right.x - side.x, right.y - side.y)) + " pixels off it)");
   const double py = across / (rows - 1);
-  const double theta = std::atan2(e.y, e.x) * 180 / kPi;
+  const double theta = std::atan2(e.y, e.x) * 180 / std::numbers::pi;
   // Back in the image's frame: a transposed lattice turns the other way.
   l.pitch_x = columns ? py : px;
   l.pitch_y = columns ? px : py;
