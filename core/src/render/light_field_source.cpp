@@ -11,6 +11,18 @@
 #include "lfview/util/paths.hpp"
 
 namespace lf {
+namespace {
+
+// --devignette needs the camera's model: checked before decoding
+// (source_camera) and again for every camera the viewer applies (with_camera).
+void require_vignetting_model(double vignetting) {
+  if (!(vignetting > 0))
+    throw InputError(
+        "--devignette: the camera has no vignetting model (\"vignetting\" in its camera file, "
+        "fitted by lfview calibrate); give --white FILE instead");
+}
+
+}  // namespace
 
 Camera source_camera(const LightFieldSource& s) {
   Camera c;
@@ -57,10 +69,7 @@ Camera source_camera(const LightFieldSource& s) {
   // Devignetting's options (docs/devignetting.md), checked with the camera.
   if (!s.white.empty() && s.devignette)
     throw InputError("--white and --devignette: give one of them (docs/devignetting.md)");
-  if (s.devignette && c.vignetting <= 0)
-    throw InputError(
-        "--devignette: the camera has no vignetting model (\"vignetting\" in its camera file, "
-        "fitted by lfview calibrate); give --white FILE instead");
+  if (s.devignette) require_vignetting_model(c.vignetting);
   if (!s.white.empty()) require_input_file("--white", s.white);
   if (!have_pitch)
     throw InputError("--mi is required for '" + s.path +
@@ -78,10 +87,7 @@ LightField with_camera(LightField lf, const Camera& camera) {
   lf.vignetting = camera.vignetting;
   attach_mi_stack(lf);  // hexagonal or rotated: read once, rendered from every tab
   if (lf.devignetted) {
-    if (!(lf.vignetting > 0))
-      throw InputError(
-          "--devignette: the camera has no vignetting model (\"vignetting\" in its camera file, "
-          "fitted by lfview calibrate); give --white FILE instead");
+    require_vignetting_model(lf.vignetting);
     if (lf.grid.rectilinear()) lf.undivided = std::make_shared<const Image>(lf.image);
     divide_by_model(lf, lf.vignetting);
   }
