@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
+#include <random>
 #include <set>
+#include <vector>
 
 #include "lfview/render/camera.hpp"
 #include "lfview/render/lattice.hpp"
@@ -100,6 +103,58 @@ TEST_CASE("grid layouts: a rotated grid turns about MI (0, 0) and keeps the larg
   CHECK(long(g.rows()) * g.cols() >= 12 * 18);
   s.rotation = 46;
   CHECK(error_of([&] { lf::LensletGrid(640, 480, s); }).find("-45..45") != std::string::npos);
+}
+
+// The rectangle of MIs a grid holds (docs/hexagonal-and-rotated-grids.md 1.2)
+// by the plain scan: each row's MIs counted one by one while they fit.
+std::pair<int, int> scanned_rows_cols(const lf::LensletGrid& g, int width, int height) {
+  auto fits = [&](int i, int j) {
+    const int x = g.mi_left(i, j), y = g.mi_top(i, j);
+    return x >= 0 && y >= 0 && x + g.mi_width() <= width && y + g.mi_height() <= height;
+  };
+  std::vector<int> n;
+  for (int i = 0; i < width + height + 2; ++i) {
+    int k = 0;
+    while (k < width + height + 2 && fits(i, k)) ++k;
+    if (k == 0) break;
+    n.push_back(k);
+  }
+  long best = 0;
+  int rows = 0, cols = 0, least = 1 << 30;
+  for (size_t r = 1; r <= n.size(); ++r) {
+    least = std::min(least, n[r - 1]);
+    if (long(r) * least >= best) best = long(r) * least, rows = int(r), cols = least;
+  }
+  return {rows, cols};
+}
+
+TEST_CASE("grid layouts: the rows and columns held equal the plain scan's, random grids") {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 40 + int(unit(rng) * 400), h = 40 + int(unit(rng) * 400);
+    lf::GridSpec s;
+    s.layout = trial % 3 ? lf::GridLayout::Hexagonal : lf::GridLayout::Rectangular;
+    s.stagger = trial % 2 ? lf::Stagger::Rows : lf::Stagger::Columns;
+    s.shift_odd = trial % 4 < 2;
+    s.pitch_x = 3 + unit(rng) * 30;
+    s.pitch_y = s.pitch_x * (0.8 + 0.4 * unit(rng));
+    s.origin_x = (unit(rng) - 0.3) * s.pitch_x;
+    s.origin_y = (unit(rng) - 0.3) * s.pitch_y;
+    s.rotation = trial % 5 == 0 ? (unit(rng) - 0.5) * 90 : (unit(rng) - 0.5) * 10;
+    if (s.layout == lf::GridLayout::Rectangular && trial % 7 == 0) s.rotation = 0.5;
+    std::optional<lf::LensletGrid> g;
+    try {
+      g.emplace(w, h, s);
+    } catch (const lf::InputError&) {
+      continue;  // no whole MI fits: nothing to compare
+    }
+    const std::pair<int, int> scanned = scanned_rows_cols(*g, w, h);
+    INFO("trial " << trial << ": " << w << "x" << h << ", pitch " << s.pitch_x << "x" << s.pitch_y
+                  << ", origin " << s.origin_x << "," << s.origin_y << ", rotation " << s.rotation);
+    CHECK(g->rows() == scanned.first);
+    CHECK(g->cols() == scanned.second);
+  }
 }
 
 TEST_CASE("lens types: no two hexagonal neighbours share a type, each type every third MI") {

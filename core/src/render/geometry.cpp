@@ -107,8 +107,7 @@ void LensletGrid::resolve_general() {
   const int most_rows = s.grid_rows > 0 ? s.grid_rows : max_lines;
   const int most_cols = s.grid_cols > 0 ? s.grid_cols : max_lines;
   for (int i = 0; i < most_rows; ++i) {
-    int k = 0;
-    while (k < most_cols && fits(i, k)) ++k;
+    const int k = fitting_run(i, most_cols);
     if (k == 0) break;
     n.push_back(k);
   }
@@ -126,6 +125,31 @@ void LensletGrid::resolve_general() {
     throw InputError(mi + " with --offset " + fmt_num(s.origin_x) + "," + fmt_num(s.origin_y) +
                      ", " + grid_words(s) + ", rotation " + fmt_num(s.rotation) +
                      ": no whole micro image fits in the " + size + " image");
+}
+
+// The first k in 0 .. limit - 1 with !fits(i, k), else limit: the scan
+// k = 0, 1, ... done by binary search. Within one parity of k the lattice
+// point moves along a straight line (turned by at most 45 degrees, the
+// stagger's shift the same), and each coordinate's nearest integer with it
+// monotonically, so the k of a parity that fit are an interval; it starts at
+// the parity's first k when that fits. A grid of pitch 2 on a 640x47979 image
+// took 7 s to count with the scan (under ASan), now milliseconds.
+int LensletGrid::fitting_run(int i, int limit) const {
+  int first = limit;
+  for (int p = 0; p < 2 && p < limit; ++p) {
+    const int count = (limit - p + 1) / 2;  // the k = p + 2m below limit
+    if (!fits(i, p)) {
+      first = std::min(first, p);
+      continue;
+    }
+    int lo = 0, hi = count;  // fits at lo; hi: the first that does not, or count
+    while (hi - lo > 1) {
+      const int mid = lo + (hi - lo) / 2;
+      (fits(i, p + 2 * mid) ? lo : hi) = mid;
+    }
+    if (hi < count) first = std::min(first, p + 2 * hi);
+  }
+  return first;
 }
 
 bool LensletGrid::fits(int i, int j) const {

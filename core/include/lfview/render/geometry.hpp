@@ -90,6 +90,7 @@ class LensletGrid {
  private:
   void resolve_general();
   bool fits(int i, int j) const;
+  int fitting_run(int i, int limit) const;
 
   GridSpec spec_;
   int image_w_ = 0, image_h_ = 0, mi_w_ = 0, mi_h_ = 0, rows_ = 0, cols_ = 0;
