@@ -30,32 +30,60 @@ GlTexture& GlTexture::operator=(GlTexture&& o) noexcept {
     height_ = o.height_;
     reduction_ = o.reduction_;
     level_sizes_ = std::move(o.level_sizes_);
+    std::swap(spares_, o.spares_);
+    max_spares_ = o.max_spares_;
   }
   return *this;
 }
 
 void GlTexture::reset() {
   if (name_) glDeleteTextures(1, &name_);
+  for (const Storage& s : spares_) glDeleteTextures(1, &s.name);
+  spares_.clear();
   name_ = 0;
   width_ = height_ = 0;
   reduction_ = 1;
   level_sizes_.clear();
 }
 
+bool GlTexture::take_storage(const LevelSizes& sizes) {
+  if (name_ && level_sizes_ == sizes) return true;
+  const auto spare = std::find_if(spares_.begin(), spares_.end(),
+                                  [&](const Storage& s) { return s.level_sizes == sizes; });
+  Storage found;
+  if (spare != spares_.end()) {
+    found = std::move(*spare);
+    spares_.erase(spare);
+  }
+  if (name_) {
+    if (max_spares_ > 0) {
+      spares_.push_back({name_, std::move(level_sizes_)});
+    } else {
+      glDeleteTextures(1, &name_);
+    }
+  }
+  while (int(spares_.size()) > max_spares_) {
+    glDeleteTextures(1, &spares_.front().name);
+    spares_.erase(spares_.begin());
+  }
+  name_ = found.name;
+  level_sizes_ = std::move(found.level_sizes);
+  return name_ != 0;
+}
+
 void GlTexture::upload(const TexturePixels& t) {
   if (t.empty()) throw std::runtime_error("cannot upload an empty texture");
   const int limit = max_texture_size();
   if (t.levels[0].width > limit || t.levels[0].height > limit) return upload_too_large(t, limit);
-  // The texture kept from the last upload, when its levels have these sizes,
+  // A texture kept from an earlier upload, when its levels have these sizes,
   // is updated in place (glTexSubImage2D: no reallocation).
-  bool same = name_ && level_sizes_.size() == t.levels.size();
-  for (size_t i = 0; same && i < t.levels.size(); ++i)
-    same = level_sizes_[i] == std::pair(t.levels[i].width, t.levels[i].height);
+  LevelSizes sizes;
+  for (const TextureLevel& l : t.levels) sizes.push_back({l.width, l.height});
+  const bool same = take_storage(sizes);
   if (!name_) glGenTextures(1, &name_);
   glBindTexture(GL_TEXTURE_2D, name_);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  level_sizes_.clear();
   for (size_t i = 0; i < t.levels.size(); ++i) {
     const TextureLevel& l = t.levels[i];
     if (same)
@@ -64,8 +92,8 @@ void GlTexture::upload(const TexturePixels& t) {
     else
       glTexImage2D(GL_TEXTURE_2D, int(i), GL_RGBA8, l.width, l.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                    l.rgba.data());
-    level_sizes_.push_back({l.width, l.height});
   }
+  level_sizes_ = std::move(sizes);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, int(t.levels.size()) - 1);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

@@ -3,7 +3,8 @@
 // (ImGui::Image / ImDrawList::AddImage take id()). Uploads convert to RGBA8
 // (in parallel) and come with mipmaps built on the CPU (renderings straight
 // into RGBA8 on the worker, render_texture), the texture updated in place
-// with glTexSubImage2D when its levels keep their sizes; so the GPU shows any
+// with glTexSubImage2D when its levels keep their sizes (or those of a kept
+// spare, keep_spare_storage); so the GPU shows any
 // size at screen resolution: zoomed out it
 // samples a smaller level, zoomed in it magnifies with nearest texels (sharp
 // pixels). An image larger than GL_MAX_TEXTURE_SIZE is box-filtered down by
@@ -34,6 +35,13 @@ class GlTexture {
   void upload(const lf::ImageF& image);
   void reset();
 
+  // Keeps the storage of up to n earlier sizes when an upload changes the
+  // size (0, the default: none), so that returning to one of them re-sends
+  // only the pixels (glTexSubImage2D). For renderings whose size follows a
+  // parameter (SSP's patch size): reallocating cost llvmpipe 15-27 ms per
+  // change at thesis size (the fresh pages of 11 MB), re-sending about 1 ms.
+  void keep_spare_storage(int n) { max_spares_ = n; }
+
   bool empty() const { return name_ == 0; }
   // The size of the image given (not of the possibly reduced texture).
   int width() const { return width_; }
@@ -43,10 +51,20 @@ class GlTexture {
   void* id() const { return reinterpret_cast<void*>(uintptr_t(name_)); }
 
  private:
+  using LevelSizes = std::vector<std::pair<int, int>>;
+  struct Storage {
+    unsigned name = 0;
+    LevelSizes level_sizes;
+  };
   void upload_too_large(const TexturePixels& pixels, int limit);
+  // Makes the storage for these level sizes current: the current one when it
+  // has them, else a spare that has them; true when one was found.
+  bool take_storage(const LevelSizes& sizes);
   unsigned name_ = 0;
   int width_ = 0, height_ = 0, reduction_ = 1;
-  std::vector<std::pair<int, int>> level_sizes_;  // of the levels uploaded, for glTexSubImage2D
+  LevelSizes level_sizes_;       // of the levels uploaded, for glTexSubImage2D
+  std::vector<Storage> spares_;  // most recently used last
+  int max_spares_ = 0;
 };
 
 // GL_MAX_TEXTURE_SIZE of the current context.

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 namespace lfgl {
@@ -49,24 +50,44 @@ void texture_row(const Sampler& s, int width, int height, int reduction, int ty,
   }
 }
 
+// Texel x of the next level from two texels of each of rows a and b:
+// (a0 + a1 + b0 + b1 + 2) / 4 per byte. The two texels are one 64-bit word;
+// its even and odd bytes are summed in 16-bit lanes, so all four channels go
+// at once (exact: a lane holds at most 4 * 255 + 2).
+inline uint32_t box_of_texel_pairs(const uint8_t* a, const uint8_t* b) {
+  constexpr uint64_t kLanes = 0x00FF00FF00FF00FFull;
+  uint64_t p, q;
+  std::memcpy(&p, a, 8);
+  std::memcpy(&q, b, 8);
+  uint64_t even = (p & kLanes) + (q & kLanes), odd = ((p >> 8) & kLanes) + ((q >> 8) & kLanes);
+  even += even >> 32;  // texel 0's lanes plus texel 1's, in the low half
+  odd += odd >> 32;
+  const uint32_t e = uint32_t((even + 0x00020002u) >> 2) & 0x00FF00FFu;
+  const uint32_t o = uint32_t((odd + 0x00020002u) >> 2) & 0x00FF00FFu;
+  return e | (o << 8);
+}
+
 // The next mipmap level: 2x2 box means (an odd last row/column repeats).
 // Level sizes halve rounding down, so texel x reads columns 2x and 2x + 1,
 // both inside the level above unless it is one texel wide (then repeated).
 TextureLevel half_level(const TextureLevel& l) {
   TextureLevel n{std::max(1, l.width / 2), std::max(1, l.height / 2), {}};
   n.rgba.resize(size_t(n.width) * n.height * 4);
-  const size_t right = l.width > 1 ? 4 : 0, row = size_t(l.width) * 4;
+  const size_t row = size_t(l.width) * 4;
   tbb::parallel_for(
       tbb::blocked_range<int>(0, n.height, 16), [&](const tbb::blocked_range<int>& r) {
         for (int y = r.begin(); y != r.end(); ++y) {
           const uint8_t* a = l.rgba.data() + size_t(2 * y) * row;
           const uint8_t* b = a + (2 * y + 1 < l.height ? row : 0);
           uint8_t* out = n.rgba.data() + size_t(y) * n.width * 4;
-          for (int x = 0; x < n.width; ++x)
-            for (int c = 0; c < 4; ++c) {
-              const size_t i = size_t(x) * 8 + c;
-              out[x * 4 + c] = uint8_t((a[i] + a[i + right] + b[i] + b[i + right] + 2) / 4);
-            }
+          if (l.width == 1) {  // one column: it is both texels
+            for (int c = 0; c < 4; ++c) out[c] = uint8_t((2 * a[c] + 2 * b[c] + 2) / 4);
+            continue;
+          }
+          for (int x = 0; x < n.width; ++x) {
+            const uint32_t t = box_of_texel_pairs(a + size_t(x) * 8, b + size_t(x) * 8);
+            std::memcpy(out + size_t(x) * 4, &t, 4);
+          }
         }
       });
   return n;

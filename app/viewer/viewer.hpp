@@ -110,12 +110,19 @@ class Viewer {
     bool confidence = false;  // with depth: the robust method's confidence instead of K
     bool operator==(const Key&) const = default;
   };
+  static lfgl::GlTexture spare_kept(int n) {
+    lfgl::GlTexture t;
+    t.keep_spare_storage(n);
+    return t;
+  }
   struct TabResult {
     std::optional<Key> shown, requested;
     lf::ImageF image;           // the depth tab's colours (renderings go straight to `pixels`)
     lfgl::TextureLevel pixels;  // a rendering as shown at 1:1 (RGBA8)
     DepthImage depth;           // when shown->depth
-    lfgl::GlTexture texture;
+    // Keeps one earlier size's storage: switching a patch size back and forth
+    // (an A/B look) then updates a texture in place instead of reallocating.
+    lfgl::GlTexture texture = spare_kept(1);
     std::string error;
     double render_ms = 0;
   };
