@@ -153,7 +153,9 @@ int LensletGrid::fitting_run(int i, int limit) const {
 }
 
 bool LensletGrid::fits(int i, int j) const {
-  const int x = mi_left(i, j), y = mi_top(i, j);
+  // mi_left(i, j) and mi_top(i, j) of a general grid, from one lattice point.
+  const PointD l = lattice_point(i, j);
+  const int x = int(std::floor(l.x + 0.5)), y = int(std::floor(l.y + 0.5));
   return x >= 0 && y >= 0 && long(x) + mi_w_ <= image_w_ && long(y) + mi_h_ <= image_h_;
 }
 
