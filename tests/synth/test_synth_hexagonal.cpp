@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "lfview/image/measures.hpp"
+#include "lfview/render/all_in_focus.hpp"
 #include "lfview/render/camera.hpp"
+#include "lfview/render/disparity.hpp"
 #include "lfview/render/hex_raster.hpp"
 #include "lfview/synth/scene_json.hpp"
 #include "lfview/synth/synth.hpp"
@@ -71,6 +73,33 @@ TEST_CASE(
               }
         CHECK(worst <= 0.5 / 65535 + 1e-6);
       }
+}
+
+TEST_CASE("synth hexagonal: DB from the true K is as close to the ground truth as on a rectangle") {
+  // The ground truth at a scale other than a layer's own patch size shows each
+  // layer where its MI's cell puts it (docs/synthetic-hexagonal.md): the truth
+  // at exact world points left hexagonal DB 3 dB behind the rectangular grid
+  // on this scene (32.99 against 35.97 dB), though the renderers were right.
+  double psnr[2];
+  for (int kind = 0; kind < 2; ++kind) {
+    Scene s = make_preset("two-planes", {37, kind ? 14 : 12, 16});
+    if (kind) {
+      s.grid.layout = lf::GridLayout::Hexagonal;
+      lf::regular_hex_pitch(lf::Stagger::Rows, 37, s.grid.pitch_x, s.grid.pitch_y);
+    }
+    const SynthResult r = generate(s);
+    lf::DisparityMap k(r.truth.rows, r.truth.cols);
+    k.k = r.truth.k;
+    const lf::ImageF db = lf::render_db(r.lf, k, lf::DbParams{});
+    const int M = lf::db_layout(r.lf.grid, k, lf::DbParams{}).M;
+    REQUIRE(M != 7);  // another scale than either layer's (7 and 9)
+    REQUIRE(M != 9);
+    psnr[kind] = lf::psnr(lf::interior(db, M), lf::interior(render_all_in_focus(s, M), M));
+  }
+  CAPTURE(psnr[0]);
+  CAPTURE(psnr[1]);
+  CHECK(psnr[0] > 30);
+  CHECK(psnr[1] >= psnr[0] - 1.0);
 }
 
 TEST_CASE("synth hexagonal: image size, K_true, camera file, scene file") {

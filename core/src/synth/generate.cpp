@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "lfview/render/devignette.hpp"
@@ -226,20 +227,33 @@ ImageF render_all_in_focus(const Scene& scene, int scale,
   const detail::Model model(scene);
   const int S = std::max(1, scale), C = scene.channels;
   int out_w = scene.cols * S, out_h = scene.rows * S;
-  if (scene.grid.hexagonal()) {  // the hexagonal output raster at cell size S
+  const bool hexagonal = scene.grid.hexagonal(), rows = scene.grid.stagger == Stagger::Rows;
+  std::optional<HexRaster> raster;
+  if (hexagonal) {  // the hexagonal output raster at cell size S
     const LensletGrid g(image_width(scene), image_height(scene), generated_grid(scene));
-    const HexRaster r = HexRaster::of(g, S);
-    const bool rows = scene.grid.stagger == Stagger::Rows;
-    out_w = rows ? r.width() : r.height();
-    out_h = rows ? r.height() : r.width();
+    raster = HexRaster::of(g, S);
+    out_w = rows ? raster->width() : raster->height();
+    out_h = rows ? raster->height() : raster->width();
   }
+  // Output pixel (x, y) of a hexagonal grid: what its owner MI shows there.
+  auto hexagonal_point = [&](int x, int y) {
+    const HexRaster& r = *raster;
+    if (rows) {
+      const auto [i, j] = r.owner(x, y);
+      return model.cell_point(i, j, x - r.cell_left(i, j), y - r.cell_top(i), S);
+    }
+    const auto [j, i] = r.owner(y, x);  // the transposed raster
+    return model.cell_point(i, j, x - r.cell_top(j), y - r.cell_left(j, i), S);
+  };
   ImageF out(out_w, out_h, C);
   std::atomic<int> rows_done{0};
   tbb::parallel_for(0, out.height, [&](int y) {
     double v[4];
     const double wy = detail::world(y / S, y % S, S);
     for (int x = 0; x < out.width; ++x) {
-      detail::to_channels(model.world_point(detail::world(x / S, x % S, S), wy), C, v);
+      detail::to_channels(
+          hexagonal ? hexagonal_point(x, y) : model.world_point(detail::world(x / S, x % S, S), wy),
+          C, v);
       for (int ch = 0; ch < C; ++ch) out.at(x, y, ch) = float(std::clamp(v[ch], 0.0, 1.0));
     }
     if (progress) progress(double(++rows_done) / out.height);

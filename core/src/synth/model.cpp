@@ -168,4 +168,16 @@ Rgb Model::world_point(double wx, double wy) const {
   });
 }
 
+Rgb Model::cell_point(int i, int j, int u, int v, int S) const {
+  return composite([&](size_t k, double& x, double& y, double& patch) {
+    const Layer& L = scene_.layers[k];
+    // A flat layer's anchor is its cell on its own raster, as the lenslet's
+    // (locate); a slanted layer's the exact MI position.
+    const PointD a = L.slanted ? mi_world(scene_.grid, i, j) : cell_world(k, i, j);
+    x = a.x + (u + 0.5) / S;
+    y = a.y + (v + 0.5) / S;
+    patch = L.slanted ? slanted_patch(L, x, scene_.cols) : L.patch;
+  });
+}
+
 }  // namespace lf::synth::detail

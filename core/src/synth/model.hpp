@@ -46,6 +46,11 @@ class Model {
   Rgb lenslet(int i, int j, double r, double c) const;
   // The composite at world point (x, y), every layer sampled there.
   Rgb world_point(double x, double y) const;
+  // The composite that MI (i, j) shows at output pixel (u, v) of its cell,
+  // counted from the cell's top-left pixel, on a hexagonal grid's output
+  // raster of cell size S: every layer at the MI's own anchor in that layer
+  // plus (u + 0.5, v + 0.5) / S (docs/synthetic-hexagonal.md, ground truth).
+  Rgb cell_point(int i, int j, int u, int v, int S) const;
 
  private:
   // Where lenslet pixel (r, c) of MI (i, j) looks in layer L, and at how many
