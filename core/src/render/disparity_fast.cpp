@@ -8,6 +8,7 @@
 //    anti-diagonal wavefronts with alpha > 0, where MI (i, j) needs the final
 //    K of (i, j-1) and (i-1, j), both on the previous diagonal.
 // Visiting order never changes the result: better() is a total order.
+#include <hwy/highway.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include "lfview/render/disparity.hpp"
 #include "render/disparity_cost.hpp"
 #include "render/general_grid.hpp"
+#include "render/row_ssd-inl.hpp"
 #include "render/sample_access.hpp"
 
 namespace lf {
@@ -25,35 +27,6 @@ namespace {
 
 using detail::Candidate;
 using detail::CostContext;
-
-// Exact SSD of one block row over the colour channels (Cc of C).
-template <class T, int C, int Cc>
-inline int64_t row_ssd(const T* a, const T* b, int B) {
-  if (sizeof(T) == 1 && B * C <= 32768) {
-    int32_t acc = 0;  // 8-bit: at most 32768 * 255^2 < 2^31
-    if constexpr (C == Cc) {
-      for (int k = 0; k < B * C; ++k) {
-        const int32_t d = int32_t(a[k]) - int32_t(b[k]);
-        acc += d * d;
-      }
-    } else {
-      for (int v = 0; v < B; ++v)
-        for (int ch = 0; ch < Cc; ++ch) {
-          const int32_t d = int32_t(a[v * C + ch]) - int32_t(b[v * C + ch]);
-          acc += d * d;
-        }
-    }
-    return acc;
-  } else {
-    int64_t acc = 0;
-    for (int v = 0; v < B; ++v)
-      for (int ch = 0; ch < Cc; ++ch) {
-        const int64_t d = int64_t(a[v * C + ch]) - int64_t(b[v * C + ch]);
-        acc += d * d;
-      }
-    return acc;
-  }
-}
 
 template <class T, int C, int Cc>
 class Estimator {
@@ -97,7 +70,7 @@ class Estimator {
   int64_t block_ssd(const T* a, const T* b, int64_t limit) const {
     int64_t s = 0;
     for (int u = 0; u < geo_.block; ++u, a += stride_, b += stride_) {
-      s += row_ssd<T, C, Cc>(a, b, geo_.block);
+      s += HWY_NAMESPACE::row_ssd<T, C, Cc>(a, b, geo_.block);
       if (s > limit) break;
     }
     return s;

@@ -37,41 +37,13 @@
 #include "lfview/util/error.hpp"
 #include "render/disparity_cost.hpp"
 #include "render/hex/hex_render.hpp"
+#include "render/row_ssd-inl.hpp"
 #include "render/sample_access.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace lf::hex {
 namespace HWY_NAMESPACE {
 namespace {
-
-// Exact SSD of one block row of B pixels, whole-pixel candidate, unscaled.
-template <class T, int C, int Cc>
-inline int64_t row_ssd_whole(const T* a, const T* b, int B) {
-  if (sizeof(T) == 1 && B * C <= 32768) {
-    int32_t acc = 0;  // 8-bit: at most 32768 * 255^2 < 2^31
-    if constexpr (C == Cc) {
-      for (int k = 0; k < B * C; ++k) {
-        const int32_t d = int32_t(a[k]) - int32_t(b[k]);
-        acc += d * d;
-      }
-    } else {
-      for (int v = 0; v < B; ++v)
-        for (int ch = 0; ch < Cc; ++ch) {
-          const int32_t d = int32_t(a[v * C + ch]) - int32_t(b[v * C + ch]);
-          acc += d * d;
-        }
-    }
-    return acc;
-  } else {
-    int64_t acc = 0;
-    for (int v = 0; v < B; ++v)
-      for (int ch = 0; ch < Cc; ++ch) {
-        const int64_t d = int64_t(a[v * C + ch]) - int64_t(b[v * C + ch]);
-        acc += d * d;
-      }
-    return acc;
-  }
-}
 
 // Exact SSD of one block row against the candidate read bilinearly in
 // sixteenths (weights w00..w11, next row b1, next column `next` samples on),
@@ -276,7 +248,7 @@ class Estimator {
         }
       }
       for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
-        sum += row_ssd_whole<T, C, Cc>(a, b, B);
+        sum += lf::HWY_NAMESPACE::row_ssd<T, C, Cc>(a, b, B);  // whole-pixel, unscaled
         if (sum > whole_limit) break;
       }
       return sum * scale;
