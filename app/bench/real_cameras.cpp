@@ -136,7 +136,8 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
       "two-planes at 37 px, 30 x 40 MIs (hexagonal: 35 x 40, the same pixel count), noise 2. "
       "K right: the share of textured MIs whose K is the truth's, from the thesis's estimator "
       "(block default, alpha 0.0625, the default), the same with alpha 0, and the robust "
-      "estimator (`--method robust`, defined on rectangular grids, rotated ones included). DB "
+      "estimator (`--method robust`; on a hexagonal grid as docs/hexagonal-and-rotated-grids.md "
+      "6.1 defines it). DB "
       "at its defaults from the thesis's estimate; times of the fast paths (SSP and SSPB at "
       "patch 7, DM and DB from the estimate), each the median of " +
       std::to_string(kRepeats) +
@@ -195,14 +196,11 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
     lf::DisparityParams plain;
     plain.alpha = 0;
     const double right_plain = k_right(lf::estimate_disparity(g.r.lf, plain), g.r.truth);
-    std::string robust = "not defined";
-    if (kind != 1) {
-      lf::DisparityParams rp;
-      rp.method = lf::DisparityMethod::Robust;
-      char v[32];
-      std::snprintf(v, sizeof v, "%.1f %%", k_right(lf::estimate_disparity(g.r.lf, rp), g.r.truth));
-      robust = v;
-    }
+    lf::DisparityParams rp;
+    rp.method = lf::DisparityMethod::Robust;
+    char robust[32];
+    std::snprintf(robust, sizeof robust, "%.1f %%",
+                  k_right(lf::estimate_disparity(g.r.lf, rp), g.r.truth));
     const lf::ImageF db = lf::render_db(g.r.lf, g.k, lf::DbParams{});
     const lf::DbLayout L = lf::db_layout(g.r.lf.grid, g.k, lf::DbParams{});
     const lf::ImageF truth = lf::synth::render_all_in_focus(g.scene, L.M);
@@ -211,8 +209,8 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
     char line[320];
     std::snprintf(line, sizeof line,
                   "| %s | %.1f %% | %.1f %% | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
-                  grid_names[kind], k_right(g.k, g.r.truth), right_plain, robust.c_str(), psnr,
-                  t[0], t[1], t[2], t[3], t[4]);
+                  grid_names[kind], k_right(g.k, g.r.truth), right_plain, robust, psnr, t[0], t[1],
+                  t[2], t[3], t[4]);
     md += line;
   }
   for (int kind = 1; kind < 3; ++kind) {

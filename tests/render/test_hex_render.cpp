@@ -238,22 +238,67 @@ TEST_CASE("hexagonal estimation: every row kernel of the fast path equals the re
     }
 }
 
-TEST_CASE("hexagonal grids: DM of a constant map is SSP, the robust method is refused") {
+TEST_CASE("hexagonal grids: DM of a constant map is SSP") {
   std::mt19937 rng(3);
   const Case c = random_case(rng, 0);
   lf::DisparityMap k(c.lf.grid.rows(), c.lf.grid.cols(), 5);
   const lf::SspParams ssp{{0, 0, c.lf.flip}, 5};
   CHECK(lf::max_abs_difference(lf::render_dm(c.lf, k, {{0, 0, c.lf.flip}}),
                                lf::render_ssp(c.lf, ssp)) <= 1e-6);
-  lf::DisparityParams robust;
-  robust.method = lf::DisparityMethod::Robust;
-  bool refused = false;
-  try {
-    lf::estimate_disparity(c.lf, robust);
-  } catch (const lf::InputError& e) {
-    refused = std::string(e.what()).find("--method thesis") != std::string::npos;
+}
+
+TEST_CASE("hexagonal grids: the robust estimator finds K on 95 % of the textured MIs") {
+  // docs/hexagonal-and-rotated-grids.md 6.1, on the bench's scene at a
+  // smaller grid: staggered rows, columns, and a flipped camera.
+  for (int variant = 0; variant < 3; ++variant) {
+    CAPTURE(variant);
+    lf::synth::Scene s = lf::synth::make_preset("two-planes", {37, 16, 18});
+    s.noise = 2;
+    s.grid.layout = lf::GridLayout::Hexagonal;
+    s.grid.stagger = variant == 1 ? lf::Stagger::Columns : lf::Stagger::Rows;
+    lf::regular_hex_pitch(s.grid.stagger, 37, s.grid.pitch_x, s.grid.pitch_y);
+    s.flip = variant == 2;
+    const lf::synth::SynthResult r = lf::synth::generate(s);
+    lf::DisparityParams p;
+    p.method = lf::DisparityMethod::Robust;
+    const lf::DisparityMap k = lf::estimate_disparity(r.lf, p);
+    int textured = 0, right = 0;
+    for (size_t m = 0; m < r.truth.k.size(); ++m)
+      if (r.truth.textured[m]) ++textured, right += k.k[m] == r.truth.k[m];
+    CAPTURE(right);
+    CAPTURE(textured);
+    CHECK(right >= 0.95 * textured);
   }
-  CHECK(refused);
+}
+
+TEST_CASE("hexagonal grids: the robust estimator on random cameras stays in its range") {
+  std::mt19937 rng(29);
+  for (int k = 0; k < 8; ++k) {
+    if (k % 3 == 2) continue;  // turned rectangular: the rectangular estimator's tests
+    const Case c = random_case(rng, k);
+    CAPTURE(c.description);
+    lf::DisparityParams p;
+    p.method = lf::DisparityMethod::Robust;
+    if (k == 4) p.max_disparity = 2;
+    const lf::DisparityMap m = lf::estimate_disparity(c.lf, p);
+    REQUIRE(m.rows == c.lf.grid.rows());
+    REQUIRE(m.cols == c.lf.grid.cols());
+    for (size_t i = 0; i < m.k.size(); ++i) {
+      CHECK(m.k[i] >= m.search_lo);
+      CHECK(m.k[i] <= m.search_hi);
+      CHECK(std::fabs(m.subpixel[i] - m.k[i]) <= 0.5);
+      CHECK(m.confidence[i] >= 0);
+      CHECK(m.confidence[i] <= 1);
+    }
+    if (k == 4) CHECK(m.search_hi <= 2);
+    // A flat image has no texture: no data term anywhere, no confidence.
+    lf::LightField flat = lftest::light_field_from(
+        c.lf.image.width(), c.lf.image.height(), c.lf.image.channels(), c.lf.image.bits(),
+        c.lf.grid.spec(), [](int, int, int) { return 0.5; });
+    flat.flip = c.lf.flip;
+    const lf::DisparityMap f = lf::estimate_disparity(flat, p);
+    CHECK(f.textureless == f.rows * f.cols);
+  }
 }
 
 TEST_CASE("hexagonal grids refuse --subpixel and --region, a rotated grid renders a region") {

@@ -120,7 +120,8 @@ int robust_max_disparity(const std::array<NeighbourSearch, 4>& searches) {
 }
 
 std::vector<int64_t> flat_gains(const std::vector<int64_t>& F, int w, int h,
-                                const DisparityGeometry& geo) {
+                                const DisparityGeometry& geo, bool whole_block) {
+  auto in_region = [&](int r, int c) { return whole_block || in_cross(geo, r, c); };
   auto ring = [&](int r, int c) {
     const int64_t a = 2 * int64_t(r) - (h - 1), b = 2 * int64_t(c) - (w - 1);
     return size_t(std::floor(std::sqrt(double(a * a + b * b)) / 2 + 0.5));
@@ -128,7 +129,7 @@ std::vector<int64_t> flat_gains(const std::vector<int64_t>& F, int w, int h,
   std::vector<int64_t> sum, count;
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) {
-      if (!in_cross(geo, r, c)) continue;
+      if (!in_region(r, c)) continue;
       const size_t k = ring(r, c);
       if (k >= sum.size()) sum.resize(k + 1, 0), count.resize(k + 1, 0);
       sum[k] += F[size_t(r) * w + c], ++count[k];
@@ -137,7 +138,7 @@ std::vector<int64_t> flat_gains(const std::vector<int64_t>& F, int w, int h,
   std::vector<int64_t> gain(size_t(w) * h, 0);
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) {
-      if (!in_cross(geo, r, c)) continue;
+      if (!in_region(r, c)) continue;
       const size_t k = ring(r, c);
       int64_t& g = gain[size_t(r) * w + c];
       if (sum[k] == 0) {

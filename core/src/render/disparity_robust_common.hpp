@@ -41,9 +41,11 @@ inline bool in_cross(const DisparityGeometry& geo, int r, int c) {
   return (r >= geo.row && r < geo.row + geo.block) || (c >= geo.col && c < geo.col + geo.block);
 }
 // Section 2: the gain G of every cross pixel (w x h, row-major; 0 outside the
-// cross) from the flat-field sums F of the cross pixels (same layout).
+// cross) from the flat-field sums F of the cross pixels (same layout); with
+// whole_block, of every pixel of the block (a hexagonal grid's region,
+// docs/hexagonal-and-rotated-grids.md 6.1).
 std::vector<int64_t> flat_gains(const std::vector<int64_t>& F, int w, int h,
-                                const DisparityGeometry& geo);
+                                const DisparityGeometry& geo, bool whole_block = false);
 // The working sample of native sample s under gain g.
 inline int64_t working_sample(int64_t s, int64_t g, int64_t maxv) {
   const int64_t v = (s * g + 32768) >> 16;
@@ -63,8 +65,10 @@ double texture_weight(__int128 va0, int64_t n, int colour_channels, int64_t maxv
 // Per-neighbour curves of one MI over lo..hi: c_n(d) at [d - lo],
 // +infinity where undefined.
 struct NeighbourCurves {
-  int count = 0;                 // neighbours inside the grid, in order right, left, top, bottom
-  std::vector<double> curve[4];  // hi - lo + 1 values each
+  // Neighbours inside the grid, in order right, left, top, bottom (six on a
+  // hexagonal grid, in its order: left, right, two above, two below).
+  int count = 0;
+  std::vector<double> curve[6];  // hi - lo + 1 values each
 };
 
 // Section 5: the data term C(p, lo..hi) of one MI into `out`.

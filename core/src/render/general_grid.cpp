@@ -60,6 +60,7 @@ DisparityMap transposed(const DisparityMap& k) {
   };
   swap_extra(k.subpixel, t.subpixel);
   swap_extra(k.confidence, t.confidence);
+  t.search_lo = k.search_lo, t.search_hi = k.search_hi, t.textureless = k.textureless;
   return t;
 }
 
@@ -154,16 +155,14 @@ ImageF render_db(const LightField& lf, const DisparityMap& k, const DbParams& p,
 DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& params,
                                 const EstimateHooks& hooks, bool ref) {
   const DisparityParams p = resolve(lf.grid, params);
-  if (lf.grid.hexagonal() && p.method == DisparityMethod::Robust)
-    throw InputError(
-        "--method robust: defined on rectangular grids (rotated ones included); this grid is "
-        "hexagonal: use --method thesis");
   const Frame f = frame_of(lf);
   DisparityParams q = p;
   q.view = stack_view(p.view, f.transposed);
   if (!f.hexagonal)
     return ref ? reference::estimate_disparity(*f.stack, q)
                : lf::estimate_disparity(*f.stack, q, hooks);
+  if (p.method == DisparityMethod::Robust)  // section 6.1: its own reference
+    return stack_map(hex::estimate_disparity_robust(*f.stack, f.stagger, q, hooks), f.transposed);
   return stack_map(ref ? hex::reference::estimate_disparity(*f.stack, f.stagger, q)
                        : hex::estimate_disparity(*f.stack, f.stagger, q, hooks),
                    f.transposed);

@@ -33,6 +33,10 @@ ImageF render_db(const LightField& stack, const Stagger& st, const DisparityMap&
 // The thesis's estimator with the six neighbours (section 6); `p` resolved.
 DisparityMap estimate_disparity(const LightField& stack, const Stagger& st,
                                 const DisparityParams& p, const EstimateHooks& hooks = {});
+// The robust estimator (section 6.1); `p` resolved. One implementation, the
+// definition written out literally: it is its own reference.
+DisparityMap estimate_disparity_robust(const LightField& stack, const Stagger& st,
+                                       const DisparityParams& p, const EstimateHooks& hooks = {});
 
 namespace reference {
 ImageF render_ssp(const LightField& stack, const Stagger& st, const SspParams& p);

@@ -1,0 +1,158 @@
+// The robust estimator on a hexagonal grid (docs/hexagonal-and-rotated-
+// grids.md section 6.1, docs/robust-estimator.md): the definition written out
+// literally on the stack with staggered rows, every working sample and every
+// sum from the image; the search range, SGM and the outputs are the shared
+// ones (render/disparity_robust_common.hpp). One implementation, run in
+// parallel over MI rows: there is no faster path to test against it yet.
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+#include <vector>
+
+#include "render/disparity_robust_common.hpp"
+#include "render/hex/hex_render.hpp"
+
+namespace lf::hex {
+namespace {
+
+class Samples {
+ public:
+  Samples(const LightField& stack, const DisparityGeometry& geo)
+      : im_(stack.image), g_(stack.grid), maxv_(stack.image.bits() == 16 ? 65535 : 255) {
+    // The flat field over the whole block of every MI (the diagonal
+    // candidates read outside the cross), then its gains.
+    const int w = g_.mi_width(), h = g_.mi_height();
+    std::vector<int64_t> f(size_t(w) * h, 0);
+    for (int i = 0; i < g_.rows(); ++i)
+      for (int j = 0; j < g_.cols(); ++j)
+        for (int r = 0; r < h; ++r)
+          for (int c = 0; c < w; ++c)
+            for (int ch = 0; ch < geo.colour_channels; ++ch)
+              f[size_t(r) * w + c] += raw(i, j, r, c, ch);
+    gain_ = detail::flat_gains(f, w, h, geo, true);
+  }
+  int64_t maxv() const { return maxv_; }
+  // The native and the working sample of pixel (r, c) of MI (i, j).
+  int64_t raw(int i, int j, int r, int c, int ch) const {
+    const size_t k =
+        (size_t(g_.mi_top(i) + r) * im_.width() + g_.mi_left(j) + c) * im_.channels() + ch;
+    return im_.bits() == 16 ? im_.data16()[k] : im_.data8()[k];
+  }
+  int64_t at(int i, int j, int r, int c, int ch) const {
+    return detail::working_sample(raw(i, j, r, c, ch), gain_[size_t(r) * g_.mi_width() + c], maxv_);
+  }
+
+ private:
+  const Image& im_;
+  const LensletGrid& g_;
+  int64_t maxv_;
+  std::vector<int64_t> gain_;
+};
+
+// The candidate of disparity d along a neighbour's baseline: the offset
+// t (dy, dx) with t = -d, or +d for a flipped camera (one-sided).
+CandidatePosition robust_candidate(const Neighbour& n, int d, bool flip) {
+  return candidate_position(n, flip ? d : -d);
+}
+
+// Whether that candidate (and the row or column its fractions read) lies in
+// the w x h block, within the limit.
+bool fits(const CandidatePosition& cp, const DisparityGeometry& geo, int d, int w, int h,
+          int limit) {
+  const int r0 = geo.row + cp.dr, c0 = geo.col + cp.dc;
+  return d <= limit && r0 >= 0 && c0 >= 0 && r0 + geo.block + (cp.qy > 0) <= h &&
+         c0 + geo.block + (cp.qx > 0) <= w;
+}
+
+}  // namespace
+
+DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
+                                       const DisparityParams& p, const EstimateHooks& hooks) {
+  const DisparityGeometry geo = disparity_geometry(s, p);
+  const LensletGrid& g = s.grid;
+  const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
+  const int w = g.mi_width(), h = g.mi_height();
+  const int64_t N = int64_t(B) * B;
+  const int limit = p.max_disparity < 0 ? std::numeric_limits<int>::max() : p.max_disparity;
+  const bool flip = s.flip;
+  // D: the largest d that fits in any of the six directions (the baselines
+  // are the same for every MI).
+  const Neighbour directions[6] = {{0, 0, -1, 0},         {0, 0, 1, 0},
+                                   {0, 0, -0.5, -st.rho}, {0, 0, 0.5, -st.rho},
+                                   {0, 0, -0.5, st.rho},  {0, 0, 0.5, st.rho}};
+  int D = 0;
+  for (const Neighbour& n : directions)
+    for (int d = 0; d <= w + h; ++d)
+      if (fits(robust_candidate(n, d, flip), geo, d, w, h, limit)) D = std::max(D, d);
+  const Samples smp(s, geo);
+  const int64_t maxv = smp.maxv();
+  const double inf = std::numeric_limits<double>::infinity();
+  auto data = [&](int i, int j, int lo, int hi, double* out) {
+    // The reference block's texture (native samples), its working samples A
+    // and their support weights (robust-estimator.md sections 3, 5).
+    __int128 va0 = 0;
+    for (int ch = 0; ch < Cc; ++ch) {
+      int64_t sum = 0, sq = 0;
+      for (int u = 0; u < B; ++u)
+        for (int v = 0; v < B; ++v) {
+          const int64_t x = smp.raw(i, j, geo.row + u, geo.col + v, ch);
+          sum += x, sq += x * x;
+        }
+      va0 += __int128(N) * sq - __int128(sum) * sum;
+    }
+    auto A = [&](int u, int v, int ch) { return smp.at(i, j, geo.row + u, geo.col + v, ch); };
+    const double omega = detail::texture_weight(va0, N, Cc, maxv);
+    std::vector<int64_t> wt(static_cast<size_t>(N));
+    for (int u = 0; u < B; ++u)
+      for (int v = 0; v < B; ++v) {
+        int64_t delta = 0;
+        for (int ch = 0; ch < Cc; ++ch) delta += std::abs(A(u, v, ch) - A(B / 2, B / 2, ch));
+        wt[size_t(u) * B + v] = detail::support_weight(delta, maxv);
+      }
+    Neighbour nb[6];
+    const int count = hex_neighbours(g, st, i, j, nb);
+    detail::NeighbourCurves curves;
+    for (int n = 0; n < count && !(omega == 0 && p.skip_textureless); ++n) {
+      std::vector<double>& curve = curves.curve[curves.count++];
+      curve.assign(hi - lo + 1, inf);
+      for (int d = lo; d <= hi; ++d) {
+        const CandidatePosition cp = robust_candidate(nb[n], d, flip);
+        if (!fits(cp, geo, d, w, h, limit)) continue;
+        const int r0 = geo.row + cp.dr, c0 = geo.col + cp.dc, ni = nb[n].i, nj = nb[n].j;
+        // The candidate's sample: the bilinear working samples, 1/256 steps
+        // (a weight of zero never reads outside the block).
+        auto C = [&](int r, int c, int ch) {
+          int64_t v = int64_t(16 - cp.qx) * (16 - cp.qy) * smp.at(ni, nj, r, c, ch);
+          if (cp.qx) v += int64_t(cp.qx) * (16 - cp.qy) * smp.at(ni, nj, r, c + 1, ch);
+          if (cp.qy) v += int64_t(16 - cp.qx) * cp.qy * smp.at(ni, nj, r + 1, c, ch);
+          if (cp.qx && cp.qy) v += int64_t(cp.qx) * cp.qy * smp.at(ni, nj, r + 1, c + 1, ch);
+          return v;
+        };
+        __int128 cov = 0, va = 0, vc = 0;
+        for (int ch = 0; ch < Cc; ++ch) {
+          __int128 sw = 0, sa = 0, saa = 0, sc = 0, scc = 0, sac = 0;
+          for (int u = 0; u < B; ++u)
+            for (int v = 0; v < B; ++v) {
+              const __int128 k = wt[size_t(u) * B + v], a = A(u, v, ch), c = C(r0 + u, c0 + v, ch);
+              sw += k, sa += k * a, saa += k * a * a, sc += k * c, scc += k * c * c,
+                  sac += k * a * c;
+            }
+          cov += sw * sac - sa * sc;
+          va += sw * saa - sa * sa;
+          vc += sw * scc - sc * sc;
+        }
+        curve[d - lo] = detail::zncc_cost(double(cov), double(va), double(vc));
+      }
+    }
+    detail::data_term(omega, curves, lo, hi, out);
+    return omega;
+  };
+  auto row_terms = [&](int i, int lo, int hi, const std::function<bool(int)>& want, double* out,
+                       double* omega) {
+    for (int j = 0; j < cols; ++j)
+      if (want(j)) omega[j] = data(i, j, lo, hi, out + size_t(j) * (hi - lo + 1));
+  };
+  return detail::estimate_robust(rows, cols, D, p.search, row_terms, hooks);
+}
+
+}  // namespace lf::hex
