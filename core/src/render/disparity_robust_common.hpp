@@ -7,6 +7,7 @@
 // matching. Each implementation supplies only its data term.
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <vector>
 
@@ -61,6 +62,56 @@ double zncc_cost(double cov, double va, double vc);
 
 // Section 5: omega from the reference block's exact unweighted va0.
 double texture_weight(__int128 va0, int64_t n, int colour_channels, int64_t maxv);
+
+// Sections 3 and 5 on a reference block of B x B pixels, written out as the
+// references do: each pixel's support weight into w (row-major, from the
+// working samples working(u, v, ch)) and the returned omega (from the native
+// samples native(u, v, ch)).
+template <class Native, class Working>
+double reference_block_weights(int B, int Cc, int64_t maxv, const Native& native,
+                               const Working& working, std::vector<int64_t>& w) {
+  const int64_t N = int64_t(B) * B;
+  __int128 va0 = 0;
+  for (int ch = 0; ch < Cc; ++ch) {
+    int64_t sum = 0, sq = 0;
+    for (int u = 0; u < B; ++u)
+      for (int v = 0; v < B; ++v) {
+        const int64_t x = native(u, v, ch);
+        sum += x, sq += x * x;
+      }
+    va0 += __int128(N) * sq - __int128(sum) * sum;
+  }
+  w.assign(static_cast<size_t>(N), 0);
+  for (int u = 0; u < B; ++u)
+    for (int v = 0; v < B; ++v) {
+      int64_t delta = 0;
+      for (int ch = 0; ch < Cc; ++ch)
+        delta += std::abs(working(u, v, ch) - working(B / 2, B / 2, ch));
+      w[size_t(u) * B + v] = support_weight(delta, maxv);
+    }
+  return texture_weight(va0, N, Cc, maxv);
+}
+
+// Section 4 written out: the matching cost m of the candidate block
+// candidate(u, v, ch) against the reference block a(u, v, ch) under weights w,
+// every sum an exact 128-bit integer.
+template <class A, class Candidate>
+double reference_matching_cost(int B, int Cc, const std::vector<int64_t>& w, const A& a,
+                               const Candidate& candidate) {
+  __int128 cov = 0, va = 0, vc = 0;
+  for (int ch = 0; ch < Cc; ++ch) {
+    __int128 sw = 0, sa = 0, saa = 0, sc = 0, scc = 0, sac = 0;
+    for (int u = 0; u < B; ++u)
+      for (int v = 0; v < B; ++v) {
+        const __int128 k = w[size_t(u) * B + v], x = a(u, v, ch), c = candidate(u, v, ch);
+        sw += k, sa += k * x, saa += k * x * x, sc += k * c, scc += k * c * c, sac += k * x * c;
+      }
+    cov += sw * sac - sa * sc;
+    va += sw * saa - sa * sa;
+    vc += sw * scc - sc * sc;
+  }
+  return zncc_cost(double(cov), double(va), double(vc));
+}
 
 // Per-neighbour curves of one MI over lo..hi: c_n(d) at [d - lo],
 // +infinity where undefined.

@@ -72,7 +72,6 @@ DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
   const LensletGrid& g = s.grid;
   const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
   const int w = g.mi_width(), h = g.mi_height();
-  const int64_t N = int64_t(B) * B;
   const int limit = p.max_disparity < 0 ? std::numeric_limits<int>::max() : p.max_disparity;
   const bool flip = s.flip;
   // D: the largest d that fits in any of the six directions (the baselines
@@ -90,25 +89,11 @@ DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
   auto data = [&](int i, int j, int lo, int hi, double* out) {
     // The reference block's texture (native samples), its working samples A
     // and their support weights (robust-estimator.md sections 3, 5).
-    __int128 va0 = 0;
-    for (int ch = 0; ch < Cc; ++ch) {
-      int64_t sum = 0, sq = 0;
-      for (int u = 0; u < B; ++u)
-        for (int v = 0; v < B; ++v) {
-          const int64_t x = smp.raw(i, j, geo.row + u, geo.col + v, ch);
-          sum += x, sq += x * x;
-        }
-      va0 += __int128(N) * sq - __int128(sum) * sum;
-    }
     auto A = [&](int u, int v, int ch) { return smp.at(i, j, geo.row + u, geo.col + v, ch); };
-    const double omega = detail::texture_weight(va0, N, Cc, maxv);
-    std::vector<int64_t> wt(static_cast<size_t>(N));
-    for (int u = 0; u < B; ++u)
-      for (int v = 0; v < B; ++v) {
-        int64_t delta = 0;
-        for (int ch = 0; ch < Cc; ++ch) delta += std::abs(A(u, v, ch) - A(B / 2, B / 2, ch));
-        wt[size_t(u) * B + v] = detail::support_weight(delta, maxv);
-      }
+    std::vector<int64_t> wt;
+    const double omega = detail::reference_block_weights(
+        B, Cc, maxv,
+        [&](int u, int v, int ch) { return smp.raw(i, j, geo.row + u, geo.col + v, ch); }, A, wt);
     Neighbour nb[6];
     const int count = hex_neighbours(g, st, i, j, nb);
     detail::NeighbourCurves curves;
@@ -128,20 +113,8 @@ DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
           if (cp.qx && cp.qy) v += int64_t(cp.qx) * cp.qy * smp.at(ni, nj, r + 1, c + 1, ch);
           return v;
         };
-        __int128 cov = 0, va = 0, vc = 0;
-        for (int ch = 0; ch < Cc; ++ch) {
-          __int128 sw = 0, sa = 0, saa = 0, sc = 0, scc = 0, sac = 0;
-          for (int u = 0; u < B; ++u)
-            for (int v = 0; v < B; ++v) {
-              const __int128 k = wt[size_t(u) * B + v], a = A(u, v, ch), c = C(r0 + u, c0 + v, ch);
-              sw += k, sa += k * a, saa += k * a * a, sc += k * c, scc += k * c * c,
-                  sac += k * a * c;
-            }
-          cov += sw * sac - sa * sc;
-          va += sw * saa - sa * sa;
-          vc += sw * scc - sc * sc;
-        }
-        curve[d - lo] = detail::zncc_cost(double(cov), double(va), double(vc));
+        curve[d - lo] = detail::reference_matching_cost(
+            B, Cc, wt, A, [&](int u, int v, int ch) { return C(r0 + u, c0 + v, ch); });
       }
     }
     detail::data_term(omega, curves, lo, hi, out);

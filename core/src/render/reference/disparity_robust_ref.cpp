@@ -54,7 +54,6 @@ DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityPara
   const DisparityGeometry geo = disparity_geometry(lf, p);
   const LensletGrid& g = lf.grid;
   const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
-  const int64_t N = int64_t(B) * B;
   const auto searches = detail::neighbour_searches(g, geo, lf.flip);
   const Samples s(lf, geo);
   const int64_t maxv = s.maxv();
@@ -62,25 +61,11 @@ DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityPara
   auto data = [&](int i, int j, int lo, int hi, double* out) {
     // The reference block's texture (section 5, native samples), its working
     // samples A and their weights (section 3).
-    __int128 va0 = 0;
-    for (int ch = 0; ch < Cc; ++ch) {
-      int64_t sum = 0, sq = 0;
-      for (int u = 0; u < B; ++u)
-        for (int v = 0; v < B; ++v) {
-          const int64_t x = s.raw(i, j, geo.row + u, geo.col + v, ch);
-          sum += x, sq += x * x;
-        }
-      va0 += __int128(N) * sq - __int128(sum) * sum;
-    }
     auto A = [&](int u, int v, int ch) { return s.at(i, j, geo.row + u, geo.col + v, ch); };
-    const double omega = detail::texture_weight(va0, N, Cc, maxv);
-    std::vector<int64_t> w(static_cast<size_t>(N));
-    for (int u = 0; u < B; ++u)
-      for (int v = 0; v < B; ++v) {
-        int64_t delta = 0;
-        for (int ch = 0; ch < Cc; ++ch) delta += std::abs(A(u, v, ch) - A(B / 2, B / 2, ch));
-        w[size_t(u) * B + v] = detail::support_weight(delta, maxv);
-      }
+    std::vector<int64_t> w;
+    const double omega = detail::reference_block_weights(
+        B, Cc, maxv,
+        [&](int u, int v, int ch) { return s.raw(i, j, geo.row + u, geo.col + v, ch); }, A, w);
     detail::NeighbourCurves curves;
     for (const detail::NeighbourSearch& n : searches) {
       const int ni = i + n.di, nj = j + n.dj;
@@ -91,21 +76,8 @@ DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityPara
       for (int d = lo; d <= std::min(hi, n.limit); ++d) {
         const int pos = n.ref + n.step * d;  // the candidate's first row or column
         const int r0 = n.horizontal ? geo.row : pos, c0 = n.horizontal ? pos : geo.col;
-        __int128 cov = 0, va = 0, vc = 0;
-        for (int ch = 0; ch < Cc; ++ch) {
-          int64_t sw = 0, sa = 0, saa = 0, sc = 0, scc = 0, sac = 0;
-          for (int u = 0; u < B; ++u)
-            for (int v = 0; v < B; ++v) {
-              const int64_t wt = w[size_t(u) * B + v], a = A(u, v, ch),
-                            c = s.at(ni, nj, r0 + u, c0 + v, ch);
-              sw += wt, sa += wt * a, saa += wt * a * a, sc += wt * c, scc += wt * c * c,
-                  sac += wt * a * c;
-            }
-          cov += __int128(sw) * sac - __int128(sa) * sc;
-          va += __int128(sw) * saa - __int128(sa) * sa;
-          vc += __int128(sw) * scc - __int128(sc) * sc;
-        }
-        curve[d - lo] = detail::zncc_cost(double(cov), double(va), double(vc));
+        curve[d - lo] = detail::reference_matching_cost(
+            B, Cc, w, A, [&](int u, int v, int ch) { return s.at(ni, nj, r0 + u, c0 + v, ch); });
       }
     }
     detail::data_term(omega, curves, lo, hi, out);
