@@ -63,6 +63,42 @@ double zncc_cost(double cov, double va, double vc);
 // Section 5: omega from the reference block's exact unweighted va0.
 double texture_weight(__int128 va0, int64_t n, int colour_channels, int64_t maxv);
 
+// The references' samples (section 2 written out): the flat field summed
+// pixel by pixel over every MI, over the cross (whole_block: the whole
+// block, a hexagonal grid's region), and each pixel's native and working
+// sample read from the image. A rectangular grid (or stack) of MIs.
+class ReferenceSamples {
+ public:
+  ReferenceSamples(const LightField& lf, const DisparityGeometry& geo, bool whole_block)
+      : im_(lf.image), g_(lf.grid), maxv_(lf.image.bits() == 16 ? 65535 : 255) {
+    const int w = g_.mi_width(), h = g_.mi_height();
+    std::vector<int64_t> f(size_t(w) * h, 0);
+    for (int i = 0; i < g_.rows(); ++i)
+      for (int j = 0; j < g_.cols(); ++j)
+        for (int r = 0; r < h; ++r)
+          for (int c = 0; c < w; ++c)
+            for (int ch = 0; ch < geo.colour_channels; ++ch)
+              if (whole_block || in_cross(geo, r, c)) f[size_t(r) * w + c] += raw(i, j, r, c, ch);
+    gain_ = flat_gains(f, w, h, geo, whole_block);
+  }
+  int64_t maxv() const { return maxv_; }
+  // The native and the working sample of pixel (r, c) of MI (i, j).
+  int64_t raw(int i, int j, int r, int c, int ch) const {
+    const size_t k =
+        (size_t(g_.mi_top(i) + r) * im_.width() + g_.mi_left(j) + c) * im_.channels() + ch;
+    return im_.bits() == 16 ? im_.data16()[k] : im_.data8()[k];
+  }
+  int64_t at(int i, int j, int r, int c, int ch) const {
+    return working_sample(raw(i, j, r, c, ch), gain_[size_t(r) * g_.mi_width() + c], maxv_);
+  }
+
+ private:
+  const Image& im_;
+  const LensletGrid& g_;
+  int64_t maxv_;
+  std::vector<int64_t> gain_;
+};
+
 // Sections 3 and 5 on a reference block of B x B pixels, written out as the
 // references do: each pixel's support weight into w (row-major, from the
 // working samples working(u, v, ch)) and the returned omega (from the native

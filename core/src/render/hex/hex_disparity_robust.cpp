@@ -15,40 +15,6 @@
 namespace lf::hex {
 namespace {
 
-class Samples {
- public:
-  Samples(const LightField& stack, const DisparityGeometry& geo)
-      : im_(stack.image), g_(stack.grid), maxv_(stack.image.bits() == 16 ? 65535 : 255) {
-    // The flat field over the whole block of every MI (the diagonal
-    // candidates read outside the cross), then its gains.
-    const int w = g_.mi_width(), h = g_.mi_height();
-    std::vector<int64_t> f(size_t(w) * h, 0);
-    for (int i = 0; i < g_.rows(); ++i)
-      for (int j = 0; j < g_.cols(); ++j)
-        for (int r = 0; r < h; ++r)
-          for (int c = 0; c < w; ++c)
-            for (int ch = 0; ch < geo.colour_channels; ++ch)
-              f[size_t(r) * w + c] += raw(i, j, r, c, ch);
-    gain_ = detail::flat_gains(f, w, h, geo, true);
-  }
-  int64_t maxv() const { return maxv_; }
-  // The native and the working sample of pixel (r, c) of MI (i, j).
-  int64_t raw(int i, int j, int r, int c, int ch) const {
-    const size_t k =
-        (size_t(g_.mi_top(i) + r) * im_.width() + g_.mi_left(j) + c) * im_.channels() + ch;
-    return im_.bits() == 16 ? im_.data16()[k] : im_.data8()[k];
-  }
-  int64_t at(int i, int j, int r, int c, int ch) const {
-    return detail::working_sample(raw(i, j, r, c, ch), gain_[size_t(r) * g_.mi_width() + c], maxv_);
-  }
-
- private:
-  const Image& im_;
-  const LensletGrid& g_;
-  int64_t maxv_;
-  std::vector<int64_t> gain_;
-};
-
 // The candidate of disparity d along a neighbour's baseline: the offset
 // t (dy, dx) with t = -d, or +d for a flipped camera (one-sided).
 CandidatePosition robust_candidate(const Neighbour& n, int d, bool flip) {
@@ -83,7 +49,7 @@ DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
   for (const Neighbour& n : directions)
     for (int d = 0; d <= w + h; ++d)
       if (fits(robust_candidate(n, d, flip), geo, d, w, h, limit)) D = std::max(D, d);
-  const Samples smp(s, geo);
+  const detail::ReferenceSamples smp(s, geo, true);
   const int64_t maxv = smp.maxv();
   const double inf = std::numeric_limits<double>::infinity();
   auto data = [&](int i, int j, int lo, int hi, double* out) {

@@ -10,43 +10,6 @@
 #include "render/general_grid.hpp"
 
 namespace lf::reference {
-namespace {
-
-class Samples {
- public:
-  Samples(const LightField& lf, const DisparityGeometry& geo)
-      : lf_(lf), g_(lf.grid), maxv_(lf.image.bits() == 16 ? 65535 : 255) {
-    // Section 2: the flat field at every pixel of the cross, then its gains.
-    const int w = g_.mi_width(), h = g_.mi_height();
-    std::vector<int64_t> f(size_t(w) * h, 0);
-    for (int i = 0; i < g_.rows(); ++i)
-      for (int j = 0; j < g_.cols(); ++j)
-        for (int r = 0; r < h; ++r)
-          for (int c = 0; c < w; ++c)
-            for (int ch = 0; ch < geo.colour_channels; ++ch)
-              if (detail::in_cross(geo, r, c)) f[size_t(r) * w + c] += raw(i, j, r, c, ch);
-    gain_ = detail::flat_gains(f, w, h, geo);
-  }
-  int64_t maxv() const { return maxv_; }
-  // The native sample and the working sample of pixel (r, c) of MI (i, j).
-  int64_t raw(int i, int j, int r, int c, int ch) const {
-    const Image& im = lf_.image;
-    const size_t k =
-        (size_t(g_.mi_top(i) + r) * im.width() + g_.mi_left(j) + c) * im.channels() + ch;
-    return im.bits() == 16 ? im.data16()[k] : im.data8()[k];
-  }
-  int64_t at(int i, int j, int r, int c, int ch) const {
-    return detail::working_sample(raw(i, j, r, c, ch), gain_[size_t(r) * g_.mi_width() + c], maxv_);
-  }
-
- private:
-  const LightField& lf_;
-  const LensletGrid& g_;
-  int64_t maxv_;
-  std::vector<int64_t> gain_;
-};
-
-}  // namespace
 
 DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityParams& p) {
   if (!lf.grid.rectilinear())  // hexagonal or rotated (docs/hexagonal-and-rotated-grids.md)
@@ -55,7 +18,7 @@ DisparityMap estimate_disparity_robust(const LightField& lf, const DisparityPara
   const LensletGrid& g = lf.grid;
   const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
   const auto searches = detail::neighbour_searches(g, geo, lf.flip);
-  const Samples s(lf, geo);
+  const detail::ReferenceSamples s(lf, geo, false);
   const int64_t maxv = s.maxv();
   const double inf = std::numeric_limits<double>::infinity();
   auto data = [&](int i, int j, int lo, int hi, double* out) {
