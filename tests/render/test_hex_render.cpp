@@ -262,6 +262,7 @@ TEST_CASE("hexagonal grids: the robust estimator finds K on 95 % of the textured
     lf::DisparityParams p;
     p.method = lf::DisparityMethod::Robust;
     const lf::DisparityMap k = lf::estimate_disparity(r.lf, p);
+    CHECK(k == lf::reference::estimate_disparity(r.lf, p));  // the fast path, bit for bit
     int textured = 0, right = 0;
     for (size_t m = 0; m < r.truth.k.size(); ++m)
       if (r.truth.textured[m]) ++textured, right += k.k[m] == r.truth.k[m];
@@ -271,7 +272,7 @@ TEST_CASE("hexagonal grids: the robust estimator finds K on 95 % of the textured
   }
 }
 
-TEST_CASE("hexagonal grids: the robust estimator on random cameras stays in its range") {
+TEST_CASE("hexagonal grids: the robust estimator's fast path is its reference, in range") {
   std::mt19937 rng(29);
   for (int k = 0; k < 8; ++k) {
     if (k % 3 == 2) continue;  // turned rectangular: the rectangular estimator's tests
@@ -281,6 +282,9 @@ TEST_CASE("hexagonal grids: the robust estimator on random cameras stays in its 
     p.method = lf::DisparityMethod::Robust;
     if (k == 4) p.max_disparity = 2;
     const lf::DisparityMap m = lf::estimate_disparity(c.lf, p);
+    // The fast path equals the reference bit for bit: K, Ks and Q.
+    const lf::DisparityMap ref = lf::reference::estimate_disparity(c.lf, p);
+    CHECK(m == ref);
     REQUIRE(m.rows == c.lf.grid.rows());
     REQUIRE(m.cols == c.lf.grid.cols());
     for (size_t i = 0; i < m.k.size(); ++i) {

@@ -161,8 +161,10 @@ DisparityMap estimate_disparity(const LightField& lf, const DisparityParams& par
   if (!f.hexagonal)
     return ref ? reference::estimate_disparity(*f.stack, q)
                : lf::estimate_disparity(*f.stack, q, hooks);
-  if (p.method == DisparityMethod::Robust)  // section 6.1: its own reference
-    return stack_map(hex::estimate_disparity_robust(*f.stack, f.stagger, q, hooks), f.transposed);
+  if (p.method == DisparityMethod::Robust)  // section 6.1
+    return stack_map(ref ? hex::reference::estimate_disparity_robust(*f.stack, f.stagger, q)
+                         : hex::estimate_disparity_robust(*f.stack, f.stagger, q, hooks),
+                     f.transposed);
   return stack_map(ref ? hex::reference::estimate_disparity(*f.stack, f.stagger, q)
                        : hex::estimate_disparity(*f.stack, f.stagger, q, hooks),
                    f.transposed);

@@ -1,9 +1,9 @@
 // The robust estimator on a hexagonal grid (docs/hexagonal-and-rotated-
-// grids.md section 6.1, docs/robust-estimator.md): the definition written out
-// literally on the stack with staggered rows, every working sample and every
-// sum from the image; the search range, SGM and the outputs are the shared
-// ones (render/disparity_robust_common.hpp). One implementation, run in
-// parallel over MI rows: there is no faster path to test against it yet.
+// grids.md section 6.1, docs/robust-estimator.md), the reference: the
+// definition written out literally on the stack with staggered rows, every
+// working sample and every sum from the image; the search range, SGM and the
+// outputs are the shared ones (render/disparity_robust_common.hpp). The fast
+// path (hex_disparity_robust_fast.cpp) is tested against it bit for bit.
 #include <algorithm>
 #include <cstdlib>
 #include <limits>
@@ -13,42 +13,32 @@
 #include "render/hex/hex_render.hpp"
 
 namespace lf::hex {
-namespace {
 
-// The candidate of disparity d along a neighbour's baseline: the offset
-// t (dy, dx) with t = -d, or +d for a flipped camera (one-sided).
-CandidatePosition robust_candidate(const Neighbour& n, int d, bool flip) {
-  return candidate_position(n, flip ? d : -d);
-}
-
-// Whether that candidate (and the row or column its fractions read) lies in
-// the w x h block, within the limit.
-bool fits(const CandidatePosition& cp, const DisparityGeometry& geo, int d, int w, int h,
-          int limit) {
-  const int r0 = geo.row + cp.dr, c0 = geo.col + cp.dc;
-  return d <= limit && r0 >= 0 && c0 >= 0 && r0 + geo.block + (cp.qy > 0) <= h &&
-         c0 + geo.block + (cp.qx > 0) <= w;
-}
-
-}  // namespace
-
-DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
-                                       const DisparityParams& p, const EstimateHooks& hooks) {
-  const DisparityGeometry geo = disparity_geometry(s, p);
-  const LensletGrid& g = s.grid;
-  const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
-  const int w = g.mi_width(), h = g.mi_height();
-  const int limit = p.max_disparity < 0 ? std::numeric_limits<int>::max() : p.max_disparity;
-  const bool flip = s.flip;
-  // D: the largest d that fits in any of the six directions (the baselines
-  // are the same for every MI).
+// D: the largest d that fits in any of the six directions (the baselines are
+// the same for every MI).
+int robust_max_disparity(const DisparityGeometry& geo, const Stagger& st, bool flip, int w, int h,
+                         int limit) {
   const Neighbour directions[6] = {{0, 0, -1, 0},         {0, 0, 1, 0},
                                    {0, 0, -0.5, -st.rho}, {0, 0, 0.5, -st.rho},
                                    {0, 0, -0.5, st.rho},  {0, 0, 0.5, st.rho}};
   int D = 0;
   for (const Neighbour& n : directions)
     for (int d = 0; d <= w + h; ++d)
-      if (fits(robust_candidate(n, d, flip), geo, d, w, h, limit)) D = std::max(D, d);
+      if (robust_candidate_fits(robust_candidate(n, d, flip), geo, d, w, h, limit))
+        D = std::max(D, d);
+  return D;
+}
+
+namespace reference {
+
+DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
+                                       const DisparityParams& p) {
+  const DisparityGeometry geo = disparity_geometry(s, p);
+  const LensletGrid& g = s.grid;
+  const int B = geo.block, Cc = geo.colour_channels, rows = g.rows(), cols = g.cols();
+  const int w = g.mi_width(), h = g.mi_height();
+  const int limit = p.max_disparity < 0 ? std::numeric_limits<int>::max() : p.max_disparity;
+  const bool flip = s.flip;
   const detail::ReferenceSamples smp(s, geo, true);
   const int64_t maxv = smp.maxv();
   const double inf = std::numeric_limits<double>::infinity();
@@ -68,7 +58,7 @@ DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
       curve.assign(hi - lo + 1, inf);
       for (int d = lo; d <= hi; ++d) {
         const CandidatePosition cp = robust_candidate(nb[n], d, flip);
-        if (!fits(cp, geo, d, w, h, limit)) continue;
+        if (!robust_candidate_fits(cp, geo, d, w, h, limit)) continue;
         const int r0 = geo.row + cp.dr, c0 = geo.col + cp.dc, ni = nb[n].i, nj = nb[n].j;
         // The candidate's sample: the bilinear working samples, 1/256 steps
         // (a weight of zero never reads outside the block).
@@ -91,7 +81,9 @@ DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,
     for (int j = 0; j < cols; ++j)
       if (want(j)) omega[j] = data(i, j, lo, hi, out + size_t(j) * (hi - lo + 1));
   };
-  return detail::estimate_robust(rows, cols, D, p.search, row_terms, hooks);
+  return detail::estimate_robust(rows, cols, robust_max_disparity(geo, st, flip, w, h, limit),
+                                 p.search, row_terms);
 }
 
+}  // namespace reference
 }  // namespace lf::hex

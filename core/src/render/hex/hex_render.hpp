@@ -33,8 +33,7 @@ ImageF render_db(const LightField& stack, const Stagger& st, const DisparityMap&
 // The thesis's estimator with the six neighbours (section 6); `p` resolved.
 DisparityMap estimate_disparity(const LightField& stack, const Stagger& st,
                                 const DisparityParams& p, const EstimateHooks& hooks = {});
-// The robust estimator (section 6.1); `p` resolved. One implementation, the
-// definition written out literally: it is its own reference.
+// The robust estimator (section 6.1); `p` resolved.
 DisparityMap estimate_disparity_robust(const LightField& stack, const Stagger& st,
                                        const DisparityParams& p, const EstimateHooks& hooks = {});
 
@@ -47,6 +46,8 @@ ImageF render_db(const LightField& stack, const Stagger& st, const DisparityMap&
                  const DbParams& p);
 DisparityMap estimate_disparity(const LightField& stack, const Stagger& st,
                                 const DisparityParams& p);
+DisparityMap estimate_disparity_robust(const LightField& stack, const Stagger& st,
+                                       const DisparityParams& p);
 }  // namespace reference
 
 // The six neighbours of MI (i, j) (section 6), in a fixed order: left,
@@ -81,5 +82,22 @@ inline CandidatePosition candidate_position(const Neighbour& n, int t) {
 // The candidate's samples are in 1/256 of a native step; the reference
 // block's are scaled by 256 to match.
 constexpr int kBilinearScale = 256;
+
+// The robust estimator's candidate of disparity d along a neighbour's
+// baseline (section 6.1): the offset t (dy, dx) with t = -d, or +d for a
+// flipped camera; whether it (and the row or column its fractions read) lies
+// in the w x h block within the limit; and D, the largest d that fits in any
+// of the six directions.
+inline CandidatePosition robust_candidate(const Neighbour& n, int d, bool flip) {
+  return candidate_position(n, flip ? d : -d);
+}
+inline bool robust_candidate_fits(const CandidatePosition& cp, const DisparityGeometry& geo, int d,
+                                  int w, int h, int limit) {
+  const int r0 = geo.row + cp.dr, c0 = geo.col + cp.dc;
+  return d <= limit && r0 >= 0 && c0 >= 0 && r0 + geo.block + (cp.qy > 0) <= h &&
+         c0 + geo.block + (cp.qx > 0) <= w;
+}
+int robust_max_disparity(const DisparityGeometry& geo, const Stagger& st, bool flip, int w, int h,
+                         int limit);
 
 }  // namespace lf::hex
