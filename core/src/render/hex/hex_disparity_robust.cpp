@@ -14,21 +14,6 @@
 
 namespace lf::hex {
 
-// D: the largest d that fits in any of the six directions (the baselines are
-// the same for every MI).
-int robust_max_disparity(const DisparityGeometry& geo, const Stagger& st, bool flip, int w, int h,
-                         int limit) {
-  const Neighbour directions[6] = {{0, 0, -1, 0},         {0, 0, 1, 0},
-                                   {0, 0, -0.5, -st.rho}, {0, 0, 0.5, -st.rho},
-                                   {0, 0, -0.5, st.rho},  {0, 0, 0.5, st.rho}};
-  int D = 0;
-  for (const Neighbour& n : directions)
-    for (int d = 0; d <= w + h; ++d)
-      if (robust_candidate_fits(robust_candidate(n, d, flip), geo, d, w, h, limit))
-        D = std::max(D, d);
-  return D;
-}
-
 namespace reference {
 
 DisparityMap estimate_disparity_robust(const LightField& s, const Stagger& st,

@@ -2,6 +2,7 @@
 // grids.md sections 3-6 written out literally, one output pixel (or one
 // window pixel) at a time, in double. Every fast path is tested against them.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -13,20 +14,32 @@
 
 namespace lf::hex {
 
+std::array<Neighbour, 6> hex_directions(const Stagger& st, int i, int j, int shifted) {
+  const int s = shifted;
+  return {{{i, j - 1, -1, 0},
+           {i, j + 1, 1, 0},
+           {i - 1, j - 1 + s, -0.5, -st.rho},
+           {i - 1, j + s, 0.5, -st.rho},
+           {i + 1, j - 1 + s, -0.5, st.rho},
+           {i + 1, j + s, 0.5, st.rho}}};
+}
+
 int hex_neighbours(const LensletGrid& g, const Stagger& st, int i, int j, Neighbour out[6]) {
   const HexRaster r(g.rows(), g.cols(), st.rho, st.shift0, 1);
-  const int s = r.shifted(i);
   int n = 0;
-  auto add = [&](int a, int b, double dx, double dy) {
-    if (a >= 0 && a < g.rows() && b >= 0 && b < g.cols()) out[n++] = {a, b, dx, dy};
-  };
-  add(i, j - 1, -1, 0);
-  add(i, j + 1, 1, 0);
-  add(i - 1, j - 1 + s, -0.5, -st.rho);
-  add(i - 1, j + s, 0.5, -st.rho);
-  add(i + 1, j - 1 + s, -0.5, st.rho);
-  add(i + 1, j + s, 0.5, st.rho);
+  for (const Neighbour& d : hex_directions(st, i, j, r.shifted(i)))
+    if (d.i >= 0 && d.i < g.rows() && d.j >= 0 && d.j < g.cols()) out[n++] = d;
   return n;
+}
+
+int robust_max_disparity(const DisparityGeometry& geo, const Stagger& st, bool flip, int w, int h,
+                         int limit) {
+  int D = 0;
+  for (const Neighbour& n : hex_directions(st, 0, 0, 0))  // the baselines: the same for every MI
+    for (int d = 0; d <= w + h; ++d)
+      if (robust_candidate_fits(robust_candidate(n, d, flip), geo, d, w, h, limit))
+        D = std::max(D, d);
+  return D;
 }
 
 namespace reference {

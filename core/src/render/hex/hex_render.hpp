@@ -5,6 +5,7 @@
 // with its rectangular w x h grid and the camera's flip. Fast paths here,
 // double-precision references in hex::reference; parameters are validated as
 // on rectangular grids (lfview/render.hpp, all_in_focus.hpp, disparity.hpp).
+#include <array>
 #include <cmath>
 
 #include "lfview/render/all_in_focus.hpp"
@@ -60,6 +61,8 @@ struct Neighbour {
 };
 int hex_neighbours(const LensletGrid& stack_grid, const Stagger& st, int i, int j,
                    Neighbour out[6]);
+// All six in that order, inside the grid or not; `shifted` is s(i).
+std::array<Neighbour, 6> hex_directions(const Stagger& st, int i, int j, int shifted);
 
 // Where the candidate block at step t along a neighbour's baseline lies
 // (section 6): at the fractional offset t (dy, dx) from the reference block,
