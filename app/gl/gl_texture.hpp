@@ -4,7 +4,7 @@
 // (in parallel) and come with mipmaps built on the CPU (renderings straight
 // into RGBA8 on the worker, render_texture), the texture updated in place
 // with glTexSubImage2D when its levels keep their sizes (or those of a kept
-// spare, keep_spare_storage); so the GPU shows any
+// spare, GlTexture(spare_sizes)); so the GPU shows any
 // size at screen resolution: zoomed out it
 // samples a smaller level, zoomed in it magnifies with nearest texels (sharp
 // pixels). An image larger than GL_MAX_TEXTURE_SIZE is box-filtered down by
@@ -22,6 +22,12 @@ namespace lfgl {
 class GlTexture {
  public:
   GlTexture() = default;
+  // Keeps the storage of up to spare_sizes earlier sizes when an upload
+  // changes the size, so that returning to one of them re-sends only the
+  // pixels (glTexSubImage2D). For renderings whose size follows a parameter
+  // (SSP's patch size): reallocating cost llvmpipe 15-27 ms per change at
+  // thesis size (the fresh pages of 11 MB), re-sending about 1 ms.
+  explicit GlTexture(int spare_sizes) : max_spares_(spare_sizes) {}
   ~GlTexture();
   GlTexture(GlTexture&& other) noexcept;
   GlTexture& operator=(GlTexture&& other) noexcept;
@@ -34,13 +40,6 @@ class GlTexture {
   void upload(const lf::Image& image);
   void upload(const lf::ImageF& image);
   void reset();
-
-  // Keeps the storage of up to n earlier sizes when an upload changes the
-  // size (0, the default: none), so that returning to one of them re-sends
-  // only the pixels (glTexSubImage2D). For renderings whose size follows a
-  // parameter (SSP's patch size): reallocating cost llvmpipe 15-27 ms per
-  // change at thesis size (the fresh pages of 11 MB), re-sending about 1 ms.
-  void keep_spare_storage(int n) { max_spares_ = n; }
 
   bool empty() const { return name_ == 0; }
   // The size of the image given (not of the possibly reduced texture).

@@ -110,11 +110,6 @@ class Viewer {
     bool confidence = false;  // with depth: the robust method's confidence instead of K
     bool operator==(const Key&) const = default;
   };
-  static lfgl::GlTexture spare_kept(int n) {
-    lfgl::GlTexture t;
-    t.keep_spare_storage(n);
-    return t;
-  }
   struct TabResult {
     std::optional<Key> shown, requested;
     lf::ImageF image;           // the depth tab's colours (renderings go straight to `pixels`)
@@ -122,7 +117,7 @@ class Viewer {
     DepthImage depth;           // when shown->depth
     // Keeps one earlier size's storage: switching a patch size back and forth
     // (an A/B look) then updates a texture in place instead of reallocating.
-    lfgl::GlTexture texture = spare_kept(1);
+    lfgl::GlTexture texture{1};
     std::string error;
     double render_ms = 0;
   };
