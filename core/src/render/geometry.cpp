@@ -132,8 +132,9 @@ void LensletGrid::resolve_general() {
 // point moves along a straight line (turned by at most 45 degrees, the
 // stagger's shift the same), and each coordinate's nearest integer with it
 // monotonically, so the k of a parity that fit are an interval; it starts at
-// the parity's first k when that fits. A grid of pitch 2 on a 640x47979 image
-// took 7 s to count with the scan (under ASan), now milliseconds.
+// the parity's first k when that fits. A TLCT file of pitch 2 on a 640x47979
+// image (12 candidate grids of 7.7 million MIs) took 12 s to read under ASan
+// with the scan, 0.9 s with the search.
 int LensletGrid::fitting_run(int i, int limit) const {
   int first = limit;
   for (int p = 0; p < 2 && p < limit; ++p) {

@@ -247,17 +247,22 @@ ImageF render_all_in_focus(const Scene& scene, int scale,
   };
   ImageF out(out_w, out_h, C);
   std::atomic<int> rows_done{0};
-  tbb::parallel_for(0, out.height, [&](int y) {
-    double v[4];
-    const double wy = detail::world(y / S, y % S, S);
-    for (int x = 0; x < out.width; ++x) {
-      detail::to_channels(
-          hexagonal ? hexagonal_point(x, y) : model.world_point(detail::world(x / S, x % S, S), wy),
-          C, v);
-      for (int ch = 0; ch < C; ++ch) out.at(x, y, ch) = float(std::clamp(v[ch], 0.0, 1.0));
-    }
-    if (progress) progress(double(++rows_done) / out.height);
-  });
+  auto fill_rows = [&](auto point) {  // point(x, y): the composite output pixel (x, y) shows
+    tbb::parallel_for(0, out.height, [&](int y) {
+      double v[4];
+      for (int x = 0; x < out.width; ++x) {
+        detail::to_channels(point(x, y), C, v);
+        for (int ch = 0; ch < C; ++ch) out.at(x, y, ch) = float(std::clamp(v[ch], 0.0, 1.0));
+      }
+      if (progress) progress(double(++rows_done) / out.height);
+    });
+  };
+  if (hexagonal)
+    fill_rows(hexagonal_point);
+  else
+    fill_rows([&](int x, int y) {
+      return model.world_point(detail::world(x / S, x % S, S), detail::world(y / S, y % S, S));
+    });
   return out;
 }
 
