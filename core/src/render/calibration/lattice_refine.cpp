@@ -31,6 +31,51 @@ double wrap(double a) {
   return a - std::round(a);
 }
 
+}  // namespace
+
+WindowSums window_sums(const Signal& s, Vec g1, Vec g2, int x0, int y0, int T) {
+  // exp(-2 pi i G . x) = exp(-2 pi i G_x x) exp(-2 pi i G_y y): each row's
+  // sums take the column factors, then one row factor, so a window costs
+  // 4T complex exponentials, not 2T^2 (the window of 6 pitches that a
+  // textured scene needs is 200 000 pixels at pitch 75).
+  thread_local std::vector<double> win, cx[2], sx[2];
+  win.resize(size_t(T));
+  for (int k = 0; k < T; ++k) win[k] = hann(k, T);
+  const Vec g[2] = {g1, g2};
+  for (int i = 0; i < 2; ++i) {
+    cx[i].resize(size_t(T)), sx[i].resize(size_t(T));
+    for (int x = 0; x < T; ++x) {
+      const double a = -2 * std::numbers::pi * g[i].x * (x0 + x);
+      cx[i][x] = std::cos(a), sx[i][x] = std::sin(a);
+    }
+  }
+  double mean = 0, wsum = 0;
+  for (int y = 0; y < T; ++y)
+    for (int x = 0; x < T; ++x) {
+      const double w = win[x] * win[y];
+      mean += w * s.at(x0 + x, y0 + y), wsum += w;
+    }
+  mean /= wsum;
+  WindowSums out;
+  for (int y = 0; y < T; ++y) {
+    const float* row = &s.v[size_t(y0 + y) * s.w + x0];
+    double energy = 0, re[2] = {}, im[2] = {};
+    for (int x = 0; x < T; ++x) {
+      const double v = win[x] * win[y] * (row[x] - mean);
+      energy += v * v;
+      re[0] += v * cx[0][x], im[0] += v * sx[0][x];
+      re[1] += v * cx[1][x], im[1] += v * sx[1][x];
+    }
+    out.energy += energy;
+    for (int i = 0; i < 2; ++i)
+      out.z[i] += std::complex<double>(re[i], im[i]) *
+                  std::polar(1.0, -2 * std::numbers::pi * g[i].y * (y0 + y));
+  }
+  return out;
+}
+
+namespace {
+
 // MI p's centre from the phases of the fundamentals g1, g2 over a Hann window
 // of side T about it (a few pitches: the scene averages out, the lattice's
 // period does not): the pattern peaks where G . x = -phase (mod 1), and the
@@ -39,35 +84,16 @@ double wrap(double a) {
 void measure(const Signal& s, Vec g1, Vec g2, Vec e1, Vec e2, int T, Point& p) {
   const int x0 = int(std::lround(p.predicted.x)) - T / 2,
             y0 = int(std::lround(p.predicted.y)) - T / 2;
-  thread_local std::vector<double> win;
-  win.resize(size_t(T));
-  for (int k = 0; k < T; ++k) win[k] = hann(k, T);
-  double mean = 0, wsum = 0;
-  for (int y = 0; y < T; ++y)
-    for (int x = 0; x < T; ++x) {
-      const double w = win[x] * win[y];
-      mean += w * s.at(x0 + x, y0 + y), wsum += w;
-    }
-  mean /= wsum;
-  double energy = 0, re[2] = {}, im[2] = {};
+  const WindowSums sums = window_sums(s, g1, g2, x0, y0, T);
   const Vec g[2] = {g1, g2};
-  for (int y = 0; y < T; ++y)
-    for (int x = 0; x < T; ++x) {
-      const double v = win[x] * win[y] * (s.at(x0 + x, y0 + y) - mean);
-      energy += v * v;
-      for (int i = 0; i < 2; ++i) {
-        const double a = -2 * std::numbers::pi * (g[i].x * (x0 + x) + g[i].y * (y0 + y));
-        re[i] += v * std::cos(a), im[i] += v * std::sin(a);
-      }
-    }
   double u[2], amp = 0;
   for (int i = 0; i < 2; ++i) {
-    const double phase = std::atan2(im[i], re[i]) / (2 * std::numbers::pi);
+    const double phase = std::arg(sums.z[i]) / (2 * std::numbers::pi);
     u[i] = wrap(-phase - dot(g[i], p.predicted));  // G_i . (centre - predicted)
-    amp += std::hypot(re[i], im[i]);
+    amp += std::abs(sums.z[i]);
   }
   p.measured = p.predicted + u[0] * e1 + u[1] * e2;
-  p.ncc = energy > 0 ? amp / (2 * std::sqrt(energy * T * T)) : 0;
+  p.ncc = sums.energy > 0 ? amp / (2 * std::sqrt(sums.energy * T * T)) : 0;
 }
 
 // Weighted least squares of v = c + a E + b F over the kept points, one

@@ -2,6 +2,8 @@
 // docs/calibrate.md section 4: the lattice's offset from the phases of its
 // fundamentals, then every MI's centre measured against the mean MI and the
 // lattice fitted to them by robust least squares.
+#include <complex>
+
 #include "render/calibration/grid_signal.hpp"
 
 namespace lf::calibration {
@@ -12,6 +14,15 @@ struct LatticeFit {
   double similarity = 0;  // median correlation of the measured MIs with the mean MI
   int measured = 0, kept = 0;
 };
+
+// Over the T x T window with top-left pixel (x0, y0), inside the signal:
+// with v = hann(x) hann(y) (s - m), m the window-weighted mean of s,
+// energy = sum v^2 and z[i] = sum v exp(-2 pi i g_i . (x0 + x, y0 + y)).
+struct WindowSums {
+  double energy = 0;
+  std::complex<double> z[2];
+};
+WindowSums window_sums(const Signal& s, Vec g1, Vec g2, int x0, int y0, int T);
 
 // The frequency near g (a spectral peak) where the windowed signal's Fourier
 // sum over the whole image is largest (Newton's method on |Z(g)|^2): the
