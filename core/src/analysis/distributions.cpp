@@ -18,7 +18,12 @@
 namespace lf::analysis {
 namespace {
 
-const boost::math::normal_distribution<double> kStandardNormal(0.0, 1.0);
+// In double, not promoted to long double (Boost's default): the studentized
+// range integrates Phi some 200 000 times per probability, and long double's
+// erf made qtukey most of analyze's run time; double's erf is within an ulp
+// or two.
+using DoublePolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+const boost::math::normal_distribution<double, DoublePolicy> kStandardNormal(0.0, 1.0);
 
 // 16-point Gauss-Legendre rule on [-1, 1] from Boost.Math (its tables hold the
 // non-negative nodes; an even order has no node at 0).
