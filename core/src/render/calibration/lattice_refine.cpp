@@ -50,11 +50,12 @@ WindowSums window_sums(const Signal& s, Vec g1, Vec g2, int x0, int y0, int T) {
     }
   }
   double mean = 0, wsum = 0;
-  for (int y = 0; y < T; ++y)
-    for (int x = 0; x < T; ++x) {
-      const double w = win[x] * win[y];
-      mean += w * s.at(x0 + x, y0 + y), wsum += w;
-    }
+  for (int y = 0; y < T; ++y) {
+    const float* row = &s.v[size_t(y0 + y) * s.w + x0];
+    double m = 0, ws = 0;
+    for (int x = 0; x < T; ++x) m += win[x] * row[x], ws += win[x];
+    mean += win[y] * m, wsum += win[y] * ws;
+  }
   mean /= wsum;
   WindowSums out;
   for (int y = 0; y < T; ++y) {
