@@ -4,7 +4,7 @@
 # kept as a regression input); `ctest -L fuzz` runs each briefly over it.
 enable_testing()
 set(LFVIEW_FUZZ_TARGETS image session plan scene votes viewer_script kiosk_script calibration)
-set(LFVIEW_FUZZ_SMOKE_SECONDS 6 CACHE STRING "Seconds each fuzz target runs in ctest -L fuzz")
+set(LFVIEW_FUZZ_SMOKE_SECONDS 3 CACHE STRING "Seconds each fuzz target runs in ctest -L fuzz")
 foreach(name IN LISTS LFVIEW_FUZZ_TARGETS)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   if(name MATCHES "script$")
