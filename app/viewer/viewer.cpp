@@ -3,6 +3,7 @@
 #include "viewer/viewer.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "lfview/render/find_grid.hpp"
 #include "lfview/render/param_ranges.hpp"
@@ -263,6 +264,23 @@ void Viewer::request_renders() {
     request(compare_tab_);
   }
   if (compare_ && fullscreen_) request(compare_tab_);
+}
+
+// A rendering asked for less than this long ago is waited for before the
+// frame is built, so that one this quick shows in that frame, not in the next
+// (a frame of software GL costs 4-9 ms). Half a 60 Hz frame: a slower one
+// never holds the interface longer, and a drag's later changes (whose change
+// time is the first's) are not waited for.
+constexpr double kFreshRenderWaitMs = 8;
+
+void Viewer::wait_for_fresh_renders() {
+  double waited_since = -1;
+  for (Tab t : {tab_, compare_tab_}) {
+    if ((t == compare_tab_ && !compare_) || up_to_date(t) || !changed_at_[int(t)]) continue;
+    waited_since = std::max(waited_since, ms_since(*changed_at_[int(t)]));
+  }
+  if (waited_since < 0 || waited_since >= kFreshRenderWaitMs) return;
+  worker_->wait_idle_for(int(std::ceil(kFreshRenderWaitMs - waited_since)));
 }
 
 void Viewer::collect_results() {

@@ -154,6 +154,8 @@ class Viewer {
   void start_load(int index);
   void on_loaded(int index, std::shared_ptr<const lf::LightField> lf);
   void request_renders();
+  // Waits, at most kFreshRenderWaitMs after the change, for a visible tab's new rendering.
+  void wait_for_fresh_renders();
   // The tab shows the rendering of its current settings (nothing pending).
   bool up_to_date(Tab t) const;
   void request(Tab t);

@@ -29,6 +29,8 @@ bool begin_panel(const char* name, float x, float y, float w, float h, ImGuiWind
 }  // namespace
 
 void Viewer::draw() {
+  request_renders();  // changes made since the last frame (a script's, a load's) start now
+  wait_for_fresh_renders();
   collect_results();
   request_renders();
   const ImVec2 ds = ImGui::GetIO().DisplaySize;
