@@ -2,13 +2,13 @@
 #include "bench/real_cameras.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <random>
 #include <vector>
 
+#include "bench/grid_times.hpp"
 #include "lfview/image/image_io.hpp"
 #include "lfview/image/measures.hpp"
 #include "lfview/render/algorithms.hpp"
@@ -32,12 +32,6 @@ std::string row(const char* name, const Tally& t) {
                 t.layout_right, t.within, t.failed, w.empty() ? 0.0 : w[w.size() / 2],
                 w.empty() ? 0.0 : w.back());
   return line;
-}
-
-double ms_of(const std::function<void()>& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // Each time is the median of kRepeats runs after a warm-up: the machine is
@@ -166,8 +160,6 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
     lf::DisparityMap k = lf::estimate_disparity(r.lf, lf::DisparityParams{});
     grids.push_back({s, std::move(r), std::move(k)});
   }
-  // The times: each repetition runs the three grids in turn, so that the
-  // machine's changing load falls on all three alike; medians of kRepeats.
   const std::function<void(const Grid&)> steps[5] = {
       [](const Grid& g) {
         lf::render_ssp(g.r.lf, lf::SspParams{{}, 7});
@@ -178,19 +170,8 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
       [](const Grid& g) { lf::estimate_disparity(g.r.lf, lf::DisparityParams{}); },
       [](const Grid& g) { lf::render_dm(g.r.lf, g.k, lf::DmParams{}); },
       [](const Grid& g) { lf::render_db(g.r.lf, g.k, lf::DbParams{}); }};
-  double times[3][5] = {};
-  for (int step = 0; step < 5; ++step) {
-    std::vector<double> t[3];
-    for (int rep = 0; rep <= kRepeats; ++rep)
-      for (int kind = 0; kind < 3; ++kind) {
-        const double ms = ms_of([&] { steps[step](grids[kind]); });
-        if (rep > 0) t[kind].push_back(ms);  // the first is the warm-up
-      }
-    for (int kind = 0; kind < 3; ++kind) {
-      std::sort(t[kind].begin(), t[kind].end());
-      times[kind][step] = t[kind][t[kind].size() / 2];
-    }
-  }
+  const std::vector<std::vector<double>> times =
+      grid_times(3, 5, kRepeats, [&](int kind, int step) { steps[step](grids[kind]); });
   for (int kind = 0; kind < 3; ++kind) {
     const Grid& g = grids[kind];
     lf::DisparityParams plain;
@@ -205,7 +186,7 @@ std::string run_real_cameras(int count, unsigned seed, const std::string& real, 
     const lf::DbLayout L = lf::db_layout(g.r.lf.grid, g.k, lf::DbParams{});
     const lf::ImageF truth = lf::synth::render_all_in_focus(g.scene, L.M);
     const double psnr = lf::psnr(lf::interior(db, L.M), lf::interior(truth, L.M));
-    const double* t = times[kind];
+    const std::vector<double>& t = times[kind];
     char line[320];
     std::snprintf(line, sizeof line,
                   "| %s | %.1f %% | %.1f %% | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",

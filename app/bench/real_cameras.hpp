@@ -14,4 +14,9 @@ namespace lfapp::bench {
 std::string run_real_cameras(int count, unsigned seed, const std::string& real_image,
                              bool progress);
 
+// Issue 13's speed point (app/bench/grid_speed.cpp): the portrait preset at
+// thesis size on rectangular, hexagonal (the same pixel count) and rotated
+// grids, the five fast paths' times (medians of `repeats`) and their ratios.
+std::string run_grid_speed_at_thesis_size(int repeats, bool progress);
+
 }  // namespace lfapp::bench

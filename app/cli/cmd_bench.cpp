@@ -189,7 +189,8 @@ void register_bench(CLI::App& app) {
   integer_in(cmd->add_option("--real-cameras", *real,
                              "Instead: the real-camera accuracy rows (issue 13): calibrate on N "
                              "random synthetic cameras, the real image, and one scene on "
-                             "rectangular, hexagonal and rotated grids; writes "
+                             "rectangular, hexagonal and rotated grids, small and at thesis "
+                             "size (times); writes "
                              "OUT/real-cameras.md. N >= 3; 51 in the README."),
              3, 100000)
       ->type_name("N");
@@ -205,7 +206,8 @@ void register_bench(CLI::App& app) {
     lf::require_output_folder("-o", c->out);
     if (*real > 0) {
       if (!real_image->empty()) lf::require_input_file("--real-image", *real_image);
-      const std::string md = bench::run_real_cameras(*real, 13, *real_image, !c->quiet);
+      const std::string md = bench::run_real_cameras(*real, 13, *real_image, !c->quiet) +
+                             bench::run_grid_speed_at_thesis_size(7, !c->quiet);
       std::filesystem::create_directories(c->out);
       lf::save_text_atomically(c->out + "/real-cameras.md", md);
       std::fputs(md.c_str(), stdout);
