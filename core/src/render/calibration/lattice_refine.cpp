@@ -49,28 +49,33 @@ WindowSums window_sums(const Signal& s, Vec g1, Vec g2, int x0, int y0, int T) {
       cx[i][x] = std::cos(a), sx[i][x] = std::sin(a);
     }
   }
+  // Raw pointers in the loops: the sanitizer builds (-O1) call operator[].
+  const double* w = win.data();
+  const double *c0 = cx[0].data(), *s0 = sx[0].data(), *c1 = cx[1].data(), *s1 = sx[1].data();
   double mean = 0, wsum = 0;
   for (int y = 0; y < T; ++y) {
     const float* row = &s.v[size_t(y0 + y) * s.w + x0];
     double m = 0, ws = 0;
-    for (int x = 0; x < T; ++x) m += win[x] * row[x], ws += win[x];
-    mean += win[y] * m, wsum += win[y] * ws;
+    for (int x = 0; x < T; ++x) m += w[x] * row[x], ws += w[x];
+    mean += w[y] * m, wsum += w[y] * ws;
   }
   mean /= wsum;
   WindowSums out;
   for (int y = 0; y < T; ++y) {
     const float* row = &s.v[size_t(y0 + y) * s.w + x0];
-    double energy = 0, re[2] = {}, im[2] = {};
+    // v = w[x] w[y] (s - mean): the row's sums of w[x] (s - mean), times w[y].
+    double energy = 0, re0 = 0, im0 = 0, re1 = 0, im1 = 0;
     for (int x = 0; x < T; ++x) {
-      const double v = win[x] * win[y] * (row[x] - mean);
+      const double v = w[x] * (row[x] - mean);
       energy += v * v;
-      re[0] += v * cx[0][x], im[0] += v * sx[0][x];
-      re[1] += v * cx[1][x], im[1] += v * sx[1][x];
+      re0 += v * c0[x], im0 += v * s0[x];
+      re1 += v * c1[x], im1 += v * s1[x];
     }
-    out.energy += energy;
-    for (int i = 0; i < 2; ++i)
-      out.z[i] += std::complex<double>(re[i], im[i]) *
-                  std::polar(1.0, -2 * std::numbers::pi * g[i].y * (y0 + y));
+    out.energy += w[y] * w[y] * energy;
+    out.z[0] += w[y] * std::complex<double>(re0, im0) *
+                std::polar(1.0, -2 * std::numbers::pi * g[0].y * (y0 + y));
+    out.z[1] += w[y] * std::complex<double>(re1, im1) *
+                std::polar(1.0, -2 * std::numbers::pi * g[1].y * (y0 + y));
   }
   return out;
 }
