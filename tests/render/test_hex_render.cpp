@@ -1,9 +1,11 @@
 // Hexagonal and rotated grids (docs/hexagonal-and-rotated-grids.md): the
 // micro-image stack, the output raster's owners, every fast path against its
 // double-precision reference on random hexagonal and turned cameras (the
-// tolerances of the rectangular tests), and the synthetic ground truth.
+// tolerances of the rectangular tests; each SIMD target the machine runs,
+// forced one at a time), and the synthetic ground truth.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -17,6 +19,7 @@
 #include "lfview/util/error.hpp"
 #include "support/input_error.hpp"
 #include "support/light_fields.hpp"
+#include "support/simd.hpp"
 
 namespace {
 
@@ -136,7 +139,8 @@ TEST_CASE("micro-image stack: whole pixels unrotated, bilinear and rounded when 
     }
 }
 
-TEST_CASE("hexagonal and rotated grids: every fast path equals its reference") {
+TEST_CASE(
+    "hexagonal and rotated grids: every fast path equals its reference, on every SIMD target") {
   std::mt19937 rng(20260601);
   for (int k = 0; k < 36; ++k) {
     const Case c = random_case(rng, k);
@@ -144,23 +148,12 @@ TEST_CASE("hexagonal and rotated grids: every fast path equals its reference") {
     INFO(c.description);
     const int small = std::min(g.mi_width(), g.mi_height());
     const bool flip = c.lf.flip;
+    // The parameters and the references once; the fast paths on each target.
     const lf::AvParams av{random_view(rng, g, 1, flip)};
-    CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), lf::reference::render_av(c.lf, av)) <=
-          1e-6);
+    const lf::ImageF av_ref = lf::reference::render_av(c.lf, av);
     const int P = lftest::uniform(rng, 1, small);
     const lf::SspParams ssp{random_view(rng, g, P, flip), P};
-    INFO("SSP P " << P);
-    const lf::ImageF ssp_fast = lf::render_ssp(c.lf, ssp);
-    CHECK(lf::max_abs_difference(ssp_fast, lf::reference::render_ssp(c.lf, ssp)) <= 1e-6);
-    // The output's size is what render_size says.
-    lf::RenderSettings rs;
-    rs.algorithm = lf::Algorithm::SSP;
-    rs.patch = P;
-    rs.view = ssp.view;
-    const lf::RenderSize size = lf::render_size(c.lf, rs);
-    CHECK(size.width == ssp_fast.width);
-    CHECK(size.height == ssp_fast.height);
-
+    const lf::ImageF ssp_ref = lf::reference::render_ssp(c.lf, ssp);
     const int Ps = std::max(1, (lftest::uniform(rng, 1, small) - 1) | 1);
     const int Wmax = small % 2 ? small : small - 1;
     const int Ws = std::min(Wmax, Ps + 2 * lftest::uniform(rng, 0, 4));
@@ -168,23 +161,17 @@ TEST_CASE("hexagonal and rotated grids: every fast path equals its reference") {
     static const double kSigma[] = {1e-6, 0.7, 3, 8, 1e6};
     sspb.sigma_x = kSigma[lftest::uniform(rng, 0, 4)];
     sspb.sigma_y = kSigma[lftest::uniform(rng, 0, 4)];
-    INFO("SSPB P " << Ps << " W " << Ws << " sigma " << sspb.sigma_x << "," << sspb.sigma_y);
-    CHECK(lf::max_abs_difference(lf::render_sspb(c.lf, sspb),
-                                 lf::reference::render_sspb(c.lf, sspb)) <= kHalfStep);
-
+    const lf::ImageF sspb_ref = lf::reference::render_sspb(c.lf, sspb);
     // Estimation: identical maps, alpha 0 and > 0; then DM and DB from it.
     lf::DisparityParams dp;
     dp.block = std::max(1, (small / 3) | 1);
     dp.alpha = k % 2 ? 0.0 : 0.0625;
-    const lf::DisparityMap kf = lf::estimate_disparity(c.lf, dp),
-                           kr = lf::reference::estimate_disparity(c.lf, dp);
-    CHECK(kf == kr);
-    lf::DisparityMap km = kf;
+    const lf::DisparityMap kr = lf::reference::estimate_disparity(c.lf, dp);
+    lf::DisparityMap km = kr;
     for (int& v : km.k) v = std::min(v, small);  // patches that fit at the centre
     lf::DmParams dm{};
     dm.view.flip = flip;
-    CHECK(lf::max_abs_difference(lf::render_dm(c.lf, km, dm),
-                                 lf::reference::render_dm(c.lf, km, dm)) <= kHalfStep);
+    const lf::ImageF dm_ref = lf::reference::render_dm(c.lf, km, dm);
     lf::DisparityMap kodd = km;
     for (int& v : kodd.k) v = std::min(v, small % 2 ? small - 2 : small - 1);
     lf::DbParams db;
@@ -192,9 +179,28 @@ TEST_CASE("hexagonal and rotated grids: every fast path equals its reference") {
     db.wsp = 1 + 0.5 * lftest::uniform(rng, 0, 2);
     db.sigma_x = kSigma[lftest::uniform(rng, 0, 4)];
     db.sigma_y = kSigma[lftest::uniform(rng, 0, 4)];
-    if (*std::min_element(kodd.k.begin(), kodd.k.end()) >= 0)
-      CHECK(lf::max_abs_difference(lf::render_db(c.lf, kodd, db),
-                                   lf::reference::render_db(c.lf, kodd, db)) <= kHalfStep);
+    const bool db_fits = *std::min_element(kodd.k.begin(), kodd.k.end()) >= 0;
+    const lf::ImageF db_ref = db_fits ? lf::reference::render_db(c.lf, kodd, db) : lf::ImageF{};
+    lftest::for_each_simd_target([&] {
+      CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), av_ref) <= 1e-6);
+      INFO("SSP P " << P);
+      const lf::ImageF ssp_fast = lf::render_ssp(c.lf, ssp);
+      CHECK(lf::max_abs_difference(ssp_fast, ssp_ref) <= 1e-6);
+      // The output's size is what render_size says.
+      lf::RenderSettings rs;
+      rs.algorithm = lf::Algorithm::SSP;
+      rs.patch = P;
+      rs.view = ssp.view;
+      const lf::RenderSize size = lf::render_size(c.lf, rs);
+      CHECK(size.width == ssp_fast.width);
+      CHECK(size.height == ssp_fast.height);
+      INFO("SSPB P " << Ps << " W " << Ws << " sigma " << sspb.sigma_x << "," << sspb.sigma_y);
+      CHECK(lf::max_abs_difference(lf::render_sspb(c.lf, sspb), sspb_ref) <= kHalfStep);
+      CHECK(lf::estimate_disparity(c.lf, dp) == kr);
+      CHECK(lf::max_abs_difference(lf::render_dm(c.lf, km, dm), dm_ref) <= kHalfStep);
+      if (db_fits)
+        CHECK(lf::max_abs_difference(lf::render_db(c.lf, kodd, db), db_ref) <= kHalfStep);
+    });
   }
 }
 

@@ -489,80 +489,30 @@ std::vector<Tap> window_taps(int Wn, int S, int origin, int n, bool flip) {
 
 }  // namespace
 
-ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
-  const DmLayout L = dm_layout(s.grid, k, p);
-  const LensletGrid& g = s.grid;
-  const int M = L.M, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
-  const int stride = s.image.width() * C;
-  const HexRaster R = raster(s, st, M);
-  // Column taps of every patch size for cell offsets v in -2M .. 3M - 1 (a
-  // run's pixels lie there; further ones, not expected, are computed).
-  int largest = 0;
-  for (int n : L.patch) largest = std::max(largest, n);
-  const int lo = -2 * M, span = 5 * M;
-  std::vector<std::vector<Tap>> col_taps(size_t(largest) + 1);
-  auto column_tap = [&](int P, int v) {
-    const BlockOrigin o = block_origin(g, p.view, P);
-    double sv = (v + 0.5) * P / M - 0.5;
-    if (p.view.flip) sv = P - 1 - sv;
-    return tap_at(o.col + sv, w);
+// f[q] = (a[q] + t (b[q] - a[q])) unit for q in [q0, q1): two MI rows blended
+// in float, whole vectors while the reads stay in the image (`end`); f has a
+// vector of room past q1.
+template <class T>
+inline void blend_rows(const T* HWY_RESTRICT a, const T* HWY_RESTRICT b, float t,
+                       float* HWY_RESTRICT f, int q0, int q1, const T* end) {
+  const hn::ScalableTag<float> df;
+  const hn::Rebind<T, decltype(df)> ds;
+  const int N = int(hn::Lanes(df));
+  const auto vt = hn::Set(df, t), unit = hn::Set(df, kUnit<T>);
+  auto load = [&](const T* p) {
+    if constexpr (std::is_same_v<T, float>) {
+      return hn::LoadU(df, p);
+    } else {
+      const hn::Rebind<int32_t, decltype(df)> di;
+      return hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, p)));
+    }
   };
-  std::vector<BlockOrigin> origins(size_t(largest) + 1);
-  for (int P : L.patch) {
-    if (!col_taps[P].empty()) continue;
-    origins[P] = block_origin(g, p.view, P);
-    col_taps[P].resize(size_t(span));
-    for (int v = lo; v < lo + span; ++v) col_taps[P][v - lo] = column_tap(P, v);
+  int q = q0;
+  for (; q < q1 && a + q + N <= end && b + q + N <= end; q += N) {
+    const auto va = load(a + q), vb = load(b + q);
+    hn::StoreU(hn::Mul(hn::Add(va, hn::Mul(vt, hn::Sub(vb, va))), unit), df, f + q);
   }
-  ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
-  with_samples(s.image, [&](const auto* samples) {
-    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
-    const OwnerPatterns owners(R, st.rho);
-    parallel_rows(R.height(), [&](int y) {
-      thread_local std::vector<Run> runs;
-      const RowCandidates rc = row_candidates(R, st.rho, y);
-      owners.runs_of(y, runs);
-      // Per candidate row and patch size: the row taps (lazily), and the
-      // row's shift; so a run costs a few lookups.
-      thread_local std::vector<Tap> row_tap;
-      thread_local std::vector<char> have;
-      const size_t sizes = size_t(largest) + 1;
-      row_tap.resize(3 * sizes);
-      have.assign(3 * sizes, 0);
-      int shift[3] = {};
-      for (int i = rc.first; i <= rc.last; ++i) shift[i - rc.first] = R.cell_left(i, 0);
-      float* row = &out.at(0, y, 0);
-      for (const Run& run : runs) {
-        const int P = L.patch[size_t(run.i) * g.cols() + run.j], ci = run.i - rc.first;
-        const size_t slot = size_t(ci) * sizes + P;
-        if (!have[slot]) {
-          double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
-          if (p.view.flip) su = P - 1 - su;
-          row_tap[slot] = tap_at(origins[P].row + su, h);
-          have[slot] = 1;
-        }
-        const Tap rt = row_tap[slot];
-        const T* a = samples + size_t(run.i * h + rt.lo) * stride + size_t(run.j * w) * C;
-        const T* b = samples + size_t(run.i * h + rt.hi) * stride + size_t(run.j * w) * C;
-        const int left = run.j * M + shift[ci];
-        const Tap* taps = col_taps[P].data() - lo;
-        with_channels(C, [&](auto channels) {
-          constexpr int Cn = decltype(channels)::value;
-          for (int x = run.x0; x < run.x1; ++x) {
-            const int v = x - left;
-            const Tap ct = v >= lo && v < lo + span ? taps[v] : column_tap(P, v);
-            const int c0 = ct.lo * Cn, c1 = ct.hi * Cn;
-            for (int ch = 0; ch < Cn; ++ch) {
-              const float top = a[c0 + ch] + ct.t * (float(a[c1 + ch]) - a[c0 + ch]);
-              const float bottom = b[c0 + ch] + ct.t * (float(b[c1 + ch]) - b[c0 + ch]);
-              row[x * Cn + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
-            }
-          }
-        });
-      }
-    });
-  });
-  return out;
+  for (; q < q1; ++q) f[q] = (a[q] + t * (float(b[q]) - a[q])) * kUnit<T>;
 }
 
 // A resize along a row as sample indices into one interleaved MI row of C
@@ -606,6 +556,103 @@ inline void gather_lerp(const float* HWY_RESTRICT f, const int* HWY_RESTRICT lo,
     const float a = f[lo[k]];
     out[k] = a + t[k] * (f[hi[k]] - a);
   }
+}
+
+ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
+  const DmLayout L = dm_layout(s.grid, k, p);
+  const LensletGrid& g = s.grid;
+  const int M = L.M, C = s.image.channels(), w = g.mi_width(), h = g.mi_height();
+  const int stride = s.image.width() * C;
+  const HexRaster R = raster(s, st, M);
+  // Column taps of every patch size for cell offsets v in -2M .. 3M - 1 (a
+  // run's pixels lie there; further ones, not expected, are computed).
+  int largest = 0;
+  for (int n : L.patch) largest = std::max(largest, n);
+  const int lo = -2 * M, span = 5 * M;
+  std::vector<std::vector<Tap>> col_taps(size_t(largest) + 1);
+  auto column_tap = [&](int P, int v) {
+    const BlockOrigin o = block_origin(g, p.view, P);
+    double sv = (v + 0.5) * P / M - 0.5;
+    if (p.view.flip) sv = P - 1 - sv;
+    return tap_at(o.col + sv, w);
+  };
+  std::vector<BlockOrigin> origins(size_t(largest) + 1);
+  std::vector<Gather> col_gathers(size_t(largest) + 1);  // col_taps as sample indices
+  for (int P : L.patch) {
+    if (!col_taps[P].empty()) continue;
+    origins[P] = block_origin(g, p.view, P);
+    col_taps[P].resize(size_t(span));
+    for (int v = lo; v < lo + span; ++v) col_taps[P][v - lo] = column_tap(P, v);
+    col_gathers[P] = gather_of(col_taps[P], C);
+  }
+  ImageF out = ImageF::uninitialized(R.width(), R.height(), C);
+  with_samples(s.image, [&](const auto* samples) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const T* end = samples + size_t(s.image.height()) * stride;
+    const OwnerPatterns owners(R, st.rho);
+    parallel_rows(R.height(), [&](int y) {
+      thread_local std::vector<Run> runs;
+      const RowCandidates rc = row_candidates(R, st.rho, y);
+      owners.runs_of(y, runs);
+      // Per candidate row and patch size: the row taps (lazily), and the
+      // row's shift; so a run costs a few lookups.
+      thread_local std::vector<Tap> row_tap;
+      thread_local std::vector<char> have;
+      const size_t sizes = size_t(largest) + 1;
+      row_tap.resize(3 * sizes);
+      have.assign(3 * sizes, 0);
+      int shift[3] = {};
+      for (int i = rc.first; i <= rc.last; ++i) shift[i - rc.first] = R.cell_left(i, 0);
+      float* row = &out.at(0, y, 0);
+      for (const Run& run : runs) {
+        const int P = L.patch[size_t(run.i) * g.cols() + run.j], ci = run.i - rc.first;
+        const size_t slot = size_t(ci) * sizes + P;
+        if (!have[slot]) {
+          double su = (y - R.cell_top(run.i) + 0.5) * P / M - 0.5;
+          if (p.view.flip) su = P - 1 - su;
+          row_tap[slot] = tap_at(origins[P].row + su, h);
+          have[slot] = 1;
+        }
+        const Tap rt = row_tap[slot];
+        const T* a = samples + size_t(run.i * h + rt.lo) * stride + size_t(run.j * w) * C;
+        const T* b = samples + size_t(run.i * h + rt.hi) * stride + size_t(run.j * w) * C;
+        const int left = run.j * M + shift[ci];
+        const int v0 = run.x0 - left, v1 = run.x1 - left;  // the run's cell offsets [v0, v1)
+        if (v0 >= lo && v1 <= lo + span) {
+          // The two MI rows blended once over the columns the run reads (the
+          // taps move monotonically with v), then resized along the row
+          // through the gather indices, as DB does.
+          const Tap *first = &col_taps[P][v0 - lo], *last = &col_taps[P][v1 - 1 - lo];
+          const int q0 = std::min(first->lo, last->lo) * C,
+                    q1 = (std::max(first->hi, last->hi) + 1) * C;
+          thread_local std::vector<float> blended;
+          blended.resize(size_t(w) * C + hn::MaxLanes(hn::ScalableTag<float>()));
+          blend_rows(a, b, rt.t, blended.data(), q0, q1, end);
+          const float* f = blended.data();
+          const Gather& gx = col_gathers[P];
+          const size_t k0 = size_t(v0 - lo) * C;
+          gather_lerp(f, gx.lo.data() + k0, gx.hi.data() + k0, gx.t.data() + k0,
+                      row + size_t(run.x0) * C, size_t(v1 - v0) * C);
+          continue;
+        }
+        const Tap* taps = col_taps[P].data() - lo;
+        with_channels(C, [&](auto channels) {
+          constexpr int Cn = decltype(channels)::value;
+          for (int x = run.x0; x < run.x1; ++x) {
+            const int v = x - left;
+            const Tap ct = v >= lo && v < lo + span ? taps[v] : column_tap(P, v);
+            const int c0 = ct.lo * Cn, c1 = ct.hi * Cn;
+            for (int ch = 0; ch < Cn; ++ch) {
+              const float top = a[c0 + ch] + ct.t * (float(a[c1 + ch]) - a[c0 + ch]);
+              const float bottom = b[c0 + ch] + ct.t * (float(b[c1 + ch]) - b[c0 + ch]);
+              row[x * Cn + ch] = (top + rt.t * (bottom - top)) * kUnit<T>;
+            }
+          }
+        });
+      }
+    });
+  });
+  return out;
 }
 
 ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, const DbParams& p) {
