@@ -16,6 +16,10 @@ target_link_libraries(lfview_tests PRIVATE lfview_app doctest::doctest TBB::tbb
   nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::SPNG PkgConfig::DEFLATE)
 add_dependencies(lfview_tests lfview)
 set_target_properties(lfview_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+# The tests' own code is glue around what they test (core and app keep their
+# optimisation): -O1 compiles it a third faster than Release's -O3, which
+# keeps CI under its 30 minutes.
+target_compile_options(lfview_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 # The shared data (never in the repo): ../shared beside the checkout, or set
 # LFVIEW_SHARED_DIR for a checkout elsewhere (a git worktree). Tests that need
 # it fail or are reported as skipped without it.
