@@ -12,7 +12,9 @@ endif()
 # The binary lands at build/lfview, where the README and the tests expect it.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-add_compile_options(-Wall -Wextra)
+# Partial aggregate initialisation (`DmParams{view}`) leaves the other members
+# at their defaults on purpose, so -Wextra's missing-field warning is off.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 include(cmake/sanitizers.cmake)
 
 include(third_party/dependencies.cmake)

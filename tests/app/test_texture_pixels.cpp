@@ -44,7 +44,7 @@ bool same_levels(const lfgl::TexturePixels& a, const lfgl::TexturePixels& b) {
 
 TEST_CASE("texture pixels: every mipmap level is the box mean of the one above, odd sizes too") {
   std::mt19937 rng(5);
-  for (const std::pair<int, int> size : {std::pair{37, 23}, {64, 1}, {1, 9}, {2, 2}, {97, 54}}) {
+  for (const std::pair<int, int>& size : {std::pair{37, 23}, {64, 1}, {1, 9}, {2, 2}, {97, 54}}) {
     const int w = size.first, h = size.second;  // not a structured binding: CAPTURE (clang 14)
     CAPTURE(w);
     CAPTURE(h);

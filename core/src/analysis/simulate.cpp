@@ -39,7 +39,7 @@ std::vector<VoteRecord> simulate_votes(const SimulatedPanel& panel,
   std::vector<VoteRecord> votes;
   std::uniform_int_distribution<int> any_level(-3, 3);
   for (size_t o = 0; o < kinds.size(); ++o) {
-    char id[16];
+    char id[24];  // room for any size_t
     std::snprintf(id, sizeof id, "S%02zu", o + 1);
     struct Shown {
       int a, b;

@@ -44,8 +44,8 @@ LensletGrid::LensletGrid(int image_width, int image_height, const GridSpec& spec
   }
   // Every check happens on the doubles, before any conversion to int: a
   // pitch or origin beyond the image would overflow it (3e9, 1e300).
-  const std::string mi = "--mi " + fmt_exact(spec.pitch_x) +
-                         (spec.pitch_y == spec.pitch_x ? "" : "x" + fmt_exact(spec.pitch_y));
+  std::string mi = "--mi " + fmt_exact(spec.pitch_x);
+  if (spec.pitch_y != spec.pitch_x) mi.append("x").append(fmt_exact(spec.pitch_y));
   const std::string size = std::to_string(image_width) + "x" + std::to_string(image_height);
   if (!(spec.pitch_x >= 1 && spec.pitch_x <= image_width && spec.pitch_y >= 1 &&
         spec.pitch_y <= image_height))

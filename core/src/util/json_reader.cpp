@@ -79,9 +79,11 @@ class PlacedBuilder {
       const Level& l = levels_[i];
       const bool inside_child = i + 1 < levels_.size();  // then the child is already inserted
       if (l.value->is_array())
-        w += "[" + std::to_string(l.value->size() - (inside_child ? 1 : 0)) + "]";
-      else if (!l.key.empty())
-        w += (w.empty() ? "" : ".") + l.key;
+        w.append("[").append(std::to_string(l.value->size() - (inside_child ? 1 : 0))).append("]");
+      else if (!l.key.empty()) {
+        if (!w.empty()) w += '.';
+        w += l.key;
+      }
     }
     return w;
   }
