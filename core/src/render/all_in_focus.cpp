@@ -19,7 +19,6 @@
 #include <hwy/foreach_target.h>
 #include <hwy/highway.h>
 // clang-format on
-
 #include "lfview/render/all_in_focus.hpp"
 
 #include <tbb/parallel_for.h>
@@ -31,6 +30,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "render/gather_lerp-inl.hpp"
 #include "render/general_grid.hpp"
 #include "render/relative_gauss.hpp"
 #include "render/row_store.hpp"
@@ -252,28 +252,6 @@ using detail::with_channels;
 using detail::with_samples;
 
 namespace hn = hwy::HWY_NAMESPACE;
-
-// out[t] = b[lo[t]] + w[t] * (b[hi[t]] - b[lo[t]]) for t in [begin, end):
-// the resize along x, with the target's gathers (GCC does not vectorise the
-// plain loop). Multiply and add stay separate (no FMA), so a sample's value is
-// the same in the vector body and the scalar tail, on every target.
-inline void gather_lerp(const float* HWY_RESTRICT b, const int* HWY_RESTRICT lo,
-                        const int* HWY_RESTRICT hi, const float* HWY_RESTRICT w,
-                        float* HWY_RESTRICT out, size_t begin, size_t end) {
-  const hn::ScalableTag<float> df;
-  const hn::RebindToSigned<decltype(df)> di;
-  const size_t N = hn::Lanes(df);
-  size_t t = begin;
-  for (; t + N <= end; t += N) {
-    const auto a = hn::GatherIndex(df, b, hn::LoadU(di, lo + t));
-    const auto c = hn::GatherIndex(df, b, hn::LoadU(di, hi + t));
-    hn::StoreU(hn::Add(a, hn::Mul(hn::LoadU(df, w + t), hn::Sub(c, a))), df, out + t);
-  }
-  for (; t < end; ++t) {
-    const float a = b[lo[t]];
-    out[t] = a + w[t] * (b[hi[t]] - a);
-  }
-}
 
 // The M output rows of cell row i (the region's columns): each cell's source
 // rows resized along x once (its samples as floats, then gathered through the

@@ -12,7 +12,6 @@
 #include <hwy/foreach_target.h>
 #include <hwy/highway.h>
 // clang-format on
-
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -22,6 +21,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "render/gather_lerp-inl.hpp"
 #include "render/hex/hex_render.hpp"
 #include "render/sample_access.hpp"
 
@@ -33,6 +33,7 @@ namespace {
 using detail::kUnit;
 using detail::with_channels;
 using detail::with_samples;
+using lf::HWY_NAMESPACE::gather_lerp;
 namespace hn = hwy::HWY_NAMESPACE;
 
 // Output rows in parallel, 8 at a time (a row is a few microseconds of work).
@@ -538,26 +539,6 @@ Gather gather_of(const std::vector<Tap>& taps, int C) {
   return g;
 }
 
-// out[k] = f[lo[k]] + t[k] (f[hi[k]] - f[lo[k]]) for k < n, with the target's
-// gathers (GCC does not vectorise the plain loop).
-inline void gather_lerp(const float* HWY_RESTRICT f, const int* HWY_RESTRICT lo,
-                        const int* HWY_RESTRICT hi, const float* HWY_RESTRICT t,
-                        float* HWY_RESTRICT out, size_t n) {
-  const hn::ScalableTag<float> df;
-  const hn::RebindToSigned<decltype(df)> di;
-  const size_t N = hn::Lanes(df);
-  size_t k = 0;
-  for (; k + N <= n; k += N) {
-    const auto a = hn::GatherIndex(df, f, hn::LoadU(di, lo + k));
-    const auto b = hn::GatherIndex(df, f, hn::LoadU(di, hi + k));
-    hn::StoreU(hn::Add(a, hn::Mul(hn::LoadU(df, t + k), hn::Sub(b, a))), df, out + k);
-  }
-  for (; k < n; ++k) {
-    const float a = f[lo[k]];
-    out[k] = a + t[k] * (f[hi[k]] - a);
-  }
-}
-
 ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, const DmParams& p) {
   const DmLayout L = dm_layout(s.grid, k, p);
   const LensletGrid& g = s.grid;
@@ -632,7 +613,7 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
           const Gather& gx = col_gathers[P];
           const size_t k0 = size_t(v0 - lo) * C;
           gather_lerp(f, gx.lo.data() + k0, gx.hi.data() + k0, gx.t.data() + k0,
-                      row + size_t(run.x0) * C, size_t(v1 - v0) * C);
+                      row + size_t(run.x0) * C, 0, size_t(v1 - v0) * C);
           continue;
         }
         const Tap* taps = col_taps[P].data() - lo;
@@ -690,7 +671,7 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
           const float tr = rt.t;
           for (int q = gx.first; q < gx.last; ++q)
             f[q] = (a[q] + tr * (float(b[q]) - a[q])) * kUnit<T>;
-          gather_lerp(f, gx.lo.data(), gx.hi.data(), gx.t.data(), span, size_t(S) * C);
+          gather_lerp(f, gx.lo.data(), gx.hi.data(), gx.t.data(), span, 0, size_t(S) * C);
           add(static_cast<const float*>(span), 1.f);
         },
         [&](int i, int j, int u, int v, float* dst) {
