@@ -274,13 +274,13 @@ void Viewer::request_renders() {
 constexpr double kFreshRenderWaitMs = 8;
 
 void Viewer::wait_for_fresh_renders() {
-  double waited_since = -1;
+  double since_change = -1;
   for (Tab t : {tab_, compare_tab_}) {
     if ((t == compare_tab_ && !compare_) || up_to_date(t) || !changed_at_[int(t)]) continue;
-    waited_since = std::max(waited_since, ms_since(*changed_at_[int(t)]));
+    since_change = std::max(since_change, ms_since(*changed_at_[int(t)]));
   }
-  if (waited_since < 0 || waited_since >= kFreshRenderWaitMs) return;
-  worker_->wait_idle_for(int(std::ceil(kFreshRenderWaitMs - waited_since)));
+  if (since_change < 0 || since_change >= kFreshRenderWaitMs) return;
+  worker_->wait_idle_for(int(std::ceil(kFreshRenderWaitMs - since_change)));
 }
 
 void Viewer::collect_results() {

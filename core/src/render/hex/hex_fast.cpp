@@ -655,6 +655,7 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const T* end = samples + size_t(s.image.height()) * stride;
     blend(
         s, st, L.M, S, p.sigma_x, p.sigma_y, out,
         [&](int i, int j, int u, float* span, auto&& add) {
@@ -666,12 +667,10 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
           // then resized along the row through the gather indices.
           const Gather& gx = gathers[Wn];
           thread_local std::vector<float> blended;
-          blended.resize(size_t(w) * C);
-          float* __restrict f = blended.data();
-          const float tr = rt.t;
-          for (int q = gx.first; q < gx.last; ++q)
-            f[q] = (a[q] + tr * (float(b[q]) - a[q])) * kUnit<T>;
-          gather_lerp(f, gx.lo.data(), gx.hi.data(), gx.t.data(), span, 0, size_t(S) * C);
+          blended.resize(size_t(w) * C + hn::MaxLanes(hn::ScalableTag<float>()));
+          blend_rows(a, b, rt.t, blended.data(), gx.first, gx.last, end);
+          gather_lerp(blended.data(), gx.lo.data(), gx.hi.data(), gx.t.data(), span, 0,
+                      size_t(S) * C);
           add(static_cast<const float*>(span), 1.f);
         },
         [&](int i, int j, int u, int v, float* dst) {
