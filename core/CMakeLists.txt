@@ -13,7 +13,8 @@ target_link_libraries(lfview_core
 target_compile_options(lfview_core PRIVATE $<$<CONFIG:Release>:-O3>)
 # The dispatched kernels: no fused multiply-add contraction, so a sample's
 # float value does not depend on whether it fell in a vector body or a scalar
-# remainder (which moves with the output's alignment): rendering straight
-# into 8/16 bits then equals quantising the float rendering on every target.
+# remainder (which moves with the output's alignment), nor on the target:
+# rendering straight into 8/16 bits then equals quantising the float
+# rendering, and every target gives the same floats (the tests compare them).
 set_source_files_properties(src/render/render_texture.cpp src/render/all_in_focus.cpp
-  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+  src/render/hex/hex_fast.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

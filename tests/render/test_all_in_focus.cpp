@@ -52,7 +52,16 @@ TEST_CASE("DB with a constant odd map and a window that fits equals SSPB") {
 }
 
 TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random maps") {
-  lftest::for_each_simd_target([] {
+  // Every target computes the same floats (gather_lerp's table lookups and
+  // gathers included): each output is compared with the first target's too.
+  std::vector<lf::ImageF> first;
+  size_t next = 0;
+  auto same_as_first = [&](const lf::ImageF& im) {
+    if (next == first.size()) first.push_back(im);
+    return lf::max_abs_difference(im, first[next++]) == 0;
+  };
+  lftest::for_each_simd_target([&] {
+    next = 0;
     struct Case {
       int channels, bits;
     };
@@ -69,6 +78,7 @@ TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random 
         const lf::ImageF dm_fast = lf::render_dm(lf, k, dm);
         CHECK(lf::max_abs_difference(dm_fast, lf::reference::render_dm(lf, k, dm)) <= kHalfStep);
         CHECK(all_finite(dm_fast));
+        CHECK(same_as_first(dm_fast));
         for (double wsp : {1.0, 2.0, 3.7})
           for (double sigma : {1e-6, 1.3, 8.0, 1e6}) {
             CAPTURE(wsp);
@@ -78,6 +88,7 @@ TEST_CASE("DM and DB: fast within half an 8-bit step of the reference on random 
             CHECK(lf::max_abs_difference(db_fast, lf::reference::render_db(lf, k, db)) <=
                   kHalfStep);
             CHECK(all_finite(db_fast));
+            CHECK(same_as_first(db_fast));
           }
       }
   });

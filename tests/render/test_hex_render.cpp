@@ -181,6 +181,7 @@ TEST_CASE(
     db.sigma_y = kSigma[lftest::uniform(rng, 0, 4)];
     const bool db_fits = *std::min_element(kodd.k.begin(), kodd.k.end()) >= 0;
     const lf::ImageF db_ref = db_fits ? lf::reference::render_db(c.lf, kodd, db) : lf::ImageF{};
+    lf::ImageF sspb_first, dm_first, db_first;  // the first target's
     lftest::for_each_simd_target([&] {
       CHECK(lf::max_abs_difference(lf::render_av(c.lf, av), av_ref) <= 1e-6);
       INFO("SSP P " << P);
@@ -195,11 +196,23 @@ TEST_CASE(
       CHECK(size.width == ssp_fast.width);
       CHECK(size.height == ssp_fast.height);
       INFO("SSPB P " << Ps << " W " << Ws << " sigma " << sspb.sigma_x << "," << sspb.sigma_y);
-      CHECK(lf::max_abs_difference(lf::render_sspb(c.lf, sspb), sspb_ref) <= kHalfStep);
+      const lf::ImageF sspb_fast = lf::render_sspb(c.lf, sspb);
+      CHECK(lf::max_abs_difference(sspb_fast, sspb_ref) <= kHalfStep);
+      if (sspb_first.pixels.empty()) sspb_first = sspb_fast;
+      CHECK(lf::max_abs_difference(sspb_fast, sspb_first) == 0);
       CHECK(lf::estimate_disparity(c.lf, dp) == kr);
-      CHECK(lf::max_abs_difference(lf::render_dm(c.lf, km, dm), dm_ref) <= kHalfStep);
-      if (db_fits)
-        CHECK(lf::max_abs_difference(lf::render_db(c.lf, kodd, db), db_ref) <= kHalfStep);
+      const lf::ImageF dm_fast = lf::render_dm(c.lf, km, dm);
+      CHECK(lf::max_abs_difference(dm_fast, dm_ref) <= kHalfStep);
+      // Every target computes the same floats (gather_lerp's table lookups
+      // and gathers included): the first target's output is the others'.
+      if (dm_first.pixels.empty()) dm_first = dm_fast;
+      CHECK(lf::max_abs_difference(dm_fast, dm_first) == 0);
+      if (db_fits) {
+        const lf::ImageF db_fast = lf::render_db(c.lf, kodd, db);
+        CHECK(lf::max_abs_difference(db_fast, db_ref) <= kHalfStep);
+        if (db_first.pixels.empty()) db_first = db_fast;
+        CHECK(lf::max_abs_difference(db_fast, db_first) == 0);
+      }
     });
   }
 }

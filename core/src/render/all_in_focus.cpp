@@ -30,9 +30,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "render/gather_lerp-inl.hpp"
 #include "render/general_grid.hpp"
 #include "render/relative_gauss.hpp"
+#include "render/row_lerp-inl.hpp"
 #include "render/row_store.hpp"
 #include "render/sample_access.hpp"
 
@@ -247,11 +247,15 @@ namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
+using detail::prefetch_block;
 using detail::RowStore;
 using detail::with_channels;
 using detail::with_samples;
 
 namespace hn = hwy::HWY_NAMESPACE;
+
+// Floats of room past a row that blend_rows may write and gather_lerp load.
+constexpr size_t kRowRoom = 2 * hn::MaxLanes(hn::ScalableTag<float>());
 
 // The M output rows of cell row i (the region's columns): each cell's source
 // rows resized along x once (its samples as floats, then gathered through the
@@ -259,9 +263,10 @@ namespace hn = hwy::HWY_NAMESPACE;
 // (contiguous). The same arithmetic, in the same order, as a bilinear sample
 // per output pixel: top = a + tx (b - a), bottom likewise, top + ty (bottom - top).
 template <class T, int C>
-void dm_band(const T* samples, size_t stride, const LensletGrid& g, int M, const Sources& src,
-             const std::vector<LerpIndex>& index, bool flip, const CellRegion& region, int i,
-             float* __restrict band, std::vector<float>& row, std::vector<float>& resized) {
+void dm_band(const T* samples, const T* end, size_t stride, const LensletGrid& g, int M,
+             const Sources& src, const std::vector<LerpIndex>& index, bool flip,
+             const CellRegion& region, int i, float* __restrict band, std::vector<float>& row,
+             std::vector<float>& resized) {
   const int cols = g.cols();
   const size_t cell = size_t(M) * C, width = size_t(region.cols) * cell;
   for (int j = region.col; j < region.col + region.cols; ++j) {
@@ -269,14 +274,17 @@ void dm_band(const T* samples, size_t stride, const LensletGrid& g, int M, const
     const int n = src.width[q];
     const int rows = src.ty[q][M - 1].hi + 1;  // the positions grow with u
     const LerpIndex& ix = index[src.tx_table[q]];
-    row.resize(size_t(n) * C);
+    row.resize(size_t(n) * C + kRowRoom);
     resized.resize(size_t(rows) * cell);
+    if (j + 1 < region.col + region.cols)  // the next MI's rows, while this one is resized
+      prefetch_block(samples + size_t(src.top[q + 1]) * stride + size_t(src.left[q + 1]) * C,
+                     stride, src.ty[q + 1][M - 1].hi + 1, src.width[q + 1] * C);
     for (int r = 0; r < rows; ++r) {
-      const T* __restrict s = samples + size_t(src.top[q] + r) * stride + size_t(src.left[q]) * C;
-      float* __restrict f = row.data();
-      for (int t = 0; t < n * C; ++t) f[t] = float(s[t]);
-      gather_lerp(f, ix.lo.data(), ix.hi.data(), ix.t.data(), resized.data() + size_t(r) * cell, 0,
-                  cell);
+      const T* s = samples + size_t(src.top[q] + r) * stride + size_t(src.left[q]) * C;
+      float* f = row.data();
+      blend_rows(s, s, 0.f, 1.f, f, 0, n * C, end);  // the row as floats
+      gather_lerp(f, row.size(), ix.lo.data(), ix.hi.data(), ix.t.data(),
+                  resized.data() + size_t(r) * cell, 0, cell);
     }
     for (int u = 0; u < M; ++u) {
       const Lerp& ry = src.ty[q][flip ? M - 1 - u : u];
@@ -296,13 +304,14 @@ void DmKernel(const LightField& lf, int M, const Sources& src, const ViewParams&
   const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const T* end = samples + size_t(lf.image.height()) * stride;  // blend_rows reads up to here
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
       tbb::parallel_for(region.row, region.row + region.rows, [&](int i) {
         thread_local std::vector<float> scratch, row, resized;
         const int y0 = (i - region.row) * M;
         float* band = store.rows(y0, M, scratch);
-        dm_band<T, C>(samples, stride, lf.grid, M, src, index, view.flip, region, i, band, row,
+        dm_band<T, C>(samples, end, stride, lf.grid, M, src, index, view.flip, region, i, band, row,
                       resized);
         const size_t width = size_t(region.cols) * M * C;
         for (int r = 0; r < M; ++r) store.store(y0 + r, band + size_t(r) * width);
@@ -318,7 +327,7 @@ void DmKernel(const LightField& lf, int M, const Sources& src, const ViewParams&
 // pixel receives its contributions in the order of (window row, window
 // column) whatever the region, so a region's pixels equal the whole image's.
 template <class T, int C>
-void db_band(const T* samples, size_t stride, const LensletGrid& g, int M, int S,
+void db_band(const T* samples, const T* end, size_t stride, const LensletGrid& g, int M, int S,
              const Sources& src, const std::vector<float>& wy, const std::vector<float>& wx,
              const std::vector<LerpIndex>& index, int reach, bool flip, const CellRegion& region,
              int i, float* __restrict band, std::vector<float>& blend,
@@ -327,7 +336,7 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, int M, int S
   const int x_begin = region.col * M, width = region.cols * M;
   const int shift = (M - 1) / 2 - m;  // output coordinate of window pixel 0, relative to its cell
   std::fill(band, band + size_t(M) * width * C, 0.f);
-  blend.resize(size_t(src.max_width) * C);
+  blend.resize(size_t(src.max_width) * C + kRowRoom);
   resized.resize(size_t(S) * C);
   for (int k = std::max(0, i - reach); k <= std::min(g.rows() - 1, i + reach); ++k)
     for (int u = 0; u < S; ++u) {
@@ -348,11 +357,12 @@ void db_band(const T* samples, size_t stride, const LensletGrid& g, int M, int S
             samples + size_t(src.top[q] + ry.lo) * stride + size_t(src.left[q]) * C;
         const T* __restrict r1 =
             samples + size_t(src.top[q] + ry.hi) * stride + size_t(src.left[q]) * C;
-        float* __restrict b = blend.data();
-        for (int t = 0; t < n * C; ++t) b[t] = r0[t] + ry.t * (float(r1[t]) - float(r0[t]));
+        float* b = blend.data();
+        blend_rows(r0, r1, ry.t, 1.f, b, 0, n * C, end);
         float* __restrict rs = resized.data();
         const LerpIndex& ix = index[src.tx_table[q]];  // mirrored when flipped
-        gather_lerp(b, ix.lo.data(), ix.hi.data(), ix.t.data(), rs, size_t(v0) * C, size_t(v1) * C);
+        gather_lerp(b, blend.size(), ix.lo.data(), ix.hi.data(), ix.t.data(), rs, size_t(v0) * C,
+                    size_t(v1) * C);
         // From the first visible column v0: x0 may be negative at the band's left edge.
         const float* __restrict w = wx.data() + (size_t(j) * S + v0) * C;
         const float* __restrict r = rs + size_t(v0) * C;
@@ -375,6 +385,7 @@ void DbKernel(const LightField& lf, int M, int S, const Sources& src, const DbPa
   const RowStore store(target);
   with_samples(lf.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const T* end = samples + size_t(lf.image.height()) * stride;  // blend_rows reads up to here
     with_channels(Cn, [&](auto channels) {
       constexpr int C = decltype(channels)::value;
       tbb::parallel_for(region.row, region.row + region.rows, [&](int i) {
@@ -382,8 +393,8 @@ void DbKernel(const LightField& lf, int M, int S, const Sources& src, const DbPa
         const size_t row = size_t(region.cols) * M * C;
         const int y0 = (i - region.row) * M;
         float* band = store.rows(y0, M, scratch);
-        db_band<T, C>(samples, stride, g, M, S, src, wy, wx, index, reach, p.view.flip, region, i,
-                      band, blend, resized);
+        db_band<T, C>(samples, end, stride, g, M, S, src, wy, wx, index, reach, p.view.flip, region,
+                      i, band, blend, resized);
         for (int r = 0; r < M; ++r) store.store(y0 + r, band + r * row);
       });
     });

@@ -33,4 +33,18 @@ decltype(auto) with_channels(int channels, F&& f) {
   }
 }
 
+// Asks the caches for a block of `rows` rows of `samples` samples each (an MI's
+// patch or window): its rows lie a whole image row apart, which the hardware
+// prefetchers do not follow from one MI to the next. Called for the next MI
+// while one is worked on (DM: 1.3x at thesis size).
+template <class T>
+inline void prefetch_block(const T* top_left, size_t stride, int rows, int samples) {
+  constexpr size_t kLine = 64;
+  const size_t bytes = size_t(samples) * sizeof(T);
+  for (int r = 0; r < rows; ++r) {
+    const char* p = reinterpret_cast<const char*>(top_left + size_t(r) * stride);
+    for (size_t b = 0; b < bytes + kLine - 1; b += kLine) __builtin_prefetch(p + b);
+  }
+}
+
 }  // namespace lf::detail

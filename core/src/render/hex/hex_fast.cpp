@@ -21,8 +21,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "render/gather_lerp-inl.hpp"
 #include "render/hex/hex_render.hpp"
+#include "render/row_lerp-inl.hpp"
 #include "render/sample_access.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -33,6 +33,7 @@ namespace {
 using detail::kUnit;
 using detail::with_channels;
 using detail::with_samples;
+using lf::HWY_NAMESPACE::blend_rows;
 using lf::HWY_NAMESPACE::gather_lerp;
 namespace hn = hwy::HWY_NAMESPACE;
 
@@ -263,7 +264,8 @@ inline void bilinear(const T* samples, int stride, int C, int w, int h, int i, i
 constexpr double kDirectWeights = 60;
 
 // dst[k] += w[k] src[k] scale and ws[k] += w[k], w[k] = a wx[k], for k in
-// [k0, k1): whole vectors, the last one masked. dst, ws and wx have a vector
+// [k0, k1): whole vectors, the last one masked. Multiply, then add (no FMA:
+// targets without one would round twice, and every target must agree). dst, ws and wx have a vector
 // of room past k1; src is read up to k1 only (its tail copied into a
 // vector-sized buffer), so it may be an MI row of the image.
 template <class S>
@@ -284,7 +286,8 @@ inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HW
   int k = k0;
   for (; k + N <= k1; k += N) {
     const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
-    hn::StoreU(hn::MulAdd(w, hn::Mul(load(src + k), vs), hn::LoadU(df, dst + k)), df, dst + k);
+    hn::StoreU(hn::Add(hn::Mul(w, hn::Mul(load(src + k), vs)), hn::LoadU(df, dst + k)), df,
+               dst + k);
     hn::StoreU(hn::Add(hn::LoadU(df, ws + k), w), df, ws + k);
   }
   if (k < k1) {
@@ -292,7 +295,7 @@ inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HW
     for (int q = k; q < k1; ++q) tail[q - k] = src[q];
     const auto m = hn::FirstN(df, size_t(k1 - k));
     const auto w = hn::IfThenElseZero(m, hn::Mul(va, hn::LoadU(df, wx + k)));
-    hn::BlendedStore(hn::MulAdd(w, hn::Mul(load(tail), vs), hn::LoadU(df, dst + k)), m, df,
+    hn::BlendedStore(hn::Add(hn::Mul(w, hn::Mul(load(tail), vs)), hn::LoadU(df, dst + k)), m, df,
                      dst + k);
     hn::BlendedStore(hn::Add(hn::LoadU(df, ws + k), w), m, df, ws + k);
   }
@@ -490,32 +493,6 @@ std::vector<Tap> window_taps(int Wn, int S, int origin, int n, bool flip) {
 
 }  // namespace
 
-// f[q] = (a[q] + t (b[q] - a[q])) unit for q in [q0, q1): two MI rows blended
-// in float, whole vectors while the reads stay in the image (`end`); f has a
-// vector of room past q1.
-template <class T>
-inline void blend_rows(const T* HWY_RESTRICT a, const T* HWY_RESTRICT b, float t,
-                       float* HWY_RESTRICT f, int q0, int q1, const T* end) {
-  const hn::ScalableTag<float> df;
-  const hn::Rebind<T, decltype(df)> ds;
-  const int N = int(hn::Lanes(df));
-  const auto vt = hn::Set(df, t), unit = hn::Set(df, kUnit<T>);
-  auto load = [&](const T* p) {
-    if constexpr (std::is_same_v<T, float>) {
-      return hn::LoadU(df, p);
-    } else {
-      const hn::Rebind<int32_t, decltype(df)> di;
-      return hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, p)));
-    }
-  };
-  int q = q0;
-  for (; q < q1 && a + q + N <= end && b + q + N <= end; q += N) {
-    const auto va = load(a + q), vb = load(b + q);
-    hn::StoreU(hn::Mul(hn::Add(va, hn::Mul(vt, hn::Sub(vb, va))), unit), df, f + q);
-  }
-  for (; q < q1; ++q) f[q] = (a[q] + t * (float(b[q]) - a[q])) * kUnit<T>;
-}
-
 // A resize along a row as sample indices into one interleaved MI row of C
 // channels: out[k] = f[lo[k]] + t[k] (f[hi[k]] - f[lo[k]]), k = v * C + ch,
 // reading samples first .. last - 1 of the row.
@@ -607,12 +584,12 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
           const int q0 = std::min(first->lo, last->lo) * C,
                     q1 = (std::max(first->hi, last->hi) + 1) * C;
           thread_local std::vector<float> blended;
-          blended.resize(size_t(w) * C + hn::MaxLanes(hn::ScalableTag<float>()));
-          blend_rows(a, b, rt.t, blended.data(), q0, q1, end);
+          blended.resize(size_t(w) * C + 2 * hn::MaxLanes(hn::ScalableTag<float>()));
+          blend_rows(a, b, rt.t, kUnit<T>, blended.data(), q0, q1, end);
           const float* f = blended.data();
           const Gather& gx = col_gathers[P];
           const size_t k0 = size_t(v0 - lo) * C;
-          gather_lerp(f, gx.lo.data() + k0, gx.hi.data() + k0, gx.t.data() + k0,
+          gather_lerp(f, blended.size(), gx.lo.data() + k0, gx.hi.data() + k0, gx.t.data() + k0,
                       row + size_t(run.x0) * C, 0, size_t(v1 - v0) * C);
           continue;
         }
@@ -667,10 +644,10 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
           // then resized along the row through the gather indices.
           const Gather& gx = gathers[Wn];
           thread_local std::vector<float> blended;
-          blended.resize(size_t(w) * C + hn::MaxLanes(hn::ScalableTag<float>()));
-          blend_rows(a, b, rt.t, blended.data(), gx.first, gx.last, end);
-          gather_lerp(blended.data(), gx.lo.data(), gx.hi.data(), gx.t.data(), span, 0,
-                      size_t(S) * C);
+          blended.resize(size_t(w) * C + 2 * hn::MaxLanes(hn::ScalableTag<float>()));
+          blend_rows(a, b, rt.t, kUnit<T>, blended.data(), gx.first, gx.last, end);
+          gather_lerp(blended.data(), blended.size(), gx.lo.data(), gx.hi.data(), gx.t.data(), span,
+                      0, size_t(S) * C);
           add(static_cast<const float*>(span), 1.f);
         },
         [&](int i, int j, int u, int v, float* dst) {
