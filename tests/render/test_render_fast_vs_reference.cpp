@@ -105,6 +105,31 @@ TEST_CASE("SSPB fast path is within half an 8-bit step of its reference on rando
   });
 }
 
+TEST_CASE("SSPB on long rows and columns of MIs, windows many patches wide, equals its reference") {
+  // Enough MIs along an axis that windows near the borders and windows in
+  // the interior (which share their weights) both occur, with windows
+  // reaching up to seven cells: the random grids above are too small.
+  lftest::for_each_simd_target([] {
+    std::mt19937 rng(20261225);
+    for (int k = 0; k < 16; ++k) {
+      const int mi = lftest::uniform(rng, 9, 15), along = lftest::uniform(rng, 16, 24);
+      const int rows = k % 2 ? along : 2, cols = k % 2 ? 2 : along;
+      const lf::LightField lf =
+          lftest::random_light_field(rng, rows, cols, mi, mi, k % 3 ? 3 : 1, k % 4 ? 8 : 16);
+      const int largest_odd = mi % 2 ? mi : mi - 1;
+      const int P = 2 * lftest::uniform(rng, 0, 2) + 1;
+      const int W = 2 * lftest::uniform(rng, (largest_odd - 1) / 4, (largest_odd - 1) / 2) + 1;
+      const lf::ViewParams v = random_view(rng, lf.grid, W);
+      const double sigma = lftest::uniform(rng, 1, 4);
+      const lf::SspbParams p{v, P, W, sigma, sigma};
+      INFO("grid " << rows << "x" << cols << " MI " << mi << " P " << P << " W " << W
+                   << (v.flip ? " flip" : ""));
+      CHECK(lf::max_abs_difference(lf::render_sspb(lf, p), lf::reference::render_sspb(lf, p)) <=
+            kHalfStep);
+    }
+  });
+}
+
 TEST_CASE("SSPB on the demo light field matches its reference (default window, sigma 8)") {
   const lf::LightField demo = lf::make_demo_light_field({15, 6, 8});
   for (int P : {3, 5, 7}) {

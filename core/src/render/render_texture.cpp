@@ -149,16 +149,18 @@ inline void madd_run(const T* HWY_RESTRICT s, const float* HWY_RESTRICT w, float
   for (; t < n; ++t) d[t] += wy * w[t] * float(s[t]);
 }
 
-// One row of SSPB: for each window row reaching it (vertical taps) and each
-// window column reaching each cell (horizontal taps), a contiguous run of
-// source samples times a contiguous run of weights (sspb_taps.hpp).
+// One row of SSPB: for each window row reaching it (vertical taps), every
+// window's row added whole: a contiguous run of source samples times a
+// contiguous run of weights (SspbAxis::window_weights) into a contiguous run
+// of the output. Each output pixel gets its windows in the order of the
+// window index, as when cell by cell through the horizontal taps.
 template <class T, int C>
 void sspb_row(const T* samples, size_t stride, const detail::SspbAxis& ty,
               const detail::SspbAxis& tx, int y, bool flip, float* __restrict dst) {
-  const int P = tx.P, n = tx.cells * P * C;
-  std::fill(dst, dst + n, 0.f);
+  const int P = tx.P, W = tx.W, width = tx.cells * P;
+  std::fill(dst, dst + size_t(width) * C, 0.f);
   thread_local std::vector<T> mirror_buffer;
-  mirror_buffer.resize(size_t(P) * C);
+  mirror_buffer.resize(size_t(W) * C);
   T* __restrict mirrored = mirror_buffer.data();
   const int i = y / P, vy = y % P;
   const float* wys = ty.weights(i);
@@ -169,23 +171,19 @@ void sspb_row(const T* samples, size_t stride, const detail::SspbAxis& ty,
     if (wy == 0.f) continue;  // a weight too small to matter
     const T* row =
         samples + size_t(ty.source(i - ty.reach + dy, sy.u0 + vy - sy.v0, flip)) * stride;
-    for (int j = 0; j < tx.cells; ++j) {
-      const float* wxs = tx.weights(j);
-      float* __restrict d = dst + size_t(j) * P * C;
-      for (int dx = 0; dx < tx.taps; ++dx) {
-        if (!tx.valid(j, dx)) continue;
-        const detail::SspbAxis::Span& sx = tx.span[dx];
-        const int kx = j - tx.reach + dx, b = sx.v0 * C, len = (sx.v1 - sx.v0) * C;
-        const float* __restrict w = wxs + size_t(dx) * P * C;
-        if (!flip) {  // contiguous
-          const T* __restrict s = row + size_t(tx.source(kx, sx.u0, false)) * C;
-          madd_run(s, w + b, wy, d + b, size_t(len));
-        } else {  // the window mirrored: its pixels reversed into `mirrored` first
-          const T* __restrict s = row + size_t(tx.source(kx, sx.u0, true)) * C;
-          for (int v = 0; v < len / C; ++v)
-            for (int ch = 0; ch < C; ++ch) mirrored[v * C + ch] = s[ch - ptrdiff_t(v) * C];
-          madd_run(mirrored, w + b, wy, d + b, size_t(len));
-        }
+    for (int k = 0; k < tx.cells; ++k) {
+      const int x0 = tx.out_start(k), u0 = std::max(0, -x0), u1 = std::min(W, width - x0);
+      if (u0 >= u1) continue;
+      const float* __restrict w = tx.window_weights(k) + size_t(u0) * C;
+      float* __restrict d = dst + size_t(x0 + u0) * C;
+      const size_t len = size_t(u1 - u0) * C;
+      if (!flip) {  // contiguous
+        madd_run(row + size_t(tx.source(k, u0, false)) * C, w, wy, d, len);
+      } else {  // the window mirrored: its pixels reversed into `mirrored` first
+        const T* __restrict s = row + size_t(tx.source(k, u0, true)) * C;
+        for (int v = 0; v < u1 - u0; ++v)
+          for (int ch = 0; ch < C; ++ch) mirrored[v * C + ch] = s[ch - ptrdiff_t(v) * C];
+        madd_run(mirrored, w, wy, d, len);
       }
     }
   }

@@ -55,11 +55,32 @@ class SspbAxis {
       table_of_[j] = add_table(j, sigma);
       if (inner) interior = table_of_[j];
     }
+    window_of_.assign(cells, -1);
+    int inner_window = -1;
+    for (int k = 0; k < cells; ++k) {
+      const bool inner = k >= 2 * reach && k < cells - 2 * reach;
+      if (inner && inner_window >= 0) {
+        window_of_[k] = inner_window;
+        continue;
+      }
+      window_of_[k] = add_window_table(k);
+      if (inner) inner_window = window_of_[k];
+    }
   }
 
   // taps x (P * channels) weights of a cell, tap slot major.
   const float* weights(int cell) const {
     return table_.data() + size_t(table_of_[cell]) * taps * P * channels;
+  }
+  // The output pixel (along this axis) that window k's pixel 0 lands on.
+  int out_start(int k) const { return k * P + (P - 1) / 2 - m; }
+  // The same weights window by window: window k's pixel u (channels
+  // interleaved) at [u * channels], the weight its output pixel
+  // out_start(k) + u gets from it; 0 where that pixel lies off the raster. A
+  // window's row is then one contiguous run of weights, samples and output.
+  // Windows whose cells are all interior share one table, as the cells do.
+  const float* window_weights(int k) const {
+    return window_table_.data() + size_t(window_of_[k]) * W * channels;
   }
   // Sample coordinate (along this axis) of window k's pixel 0.
   int origin(int k) const { return start_[k]; }
@@ -101,8 +122,22 @@ class SspbAxis {
     return int(base / (size_t(taps) * P * channels));
   }
 
-  std::vector<int> start_, table_of_;
-  std::vector<float> table_;
+  int add_window_table(int k) {
+    const size_t base = window_table_.size();
+    window_table_.resize(base + size_t(W) * channels, 0.f);
+    for (int u = 0; u < W; ++u) {
+      const int x = out_start(k) + u;
+      if (x < 0 || x >= cells * P) continue;
+      const int j = x / P, v = x % P, d = k - j + reach;
+      for (int ch = 0; ch < channels; ++ch)
+        window_table_[base + size_t(u) * channels + ch] =
+            weights(j)[(size_t(d) * P + v) * channels + ch];
+    }
+    return int(base / (size_t(W) * channels));
+  }
+
+  std::vector<int> start_, table_of_, window_of_;
+  std::vector<float> table_, window_table_;
 };
 
 }  // namespace lf::detail
