@@ -19,6 +19,19 @@
 HWY_BEFORE_NAMESPACE();
 namespace lf::HWY_NAMESPACE {
 
+// Lanes(df) samples at p (8 or 16 bit, or float) as floats.
+template <class DF, class T>
+HWY_INLINE decltype(hwy::HWY_NAMESPACE::Zero(DF())) load_as_float(DF df, const T* HWY_RESTRICT p) {
+  namespace hn = hwy::HWY_NAMESPACE;
+  if constexpr (std::is_same_v<T, float>) {
+    return hn::LoadU(df, p);
+  } else {
+    const hn::Rebind<T, DF> ds;
+    const hn::Rebind<int32_t, DF> di;
+    return hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, p)));
+  }
+}
+
 // f[q] = (a[q] + t (b[q] - a[q])) unit for q in [q0, q1): two MI rows of
 // samples blended in float (a == b, t == 0 converts one row). Whole vectors
 // while the reads stay before `end` (the image's end), so f needs a vector
@@ -29,20 +42,11 @@ inline void blend_rows(const T* HWY_RESTRICT a, const T* HWY_RESTRICT b, float t
                        float* HWY_RESTRICT f, int q0, int q1, const T* end) {
   namespace hn = hwy::HWY_NAMESPACE;
   const hn::ScalableTag<float> df;
-  const hn::Rebind<T, decltype(df)> ds;
   const int N = int(hn::Lanes(df));
   const auto vt = hn::Set(df, t), vu = hn::Set(df, unit);
-  auto load = [&](const T* p) {
-    if constexpr (std::is_same_v<T, float>) {
-      return hn::LoadU(df, p);
-    } else {
-      const hn::Rebind<int32_t, decltype(df)> di;
-      return hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, p)));
-    }
-  };
   int q = q0;
   for (; q < q1 && a + q + N <= end && b + q + N <= end; q += N) {
-    const auto va = load(a + q), vb = load(b + q);
+    const auto va = load_as_float(df, a + q), vb = load_as_float(df, b + q);
     hn::StoreU(hn::Mul(hn::Add(va, hn::Mul(vt, hn::Sub(vb, va))), vu), df, f + q);
   }
   for (; q < q1; ++q) f[q] = (a[q] + t * (float(b[q]) - a[q])) * unit;

@@ -35,6 +35,7 @@ using detail::with_channels;
 using detail::with_samples;
 using lf::HWY_NAMESPACE::blend_rows;
 using lf::HWY_NAMESPACE::gather_lerp;
+using lf::HWY_NAMESPACE::load_as_float;
 namespace hn = hwy::HWY_NAMESPACE;
 
 // Output rows in parallel, 8 at a time (a row is a few microseconds of work).
@@ -274,15 +275,7 @@ inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HW
   const hn::ScalableTag<float> df;
   const int N = int(hn::Lanes(df));
   const auto va = hn::Set(df, a), vs = hn::Set(df, scale);
-  auto load = [&](const S* p) {
-    if constexpr (std::is_same_v<S, float>) {
-      return hn::LoadU(df, p);
-    } else {
-      const hn::Rebind<S, decltype(df)> ds;
-      const hn::Rebind<int32_t, decltype(df)> di;
-      return hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, p)));
-    }
-  };
+  auto load = [&](const S* p) { return load_as_float(df, p); };
   int k = k0;
   for (; k + N <= k1; k += N) {
     const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
