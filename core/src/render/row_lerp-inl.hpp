@@ -1,7 +1,7 @@
-// The two row operations of the rectangular (all_in_focus.cpp) and the
+// The row operations of the rectangular (all_in_focus.cpp) and the
 // hexagonal (hex/hex_fast.cpp) DM and DB: two MI rows blended into floats
-// (blend_rows), and a resize along one row through sample indices
-// (gather_lerp). A Highway per-target header: both files are compiled once
+// (blend_rows, through load_as_float), and a resize along one row through
+// sample indices (gather_lerp). A Highway per-target header: both files are compiled once
 // per SIMD target (foreach_target) and include it in every target's pass.
 // Include after <hwy/highway.h>.
 #if defined(LFVIEW_RENDER_ROW_LERP_INL_H_) == defined(HWY_TARGET_TOGGLE)
@@ -75,8 +75,8 @@ HWY_INLINE VF two_table_lookup(DF df, VF t0, VF t1, VI index) {
 // the scalar tail, on every target. A vector of N outputs whose indices all
 // lie within 2N consecutive floats (any resize that does not shrink a row by
 // more than about 2: every DM and DB resize) reads them with register table
-// lookups from two loads; other vectors use the target's gathers, which take
-// 3-4 times as long (AMD Zen, Intel alike: they were half of DM and DB).
+// lookups from two loads; other vectors use the target's gathers (which were
+// half of DM's and DB's time at thesis size on the AMD EPYC the bench runs on).
 inline void gather_lerp(const float* HWY_RESTRICT b, size_t readable, const int* HWY_RESTRICT lo,
                         const int* HWY_RESTRICT hi, const float* HWY_RESTRICT w,
                         float* HWY_RESTRICT out, size_t begin, size_t end) {

@@ -266,9 +266,10 @@ constexpr double kDirectWeights = 60;
 
 // dst[k] += w[k] src[k] scale and ws[k] += w[k], w[k] = a wx[k], for k in
 // [k0, k1): whole vectors, the last one masked. Multiply, then add (no FMA:
-// targets without one would round twice, and every target must agree). dst, ws and wx have a vector
-// of room past k1; src is read up to k1 only (its tail copied into a
-// vector-sized buffer), so it may be an MI row of the image.
+// targets without one would round twice, and every target must agree). dst,
+// ws and wx have a vector of room past k1; src is read up to k1 only (its
+// tail copied into a vector-sized buffer), so it may be an MI row of the
+// image.
 template <class S>
 inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HWY_RESTRICT wx,
                          float a, float* HWY_RESTRICT dst, float* HWY_RESTRICT ws, int k0, int k1) {
