@@ -276,12 +276,16 @@ inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HW
   const hn::ScalableTag<float> df;
   const int N = int(hn::Lanes(df));
   const auto va = hn::Set(df, a), vs = hn::Set(df, scale);
-  auto load = [&](const S* p) { return load_as_float(df, p); };
+  // The sample times scale; scale 1 (rows already in 0..1) multiplies exactly, so skip it.
+  const bool unit = scale == 1.f;
+  auto load = [&](const S* p) {
+    const auto v = load_as_float(df, p);
+    return unit ? v : hn::Mul(v, vs);
+  };
   int k = k0;
   for (; k + N <= k1; k += N) {
     const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
-    hn::StoreU(hn::Add(hn::Mul(w, hn::Mul(load(src + k), vs)), hn::LoadU(df, dst + k)), df,
-               dst + k);
+    hn::StoreU(hn::Add(hn::Mul(w, load(src + k)), hn::LoadU(df, dst + k)), df, dst + k);
     hn::StoreU(hn::Add(hn::LoadU(df, ws + k), w), df, ws + k);
   }
   if (k < k1) {
@@ -289,8 +293,7 @@ inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HW
     for (int q = k; q < k1; ++q) tail[q - k] = src[q];
     const auto m = hn::FirstN(df, size_t(k1 - k));
     const auto w = hn::IfThenElseZero(m, hn::Mul(va, hn::LoadU(df, wx + k)));
-    hn::BlendedStore(hn::Add(hn::Mul(w, hn::Mul(load(tail), vs)), hn::LoadU(df, dst + k)), m, df,
-                     dst + k);
+    hn::BlendedStore(hn::Add(hn::Mul(w, load(tail)), hn::LoadU(df, dst + k)), m, df, dst + k);
     hn::BlendedStore(hn::Add(hn::LoadU(df, ws + k), w), m, df, ws + k);
   }
 }
