@@ -31,6 +31,7 @@ namespace HWY_NAMESPACE {
 namespace {
 
 using detail::kUnit;
+using detail::prefetch_block;
 using detail::with_channels;
 using detail::with_samples;
 using lf::HWY_NAMESPACE::blend_rows;
@@ -640,6 +641,14 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
           // The two MI rows blended once over the columns the window reads,
           // then resized along the row through the gather indices.
           const Gather& gx = gathers[Wn];
+          if (j + 1 < g.cols()) {  // the next MI's two rows: its window's size picks them
+            const int Wn1 = L.window[size_t(i) * g.cols() + j + 1];
+            const Tap& r1 = row_taps[Wn1][u];
+            const Gather& g1 = gathers[Wn1];
+            const T* next = samples + size_t((j + 1) * w) * C + g1.first;
+            prefetch_block(next + size_t(i * h + r1.lo) * stride, stride, 1, g1.last - g1.first);
+            prefetch_block(next + size_t(i * h + r1.hi) * stride, stride, 1, g1.last - g1.first);
+          }
           thread_local std::vector<float> blended;
           blended.resize(size_t(w) * C + 2 * hn::MaxLanes(hn::ScalableTag<float>()));
           blend_rows(a, b, rt.t, kUnit<T>, blended.data(), gx.first, gx.last, end);
