@@ -208,9 +208,16 @@ ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
       float* row = &out.at(0, y, 0);
       // The last run ends the row: its copy must not pass it (another row).
       const int row_end = runs.empty() ? 0 : runs.back().x0 * C;
-      for (const Run& run : runs) {
+      auto mi_row_of = [&](const Run& run) {
         const int r = std::clamp(o.row + mirror(y - R.cell_top(run.i), P, p.view.flip), 0, h - 1);
-        const T* mi_row = samples + size_t(run.i * h + r) * stride + size_t(run.j * w) * C;
+        return samples + size_t(run.i * h + r) * stride + size_t(run.j * w) * C;
+      };
+      for (size_t k = 0; k < runs.size(); ++k) {
+        const Run& run = runs[k];
+        // The next run's MI row, while this one is copied: the runs alternate
+        // between rows of MIs, which the hardware prefetchers do not follow.
+        if (k + 1 < runs.size()) prefetch_block(mi_row_of(runs[k + 1]), stride, 1, w * C);
+        const T* mi_row = mi_row_of(run);
         const int left = R.cell_left(run.i, run.j);
         const int c0 = o.col + run.x0 - left, c1 = o.col + run.x1 - 1 - left;
         if (!p.view.flip && c0 >= 0 && c1 < w) {  // one contiguous stretch of the MI row
@@ -560,7 +567,7 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
       int shift[3] = {};
       for (int i = rc.first; i <= rc.last; ++i) shift[i - rc.first] = R.cell_left(i, 0);
       float* row = &out.at(0, y, 0);
-      for (const Run& run : runs) {
+      auto tap_of = [&](const Run& run) {  // the run's row tap, computed once per slot
         const int P = L.patch[size_t(run.i) * g.cols() + run.j], ci = run.i - rc.first;
         const size_t slot = size_t(ci) * sizes + P;
         if (!have[slot]) {
@@ -569,7 +576,19 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
           row_tap[slot] = tap_at(origins[P].row + su, h);
           have[slot] = 1;
         }
-        const Tap rt = row_tap[slot];
+        return row_tap[slot];
+      };
+      for (size_t k = 0; k < runs.size(); ++k) {
+        const Run& run = runs[k];
+        const int P = L.patch[size_t(run.i) * g.cols() + run.j], ci = run.i - rc.first;
+        const Tap rt = tap_of(run);
+        if (k + 1 < runs.size()) {  // the next run's two MI rows, while this one is resized
+          const Run& nx = runs[k + 1];
+          const Tap nt = tap_of(nx);
+          const T* base = samples + size_t(nx.j * w) * C;
+          prefetch_block(base + size_t(nx.i * h + nt.lo) * stride, stride, 1, w * C);
+          prefetch_block(base + size_t(nx.i * h + nt.hi) * stride, stride, 1, w * C);
+        }
         const T* a = samples + size_t(run.i * h + rt.lo) * stride + size_t(run.j * w) * C;
         const T* b = samples + size_t(run.i * h + rt.hi) * stride + size_t(run.j * w) * C;
         const int left = run.j * M + shift[ci];
