@@ -251,11 +251,9 @@ using detail::prefetch_block;
 using detail::RowStore;
 using detail::with_channels;
 using detail::with_samples;
+using lf::HWY_NAMESPACE::kRowRoom;
 
 namespace hn = hwy::HWY_NAMESPACE;
-
-// Floats of room past a row that blend_rows may write and gather_lerp load.
-constexpr size_t kRowRoom = 2 * hn::MaxLanes(hn::ScalableTag<float>());
 
 // The M output rows of cell row i (the region's columns): each cell's source
 // rows resized along x once (its samples as floats, then gathered through the

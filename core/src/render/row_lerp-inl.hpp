@@ -32,6 +32,11 @@ HWY_INLINE decltype(hwy::HWY_NAMESPACE::Zero(DF())) load_as_float(DF df, const T
   }
 }
 
+// Floats of room a row buffer needs past its samples: blend_rows may write
+// one vector beyond q1, gather_lerp loads two vectors from any sample.
+constexpr size_t kRowRoom =
+    2 * hwy::HWY_NAMESPACE::MaxLanes(hwy::HWY_NAMESPACE::ScalableTag<float>());
+
 // f[q] = (a[q] + t (b[q] - a[q])) unit for q in [q0, q1): two MI rows of
 // samples blended in float (a == b, t == 0 converts one row). Whole vectors
 // while the reads stay before `end` (the image's end), so f needs a vector

@@ -36,6 +36,7 @@ using detail::with_channels;
 using detail::with_samples;
 using lf::HWY_NAMESPACE::blend_rows;
 using lf::HWY_NAMESPACE::gather_lerp;
+using lf::HWY_NAMESPACE::kRowRoom;
 using lf::HWY_NAMESPACE::load_as_float;
 namespace hn = hwy::HWY_NAMESPACE;
 
@@ -196,8 +197,6 @@ ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
     const hn::ScalableTag<float> df;
-    const hn::Rebind<T, decltype(df)> ds;
-    const hn::Rebind<int32_t, decltype(df)> di;
     const int N = int(hn::Lanes(df));
     const auto unit = hn::Set(df, kUnit<T>);
     const T* end = samples + size_t(s.image.height()) * stride;
@@ -212,12 +211,14 @@ ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
         const int r = std::clamp(o.row + mirror(y - R.cell_top(run.i), P, p.view.flip), 0, h - 1);
         return samples + size_t(run.i * h + r) * stride + size_t(run.j * w) * C;
       };
-      for (size_t k = 0; k < runs.size(); ++k) {
-        const Run& run = runs[k];
+      const T* next_row = runs.empty() ? nullptr : mi_row_of(runs[0]);
+      for (size_t q = 0; q < runs.size(); ++q) {
+        const Run& run = runs[q];
+        const T* mi_row = next_row;
         // The next run's MI row, while this one is copied: the runs alternate
         // between rows of MIs, which the hardware prefetchers do not follow.
-        if (k + 1 < runs.size()) prefetch_block(mi_row_of(runs[k + 1]), stride, 1, w * C);
-        const T* mi_row = mi_row_of(run);
+        if (q + 1 < runs.size())
+          prefetch_block(next_row = mi_row_of(runs[q + 1]), stride, 1, w * C);
         const int left = R.cell_left(run.i, run.j);
         const int c0 = o.col + run.x0 - left, c1 = o.col + run.x1 - 1 - left;
         if (!p.view.flip && c0 >= 0 && c1 < w) {  // one contiguous stretch of the MI row
@@ -228,9 +229,7 @@ ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
           // runs of this row, written after it) and the read stays in the image.
           if (run.x0 * C + padded <= row_end && src + padded <= end) {
             for (int k = 0; k < padded; k += N)
-              hn::StoreU(
-                  hn::Mul(hn::ConvertTo(df, hn::PromoteTo(di, hn::LoadU(ds, src + k))), unit), df,
-                  dst + k);
+              hn::StoreU(hn::Mul(load_as_float(df, src + k), unit), df, dst + k);
             continue;
           }
           for (int k = 0; k < n; ++k) dst[k] = src[k] * kUnit<T>;
@@ -601,7 +600,7 @@ ImageF RenderDm(const LightField& s, const Stagger& st, const DisparityMap& k, c
           const int q0 = std::min(first->lo, last->lo) * C,
                     q1 = (std::max(first->hi, last->hi) + 1) * C;
           thread_local std::vector<float> blended;
-          blended.resize(size_t(w) * C + 2 * hn::MaxLanes(hn::ScalableTag<float>()));
+          blended.resize(size_t(w) * C + kRowRoom);
           blend_rows(a, b, rt.t, kUnit<T>, blended.data(), q0, q1, end);
           const float* f = blended.data();
           const Gather& gx = col_gathers[P];
@@ -669,7 +668,7 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
             prefetch_block(next + size_t(i * h + r1.hi) * stride, stride, 1, g1.last - g1.first);
           }
           thread_local std::vector<float> blended;
-          blended.resize(size_t(w) * C + 2 * hn::MaxLanes(hn::ScalableTag<float>()));
+          blended.resize(size_t(w) * C + kRowRoom);
           blend_rows(a, b, rt.t, kUnit<T>, blended.data(), gx.first, gx.last, end);
           gather_lerp(blended.data(), blended.size(), gx.lo.data(), gx.hi.data(), gx.t.data(), span,
                       0, size_t(S) * C);
