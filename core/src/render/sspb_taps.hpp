@@ -44,28 +44,10 @@ class SspbAxis {
     }
     start_.resize(cells);
     for (int k = 0; k < cells; ++k) start_[k] = mi_start(k) + origin;
-    table_of_.assign(cells, -1);
-    int interior = -1;
-    for (int j = 0; j < cells; ++j) {
-      const bool inner = j >= reach && j < cells - reach;
-      if (inner && interior >= 0) {
-        table_of_[j] = interior;
-        continue;
-      }
-      table_of_[j] = add_table(j, sigma);
-      if (inner) interior = table_of_[j];
-    }
-    window_of_.assign(cells, -1);
-    int inner_window = -1;
-    for (int k = 0; k < cells; ++k) {
-      const bool inner = k >= 2 * reach && k < cells - 2 * reach;
-      if (inner && inner_window >= 0) {
-        window_of_[k] = inner_window;
-        continue;
-      }
-      window_of_[k] = add_window_table(k);
-      if (inner) inner_window = window_of_[k];
-    }
+    // A cell's weights differ only within `reach` cells of a border (windows
+    // missing there); a window's only within 2 reach (its cells' do).
+    table_of_ = shared_tables(reach, [&](int j) { return add_table(j, sigma); });
+    window_of_ = shared_tables(2 * reach, [&](int k) { return add_window_table(k); });
   }
 
   // taps x (P * channels) weights of a cell, tap slot major.
@@ -120,6 +102,20 @@ class SspbAxis {
             table_[base + (size_t(d) * P + v) * channels + ch] = float(lw[d] / total);
     }
     return int(base / (size_t(taps) * P * channels));
+  }
+
+  // The table of each of the `cells` indices: add(k) makes a new one, except
+  // that every index at least `margin` from both ends shares the first such.
+  template <class Add>
+  std::vector<int> shared_tables(int margin, Add add) const {
+    std::vector<int> of(cells, -1);
+    int interior = -1;
+    for (int k = 0; k < cells; ++k) {
+      const bool inner = k >= margin && k < cells - margin;
+      of[k] = inner && interior >= 0 ? interior : add(k);
+      if (inner) interior = of[k];
+    }
+    return of;
   }
 
   int add_window_table(int k) {
