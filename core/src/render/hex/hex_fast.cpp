@@ -271,15 +271,16 @@ inline void bilinear(const T* samples, int stride, int C, int w, int h, int i, i
 // at a time; beyond it each pixel finds its E_min first (blend_exact).
 constexpr double kDirectWeights = 60;
 
-// dst[k] += w[k] src[k] scale and ws[k] += w[k], w[k] = a wx[k], for k in
-// [k0, k1): whole vectors, the last one masked. Multiply, then add (no FMA:
-// targets without one would round twice, and every target must agree). dst,
-// ws and wx have a vector of room past k1; src is read up to k1 only (its
-// tail copied into a vector-sized buffer), so it may be an MI row of the
-// image.
+// dst[k] += w[k] src[k] scale, w[k] = a wx[k], for k in [k0, k1): whole
+// vectors, the last one masked. Multiply, then add (no FMA: targets without
+// one would round twice, and every target must agree). dst and wx have a
+// vector of room past k1; src may be read up to `readable` samples (an MI row
+// of the image: up to the image's end), and only where the last vector
+// would pass that is its tail copied into a vector-sized buffer.
 template <class S>
-inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HWY_RESTRICT wx,
-                         float a, float* HWY_RESTRICT dst, float* HWY_RESTRICT ws, int k0, int k1) {
+inline void add_weighted(const S* HWY_RESTRICT src, size_t readable, float scale,
+                         const float* HWY_RESTRICT wx, float a, float* HWY_RESTRICT dst, int k0,
+                         int k1) {
   const hn::ScalableTag<float> df;
   const int N = int(hn::Lanes(df));
   const auto va = hn::Set(df, a), vs = hn::Set(df, scale);
@@ -293,23 +294,28 @@ inline void add_weighted(const S* HWY_RESTRICT src, float scale, const float* HW
   for (; k + N <= k1; k += N) {
     const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
     hn::StoreU(hn::Add(hn::Mul(w, load(src + k)), hn::LoadU(df, dst + k)), df, dst + k);
-    hn::StoreU(hn::Add(hn::LoadU(df, ws + k), w), df, ws + k);
   }
   if (k < k1) {
+    // Lanes past k1 are read (when readable) but never stored.
+    const auto m = hn::FirstN(df, size_t(k1 - k));
+    const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
+    auto blend_tail = [&](const S* p) {
+      hn::BlendedStore(hn::Add(hn::Mul(w, load(p)), hn::LoadU(df, dst + k)), m, df, dst + k);
+    };
+    if (size_t(k) + size_t(N) <= readable) return blend_tail(src + k);
     HWY_ALIGN S tail[hn::MaxLanes(df)] = {};
     for (int q = k; q < k1; ++q) tail[q - k] = src[q];
-    const auto m = hn::FirstN(df, size_t(k1 - k));
-    const auto w = hn::IfThenElseZero(m, hn::Mul(va, hn::LoadU(df, wx + k)));
-    hn::BlendedStore(hn::Add(hn::Mul(w, load(tail)), hn::LoadU(df, dst + k)), m, df, dst + k);
-    hn::BlendedStore(hn::Add(hn::LoadU(df, ws + k), w), m, df, ws + k);
+    blend_tail(tail);
   }
 }
 
 // Window pixels of one MI row: `row(i, j, u, span, add)` gives window row u
-// of MI (i, j) as add(src, scale) with src[v * C + ch] * scale the
-// normalised window pixel (v, ch), v in 0..size-1: native samples straight
-// from the MI where they lie in one run, else a float row it filled in span.
-// Weights exp(-E) = exp(-ey) exp(-ex), summed in float per output row; a
+// of MI (i, j) as add(src, scale, readable) with src[v * C + ch] * scale the
+// normalised window pixel (v, ch), v in 0..size-1, and `readable` samples of
+// src that may be read: native samples straight from the MI where they lie in
+// one run, else a float row it filled in span (size * C samples and kRowRoom
+// of room).
+// Weights exp(-E) = exp(-ey) exp(-ex), the values summed in float per output row; a
 // pixel no window reaches reads its owner's window where it would lie.
 template <class Row, class Read>
 void blend_direct(const LightField& s, const Stagger& st, int cell, int size, double sigma_x,
@@ -323,37 +329,66 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
   for (int v = 0; v < size; ++v)
     for (int ch = 0; ch < C; ++ch)
       wx[size_t(v) * C + ch] = float(std::exp(-double(long(v - m) * (v - m)) * kx));
+  // The weights reaching a pixel are a product of rows and columns of windows
+  // per class of MI rows (shifted or not: their cells share the columns), so
+  // their sum is sum over the classes of (wy of the class's rows reaching y)
+  // times column_sum[class][x]: computed so once per output row, not added
+  // up per window pixel.
+  std::vector<float> column_sum[2];
+  for (int i = 0; i < std::min(2, R.rows()); ++i) {
+    std::vector<float>& cs = column_sum[R.shifted(i)];
+    cs.assign(size_t(W) * C + room, 0.f);
+    for (int j = 0; j < R.cols(); ++j) {
+      const int x0 = R.cell_left(i, j) + half - m;
+      for (int v = std::max(0, -x0); v < std::min(size, W - x0); ++v)
+        for (int ch = 0; ch < C; ++ch) cs[size_t(x0 + v) * C + ch] += wx[size_t(v) * C + ch];
+    }
+  }
+  for (std::vector<float>& cs : column_sum)
+    if (cs.empty()) cs.assign(size_t(W) * C + room, 0.f);  // a class no row has
+  // The columns no window reaches in an output row, by which classes have a
+  // row reaching it (bit c: class c does): the pixels that read their owner.
+  std::vector<int> unreached[4];
+  for (int reaching = 0; reaching < 4; ++reaching)
+    for (int x = 0; x < W; ++x) {
+      const bool by0 = (reaching & 1) && column_sum[0][size_t(x) * C] > 0;
+      const bool by1 = (reaching & 2) && column_sum[1][size_t(x) * C] > 0;
+      if (!by0 && !by1) unreached[reaching].push_back(x);
+    }
   out = ImageF::uninitialized(R.width(), R.height(), C);
   const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2;
   parallel_rows(R.height(), [&](int y) {
-    thread_local std::vector<float> acc, wsum, span;
-    const size_t room = hn::MaxLanes(hn::ScalableTag<float>());  // add_weighted's masked vector
+    thread_local std::vector<float> acc, span;
     acc.assign(size_t(W) * C + room, 0.f);
-    wsum.assign(size_t(W) * C + room, 0.f);
-    span.resize(size_t(size) * C + room);
+    span.resize(size_t(size) * C + kRowRoom);
     const int guess = int(std::floor((y + 0.5 - cell / 2.0) / (st.rho * cell) + 0.5));
     const int i0 = std::max(0, guess - reach_rows), i1 = std::min(R.rows() - 1, guess + reach_rows);
+    float row_sum[2] = {0.f, 0.f};  // wy of each class's rows reaching y
     for (int i = i0; i <= i1; ++i) {
       const int u = y - R.cell_top(i) - half + m;
       if (u < 0 || u >= size) continue;
       const float a = wy[u];
+      row_sum[R.shifted(i)] += a;
       for (int j = 0; j < R.cols(); ++j) {
         const int x0 = R.cell_left(i, j) + half - m;  // window pixel v = 0
         const int v0 = std::max(0, -x0), v1 = std::min(size, W - x0);
         if (v0 >= v1) continue;
         float* dst = acc.data() + ptrdiff_t(x0) * C;
-        float* ws = wsum.data() + ptrdiff_t(x0) * C;
-        row(i, j, u, span.data(), [&](const auto* src, float scale) {
-          add_weighted(src, scale, wx.data(), a, dst, ws, v0 * C, v1 * C);
+        row(i, j, u, span.data(), [&](const auto* src, float scale, size_t readable) {
+          add_weighted(src, readable, scale, wx.data(), a, dst, v0 * C, v1 * C);
         });
       }
     }
     float* __restrict o = &out.at(0, y, 0);
     const float* __restrict sums = acc.data();
-    const float* __restrict weights = wsum.data();
-    for (int k = 0; k < W * C; ++k) o[k] = weights[k] > 0 ? sums[k] / weights[k] : 0.f;
-    for (int x = 0; x < W; ++x) {
-      if (wsum[size_t(x) * C] > 0) continue;
+    const float* __restrict c0 = column_sum[0].data();
+    const float* __restrict c1 = column_sum[1].data();
+    const float a0 = row_sum[0], a1 = row_sum[1];
+    for (int k = 0; k < W * C; ++k) {
+      const float weights = a0 * c0[k] + a1 * c1[k];
+      o[k] = weights > 0 ? sums[k] / weights : 0.f;
+    }
+    for (int x : unreached[(a0 > 0 ? 1 : 0) + (a1 > 0 ? 2 : 0)]) {
       int oi = 0, oj = 0;
       owner_of(R, row_candidates(R, st.rho, y), x, oi, oj);
       read(oi, oj, y - R.cell_top(oi) - half + m, x - R.cell_left(oi, oj) - half + m, o + x * C);
@@ -446,6 +481,7 @@ ImageF RenderSspb(const LightField& s, const Stagger& st, const SspbParams& para
   ImageF out;
   with_samples(s.image, [&](const auto* samples) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(samples)>>;
+    const T* end = samples + size_t(s.image.height()) * stride;
     auto mi_row = [&](int i, int j, int u) {
       const int r = std::clamp(o.row + mirror(u, W, p.view.flip), 0, h - 1);
       return samples + size_t(i * h + r) * stride + size_t(j * w) * C;
@@ -454,10 +490,15 @@ ImageF RenderSspb(const LightField& s, const Stagger& st, const SspbParams& para
         s, st, p.patch, W, p.sigma_x, p.sigma_y, out,
         [&](int i, int j, int u, float* __restrict span, auto&& add) {
           const T* __restrict src = mi_row(i, j, u);
-          if (contiguous) return add(src + cols[0], kUnit<T>);
+          if (contiguous) {
+            // The next output row reads the next MI row: ask for it now (the
+            // hardware prefetchers lose the MI rows' gaps at each page).
+            if (u + 1 < W) prefetch_block(mi_row(i, j, u + 1) + cols[0], stride, 1, W * C);
+            return add(src + cols[0], kUnit<T>, size_t(end - (src + cols[0])));
+          }
           for (int v = 0; v < W; ++v)
             for (int ch = 0; ch < C; ++ch) span[v * C + ch] = src[cols[v] + ch] * kUnit<T>;
-          add(static_cast<const float*>(span), 1.f);
+          add(static_cast<const float*>(span), 1.f, size_t(W) * C + kRowRoom);
         },
         [&](int i, int j, int u, int v, float* dst) {
           const int c = std::clamp(o.col + mirror(v, W, p.view.flip), 0, w - 1);
@@ -672,7 +713,7 @@ ImageF RenderDb(const LightField& s, const Stagger& st, const DisparityMap& k, c
           blend_rows(a, b, rt.t, kUnit<T>, blended.data(), gx.first, gx.last, end);
           gather_lerp(blended.data(), blended.size(), gx.lo.data(), gx.hi.data(), gx.t.data(), span,
                       0, size_t(S) * C);
-          add(static_cast<const float*>(span), 1.f);
+          add(static_cast<const float*>(span), 1.f, size_t(S) * C + kRowRoom);
         },
         [&](int i, int j, int u, int v, float* dst) {
           const int Wn = L.window[size_t(i) * g.cols() + j];
