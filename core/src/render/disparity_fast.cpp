@@ -69,6 +69,7 @@ class Estimator {
   // `limit` as soon as the partial sum exceeds it.
   int64_t block_ssd(const T* a, const T* b, int64_t limit) const {
     int64_t s = 0;
+    detail::prefetch_block(b, stride_, geo_.block, geo_.block * C);
     for (int u = 0; u < geo_.block; ++u, a += stride_, b += stride_) {
       s += HWY_NAMESPACE::row_ssd<T, C, Cc>(a, b, geo_.block);
       if (s > limit) break;

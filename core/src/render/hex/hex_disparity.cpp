@@ -235,6 +235,8 @@ class Estimator {
   int64_t block_ssd(const T* a, const T* b, const CandidatePosition& cp, int64_t limit) const {
     const int B = geo_.block;
     int64_t sum = 0;
+    // The candidate's rows lie a whole image row apart: ask for them all at once.
+    detail::prefetch_block(b, stride_, B + (cp.qy > 0), (B + (cp.qx > 0)) * C);
     if (cp.qx == 0 && cp.qy == 0) {
       constexpr int64_t scale = int64_t(kBilinearScale) * kBilinearScale;
       const int64_t whole_limit = limit / scale;  // sum * scale > limit <=> sum > limit / scale
