@@ -174,6 +174,11 @@ class OwnerPatterns {
     out = patterns_[index_[y]];
     for (Run& r : out) r.i += first_[y];
   }
+  // The same without a copy: row y's pattern, i relative to first_row(y).
+  size_t patterns() const { return patterns_.size(); }
+  const std::vector<Run>& pattern(size_t k) const { return patterns_[k]; }
+  size_t pattern_of(int y) const { return size_t(index_[y]); }
+  int first_row(int y) const { return first_[y]; }
 
  private:
   std::vector<int> first_, index_;
@@ -202,24 +207,29 @@ ImageF RenderSsp(const LightField& s, const Stagger& st, const SspParams& p) {
     const T* end = samples + size_t(s.image.height()) * stride;
     const OwnerPatterns owners(R, st.rho);
     parallel_rows(R.height(), [&](int y) {
-      thread_local std::vector<Run> runs;
-      owners.runs_of(y, runs);
+      // The row's pattern as it is (no copy): i relative to its first row of
+      // cells, whose (at most three) MI rows and shifts are found once.
+      const std::vector<Run>& runs = owners.pattern(owners.pattern_of(y));
+      const int first = owners.first_row(y);
+      const T* mi_rows[3] = {};
+      int shift[3] = {};
+      for (int rel = 0; rel < 3 && first + rel < R.rows(); ++rel) {
+        const int i = first + rel;
+        const int r = std::clamp(o.row + mirror(y - R.cell_top(i), P, p.view.flip), 0, h - 1);
+        mi_rows[rel] = samples + size_t(i * h + r) * stride;
+        shift[rel] = R.cell_left(i, 0);
+      }
+      auto mi_row_of = [&](const Run& run) { return mi_rows[run.i] + size_t(run.j) * w * C; };
       float* row = &out.at(0, y, 0);
       // The last run ends the row: its copy must not pass it (another row).
       const int row_end = runs.empty() ? 0 : runs.back().x0 * C;
-      auto mi_row_of = [&](const Run& run) {
-        const int r = std::clamp(o.row + mirror(y - R.cell_top(run.i), P, p.view.flip), 0, h - 1);
-        return samples + size_t(run.i * h + r) * stride + size_t(run.j * w) * C;
-      };
-      const T* next_row = runs.empty() ? nullptr : mi_row_of(runs[0]);
       for (size_t q = 0; q < runs.size(); ++q) {
         const Run& run = runs[q];
-        const T* mi_row = next_row;
+        const T* mi_row = mi_row_of(run);
         // The next run's MI row, while this one is copied: the runs alternate
         // between rows of MIs, which the hardware prefetchers do not follow.
-        if (q + 1 < runs.size())
-          prefetch_block(next_row = mi_row_of(runs[q + 1]), stride, 1, w * C);
-        const int left = R.cell_left(run.i, run.j);
+        if (q + 1 < runs.size()) prefetch_block(mi_row_of(runs[q + 1]), stride, 1, w * C);
+        const int left = run.j * P + shift[run.i];  // R.cell_left
         const int c0 = o.col + run.x0 - left, c1 = o.col + run.x1 - 1 - left;
         if (!p.view.flip && c0 >= 0 && c1 < w) {  // one contiguous stretch of the MI row
           const T* src = mi_row + size_t(c0) * C;
