@@ -34,10 +34,11 @@ decltype(auto) with_channels(int channels, F&& f) {
 }
 
 // Asks the caches for a block of `rows` rows of `samples` samples each (an MI's
-// patch or window): its rows lie a whole image row apart, which the hardware
-// prefetchers do not follow from one MI to the next. Called for the next MI
-// while one is worked on (thesis size: DM 1.3x, hexagonal DB 1.06x faster;
-// the rectangular DB measured no faster with it).
+// patch or window, a disparity candidate's block): its rows lie a whole image
+// row apart, which the hardware prefetchers do not follow from one MI to the
+// next. Called for the next MI while one is worked on (thesis size: DM 1.3x,
+// hexagonal DB 1.06x faster; the rectangular DB measured no faster with it),
+// and for a candidate block before its sum (estimation 1.07-1.1x).
 template <class T>
 inline void prefetch_block(const T* top_left, size_t stride, int rows, int samples) {
   constexpr size_t kLine = 64;
