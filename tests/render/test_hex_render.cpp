@@ -221,7 +221,10 @@ TEST_CASE("hexagonal estimation: every row kernel of the fast path equals the re
   // The fast path sums 8-bit rows of up to 128 samples in 16-bit lanes
   // (padded to whole vectors inside the image, exactly sized at its end),
   // longer ones and 16-bit ones in 32 and 64 bits: blocks on both sides of
-  // that bound, every channel count, with and without alpha and a disparity limit.
+  // that bound, every channel count, with and without alpha and a disparity
+  // limit; and samples of only 0 and 255, whose sums reach the bounds that
+  // the 32-bit lanes of the factored kernel (regular arrays' diagonals) must
+  // hold, on every SIMD target.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
   struct Setup {
@@ -231,7 +234,7 @@ TEST_CASE("hexagonal estimation: every row kernel of the fast path equals the re
   const Setup setups[] = {{23, 3, 8, 9},  {23, 1, 8, 11}, {57, 3, 8, 43}, {57, 3, 8, 41},
                           {57, 1, 8, 45}, {23, 4, 8, 7},  {23, 2, 16, 9}, {31, 3, 16, 13}};
   for (const Setup& k : setups)
-    for (int variant = 0; variant < 3; ++variant) {
+    for (int variant = 0; variant < 4; ++variant) {
       lf::GridSpec s;
       s.layout = lf::GridLayout::Hexagonal;
       s.stagger = variant == 1 ? lf::Stagger::Columns : lf::Stagger::Rows;
@@ -239,9 +242,11 @@ TEST_CASE("hexagonal estimation: every row kernel of the fast path equals the re
       s.origin_x = 2 + 3 * u(rng);
       s.origin_y = 2 + 3 * u(rng);
       const int W = int(k.d * 3.6) + 6, H = int(k.d * 3.2) + 6;
-      // Random samples: many near-ties, so a wrong sum changes the map.
-      const lf::LightField lf = lftest::light_field_from(W, H, k.channels, k.bits, s,
-                                                         [&](int, int, int) { return u(rng); });
+      // Random samples: many near-ties, so a wrong sum changes the map;
+      // variant 3: 0 or 1 only, the largest differences.
+      const lf::LightField lf = lftest::light_field_from(
+          W, H, k.channels, k.bits, s,
+          [&](int, int, int) { return variant == 3 ? double(u(rng) < 0.5) : u(rng); });
       CAPTURE(k.d);
       CAPTURE(k.channels);
       CAPTURE(k.bits);
@@ -251,9 +256,12 @@ TEST_CASE("hexagonal estimation: every row kernel of the fast path equals the re
       dp.block = k.block;
       dp.alpha = variant == 2 ? 0.0 : 0.0625;
       if (variant == 1) dp.max_disparity = 3;
-      const lf::DisparityMap fast = lf::estimate_disparity(lf, dp),
-                             ref = lf::reference::estimate_disparity(lf, dp);
-      CHECK(fast == ref);
+      const lf::DisparityMap ref = lf::reference::estimate_disparity(lf, dp);
+      if (variant < 3) {
+        CHECK(lf::estimate_disparity(lf, dp) == ref);
+        continue;
+      }
+      lftest::for_each_simd_target([&] { CHECK(lf::estimate_disparity(lf, dp) == ref); });
     }
 }
 

@@ -31,6 +31,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <limits>
+#include <numeric>
 #include <type_traits>
 #include <vector>
 
@@ -126,6 +127,54 @@ inline int64_t row_ssd_split_masked(const uint8_t* a, const uint8_t* b, const ui
   }
   return 256 * int64_t(see) + 32 * int64_t(qy) * sef + int64_t(qy) * qy * sff;
 }
+// The same when the five weights (256 for the reference, w00..w11 for the
+// candidate) share a factor d >= 8, as every fraction of a regular hexagonal
+// array's diagonals does (qx 0 or 8): the difference divided by d,
+// g = (256 a - w00 b - w01 b' - w10 b1 - w11 b1') / d, lies in -8160..8160
+// (16-bit lanes, each product too), so g^2 in pairs summed in 32-bit lanes
+// stays exact for 16 vectors (at most 32 squares a lane, < 2^31), and the
+// row's sum is d^2 times theirs: one dot product instead of three.
+// `w` holds the five weights divided by d; `b_next` says whether w01, w11
+// are non-zero (qx > 0).
+template <bool b_next>
+inline int64_t row_ssd_factored_masked(const uint8_t* a, const uint8_t* b, const uint8_t* b1,
+                                       int next, int padded, const int16_t* w,
+                                       const int16_t* mask) {
+  namespace hn = hwy::HWY_NAMESPACE;
+  const hn::ScalableTag<int16_t> d16;
+  const hn::Rebind<uint8_t, decltype(d16)> d8;
+  const hn::RebindToUnsigned<decltype(d16)> du16;
+  const hn::RepartitionToWide<decltype(d16)> d32;
+  const int N = int(hn::Lanes(d16));
+  auto load = [&](const uint8_t* p) {
+    return hn::BitCast(d16, hn::PromoteTo(du16, hn::LoadU(d8, p)));
+  };
+  const auto wa = hn::Set(d16, w[0]), w00 = hn::Set(d16, w[1]), w01 = hn::Set(d16, w[2]),
+             w10 = hn::Set(d16, w[3]), w11 = hn::Set(d16, w[4]);
+  auto acc = hn::Zero(d32), acc1 = hn::Zero(d32);
+  int64_t total = 0;
+  auto flush = [&] {
+    HWY_ALIGN int32_t lanes[2 * hn::MaxLanes(d32)];
+    hn::Store(acc, d32, lanes);
+    hn::Store(acc1, d32, lanes + hn::Lanes(d32));
+    for (size_t q = 0; q < 2 * hn::Lanes(d32); ++q) total += lanes[q];
+    acc = acc1 = hn::Zero(d32);
+  };
+  for (int k = 0, vectors = 0; k < padded; k += N) {
+    auto g = hn::Sub(hn::Mul(wa, load(a + k)), hn::Mul(w00, load(b + k)));
+    g = hn::Sub(g, hn::Mul(w10, load(b1 + k)));
+    if constexpr (b_next) {
+      g = hn::Sub(g, hn::Mul(w01, load(b + k + next)));
+      g = hn::Sub(g, hn::Mul(w11, load(b1 + k + next)));
+    }
+    g = hn::And(g, hn::LoadU(d16, mask + k));
+    acc = hn::ReorderWidenMulAccumulate(d32, g, g, acc, acc1);
+    if (++vectors == 16) flush(), vectors = 0;
+  }
+  flush();
+  return total;
+}
+
 inline int32_t row_ssd_whole_masked(const uint8_t* a, const uint8_t* b, int padded,
                                     const int16_t* mask) {
   int32_t acc = 0;
@@ -260,6 +309,21 @@ class Estimator {
     const int next = cp.qx ? C : 0;
     const size_t down = cp.qy ? stride_ : 0;
     if constexpr (sizeof(T) == 1 && C == Cc) {
+      const int d = std::gcd(std::gcd(std::gcd(256, w00), std::gcd(w01, w10)), w11);
+      if (d >= 8 && B * C <= kSplitSamples && fits_padded(a, b, down, next)) {
+        const int16_t wd[5] = {int16_t(256 / d), int16_t(w00 / d), int16_t(w01 / d),
+                               int16_t(w10 / d), int16_t(w11 / d)};
+        const int64_t scale = int64_t(d) * d;
+        const int64_t factored_limit =
+            limit / scale;  // sum * scale > limit <=> sum > limit / scale
+        for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
+          sum +=
+              next ? row_ssd_factored_masked<true>(a, b, b + down, next, padded_, wd, mask_.data())
+                   : row_ssd_factored_masked<false>(a, b, b + down, 0, padded_, wd, mask_.data());
+          if (sum > factored_limit) break;
+        }
+        return sum * scale;
+      }
       if (B * C <= kSplitSamples && fits_padded(a, b, down, next)) {
         for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
           sum += row_ssd_split_masked(a, b, b + down, next, padded_, cp.qx, cp.qy, mask_.data());
