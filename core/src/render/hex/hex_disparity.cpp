@@ -137,7 +137,7 @@ inline int64_t row_ssd_split_masked(const uint8_t* a, const uint8_t* b, const ui
 // `w` holds the five weights divided by d; `b_next` says whether w01, w11
 // are non-zero (qx > 0).
 template <bool b_next>
-inline int64_t row_ssd_factored_masked(const uint8_t* a, const uint8_t* b, const uint8_t* b1,
+HWY_INLINE int64_t row_ssd_factored_masked(const uint8_t* a, const uint8_t* b, const uint8_t* b1,
                                        int next, int padded, const int16_t* w,
                                        const int16_t* mask) {
   namespace hn = hwy::HWY_NAMESPACE;
