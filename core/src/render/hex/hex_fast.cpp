@@ -368,9 +368,12 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
   out = ImageF::uninitialized(R.width(), R.height(), C);
   const int reach_rows = int(std::ceil(m / (st.rho * cell))) + 2;
   parallel_rows(R.height(), [&](int y) {
-    thread_local std::vector<float> acc, span;
-    acc.assign(size_t(W) * C + room, 0.f);
+    thread_local std::vector<float> span;
     span.resize(size_t(size) * C + kRowRoom);
+    // The window rows are added up in the output row itself (it stays in the
+    // caches while they are), then divided by their weights in place.
+    float* __restrict o = &out.at(0, y, 0);
+    std::fill(o, o + size_t(W) * C, 0.f);
     const int guess = int(std::floor((y + 0.5 - cell / 2.0) / (st.rho * cell) + 0.5));
     const int i0 = std::max(0, guess - reach_rows), i1 = std::min(R.rows() - 1, guess + reach_rows);
     float row_sum[2] = {0.f, 0.f};  // wy of each class's rows reaching y
@@ -383,20 +386,20 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
         const int x0 = R.cell_left(i, j) + half - m;  // window pixel v = 0
         const int v0 = std::max(0, -x0), v1 = std::min(size, W - x0);
         if (v0 >= v1) continue;
-        float* dst = acc.data() + ptrdiff_t(x0) * C;
         row(i, j, u, span.data(), [&](const auto* src, float scale, size_t readable) {
-          add_weighted(src, readable, scale, wx.data(), a, dst, v0 * C, v1 * C);
+          // dst[k] for k in [v0 C, v1 C) is o[x0 C + k]: offset so that it stays in the row.
+          const ptrdiff_t first = ptrdiff_t(x0 + v0) * C;
+          add_weighted(src + size_t(v0) * C, readable - size_t(v0) * C, scale,
+                       wx.data() + size_t(v0) * C, a, o + first, 0, (v1 - v0) * C);
         });
       }
     }
-    float* __restrict o = &out.at(0, y, 0);
-    const float* __restrict sums = acc.data();
     const float* __restrict c0 = column_sum[0].data();
     const float* __restrict c1 = column_sum[1].data();
     const float a0 = row_sum[0], a1 = row_sum[1];
     for (int k = 0; k < W * C; ++k) {
       const float weights = a0 * c0[k] + a1 * c1[k];
-      o[k] = weights > 0 ? sums[k] / weights : 0.f;
+      o[k] = weights > 0 ? o[k] / weights : 0.f;
     }
     for (int x : unreached[(a0 > 0 ? 1 : 0) + (a1 > 0 ? 2 : 0)]) {
       int oi = 0, oj = 0;
