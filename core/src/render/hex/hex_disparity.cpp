@@ -46,6 +46,8 @@ namespace lf::hex {
 namespace HWY_NAMESPACE {
 namespace {
 
+namespace hn = hwy::HWY_NAMESPACE;
+
 // Exact SSD of one block row against the candidate read bilinearly in
 // sixteenths (weights w00..w11, next row b1, next column `next` samples on),
 // in 1/256 steps.
@@ -133,47 +135,64 @@ inline int64_t row_ssd_split_masked(const uint8_t* a, const uint8_t* b, const ui
 // g = (256 a - w00 b - w01 b' - w10 b1 - w11 b1') / d, lies in -8160..8160
 // (16-bit lanes, each product too), so g^2 in pairs summed in 32-bit lanes
 // stays exact for 16 vectors (at most 32 squares a lane, < 2^31), and the
-// row's sum is d^2 times theirs: one dot product instead of three.
-// `w` holds the five weights divided by d; `b_next` says whether w01, w11
-// are non-zero (qx > 0).
+// rows' sum is d^2 times theirs: one dot product instead of three. Rows are
+// added to the lanes (added up in 64 bits every 16 vectors, and whenever
+// sum() is asked for, every other row). `w` holds the five weights divided
+// by d; `b_next` says whether w01, w11 are non-zero (qx > 0).
 template <bool b_next>
-HWY_INLINE int64_t row_ssd_factored_masked(const uint8_t* a, const uint8_t* b, const uint8_t* b1,
-                                       int next, int padded, const int16_t* w,
-                                       const int16_t* mask) {
-  namespace hn = hwy::HWY_NAMESPACE;
-  const hn::ScalableTag<int16_t> d16;
-  const hn::Rebind<uint8_t, decltype(d16)> d8;
-  const hn::RebindToUnsigned<decltype(d16)> du16;
-  const hn::RepartitionToWide<decltype(d16)> d32;
-  const int N = int(hn::Lanes(d16));
-  auto load = [&](const uint8_t* p) {
-    return hn::BitCast(d16, hn::PromoteTo(du16, hn::LoadU(d8, p)));
-  };
-  const auto wa = hn::Set(d16, w[0]), w00 = hn::Set(d16, w[1]), w01 = hn::Set(d16, w[2]),
-             w10 = hn::Set(d16, w[3]), w11 = hn::Set(d16, w[4]);
-  auto acc = hn::Zero(d32), acc1 = hn::Zero(d32);
-  int64_t total = 0;
-  auto flush = [&] {
-    HWY_ALIGN int32_t lanes[2 * hn::MaxLanes(d32)];
-    hn::Store(acc, d32, lanes);
-    hn::Store(acc1, d32, lanes + hn::Lanes(d32));
-    for (size_t q = 0; q < 2 * hn::Lanes(d32); ++q) total += lanes[q];
-    acc = acc1 = hn::Zero(d32);
-  };
-  for (int k = 0, vectors = 0; k < padded; k += N) {
-    auto g = hn::Sub(hn::Mul(wa, load(a + k)), hn::Mul(w00, load(b + k)));
-    g = hn::Sub(g, hn::Mul(w10, load(b1 + k)));
-    if constexpr (b_next) {
-      g = hn::Sub(g, hn::Mul(w01, load(b + k + next)));
-      g = hn::Sub(g, hn::Mul(w11, load(b1 + k + next)));
+class FactoredRows {
+ public:
+  explicit FactoredRows(const int16_t* w)
+      : wa_(hn::Set(d16_, w[0])),
+        w00_(hn::Set(d16_, w[1])),
+        w01_(hn::Set(d16_, w[2])),
+        w10_(hn::Set(d16_, w[3])),
+        w11_(hn::Set(d16_, w[4])) {}
+
+  HWY_INLINE void add(const uint8_t* a, const uint8_t* b, const uint8_t* b1, int next, int padded,
+                      const int16_t* mask) {
+    const int N = int(hn::Lanes(d16_));
+    for (int k = 0; k < padded; k += N) {
+      auto g = hn::Sub(hn::Mul(wa_, load(a + k)), hn::Mul(w00_, load(b + k)));
+      g = hn::Sub(g, hn::Mul(w10_, load(b1 + k)));
+      if constexpr (b_next) {
+        g = hn::Sub(g, hn::Mul(w01_, load(b + k + next)));
+        g = hn::Sub(g, hn::Mul(w11_, load(b1 + k + next)));
+      }
+      g = hn::And(g, hn::LoadU(d16_, mask + k));
+      acc_ = hn::ReorderWidenMulAccumulate(d32_, g, g, acc_, acc1_);
+      if (++vectors_ == 16) flush();
     }
-    g = hn::And(g, hn::LoadU(d16, mask + k));
-    acc = hn::ReorderWidenMulAccumulate(d32, g, g, acc, acc1);
-    if (++vectors == 16) flush(), vectors = 0;
   }
-  flush();
-  return total;
-}
+  // The sum of every row added so far.
+  HWY_INLINE int64_t sum() {
+    flush();
+    return total_;
+  }
+
+ private:
+  using D16 = hn::ScalableTag<int16_t>;
+  using D32 = hn::RepartitionToWide<D16>;
+  using V32 = hn::Vec<D32>;
+  HWY_INLINE hn::Vec<D16> load(const uint8_t* p) const {
+    return hn::BitCast(
+        d16_, hn::PromoteTo(hn::RebindToUnsigned<D16>(), hn::LoadU(hn::Rebind<uint8_t, D16>(), p)));
+  }
+  HWY_INLINE void flush() {
+    HWY_ALIGN int32_t lanes[2 * hn::MaxLanes(D32())];
+    hn::Store(acc_, d32_, lanes);
+    hn::Store(acc1_, d32_, lanes + hn::Lanes(d32_));
+    for (size_t q = 0; q < 2 * hn::Lanes(d32_); ++q) total_ += lanes[q];
+    acc_ = acc1_ = hn::Zero(d32_);
+    vectors_ = 0;
+  }
+  D16 d16_;
+  D32 d32_;
+  hn::Vec<D16> wa_, w00_, w01_, w10_, w11_;
+  V32 acc_ = hn::Zero(D32()), acc1_ = hn::Zero(D32());
+  int vectors_ = 0;
+  int64_t total_ = 0;
+};
 
 inline int32_t row_ssd_whole_masked(const uint8_t* a, const uint8_t* b, int padded,
                                     const int16_t* mask) {
@@ -316,13 +335,16 @@ class Estimator {
         const int64_t scale = int64_t(d) * d;
         const int64_t factored_limit =
             limit / scale;  // sum * scale > limit <=> sum > limit / scale
-        for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
-          sum +=
-              next ? row_ssd_factored_masked<true>(a, b, b + down, next, padded_, wd, mask_.data())
-                   : row_ssd_factored_masked<false>(a, b, b + down, 0, padded_, wd, mask_.data());
-          if (sum > factored_limit) break;
-        }
-        return sum * scale;
+        // The limit is checked every other row: a sum that stops one row
+        // later is still above it, and the lanes are added up half as often.
+        auto rows_sum = [&](auto rows) {
+          for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
+            rows.add(a, b, b + down, next, padded_, mask_.data());
+            if ((u & 1) && rows.sum() > factored_limit) break;
+          }
+          return rows.sum() * scale;
+        };
+        return next ? rows_sum(FactoredRows<true>(wd)) : rows_sum(FactoredRows<false>(wd));
       }
       if (B * C <= kSplitSamples && fits_padded(a, b, down, next)) {
         for (int u = 0; u < B; ++u, a += stride_, b += stride_) {
