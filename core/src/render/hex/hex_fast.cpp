@@ -283,14 +283,15 @@ constexpr double kDirectWeights = 60;
 
 // dst[k] += w[k] src[k] scale, w[k] = a wx[k], for k in [k0, k1): whole
 // vectors, the last one masked. Multiply, then add (no FMA: targets without
-// one would round twice, and every target must agree). dst and wx have a
-// vector of room past k1; src may be read up to `readable` samples (an MI row
-// of the image: up to the image's end), and only where the last vector
-// would pass that is its tail copied into a vector-sized buffer.
+// one would round twice, and every target must agree). wx has a vector of
+// room past k1; src may be read up to `readable` samples (an MI row of the
+// image: up to the image's end) and dst up to `dst_readable` floats (an
+// output row: up to the output's end). Only where the last vector would
+// pass either is the tail added sample by sample (the same operations).
 template <class S>
 inline void add_weighted(const S* HWY_RESTRICT src, size_t readable, float scale,
-                         const float* HWY_RESTRICT wx, float a, float* HWY_RESTRICT dst, int k0,
-                         int k1) {
+                         const float* HWY_RESTRICT wx, float a, float* HWY_RESTRICT dst,
+                         size_t dst_readable, int k0, int k1) {
   const hn::ScalableTag<float> df;
   const int N = int(hn::Lanes(df));
   const auto va = hn::Set(df, a), vs = hn::Set(df, scale);
@@ -305,17 +306,17 @@ inline void add_weighted(const S* HWY_RESTRICT src, size_t readable, float scale
     const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
     hn::StoreU(hn::Add(hn::Mul(w, load(src + k)), hn::LoadU(df, dst + k)), df, dst + k);
   }
-  if (k < k1) {
-    // Lanes past k1 are read (when readable) but never stored.
+  if (k >= k1) return;
+  if (size_t(k) + size_t(N) <= readable && size_t(k) + size_t(N) <= dst_readable) {
+    // Lanes past k1 are read but never stored.
     const auto m = hn::FirstN(df, size_t(k1 - k));
     const auto w = hn::Mul(va, hn::LoadU(df, wx + k));
-    auto blend_tail = [&](const S* p) {
-      hn::BlendedStore(hn::Add(hn::Mul(w, load(p)), hn::LoadU(df, dst + k)), m, df, dst + k);
-    };
-    if (size_t(k) + size_t(N) <= readable) return blend_tail(src + k);
-    HWY_ALIGN S tail[hn::MaxLanes(df)] = {};
-    for (int q = k; q < k1; ++q) tail[q - k] = src[q];
-    blend_tail(tail);
+    hn::BlendedStore(hn::Add(hn::Mul(w, load(src + k)), hn::LoadU(df, dst + k)), m, df, dst + k);
+    return;
+  }
+  for (; k < k1; ++k) {
+    const float w = a * wx[k], v = unit ? float(src[k]) : float(src[k]) * scale;
+    dst[k] = w * v + dst[k];
   }
 }
 
@@ -373,6 +374,7 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
     // The window rows are added up in the output row itself (it stays in the
     // caches while they are), then divided by their weights in place.
     float* __restrict o = &out.at(0, y, 0);
+    const float* out_end = out.pixels.data() + out.pixels.size();
     std::fill(o, o + size_t(W) * C, 0.f);
     const int guess = int(std::floor((y + 0.5 - cell / 2.0) / (st.rho * cell) + 0.5));
     const int i0 = std::max(0, guess - reach_rows), i1 = std::min(R.rows() - 1, guess + reach_rows);
@@ -390,7 +392,8 @@ void blend_direct(const LightField& s, const Stagger& st, int cell, int size, do
           // dst[k] for k in [v0 C, v1 C) is o[x0 C + k]: offset so that it stays in the row.
           const ptrdiff_t first = ptrdiff_t(x0 + v0) * C;
           add_weighted(src + size_t(v0) * C, readable - size_t(v0) * C, scale,
-                       wx.data() + size_t(v0) * C, a, o + first, 0, (v1 - v0) * C);
+                       wx.data() + size_t(v0) * C, a, o + first, size_t(out_end - (o + first)), 0,
+                       (v1 - v0) * C);
         });
       }
     }
