@@ -7,7 +7,9 @@
 //    alpha each side stops once the alpha term alone loses;
 //  - whole-pixel candidates (every in-row one, and t = 0) sum plain integer
 //    differences, scaled by 256^2 afterwards; fractional ones interpolate,
-//    8-bit rows in 16-bit lanes (row_ssd_split), padded to whole vectors;
+//    8-bit rows in 16-bit lanes (one dot product where the weights share a
+//    factor of 8, FactoredRows: a regular array's diagonals; else three,
+//    row_ssd_split), padded to whole vectors;
 //  - the channel count is a template parameter;
 //  - micro images run in parallel (wavefronts of constant 2i + j when
 //    alpha > 0, so that raster order holds);
@@ -129,6 +131,7 @@ inline int64_t row_ssd_split_masked(const uint8_t* a, const uint8_t* b, const ui
   }
   return 256 * int64_t(see) + 32 * int64_t(qy) * sef + int64_t(qy) * qy * sff;
 }
+
 // The same when the five weights (256 for the reference, w00..w11 for the
 // candidate) share a factor d >= 8, as every fraction of a regular hexagonal
 // array's diagonals does (qx 0 or 8): the difference divided by d,

@@ -174,8 +174,9 @@ class OwnerPatterns {
     out = patterns_[index_[y]];
     for (Run& r : out) r.i += first_[y];
   }
-  // The same without a copy: row y's pattern, i relative to first_row(y).
-  size_t patterns() const { return patterns_.size(); }
+  // The same without a copy (SSP): pattern(pattern_of(y)), i relative to
+  // first_row(y). (DM keeps the copy: reading the pattern in place measured
+  // 7 % slower there.)
   const std::vector<Run>& pattern(size_t k) const { return patterns_[k]; }
   size_t pattern_of(int y) const { return size_t(index_[y]); }
   int first_row(int y) const { return first_[y]; }
